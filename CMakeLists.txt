@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.25)
+project(volray VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VOLRAY_BUILD_TESTS "Build the tests" ON)
+
+# --- dependencies (Debian bookworm packages; tools/setup.sh installs them) -------------
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+# Readers only: VTK's rendering is never linked.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXML)
+find_package(glfw3 3.3 REQUIRED)  # the viewer's window (not linked yet)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# Through pkg-config: Debian's OpenImageIO CMake config also demands its command-line tools
+# and Python bindings (OpenImageIO::iconvert, PyImath) and fails without them.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Warnings on everywhere for our code; third-party headers are included as SYSTEM.
+add_library(volray_warnings INTERFACE)
+target_compile_options(volray_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wno-missing-field-initializers)
+
+# Embeds text files (shaders, presets) in a library as a map path -> text.
+function(volray_embed target function base)
+  file(GLOB_RECURSE files CONFIGURE_DEPENDS ${ARGN})
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/${function}.cpp")
+  string(REPLACE ";" "|" file_list "${files}")
+  add_custom_command(
+    OUTPUT "${out}"
+    COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DBASE=${base}" "-DFUNCTION=${function}"
+            "-DFILES=${file_list}" -P "${PROJECT_SOURCE_DIR}/tools/embed_files.cmake"
+    DEPENDS ${files} "${PROJECT_SOURCE_DIR}/tools/embed_files.cmake"
+    COMMENT "Embedding ${function}" VERBATIM)
+  target_sources(${target} PRIVATE "${out}")
+endfunction()
+
+# --- core: plain C++ (glm, nlohmann-json); no GL, no VTK -------------------------------
+add_library(volray_core STATIC
+  src/core/volume.cpp src/core/transfer_function.cpp src/core/camera.cpp
+  src/core/scene.cpp src/core/json_fields.cpp)
+target_include_directories(volray_core PUBLIC src)
+target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(volray_core PUBLIC glm::glm nlohmann_json::nlohmann_json
+                      PRIVATE volray_warnings)
+volray_embed(volray_core embeddedPresets "${PROJECT_SOURCE_DIR}/data"
+             "${PROJECT_SOURCE_DIR}/data/presets/*.json")
+
+# --- io: the only code that includes VTK and OpenImageIO headers -----------------------
+add_library(volray_io STATIC src/io/volume_reader.cpp src/io/image_io.cpp)
+target_link_libraries(volray_io PUBLIC volray_core
+                      PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
+                              PkgConfig::OIIO volray_warnings)
+
+# --- gl: contexts, the glad loader (committed, tools/regenerate_glad.sh), objects -------
+add_library(volray_glad STATIC src/gl/glad/src/gl.c)
+target_include_directories(volray_glad SYSTEM PUBLIC src/gl/glad/include)
+
+add_library(volray_gl STATIC src/gl/context.cpp src/gl/shader_source.cpp)
+target_link_libraries(volray_gl PUBLIC volray_core volray_glad
+                      PRIVATE PkgConfig::OSMESA PkgConfig::EGL volray_warnings)
+
+# --- render: shader variants and the ray caster ----------------------------------------
+add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycaster.cpp)
+target_link_libraries(volray_render PUBLIC volray_gl PRIVATE volray_warnings)
+volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
+             "${PROJECT_SOURCE_DIR}/shaders/*.glsl" "${PROJECT_SOURCE_DIR}/shaders/*.vert"
+             "${PROJECT_SOURCE_DIR}/shaders/*.frag")
+
+# --- app: the volray command -----------------------------------------------------------
+add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp)
+target_link_libraries(volray PRIVATE volray_io volray_render CLI11::CLI11 volray_warnings)
+
+if(VOLRAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+// Values of the feature defines. They must equal the C++ enums in core/scene.hpp
+// (render/shader_variant.cpp maps them; a unit test checks this file against it).
+#define CLASSIFY_POST 0
+#define CLASSIFY_PRE 1
+#define CLASSIFY_PREINTEGRATED 2
+
+#define INTERP_NEAREST 0
+#define INTERP_LINEAR 1
+#define INTERP_CUBIC 2
+
+#define BLEND_COMPOSITE 0
+#define BLEND_MIP 1
+#define BLEND_MINIP 2
+#define BLEND_AVERAGE 3
+#define BLEND_ISOSURFACE 4
+
+#define SHADING_NONE 0
+#define SHADING_BLINN_PHONG 1

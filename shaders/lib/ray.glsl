@@ -1,0 +1,48 @@
+// Camera rays and the volume box (SPEC §1, §5).
+uniform vec3 uEye;          // camera position, world mm
+uniform vec3 uForward;      // unit view direction
+uniform vec3 uRight;        // unit, image +x
+uniform vec3 uUp;           // unit, image +y (up)
+uniform float uTanHalfAngle;   // tan(view angle / 2), perspective
+uniform float uParallelScale;  // half the view height, orthographic
+uniform vec2 uImageSize;       // W, H in pixels
+uniform mat4 uIndexFromWorld;  // world mm -> voxel index (i, j, k)
+uniform vec3 uDims;            // voxels per axis
+
+struct Ray {
+  vec3 origin;     // world mm
+  vec3 direction;  // unit
+};
+
+// gl_FragCoord is the pixel centre, y up from the bottom row: the same centre that SPEC §5
+// names ((i + 0.5) / W, (j + 0.5) / H) with j down from the top.
+Ray cameraRay(vec2 fragCoord) {
+  vec2 ndc = 2.0 * fragCoord / uImageSize - 1.0;
+  float aspect = uImageSize.x / uImageSize.y;
+#if PARALLEL_PROJECTION
+  return Ray(uEye + uRight * (ndc.x * uParallelScale * aspect) + uUp * (ndc.y * uParallelScale),
+             uForward);
+#else
+  return Ray(uEye, normalize(uForward + uRight * (ndc.x * uTanHalfAngle * aspect) +
+                             uUp * (ndc.y * uTanHalfAngle)));
+#endif
+}
+
+// The ray's span inside the box of voxel centres, [0, dims - 1] in index space (slab test),
+// with t >= 0 so that rays start at the eye. Empty when x >= y.
+vec2 boxSpan(Ray ray) {
+  vec3 o = (uIndexFromWorld * vec4(ray.origin, 1.0)).xyz;
+  vec3 d = mat3(uIndexFromWorld) * ray.direction;
+  float t0 = 0.0, t1 = 3.0e38;
+  for (int a = 0; a < 3; ++a) {
+    float hi = uDims[a] - 1.0;
+    if (abs(d[a]) < 1e-30) {
+      if (o[a] < 0.0 || o[a] > hi) return vec2(1.0, 0.0);
+    } else {
+      float ta = (0.0 - o[a]) / d[a], tb = (hi - o[a]) / d[a];
+      t0 = max(t0, min(ta, tb));
+      t1 = min(t1, max(ta, tb));
+    }
+  }
+  return vec2(t0, t1);
+}

@@ -1,0 +1,16 @@
+// The `volray` subcommands. Each adds its subcommand and flags to the CLI11 app and
+// returns it with the function that runs it once the flags are parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <utility>
+
+namespace volray {
+
+using Command = std::pair<CLI::App*, std::function<void()>>;
+
+Command addRenderCommand(CLI::App& app);
+Command addInfoCommand(CLI::App& app);
+
+}  // namespace volray

@@ -1,0 +1,26 @@
+// volray: a volume ray caster for CT and MRI. Errors from every layer arrive here as
+// exceptions and become one line on stderr and exit status 1.
+#include <iostream>
+#include <vector>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"volray: a volume ray caster for CT and MRI"};
+  app.require_subcommand(1);
+  std::vector<volray::Command> commands = {volray::addRenderCommand(app),
+                                           volray::addInfoCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto& [subcommand, run] : commands)
+      if (subcommand->parsed()) run();
+  } catch (const std::exception& e) {
+    std::cerr << "volray: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

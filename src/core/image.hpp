@@ -1,0 +1,20 @@
+// A linear-RGB image with alpha, top row first (SPEC §5): pixel (i, j), i to the right,
+// j down from the top.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace volray {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> pixels;  // (L.r, L.g, L.b, alpha), row-major from the top
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * h, glm::vec4(0)) {}
+  glm::vec4& at(int i, int j) { return pixels[std::size_t(j) * width + i]; }
+  const glm::vec4& at(int i, int j) const { return pixels[std::size_t(j) * width + i]; }
+};
+
+}  // namespace volray

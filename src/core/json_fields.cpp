@@ -1,0 +1,104 @@
+#include "core/json_fields.hpp"
+
+#include <cmath>
+
+namespace volray {
+
+std::string typeName(const Json& j) {
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_array()) return "an array";
+  if (j.is_object()) return "an object";
+  return "null";
+}
+
+JsonFields::JsonFields(const Json& object, std::string source, std::string pointer)
+    : object_(object), source_(std::move(source)), pointer_(std::move(pointer)) {
+  if (!object_.is_object())
+    throw Error(source_ + ": " + (pointer_.empty() ? "/" : pointer_),
+                "expected an object, found " + typeName(object_));
+}
+
+void JsonFields::fail(const char* key, const std::string& what) const {
+  throw Error(source_ + ": " + pathOf(key), what);
+}
+
+void JsonFields::failHere(const std::string& what) const {
+  throw Error(source_ + ": " + (pointer_.empty() ? "/" : pointer_), what);
+}
+
+const Json* JsonFields::take(const char* key) {
+  read_.insert(key);
+  auto it = object_.find(key);
+  return it == object_.end() ? nullptr : &*it;
+}
+
+std::optional<double> JsonFields::number(const char* key) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_number()) fail(key, "expected a number, found " + typeName(*j));
+  double v = j->get<double>();
+  if (!std::isfinite(v)) fail(key, "expected a finite number");
+  return v;
+}
+
+std::optional<int> JsonFields::integer(const char* key) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_number_integer()) fail(key, "expected an integer, found " + typeName(*j));
+  return j->get<int>();
+}
+
+std::optional<bool> JsonFields::boolean(const char* key) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_boolean()) fail(key, "expected true or false, found " + typeName(*j));
+  return j->get<bool>();
+}
+
+std::optional<std::string> JsonFields::string(const char* key) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_string()) fail(key, "expected a string, found " + typeName(*j));
+  return j->get<std::string>();
+}
+
+std::optional<std::string> JsonFields::choice(const char* key,
+                                              const std::vector<std::string>& choices) {
+  auto s = string(key);
+  if (!s) return s;
+  for (const auto& c : choices)
+    if (*s == c) return s;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : "|") + c;
+  fail(key, "\"" + *s + "\" is not one of " + list);
+}
+
+std::optional<std::vector<double>> JsonFields::numbers(const char* key, std::size_t n) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_array() || j->size() != n)
+    fail(key, "expected an array of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (const auto& e : *j) {
+    if (!e.is_number() || !std::isfinite(e.get<double>()))
+      fail(key, "expected an array of " + std::to_string(n) + " finite numbers");
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+std::optional<JsonFields> JsonFields::object(const char* key) {
+  const Json* j = take(key);
+  if (!j) return std::nullopt;
+  if (!j->is_object()) fail(key, "expected an object, found " + typeName(*j));
+  return JsonFields(*j, source_, pathOf(key));
+}
+
+void JsonFields::finish() const {
+  for (auto it = object_.begin(); it != object_.end(); ++it)
+    if (!read_.count(it.key())) fail(it.key().c_str(), "unknown field");
+}
+
+}  // namespace volray

@@ -1,0 +1,55 @@
+// Strict reading of a JSON object: every field is read by name with its type checked, and
+// whatever was not read is an error. Errors name the file and the JSON pointer of the
+// field, e.g. "scene.json: /render/blend: ...".
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace volray {
+
+using Json = nlohmann::json;
+
+class JsonFields {
+ public:
+  // `source` is the file (for errors), `pointer` where `object` sits in it ("" for the root).
+  JsonFields(const Json& object, std::string source, std::string pointer);
+
+  bool has(const char* key) const { return object_.contains(key); }
+  std::string pathOf(const char* key) const { return pointer_ + "/" + key; }
+  [[noreturn]] void fail(const char* key, const std::string& what) const;
+  [[noreturn]] void failHere(const std::string& what) const;
+
+  // Marks key as read and returns its value (nullptr when absent).
+  const Json* take(const char* key);
+  std::optional<double> number(const char* key);
+  std::optional<int> integer(const char* key);
+  std::optional<bool> boolean(const char* key);
+  std::optional<std::string> string(const char* key);
+  // A string that must be one of `choices`.
+  std::optional<std::string> choice(const char* key, const std::vector<std::string>& choices);
+  // An array of exactly `n` numbers.
+  std::optional<std::vector<double>> numbers(const char* key, std::size_t n);
+  // A nested object, read with the same rules.
+  std::optional<JsonFields> object(const char* key);
+
+  // Throws for the first field that was never read.
+  void finish() const;
+
+  const std::string& source() const { return source_; }
+  const std::string& pointer() const { return pointer_; }
+
+ private:
+  const Json& object_;
+  std::string source_, pointer_;
+  std::set<std::string> read_;
+};
+
+std::string typeName(const Json& j);
+
+}  // namespace volray

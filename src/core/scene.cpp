@@ -1,0 +1,251 @@
+#include "core/scene.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace volray {
+
+const char* toString(Classification c) {
+  switch (c) {
+    case Classification::post: return "post";
+    case Classification::pre: return "pre";
+    case Classification::preintegrated: return "preintegrated";
+  }
+  return "?";
+}
+const char* toString(Interpolation i) {
+  switch (i) {
+    case Interpolation::nearest: return "nearest";
+    case Interpolation::linear: return "linear";
+    case Interpolation::cubic: return "cubic";
+  }
+  return "?";
+}
+const char* toString(Blend b) {
+  switch (b) {
+    case Blend::composite: return "composite";
+    case Blend::mip: return "mip";
+    case Blend::minip: return "minip";
+    case Blend::average: return "average";
+    case Blend::isosurface: return "isosurface";
+  }
+  return "?";
+}
+const char* toString(ShadingModel m) {
+  switch (m) {
+    case ShadingModel::none: return "none";
+    case ShadingModel::blinnPhong: return "blinn-phong";
+  }
+  return "?";
+}
+const char* toString(TextureFormat f) {
+  switch (f) {
+    case TextureFormat::automatic: return "auto";
+    case TextureFormat::r16: return "r16";
+    case TextureFormat::r32f: return "r32f";
+  }
+  return "?";
+}
+
+namespace {
+
+// Maps a JSON string to an enum through its toString names.
+template <class E, std::size_t N>
+std::optional<E> enumField(JsonFields& f, const char* key, const E (&values)[N]) {
+  std::vector<std::string> names;
+  for (E v : values) names.push_back(toString(v));
+  auto s = f.choice(key, names);
+  if (!s) return std::nullopt;
+  for (E v : values)
+    if (*s == toString(v)) return v;
+  return std::nullopt;
+}
+
+std::optional<glm::dvec3> vec3Field(JsonFields& f, const char* key) {
+  auto v = f.numbers(key, 3);
+  if (!v) return std::nullopt;
+  return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+Json vec3Json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+void parseCamera(JsonFields f, CameraSpec& c) {
+  c.position = vec3Field(f, "position");
+  c.focalPoint = vec3Field(f, "focal_point");
+  c.viewUp = vec3Field(f, "view_up");
+  c.viewAngle = f.number("view_angle");
+  c.parallelScale = f.number("parallel_scale");
+  c.azimuth = f.number("azimuth").value_or(0);
+  c.elevation = f.number("elevation").value_or(0);
+  if (c.viewAngle && c.parallelScale)
+    f.fail("parallel_scale", "give either view_angle (perspective) or parallel_scale (orthographic)");
+  if (c.viewAngle && !(*c.viewAngle > 0 && *c.viewAngle < 180))
+    f.fail("view_angle", "must be in (0, 180) degrees");
+  if (c.parallelScale && !(*c.parallelScale > 0)) f.fail("parallel_scale", "must be positive");
+  if (c.viewUp && glm::length(*c.viewUp) == 0) f.fail("view_up", "must not be zero");
+  f.finish();
+}
+
+void parseShading(JsonFields f, Shading& s) {
+  const ShadingModel models[] = {ShadingModel::none, ShadingModel::blinnPhong};
+  if (auto m = enumField(f, "model", models)) s.model = *m;
+  if (auto v = f.number("ambient")) s.ambient = *v;
+  if (auto v = f.number("diffuse")) s.diffuse = *v;
+  if (auto v = f.number("specular")) s.specular = *v;
+  if (auto v = f.number("shininess")) s.shininess = *v;
+  f.finish();
+}
+
+void parseRender(JsonFields f, RenderSettings& r) {
+  auto positive = [&](const char* key, auto value) {
+    if (value && !(*value > 0)) f.fail(key, "must be positive");
+    return value;
+  };
+  if (auto w = positive("width", f.integer("width"))) r.width = *w;
+  if (auto h = positive("height", f.integer("height"))) r.height = *h;
+  r.step = positive("step", f.number("step"));
+  const Classification cls[] = {Classification::post, Classification::pre,
+                                Classification::preintegrated};
+  if (auto c = enumField(f, "classification", cls)) r.classification = *c;
+  const Interpolation ints[] = {Interpolation::nearest, Interpolation::linear,
+                                Interpolation::cubic};
+  if (auto i = enumField(f, "interpolation", ints)) r.interpolation = *i;
+  const Blend blends[] = {Blend::composite, Blend::mip, Blend::minip, Blend::average,
+                          Blend::isosurface};
+  if (auto b = enumField(f, "blend", blends)) r.blend = *b;
+  r.iso = f.number("iso");
+  if (r.blend == Blend::isosurface && !r.iso) f.fail("iso", "is required with blend isosurface");
+  if (auto t = f.number("termination")) {
+    if (*t < 0 || *t >= 1) f.fail("termination", "must be in [0, 1)");
+    r.termination = *t;
+  }
+  if (auto bg = vec3Field(f, "background")) r.background = *bg;
+  if (auto s = f.object("shading")) parseShading(*s, r.shading);
+  if (auto j = f.boolean("jitter")) r.jitter = *j;
+  const TextureFormat formats[] = {TextureFormat::automatic, TextureFormat::r16,
+                                   TextureFormat::r32f};
+  if (auto t = enumField(f, "texture_format", formats)) r.textureFormat = *t;
+  if (auto n = f.integer("tf_table_size")) {
+    if (*n < 2 || *n > 65536) f.fail("tf_table_size", "must be in [2, 65536]");
+    r.tfTableSize = *n;
+  }
+  f.finish();
+}
+
+}  // namespace
+
+Scene Scene::parse(const Json& json, const std::string& source, const std::string& baseDir) {
+  Scene scene;
+  JsonFields f(json, source, "");
+  auto volume = f.string("volume");
+  if (!volume) f.fail("volume", "is required");
+  std::filesystem::path p(*volume);
+  scene.volume = (p.is_relative() && !baseDir.empty()) ? (std::filesystem::path(baseDir) / p).string()
+                                                       : p.string();
+  if (const Json* tf = f.take("transfer_function")) {
+    if (tf->is_string()) {
+      scene.transferFunctionName = tf->get<std::string>();
+    } else if (tf->is_object()) {
+      scene.transferFunction = TransferFunction::fromJson(
+          JsonFields(*tf, source, "/transfer_function"), &scene.transferFunctionNormalized);
+    } else {
+      f.fail("transfer_function", "expected a preset name or an object, found " + typeName(*tf));
+    }
+  }
+  if (auto c = f.object("camera")) parseCamera(*c, scene.camera);
+  if (auto r = f.object("render")) parseRender(*r, scene.render);
+  f.finish();
+  return scene;
+}
+
+Scene Scene::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  Json j;
+  try {
+    j = Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw Error(path, std::string("not valid JSON: ") + e.what());
+  }
+  return parse(j, path, std::filesystem::path(path).parent_path().string());
+}
+
+Json Scene::toJson() const {
+  Json j;
+  j["volume"] = volume;
+  if (transferFunction) {
+    j["transfer_function"] = transferFunction->toJson();
+    if (transferFunctionNormalized) j["transfer_function"]["normalized"] = true;
+  } else if (transferFunctionName) {
+    j["transfer_function"] = *transferFunctionName;
+  }
+  Json cam = Json::object();
+  if (camera.position) cam["position"] = vec3Json(*camera.position);
+  if (camera.focalPoint) cam["focal_point"] = vec3Json(*camera.focalPoint);
+  if (camera.viewUp) cam["view_up"] = vec3Json(*camera.viewUp);
+  if (camera.viewAngle) cam["view_angle"] = *camera.viewAngle;
+  if (camera.parallelScale) cam["parallel_scale"] = *camera.parallelScale;
+  if (camera.azimuth != 0) cam["azimuth"] = camera.azimuth;
+  if (camera.elevation != 0) cam["elevation"] = camera.elevation;
+  j["camera"] = cam;
+  const RenderSettings& r = render;
+  Json rj = {{"width", r.width},
+             {"height", r.height},
+             {"classification", toString(r.classification)},
+             {"interpolation", toString(r.interpolation)},
+             {"blend", toString(r.blend)},
+             {"termination", r.termination},
+             {"background", vec3Json(r.background)},
+             {"jitter", r.jitter},
+             {"texture_format", toString(r.textureFormat)},
+             {"tf_table_size", r.tfTableSize},
+             {"shading",
+              {{"model", toString(r.shading.model)},
+               {"ambient", r.shading.ambient},
+               {"diffuse", r.shading.diffuse},
+               {"specular", r.shading.specular},
+               {"shininess", r.shading.shininess}}}};
+  if (r.step) rj["step"] = *r.step;
+  if (r.iso) rj["iso"] = *r.iso;
+  j["render"] = rj;
+  return j;
+}
+
+TransferFunction Scene::resolveTransferFunction(double minValue, double maxValue) const {
+  if (transferFunction)
+    return transferFunctionNormalized ? transferFunction->rescaled(minValue, maxValue)
+                                      : *transferFunction;
+  return loadTransferFunction(transferFunctionName.value_or(defaultPresetFor(minValue, maxValue)),
+                              minValue, maxValue);
+}
+
+Camera CameraSpec::resolve(const Box& box) const {
+  Camera c = Camera::lookingAt(box, viewAngle.value_or(30.0));
+  if (parallelScale) {
+    c.parallel = true;
+    c.parallelScale = *parallelScale;
+  }
+  if (focalPoint) c.focalPoint = *focalPoint;
+  if (position) {
+    c.position = *position;
+  } else if (focalPoint) {  // keep the default distance and direction about the new focus
+    c.position = *focalPoint + (c.position - box.centre());
+  }
+  if (viewUp) c.viewUp = glm::normalize(*viewUp);
+  if (glm::length(glm::cross(c.focalPoint - c.position, c.viewUp)) <= 1e-12 * glm::length(c.focalPoint - c.position))
+    throw Error("camera", "position equals the focal point, or view_up is parallel to the view direction");
+  c.azimuth(azimuth);
+  c.elevation(elevation);
+  c.orthogonalizeViewUp();
+  return c;
+}
+
+double resolveStep(const RenderSettings& settings, const Volume& volume) {
+  if (settings.step) return *settings.step;
+  return 0.5 * std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+}
+
+}  // namespace volray

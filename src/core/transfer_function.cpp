@@ -1,0 +1,193 @@
+#include "core/transfer_function.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "core/embedded_presets.hpp"
+
+namespace volray {
+
+namespace {
+
+// Index of the last point with x <= v (the later of two equal x), or -1 before the first.
+template <class P>
+long lastAtOrBelow(const std::vector<P>& points, double v) {
+  auto it = std::upper_bound(points.begin(), points.end(), v,
+                             [](double value, const P& p) { return value < p.x; });
+  return long(it - points.begin()) - 1;
+}
+
+template <class P, class Get>
+auto piecewiseLinear(const std::vector<P>& points, double v, Get get) {
+  long k = lastAtOrBelow(points, v);
+  if (k < 0) return get(points.front());
+  if (k + 1 >= long(points.size())) return get(points.back());
+  const P& p0 = points[k];
+  const P& p1 = points[k + 1];  // p1.x > v >= p0.x, so the width is positive
+  double w = (v - p0.x) / (p1.x - p0.x);
+  return get(p0) * (1.0 - w) + get(p1) * w;
+}
+
+}  // namespace
+
+glm::dvec3 TransferFunction::colorAt(double v) const {
+  return piecewiseLinear(color, v, [](const ColorPoint& p) { return p.rgb; });
+}
+
+double TransferFunction::opacityAt(double v) const {
+  return piecewiseLinear(opacity, v, [](const OpacityPoint& p) { return p.a; });
+}
+
+double TransferFunction::extinctionAt(double v) const {
+  double a = opacityAt(v);
+  if (a >= 1.0) return std::numeric_limits<double>::infinity();
+  return -std::log1p(-a) / unitDistance;
+}
+
+double TransferFunction::lowest() const { return std::min(color.front().x, opacity.front().x); }
+double TransferFunction::highest() const { return std::max(color.back().x, opacity.back().x); }
+
+std::vector<glm::vec4> TransferFunction::table(int n, double lo, double hi) const {
+  std::vector<glm::vec4> out(n);
+  for (int k = 0; k < n; ++k) {
+    double x = n > 1 ? lo + (hi - lo) * k / (n - 1) : lo;
+    out[k] = glm::vec4(glm::vec3(colorAt(x)), float(opacityAt(x)));
+  }
+  return out;
+}
+
+void TransferFunction::validate(const std::string& where) const {
+  auto fail = [&](const std::string& what) { throw Error(where, what); };
+  if (color.empty()) fail("/color: needs at least one point");
+  if (opacity.empty()) fail("/opacity: needs at least one point");
+  if (!(unitDistance > 0) || !std::isfinite(unitDistance))
+    fail("/unit_distance: must be positive and finite");
+  for (std::size_t k = 0; k < color.size(); ++k) {
+    const auto& p = color[k];
+    std::string at = "/color/" + std::to_string(k) + ": ";
+    if (!std::isfinite(p.x)) fail(at + "x is not finite");
+    for (int c = 0; c < 3; ++c)
+      if (!(p.rgb[c] >= 0 && p.rgb[c] <= 1)) fail(at + "colour components must be in [0, 1]");
+    if (k > 0 && p.x < color[k - 1].x)
+      fail(at + "x = " + std::to_string(p.x) + " is below the previous point's x; points must be sorted by x");
+  }
+  for (std::size_t k = 0; k < opacity.size(); ++k) {
+    const auto& p = opacity[k];
+    std::string at = "/opacity/" + std::to_string(k) + ": ";
+    if (!std::isfinite(p.x)) fail(at + "x is not finite");
+    if (!(p.a >= 0 && p.a <= 1)) fail(at + "opacity " + std::to_string(p.a) + " is outside [0, 1]");
+    if (k > 0 && p.x < opacity[k - 1].x)
+      fail(at + "x = " + std::to_string(p.x) + " is below the previous point's x; points must be sorted by x");
+  }
+}
+
+TransferFunction TransferFunction::fromJson(JsonFields f, bool* normalized) {
+  TransferFunction tf;
+  auto points = [&](const char* key, std::size_t width) {
+    const Json* j = f.take(key);
+    if (!j) f.fail(key, "is required");
+    if (!j->is_array()) f.fail(key, "expected an array of points");
+    std::vector<std::vector<double>> out;
+    for (std::size_t k = 0; k < j->size(); ++k) {
+      const Json& p = (*j)[k];
+      bool ok = p.is_array() && p.size() == width;
+      if (ok)
+        for (const auto& e : p) ok = ok && e.is_number();
+      if (!ok)
+        throw Error(f.source() + ": " + f.pathOf(key) + "/" + std::to_string(k),
+                    "expected [x" + std::string(width == 4 ? ", r, g, b]" : ", a]"));
+      out.push_back(p.get<std::vector<double>>());
+    }
+    return out;
+  };
+  for (auto& p : points("color", 4)) tf.color.push_back({p[0], {p[1], p[2], p[3]}});
+  for (auto& p : points("opacity", 2)) tf.opacity.push_back({p[0], p[1]});
+  if (auto u = f.number("unit_distance")) tf.unitDistance = *u;
+  f.string("name");
+  f.string("description");
+  bool norm = f.boolean("normalized").value_or(false);
+  if (normalized) *normalized = norm;
+  f.finish();
+  tf.validate(f.source() + ": " + f.pointer());
+  return tf;
+}
+
+Json TransferFunction::toJson() const {
+  Json c = Json::array(), o = Json::array();
+  for (const auto& p : color) c.push_back({p.x, p.rgb.r, p.rgb.g, p.rgb.b});
+  for (const auto& p : opacity) o.push_back({p.x, p.a});
+  return {{"color", c}, {"opacity", o}, {"unit_distance", unitDistance}};
+}
+
+TransferFunction TransferFunction::rescaled(double lo, double hi) const {
+  TransferFunction tf = *this;
+  for (auto& p : tf.color) p.x = lo + p.x * (hi - lo);
+  for (auto& p : tf.opacity) p.x = lo + p.x * (hi - lo);
+  return tf;
+}
+
+double correctedOpacity(double a, double length, double unitDistance) {
+  if (a >= 1.0) return 1.0;
+  // 1 - (1 - a)^(l/u), written with expm1/log1p so tiny a keeps its precision.
+  return -std::expm1(length / unitDistance * std::log1p(-a));
+}
+
+namespace {
+
+TransferFunction parseTf(const std::string& text, const std::string& source, double lo,
+                         double hi) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw Error(source, std::string("not valid JSON: ") + e.what());
+  }
+  bool normalized = false;
+  TransferFunction tf = TransferFunction::fromJson(JsonFields(j, source, ""), &normalized);
+  return normalized ? tf.rescaled(lo, hi) : tf;
+}
+
+}  // namespace
+
+std::vector<std::string> presetNames() {
+  std::vector<std::string> names;
+  for (const auto& [path, text] : embeddedPresets()) {
+    std::string name = path.substr(path.rfind('/') + 1);
+    names.push_back(name.substr(0, name.size() - 5));  // drop ".json"
+  }
+  return names;
+}
+
+bool isPreset(const std::string& name) {
+  return embeddedPresets().count("presets/" + name + ".json") > 0;
+}
+
+TransferFunction preset(const std::string& name, double lo, double hi) {
+  auto it = embeddedPresets().find("presets/" + name + ".json");
+  if (it == embeddedPresets().end()) {
+    std::string list;
+    for (const auto& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
+    throw Error("transfer function", "\"" + name + "\" is neither a preset (" + list +
+                                         ") nor a file");
+  }
+  return parseTf(std::string(it->second), "preset " + name, lo, hi);
+}
+
+TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi) {
+  if (isPreset(nameOrPath)) return preset(nameOrPath, lo, hi);
+  std::ifstream in(nameOrPath, std::ios::binary);
+  if (!in) return preset(nameOrPath, lo, hi);  // reports: neither a preset nor a file
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseTf(text.str(), nameOrPath, lo, hi);
+}
+
+std::string defaultPresetFor(double minValue, double maxValue) {
+  return (minValue <= -900 && maxValue >= 1000) ? "ct-bone" : "ramp";
+}
+
+}  // namespace volray

@@ -1,0 +1,66 @@
+// The 1D transfer function of SPEC §2: colour and opacity, each piecewise linear in the
+// data value over its control points, constant beyond the ends; two points at one x make
+// a step (the later one holds from x on). Opacity a is that of a slab of thickness
+// `unitDistance` of constant value (VTK's ScalarOpacityUnitDistance).
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "core/json_fields.hpp"
+
+namespace volray {
+
+struct ColorPoint {
+  double x;
+  glm::dvec3 rgb;
+};
+struct OpacityPoint {
+  double x;
+  double a;
+};
+
+struct TransferFunction {
+  std::vector<ColorPoint> color;
+  std::vector<OpacityPoint> opacity;
+  double unitDistance = 1.0;  // mm
+
+  glm::dvec3 colorAt(double v) const;
+  double opacityAt(double v) const;
+  // kappa(v) = -ln(1 - a(v)) / u, per mm; +infinity where a = 1.
+  double extinctionAt(double v) const;
+  // The span of all control points: outside it both functions are constant.
+  double lowest() const;
+  double highest() const;
+
+  // n samples (r, g, b, a) at x_k = lo + k (hi - lo) / (n - 1), for a texture whose texel
+  // centres sit on those x_k (so linear filtering reproduces the function between them).
+  std::vector<glm::vec4> table(int n, double lo, double hi) const;
+
+  // Checks every point (sorted by x, finite, colour and opacity in [0, 1], non-empty).
+  void validate(const std::string& where) const;
+
+  // The JSON object of SPEC §6 (`color`, `opacity`, `unit_distance`). Preset files may
+  // add `name` and `description`, and `"normalized": true`, which means the x values are
+  // fractions of the volume's value range: `rescaled()` maps them to data units.
+  static TransferFunction fromJson(JsonFields fields, bool* normalized = nullptr);
+  Json toJson() const;
+  TransferFunction rescaled(double lo, double hi) const;
+};
+
+// Opacity correction for a segment of length l (SPEC §2): 1 - (1 - a)^(l / u).
+double correctedOpacity(double a, double length, double unitDistance);
+
+// Built-in presets (data/presets/*.json, embedded in the binary).
+std::vector<std::string> presetNames();
+bool isPreset(const std::string& name);
+// The preset, rescaled to [lo, hi] when it is given in normalised intensity.
+TransferFunction preset(const std::string& name, double lo, double hi);
+// A TF from a preset name or a JSON file path.
+TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi);
+// The TF a scene without one gets: `ct-bone` when the value range looks like CT in
+// Hounsfield units (min <= -900 and max >= 1000), else the grey `ramp` preset.
+std::string defaultPresetFor(double minValue, double maxValue);
+
+}  // namespace volray

@@ -1,0 +1,108 @@
+#include "core/volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace volray {
+
+const char* toString(ScalarType t) {
+  switch (t) {
+    case ScalarType::u8: return "uint8";
+    case ScalarType::i8: return "int8";
+    case ScalarType::u16: return "uint16";
+    case ScalarType::i16: return "int16";
+    case ScalarType::u32: return "uint32";
+    case ScalarType::i32: return "int32";
+    case ScalarType::f32: return "float32";
+    case ScalarType::f64: return "float64";
+  }
+  return "?";
+}
+
+Box Volume::bounds() const {
+  Box box{glm::dvec3(INFINITY), glm::dvec3(-INFINITY)};
+  for (int c = 0; c < 8; ++c) {
+    glm::dvec3 ijk((c & 1) ? dims.x - 1 : 0, (c & 2) ? dims.y - 1 : 0, (c & 4) ? dims.z - 1 : 0);
+    glm::dvec3 p = worldFromIndex(ijk);
+    box.lo = glm::min(box.lo, p);
+    box.hi = glm::max(box.hi, p);
+  }
+  return box;
+}
+
+bool Volume::integerValued() const {
+  return std::all_of(values.begin(), values.end(), [](float v) { return v == std::floor(v); });
+}
+
+void Volume::finalize(const std::string& source) {
+  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
+    std::ostringstream s;
+    s << "dimensions " << dims.x << " x " << dims.y << " x " << dims.z << " are not positive";
+    throw Error(source, s.str());
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!(spacing[a] > 0) || !std::isfinite(spacing[a])) {
+      std::ostringstream s;
+      s << "spacing " << spacing.x << " x " << spacing.y << " x " << spacing.z
+        << " mm is not positive and finite";
+      throw Error(source, s.str());
+    }
+  }
+  if (values.size() != voxelCount()) {
+    std::ostringstream s;
+    s << "holds " << values.size() << " values for " << voxelCount() << " voxels";
+    throw Error(source, s.str());
+  }
+  glm::dmat3 gram = glm::transpose(direction) * direction;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(gram[c][r] - (r == c ? 1.0 : 0.0)) > 1e-4)
+        throw Error(source, "direction matrix is not orthonormal");
+  float lo = INFINITY, hi = -INFINITY;
+  for (std::size_t n = 0; n < values.size(); ++n) {
+    float v = values[n];
+    if (!std::isfinite(v)) {
+      std::size_t i = n % dims.x, j = (n / dims.x) % dims.y, k = n / (std::size_t(dims.x) * dims.y);
+      std::ostringstream s;
+      s << "voxel (" << i << ", " << j << ", " << k << ") is " << v
+        << "; NaN and infinite values are not supported";
+      throw Error(source, s.str());
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  minValue = lo;
+  maxValue = hi;
+}
+
+Histogram Volume::histogram(int bins) const {
+  Histogram h;
+  h.lo = minValue;
+  h.hi = maxValue;
+  h.counts.assign(std::max(bins, 1), 0);
+  double width = (h.hi - h.lo) / h.counts.size();
+  for (float v : values) {
+    std::size_t b = width > 0 ? std::size_t((v - h.lo) / width) : 0;
+    ++h.counts[std::min(b, h.counts.size() - 1)];
+  }
+  return h;
+}
+
+double Histogram::percentile(double p) const {
+  std::uint64_t total = 0;
+  for (auto c : counts) total += c;
+  if (total == 0) return lo;
+  double target = std::clamp(p, 0.0, 1.0) * double(total), seen = 0;
+  double width = (hi - lo) / counts.size();
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    if (seen + counts[b] >= target && counts[b] > 0)
+      return lo + width * (b + (target - seen) / counts[b]);
+    seen += counts[b];
+  }
+  return hi;
+}
+
+}  // namespace volray

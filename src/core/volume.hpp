@@ -1,0 +1,64 @@
+// A scalar field on a uniform grid (SPEC §1): voxel (i, j, k) is a sample at its centre,
+// world point origin + direction * (i*sx, j*sy, k*sz); the box spans the first to the
+// last voxel centre. Values are stored in data units (after the file's rescale).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace volray {
+
+enum class ScalarType { u8, i8, u16, i16, u32, i32, f32, f64 };
+const char* toString(ScalarType t);
+
+// An axis-aligned box in world coordinates (mm).
+struct Box {
+  glm::dvec3 lo{0.0}, hi{0.0};
+  glm::dvec3 centre() const { return 0.5 * (lo + hi); }
+  glm::dvec3 size() const { return hi - lo; }
+};
+
+struct Histogram {
+  double lo = 0, hi = 0;          // the value range the bins span
+  std::vector<std::uint64_t> counts;
+  double percentile(double p) const;  // p in [0, 1], linear within a bin
+};
+
+struct Volume {
+  glm::ivec3 dims{0};
+  glm::dvec3 spacing{1.0};
+  glm::dvec3 origin{0.0};
+  glm::dmat3 direction{1.0};  // columns: world directions of the i, j, k axes
+  ScalarType storedType = ScalarType::f32;  // the file's type, before conversion to float
+  std::vector<float> values;  // data units, i fastest, then j, then k
+  float minValue = 0, maxValue = 0;  // set by finalize()
+
+  std::size_t voxelCount() const {
+    return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
+  }
+  float at(int i, int j, int k) const {
+    return values[(std::size_t(k) * dims.y + j) * dims.x + i];
+  }
+  glm::dvec3 worldFromIndex(const glm::dvec3& ijk) const {
+    return origin + direction * (ijk * spacing);
+  }
+  glm::dvec3 indexFromWorld(const glm::dvec3& p) const {
+    return (glm::transpose(direction) * (p - origin)) / spacing;
+  }
+  // World bounds of the box of voxel centres (of its eight corners, for a rotated grid).
+  Box bounds() const;
+  // True when every value is an integer (as CT in HU is): a 16-bit texture then holds
+  // value - minValue exactly when the range spans fewer than 65536 steps.
+  bool integerValued() const;
+
+  // Checks the invariants (positive dims, spacing, one value per voxel, finite values,
+  // orthonormal direction) and computes the value range; `source` names the file in errors.
+  void finalize(const std::string& source);
+  Histogram histogram(int bins) const;
+};
+
+}  // namespace volray

@@ -1,0 +1,93 @@
+#include "io/image_io.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace volray {
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
+
+template <class T>
+std::vector<T> quantise(const Image& image, double maxValue) {
+  std::vector<T> out(std::size_t(image.width) * image.height * 3);
+  for (std::size_t p = 0; p < image.pixels.size(); ++p)
+    for (int c = 0; c < 3; ++c)
+      out[3 * p + c] =
+          T(std::floor(maxValue * std::clamp(double(image.pixels[p][c]), 0.0, 1.0) + 0.5));
+  return out;
+}
+
+}  // namespace
+
+void writeImage(const std::string& path, const Image& image) {
+  std::string ext = lowerExtension(path);
+  fs::path target(path);
+  fs::path tmp = target.parent_path() / (".part-" + target.filename().string());
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out) throw Error(path, "cannot write this image format: " + OIIO::geterror());
+  bool ok = false;
+  if (ext == ".png") {
+    auto data = quantise<std::uint8_t>(image, 255.0);
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, data.data());
+  } else if (ext == ".tif" || ext == ".tiff") {
+    auto data = quantise<std::uint16_t>(image, 65535.0);
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT16);
+    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT16, data.data());
+  } else if (ext == ".exr") {
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"R", "G", "B", "A"};
+    spec.alpha_channel = 3;
+    ok = out->open(tmp.string(), spec) &&
+         out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+  } else {
+    throw Error(path, "unsupported image extension \"" + ext + "\" (use .png, .tif or .exr)");
+  }
+  std::string err = out->geterror();
+  ok = out->close() && ok;
+  std::error_code ec;
+  if (!ok) {
+    fs::remove(tmp, ec);
+    throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path, "could not move the image into place: " + ec.message());
+  }
+}
+
+Image readImage(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw Error(path, "cannot read the image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  int channels = spec.nchannels;
+  std::vector<float> data(std::size_t(spec.width) * spec.height * channels);
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw Error(path, "cannot read the image: " + in->geterror());
+  Image image(spec.width, spec.height);
+  for (std::size_t p = 0; p < image.pixels.size(); ++p) {
+    const float* s = &data[p * channels];
+    glm::vec4 v(0, 0, 0, 1);
+    for (int c = 0; c < std::min(channels, 4); ++c) v[c] = s[c];
+    if (channels < 3) v = glm::vec4(glm::vec3(s[0]), channels == 2 ? s[1] : 1.0f);
+    image.pixels[p] = v;
+  }
+  return image;
+}
+
+}  // namespace volray

@@ -1,0 +1,16 @@
+// Image files through OpenImageIO (SPEC §5): 8-bit PNG and 16-bit TIFF hold RGB quantised
+// as floor(N * clamp(L, 0, 1) + 0.5); EXR holds float RGBA (L unclamped, and alpha).
+#pragma once
+
+#include <string>
+
+#include "core/image.hpp"
+
+namespace volray {
+
+// Writes to a temporary file beside `path` and renames it, so a failure leaves nothing.
+void writeImage(const std::string& path, const Image& image);
+// Any format OpenImageIO reads; RGB(A) as floats in [0, 1] for integer formats.
+Image readImage(const std::string& path);
+
+}  // namespace volray

@@ -1,0 +1,446 @@
+#include "io/volume_reader.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkMetaImageReader.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkNIFTIImageHeader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNIFTIImageWriter.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace volray {
+
+namespace {
+
+enum class Format { vti, nifti, metaImage };
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+Format formatOf(const std::string& path) {
+  if (endsWith(path, ".vti")) return Format::vti;
+  if (endsWith(path, ".nii") || endsWith(path, ".nii.gz")) return Format::nifti;
+  if (endsWith(path, ".mha") || endsWith(path, ".mhd")) return Format::metaImage;
+  std::string list;
+  for (const auto& e : supportedVolumeExtensions()) list += (list.empty() ? "" : ", ") + e;
+  throw Error(path, "unsupported volume format (expected one of " + list + ")");
+}
+
+std::string readPrefix(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s(n, '\0');
+  in.read(s.data(), std::streamsize(n));
+  s.resize(std::size_t(in.gcount()));
+  return s;
+}
+
+// The largest volume we agree to allocate: float values must fit in memory twice over.
+constexpr std::uint64_t kMaxVoxels = std::uint64_t(1) << 32;
+
+void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz) {
+  if (nx <= 0 || ny <= 0 || nz <= 0) {
+    std::ostringstream s;
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " are not positive";
+    throw Error(path, s.str());
+  }
+  if (double(nx) * double(ny) * double(nz) > double(kMaxVoxels)) {
+    std::ostringstream s;
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " exceed the supported "
+      << kMaxVoxels << " voxels";
+    throw Error(path, s.str());
+  }
+}
+
+// Turns VTK's error and warning events into an exception: VTK readers report a truncated
+// or corrupt file through its output window and then return garbage.
+class VtkErrorTrap {
+ public:
+  explicit VtkErrorTrap(vtkObject* object) {
+    callback_->SetClientData(this);
+    callback_->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
+      auto* trap = static_cast<VtkErrorTrap*>(self);
+      if (trap->message_.empty() && text) trap->message_ = static_cast<const char*>(text);
+    });
+    object->AddObserver(vtkCommand::ErrorEvent, callback_);
+    object->AddObserver(vtkCommand::WarningEvent, callback_);
+  }
+  void check(const std::string& path) const {
+    if (message_.empty()) return;
+    std::string m = message_;
+    // VTK's messages start with "ERROR: In file.cxx, line N\nvtkReader (0x..): text".
+    if (auto p = m.find("): "); p != std::string::npos) m = m.substr(p + 3);
+    while (!m.empty() && std::isspace(static_cast<unsigned char>(m.back()))) m.pop_back();
+    throw Error(path, "the VTK reader reported: " + m);
+  }
+
+ private:
+  vtkNew<vtkCallbackCommand> callback_;
+  std::string message_;
+};
+
+template <class T>
+void copyValues(const T* src, std::size_t n, int components, double slope, double intercept,
+                std::vector<float>& dst) {
+  dst.resize(n);
+  for (std::size_t k = 0; k < n; ++k) dst[k] = float(double(src[k * components]) * slope + intercept);
+}
+
+Volume fromImageData(const std::string& path, vtkImageData* image, double slope = 1.0,
+                     double intercept = 0.0) {
+  if (!image) throw Error(path, "the reader produced no image");
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars) throw Error(path, "the file holds no point scalars");
+  Volume v;
+  int d[3];
+  image->GetDimensions(d);
+  v.dims = {d[0], d[1], d[2]};
+  double s[3], o[3];
+  image->GetSpacing(s);
+  image->GetOrigin(o);
+  v.spacing = {s[0], s[1], s[2]};
+  v.origin = {o[0], o[1], o[2]};
+  vtkMatrix3x3* m = image->GetDirectionMatrix();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) v.direction[c][r] = m->GetElement(r, c);
+  std::size_t n = v.voxelCount();
+  if (std::size_t(scalars->GetNumberOfTuples()) != n) {
+    std::ostringstream e;
+    e << "holds " << scalars->GetNumberOfTuples() << " values for " << n << " voxels";
+    throw Error(path, e.str());
+  }
+  int comps = scalars->GetNumberOfComponents();
+  const void* p = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType()) {
+#define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                            \
+  case VTKTYPE:                                                                     \
+    copyValues(static_cast<const CTYPE*>(p), n, comps, slope, intercept, v.values); \
+    v.storedType = ScalarType::STYPE;                                               \
+    break;
+    VOLRAY_CASE(VTK_UNSIGNED_CHAR, unsigned char, u8)
+    VOLRAY_CASE(VTK_SIGNED_CHAR, signed char, i8)
+    VOLRAY_CASE(VTK_CHAR, char, i8)
+    VOLRAY_CASE(VTK_UNSIGNED_SHORT, unsigned short, u16)
+    VOLRAY_CASE(VTK_SHORT, short, i16)
+    VOLRAY_CASE(VTK_UNSIGNED_INT, unsigned int, u32)
+    VOLRAY_CASE(VTK_INT, int, i32)
+    VOLRAY_CASE(VTK_FLOAT, float, f32)
+    VOLRAY_CASE(VTK_DOUBLE, double, f64)
+#undef VOLRAY_CASE
+    default:
+      throw Error(path, std::string("unsupported scalar type ") + scalars->GetDataTypeAsString());
+  }
+  v.finalize(path);
+  return v;
+}
+
+// --- .vti ------------------------------------------------------------------------------
+
+Volume readVti(const std::string& path) {
+  std::string head = readPrefix(path, 4096);
+  if (head.find("<VTKFile") == std::string::npos)
+    throw Error(path, "not a VTK XML file (no <VTKFile> element)");
+  if (head.find("type=\"ImageData\"") == std::string::npos)
+    throw Error(path, "not a VTK XML image (.vti files hold ImageData)");
+  auto at = head.find("WholeExtent=\"");
+  if (at == std::string::npos) throw Error(path, "no WholeExtent in the ImageData element");
+  std::istringstream ext(head.substr(at + 13));
+  std::int64_t e[6];
+  for (auto& x : e)
+    if (!(ext >> x)) throw Error(path, "WholeExtent is not six integers");
+  checkVoxelCount(path, e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+
+  vtkNew<vtkXMLImageDataReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  trap.check(path);
+  return fromImageData(path, reader->GetOutput());
+}
+
+// --- NIfTI -----------------------------------------------------------------------------
+
+// NIfTI's orientation (qform / sform) is kept in the file's own RAS frame: vtkNIFTIImageReader
+// returns origin 0 and identity direction, so the matrix is applied here.
+Volume readNifti(const std::string& path) {
+  std::string head = readPrefix(path, 2);
+  bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
+  if (!gz && fs::file_size(path) < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
+  vtkNew<vtkNIFTIImageReader> reader;
+  if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  trap.check(path);
+  vtkNIFTIImageHeader* h = reader->GetNIFTIHeader();
+  if (h->GetDim(0) < 1 || h->GetDim(0) > 7)
+    throw Error(path, "dim[0] = " + std::to_string(h->GetDim(0)) + " is not in 1..7");
+  checkVoxelCount(path, h->GetDim(1), h->GetDim(0) >= 2 ? h->GetDim(2) : 1,
+                  h->GetDim(0) >= 3 ? h->GetDim(3) : 1);
+  for (int a = 1; a <= std::min<int>(3, int(h->GetDim(0))); ++a)
+    if (!(std::abs(h->GetPixDim(a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(h->GetPixDim(a)) +
+                            " is not a positive spacing");
+  reader->Update();
+  trap.check(path);
+  double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
+  if (slope == 0 || !std::isfinite(slope)) slope = 1, intercept = 0;  // NIfTI: 0 means unset
+  Volume v = fromImageData(path, reader->GetOutput(), slope, intercept);
+
+  auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
+    for (int c = 0; c < 3; ++c) {
+      glm::dvec3 col(m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c));
+      if (glm::length(col) == 0) return false;
+      dir[c] = glm::normalize(col);
+    }
+    glm::dmat3 g = glm::transpose(dir) * dir;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(g[c][r] - (r == c ? 1.0 : 0.0)) > 1e-4) return false;
+    return true;
+  };
+  vtkMatrix4x4* chosen = nullptr;
+  glm::dmat3 dir(1.0);
+  if (h->GetSFormCode() > 0 && reader->GetSFormMatrix() &&
+      orthonormalColumns(reader->GetSFormMatrix(), dir))
+    chosen = reader->GetSFormMatrix();
+  else if (h->GetQFormCode() > 0 && reader->GetQFormMatrix() &&
+           orthonormalColumns(reader->GetQFormMatrix(), dir))
+    chosen = reader->GetQFormMatrix();
+  if (chosen) {
+    v.direction = dir;
+    v.origin = {chosen->GetElement(0, 3), chosen->GetElement(1, 3), chosen->GetElement(2, 3)};
+  }
+  return v;
+}
+
+// --- MetaImage -------------------------------------------------------------------------
+
+struct MetaHeader {
+  std::map<std::string, std::string> fields;
+  std::size_t headerBytes = 0;  // where the data starts in an .mha with LOCAL data
+};
+
+MetaHeader readMetaHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  MetaHeader h;
+  std::string line;
+  while (std::getline(in, line)) {
+    h.headerBytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    auto eq = line.find('=');
+    if (eq == std::string::npos) {
+      if (line.find_first_not_of(" \t") == std::string::npos) continue;
+      throw Error(path, "not a MetaImage header (line without '=': \"" + line.substr(0, 40) + "\")");
+    }
+    auto trim = [](std::string s) {
+      s.erase(0, s.find_first_not_of(" \t"));
+      s.erase(s.find_last_not_of(" \t") + 1);
+      return s;
+    };
+    std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    h.fields[key] = value;
+    if (key == "ElementDataFile") return h;  // the last header field by definition
+    if (h.headerBytes > 65536) break;
+  }
+  throw Error(path, "not a MetaImage header (no ElementDataFile field)");
+}
+
+std::vector<double> metaNumbers(const std::string& path, const MetaHeader& h, const char* key,
+                                std::size_t n, bool required) {
+  auto it = h.fields.find(key);
+  if (it == h.fields.end()) {
+    if (required) throw Error(path, std::string("MetaImage header lacks ") + key);
+    return {};
+  }
+  std::istringstream s(it->second);
+  std::vector<double> out(n);
+  for (auto& x : out)
+    if (!(s >> x)) throw Error(path, std::string(key) + " needs " + std::to_string(n) + " numbers");
+  return out;
+}
+
+Volume readMetaImage(const std::string& path) {
+  MetaHeader h = readMetaHeader(path);
+  auto ndims = metaNumbers(path, h, "NDims", 1, true)[0];
+  if (ndims != 3) throw Error(path, "NDims = " + std::to_string(int(ndims)) + "; only 3D volumes are supported");
+  auto dims = metaNumbers(path, h, "DimSize", 3, true);
+  checkVoxelCount(path, std::int64_t(dims[0]), std::int64_t(dims[1]), std::int64_t(dims[2]));
+  static const std::map<std::string, int> sizes = {
+      {"MET_UCHAR", 1}, {"MET_CHAR", 1},  {"MET_USHORT", 2}, {"MET_SHORT", 2},
+      {"MET_UINT", 4},  {"MET_INT", 4},   {"MET_FLOAT", 4},  {"MET_DOUBLE", 8}};
+  auto type = h.fields.count("ElementType") ? h.fields["ElementType"] : "";
+  if (!sizes.count(type)) throw Error(path, "unsupported ElementType \"" + type + "\"");
+  int components = 1;
+  if (h.fields.count("ElementNumberOfChannels"))
+    components = int(metaNumbers(path, h, "ElementNumberOfChannels", 1, true)[0]);
+  std::string dataFile = h.fields["ElementDataFile"];
+  bool compressed = h.fields.count("CompressedData") && (h.fields["CompressedData"] == "True" ||
+                                                          h.fields["CompressedData"] == "true");
+  std::uint64_t need = std::uint64_t(dims[0]) * std::uint64_t(dims[1]) * std::uint64_t(dims[2]) *
+                       std::uint64_t(sizes.at(type)) * std::uint64_t(components);
+  std::uint64_t have = 0;
+  if (dataFile == "LOCAL") {
+    have = fs::file_size(path) - h.headerBytes;
+  } else {
+    fs::path data = fs::path(path).parent_path() / dataFile;
+    if (!fs::is_regular_file(data))
+      throw Error(path, "its data file " + data.string() + " does not exist");
+    have = fs::file_size(data);
+  }
+  if (!compressed && have < need) {
+    std::ostringstream s;
+    s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
+    throw Error(path, s.str());
+  }
+
+  vtkNew<vtkMetaImageReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  trap.check(path);
+  Volume v = fromImageData(path, reader->GetOutput());
+  // vtkMetaImageReader ignores TransformMatrix: apply it here. Its nine numbers are the
+  // directions of the i, j and k axes in turn (as ITK's MetaImageIO reads them).
+  auto m = metaNumbers(path, h, "TransformMatrix", 9, false);
+  if (m.empty()) m = metaNumbers(path, h, "Rotation", 9, false);
+  if (m.empty()) m = metaNumbers(path, h, "Orientation", 9, false);
+  if (!m.empty())
+    for (int c = 0; c < 3; ++c) v.direction[c] = glm::dvec3(m[3 * c], m[3 * c + 1], m[3 * c + 2]);
+  auto o = metaNumbers(path, h, "Offset", 3, false);
+  if (o.empty()) o = metaNumbers(path, h, "Origin", 3, false);
+  if (o.empty()) o = metaNumbers(path, h, "Position", 3, false);
+  if (!o.empty()) v.origin = {o[0], o[1], o[2]};
+  v.finalize(path);
+  return v;
+}
+
+// --- writing ---------------------------------------------------------------------------
+
+int vtkTypeOf(ScalarType t) {
+  switch (t) {
+    case ScalarType::u8: return VTK_UNSIGNED_CHAR;
+    case ScalarType::i8: return VTK_SIGNED_CHAR;
+    case ScalarType::u16: return VTK_UNSIGNED_SHORT;
+    case ScalarType::i16: return VTK_SHORT;
+    case ScalarType::u32: return VTK_UNSIGNED_INT;
+    case ScalarType::i32: return VTK_INT;
+    case ScalarType::f32: return VTK_FLOAT;
+    case ScalarType::f64: return VTK_DOUBLE;
+  }
+  return VTK_FLOAT;
+}
+
+vtkSmartPointer<vtkImageData> toImageData(const Volume& v, bool withGeometry) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(v.dims.x, v.dims.y, v.dims.z);
+  image->SetSpacing(v.spacing.x, v.spacing.y, v.spacing.z);
+  if (withGeometry) {
+    image->SetOrigin(v.origin.x, v.origin.y, v.origin.z);
+    double m[9];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[3 * r + c] = v.direction[c][r];
+    image->SetDirectionMatrix(m);
+  }
+  image->AllocateScalars(vtkTypeOf(v.storedType), 1);
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  for (std::size_t k = 0; k < v.values.size(); ++k) a->SetComponent(vtkIdType(k), 0, v.values[k]);
+  return image;
+}
+
+}  // namespace
+
+std::vector<std::string> supportedVolumeExtensions() {
+  return {".vti", ".nii", ".nii.gz", ".mha", ".mhd"};
+}
+
+Volume readVolume(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path, "no such file");
+  if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a volume file");
+  Format format = formatOf(path);
+  if (fs::file_size(path, ec) == 0) throw Error(path, "the file is empty");
+  if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
+  try {
+    switch (format) {
+      case Format::vti: return readVti(path);
+      case Format::nifti: return readNifti(path);
+      case Format::metaImage: return readMetaImage(path);
+    }
+  } catch (const std::bad_alloc&) {
+    throw Error(path, "not enough memory to read this volume");
+  }
+  throw Error(path, "unsupported volume format");
+}
+
+void writeVolume(const std::string& path, const Volume& v) {
+  Format format = formatOf(path);
+  // Written under a temporary name beside the target, renamed when complete, so that a
+  // failed write never leaves a half-written file under the real name.
+  fs::path target(path);
+  std::string tmp = (target.parent_path() / (".part-" + target.filename().string())).string();
+  bool ok = false;
+  switch (format) {
+    case Format::vti: {
+      vtkNew<vtkXMLImageDataWriter> w;
+      w->SetInputData(toImageData(v, true));
+      w->SetFileName(tmp.c_str());
+      ok = w->Write() == 1;
+      break;
+    }
+    case Format::metaImage: {
+      // vtkMetaImageWriter writes neither direction nor origin; it is used for the voxels
+      // and spacing, and the tests check the rest with hand-written headers.
+      vtkNew<vtkMetaImageWriter> w;
+      w->SetInputData(toImageData(v, true));
+      w->SetFileName(path.c_str());  // it derives the .raw name from this
+      w->SetCompression(false);
+      w->Write();
+      ok = fs::exists(path);
+      tmp = path;
+      break;
+    }
+    case Format::nifti: {
+      vtkNew<vtkNIFTIImageWriter> w;
+      w->SetInputData(toImageData(v, false));
+      vtkNew<vtkMatrix4x4> m;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m->SetElement(r, c, v.direction[c][r]);
+        m->SetElement(r, 3, v.origin[r]);
+      }
+      w->SetQFormMatrix(m);
+      w->SetSFormMatrix(m);
+      w->SetFileName(tmp.c_str());
+      w->Write();
+      ok = fs::exists(tmp);
+      break;
+    }
+  }
+  if (!ok) throw Error(path, "could not write the volume");
+  if (tmp != path) fs::rename(tmp, path);
+}
+
+}  // namespace volray

@@ -1,0 +1,196 @@
+#include "render/raycaster.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+#include "core/error.hpp"
+#include "render/embedded_shaders.hpp"
+#include "render/shader_variant.hpp"
+
+namespace volray {
+
+namespace {
+
+std::optional<std::string_view> shaderFile(const std::string& path) {
+  auto it = embeddedShaders().find(path);
+  if (it == embeddedShaders().end()) return std::nullopt;
+  return it->second;
+}
+
+void checkGl(const char* what) {
+  GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY) throw Error(what, "the GPU ran out of memory");
+  if (e != GL_NO_ERROR) throw Error(what, "OpenGL error " + std::to_string(e));
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Raycaster::Raycaster(GlContext& context) : context_(context) {
+  vertexArray_ = gl::createVertexArray();
+}
+
+void Raycaster::upload(const Volume& volume, TextureFormat format) {
+  if (format == TextureFormat::automatic)
+    format = context_.isSoftware() ? TextureFormat::r32f : TextureFormat::r16;
+  format_ = format;
+  dims_ = volume.dims;
+  // world -> index: inverse of origin + R * diag(spacing) * ijk.
+  glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
+                            glm::dmat3(glm::dvec3(volume.spacing.x, 0, 0),
+                                       glm::dvec3(0, volume.spacing.y, 0),
+                                       glm::dvec3(0, 0, volume.spacing.z)));
+  worldFromIndex[3] = glm::dvec4(volume.origin, 1.0);
+  indexFromWorld_ = glm::inverse(worldFromIndex);
+
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  if (dims_.x > maxSize || dims_.y > maxSize || dims_.z > maxSize)
+    throw Error("upload", "the volume's dimensions exceed GL_MAX_3D_TEXTURE_SIZE = " +
+                              std::to_string(maxSize));
+
+  volumeTexture_ = gl::createTexture(GL_TEXTURE_3D);
+  GLuint t = volumeTexture_.id();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  quantisationError_ = 0;
+  if (format == TextureFormat::r32f) {
+    glTextureStorage3D(t, 1, GL_R32F, dims_.x, dims_.y, dims_.z);
+    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_FLOAT,
+                        volume.values.data());
+    valueScale_ = 1;
+    valueOffset_ = 0;
+  } else {
+    // 16-bit normalised texels u / 65535 map back by value = texel * scale + offset.
+    // Integer data spanning < 65536 steps (CT in HU) is stored as value - min: exact.
+    double lo = volume.minValue, span = double(volume.maxValue) - lo;
+    bool exact = span < 65536 && volume.integerValued();
+    double scale = exact ? 65535.0 : std::max(span, 1e-30);
+    std::vector<std::uint16_t> texels(volume.values.size());
+    for (std::size_t k = 0; k < texels.size(); ++k) {
+      double u = exact ? volume.values[k] - lo : std::round((volume.values[k] - lo) / span * 65535.0);
+      texels[k] = std::uint16_t(std::clamp(u, 0.0, 65535.0));
+      if (!exact)
+        quantisationError_ = std::max(quantisationError_,
+                                      std::abs(texels[k] / 65535.0 * scale + lo - volume.values[k]));
+    }
+    glTextureStorage3D(t, 1, GL_R16, dims_.x, dims_.y, dims_.z);
+    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,
+                        texels.data());
+    valueScale_ = scale;
+    valueOffset_ = lo;
+  }
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  checkGl("volume upload");
+}
+
+void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
+  tableLo_ = tf.lowest();
+  tableHi_ = tf.highest();
+  if (tableHi_ <= tableLo_) tableHi_ = tableLo_ + 1;  // one x: a constant function
+  tableSize_ = tableSize;
+  unitDistance_ = tf.unitDistance;
+  std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
+  tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
+  GLuint t = tfTexture_.id();
+  glTextureStorage1D(t, 1, GL_RGBA32F, tableSize);
+  glTextureSubImage1D(t, 0, 0, tableSize, GL_RGBA, GL_FLOAT, table.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  checkGl("transfer function upload");
+}
+
+GLuint Raycaster::program(const RenderSettings& settings, bool parallel) {
+  ShaderVariant variant = shaderVariant(settings, parallel);
+  auto it = programs_.find(variant.key);
+  if (it == programs_.end()) {
+    ShaderSource vs = assembleShader("raycast.vert", {}, shaderFile);
+    ShaderSource fs = assembleShader("raycast.frag", variant.defines, shaderFile);
+    it = programs_.emplace(variant.key, compileProgram(vs, fs)).first;
+  }
+  return it->second.id();
+}
+
+Image Raycaster::render(const Camera& camera, const RenderSettings& settings, double step) {
+  if (!volumeTexture_) throw Error("render", "no volume uploaded");
+  if (!tfTexture_) throw Error("render", "no transfer function set");
+  if (!(step > 0) || !std::isfinite(step)) throw Error("render", "the step must be positive");
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (settings.width > maxSize || settings.height > maxSize)
+    throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
+  GLuint prog = program(settings, camera.parallel);
+
+  gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(colour.id(), 1, GL_RGBA32F, settings.width, settings.height);
+  gl::Framebuffer fbo = gl::createFramebuffer();
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+  if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("render", "the float framebuffer is incomplete");
+  checkGl("framebuffer");
+
+  glUseProgram(prog);
+  auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
+  auto vec3 = [](const glm::dvec3& v) { return glm::vec3(v); };
+  glUniform3fv(loc("uEye"), 1, glm::value_ptr(vec3(camera.position)));
+  glUniform3fv(loc("uForward"), 1, glm::value_ptr(vec3(camera.forward())));
+  glUniform3fv(loc("uRight"), 1, glm::value_ptr(vec3(camera.right())));
+  glUniform3fv(loc("uUp"), 1, glm::value_ptr(vec3(camera.up())));
+  glUniform1f(loc("uTanHalfAngle"), float(std::tan(glm::radians(camera.viewAngle) * 0.5)));
+  glUniform1f(loc("uParallelScale"), float(camera.parallelScale));
+  glUniform2f(loc("uImageSize"), float(settings.width), float(settings.height));
+  glm::mat4 indexFromWorld(indexFromWorld_);
+  glUniformMatrix4fv(loc("uIndexFromWorld"), 1, GL_FALSE, glm::value_ptr(indexFromWorld));
+  glUniform3f(loc("uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
+  glUniform1f(loc("uValueScale"), float(valueScale_));
+  glUniform1f(loc("uValueOffset"), float(valueOffset_));
+  glUniform1f(loc("uTableLo"), float(tableLo_));
+  glUniform1f(loc("uTableHi"), float(tableHi_));
+  glUniform1f(loc("uTableSize"), float(tableSize_));
+  glUniform1f(loc("uUnitDistance"), float(unitDistance_));
+  glUniform1f(loc("uStep"), float(step));
+  glUniform1f(loc("uTermination"), float(settings.termination));
+  glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
+  glBindTextureUnit(0, volumeTexture_.id());
+  glUniform1i(loc("uVolume"), 0);
+  glBindTextureUnit(1, tfTexture_.id());
+  glUniform1i(loc("uTransferTable"), 1);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  glViewport(0, 0, settings.width, settings.height);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(vertexArray_.id());
+  glFinish();
+  auto start = std::chrono::steady_clock::now();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
+  times_.frameMs = millisecondsSince(start);
+  checkGl("draw");
+
+  start = std::chrono::steady_clock::now();
+  Image image(settings.width, settings.height);
+  std::vector<glm::vec4> rows(image.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, settings.width, settings.height, GL_RGBA, GL_FLOAT, rows.data());
+  // GL's first row is the bottom one; the Image's is the top.
+  for (int j = 0; j < settings.height; ++j)
+    std::copy_n(rows.begin() + std::size_t(settings.height - 1 - j) * settings.width,
+                settings.width, image.pixels.begin() + std::size_t(j) * settings.width);
+  times_.readbackMs = millisecondsSince(start);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkGl("readback");
+  return image;
+}
+
+}  // namespace volray

@@ -1,0 +1,53 @@
+// The GPU ray caster: holds the volume texture, the transfer-function table and a cache of
+// compiled shader variants. Needs a current GlContext for its whole life.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "core/camera.hpp"
+#include "core/image.hpp"
+#include "core/scene.hpp"
+#include "core/volume.hpp"
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+
+namespace volray {
+
+struct FrameTimes {
+  double frameMs = 0;     // draw until glFinish returns
+  double readbackMs = 0;  // glReadPixels into the Image
+};
+
+class Raycaster {
+ public:
+  explicit Raycaster(GlContext& context);
+
+  // `automatic` picks R32F on a software rasteriser, R16 on a GPU (see core/scene.hpp).
+  void upload(const Volume& volume, TextureFormat format);
+  TextureFormat textureFormat() const { return format_; }
+  // Largest |value - original| over the voxels the texture format introduces (0 when exact).
+  double textureQuantisationError() const { return quantisationError_; }
+
+  void setTransferFunction(const TransferFunction& tf, int tableSize);
+
+  Image render(const Camera& camera, const RenderSettings& settings, double step);
+  const FrameTimes& lastTimes() const { return times_; }
+
+ private:
+  GLuint program(const RenderSettings& settings, bool parallel);
+
+  GlContext& context_;
+  std::map<std::string, gl::Program> programs_;
+  gl::VertexArray vertexArray_;
+  gl::Texture volumeTexture_, tfTexture_;
+  glm::ivec3 dims_{0};
+  glm::dmat4 indexFromWorld_{1.0};
+  TextureFormat format_ = TextureFormat::r32f;
+  double valueScale_ = 1, valueOffset_ = 0, quantisationError_ = 0;
+  double tableLo_ = 0, tableHi_ = 1, unitDistance_ = 1;
+  int tableSize_ = 0;
+  FrameTimes times_;
+};
+
+}  // namespace volray

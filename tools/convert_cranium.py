@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Converts InVesalius' Cranium.inv3 (a gzip-compressed tar) to a VTK XML image (.vti).
+
+The project's main.plist gives the layout: matrix.dat is raw little-endian int16 in
+C order of shape (z, y, x), i.e. x varies fastest -- the order VTK's point data uses --
+with spacing (x, y, z) in mm and values already in Hounsfield units. The .vti is written
+with raw appended data so no numpy is needed; VTK reads it like any other image.
+"""
+import plistlib
+import sys
+import tarfile
+
+
+def main(src: str, dst: str) -> int:
+    with tarfile.open(src, "r:gz") as tar:
+        members = {m.name.rsplit("/", 1)[-1]: m for m in tar.getmembers() if m.isfile()}
+        if "main.plist" not in members or "matrix.dat" not in members:
+            print(f"{src}: not an InVesalius project (no main.plist / matrix.dat)", file=sys.stderr)
+            return 1
+        plist = plistlib.loads(tar.extractfile(members["main.plist"]).read())
+        matrix = plist["matrix"]
+        if matrix["dtype"] != "int16":
+            print(f"{src}: expected int16 voxels, found {matrix['dtype']}", file=sys.stderr)
+            return 1
+        nz, ny, nx = matrix["shape"]
+        sx, sy, sz = plist["spacing"]
+        voxels = tar.extractfile(members[matrix["filename"]]).read()
+    expected = nx * ny * nz * 2
+    if len(voxels) != expected:
+        print(f"{src}: matrix.dat has {len(voxels)} bytes, expected {expected}", file=sys.stderr)
+        return 1
+
+    header = (
+        '<?xml version="1.0"?>\n'
+        '<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
+        f'  <ImageData WholeExtent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}" Origin="0 0 0" '
+        f'Spacing="{sx!r} {sy!r} {sz!r}" Direction="1 0 0 0 1 0 0 0 1">\n'
+        f'    <Piece Extent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}">\n'
+        '      <PointData Scalars="HU">\n'
+        '        <DataArray type="Int16" Name="HU" format="appended" offset="0"/>\n'
+        "      </PointData>\n"
+        "    </Piece>\n"
+        "  </ImageData>\n"
+        '  <AppendedData encoding="raw">\n   _'
+    )
+    tmp = dst + ".part"
+    with open(tmp, "wb") as out:
+        out.write(header.encode("ascii"))
+        out.write(expected.to_bytes(8, "little"))
+        out.write(voxels)
+        out.write(b"\n  </AppendedData>\n</VTKFile>\n")
+    import os
+
+    os.replace(tmp, dst)  # never leave a half-written volume behind
+    print(f"wrote {dst}: {nx} x {ny} x {nz}, spacing {sx:.7g} x {sy:.7g} x {sz:.7g} mm, "
+          f"modality {plist.get('modality', '?')}")
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        print("usage: convert_cranium.py Cranium.inv3 OUT.vti", file=sys.stderr)
+        sys.exit(2)
+    sys.exit(main(sys.argv[1], sys.argv[2]))

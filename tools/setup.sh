@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every build and run dependency of volray from Debian bookworm's packages.
+# Idempotent: packages already present are skipped, so it is cheap to call every time.
+set -euo pipefail
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libvtk9-dev            # readers only (IO modules); VTK's rendering is never linked
+  libopenimageio-dev     # image files and image comparison
+  libglm-dev libglfw3-dev
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri   # offscreen GL: OSMesa and EGL (llvmpipe)
+  nlohmann-json3-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "volray setup: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
