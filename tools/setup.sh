@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config python3 git
   libvtk9-dev            # readers only (IO modules); VTK's rendering is never linked
   libopenimageio-dev     # image files and image comparison
   libglm-dev libglfw3-dev

@@ -13,7 +13,10 @@ void Camera::azimuth(double degrees) {
 void Camera::elevation(double degrees) {
   // vtkCamera::Elevation rotates about minus the first row of the view transform,
   // which is cross(view-up, position - focal point): the camera's right axis.
+  // VTK then orthogonalises the view-up; turning the orthogonalised view-up with the
+  // position gives the same up for |angle| < 90 and stays defined at exactly 90.
   glm::dvec3 axis = -right();
+  viewUp = glm::rotate(up(), glm::radians(degrees), axis);
   position = focalPoint + glm::rotate(position - focalPoint, glm::radians(degrees), axis);
 }
 

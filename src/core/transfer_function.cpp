@@ -60,28 +60,31 @@ std::vector<glm::vec4> TransferFunction::table(int n, double lo, double hi) cons
   return out;
 }
 
-void TransferFunction::validate(const std::string& where) const {
-  auto fail = [&](const std::string& what) { throw Error(where, what); };
-  if (color.empty()) fail("/color: needs at least one point");
-  if (opacity.empty()) fail("/opacity: needs at least one point");
+void TransferFunction::validate(const std::string& source, const std::string& pointer) const {
+  auto fail = [&](const std::string& at, const std::string& what) {
+    throw Error(source + ": " + pointer + at, what);
+  };
+  if (color.empty()) fail("/color", "needs at least one point");
+  if (opacity.empty()) fail("/opacity", "needs at least one point");
   if (!(unitDistance > 0) || !std::isfinite(unitDistance))
-    fail("/unit_distance: must be positive and finite");
+    fail("/unit_distance", "must be positive and finite");
+  auto checkX = [&](const std::string& at, double x, const double* previous) {
+    if (!std::isfinite(x)) fail(at, "x is not finite");
+    if (previous && x < *previous)
+      fail(at, "x = " + std::to_string(x) + " is below the previous point's x; points must be sorted by x");
+  };
   for (std::size_t k = 0; k < color.size(); ++k) {
     const auto& p = color[k];
-    std::string at = "/color/" + std::to_string(k) + ": ";
-    if (!std::isfinite(p.x)) fail(at + "x is not finite");
+    std::string at = "/color/" + std::to_string(k);
+    checkX(at, p.x, k > 0 ? &color[k - 1].x : nullptr);
     for (int c = 0; c < 3; ++c)
-      if (!(p.rgb[c] >= 0 && p.rgb[c] <= 1)) fail(at + "colour components must be in [0, 1]");
-    if (k > 0 && p.x < color[k - 1].x)
-      fail(at + "x = " + std::to_string(p.x) + " is below the previous point's x; points must be sorted by x");
+      if (!(p.rgb[c] >= 0 && p.rgb[c] <= 1)) fail(at, "colour components must be in [0, 1]");
   }
   for (std::size_t k = 0; k < opacity.size(); ++k) {
     const auto& p = opacity[k];
-    std::string at = "/opacity/" + std::to_string(k) + ": ";
-    if (!std::isfinite(p.x)) fail(at + "x is not finite");
-    if (!(p.a >= 0 && p.a <= 1)) fail(at + "opacity " + std::to_string(p.a) + " is outside [0, 1]");
-    if (k > 0 && p.x < opacity[k - 1].x)
-      fail(at + "x = " + std::to_string(p.x) + " is below the previous point's x; points must be sorted by x");
+    std::string at = "/opacity/" + std::to_string(k);
+    checkX(at, p.x, k > 0 ? &opacity[k - 1].x : nullptr);
+    if (!(p.a >= 0 && p.a <= 1)) fail(at, "opacity " + std::to_string(p.a) + " is outside [0, 1]");
   }
 }
 
@@ -112,7 +115,7 @@ TransferFunction TransferFunction::fromJson(JsonFields f, bool* normalized) {
   bool norm = f.boolean("normalized").value_or(false);
   if (normalized) *normalized = norm;
   f.finish();
-  tf.validate(f.source() + ": " + f.pointer());
+  tf.validate(f.source(), f.pointer());
   return tf;
 }
 

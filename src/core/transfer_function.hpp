@@ -38,8 +38,9 @@ struct TransferFunction {
   // centres sit on those x_k (so linear filtering reproduces the function between them).
   std::vector<glm::vec4> table(int n, double lo, double hi) const;
 
-  // Checks every point (sorted by x, finite, colour and opacity in [0, 1], non-empty).
-  void validate(const std::string& where) const;
+  // Checks every point (sorted by x, finite, colour and opacity in [0, 1], non-empty);
+  // errors read "SOURCE: POINTER/opacity/3: ...".
+  void validate(const std::string& source, const std::string& pointer = "") const;
 
   // The JSON object of SPEC §6 (`color`, `opacity`, `unit_distance`). Preset files may
   // add `name` and `description`, and `"normalized": true`, which means the x values are

@@ -21,6 +21,7 @@ struct Assembler {
     int index = int(out.files.size());
     out.files.push_back(path);
     included.insert(path);
+    if (!defines) out.text += "#line 1 " + std::to_string(index) + "\n";
     std::istringstream in{std::string(*text)};
     std::string line;
     int number = 0;

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Labels: unit (no GL), io (VTK/OpenImageIO files), gl (OSMesa renders), cli (the program).
+function(volray_test name label)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main volray_warnings)
+  target_compile_definitions(${name} PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label}
+                       ENVIRONMENT "VOLRAY_GOLDEN_OUT=${PROJECT_BINARY_DIR}/golden-diff")
+endfunction()
+
+volray_test(volray_unit_tests unit
+  core/transfer_function_test.cpp core/scene_test.cpp core/camera_test.cpp
+  core/volume_test.cpp core/shader_constants_test.cpp core/shader_source_test.cpp)
+target_link_libraries(volray_unit_tests PRIVATE volray_render)
+
+volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp)
+target_link_libraries(volray_io_tests PRIVATE volray_io)
+
+volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp)
+target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
+
+volray_test(volray_cli_tests cli cli/cli_test.cpp)
+target_link_libraries(volray_cli_tests PRIVATE volray_io)
+target_compile_definitions(volray_cli_tests PRIVATE VOLRAY_EXE="$<TARGET_FILE:volray>")
+add_dependencies(volray_cli_tests volray)

@@ -1,0 +1,78 @@
+// The volray program as a user runs it: exit codes, the one-line errors, and that a
+// failure leaves no output file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "io/volume_reader.hpp"
+#include "support/phantoms.hpp"
+#include "support/temp_dir.hpp"
+
+#ifndef VOLRAY_EXE
+#error "VOLRAY_EXE must be defined by the build"
+#endif
+
+namespace volray {
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  std::string cmd = std::string(VOLRAY_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, RendersAPhantomAndDescribesIt) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  Result r = run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") + " --size 64x48 --step 1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("p.png")));
+  Result info = run("info " + dir.file("p.vti") + " --json");
+  EXPECT_EQ(info.status, 0) << info.output;
+  auto j = nlohmann::json::parse(info.output);
+  EXPECT_EQ(j["dims"], nlohmann::json({48, 48, 40}));
+  EXPECT_EQ(j["scalar_type"], "float32");
+}
+
+TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
+  test::TempDir dir;
+  dir.write("bad.json", R"({"volume": "x.vti", "render": {"blend": "maxip"}})");
+  dir.write("junk.vti", "junk");
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  const std::pair<std::string, std::string> cases[] = {
+      {"render " + dir.file("missing.vti") + " -o OUT", dir.file("missing.vti") + ": no such file"},
+      {"render " + dir.file("junk.vti") + " -o OUT", "not a VTK XML file"},
+      {"render " + dir.file("bad.json") + " -o OUT",
+       "bad.json: /render/blend: \"maxip\" is not one of composite|mip|minip|average|isosurface"},
+      {"render " + dir.file("p.vti") + " -o OUT --size 0x5", "--size: \"0x5\" is not WxH"},
+      {"render " + dir.file("p.vti") + " -o OUT --tf nope", "\"nope\" is neither a preset"},
+      {"render " + dir.file("p.vti") + " -o " + dir.file("out.jpg2"), "unsupported image extension"},
+      {"info " + dir.file("missing.nii"), "missing.nii: no such file"},
+  };
+  for (const auto& [pattern, message] : cases) {
+    std::string args = pattern;
+    if (auto at = pattern.find(" OUT"); at != std::string::npos)
+      args = pattern.substr(0, at) + " " + dir.file("out.png") + pattern.substr(at + 4);
+    Result r = run(args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.png"))) << args;
+  }
+}
+
+}  // namespace
+}  // namespace volray

@@ -1,0 +1,71 @@
+#include "gl/shader_source.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/error.hpp"
+#include "render/shader_variant.hpp"
+
+namespace volray {
+namespace {
+
+const std::map<std::string, std::string> kFiles = {
+    {"main.frag", "#version 450 core\n#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nvoid main() {}\n"},
+    {"lib/a.glsl", "float a() { return 1.0; }\n"},
+    {"lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return a(); }\n"},
+};
+
+std::optional<std::string_view> files(const std::string& path) {
+  auto it = kFiles.find(path);
+  if (it == kFiles.end()) return std::nullopt;
+  return it->second;
+}
+
+TEST(ShaderSource, IncludesOnceAndPutsDefinesAfterVersion) {
+  ShaderSource s = assembleShader("main.frag", {{"BLEND", "1"}}, files);
+  EXPECT_EQ(s.files, (std::vector<std::string>{"main.frag", "lib/a.glsl", "lib/b.glsl"}));
+  EXPECT_EQ(s.text.rfind("#version 450 core\n#define BLEND 1\n#line 2 0\n", 0), 0u) << s.text;
+  // a.glsl appears once although b.glsl includes it too.
+  EXPECT_EQ(s.text.find("float a()"), s.text.rfind("float a()"));
+  EXPECT_NE(s.text.find("#line 1 1\nfloat a()"), std::string::npos) << s.text;
+  EXPECT_NE(s.text.find("#line 2 2\nfloat b()"), std::string::npos) << s.text;
+}
+
+TEST(ShaderSource, MissingIncludeNamesTheIncludingLine) {
+  auto missing = [](const std::string& p) -> std::optional<std::string_view> {
+    if (p == "x.frag") return std::string_view("#version 450 core\n\n#include \"lib/nope.glsl\"\n");
+    return std::nullopt;
+  };
+  try {
+    assembleShader("x.frag", {}, missing);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "x.frag:3: cannot find shader file \"lib/nope.glsl\"");
+  }
+}
+
+TEST(ShaderSource, MapsMesaAndNvidiaLogsToFileAndLine) {
+  std::vector<std::string> names = {"raycast.frag", "lib/classify.glsl"};
+  EXPECT_EQ(mapShaderLog("1:42(7): error: `x' undeclared\n", names),
+            "lib/classify.glsl:42: error: `x' undeclared\n");
+  EXPECT_EQ(mapShaderLog("0(12) : error C1008: undefined variable \"y\"\n", names),
+            "raycast.frag:12: error C1008: undefined variable \"y\"\n");
+}
+
+TEST(ShaderVariant, KeyFollowsTheFeaturesAndRejectsWhatIsNotBuilt) {
+  RenderSettings a, b;
+  b.termination = 0;
+  EXPECT_NE(shaderVariant(a, false).key, shaderVariant(b, false).key);
+  EXPECT_NE(shaderVariant(a, false).key, shaderVariant(a, true).key);
+  RenderSettings c = a;
+  c.step = 0.1;  // a uniform: same shader
+  c.background = {1, 1, 1};
+  EXPECT_EQ(shaderVariant(a, false).key, shaderVariant(c, false).key);
+  RenderSettings mip;
+  mip.blend = Blend::mip;
+  EXPECT_THROW(shaderVariant(mip, false), Error);
+}
+
+}  // namespace
+}  // namespace volray

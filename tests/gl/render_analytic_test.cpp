@@ -1,0 +1,150 @@
+// Renders of analytic volumes, checked against numbers computed here from SPEC §2
+// independently of the renderer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/phantoms.hpp"
+
+namespace volray {
+namespace {
+
+// An 11^3 cube of unit spacing: its box is 10 mm deep along every axis.
+const Volume& cube() {
+  static Volume v = test::constantCube(11, 1.0, 1.0);
+  return v;
+}
+
+Camera straightOn(bool parallel) {
+  CameraSpec spec;
+  if (parallel) spec.parallelScale = 2.0;  // every pixel's ray crosses the full depth
+  return spec.resolve(cube().bounds());
+}
+
+RenderSettings small(double termination = 0) {
+  RenderSettings s;
+  s.width = s.height = 33;  // odd: pixel 16 is the centre
+  s.termination = termination;
+  return s;
+}
+
+// A constant cube of extinction k seen straight on: alpha = 1 - exp(-k depth), and
+// L = c alpha + (1 - alpha) background, for every step length (opacity correction).
+TEST(RenderAnalytic, ConstantCubeAlphaIsOneMinusExpOfOpticalDepth) {
+  const double kappa = 0.1, depth = 10.0;  // per mm, mm
+  const double a = 1 - std::exp(-kappa * 1.0);  // opacity per unit distance 1 mm
+  const glm::dvec3 colour(1.0, 0.5, 0.25), background(0.2, 0.3, 0.4);
+  const double alpha = 1 - std::exp(-kappa * depth);
+  RenderSettings s = small();
+  s.background = background;
+  for (bool parallel : {true, false}) {
+    for (double step : {0.1, 0.37, 1.0, 2.5, 3.0, 7.0}) {
+      Image im = test::renderVolume(cube(), test::constantTf(colour, a), straightOn(parallel), s, step);
+      const glm::vec4 p = im.at(16, 16);
+      EXPECT_NEAR(p.a, alpha, 1e-3) << "step " << step << " parallel " << parallel;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(p[c], colour[c] * alpha + (1 - alpha) * background[c], 1e-3) << "step " << step;
+      if (parallel) {  // all of the orthographic view sees the same depth
+        EXPECT_NEAR(im.at(0, 0).a, alpha, 1e-3);
+        EXPECT_NEAR(im.at(32, 32).a, alpha, 1e-3);
+      }
+    }
+  }
+}
+
+TEST(RenderAnalytic, UnitDistanceScalesExtinction) {
+  // a = 0.5 per 2 mm is kappa = ln 2 / 2 per mm.
+  Image im = test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5, 2.0), straightOn(true),
+                                small(), 0.5);
+  EXPECT_NEAR(im.at(16, 16).a, 1 - std::pow(0.5, 10.0 / 2.0), 1e-3);
+}
+
+TEST(RenderAnalytic, RaysThatMissShowTheBackground) {
+  RenderSettings s = small();
+  s.background = {0.1, 0.2, 0.3};
+  CameraSpec spec;
+  spec.parallelScale = 20.0;  // the cube fills only the middle of the view
+  Image im = test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5), spec.resolve(cube().bounds()), s, 0.5);
+  EXPECT_FLOAT_EQ(im.at(0, 0).a, 0.0f);
+  EXPECT_FLOAT_EQ(im.at(0, 0).b, 0.3f);
+  EXPECT_GT(im.at(16, 16).a, 0.99f);
+}
+
+// Early termination stops after the first segment that brings T below epsilon; the
+// rest of T still weighs the background.
+TEST(RenderAnalytic, EarlyTerminationStopsAtTheFirstSampleBelowEpsilon) {
+  const double a = 0.2, step = 0.5, epsilon = 0.3;
+  const double segmentAlpha = 1 - std::pow(1 - a, step);
+  double T = 1;
+  while (T >= epsilon) T *= 1 - segmentAlpha;
+  RenderSettings s = small(epsilon);
+  s.background = {1, 1, 1};
+  Image im = test::renderVolume(cube(), test::constantTf({0, 0, 0}, a), straightOn(true), s, step);
+  EXPECT_NEAR(im.at(16, 16).a, 1 - T, 1e-4);
+  EXPECT_NEAR(im.at(16, 16).r, T, 1e-4);  // black medium: only the background's share
+  RenderSettings off = small(0);
+  Image full = test::renderVolume(cube(), test::constantTf({0, 0, 0}, a), straightOn(true), off, step);
+  EXPECT_NEAR(full.at(16, 16).a, 1 - std::pow(1 - a, 10.0), 1e-4);
+}
+
+// A ramp f = x seen along +y with a grey-ramp colour and constant opacity: each pixel's
+// colour is c(x) of the column's x, so this checks the pixel -> ray mapping, the image's
+// orientation (i to the right = +x, j down = -z) and trilinear reconstruction between
+// voxel centres.
+TEST(RenderAnalytic, PixelsMapToWorldAndTrilinearReconstructsARamp) {
+  Volume ramp = test::makeVolume({9, 5, 9}, glm::dvec3(1.0), glm::dvec3(0),
+                                 [](const glm::dvec3& p) { return p.x + 0.01 * p.z; });
+  TransferFunction tf;
+  tf.color = {{0, {0, 0, 0}}, {8.08, {1, 1, 1}}};
+  tf.opacity = {{0, 0.5}};
+  CameraSpec spec;
+  spec.parallelScale = 4.0;  // the view spans x in [0, 8] over 16 pixels: 0.5 mm each
+  RenderSettings s;
+  s.width = s.height = 16;
+  s.termination = 0;
+  Camera cam = spec.resolve(ramp.bounds());
+  Image im = test::renderVolume(ramp, tf, cam, s, 0.25);
+  const double alpha = 1 - std::pow(0.5, 4.0);
+  for (int i = 0; i < 16; ++i) {
+    for (int j : {0, 7, 15}) {
+      double x = (i + 0.5) * 0.5, z = 8 - (j + 0.5) * 0.5;
+      double expected = (x + 0.01 * z) / 8.08 * alpha;
+      EXPECT_NEAR(im.at(i, j).r, expected, 2e-3) << "pixel " << i << ", " << j;
+    }
+  }
+}
+
+TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
+  // Integer "HU" values: R16 holds value - min exactly; the image matches R32F.
+  Volume ct = test::makeVolume({16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0), [](const glm::dvec3& p) {
+    return std::round(-1024 + 250 * p.x + 3 * p.y * p.z);
+  }, ScalarType::i16);
+  TransferFunction tf;
+  tf.color = {{-1024, {0, 0, 0}}, {3000, {1, 0.8, 0.6}}};
+  tf.opacity = {{-1024, 0}, {3000, 0.3}};
+  Camera cam = CameraSpec{}.resolve(ct.bounds());
+  RenderSettings s = small();
+  Image a = test::renderVolume(ct, tf, cam, s, 0.5, TextureFormat::r32f);
+  Image b = test::renderVolume(ct, tf, cam, s, 0.5, TextureFormat::r16);
+  double worst = 0;
+  for (std::size_t p = 0; p < a.pixels.size(); ++p)
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
+  EXPECT_LT(worst, 2e-3);  // texel filtering precision differs slightly between formats
+  EXPECT_GT(a.at(16, 16).a, 0.1f);  // and the image is not empty
+}
+
+TEST(RenderAnalytic, NotYetBuiltModesAreClearErrors) {
+  RenderSettings s = small();
+  s.blend = Blend::mip;
+  try {
+    test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5), straightOn(true), s, 0.5);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "render: blend \"mip\" is not implemented in this version of volray");
+  }
+}
+
+}  // namespace
+}  // namespace volray

@@ -1,0 +1,38 @@
+// One OSMesa context for a whole test binary (creating one costs ~50 ms), and a helper
+// that renders a volume the way `volray render` does.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "gl/context.hpp"
+#include "render/raycaster.hpp"
+
+namespace volray::test {
+
+inline GlContext& sharedContext() {
+  static std::unique_ptr<GlContext> context = GlContext::create(Backend::osmesa);
+  context->makeCurrent();
+  return *context;
+}
+
+inline Image renderVolume(const Volume& volume, const TransferFunction& tf, const Camera& camera,
+                          const RenderSettings& settings, double step,
+                          TextureFormat format = TextureFormat::r32f) {
+  Raycaster raycaster(sharedContext());
+  raycaster.upload(volume, format);
+  raycaster.setTransferFunction(tf, settings.tfTableSize);
+  return raycaster.render(camera, settings, step);
+}
+
+// A TF of one constant colour and opacity.
+inline TransferFunction constantTf(glm::dvec3 colour, double opacity, double unitDistance = 1.0) {
+  TransferFunction tf;
+  tf.color = {{0, colour}};
+  tf.opacity = {{0, opacity}};
+  tf.unitDistance = unitDistance;
+  return tf;
+}
+
+}  // namespace volray::test
