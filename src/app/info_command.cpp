@@ -15,7 +15,8 @@ void runInfo(const std::string& path, bool json) {
   Histogram h = v.histogram(256);
   const double percentiles[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
   Json dir = Json::array();
-  for (int r = 0; r < 3; ++r) dir.push_back({v.direction[0][r], v.direction[1][r], v.direction[2][r]});
+  for (int r = 0; r < 3; ++r)
+    dir.push_back({v.direction[0][r], v.direction[1][r], v.direction[2][r]});
   Box b = v.bounds();
   std::size_t r32f = v.voxelCount() * 4, r16 = v.voxelCount() * 2;
   if (json) {
@@ -29,20 +30,26 @@ void runInfo(const std::string& path, bool json) {
               {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
               {"scalar_type", toString(v.storedType)},
               {"range", {v.minValue, v.maxValue}},
-              {"histogram", {{"bins", h.counts.size()}, {"lo", h.lo}, {"hi", h.hi}, {"counts", h.counts}, {"percentiles", p}}},
+              {"histogram",
+               {{"bins", h.counts.size()},
+                {"lo", h.lo},
+                {"hi", h.hi},
+                {"counts", h.counts},
+                {"percentiles", p}}},
               {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}}};
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::printf("file        %s\n", path.c_str());
-  std::printf("dims        %d x %d x %d (%zu voxels)\n", v.dims.x, v.dims.y, v.dims.z, v.voxelCount());
+  std::printf("dims        %d x %d x %d (%zu voxels)\n", v.dims.x, v.dims.y, v.dims.z,
+              v.voxelCount());
   std::printf("spacing     %.7g x %.7g x %.7g mm\n", v.spacing.x, v.spacing.y, v.spacing.z);
   std::printf("origin      %.6g, %.6g, %.6g mm\n", v.origin.x, v.origin.y, v.origin.z);
   for (int r = 0; r < 3; ++r)
     std::printf("%s [%8.5f %8.5f %8.5f]\n", r == 0 ? "direction  " : "           ",
                 v.direction[0][r], v.direction[1][r], v.direction[2][r]);
-  std::printf("bounds      [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] mm\n", b.lo.x, b.hi.x,
-              b.lo.y, b.hi.y, b.lo.z, b.hi.z);
+  std::printf("bounds      [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] mm\n", b.lo.x, b.hi.x, b.lo.y,
+              b.hi.y, b.lo.z, b.hi.z);
   std::printf("type        %s\n", toString(v.storedType));
   std::printf("range       %.6g .. %.6g\n", v.minValue, v.maxValue);
   std::printf("percentiles");
@@ -51,10 +58,12 @@ void runInfo(const std::string& path, bool json) {
   // 32 columns, each a bar height of the log count, in eight levels.
   const char* bars[] = {" ", "▁", "▂", "▃", "▄", "▅", "▆", "▇", "█"};
   std::vector<double> cols(32, 0);
-  for (std::size_t k = 0; k < h.counts.size(); ++k) cols[k * 32 / h.counts.size()] += double(h.counts[k]);
+  for (std::size_t k = 0; k < h.counts.size(); ++k)
+    cols[k * 32 / h.counts.size()] += double(h.counts[k]);
   double top = 0;
   for (double c : cols) top = std::max(top, std::log1p(c));
-  for (double c : cols) std::printf("%s", bars[top > 0 ? int(std::round(8 * std::log1p(c) / top)) : 0]);
+  for (double c : cols)
+    std::printf("%s", bars[top > 0 ? int(std::round(8 * std::log1p(c) / top)) : 0]);
   std::printf("  (log count, %.5g .. %.5g)\n", h.lo, h.hi);
   std::printf("gpu memory  %.1f MiB as R32F, %.1f MiB as R16\n", r32f / 1048576.0, r16 / 1048576.0);
 }

@@ -20,8 +20,7 @@ namespace {
 
 struct RenderFlags {
   std::string input, sceneFile, output;
-  std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat,
-                                                   interpolation;
+  std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat, interpolation;
   std::optional<double> step, azimuth, elevation, termination;
   bool jitter = false;
   int repeat = 1;
@@ -76,7 +75,8 @@ Scene sceneFromFlags(const RenderFlags& f) {
   if (f.elevation) scene.camera.elevation = *f.elevation;
   if (f.background) r.background = parseTriple("--background", *f.background);
   if (f.termination) {
-    if (*f.termination < 0 || *f.termination >= 1) throw Error("--termination", "must be in [0, 1)");
+    if (*f.termination < 0 || *f.termination >= 1)
+      throw Error("--termination", "must be in [0, 1)");
     r.termination = *f.termination;
   }
   if (f.jitter) r.jitter = true;
@@ -87,7 +87,8 @@ Scene sceneFromFlags(const RenderFlags& f) {
     r.textureFormat = *it;  // CLI11 has checked the choice
   }
   if (f.interpolation)
-    r.interpolation = *f.interpolation == "nearest" ? Interpolation::nearest : Interpolation::linear;
+    r.interpolation =
+        *f.interpolation == "nearest" ? Interpolation::nearest : Interpolation::linear;
   return scene;
 }
 
@@ -129,12 +130,14 @@ void runRender(const RenderFlags& flags) {
     frames.push_back(raycaster.lastTimes().frameMs);
   }
   writeImage(flags.output, image);
-  double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %d x %d, step %.4g mm, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
-              flags.output.c_str(), image.width, image.height, step,
-              toString(raycaster.textureFormat()), context->renderer().c_str(), median(frames),
-              frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
-              total);
+  double total =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "%s: %d x %d, step %.4g mm, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
+      flags.output.c_str(), image.width, image.height, step, toString(raycaster.textureFormat()),
+      context->renderer().c_str(), median(frames),
+      frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
+      total);
 }
 
 }  // namespace
@@ -142,15 +145,18 @@ void runRender(const RenderFlags& flags) {
 Command addRenderCommand(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* sub = app.add_subcommand("render", "Render a volume or a scene file to an image");
-  sub->add_option("input", flags->input, "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
+  sub->add_option("input", flags->input,
+                  "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
   sub->add_option("--scene", flags->sceneFile, "Scene file (SPEC §6); flags override its fields");
-  sub->add_option("-o,--output", flags->output, "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA)")
+  sub->add_option("-o,--output", flags->output,
+                  "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA)")
       ->required();
   sub->add_option("--size", flags->size, "Image size WxH (default 512x512)");
   sub->add_option("--step", flags->step, "Step length in mm (default: half the smallest spacing)");
   sub->add_option("--tf", flags->tf, "Transfer function: a preset name or a JSON file");
   sub->add_option("--azimuth", flags->azimuth, "Turn the camera about the view-up, degrees");
-  sub->add_option("--elevation", flags->elevation, "Turn the camera up about its right axis, degrees");
+  sub->add_option("--elevation", flags->elevation,
+                  "Turn the camera up about its right axis, degrees");
   sub->add_option("--background", flags->background, "Background colour R,G,B in [0, 1]");
   sub->add_option("--termination", flags->termination, "Early-termination transmittance (0 = off)");
   sub->add_flag("--jitter", flags->jitter, "Jitter the sampling cuts per pixel");

@@ -20,7 +20,9 @@ void Camera::elevation(double degrees) {
   position = focalPoint + glm::rotate(position - focalPoint, glm::radians(degrees), axis);
 }
 
-void Camera::orthogonalizeViewUp() { viewUp = up(); }
+void Camera::orthogonalizeViewUp() {
+  viewUp = up();
+}
 
 Camera Camera::lookingAt(const Box& box, double viewAngle) {
   Camera c;

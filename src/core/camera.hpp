@@ -18,8 +18,8 @@ struct Camera {
   glm::dvec3 focalPoint{0, 0, 0};
   glm::dvec3 viewUp{0, 0, 1};
   bool parallel = false;
-  double viewAngle = 30;      // degrees, vertical
-  double parallelScale = 1;   // mm, half the view height
+  double viewAngle = 30;     // degrees, vertical
+  double parallelScale = 1;  // mm, half the view height
 
   glm::dvec3 forward() const { return glm::normalize(focalPoint - position); }
   glm::dvec3 right() const { return glm::normalize(glm::cross(forward(), viewUp)); }

@@ -8,42 +8,58 @@ namespace volray {
 
 const char* toString(Classification c) {
   switch (c) {
-    case Classification::post: return "post";
-    case Classification::pre: return "pre";
-    case Classification::preintegrated: return "preintegrated";
+    case Classification::post:
+      return "post";
+    case Classification::pre:
+      return "pre";
+    case Classification::preintegrated:
+      return "preintegrated";
   }
   return "?";
 }
 const char* toString(Interpolation i) {
   switch (i) {
-    case Interpolation::nearest: return "nearest";
-    case Interpolation::linear: return "linear";
-    case Interpolation::cubic: return "cubic";
+    case Interpolation::nearest:
+      return "nearest";
+    case Interpolation::linear:
+      return "linear";
+    case Interpolation::cubic:
+      return "cubic";
   }
   return "?";
 }
 const char* toString(Blend b) {
   switch (b) {
-    case Blend::composite: return "composite";
-    case Blend::mip: return "mip";
-    case Blend::minip: return "minip";
-    case Blend::average: return "average";
-    case Blend::isosurface: return "isosurface";
+    case Blend::composite:
+      return "composite";
+    case Blend::mip:
+      return "mip";
+    case Blend::minip:
+      return "minip";
+    case Blend::average:
+      return "average";
+    case Blend::isosurface:
+      return "isosurface";
   }
   return "?";
 }
 const char* toString(ShadingModel m) {
   switch (m) {
-    case ShadingModel::none: return "none";
-    case ShadingModel::blinnPhong: return "blinn-phong";
+    case ShadingModel::none:
+      return "none";
+    case ShadingModel::blinnPhong:
+      return "blinn-phong";
   }
   return "?";
 }
 const char* toString(TextureFormat f) {
   switch (f) {
-    case TextureFormat::automatic: return "auto";
-    case TextureFormat::r16: return "r16";
-    case TextureFormat::r32f: return "r32f";
+    case TextureFormat::automatic:
+      return "auto";
+    case TextureFormat::r16:
+      return "r16";
+    case TextureFormat::r32f:
+      return "r32f";
   }
   return "?";
 }
@@ -68,7 +84,9 @@ std::optional<glm::dvec3> vec3Field(JsonFields& f, const char* key) {
   return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-Json vec3Json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+Json vec3Json(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 void parseCamera(JsonFields f, CameraSpec& c) {
   c.position = vec3Field(f, "position");
@@ -79,7 +97,8 @@ void parseCamera(JsonFields f, CameraSpec& c) {
   c.azimuth = f.number("azimuth").value_or(0);
   c.elevation = f.number("elevation").value_or(0);
   if (c.viewAngle && c.parallelScale)
-    f.fail("parallel_scale", "give either view_angle (perspective) or parallel_scale (orthographic)");
+    f.fail("parallel_scale",
+           "give either view_angle (perspective) or parallel_scale (orthographic)");
   if (c.viewAngle && !(*c.viewAngle > 0 && *c.viewAngle < 180))
     f.fail("view_angle", "must be in (0, 180) degrees");
   if (c.parallelScale && !(*c.parallelScale > 0)) f.fail("parallel_scale", "must be positive");
@@ -141,8 +160,9 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
   auto volume = f.string("volume");
   if (!volume) f.fail("volume", "is required");
   std::filesystem::path p(*volume);
-  scene.volume = (p.is_relative() && !baseDir.empty()) ? (std::filesystem::path(baseDir) / p).string()
-                                                       : p.string();
+  scene.volume = (p.is_relative() && !baseDir.empty())
+                     ? (std::filesystem::path(baseDir) / p).string()
+                     : p.string();
   if (const Json* tf = f.take("transfer_function")) {
     if (tf->is_string()) {
       scene.transferFunctionName = tf->get<std::string>();
@@ -235,8 +255,10 @@ Camera CameraSpec::resolve(const Box& box) const {
     c.position = *focalPoint + (c.position - box.centre());
   }
   if (viewUp) c.viewUp = glm::normalize(*viewUp);
-  if (glm::length(glm::cross(c.focalPoint - c.position, c.viewUp)) <= 1e-12 * glm::length(c.focalPoint - c.position))
-    throw Error("camera", "position equals the focal point, or view_up is parallel to the view direction");
+  if (glm::length(glm::cross(c.focalPoint - c.position, c.viewUp)) <=
+      1e-12 * glm::length(c.focalPoint - c.position))
+    throw Error("camera",
+                "position equals the focal point, or view_up is parallel to the view direction");
   c.azimuth(azimuth);
   c.elevation(elevation);
   c.orthogonalizeViewUp();

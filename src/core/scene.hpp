@@ -37,13 +37,13 @@ struct RenderSettings {
   Classification classification = Classification::post;
   Interpolation interpolation = Interpolation::linear;
   Blend blend = Blend::composite;
-  std::optional<double> iso;   // data units, for Blend::isosurface
-  double termination = 1e-3;   // stop when transmittance < this; 0 turns it off
+  std::optional<double> iso;  // data units, for Blend::isosurface
+  double termination = 1e-3;  // stop when transmittance < this; 0 turns it off
   glm::dvec3 background{0.0};
   Shading shading;
   bool jitter = false;
   TextureFormat textureFormat = TextureFormat::automatic;
-  int tfTableSize = 4096;      // texels of the transfer-function lookup table
+  int tfTableSize = 4096;  // texels of the transfer-function lookup table
 };
 
 // The camera as the scene gives it; resolved against the volume's box by `resolve`.

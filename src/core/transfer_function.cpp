@@ -48,8 +48,12 @@ double TransferFunction::extinctionAt(double v) const {
   return -std::log1p(-a) / unitDistance;
 }
 
-double TransferFunction::lowest() const { return std::min(color.front().x, opacity.front().x); }
-double TransferFunction::highest() const { return std::max(color.back().x, opacity.back().x); }
+double TransferFunction::lowest() const {
+  return std::min(color.front().x, opacity.front().x);
+}
+double TransferFunction::highest() const {
+  return std::max(color.back().x, opacity.back().x);
+}
 
 std::vector<glm::vec4> TransferFunction::table(int n, double lo, double hi) const {
   std::vector<glm::vec4> out(n);
@@ -71,7 +75,8 @@ void TransferFunction::validate(const std::string& source, const std::string& po
   auto checkX = [&](const std::string& at, double x, const double* previous) {
     if (!std::isfinite(x)) fail(at, "x is not finite");
     if (previous && x < *previous)
-      fail(at, "x = " + std::to_string(x) + " is below the previous point's x; points must be sorted by x");
+      fail(at, "x = " + std::to_string(x) +
+                   " is below the previous point's x; points must be sorted by x");
   };
   for (std::size_t k = 0; k < color.size(); ++k) {
     const auto& p = color[k];
@@ -141,8 +146,7 @@ double correctedOpacity(double a, double length, double unitDistance) {
 
 namespace {
 
-TransferFunction parseTf(const std::string& text, const std::string& source, double lo,
-                         double hi) {
+TransferFunction parseTf(const std::string& text, const std::string& source, double lo, double hi) {
   Json j;
   try {
     j = Json::parse(text);
@@ -174,8 +178,8 @@ TransferFunction preset(const std::string& name, double lo, double hi) {
   if (it == embeddedPresets().end()) {
     std::string list;
     for (const auto& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
-    throw Error("transfer function", "\"" + name + "\" is neither a preset (" + list +
-                                         ") nor a file");
+    throw Error("transfer function",
+                "\"" + name + "\" is neither a preset (" + list + ") nor a file");
   }
   return parseTf(std::string(it->second), "preset " + name, lo, hi);
 }

@@ -10,14 +10,22 @@ namespace volray {
 
 const char* toString(ScalarType t) {
   switch (t) {
-    case ScalarType::u8: return "uint8";
-    case ScalarType::i8: return "int8";
-    case ScalarType::u16: return "uint16";
-    case ScalarType::i16: return "int16";
-    case ScalarType::u32: return "uint32";
-    case ScalarType::i32: return "int32";
-    case ScalarType::f32: return "float32";
-    case ScalarType::f64: return "float64";
+    case ScalarType::u8:
+      return "uint8";
+    case ScalarType::i8:
+      return "int8";
+    case ScalarType::u16:
+      return "uint16";
+    case ScalarType::i16:
+      return "int16";
+    case ScalarType::u32:
+      return "uint32";
+    case ScalarType::i32:
+      return "int32";
+    case ScalarType::f32:
+      return "float32";
+    case ScalarType::f64:
+      return "float64";
   }
   return "?";
 }

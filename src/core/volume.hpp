@@ -23,7 +23,7 @@ struct Box {
 };
 
 struct Histogram {
-  double lo = 0, hi = 0;          // the value range the bins span
+  double lo = 0, hi = 0;  // the value range the bins span
   std::vector<std::uint64_t> counts;
   double percentile(double p) const;  // p in [0, 1], linear within a bin
 };
@@ -32,17 +32,15 @@ struct Volume {
   glm::ivec3 dims{0};
   glm::dvec3 spacing{1.0};
   glm::dvec3 origin{0.0};
-  glm::dmat3 direction{1.0};  // columns: world directions of the i, j, k axes
+  glm::dmat3 direction{1.0};                // columns: world directions of the i, j, k axes
   ScalarType storedType = ScalarType::f32;  // the file's type, before conversion to float
-  std::vector<float> values;  // data units, i fastest, then j, then k
-  float minValue = 0, maxValue = 0;  // set by finalize()
+  std::vector<float> values;                // data units, i fastest, then j, then k
+  float minValue = 0, maxValue = 0;         // set by finalize()
 
   std::size_t voxelCount() const {
     return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
   }
-  float at(int i, int j, int k) const {
-    return values[(std::size_t(k) * dims.y + j) * dims.x + i];
-  }
+  float at(int i, int j, int k) const { return values[(std::size_t(k) * dims.y + j) * dims.x + i]; }
   glm::dvec3 worldFromIndex(const glm::dvec3& ijk) const {
     return origin + direction * (ijk * spacing);
   }

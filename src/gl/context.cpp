@@ -12,7 +12,9 @@
 
 namespace volray {
 
-const char* toString(Backend b) { return b == Backend::osmesa ? "osmesa" : "egl"; }
+const char* toString(Backend b) {
+  return b == Backend::osmesa ? "osmesa" : "egl";
+}
 
 Backend backendFromString(const std::string& s) {
   if (s == "osmesa") return Backend::osmesa;
@@ -49,16 +51,24 @@ void loadGl(GLADloadfunc getProcAddress, const char* what) {
 class OsMesaContext final : public GlContext {
  public:
   OsMesaContext() {
-    const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,    0,
-                           OSMESA_STENCIL_BITS,  0,
-                           OSMESA_ACCUM_BITS,    0,
-                           OSMESA_PROFILE,       OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           4,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
                            0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!context_) throw Error("osmesa", "OSMesaCreateContextAttribs failed to give a 4.5 core context");
+    if (!context_)
+      throw Error("osmesa", "OSMesaCreateContextAttribs failed to give a 4.5 core context");
     makeCurrent();
   }
   ~OsMesaContext() override { OSMesaDestroyContext(context_); }
@@ -87,8 +97,10 @@ class EglContext final : public GlContext {
     EGLint count = 0;
     if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count == 0)
       config = nullptr;  // EGL_KHR_no_config_context: surfaceless needs no config
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                     EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     4,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     5,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                      EGL_NONE};
@@ -106,7 +118,8 @@ class EglContext final : public GlContext {
   }
   void makeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-      throw Error("egl", "eglMakeCurrent without a surface failed (needs EGL_KHR_surfaceless_context)");
+      throw Error("egl",
+                  "eglMakeCurrent without a surface failed (needs EGL_KHR_surfaceless_context)");
     loadGl(reinterpret_cast<GLADloadfunc>(eglGetProcAddress), "egl");
   }
   Backend backend() const override { return Backend::egl; }

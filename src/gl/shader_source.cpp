@@ -33,7 +33,8 @@ struct Assembler {
         if (line.rfind("#version", 0) != 0)
           throw Error(path + ":1", "the entry file must start with #version");
         out.text += line + "\n";
-        for (const auto& [name, value] : *defines) out.text += "#define " + name + " " + value + "\n";
+        for (const auto& [name, value] : *defines)
+          out.text += "#define " + name + " " + value + "\n";
         out.text += "#line 2 " + std::to_string(index) + "\n";
       } else if (std::regex_match(line, m, include)) {
         std::string child = m[1];
@@ -61,7 +62,9 @@ gl::Shader compileShader(GLenum stage, const ShaderSource& source) {
   glCompileShader(shader.id());
   GLint ok = 0;
   glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-  if (!ok) throw Error(source.files.front(), "does not compile:\n" + mapShaderLog(compileLog(shader.id()), source.files));
+  if (!ok)
+    throw Error(source.files.front(),
+                "does not compile:\n" + mapShaderLog(compileLog(shader.id()), source.files));
   return shader;
 }
 
@@ -109,7 +112,8 @@ gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragm
     glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(std::size_t(std::max(length, 1)), '\0');
     glGetProgramInfoLog(program.id(), length, nullptr, log.data());
-    throw Error(fragment.files.front(), "does not link:\n" + mapShaderLog(log.c_str(), fragment.files));
+    throw Error(fragment.files.front(),
+                "does not link:\n" + mapShaderLog(log.c_str(), fragment.files));
   }
   return program;
 }

@@ -69,8 +69,8 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
   }
   if (double(nx) * double(ny) * double(nz) > double(kMaxVoxels)) {
     std::ostringstream s;
-    s << "dimensions " << nx << " x " << ny << " x " << nz << " exceed the supported "
-      << kMaxVoxels << " voxels";
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " exceed the supported " << kMaxVoxels
+      << " voxels";
     throw Error(path, s.str());
   }
 }
@@ -106,7 +106,8 @@ template <class T>
 void copyValues(const T* src, std::size_t n, int components, double slope, double intercept,
                 std::vector<float>& dst) {
   dst.resize(n);
-  for (std::size_t k = 0; k < n; ++k) dst[k] = float(double(src[k * components]) * slope + intercept);
+  for (std::size_t k = 0; k < n; ++k)
+    dst[k] = float(double(src[k * components]) * slope + intercept);
 }
 
 Volume fromImageData(const std::string& path, vtkImageData* image, double slope = 1.0,
@@ -135,7 +136,7 @@ Volume fromImageData(const std::string& path, vtkImageData* image, double slope 
   int comps = scalars->GetNumberOfComponents();
   const void* p = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType()) {
-#define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                            \
+#define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                          \
   case VTKTYPE:                                                                     \
     copyValues(static_cast<const CTYPE*>(p), n, comps, slope, intercept, v.values); \
     v.storedType = ScalarType::STYPE;                                               \
@@ -188,7 +189,8 @@ Volume readVti(const std::string& path) {
 Volume readNifti(const std::string& path) {
   std::string head = readPrefix(path, 2);
   bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
-  if (!gz && fs::file_size(path) < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
+  if (!gz && fs::file_size(path) < 348)
+    throw Error(path, "too short for a NIfTI header (348 bytes)");
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
   VtkErrorTrap trap(reader);
@@ -254,7 +256,8 @@ MetaHeader readMetaHeader(const std::string& path) {
     auto eq = line.find('=');
     if (eq == std::string::npos) {
       if (line.find_first_not_of(" \t") == std::string::npos) continue;
-      throw Error(path, "not a MetaImage header (line without '=': \"" + line.substr(0, 40) + "\")");
+      throw Error(path,
+                  "not a MetaImage header (line without '=': \"" + line.substr(0, 40) + "\")");
     }
     auto trim = [](std::string s) {
       s.erase(0, s.find_first_not_of(" \t"));
@@ -286,20 +289,21 @@ std::vector<double> metaNumbers(const std::string& path, const MetaHeader& h, co
 Volume readMetaImage(const std::string& path) {
   MetaHeader h = readMetaHeader(path);
   auto ndims = metaNumbers(path, h, "NDims", 1, true)[0];
-  if (ndims != 3) throw Error(path, "NDims = " + std::to_string(int(ndims)) + "; only 3D volumes are supported");
+  if (ndims != 3)
+    throw Error(path, "NDims = " + std::to_string(int(ndims)) + "; only 3D volumes are supported");
   auto dims = metaNumbers(path, h, "DimSize", 3, true);
   checkVoxelCount(path, std::int64_t(dims[0]), std::int64_t(dims[1]), std::int64_t(dims[2]));
   static const std::map<std::string, int> sizes = {
-      {"MET_UCHAR", 1}, {"MET_CHAR", 1},  {"MET_USHORT", 2}, {"MET_SHORT", 2},
-      {"MET_UINT", 4},  {"MET_INT", 4},   {"MET_FLOAT", 4},  {"MET_DOUBLE", 8}};
+      {"MET_UCHAR", 1}, {"MET_CHAR", 1}, {"MET_USHORT", 2}, {"MET_SHORT", 2},
+      {"MET_UINT", 4},  {"MET_INT", 4},  {"MET_FLOAT", 4},  {"MET_DOUBLE", 8}};
   auto type = h.fields.count("ElementType") ? h.fields["ElementType"] : "";
   if (!sizes.count(type)) throw Error(path, "unsupported ElementType \"" + type + "\"");
   int components = 1;
   if (h.fields.count("ElementNumberOfChannels"))
     components = int(metaNumbers(path, h, "ElementNumberOfChannels", 1, true)[0]);
   std::string dataFile = h.fields["ElementDataFile"];
-  bool compressed = h.fields.count("CompressedData") && (h.fields["CompressedData"] == "True" ||
-                                                          h.fields["CompressedData"] == "true");
+  bool compressed = h.fields.count("CompressedData") &&
+                    (h.fields["CompressedData"] == "True" || h.fields["CompressedData"] == "true");
   std::uint64_t need = std::uint64_t(dims[0]) * std::uint64_t(dims[1]) * std::uint64_t(dims[2]) *
                        std::uint64_t(sizes.at(type)) * std::uint64_t(components);
   std::uint64_t have = 0;
@@ -342,14 +346,22 @@ Volume readMetaImage(const std::string& path) {
 
 int vtkTypeOf(ScalarType t) {
   switch (t) {
-    case ScalarType::u8: return VTK_UNSIGNED_CHAR;
-    case ScalarType::i8: return VTK_SIGNED_CHAR;
-    case ScalarType::u16: return VTK_UNSIGNED_SHORT;
-    case ScalarType::i16: return VTK_SHORT;
-    case ScalarType::u32: return VTK_UNSIGNED_INT;
-    case ScalarType::i32: return VTK_INT;
-    case ScalarType::f32: return VTK_FLOAT;
-    case ScalarType::f64: return VTK_DOUBLE;
+    case ScalarType::u8:
+      return VTK_UNSIGNED_CHAR;
+    case ScalarType::i8:
+      return VTK_SIGNED_CHAR;
+    case ScalarType::u16:
+      return VTK_UNSIGNED_SHORT;
+    case ScalarType::i16:
+      return VTK_SHORT;
+    case ScalarType::u32:
+      return VTK_UNSIGNED_INT;
+    case ScalarType::i32:
+      return VTK_INT;
+    case ScalarType::f32:
+      return VTK_FLOAT;
+    case ScalarType::f64:
+      return VTK_DOUBLE;
   }
   return VTK_FLOAT;
 }
@@ -386,9 +398,12 @@ Volume readVolume(const std::string& path) {
   if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
   try {
     switch (format) {
-      case Format::vti: return readVti(path);
-      case Format::nifti: return readNifti(path);
-      case Format::metaImage: return readMetaImage(path);
+      case Format::vti:
+        return readVti(path);
+      case Format::nifti:
+        return readNifti(path);
+      case Format::metaImage:
+        return readMetaImage(path);
     }
   } catch (const std::bad_alloc&) {
     throw Error(path, "not enough memory to read this volume");

@@ -1,11 +1,10 @@
 #include "render/raycaster.hpp"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
 #include "render/embedded_shaders.hpp"
@@ -28,7 +27,8 @@ void checkGl(const char* what) {
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -74,11 +74,12 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     double scale = exact ? 65535.0 : std::max(span, 1e-30);
     std::vector<std::uint16_t> texels(volume.values.size());
     for (std::size_t k = 0; k < texels.size(); ++k) {
-      double u = exact ? volume.values[k] - lo : std::round((volume.values[k] - lo) / span * 65535.0);
+      double u =
+          exact ? volume.values[k] - lo : std::round((volume.values[k] - lo) / span * 65535.0);
       texels[k] = std::uint16_t(std::clamp(u, 0.0, 65535.0));
       if (!exact)
-        quantisationError_ = std::max(quantisationError_,
-                                      std::abs(texels[k] / 65535.0 * scale + lo - volume.values[k]));
+        quantisationError_ = std::max(
+            quantisationError_, std::abs(texels[k] / 65535.0 * scale + lo - volume.values[k]));
     }
     glTextureStorage3D(t, 1, GL_R16, dims_.x, dims_.y, dims_.z);
     glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,

@@ -1,12 +1,12 @@
 // The volray program as a user runs it: exit codes, the one-line errors, and that a
 // failure leaves no output file.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "io/volume_reader.hpp"
 #include "support/phantoms.hpp"
@@ -37,7 +37,8 @@ Result run(const std::string& args) {
 TEST(Cli, RendersAPhantomAndDescribesIt) {
   test::TempDir dir;
   writeVolume(dir.file("p.vti"), test::blobPhantom());
-  Result r = run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") + " --size 64x48 --step 1");
+  Result r =
+      run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") + " --size 64x48 --step 1");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.file("p.png")));
   Result info = run("info " + dir.file("p.vti") + " --json");
@@ -59,7 +60,8 @@ TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
        "bad.json: /render/blend: \"maxip\" is not one of composite|mip|minip|average|isosurface"},
       {"render " + dir.file("p.vti") + " -o OUT --size 0x5", "--size: \"0x5\" is not WxH"},
       {"render " + dir.file("p.vti") + " -o OUT --tf nope", "\"nope\" is neither a preset"},
-      {"render " + dir.file("p.vti") + " -o " + dir.file("out.jpg2"), "unsupported image extension"},
+      {"render " + dir.file("p.vti") + " -o " + dir.file("out.jpg2"),
+       "unsupported image extension"},
       {"info " + dir.file("missing.nii"), "missing.nii: no such file"},
   };
   for (const auto& [pattern, message] : cases) {

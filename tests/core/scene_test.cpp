@@ -5,7 +5,9 @@
 namespace volray {
 namespace {
 
-Scene parse(const std::string& text) { return Scene::parse(Json::parse(text), "scene.json", "/data"); }
+Scene parse(const std::string& text) {
+  return Scene::parse(Json::parse(text), "scene.json", "/data");
+}
 
 std::string errorOf(const std::string& text) {
   try {
@@ -68,8 +70,9 @@ TEST(Scene, ErrorsNameTheFieldByItsJsonPath) {
             "scene.json: /render/widht: unknown field");
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "render": {"width": "big"}})"),
             "scene.json: /render/width: expected an integer, found a string");
-  EXPECT_EQ(errorOf(R"({"volume": "a.vti", "render": {"blend": "maxip"}})"),
-            "scene.json: /render/blend: \"maxip\" is not one of composite|mip|minip|average|isosurface");
+  EXPECT_EQ(
+      errorOf(R"({"volume": "a.vti", "render": {"blend": "maxip"}})"),
+      "scene.json: /render/blend: \"maxip\" is not one of composite|mip|minip|average|isosurface");
   EXPECT_EQ(errorOf(R"({"volume": 3})"), "scene.json: /volume: expected a string, found a number");
   EXPECT_EQ(errorOf(R"({})"), "scene.json: /volume: is required");
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "camera": {"position": [1, 2]}})"),

@@ -11,7 +11,8 @@ namespace volray {
 namespace {
 
 const std::map<std::string, std::string> kFiles = {
-    {"main.frag", "#version 450 core\n#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nvoid main() {}\n"},
+    {"main.frag",
+     "#version 450 core\n#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nvoid main() {}\n"},
     {"lib/a.glsl", "float a() { return 1.0; }\n"},
     {"lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return a(); }\n"},
 };

@@ -62,7 +62,9 @@ TEST(OpacityCorrection, MatchesTheSlabLaw) {
   EXPECT_NEAR(1 - (1 - half) * (1 - half), 0.6, 1e-15);
 }
 
-JsonFields fieldsOf(const Json& j) { return JsonFields(j, "tf.json", ""); }
+JsonFields fieldsOf(const Json& j) {
+  return JsonFields(j, "tf.json", "");
+}
 
 TEST(TransferFunction, ParsesTheSceneObject) {
   Json j = Json::parse(R"({"color": [[0, 1, 0, 0], [1, 0, 0, 1]], "opacity": [[0, 0], [1, 0.5]],
@@ -91,7 +93,8 @@ TEST(TransferFunction, BadPointsAreErrorsThatNameThePoint) {
               "/color/1: x = 1.000000 is below the previous point's x");
   expectError(R"({"color": [], "opacity": [[0, 0]]})", "/color: needs at least one point");
   expectError(R"({"color": [[0,0,0]], "opacity": [[0, 0]]})", "/color/0");
-  expectError(R"({"color": [[0,0,0,0]], "opacity": [[0, 0]], "gamma": 2})", "/gamma: unknown field");
+  expectError(R"({"color": [[0,0,0,0]], "opacity": [[0, 0]], "gamma": 2})",
+              "/gamma: unknown field");
 }
 
 TEST(Presets, LoadAndRescaleNormalisedOnes) {

@@ -38,7 +38,8 @@ TEST(Volume, FinalizeRejectsBadVolumesByName) {
     v.finalize("x.vti");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "x.vti: voxel (1, 1, 1) is nan; NaN and infinite values are not supported");
+    EXPECT_STREQ(e.what(),
+                 "x.vti: voxel (1, 1, 1) is nan; NaN and infinite values are not supported");
   }
   Volume z;
   z.dims = {0, 3, 3};

@@ -29,7 +29,9 @@ constexpr double kMaxRmse = 0.5 / 255.0;
 constexpr double kMaxAbs = 4.0 / 255.0;
 
 // Quantises as the PNG writer does, so the comparison is on what the file holds.
-double quantised(float v) { return std::floor(255.0 * std::clamp(double(v), 0.0, 1.0) + 0.5) / 255.0; }
+double quantised(float v) {
+  return std::floor(255.0 * std::clamp(double(v), 0.0, 1.0) + 0.5) / 255.0;
+}
 
 void compareWithGolden(const std::string& name, const Image& actual) {
   fs::path golden = fs::path(VOLRAY_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
@@ -67,7 +69,8 @@ void compareWithGolden(const std::string& name, const Image& actual) {
 
 TransferFunction phantomTf() {
   TransferFunction tf;
-  tf.color = {{0, {0.1, 0.2, 0.6}}, {60, {0.2, 0.8, 0.4}}, {150, {1.0, 0.7, 0.2}}, {300, {1, 0.2, 0.1}}};
+  tf.color = {
+      {0, {0.1, 0.2, 0.6}}, {60, {0.2, 0.8, 0.4}}, {150, {1.0, 0.7, 0.2}}, {300, {1, 0.2, 0.1}}};
   tf.opacity = {{0, 0}, {20, 0}, {60, 0.05}, {150, 0.3}, {300, 0.9}};
   return tf;
 }
@@ -79,7 +82,8 @@ TEST(Golden, BlobPhantomPostInterpolative) {
   spec.elevation = 20;
   RenderSettings s;
   s.width = s.height = 128;
-  compareWithGolden("phantom_post", test::renderVolume(v, phantomTf(), spec.resolve(v.bounds()), s, 0.5));
+  compareWithGolden("phantom_post",
+                    test::renderVolume(v, phantomTf(), spec.resolve(v.bounds()), s, 0.5));
 }
 
 TEST(Golden, BlobPhantomNearestOrthographicJitter) {
@@ -99,15 +103,16 @@ TEST(Golden, BlobPhantomNearestOrthographicJitter) {
 
 TEST(Golden, RealCranialCt) {
   fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
-  if (!fs::exists(ct)) GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
+  if (!fs::exists(ct))
+    GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
   Volume v = readVolume(ct.string());
   Scene scene;
   scene.camera.azimuth = 180;
   RenderSettings s;
   s.width = s.height = 128;
-  compareWithGolden("cranium_ct", test::renderVolume(v, scene.resolveTransferFunction(v.minValue, v.maxValue),
-                                                      scene.camera.resolve(v.bounds()), s,
-                                                      resolveStep(s, v)));
+  compareWithGolden("cranium_ct",
+                    test::renderVolume(v, scene.resolveTransferFunction(v.minValue, v.maxValue),
+                                       scene.camera.resolve(v.bounds()), s, resolveStep(s, v)));
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ RenderSettings small(double termination = 0) {
 // A constant cube of extinction k seen straight on: alpha = 1 - exp(-k depth), and
 // L = c alpha + (1 - alpha) background, for every step length (opacity correction).
 TEST(RenderAnalytic, ConstantCubeAlphaIsOneMinusExpOfOpticalDepth) {
-  const double kappa = 0.1, depth = 10.0;  // per mm, mm
+  const double kappa = 0.1, depth = 10.0;       // per mm, mm
   const double a = 1 - std::exp(-kappa * 1.0);  // opacity per unit distance 1 mm
   const glm::dvec3 colour(1.0, 0.5, 0.25), background(0.2, 0.3, 0.4);
   const double alpha = 1 - std::exp(-kappa * depth);
@@ -41,7 +41,8 @@ TEST(RenderAnalytic, ConstantCubeAlphaIsOneMinusExpOfOpticalDepth) {
   s.background = background;
   for (bool parallel : {true, false}) {
     for (double step : {0.1, 0.37, 1.0, 2.5, 3.0, 7.0}) {
-      Image im = test::renderVolume(cube(), test::constantTf(colour, a), straightOn(parallel), s, step);
+      Image im =
+          test::renderVolume(cube(), test::constantTf(colour, a), straightOn(parallel), s, step);
       const glm::vec4 p = im.at(16, 16);
       EXPECT_NEAR(p.a, alpha, 1e-3) << "step " << step << " parallel " << parallel;
       for (int c = 0; c < 3; ++c)
@@ -66,7 +67,8 @@ TEST(RenderAnalytic, RaysThatMissShowTheBackground) {
   s.background = {0.1, 0.2, 0.3};
   CameraSpec spec;
   spec.parallelScale = 20.0;  // the cube fills only the middle of the view
-  Image im = test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5), spec.resolve(cube().bounds()), s, 0.5);
+  Image im = test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5),
+                                spec.resolve(cube().bounds()), s, 0.5);
   EXPECT_FLOAT_EQ(im.at(0, 0).a, 0.0f);
   EXPECT_FLOAT_EQ(im.at(0, 0).b, 0.3f);
   EXPECT_GT(im.at(16, 16).a, 0.99f);
@@ -85,7 +87,8 @@ TEST(RenderAnalytic, EarlyTerminationStopsAtTheFirstSampleBelowEpsilon) {
   EXPECT_NEAR(im.at(16, 16).a, 1 - T, 1e-4);
   EXPECT_NEAR(im.at(16, 16).r, T, 1e-4);  // black medium: only the background's share
   RenderSettings off = small(0);
-  Image full = test::renderVolume(cube(), test::constantTf({0, 0, 0}, a), straightOn(true), off, step);
+  Image full =
+      test::renderVolume(cube(), test::constantTf({0, 0, 0}, a), straightOn(true), off, step);
   EXPECT_NEAR(full.at(16, 16).a, 1 - std::pow(1 - a, 10.0), 1e-4);
 }
 
@@ -118,9 +121,10 @@ TEST(RenderAnalytic, PixelsMapToWorldAndTrilinearReconstructsARamp) {
 
 TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
   // Integer "HU" values: R16 holds value - min exactly; the image matches R32F.
-  Volume ct = test::makeVolume({16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0), [](const glm::dvec3& p) {
-    return std::round(-1024 + 250 * p.x + 3 * p.y * p.z);
-  }, ScalarType::i16);
+  Volume ct = test::makeVolume(
+      {16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0),
+      [](const glm::dvec3& p) { return std::round(-1024 + 250 * p.x + 3 * p.y * p.z); },
+      ScalarType::i16);
   TransferFunction tf;
   tf.color = {{-1024, {0, 0, 0}}, {3000, {1, 0.8, 0.6}}};
   tf.opacity = {{-1024, 0}, {3000, 0.3}};
@@ -130,8 +134,9 @@ TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
   Image b = test::renderVolume(ct, tf, cam, s, 0.5, TextureFormat::r16);
   double worst = 0;
   for (std::size_t p = 0; p < a.pixels.size(); ++p)
-    for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
-  EXPECT_LT(worst, 2e-3);  // texel filtering precision differs slightly between formats
+    for (int c = 0; c < 4; ++c)
+      worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
+  EXPECT_LT(worst, 2e-3);           // texel filtering precision differs slightly between formats
   EXPECT_GT(a.at(16, 16).a, 0.1f);  // and the image is not empty
 }
 

@@ -26,8 +26,8 @@ TEST(ImageIo, PngIsEightBitRgbRoundedAsTheSpecSays) {
   ASSERT_EQ(r.height, 3);
   EXPECT_FLOAT_EQ(r.at(0, 0).r, 1.0f);
   EXPECT_FLOAT_EQ(r.at(0, 0).g, 0.0f);
-  EXPECT_FLOAT_EQ(r.at(0, 0).b, 1.0f / 255.0f);  // floor(0.5 + 0.5) = 1
-  EXPECT_FLOAT_EQ(r.at(1, 0).r, 85.0f / 255.0f);  // floor(255 / 3 + 0.5)
+  EXPECT_FLOAT_EQ(r.at(0, 0).b, 1.0f / 255.0f);    // floor(0.5 + 0.5) = 1
+  EXPECT_FLOAT_EQ(r.at(1, 0).r, 85.0f / 255.0f);   // floor(255 / 3 + 0.5)
   EXPECT_FLOAT_EQ(r.at(2, 2).b, 128.0f / 255.0f);  // floor(127.5 + 0.5)
   EXPECT_FLOAT_EQ(r.at(3, 2).a, 1.0f);             // no alpha channel in 8-bit files
 }

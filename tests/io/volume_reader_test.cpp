@@ -14,9 +14,10 @@ namespace {
 
 // int16 values over the CT range, different in every voxel.
 Volume ctLike() {
-  Volume v = test::makeVolume({5, 4, 3}, {0.5, 0.75, 2.0}, {10, -20, 30}, [](const glm::dvec3& p) {
-    return std::round(-1024 + 37 * p.x + 11 * p.y + 3 * p.z);
-  }, ScalarType::i16);
+  Volume v = test::makeVolume(
+      {5, 4, 3}, {0.5, 0.75, 2.0}, {10, -20, 30},
+      [](const glm::dvec3& p) { return std::round(-1024 + 37 * p.x + 11 * p.y + 3 * p.z); },
+      ScalarType::i16);
   return v;
 }
 
@@ -76,8 +77,11 @@ TEST(VolumeReader, MetaImageRoundTripOfVoxelsAndSpacing) {
 std::string mhaHeader(const std::string& dims, const std::string& dataFile) {
   return "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
          "CompressedData = False\nTransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 1 2 3\n"
-         "ElementSpacing = 0.5 0.5 2\nDimSize = " + dims + "\nElementType = MET_SHORT\n"
-         "ElementDataFile = " + dataFile + "\n";
+         "ElementSpacing = 0.5 0.5 2\nDimSize = " +
+         dims +
+         "\nElementType = MET_SHORT\n"
+         "ElementDataFile = " +
+         dataFile + "\n";
 }
 
 std::string shorts(std::initializer_list<std::int16_t> values) {
@@ -120,7 +124,8 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"nodata.mhd", "gone.raw does not exist"},
       {"zero.mha", "zero.mha: dimensions 0 x 2 x 2 are not positive"},
       {"huge.mha", "exceed the supported"},
-      {"vol.xyz", "vol.xyz: unsupported volume format (expected one of .vti, .nii, .nii.gz, .mha, .mhd)"},
+      {"vol.xyz",
+       "vol.xyz: unsupported volume format (expected one of .vti, .nii, .nii.gz, .mha, .mhd)"},
   };
   for (const auto& [name, message] : cases) {
     std::string e = errorOf(dir.file(name));

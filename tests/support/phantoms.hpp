@@ -34,13 +34,14 @@ inline Volume constantCube(int n, double spacing, double value) {
 // Three overlapping balls of different densities in a 48^3 grid: enough structure for a
 // golden image to catch a change in sampling, classification or compositing.
 inline Volume blobPhantom() {
-  return makeVolume({48, 48, 40}, {1.0, 1.0, 1.25}, {-23.5, -23.5, -24.375}, [](const glm::dvec3& p) {
-    auto ball = [&](glm::dvec3 c, double r, double v) {
-      double d = glm::length(p - c) / r;
-      return d < 1 ? v * (1 - d * d) : 0.0;
-    };
-    return ball({0, 0, 0}, 20, 100) + ball({8, -6, 6}, 9, 250) + ball({-9, 4, -8}, 7, 400);
-  });
+  return makeVolume(
+      {48, 48, 40}, {1.0, 1.0, 1.25}, {-23.5, -23.5, -24.375}, [](const glm::dvec3& p) {
+        auto ball = [&](glm::dvec3 c, double r, double v) {
+          double d = glm::length(p - c) / r;
+          return d < 1 ? v * (1 - d * d) : 0.0;
+        };
+        return ball({0, 0, 0}, 20, 100) + ball({8, -6, 6}, 9, 250) + ball({-9, 4, -8}, 7, 400);
+      });
 }
 
 }  // namespace volray::test
