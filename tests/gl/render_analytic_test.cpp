@@ -153,3 +153,44 @@ TEST(RenderAnalytic, NotYetBuiltModesAreClearErrors) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// One process holds an OSMesa and an EGL context; makeCurrent reloads the GL entry points,
+// and both give the same image of the same scene (both are llvmpipe here).
+TEST(Backends, OsMesaAndEglInOneProcessGiveTheSameImage) {
+  std::unique_ptr<GlContext> egl;
+  try {
+    egl = GlContext::create(Backend::egl);
+  } catch (const Error& e) {
+    GTEST_SKIP() << "no EGL here: " << e.what();
+  }
+  Volume v = test::blobPhantom();
+  TransferFunction tf = test::constantTf({0.9, 0.6, 0.3}, 0.05);
+  tf.opacity = {{0, 0}, {300, 0.6}};
+  Camera cam = CameraSpec{}.resolve(v.bounds());
+  RenderSettings s;
+  s.width = s.height = 64;
+  auto renderWith = [&](GlContext& context) {
+    context.makeCurrent();
+    Raycaster r(context);
+    r.upload(v, TextureFormat::r32f);
+    r.setTransferFunction(tf, s.tfTableSize);
+    return r.render(cam, s, 0.5);
+  };
+  Image a = renderWith(test::sharedContext());
+  Image b = renderWith(*egl);
+  Image c = renderWith(test::sharedContext());  // and back again
+  double worst = 0;
+  for (std::size_t p = 0; p < a.pixels.size(); ++p)
+    for (int k = 0; k < 4; ++k) {
+      worst = std::max(worst, double(std::abs(a.pixels[p][k] - b.pixels[p][k])));
+      worst = std::max(worst, double(std::abs(a.pixels[p][k] - c.pixels[p][k])));
+    }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(a.at(32, 32).a, 0.05f);
+}
+
+}  // namespace
+}  // namespace volray
