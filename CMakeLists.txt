@@ -46,7 +46,8 @@ endfunction()
 # --- core: plain C++ (glm, nlohmann-json); no GL, no VTK -------------------------------
 add_library(volray_core STATIC
   src/core/volume.cpp src/core/transfer_function.cpp src/core/camera.cpp
-  src/core/scene.cpp src/core/json_fields.cpp)
+  src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
+  src/core/tf_formats.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(volray_core PUBLIC glm::glm nlohmann_json::nlohmann_json
@@ -73,7 +74,7 @@ add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycas
 target_link_libraries(volray_render PUBLIC volray_gl PRIVATE volray_warnings)
 volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
              "${PROJECT_SOURCE_DIR}/shaders/*.glsl" "${PROJECT_SOURCE_DIR}/shaders/*.vert"
-             "${PROJECT_SOURCE_DIR}/shaders/*.frag")
+             "${PROJECT_SOURCE_DIR}/shaders/*.frag" "${PROJECT_SOURCE_DIR}/shaders/*.comp")
 
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp)

@@ -20,13 +20,16 @@ void main() {
   Accumulator acc = beginComposite();
   // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (SPEC §2, Sampling).
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
+  beginSegments(ray, span.x);
   for (int k = 0; span.x < span.y; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
     if (ta >= span.y) break;
     float tb = min(span.x + firstCut + float(k) * uStep, span.y);
     if (tb <= ta) continue;
-    float value = sampleVolume(ray.origin + 0.5 * (ta + tb) * ray.direction);
-    composite(acc, classify(value, tb - ta));
+    // Full length d unless it is the (jittered) first or a shorter last segment; a last
+    // segment within 0.1% of d (float rounding of the cuts) counts as full.
+    bool fullLength = (k > 0 || JITTER == 0) && (tb < span.y || tb - ta >= 0.999 * uStep);
+    composite(acc, classifySegment(ray, ta, tb, fullLength));
     if (terminated(acc)) break;
   }
   fragColor = endComposite(acc);

@@ -1,25 +1,57 @@
-// Post-interpolative classification (SPEC §2): look the sample's value up in the transfer
-// function and correct its opacity for the segment length l:
-//   alpha = 1 - (1 - a)^(l / u),  C = c * alpha   (premultiplied)
-uniform sampler1D uTransferTable;  // rgb = colour, a = opacity per unit distance
-uniform float uTableLo;            // data value at the first texel's centre
-uniform float uTableHi;            // data value at the last texel's centre
-uniform float uTableSize;          // texels
-uniform float uUnitDistance;       // u, mm
+// Classification of one segment [ta, tb] of the ray (SPEC §2), one mode per variant:
+//   post-interpolative: sample f at the midpoint, then look the TF up;
+//   pre-interpolative:  interpolate the classified voxels (c, a) to the midpoint;
+//   pre-integrated:     look (f(ta), f(tb)) up in the segment table for length d
+//                       (Engel et al. 2001); a shorter first or last segment takes the
+//                       post-interpolative rule at its midpoint.
+#include "lib/transfer_function.glsl"
 
-vec4 transferFunction(float value) {
-  // Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
-  float x = clamp((value - uTableLo) / (uTableHi - uTableLo), 0.0, 1.0);
-  return texture(uTransferTable, (x * (uTableSize - 1.0) + 0.5) / uTableSize);
+#if CLASSIFY == CLASSIFY_PRE
+uniform sampler3D uClassifiedVolume;  // (c, a) per voxel, from classify_voxels.comp
+
+vec4 classifiedAt(vec3 world) {
+  vec3 index = (uIndexFromWorld * vec4(world, 1.0)).xyz;
+#if INTERP == INTERP_NEAREST
+  return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(uDims) - 1), 0);
+#else
+  return texture(uClassifiedVolume, (index + 0.5) / uDims);
+#endif
+}
+#endif
+
+#if CLASSIFY == CLASSIFY_PREINTEGRATED
+uniform sampler2D uPreintegrationTable;  // x: s_front, y: s_back; (C, alpha) for length d
+uniform float uPreLo;                    // data value of the first node
+uniform float uPreHi;                    // data value of the last node
+uniform float uPreSize;                  // nodes per axis
+
+float gFrontValue;  // f at the current segment's front cut
+
+vec4 preintegratedSegment(float front, float back) {
+  vec2 x = clamp((vec2(front, back) - uPreLo) / (uPreHi - uPreLo), 0.0, 1.0);
+  return texture(uPreintegrationTable, (x * (uPreSize - 1.0) + 0.5) / uPreSize);
+}
+#endif
+
+// Called once per ray, before the first segment.
+void beginSegments(Ray ray, float t0) {
+#if CLASSIFY == CLASSIFY_PREINTEGRATED
+  gFrontValue = sampleVolume(ray.origin + t0 * ray.direction);
+#endif
 }
 
-float correctedOpacity(float a, float segmentLength) {
-  if (a >= 1.0) return 1.0;
-  return 1.0 - exp2(segmentLength / uUnitDistance * log2(1.0 - a));
-}
-
-vec4 classify(float value, float segmentLength) {
-  vec4 tf = transferFunction(value);
-  float alpha = correctedOpacity(tf.a, segmentLength);
-  return vec4(tf.rgb * alpha, alpha);
+vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
+  float segmentLength = tb - ta;
+  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+#if CLASSIFY == CLASSIFY_POST
+  return segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+#elif CLASSIFY == CLASSIFY_PRE
+  return segmentFromPoint(classifiedAt(midpoint), segmentLength);
+#else
+  float back = sampleVolume(ray.origin + tb * ray.direction);
+  vec4 segment = fullLength ? preintegratedSegment(gFrontValue, back)
+                     : segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+  gFrontValue = back;
+  return segment;
+#endif
 }

@@ -20,7 +20,9 @@ namespace {
 
 struct RenderFlags {
   std::string input, sceneFile, output;
-  std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat, interpolation;
+  std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat, interpolation,
+      classification, preintegrationMethod;
+  std::optional<int> preintegrationSize;
   std::optional<double> step, azimuth, elevation, termination;
   bool jitter = false;
   int repeat = 1;
@@ -86,6 +88,15 @@ Scene sceneFromFlags(const RenderFlags& f) {
                            [&](TextureFormat t) { return *f.textureFormat == toString(t); });
     r.textureFormat = *it;  // CLI11 has checked the choice
   }
+  if (f.classification)
+    r.classification = *f.classification == "pre"             ? Classification::pre
+                       : *f.classification == "preintegrated" ? Classification::preintegrated
+                                                              : Classification::post;
+  if (f.preintegrationSize) r.preintegrationTableSize = *f.preintegrationSize;
+  if (f.preintegrationMethod)
+    r.preintegrationMethod = *f.preintegrationMethod == "full"
+                                 ? PreintegrationMethod::full
+                                 : PreintegrationMethod::noSelfAttenuation;
   if (f.interpolation)
     r.interpolation =
         *f.interpolation == "nearest" ? Interpolation::nearest : Interpolation::linear;
@@ -133,8 +144,9 @@ void runRender(const RenderFlags& flags) {
   double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::printf(
-      "%s: %d x %d, step %.4g mm, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
-      flags.output.c_str(), image.width, image.height, step, toString(raycaster.textureFormat()),
+      "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
+      flags.output.c_str(), image.width, image.height, step,
+      toString(scene.render.classification), toString(raycaster.textureFormat()),
       context->renderer().c_str(), median(frames),
       frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
       total);
@@ -162,6 +174,15 @@ Command addRenderCommand(CLI::App& app) {
   sub->add_flag("--jitter", flags->jitter, "Jitter the sampling cuts per pixel");
   sub->add_option("--interpolation", flags->interpolation, "nearest|linear")
       ->check(CLI::IsMember({"nearest", "linear"}));
+  sub->add_option("--classify", flags->classification,
+                  "Classification: post (default), pre, preintegrated")
+      ->check(CLI::IsMember({"post", "pre", "preintegrated"}));
+  sub->add_option("--preint-size", flags->preintegrationSize,
+                  "Pre-integration table nodes per axis (256)")
+      ->check(CLI::Range(2, 4096));
+  sub->add_option("--preint-method", flags->preintegrationMethod,
+                  "Pre-integration: full (self-attenuation) or no-self-attenuation")
+      ->check(CLI::IsMember({"full", "no-self-attenuation"}));
   sub->add_option("--backend", flags->backend, "Offscreen OpenGL: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   sub->add_option("--texture-format", flags->textureFormat,

@@ -149,6 +149,16 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (*n < 2 || *n > 65536) f.fail("tf_table_size", "must be in [2, 65536]");
     r.tfTableSize = *n;
   }
+  if (auto p = f.object("preintegration")) {
+    if (auto n = p->integer("table_size")) {
+      if (*n < 2 || *n > 4096) p->fail("table_size", "must be in [2, 4096]");
+      r.preintegrationTableSize = *n;
+    }
+    const PreintegrationMethod methods[] = {PreintegrationMethod::full,
+                                            PreintegrationMethod::noSelfAttenuation};
+    if (auto m = enumField(*p, "method", methods)) r.preintegrationMethod = *m;
+    p->finish();
+  }
   f.finish();
 }
 
@@ -222,6 +232,9 @@ Json Scene::toJson() const {
              {"jitter", r.jitter},
              {"texture_format", toString(r.textureFormat)},
              {"tf_table_size", r.tfTableSize},
+             {"preintegration",
+              {{"table_size", r.preintegrationTableSize},
+               {"method", toString(r.preintegrationMethod)}}},
              {"shading",
               {{"model", toString(r.shading.model)},
                {"ambient", r.shading.ambient},

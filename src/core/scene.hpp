@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/camera.hpp"
+#include "core/preintegration.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
@@ -44,6 +45,9 @@ struct RenderSettings {
   bool jitter = false;
   TextureFormat textureFormat = TextureFormat::automatic;
   int tfTableSize = 4096;  // texels of the transfer-function lookup table
+  // Pre-integration: nodes per axis of the (s_f, s_b) table (256, 512, 1024, ...).
+  int preintegrationTableSize = 256;
+  PreintegrationMethod preintegrationMethod = PreintegrationMethod::full;
 };
 
 // The camera as the scene gives it; resolved against the volume's box by `resolve`.

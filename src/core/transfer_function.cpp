@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/embedded_presets.hpp"
+#include "core/tf_formats.hpp"
 
 namespace volray {
 
@@ -186,11 +187,10 @@ TransferFunction preset(const std::string& name, double lo, double hi) {
 
 TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi) {
   if (isPreset(nameOrPath)) return preset(nameOrPath, lo, hi);
-  std::ifstream in(nameOrPath, std::ios::binary);
-  if (!in) return preset(nameOrPath, lo, hi);  // reports: neither a preset nor a file
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseTf(text.str(), nameOrPath, lo, hi);
+  if (!std::ifstream(nameOrPath).good()) return preset(nameOrPath, lo, hi);  // "neither ... nor"
+  bool normalized = false;
+  TransferFunction tf = readTransferFunctionFile(nameOrPath, &normalized);
+  return normalized ? tf.rescaled(lo, hi) : tf;
 }
 
 std::string defaultPresetFor(double minValue, double maxValue) {

@@ -98,12 +98,11 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
   return out;
 }
 
-gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
-  gl::Shader vs = compileShader(GL_VERTEX_SHADER, vertex);
-  gl::Shader fs = compileShader(GL_FRAGMENT_SHADER, fragment);
+namespace {
+
+gl::Program link(std::initializer_list<const gl::Shader*> shaders, const ShaderSource& main) {
   gl::Program program(glCreateProgram());
-  glAttachShader(program.id(), vs.id());
-  glAttachShader(program.id(), fs.id());
+  for (const gl::Shader* s : shaders) glAttachShader(program.id(), s->id());
   glLinkProgram(program.id());
   GLint ok = 0;
   glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
@@ -112,10 +111,22 @@ gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragm
     glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(std::size_t(std::max(length, 1)), '\0');
     glGetProgramInfoLog(program.id(), length, nullptr, log.data());
-    throw Error(fragment.files.front(),
-                "does not link:\n" + mapShaderLog(log.c_str(), fragment.files));
+    throw Error(main.files.front(), "does not link:\n" + mapShaderLog(log.c_str(), main.files));
   }
   return program;
+}
+
+}  // namespace
+
+gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
+  gl::Shader vs = compileShader(GL_VERTEX_SHADER, vertex);
+  gl::Shader fs = compileShader(GL_FRAGMENT_SHADER, fragment);
+  return link({&vs, &fs}, fragment);
+}
+
+gl::Program compileComputeProgram(const ShaderSource& compute) {
+  gl::Shader cs = compileShader(GL_COMPUTE_SHADER, compute);
+  return link({&cs}, compute);
 }
 
 }  // namespace volray

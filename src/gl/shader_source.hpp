@@ -31,5 +31,6 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
 
 // Compiles and links; throws Error with the mapped log.
 gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragment);
+gl::Program compileComputeProgram(const ShaderSource& compute);
 
 }  // namespace volray

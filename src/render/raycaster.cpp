@@ -42,6 +42,10 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     format = context_.isSoftware() ? TextureFormat::r32f : TextureFormat::r16;
   format_ = format;
   dims_ = volume.dims;
+  volumeMin_ = volume.minValue;
+  volumeMax_ = volume.maxValue;
+  classifiedVolume_ = {};
+  preintegrationTexture_ = {};
   // world -> index: inverse of origin + R * diag(spacing) * ijk.
   glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
                             glm::dmat3(glm::dvec3(volume.spacing.x, 0, 0),
@@ -100,6 +104,9 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   if (tableHi_ <= tableLo_) tableHi_ = tableLo_ + 1;  // one x: a constant function
   tableSize_ = tableSize;
   unitDistance_ = tf.unitDistance;
+  tf_ = tf;
+  classifiedVolume_ = {};
+  preintegrationTexture_ = {};
   std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
   tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
   GLuint t = tfTexture_.id();
@@ -122,6 +129,65 @@ GLuint Raycaster::program(const RenderSettings& settings, bool parallel) {
   return it->second.id();
 }
 
+void Raycaster::ensureClassifiedVolume() {
+  if (classifiedVolume_) return;
+  if (!classifyProgram_) {
+    ShaderSource cs = assembleShader("classify_voxels.comp", {}, shaderFile);
+    classifyProgram_ = compileComputeProgram(cs);
+  }
+  // RGBA16F: half the memory of RGBA32F for a legacy comparison mode; opacities within
+  // 2^-11 of 1 round to 1 (opaque).
+  classifiedVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  GLuint t = classifiedVolume_.id();
+  glTextureStorage3D(t, 1, GL_RGBA16F, dims_.x, dims_.y, dims_.z);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  GLuint prog = classifyProgram_.id();
+  glUseProgram(prog);
+  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindTextureUnit(0, volumeTexture_.id());
+  glUniform1i(glGetUniformLocation(prog, "uVolume"), 0);
+  glBindTextureUnit(1, tfTexture_.id());
+  glUniform1i(glGetUniformLocation(prog, "uTransferTable"), 1);
+  glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
+  glUniform1f(glGetUniformLocation(prog, "uValueOffset"), float(valueOffset_));
+  glUniform1f(glGetUniformLocation(prog, "uTableLo"), float(tableLo_));
+  glUniform1f(glGetUniformLocation(prog, "uTableHi"), float(tableHi_));
+  glUniform1f(glGetUniformLocation(prog, "uTableSize"), float(tableSize_));
+  glUniform3i(glGetUniformLocation(prog, "uVoxels"), dims_.x, dims_.y, dims_.z);
+  glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  checkGl("voxel classification");
+}
+
+void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double step) {
+  const PreintegrationTable& p = preintegration_;
+  if (preintegrationTexture_ && p.size == settings.preintegrationTableSize &&
+      p.segmentLength == step && preintegrationMethod_ == settings.preintegrationMethod)
+    return;
+  double lo, hi;
+  preintegrationRange(tf_, volumeMin_, volumeMax_, lo, hi);
+  preintegration_ = buildPreintegrationTable(tf_, lo, hi, settings.preintegrationTableSize, step,
+                                             settings.preintegrationMethod);
+  preintegrationMethod_ = settings.preintegrationMethod;
+  int n = preintegration_.size;
+  // RGBA32F: alpha of thin segments of faint tissue is ~1e-5; half floats would keep
+  // only ~3 significant digits of it, and the table is small (n^2 texels).
+  preintegrationTexture_ = gl::createTexture(GL_TEXTURE_2D);
+  GLuint t = preintegrationTexture_.id();
+  glTextureStorage2D(t, 1, GL_RGBA32F, n, n);
+  glTextureSubImage2D(t, 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, preintegration_.entries.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  preintegration_.entries.clear();
+  preintegration_.entries.shrink_to_fit();
+  checkGl("pre-integration table upload");
+}
+
 Image Raycaster::render(const Camera& camera, const RenderSettings& settings, double step) {
   if (!volumeTexture_) throw Error("render", "no volume uploaded");
   if (!tfTexture_) throw Error("render", "no transfer function set");
@@ -131,6 +197,10 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   if (settings.width > maxSize || settings.height > maxSize)
     throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
   GLuint prog = program(settings, camera.parallel);
+  auto tablesStart = std::chrono::steady_clock::now();
+  if (settings.classification == Classification::pre) ensureClassifiedVolume();
+  if (settings.classification == Classification::preintegrated) ensurePreintegrationTable(settings, step);
+  times_.tablesMs = millisecondsSince(tablesStart);
 
   gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(colour.id(), 1, GL_RGBA32F, settings.width, settings.height);
@@ -166,6 +236,17 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   glUniform1i(loc("uVolume"), 0);
   glBindTextureUnit(1, tfTexture_.id());
   glUniform1i(loc("uTransferTable"), 1);
+  if (classifiedVolume_) {
+    glBindTextureUnit(2, classifiedVolume_.id());
+    glUniform1i(loc("uClassifiedVolume"), 2);
+  }
+  if (preintegrationTexture_) {
+    glBindTextureUnit(3, preintegrationTexture_.id());
+    glUniform1i(loc("uPreintegrationTable"), 3);
+    glUniform1f(loc("uPreLo"), float(preintegration_.lo));
+    glUniform1f(loc("uPreHi"), float(preintegration_.hi));
+    glUniform1f(loc("uPreSize"), float(preintegration_.size));
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   glViewport(0, 0, settings.width, settings.height);

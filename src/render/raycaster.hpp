@@ -17,6 +17,7 @@ namespace volray {
 struct FrameTimes {
   double frameMs = 0;     // draw until glFinish returns
   double readbackMs = 0;  // glReadPixels into the Image
+  double tablesMs = 0;    // (re)building classification tables this frame, 0 when cached
 };
 
 class Raycaster {
@@ -29,6 +30,8 @@ class Raycaster {
   // Largest |value - original| over the voxels the texture format introduces (0 when exact).
   double textureQuantisationError() const { return quantisationError_; }
 
+  // Uploads the TF table; tables derived from it (pre-integration for a step length, the
+  // pre-classified volume) are rebuilt lazily by the first render that needs them.
   void setTransferFunction(const TransferFunction& tf, int tableSize);
 
   Image render(const Camera& camera, const RenderSettings& settings, double step);
@@ -36,6 +39,8 @@ class Raycaster {
 
  private:
   GLuint program(const RenderSettings& settings, bool parallel);
+  void ensureClassifiedVolume();
+  void ensurePreintegrationTable(const RenderSettings& settings, double step);
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;
@@ -47,6 +52,13 @@ class Raycaster {
   double valueScale_ = 1, valueOffset_ = 0, quantisationError_ = 0;
   double tableLo_ = 0, tableHi_ = 1, unitDistance_ = 1;
   int tableSize_ = 0;
+  double volumeMin_ = 0, volumeMax_ = 1;
+  TransferFunction tf_;
+  gl::Texture classifiedVolume_;  // valid for the current volume and TF, else empty
+  gl::Texture preintegrationTexture_;
+  PreintegrationTable preintegration_;  // entries emptied after upload; its key stays
+  PreintegrationMethod preintegrationMethod_ = PreintegrationMethod::full;
+  gl::Program classifyProgram_;
   FrameTimes times_;
 };
 

@@ -10,8 +10,6 @@ void requireImplemented(const RenderSettings& s) {
   auto fail = [](const std::string& what) {
     throw Error("render", what + " is not implemented in this version of volray");
   };
-  if (s.classification != Classification::post)
-    fail(std::string("classification \"") + toString(s.classification) + "\"");
   if (s.interpolation == Interpolation::cubic) fail("interpolation \"cubic\"");
   if (s.blend != Blend::composite) fail(std::string("blend \"") + toString(s.blend) + "\"");
   if (s.shading.model != ShadingModel::none)
