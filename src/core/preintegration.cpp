@@ -16,30 +16,43 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Per node and per bin quantities of the TF, in table order (front to back along s).
+// Each bin between two table nodes is integrated as kSubBins slabs of constant extinction
+// and linear colour (shifted to the slab's kappa-weighted mean colour); the error per bin
+// falls as 1/kSubBins^2.
+constexpr int kSubBins = 4;
+
+// The TF sampled along s in table order (front to back): colour at every sub-node, the
+// extinction at every node, and the integral of kappa over every sub-bin.
 struct Nodes {
-  std::vector<glm::dvec3> colour;  // c(s_k)
-  std::vector<double> extinction;  // kappa(s_k), per mm
-  std::vector<double> binDepth;    // integral of kappa over bin k (data units * per mm)
+  std::vector<glm::dvec3> colour;  // c at s_k + j h / kSubBins, (n - 1) kSubBins + 1 of them
+  std::vector<double> extinction;  // kappa(s_k), per mm, n of them
+  std::vector<double> subDepth;    // integral of kappa over each sub-bin
+  // kappa-weighted mean colour of each sub-bin minus its plain mean: with it, a thin
+  // sub-bin emits exactly the integral of c kappa (the product of two linear functions).
+  std::vector<glm::dvec3> colourShift;
 };
 
 Nodes sampleNodes(const TransferFunction& tf, double lo, double h, int n) {
   Nodes nodes;
-  nodes.colour.resize(n);
+  const int subNodes = (n - 1) * kSubBins + 1;
+  const double hs = h / kSubBins;
+  nodes.colour.resize(subNodes);
   nodes.extinction.resize(n);
-  nodes.binDepth.resize(n - 1);
-  for (int k = 0; k < n; ++k) {
-    double s = lo + k * h;
-    nodes.colour[k] = tf.colorAt(s);
-    nodes.extinction[k] = tf.extinctionAt(s);
-  }
-  // 3-point Gauss-Legendre: kappa = -ln(1 - a) has an integrable log singularity where a
-  // reaches 1 at a node; Gauss points stay inside the bin, so such a bin stays finite.
-  const double x[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, w[3] = {5 / 9.0, 8 / 9.0, 5 / 9.0};
-  for (int k = 0; k + 1 < n; ++k) {
-    double mid = lo + (k + 0.5) * h, sum = 0;
-    for (int q = 0; q < 3; ++q) sum += w[q] * tf.extinctionAt(mid + 0.5 * h * x[q]);
-    nodes.binDepth[k] = 0.5 * h * sum;  // inf when a = 1 across the bin
+  nodes.subDepth.resize(subNodes - 1);
+  nodes.colourShift.assign(subNodes - 1, glm::dvec3(0.0));
+  for (int k = 0; k < subNodes; ++k) nodes.colour[k] = tf.colorAt(lo + k * hs);
+  for (int k = 0; k < n; ++k) nodes.extinction[k] = tf.extinctionAt(lo + k * h);
+  for (int k = 0; k + 1 < subNodes; ++k) {
+    // Exact for the piecewise-linear opacity, log singularities (a reaching 1) included.
+    double s0 = lo + k * hs, s1 = s0 + hs;
+    double depth = tf.extinctionIntegral(s0, s1);
+    nodes.subDepth[k] = depth;  // inf when a = 1 across part of the sub-bin
+    if (depth > 0 && std::isfinite(depth)) {
+      // kappa-weighted mean of the linear colour: c0 + c' * moment / depth.
+      const glm::dvec3 &c0 = nodes.colour[k], &c1 = nodes.colour[k + 1];
+      glm::dvec3 weighted = c0 + (c1 - c0) / hs * (tf.extinctionMoment(s0, s1) / depth);
+      nodes.colourShift[k] = weighted - 0.5 * (c0 + c1);
+    }
   }
   return nodes;
 }
@@ -56,33 +69,45 @@ double slopeWeight(double tau) {
 // nodes given front to back; `store(front, back, value)` places them.
 template <class Store>
 void forwardHalf(const Nodes& nodes, double h, double d, PreintegrationMethod method, Store store) {
-  const int n = int(nodes.colour.size());
-  // Prefix sums of the finite bin depths, and a count of the infinite ones.
+  const int n = int(nodes.extinction.size());
+  // Prefix sums of the finite sub-bin depths per bin, and a count of the infinite ones.
   std::vector<double> depth(n, 0.0);
   std::vector<int> infinite(n, 0);
   for (int k = 0; k + 1 < n; ++k) {
-    bool inf = nodes.binDepth[k] == kInf;
-    depth[k + 1] = depth[k] + (inf ? 0.0 : nodes.binDepth[k]);
+    double bin = 0;
+    bool inf = false;
+    for (int j = 0; j < kSubBins; ++j) {
+      double sub = nodes.subDepth[k * kSubBins + j];
+      inf = inf || sub == kInf;
+      bin += inf ? 0.0 : sub;
+    }
+    depth[k + 1] = depth[k] + (inf ? 0.0 : bin);
     infinite[k + 1] = infinite[k] + (inf ? 1 : 0);
   }
   // m = 0: a constant value along the segment.
   for (int i = 0; i < n; ++i) {
     double alpha = nodes.extinction[i] == kInf ? 1.0 : -std::expm1(-nodes.extinction[i] * d);
-    store(i, i, glm::dvec4(nodes.colour[i] * alpha, alpha));
+    store(i, i, glm::dvec4(nodes.colour[i * kSubBins] * alpha, alpha));
   }
   std::vector<double> t(n);
   std::vector<glm::dvec3> w(n);
   for (int m = 1; m < n; ++m) {
     const double lambda = d / (m * h);  // mm of ray per data unit of value change
+    // Per bin: its transmittance t_k and its emission w_k seen from its front.
     for (int k = 0; k + 1 < n; ++k) {
-      double tau = lambda * nodes.binDepth[k];
-      if (method == PreintegrationMethod::full) {
-        t[k] = std::exp(-tau);
-        w[k] = nodes.colour[k] * (-std::expm1(-tau)) +
-               (nodes.colour[k + 1] - nodes.colour[k]) * slopeWeight(tau);
-      } else {  // emission without attenuation inside the segment: c kappa dt, summed
-        double finite = std::min(tau, 1e30);
-        w[k] = 0.5 * (nodes.colour[k] + nodes.colour[k + 1]) * finite;
+      t[k] = 1;
+      w[k] = glm::dvec3(0.0);
+      for (int j = 0; j < kSubBins; ++j) {
+        int sub = k * kSubBins + j;
+        double tau = lambda * nodes.subDepth[sub];
+        const glm::dvec3 c0 = nodes.colour[sub] + nodes.colourShift[sub],
+                         c1 = nodes.colour[sub + 1] + nodes.colourShift[sub];
+        if (method == PreintegrationMethod::full) {
+          w[k] += t[k] * (c0 * (-std::expm1(-tau)) + (c1 - c0) * slopeWeight(tau));
+          t[k] *= std::exp(-tau);
+        } else {  // emission without attenuation inside the segment: c kappa dt, summed
+          w[k] += 0.5 * (c0 + c1) * std::min(tau, 1e30);
+        }
       }
     }
     auto windowDepth = [&](int i) {  // optical depth across bins i .. i+m-1
@@ -150,7 +175,8 @@ PreintegrationTable buildPreintegrationTable(const TransferFunction& tf, double 
   Nodes reversed = nodes;
   std::reverse(reversed.colour.begin(), reversed.colour.end());
   std::reverse(reversed.extinction.begin(), reversed.extinction.end());
-  std::reverse(reversed.binDepth.begin(), reversed.binDepth.end());
+  std::reverse(reversed.subDepth.begin(), reversed.subDepth.end());
+  std::reverse(reversed.colourShift.begin(), reversed.colourShift.end());
   forwardHalf(reversed, h, segmentLength, method, [&](int f, int b, const glm::dvec4& v) {
     if (f == b) return;
     table.entries[std::size_t(size - 1 - b) * size + (size - 1 - f)] = glm::vec4(v);

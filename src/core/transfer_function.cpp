@@ -49,6 +49,65 @@ double TransferFunction::extinctionAt(double v) const {
   return -std::log1p(-a) / unitDistance;
 }
 
+namespace {
+
+// Integrals over one linear piece of the opacity, [0, L] in u = v - start, where
+// y = 1 - a runs linearly from y0 to y1: zeroth and first moments of -ln y.
+struct PieceMoments {
+  double m0, m1;
+};
+
+PieceMoments pieceMoments(double L, double y0, double y1) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (y0 <= 0 && y1 <= 0) return {inf, inf};
+  y0 = std::max(y0, 0.0);
+  y1 = std::max(y1, 0.0);
+  double dy = y1 - y0, mean = 0.5 * (y0 + y1);
+  if (std::abs(dy) <= 1e-4 * mean) {  // nearly constant: series in dy / mean
+    return {-L * std::log(mean), -std::log(mean) * L * L / 2 - dy / mean * L * L / 12};
+  }
+  auto xlogx = [](double y) { return y > 0 ? y * std::log(y) : 0.0; };
+  // With v = y: integral of ln v = v ln v - v; of v ln v = v^2 ln v / 2 - v^2 / 4.
+  auto F = [&](double y) { return xlogx(y) - y; };
+  auto G = [&](double y) { return 0.5 * y * xlogx(y) - 0.25 * y * y - y0 * (xlogx(y) - y); };
+  double beta = dy / L;
+  return {-(F(y1) - F(y0)) / beta, -(G(y1) - G(y0)) / (beta * beta)};
+}
+
+}  // namespace
+
+// Cuts [v0, v1] at the opacity control points; on each piece a is linear. y = 1 - a at a
+// piece's left end (opacityAt is right-continuous, so a step at a cut belongs to the
+// piece on its right) and at its right end by linearity through the midpoint.
+template <class Accumulate>
+static void forEachOpacityPiece(const TransferFunction& tf, double v0, double v1, Accumulate acc) {
+  std::vector<double> cuts = {v0};
+  for (const auto& p : tf.opacity)
+    if (p.x > v0 && p.x < v1) cuts.push_back(p.x);
+  cuts.push_back(v1);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    double a = cuts[k], width = cuts[k + 1] - a;
+    if (width <= 0) continue;
+    double y0 = 1 - tf.opacityAt(a), ym = 1 - tf.opacityAt(a + 0.5 * width);
+    acc(a, width, pieceMoments(width, y0, 2 * ym - y0));
+  }
+}
+
+double TransferFunction::extinctionIntegral(double v0, double v1) const {
+  double total = 0;
+  forEachOpacityPiece(*this, v0, v1, [&](double, double, PieceMoments m) { total += m.m0; });
+  return total / unitDistance;
+}
+
+double TransferFunction::extinctionMoment(double v0, double v1) const {
+  double total = 0;
+  forEachOpacityPiece(*this, v0, v1, [&](double start, double, PieceMoments m) {
+    if (std::isinf(m.m0)) total = m.m0;
+    else total += m.m1 + (start - v0) * m.m0;
+  });
+  return total / unitDistance;
+}
+
 double TransferFunction::lowest() const {
   return std::min(color.front().x, opacity.front().x);
 }

@@ -30,6 +30,14 @@ struct TransferFunction {
   double opacityAt(double v) const;
   // kappa(v) = -ln(1 - a(v)) / u, per mm; +infinity where a = 1.
   double extinctionAt(double v) const;
+  // The integral of kappa(v) dv from v0 to v1 (v0 <= v1), exact for the piecewise-linear
+  // opacity: on each linear piece y = 1 - a is linear and the integral of -ln y is
+  // [y ln y - y] / y'. Finite where a reaches 1 at a single point (a log singularity),
+  // infinite where a = 1 over an interval.
+  double extinctionIntegral(double v0, double v1) const;
+  // The first moment, integral of (v - v0) kappa(v) dv from v0 to v1, exact likewise;
+  // with extinctionIntegral it gives the kappa-weighted mean of a linear colour.
+  double extinctionMoment(double v0, double v1) const;
   // The span of all control points: outside it both functions are constant.
   double lowest() const;
   double highest() const;
