@@ -14,13 +14,14 @@ endfunction()
 volray_test(volray_unit_tests unit
   core/transfer_function_test.cpp core/scene_test.cpp core/camera_test.cpp
   core/volume_test.cpp core/shader_constants_test.cpp core/shader_source_test.cpp
-  core/preintegration_test.cpp)
+  core/preintegration_test.cpp core/tf_formats_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp)
 target_link_libraries(volray_io_tests PRIVATE volray_io)
 
-volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp)
+volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
+  gl/classification_test.cpp)
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 
 volray_test(volray_cli_tests cli cli/cli_test.cpp)
@@ -30,7 +31,7 @@ add_dependencies(volray_cli_tests volray)
 
 # Benchmarks report figures; they are not tests and ctest does not run them.
 find_package(benchmark REQUIRED)
-add_executable(volray_bench bench/render_bench.cpp)
+add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp)
 target_include_directories(volray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volray_bench PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(volray_bench PRIVATE benchmark::benchmark volray_render volray_io

@@ -12,5 +12,7 @@ using Command = std::pair<CLI::App*, std::function<void()>>;
 
 Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
+Command addTfCommand(CLI::App& app);
 
 }  // namespace volray

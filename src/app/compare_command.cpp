@@ -1,0 +1,50 @@
+// volray compare A B [--json] [--error-image OUT]: how far apart two renders are.
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "core/json_fields.hpp"
+#include "io/image_compare.hpp"
+#include "io/image_io.hpp"
+
+namespace volray {
+
+namespace {
+
+struct CompareFlags {
+  std::string a, b, errorImagePath;
+  bool json = false;
+  double scale = 16.0 / 255.0;
+};
+
+void runCompare(const CompareFlags& f) {
+  Image a = readImage(f.a), b = readImage(f.b);
+  ImageDifference d = compareImages(a, b);
+  if (!f.errorImagePath.empty()) writeImage(f.errorImagePath, errorImage(a, b, f.scale));
+  if (f.json) {
+    Json j = {{"a", f.a}, {"b", f.b}, {"rmse", d.rmse}, {"psnr", d.psnr}, {"max_error", d.maxError},
+              {"max_at", {d.maxX, d.maxY}}, {"share_above_1_255", d.shareAbove1},
+              {"share_above_8_255", d.shareAbove8}};
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("RMSE %.6f (%.3f/255)  PSNR %.2f dB  max %.6f (%.2f/255) at (%d, %d)\n", d.rmse,
+              d.rmse * 255, d.psnr, d.maxError, d.maxError * 255, d.maxX, d.maxY);
+  std::printf("pixels above 1/255: %.3f%%, above 8/255: %.3f%%\n", 100 * d.shareAbove1,
+              100 * d.shareAbove8);
+}
+
+}  // namespace
+
+Command addCompareCommand(CLI::App& app) {
+  auto f = std::make_shared<CompareFlags>();
+  CLI::App* sub = app.add_subcommand("compare", "Compare two images (RMSE, PSNR, max error, shares)");
+  sub->add_option("a", f->a, "First image")->required();
+  sub->add_option("b", f->b, "Second image")->required();
+  sub->add_flag("--json", f->json, "Print JSON");
+  sub->add_option("--error-image", f->errorImagePath, "Write a false-colour error image");
+  sub->add_option("--error-scale", f->scale, "Error shown as white in the error image (16/255)");
+  return {sub, [f] { runCompare(*f); }};
+}
+
+}  // namespace volray

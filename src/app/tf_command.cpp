@@ -1,0 +1,49 @@
+// volray tf NAME_OR_FILE -o OUT [--format volray|paraview|slicer]: export a preset, or
+// convert between volray, ParaView and 3D Slicer transfer-function files.
+#include <cstdio>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/tf_formats.hpp"
+
+namespace volray {
+
+namespace {
+
+struct TfFlags {
+  std::string input, output, format, range = "0,1";
+};
+
+void runTf(const TfFlags& f) {
+  double lo = 0, hi = 1;
+  char comma = 0;
+  std::istringstream s(f.range);
+  if (!(s >> lo >> comma >> hi) || comma != ',' || !(hi > lo))
+    throw Error("--range", "\"" + f.range + "\" is not LO,HI with LO < HI");
+  TransferFunction tf = loadTransferFunction(f.input, lo, hi);
+  TfFormat format = TfFormat::volray;
+  if (f.format == "paraview") format = TfFormat::paraview;
+  if (f.format == "slicer" || (f.format.empty() && f.output.size() > 3 &&
+                               f.output.compare(f.output.size() - 3, 3, ".vp") == 0))
+    format = TfFormat::slicer;
+  writeTransferFunctionFile(f.output, tf, format);
+  std::printf("%s: %zu colour and %zu opacity points, %s format\n", f.output.c_str(),
+              tf.color.size(), tf.opacity.size(), toString(format));
+}
+
+}  // namespace
+
+Command addTfCommand(CLI::App& app) {
+  auto f = std::make_shared<TfFlags>();
+  CLI::App* sub = app.add_subcommand("tf", "Export a preset or convert a transfer function file");
+  sub->add_option("input", f->input, "Preset name, or a volray / ParaView (.json) / Slicer (.vp) file")
+      ->required();
+  sub->add_option("-o,--output", f->output, "Output file")->required();
+  sub->add_option("--format", f->format, "volray (default), paraview, or slicer (default for .vp)")
+      ->check(CLI::IsMember({"volray", "paraview", "slicer"}));
+  sub->add_option("--range", f->range, "LO,HI data range for presets in normalised intensity (0,1)");
+  return {sub, [f] { runTf(*f); }};
+}
+
+}  // namespace volray
