@@ -144,14 +144,15 @@ void forwardHalf(const Nodes& nodes, double h, double d, PreintegrationMethod me
 
 }  // namespace
 
-void preintegrationRange(const TransferFunction& tf, double volumeMin, double volumeMax, double& lo,
+void preintegrationRange(const TransferFunction&, double volumeMin, double volumeMax, double& lo,
                          double& hi) {
-  lo = std::max(tf.lowest(), volumeMin);
-  hi = std::min(tf.highest(), volumeMax);
-  if (!(hi > lo)) {  // the TF's span misses the volume's, or one of them is a single value
-    lo = volumeMin;
-    hi = volumeMax > volumeMin ? volumeMax : volumeMin + 1;
-  }
+  // The volume's range, not the TF's clamped to it: a segment whose back value lies beyond
+  // the table would be looked up at the table's edge, as if all of its length were spent
+  // at the edge value (a ramp through a narrow opacity peak then renders 0.95 opaque where
+  // the truth is 0.70). Beyond its points the TF is constant, but the length spent there
+  // still counts.
+  lo = volumeMin;
+  hi = volumeMax > volumeMin ? volumeMax : volumeMin + 1;
 }
 
 PreintegrationTable buildPreintegrationTable(const TransferFunction& tf, double lo, double hi,

@@ -35,7 +35,7 @@ PreintegrationTable buildPreintegrationTable(const TransferFunction& tf, double 
                                              int size, double segmentLength,
                                              PreintegrationMethod method = PreintegrationMethod::full);
 
-// The value range a table spans (SPEC/issue: the TF's range clamped to the volume's).
+// The value range a table spans: the volume's (see the .cpp for why not the TF's).
 void preintegrationRange(const TransferFunction& tf, double volumeMin, double volumeMax,
                          double& lo, double& hi);
 

@@ -122,7 +122,7 @@ TEST(Preintegration, WithoutSelfAttenuationIsTheCheaperApproximation) {
   EXPECT_LT(worst, 0.5);   // ... but it is an approximation of the same integral
 }
 
-TEST(Preintegration, RangeIsTheTfsClampedToTheVolumes) {
+TEST(Preintegration, RangeIsTheVolumes) {
   TransferFunction tf;
   tf.color = {{-1024, {0, 0, 0}}, {3071, {1, 1, 1}}};
   tf.opacity = {{100, 0}, {400, 1}};
@@ -130,9 +130,9 @@ TEST(Preintegration, RangeIsTheTfsClampedToTheVolumes) {
   preintegrationRange(tf, -1024, 2986, lo, hi);
   EXPECT_EQ(lo, -1024);
   EXPECT_EQ(hi, 2986);
-  preintegrationRange(tf, 0, 255, lo, hi);
-  EXPECT_EQ(lo, 0);
-  EXPECT_EQ(hi, 255);
+  preintegrationRange(tf, 7, 7, lo, hi);  // a constant volume still gets a valid range
+  EXPECT_EQ(lo, 7);
+  EXPECT_EQ(hi, 8);
 }
 
 }  // namespace

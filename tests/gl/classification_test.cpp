@@ -50,12 +50,25 @@ double errorAgainstTruth(const Image& im, const test::PathIntegral& truth) {
   return e;
 }
 
+// A peak 2 units wide whose points end at 17, well inside the field's range [0, 32].
+TransferFunction narrowTf() {
+  TransferFunction tf;
+  tf.color = {{0, {1, 0.9, 0.8}}, {16, {0.9, 0.5, 0.2}}};
+  tf.opacity = {{0, 0.0}, {15, 0.0}, {16, 0.8}, {17, 0.0}};
+  return tf;
+}
+
 TEST(Classification, PreintegratedIsExactOnALinearFieldAtAnyStep) {
-  TransferFunction tf = smoothTf();
-  auto truth = test::integratePath(tf, [](double t) { return t; }, 32.0, 1e-9);
-  for (double step : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
-    Image im = test::renderVolume(ramp(), tf, alongGradient(), tiny(Classification::preintegrated), step);
-    EXPECT_LT(errorAgainstTruth(im, truth), 1e-4) << "step " << step;
+  // The narrow peak's kinks and the cut values sit on table nodes with 1025 nodes over
+  // [0, 32] (node spacing 1/32); with 1024 the bilinear lookup between nodes costs 2e-4.
+  for (auto [tf, nodes] : {std::pair{smoothTf(), 1024}, std::pair{narrowTf(), 1025}}) {
+    auto truth = test::integratePath(tf, [](double t) { return t; }, 32.0, 1e-9);
+    RenderSettings s = tiny(Classification::preintegrated);
+    s.preintegrationTableSize = nodes;
+    for (double step : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
+      Image im = test::renderVolume(ramp(), tf, alongGradient(), s, step);
+      EXPECT_LT(errorAgainstTruth(im, truth), 1e-4) << "step " << step << " nodes " << nodes;
+    }
   }
 }
 
