@@ -1,14 +1,25 @@
 #version 450 core
 // The ray caster's only main(): cast the pixel's ray, walk it through the volume box in
-// segments of the step length, classify and composite each segment (SPEC §2).
+// segments of the step length, and hand each segment to the blend mode (SPEC §2, §4).
 // Features arrive as defines (render/shader_variant.cpp); the stepping is kept apart from
-// what happens at each sample.
+// what happens at each segment.
 #include "lib/constants.glsl"
 #include "lib/ray.glsl"
 #include "lib/jitter.glsl"
 #include "lib/sample.glsl"
-#include "lib/classify.glsl"
+#include "lib/transfer_function.glsl"
+#include "lib/gradient.glsl"
+#include "lib/shade.glsl"
+
+uniform vec3 uBackground;
+
+#if BLEND == BLEND_COMPOSITE
 #include "lib/composite.glsl"
+#elif BLEND == BLEND_ISOSURFACE
+#include "lib/isosurface.glsl"
+#else
+#include "lib/extremum.glsl"
+#endif
 
 uniform float uStep;  // segment length d, mm
 
@@ -17,11 +28,14 @@ layout(location = 0) out vec4 fragColor;
 void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = boxSpan(ray);  // [t0, t1], mm along the ray, clipped to t >= 0
-  Accumulator acc = beginComposite();
+  if (span.x >= span.y) {
+    fragColor = vec4(uBackground, 0.0);
+    return;
+  }
+  BlendState state = beginBlend(ray, span.x);
   // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (SPEC §2, Sampling).
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
-  beginSegments(ray, span.x);
-  for (int k = 0; span.x < span.y; ++k) {
+  for (int k = 0;; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
     if (ta >= span.y) break;
     float tb = min(span.x + firstCut + float(k) * uStep, span.y);
@@ -29,8 +43,7 @@ void main() {
     // Full length d unless it is the (jittered) first or a shorter last segment; a last
     // segment within 0.1% of d (float rounding of the cuts) counts as full.
     bool fullLength = (k > 0 || JITTER == 0) && (tb < span.y || tb - ta >= 0.999 * uStep);
-    composite(acc, classifySegment(ray, ta, tb, fullLength));
-    if (terminated(acc)) break;
+    if (blendSegment(state, ray, ta, tb, fullLength)) break;
   }
-  fragColor = endComposite(acc);
+  fragColor = endBlend(state, ray);
 }

@@ -21,7 +21,7 @@ volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp)
 target_link_libraries(volray_io_tests PRIVATE volray_io)
 
 volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
-  gl/classification_test.cpp)
+  gl/classification_test.cpp gl/shading_blend_test.cpp)
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 
 volray_test(volray_cli_tests cli cli/cli_test.cpp)

@@ -1,29 +1,50 @@
-// Front-to-back compositing with early termination (SPEC §2):
+// BLEND_COMPOSITE: emission-absorption, front to back with early termination (SPEC §2):
 //   C += T * C_i,  T *= 1 - alpha_i;  stop when T < epsilon.
-// The pixel is L = C + T * background, alpha = 1 - T.
-uniform float uTermination;  // epsilon
-uniform vec3 uBackground;
+// The pixel is L = C + T * background, alpha = 1 - T. Each segment is classified
+// (lib/classify.glsl), then, where it is not transparent, optionally modulated by the
+// gradient magnitude and shaded with the gradient at its midpoint.
+#include "lib/classify.glsl"
 
-struct Accumulator {
+uniform float uTermination;  // epsilon
+#if GRADIENT_OPACITY
+uniform float uGradientOpacityLow, uGradientOpacityHigh;  // |grad f| ramp: opacity x 0 .. 1
+#endif
+
+struct BlendState {
   vec3 radiance;        // C
   float transmittance;  // T
 };
 
-Accumulator beginComposite() { return Accumulator(vec3(0.0), 1.0); }
-
-void composite(inout Accumulator acc, vec4 premultiplied) {
-  acc.radiance += acc.transmittance * premultiplied.rgb;
-  acc.transmittance *= 1.0 - premultiplied.a;
+BlendState beginBlend(Ray ray, float t0) {
+  beginSegments(ray, t0);
+  return BlendState(vec3(0.0), 1.0);
 }
 
-bool terminated(Accumulator acc) {
+// Returns true when the ray may stop.
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  vec4 segment = classifySegment(ray, ta, tb, fullLength);  // premultiplied (C, alpha)
+#if NEEDS_GRADIENT
+  if (segment.a > 0.0) {
+    vec3 gradient = gradientAt(ray.origin + 0.5 * (ta + tb) * ray.direction);
+#if GRADIENT_OPACITY
+    // Surface enhancement: scales the segment's (corrected) opacity.
+    segment *= clamp((length(gradient) - uGradientOpacityLow) /
+                         max(uGradientOpacityHigh - uGradientOpacityLow, 1e-30), 0.0, 1.0);
+#endif
+#if SHADING != SHADING_NONE
+    if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, gradient, -ray.direction) * segment.a;
+#endif
+  }
+#endif
+  s.radiance += s.transmittance * segment.rgb;
+  s.transmittance *= 1.0 - segment.a;
 #if EARLY_TERMINATION
-  return acc.transmittance < uTermination;
+  return s.transmittance < uTermination;
 #else
   return false;
 #endif
 }
 
-vec4 endComposite(Accumulator acc) {
-  return vec4(acc.radiance + acc.transmittance * uBackground, 1.0 - acc.transmittance);
+vec4 endBlend(BlendState s, Ray ray) {
+  return vec4(s.radiance + s.transmittance * uBackground, 1.0 - s.transmittance);
 }

@@ -16,3 +16,11 @@
 
 #define SHADING_NONE 0
 #define SHADING_BLINN_PHONG 1
+#define SHADING_COOK_TORRANCE 2
+
+#define GRADIENT_CENTRAL 0
+#define GRADIENT_PRECOMPUTED 1
+#define GRADIENT_SOBEL 2
+
+// Whether this variant needs the gradient at a sample at all.
+#define NEEDS_GRADIENT (SHADING != SHADING_NONE || GRADIENT_OPACITY)

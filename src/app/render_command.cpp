@@ -21,12 +21,21 @@ namespace {
 struct RenderFlags {
   std::string input, sceneFile, output;
   std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat, interpolation,
-      classification, preintegrationMethod;
+      classification, preintegrationMethod, blend, shading, gradient;
   std::optional<int> preintegrationSize;
+  std::optional<double> iso;
   std::optional<double> step, azimuth, elevation, termination;
   bool jitter = false;
   int repeat = 1;
 };
+
+// The enum value whose toString is `name` (CLI11 has already checked the name).
+template <class E>
+E enumNamed(const std::string& name, std::initializer_list<E> values) {
+  for (E v : values)
+    if (name == toString(v)) return v;
+  return *values.begin();
+}
 
 bool isSceneFile(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -98,8 +107,19 @@ Scene sceneFromFlags(const RenderFlags& f) {
                                  ? PreintegrationMethod::full
                                  : PreintegrationMethod::noSelfAttenuation;
   if (f.interpolation)
-    r.interpolation =
-        *f.interpolation == "nearest" ? Interpolation::nearest : Interpolation::linear;
+    r.interpolation = *f.interpolation == "nearest" ? Interpolation::nearest
+                      : *f.interpolation == "cubic" ? Interpolation::cubic
+                                                    : Interpolation::linear;
+  if (f.blend)
+    r.blend = enumNamed(*f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average,
+                                   Blend::isosurface});
+  if (f.iso) r.iso = *f.iso;
+  if (f.shading)
+    r.shading.model = enumNamed(
+        *f.shading, {ShadingModel::none, ShadingModel::blinnPhong, ShadingModel::cookTorrance});
+  if (f.gradient)
+    r.gradient = enumNamed(*f.gradient, {GradientSource::central, GradientSource::precomputed,
+                                         GradientSource::sobel});
   return scene;
 }
 
@@ -172,8 +192,16 @@ Command addRenderCommand(CLI::App& app) {
   sub->add_option("--background", flags->background, "Background colour R,G,B in [0, 1]");
   sub->add_option("--termination", flags->termination, "Early-termination transmittance (0 = off)");
   sub->add_flag("--jitter", flags->jitter, "Jitter the sampling cuts per pixel");
-  sub->add_option("--interpolation", flags->interpolation, "nearest|linear")
-      ->check(CLI::IsMember({"nearest", "linear"}));
+  sub->add_option("--interpolation", flags->interpolation, "nearest|linear|cubic (B-spline)")
+      ->check(CLI::IsMember({"nearest", "linear", "cubic"}));
+  sub->add_option("--blend", flags->blend, "composite (default), mip, minip, average, isosurface")
+      ->check(CLI::IsMember({"composite", "mip", "minip", "average", "isosurface"}));
+  sub->add_option("--iso", flags->iso, "Iso value (data units) for --blend isosurface");
+  sub->add_option("--shading", flags->shading, "none (default), blinn-phong, cook-torrance")
+      ->check(CLI::IsMember({"none", "blinn-phong", "cook-torrance"}));
+  sub->add_option("--gradient", flags->gradient,
+                  "Shading gradient: central (default), precomputed, sobel (smoothed)")
+      ->check(CLI::IsMember({"central", "precomputed", "sobel"}));
   sub->add_option("--classify", flags->classification,
                   "Classification: post (default), pre, preintegrated")
       ->check(CLI::IsMember({"post", "pre", "preintegrated"}));

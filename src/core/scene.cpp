@@ -47,8 +47,21 @@ const char* toString(ShadingModel m) {
   switch (m) {
     case ShadingModel::none:
       return "none";
+    case ShadingModel::cookTorrance:
+      return "cook-torrance";
     case ShadingModel::blinnPhong:
       return "blinn-phong";
+  }
+  return "?";
+}
+const char* toString(GradientSource g) {
+  switch (g) {
+    case GradientSource::central:
+      return "central";
+    case GradientSource::precomputed:
+      return "precomputed";
+    case GradientSource::sobel:
+      return "sobel";
   }
   return "?";
 }
@@ -107,12 +120,26 @@ void parseCamera(JsonFields f, CameraSpec& c) {
 }
 
 void parseShading(JsonFields f, Shading& s) {
-  const ShadingModel models[] = {ShadingModel::none, ShadingModel::blinnPhong};
+  const ShadingModel models[] = {ShadingModel::none, ShadingModel::blinnPhong,
+                                 ShadingModel::cookTorrance};
   if (auto m = enumField(f, "model", models)) s.model = *m;
   if (auto v = f.number("ambient")) s.ambient = *v;
   if (auto v = f.number("diffuse")) s.diffuse = *v;
   if (auto v = f.number("specular")) s.specular = *v;
   if (auto v = f.number("shininess")) s.shininess = *v;
+  if (auto v = f.number("roughness")) {
+    if (!(*v > 0 && *v <= 1)) f.fail("roughness", "must be in (0, 1]");
+    s.roughness = *v;
+  }
+  if (auto v = f.number("fresnel_f0")) {
+    if (*v < 0 || *v > 1) f.fail("fresnel_f0", "must be in [0, 1]");
+    s.fresnelF0 = *v;
+  }
+  if (auto d = vec3Field(f, "light_direction")) {
+    if (glm::length(*d) == 0) f.fail("light_direction", "must not be zero");
+    s.lightDirection = glm::normalize(*d);
+  }
+  if (auto c = vec3Field(f, "light_color")) s.lightColour = *c;
   f.finish();
 }
 
@@ -141,6 +168,13 @@ void parseRender(JsonFields f, RenderSettings& r) {
   }
   if (auto bg = vec3Field(f, "background")) r.background = *bg;
   if (auto s = f.object("shading")) parseShading(*s, r.shading);
+  const GradientSource sources[] = {GradientSource::central, GradientSource::precomputed,
+                                    GradientSource::sobel};
+  if (auto g = enumField(f, "gradient", sources)) r.gradient = *g;
+  if (auto g = f.numbers("gradient_opacity", 2)) {
+    if (!((*g)[1] > (*g)[0]) || (*g)[0] < 0) f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
+    r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
+  }
   if (auto j = f.boolean("jitter")) r.jitter = *j;
   const TextureFormat formats[] = {TextureFormat::automatic, TextureFormat::r16,
                                    TextureFormat::r32f};
@@ -240,7 +274,13 @@ Json Scene::toJson() const {
                {"ambient", r.shading.ambient},
                {"diffuse", r.shading.diffuse},
                {"specular", r.shading.specular},
-               {"shininess", r.shading.shininess}}}};
+               {"shininess", r.shading.shininess},
+               {"roughness", r.shading.roughness},
+               {"fresnel_f0", r.shading.fresnelF0},
+               {"light_color", vec3Json(r.shading.lightColour)}}},
+             {"gradient", toString(r.gradient)}};
+  if (r.shading.lightDirection) rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
+  if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
   if (r.step) rj["step"] = *r.step;
   if (r.iso) rj["iso"] = *r.iso;
   j["render"] = rj;

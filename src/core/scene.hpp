@@ -15,7 +15,10 @@ namespace volray {
 enum class Classification { post, pre, preintegrated };
 enum class Interpolation { nearest, linear, cubic };
 enum class Blend { composite, mip, minip, average, isosurface };
-enum class ShadingModel { none, blinnPhong };
+enum class ShadingModel { none, blinnPhong, cookTorrance };
+// Where the shading gradient comes from: central differences of the reconstructed field
+// at the sample, or a texture of per-voxel gradients (central or Sobel 3x3x3), interpolated.
+enum class GradientSource { central, precomputed, sobel };
 // How the volume is stored on the GPU. `automatic`: R32F on llvmpipe (software samples
 // it ~1.5x faster than R16), R16 on a hardware GPU (half the memory and bandwidth).
 enum class TextureFormat { automatic, r16, r32f };
@@ -24,12 +27,17 @@ const char* toString(Classification c);
 const char* toString(Interpolation i);
 const char* toString(Blend b);
 const char* toString(ShadingModel m);
+const char* toString(GradientSource g);
 const char* toString(TextureFormat f);
 
 struct Shading {
   ShadingModel model = ShadingModel::none;
   // vtkVolumeProperty's defaults (SPEC §3).
   double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10;
+  double roughness = 0.4, fresnelF0 = 0.04;  // Cook-Torrance (GGX); F0 of a dielectric
+  // Unit vector toward a directional light fixed in the scene; none: the headlight.
+  std::optional<glm::dvec3> lightDirection;
+  glm::dvec3 lightColour{1.0};
 };
 
 struct RenderSettings {
@@ -42,6 +50,9 @@ struct RenderSettings {
   double termination = 1e-3;  // stop when transmittance < this; 0 turns it off
   glm::dvec3 background{0.0};
   Shading shading;
+  GradientSource gradient = GradientSource::central;
+  // Surface enhancement: opacity scaled by a ramp of |grad f| from low (x0) to high (x1).
+  std::optional<glm::dvec2> gradientOpacity;
   bool jitter = false;
   TextureFormat textureFormat = TextureFormat::automatic;
   int tfTableSize = 4096;  // texels of the transfer-function lookup table

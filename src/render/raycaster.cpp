@@ -46,6 +46,13 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   volumeMax_ = volume.maxValue;
   classifiedVolume_ = {};
   preintegrationTexture_ = {};
+  gradientVolume_ = {};
+  // World gradient = R diag(1/spacing) (index-space differences); SPEC §3's threshold.
+  worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
+                                                          glm::dvec3(0, 1 / volume.spacing.y, 0),
+                                                          glm::dvec3(0, 0, 1 / volume.spacing.z));
+  gradientThreshold_ = 1e-6 * (double(volume.maxValue) - volume.minValue) /
+                       std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
   // world -> index: inverse of origin + R * diag(spacing) * ijk.
   glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
                             glm::dmat3(glm::dvec3(volume.spacing.x, 0, 0),
@@ -162,6 +169,38 @@ void Raycaster::ensureClassifiedVolume() {
   checkGl("voxel classification");
 }
 
+void Raycaster::ensureGradientVolume(GradientSource source) {
+  if (gradientVolume_ && gradientSource_ == source) return;
+  int sobel = source == GradientSource::sobel ? 1 : 0;
+  auto it = gradientPrograms_.find(sobel);
+  if (it == gradientPrograms_.end()) {
+    ShaderSource cs = assembleShader("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}}, shaderFile);
+    it = gradientPrograms_.emplace(sobel, compileComputeProgram(cs)).first;
+  }
+  // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
+  // and the texture is 8 bytes a voxel.
+  gradientVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  gradientSource_ = source;
+  GLuint t = gradientVolume_.id();
+  glTextureStorage3D(t, 1, GL_RGBA16F, dims_.x, dims_.y, dims_.z);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  GLuint prog = it->second.id();
+  glUseProgram(prog);
+  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindTextureUnit(0, volumeTexture_.id());
+  glUniform1i(glGetUniformLocation(prog, "uVolume"), 0);
+  glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
+  glm::mat3 m(worldFromIndexGradient_);
+  glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(m));
+  glUniform3i(glGetUniformLocation(prog, "uVoxels"), dims_.x, dims_.y, dims_.z);
+  glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  checkGl("gradient precomputation");
+}
+
 void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double step) {
   const PreintegrationTable& p = preintegration_;
   if (preintegrationTexture_ && p.size == settings.preintegrationTableSize &&
@@ -192,6 +231,8 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   if (!volumeTexture_) throw Error("render", "no volume uploaded");
   if (!tfTexture_) throw Error("render", "no transfer function set");
   if (!(step > 0) || !std::isfinite(step)) throw Error("render", "the step must be positive");
+  if (settings.blend == Blend::isosurface && !settings.iso)
+    throw Error("render", "blend isosurface needs an iso value (--iso, or render.iso)");
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (settings.width > maxSize || settings.height > maxSize)
@@ -199,7 +240,10 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   GLuint prog = program(settings, camera.parallel);
   auto tablesStart = std::chrono::steady_clock::now();
   if (settings.classification == Classification::pre) ensureClassifiedVolume();
-  if (settings.classification == Classification::preintegrated) ensurePreintegrationTable(settings, step);
+  if (settings.classification == Classification::preintegrated)
+    ensurePreintegrationTable(settings, step);
+  bool shaded = settings.shading.model != ShadingModel::none || settings.gradientOpacity;
+  if (shaded && settings.gradient != GradientSource::central) ensureGradientVolume(settings.gradient);
   times_.tablesMs = millisecondsSince(tablesStart);
 
   gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
@@ -231,6 +275,25 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   glUniform1f(loc("uUnitDistance"), float(unitDistance_));
   glUniform1f(loc("uStep"), float(step));
   glUniform1f(loc("uTermination"), float(settings.termination));
+  if (settings.iso) glUniform1f(loc("uIsoValue"), float(*settings.iso));
+  const Shading& sh = settings.shading;
+  glUniform1f(loc("uAmbient"), float(sh.ambient));
+  glUniform1f(loc("uDiffuse"), float(sh.diffuse));
+  glUniform1f(loc("uSpecular"), float(sh.specular));
+  glUniform1f(loc("uShininess"), float(sh.shininess));
+  glUniform1f(loc("uRoughness"), float(sh.roughness));
+  glUniform1f(loc("uFresnelF0"), float(sh.fresnelF0));
+  // The headlight: from the focal point toward the camera, the same for every pixel.
+  glm::dvec3 light = sh.lightDirection.value_or(-camera.forward());
+  glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(vec3(glm::normalize(light))));
+  glUniform3fv(loc("uLightColour"), 1, glm::value_ptr(vec3(sh.lightColour)));
+  glUniform1f(loc("uGradientThreshold"), float(gradientThreshold_));
+  glm::mat3 gradientMatrix(worldFromIndexGradient_);
+  glUniformMatrix3fv(loc("uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(gradientMatrix));
+  if (settings.gradientOpacity) {
+    glUniform1f(loc("uGradientOpacityLow"), float(settings.gradientOpacity->x));
+    glUniform1f(loc("uGradientOpacityHigh"), float(settings.gradientOpacity->y));
+  }
   glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
   glBindTextureUnit(0, volumeTexture_.id());
   glUniform1i(loc("uVolume"), 0);
@@ -239,6 +302,10 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   if (classifiedVolume_) {
     glBindTextureUnit(2, classifiedVolume_.id());
     glUniform1i(loc("uClassifiedVolume"), 2);
+  }
+  if (gradientVolume_) {
+    glBindTextureUnit(4, gradientVolume_.id());
+    glUniform1i(loc("uGradientVolume"), 4);
   }
   if (preintegrationTexture_) {
     glBindTextureUnit(3, preintegrationTexture_.id());

@@ -41,6 +41,7 @@ class Raycaster {
   GLuint program(const RenderSettings& settings, bool parallel);
   void ensureClassifiedVolume();
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
+  void ensureGradientVolume(GradientSource source);
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;
@@ -59,6 +60,11 @@ class Raycaster {
   PreintegrationTable preintegration_;  // entries emptied after upload; its key stays
   PreintegrationMethod preintegrationMethod_ = PreintegrationMethod::full;
   gl::Program classifyProgram_;
+  gl::Texture gradientVolume_;  // for gradientSource_, else empty
+  GradientSource gradientSource_ = GradientSource::central;
+  std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
+  glm::dmat3 worldFromIndexGradient_{1.0};
+  double gradientThreshold_ = 0;
   FrameTimes times_;
 };
 

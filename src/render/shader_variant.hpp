@@ -15,7 +15,6 @@ struct ShaderVariant {
   std::string key;  // equal keys <=> equal defines
 };
 
-// Throws Error for a combination this version cannot render.
 ShaderVariant shaderVariant(const RenderSettings& settings, bool parallelProjection);
 
 }  // namespace volray

@@ -101,6 +101,59 @@ TEST(Golden, BlobPhantomNearestOrthographicJitter) {
                     test::renderVolume(v, phantomTf(), spec.resolve(v.bounds()), s, 1.0));
 }
 
+// Each shading model and blend mode on the phantom (96 x 96).
+struct PhantomCase {
+  const char* name;
+  Blend blend;
+  ShadingModel shading;
+};
+
+TEST(Golden, BlobPhantomShadingAndBlendModes) {
+  Volume v = test::blobPhantom();
+  CameraSpec spec;
+  spec.azimuth = 30;
+  spec.elevation = 20;
+  Camera cam = spec.resolve(v.bounds());
+  const PhantomCase cases[] = {
+      {"phantom_blinn_phong", Blend::composite, ShadingModel::blinnPhong},
+      {"phantom_cook_torrance", Blend::composite, ShadingModel::cookTorrance},
+      {"phantom_mip", Blend::mip, ShadingModel::none},
+      {"phantom_minip", Blend::minip, ShadingModel::none},
+      {"phantom_average", Blend::average, ShadingModel::none},
+      {"phantom_isosurface", Blend::isosurface, ShadingModel::blinnPhong},
+  };
+  TransferFunction ramp;
+  ramp.color = {{0, {0, 0, 0}}, {300, {1, 0.9, 0.7}}};
+  ramp.opacity = {{0, 0}, {300, 1}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    RenderSettings s;
+    s.width = s.height = 96;
+    s.blend = c.blend;
+    s.iso = 60;
+    s.shading.model = c.shading;
+    bool composite = c.blend == Blend::composite || c.blend == Blend::isosurface;
+    compareWithGolden(c.name, test::renderVolume(v, composite ? phantomTf() : ramp, cam, s, 0.5));
+  }
+}
+
+TEST(Golden, RealCranialCtShadedAndIsosurface) {
+  fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
+  if (!fs::exists(ct)) GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
+  Volume v = readVolume(ct.string());
+  Scene scene;
+  scene.camera.azimuth = 180;
+  RenderSettings s;
+  s.width = s.height = 96;
+  s.shading.model = ShadingModel::blinnPhong;
+  TransferFunction tf = scene.resolveTransferFunction(v.minValue, v.maxValue);
+  Camera cam = scene.camera.resolve(v.bounds());
+  compareWithGolden("cranium_ct_blinn_phong", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  s.blend = Blend::isosurface;
+  s.iso = 400;
+  compareWithGolden("cranium_ct_isosurface", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+}
+
 TEST(Golden, RealCranialCt) {
   fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
   if (!fs::exists(ct))

@@ -1,0 +1,41 @@
+// BLEND_MIP, BLEND_MINIP, BLEND_AVERAGE (SPEC §4): the max, the min, or the length-weighted
+// mean m of f over the segments' midpoints; the pixel is c(m) a(m) + (1 - a(m)) background
+// with alpha a(m), a not corrected for the step. No shading.
+struct BlendState {
+  float value;   // running max / min, or the length-weighted sum
+  float length;  // length covered
+};
+
+BlendState beginBlend(Ray ray, float t0) {
+#if BLEND == BLEND_MIP
+  return BlendState(-3.0e38, 0.0);
+#elif BLEND == BLEND_MINIP
+  return BlendState(3.0e38, 0.0);
+#else
+  return BlendState(0.0, 0.0);
+#endif
+}
+
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  float v = sampleVolume(ray.origin + 0.5 * (ta + tb) * ray.direction);
+#if BLEND == BLEND_MIP
+  s.value = max(s.value, v);
+#elif BLEND == BLEND_MINIP
+  s.value = min(s.value, v);
+#else
+  s.value += v * (tb - ta);
+#endif
+  s.length += tb - ta;
+  return false;
+}
+
+vec4 endBlend(BlendState s, Ray ray) {
+  if (s.length <= 0.0) return vec4(uBackground, 0.0);
+#if BLEND == BLEND_AVERAGE
+  float m = s.value / s.length;
+#else
+  float m = s.value;
+#endif
+  vec4 tf = transferFunction(m);
+  return vec4(tf.rgb * tf.a + (1.0 - tf.a) * uBackground, tf.a);
+}

@@ -1,0 +1,24 @@
+// The gradient of f in world units (SPEC §3), from one of three sources:
+//   central:     central differences of the reconstructed field, one voxel per axis
+//                (6 extra samples; at the faces the offset sample clamps to the face and the
+//                difference is still divided by 2 spacings);
+//   precomputed: central differences at the voxels (compute_gradients.comp), interpolated;
+//   sobel:       the 3x3x3 Sobel-smoothed gradient at the voxels, interpolated.
+#if NEEDS_GRADIENT
+uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
+#if GRADIENT != GRADIENT_CENTRAL
+uniform sampler3D uGradientVolume;     // world gradient per voxel
+#endif
+
+vec3 gradientAt(vec3 world) {
+  vec3 index = indexOf(world);
+#if GRADIENT == GRADIENT_CENTRAL
+  vec3 differences = vec3(sampleIndex(index + vec3(1, 0, 0)) - sampleIndex(index - vec3(1, 0, 0)),
+                          sampleIndex(index + vec3(0, 1, 0)) - sampleIndex(index - vec3(0, 1, 0)),
+                          sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));
+  return uWorldFromIndexGradient * (0.5 * differences);
+#else
+  return texture(uGradientVolume, (index + 0.5) / uDims).xyz;
+#endif
+}
+#endif

@@ -1,0 +1,33 @@
+// Shading of a classified colour (SPEC §3); opacity is unchanged. Two-sided, as VTK:
+//   Blinn-Phong:   c' = c (ka + kd |N.L|) + ks |N.H|^p  light
+//   Cook-Torrance: c' = c (ka + kd |N.L|) + ks D F G / (4 |N.V|)  light
+//                  (GGX D, Schlick F, Smith-Schlick G; Cook & Torrance 1982, Walter 2007)
+// N = -grad f / |grad f|; where |grad f| <= uGradientThreshold there is no normal and
+// c' = c (ka + kd). L is the unit vector toward the light (the headlight: toward the camera).
+#if SHADING != SHADING_NONE
+uniform float uAmbient, uDiffuse, uSpecular, uShininess;
+uniform float uRoughness, uFresnelF0;
+uniform vec3 uLightDirection;  // unit, toward the light
+uniform vec3 uLightColour;
+uniform float uGradientThreshold;
+
+vec3 shade(vec3 colour, vec3 gradient, vec3 towardEye) {
+  float magnitude = length(gradient);
+  if (!(magnitude > uGradientThreshold)) return colour * (uAmbient + uDiffuse);
+  vec3 N = -gradient / magnitude, L = uLightDirection, V = towardEye, H = normalize(L + V);
+  float NL = abs(dot(N, L)), NH = abs(dot(N, H));
+#if SHADING == SHADING_BLINN_PHONG
+  float specular = pow(NH, uShininess);
+#else
+  float NV = max(abs(dot(N, V)), 1e-4), VH = abs(dot(V, H));
+  float alpha2 = pow(uRoughness, 4.0);  // alpha = roughness^2
+  float d = NH * NH * (alpha2 - 1.0) + 1.0;
+  float D = alpha2 / (3.14159265 * d * d);
+  float F = uFresnelF0 + (1.0 - uFresnelF0) * pow(1.0 - VH, 5.0);
+  float k = uRoughness * uRoughness / 2.0;
+  float G = (NL / (NL * (1.0 - k) + k)) * (NV / (NV * (1.0 - k) + k));
+  float specular = D * F * G / (4.0 * NV);
+#endif
+  return colour * (uAmbient + uDiffuse * NL) + uSpecular * specular * uLightColour;
+}
+#endif
