@@ -78,7 +78,8 @@ TEST(Scene, ErrorsNameTheFieldByItsJsonPath) {
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "camera": {"position": [1, 2]}})"),
             "scene.json: /camera/position: expected an array of 3 numbers");
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "render": {"shading": {"model": "phong"}}})"),
-            "scene.json: /render/shading/model: \"phong\" is not one of none|blinn-phong");
+            "scene.json: /render/shading/model: \"phong\" is not one of "
+            "none|blinn-phong|cook-torrance");
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "render": {"step": -1}})"),
             "scene.json: /render/step: must be positive");
   EXPECT_EQ(errorOf(R"({"volume": "a.vti", "render": {"blend": "isosurface"}})"),

@@ -35,7 +35,11 @@ TEST(ShaderConstants, EqualTheCppEnums) {
   EXPECT_EQ(c.at("BLEND_ISOSURFACE"), int(Blend::isosurface));
   EXPECT_EQ(c.at("SHADING_NONE"), int(ShadingModel::none));
   EXPECT_EQ(c.at("SHADING_BLINN_PHONG"), int(ShadingModel::blinnPhong));
-  EXPECT_EQ(c.size(), 13u) << "a constant was added: check it here too";
+  EXPECT_EQ(c.at("SHADING_COOK_TORRANCE"), int(ShadingModel::cookTorrance));
+  EXPECT_EQ(c.at("GRADIENT_CENTRAL"), int(GradientSource::central));
+  EXPECT_EQ(c.at("GRADIENT_PRECOMPUTED"), int(GradientSource::precomputed));
+  EXPECT_EQ(c.at("GRADIENT_SOBEL"), int(GradientSource::sobel));
+  EXPECT_EQ(c.size(), 17u) << "a constant was added: check it here too";
 }
 
 }  // namespace

@@ -140,14 +140,14 @@ TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
   EXPECT_GT(a.at(16, 16).a, 0.1f);  // and the image is not empty
 }
 
-TEST(RenderAnalytic, NotYetBuiltModesAreClearErrors) {
+TEST(RenderAnalytic, IsosurfaceWithoutAnIsoValueIsAClearError) {
   RenderSettings s = small();
-  s.blend = Blend::mip;
+  s.blend = Blend::isosurface;
   try {
     test::renderVolume(cube(), test::constantTf({1, 1, 1}, 0.5), straightOn(true), s, 0.5);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "render: blend \"mip\" is not implemented in this version of volray");
+    EXPECT_STREQ(e.what(), "render: blend isosurface needs an iso value (--iso, or render.iso)");
   }
 }
 
