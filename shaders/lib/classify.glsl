@@ -49,8 +49,13 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   return segmentFromPoint(classifiedAt(midpoint), segmentLength);
 #else
   float back = sampleVolume(ray.origin + tb * ray.direction);
-  vec4 segment = fullLength ? preintegratedSegment(gFrontValue, back)
-                     : segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+  vec4 segment;
+  // if/else, not ?: -- llvmpipe evaluates both arms of a ?: for every segment.
+  if (fullLength) {
+    segment = preintegratedSegment(gFrontValue, back);
+  } else {
+    segment = segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+  }
   gFrontValue = back;
   return segment;
 #endif

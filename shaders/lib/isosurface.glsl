@@ -1,12 +1,14 @@
 // BLEND_ISOSURFACE (SPEC §4): the first crossing of f = iso along the ray, in either
-// direction, found between two cuts and refined by bisection; the pixel is opaque with
-// colour c(iso), shaded as SPEC §3 with the gradient at the hit when the scene shades.
+// direction: the walk stops at the first segment whose cuts bracket it, and endBlend
+// refines it by bisection (outside the walk: llvmpipe runs masked inner loops for every
+// lane). The pixel is opaque with colour c(iso), shaded as SPEC §3 with the gradient at
+// the hit when the scene shades.
 uniform float uIsoValue;
 
 struct BlendState {
-  float previous;  // f - iso at the last cut
-  float tPrevious;
-  float tHit;      // < 0: no hit yet
+  float previous;    // f - iso at the last cut
+  float tPrevious;   // that cut
+  float tBracket;    // < 0: no crossing yet; else the cut after the crossing
 };
 
 BlendState beginBlend(Ray ray, float t0) {
@@ -15,16 +17,10 @@ BlendState beginBlend(Ray ray, float t0) {
 }
 
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
-  if (s.tHit >= 0.0) return true;
+  if (s.tBracket >= 0.0) return true;
   float d = sampleVolume(ray.origin + tb * ray.direction) - uIsoValue;
   if ((s.previous < 0.0) != (d < 0.0) || d == 0.0) {
-    float lo = s.tPrevious, hi = tb, dLo = s.previous;
-    for (int i = 0; i < 12; ++i) {  // 2^-12 of a step
-      float mid = 0.5 * (lo + hi);
-      float dMid = sampleVolume(ray.origin + mid * ray.direction) - uIsoValue;
-      if ((dLo < 0.0) == (dMid < 0.0)) { lo = mid; dLo = dMid; } else { hi = mid; }
-    }
-    s.tHit = 0.5 * (lo + hi);
+    s.tBracket = tb;
     return true;
   }
   s.previous = d;
@@ -33,11 +29,21 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 }
 
 vec4 endBlend(BlendState s, Ray ray) {
-  if (s.tHit < 0.0) return vec4(uBackground, 0.0);
+  if (s.tBracket < 0.0) return vec4(uBackground, 0.0);
+  float lo = s.tPrevious, hi = s.tBracket, dLo = s.previous;
+  for (int i = 0; i < 12 && hi > lo; ++i) {  // to 2^-12 of a step
+    float mid = 0.5 * (lo + hi);
+    float dMid = sampleVolume(ray.origin + mid * ray.direction) - uIsoValue;
+    if ((dLo < 0.0) == (dMid < 0.0)) {
+      lo = mid;
+      dLo = dMid;
+    } else {
+      hi = mid;
+    }
+  }
   vec3 colour = transferFunction(uIsoValue).rgb;
 #if SHADING != SHADING_NONE
-  vec3 hit = ray.origin + s.tHit * ray.direction;
-  colour = shade(colour, gradientAt(hit), -ray.direction);
+  colour = shade(colour, gradientAt(ray.origin + 0.5 * (lo + hi) * ray.direction), -ray.direction);
 #endif
   return vec4(colour, 1.0);
 }
