@@ -26,3 +26,25 @@ done
 $v render data/mri/ch2.nii.gz --tf mri-t1-brain --azimuth 180 --size 256x256 -o "$tmp/mri.png"
 oiiotool "$tmp"/ct-bone.png "$tmp"/ct-skin-bone.png "$tmp"/ct-soft-tissue.png "$tmp"/ct-lung.png \
   "$tmp"/ct-angio.png "$tmp"/mri.png --mosaic 6x1 -o $d/presets.png
+
+# Shading models and blend modes: the CT (top) and the MRI (bottom).
+ct=(data/cranium_ct.vti --azimuth 180 --size 256x256)
+mr=(data/mri/ch2better.nii.gz --azimuth 180 --size 256x256)
+$v render "${ct[@]}" --shading blinn-phong -o "$tmp/ct_bp.png"
+$v render "${ct[@]}" --shading cook-torrance -o "$tmp/ct_ct.png"
+$v render "${ct[@]}" --blend isosurface --iso 400 --shading blinn-phong -o "$tmp/ct_iso.png"
+$v render "${ct[@]}" --blend mip --tf grey -o "$tmp/ct_mip.png"
+$v render "${ct[@]}" --blend average --tf grey -o "$tmp/ct_avg.png"
+$v render "${mr[@]}" --shading blinn-phong -o "$tmp/mr_bp.png"
+$v render "${mr[@]}" --shading cook-torrance -o "$tmp/mr_ct.png"
+$v render "${mr[@]}" --blend isosurface --iso 60 --shading blinn-phong --tf grey -o "$tmp/mr_iso.png"
+$v render "${mr[@]}" --blend mip --tf grey -o "$tmp/mr_mip.png"
+$v render "${mr[@]}" --blend average --tf grey -o "$tmp/mr_avg.png"
+oiiotool "$tmp"/ct_bp.png "$tmp"/ct_ct.png "$tmp"/ct_iso.png "$tmp"/ct_mip.png "$tmp"/ct_avg.png \
+  "$tmp"/mr_bp.png "$tmp"/mr_ct.png "$tmp"/mr_iso.png "$tmp"/mr_mip.png "$tmp"/mr_avg.png \
+  --mosaic 5x2 -o $d/shading_blend.png
+# Noisy normals: central differences against the Sobel-smoothed gradient, close up.
+close=(data/cranium_ct.vti --azimuth 180 --size 384x384 --shading blinn-phong)
+$v render "${close[@]}" -o "$tmp/central.png"
+$v render "${close[@]}" --gradient sobel -o "$tmp/sobel.png"
+oiiotool "$tmp"/central.png "$tmp"/sobel.png --mosaic 2x1 -o $d/gradients.png
