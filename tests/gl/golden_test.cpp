@@ -149,9 +149,15 @@ TEST(Golden, RealCranialCtShadedAndIsosurface) {
   TransferFunction tf = scene.resolveTransferFunction(v.minValue, v.maxValue);
   Camera cam = scene.camera.resolve(v.bounds());
   compareWithGolden("cranium_ct_blinn_phong", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  s.shading.model = ShadingModel::cookTorrance;
+  compareWithGolden("cranium_ct_cook_torrance", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  s.shading.model = ShadingModel::blinnPhong;
   s.blend = Blend::isosurface;
   s.iso = 400;
   compareWithGolden("cranium_ct_isosurface", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  s.blend = Blend::mip;
+  compareWithGolden("cranium_ct_mip", test::renderVolume(v, preset("grey", v.minValue, v.maxValue), cam, s,
+                                                         resolveStep(s, v)));
 }
 
 TEST(Golden, RealCranialCt) {
