@@ -47,10 +47,11 @@ endfunction()
 add_library(volray_core STATIC
   src/core/volume.cpp src/core/transfer_function.cpp src/core/camera.cpp
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
-  src/core/tf_formats.cpp)
+  src/core/tf_formats.cpp src/core/reference.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(volray_core PUBLIC glm::glm nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)
+target_link_libraries(volray_core PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE volray_warnings)
 volray_embed(volray_core embeddedPresets "${PROJECT_SOURCE_DIR}/data"
              "${PROJECT_SOURCE_DIR}/data/presets/*.json")
@@ -78,7 +79,8 @@ volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
 
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
-  src/app/compare_command.cpp src/app/tf_command.cpp)
+  src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
+  src/app/reference_command.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render CLI11::CLI11 volray_warnings)
 
 if(VOLRAY_BUILD_TESTS)

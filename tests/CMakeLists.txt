@@ -14,7 +14,7 @@ endfunction()
 volray_test(volray_unit_tests unit
   core/transfer_function_test.cpp core/scene_test.cpp core/camera_test.cpp
   core/volume_test.cpp core/shader_constants_test.cpp core/shader_source_test.cpp
-  core/preintegration_test.cpp core/tf_formats_test.cpp)
+  core/preintegration_test.cpp core/tf_formats_test.cpp core/reference_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp)

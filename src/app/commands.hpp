@@ -14,5 +14,6 @@ Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addTfCommand(CLI::App& app);
+Command addReferenceCommand(CLI::App& app);
 
 }  // namespace volray

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/scene_flags.hpp"
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "gl/context.hpp"
@@ -18,126 +19,11 @@ namespace volray {
 
 namespace {
 
-struct RenderFlags {
-  std::string input, sceneFile, output;
-  std::optional<std::string> size, tf, background, backend = "osmesa", textureFormat, interpolation,
-      classification, preintegrationMethod, blend, shading, gradient;
-  std::optional<int> preintegrationSize;
-  std::optional<double> iso;
-  std::optional<double> step, azimuth, elevation, termination;
-  bool jitter = false;
+struct RenderFlags : SceneFlags {
+  std::string output;
+  std::optional<std::string> backend = "osmesa";
   int repeat = 1;
 };
-
-// The enum value whose toString is `name` (CLI11 has already checked the name).
-template <class E>
-E enumNamed(const std::string& name, std::initializer_list<E> values) {
-  for (E v : values)
-    if (name == toString(v)) return v;
-  return *values.begin();
-}
-
-bool isSceneFile(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  return e == ".json" || e == ".JSON";
-}
-
-glm::dvec3 parseTriple(const std::string& flag, const std::string& text) {
-  glm::dvec3 v;
-  char c1 = 0, c2 = 0;
-  std::istringstream s(text);
-  if (!(s >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || !s.eof())
-    throw Error(flag, "\"" + text + "\" is not R,G,B");
-  return v;
-}
-
-// Scene file (or defaults), then the flags: the only place flags touch the scene.
-Scene sceneFromFlags(const RenderFlags& f) {
-  Scene scene;
-  if (!f.sceneFile.empty()) {
-    scene = Scene::load(f.sceneFile);
-    if (!f.input.empty()) scene.volume = f.input;
-  } else if (isSceneFile(f.input)) {
-    scene = Scene::load(f.input);
-  } else if (!f.input.empty()) {
-    scene.volume = f.input;
-  } else {
-    throw Error("render", "give a volume or a scene file");
-  }
-  RenderSettings& r = scene.render;
-  if (f.size) {
-    int w = 0, h = 0;
-    char x = 0;
-    std::istringstream s(*f.size);
-    if (!(s >> w >> x >> h) || (x != 'x' && x != 'X') || !s.eof() || w <= 0 || h <= 0)
-      throw Error("--size", "\"" + *f.size + "\" is not WxH with positive W and H");
-    r.width = w;
-    r.height = h;
-  }
-  if (f.step) {
-    if (!(*f.step > 0)) throw Error("--step", "must be positive");
-    r.step = *f.step;
-  }
-  if (f.tf) {
-    scene.transferFunction.reset();
-    scene.transferFunctionName = *f.tf;
-  }
-  if (f.azimuth) scene.camera.azimuth = *f.azimuth;
-  if (f.elevation) scene.camera.elevation = *f.elevation;
-  if (f.background) r.background = parseTriple("--background", *f.background);
-  if (f.termination) {
-    if (*f.termination < 0 || *f.termination >= 1)
-      throw Error("--termination", "must be in [0, 1)");
-    r.termination = *f.termination;
-  }
-  if (f.jitter) r.jitter = true;
-  if (f.textureFormat) {
-    const TextureFormat all[] = {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f};
-    auto it = std::find_if(std::begin(all), std::end(all),
-                           [&](TextureFormat t) { return *f.textureFormat == toString(t); });
-    r.textureFormat = *it;  // CLI11 has checked the choice
-  }
-  if (f.classification)
-    r.classification = *f.classification == "pre"             ? Classification::pre
-                       : *f.classification == "preintegrated" ? Classification::preintegrated
-                                                              : Classification::post;
-  if (f.preintegrationSize) r.preintegrationTableSize = *f.preintegrationSize;
-  if (f.preintegrationMethod)
-    r.preintegrationMethod = *f.preintegrationMethod == "full"
-                                 ? PreintegrationMethod::full
-                                 : PreintegrationMethod::noSelfAttenuation;
-  if (f.interpolation)
-    r.interpolation = *f.interpolation == "nearest" ? Interpolation::nearest
-                      : *f.interpolation == "cubic" ? Interpolation::cubic
-                                                    : Interpolation::linear;
-  if (f.blend)
-    r.blend = enumNamed(*f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average,
-                                   Blend::isosurface});
-  if (f.iso) r.iso = *f.iso;
-  if (f.shading)
-    r.shading.model = enumNamed(
-        *f.shading, {ShadingModel::none, ShadingModel::blinnPhong, ShadingModel::cookTorrance});
-  if (f.gradient)
-    r.gradient = enumNamed(*f.gradient, {GradientSource::central, GradientSource::precomputed,
-                                         GradientSource::sobel});
-  return scene;
-}
-
-void checkOutputPath(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (e != ".png" && e != ".tif" && e != ".tiff" && e != ".exr")
-    throw Error(path, "unsupported image extension (use .png, .tif or .exr)");
-  auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw Error(path, "the folder " + dir.string() + " does not exist");
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 void runRender(const RenderFlags& flags) {
   auto start = std::chrono::steady_clock::now();
@@ -177,45 +63,12 @@ void runRender(const RenderFlags& flags) {
 Command addRenderCommand(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* sub = app.add_subcommand("render", "Render a volume or a scene file to an image");
-  sub->add_option("input", flags->input,
-                  "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
-  sub->add_option("--scene", flags->sceneFile, "Scene file (SPEC §6); flags override its fields");
+  addSceneFlags(sub, *flags);
   sub->add_option("-o,--output", flags->output,
                   "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA)")
       ->required();
-  sub->add_option("--size", flags->size, "Image size WxH (default 512x512)");
-  sub->add_option("--step", flags->step, "Step length in mm (default: half the smallest spacing)");
-  sub->add_option("--tf", flags->tf, "Transfer function: a preset name or a JSON file");
-  sub->add_option("--azimuth", flags->azimuth, "Turn the camera about the view-up, degrees");
-  sub->add_option("--elevation", flags->elevation,
-                  "Turn the camera up about its right axis, degrees");
-  sub->add_option("--background", flags->background, "Background colour R,G,B in [0, 1]");
-  sub->add_option("--termination", flags->termination, "Early-termination transmittance (0 = off)");
-  sub->add_flag("--jitter", flags->jitter, "Jitter the sampling cuts per pixel");
-  sub->add_option("--interpolation", flags->interpolation, "nearest|linear|cubic (B-spline)")
-      ->check(CLI::IsMember({"nearest", "linear", "cubic"}));
-  sub->add_option("--blend", flags->blend, "composite (default), mip, minip, average, isosurface")
-      ->check(CLI::IsMember({"composite", "mip", "minip", "average", "isosurface"}));
-  sub->add_option("--iso", flags->iso, "Iso value (data units) for --blend isosurface");
-  sub->add_option("--shading", flags->shading, "none (default), blinn-phong, cook-torrance")
-      ->check(CLI::IsMember({"none", "blinn-phong", "cook-torrance"}));
-  sub->add_option("--gradient", flags->gradient,
-                  "Shading gradient: central (default), precomputed, sobel (smoothed)")
-      ->check(CLI::IsMember({"central", "precomputed", "sobel"}));
-  sub->add_option("--classify", flags->classification,
-                  "Classification: post (default), pre, preintegrated")
-      ->check(CLI::IsMember({"post", "pre", "preintegrated"}));
-  sub->add_option("--preint-size", flags->preintegrationSize,
-                  "Pre-integration table nodes per axis (256)")
-      ->check(CLI::Range(2, 4096));
-  sub->add_option("--preint-method", flags->preintegrationMethod,
-                  "Pre-integration: full (self-attenuation) or no-self-attenuation")
-      ->check(CLI::IsMember({"full", "no-self-attenuation"}));
   sub->add_option("--backend", flags->backend, "Offscreen OpenGL: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
-  sub->add_option("--texture-format", flags->textureFormat,
-                  "Volume texture: auto (R32F on software GL, R16 on a GPU), r16, r32f")
-      ->check(CLI::IsMember({"auto", "r16", "r32f"}));
   sub->add_option("--repeat", flags->repeat, "Render N frames and report the median frame time")
       ->check(CLI::PositiveNumber);
   return {sub, [flags] { runRender(*flags); }};

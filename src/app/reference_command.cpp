@@ -1,0 +1,68 @@
+// volray reference INPUT_OR_SCENE -o OUT.exr: the CPU reference integrator (core/reference),
+// with the same scene and flags as render, to a stated tolerance.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/commands.hpp"
+#include "app/scene_flags.hpp"
+#include "core/error.hpp"
+#include "core/reference.hpp"
+#include "io/image_io.hpp"
+#include "io/volume_reader.hpp"
+
+namespace volray {
+
+namespace {
+
+struct ReferenceFlags : SceneFlags {
+  std::string output, errorImage;
+  double tolerance = 1e-4;
+  int threads = 0;
+};
+
+void runReference(const ReferenceFlags& f) {
+  checkOutputPath(f.output);
+  if (!f.errorImage.empty()) checkOutputPath(f.errorImage);
+  if (!(f.tolerance > 0)) throw Error("--tolerance", "must be positive");
+  Scene scene = sceneFromFlags(f);
+  Volume volume = readVolume(scene.volume);
+  TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
+  Camera camera = scene.camera.resolve(volume.bounds());
+  if (scene.render.blend == Blend::isosurface && !scene.render.iso)
+    throw Error("reference", "blend isosurface needs an iso value (--iso, or render.iso)");
+  ReferenceOptions options;
+  options.tolerance = f.tolerance;
+  options.threads = f.threads;
+  bool tty = isatty(STDERR_FILENO);
+  options.progress = [tty](double done) {
+    if (!tty) return;
+    int filled = int(done * 40);
+    std::fprintf(stderr, "\rreference [%-40s] %3d%%", std::string(filled, '#').c_str(), int(done * 100));
+    if (done >= 1) std::fprintf(stderr, "\n");
+  };
+  auto start = std::chrono::steady_clock::now();
+  ReferenceResult r = renderReference(volume, tf, camera, scene.render, options);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writeImage(f.output, r.image);
+  if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);
+  std::printf("%s: %d x %d, tolerance %.3g: error estimate max %.3g, mean %.3g (bound %s), %.1f s\n",
+              f.output.c_str(), r.image.width, r.image.height, f.tolerance, r.maxErrorEstimate,
+              r.meanErrorEstimate, r.maxErrorEstimate <= f.tolerance ? "met" : "NOT met", seconds);
+}
+
+}  // namespace
+
+Command addReferenceCommand(CLI::App& app) {
+  auto f = std::make_shared<ReferenceFlags>();
+  CLI::App* sub = app.add_subcommand("reference", "The CPU reference integral of a scene, to a tolerance");
+  addSceneFlags(sub, *f);
+  sub->add_option("-o,--output", f->output, "Output image (.exr keeps floats and alpha)")->required();
+  sub->add_option("--tolerance", f->tolerance, "Error bound per pixel and channel (1e-4)");
+  sub->add_option("--threads", f->threads, "Worker threads (0: all cores)");
+  sub->add_option("--error-image", f->errorImage, "Write the per-pixel error estimate (.exr)");
+  return {sub, [f] { runReference(*f); }};
+}
+
+}  // namespace volray

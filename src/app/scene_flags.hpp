@@ -1,0 +1,30 @@
+// The flags that set a Scene's fields, shared by render, reference and bench: a scene file
+// (or a volume and defaults), then these flags, in one place (sceneFromFlags).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace volray {
+
+struct SceneFlags {
+  std::string input, sceneFile;
+  std::optional<std::string> size, tf, background, textureFormat, interpolation, classification,
+      preintegrationMethod, blend, shading, gradient;
+  std::optional<int> preintegrationSize;
+  std::optional<double> iso, step, azimuth, elevation, termination;
+  bool jitter = false;
+};
+
+void addSceneFlags(CLI::App* sub, SceneFlags& f);
+Scene sceneFromFlags(const SceneFlags& f);
+
+// Throws unless `path` ends in .png, .tif, .tiff or .exr and its folder exists.
+void checkOutputPath(const std::string& path);
+double median(std::vector<double> v);
+
+}  // namespace volray
