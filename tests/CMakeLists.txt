@@ -37,3 +37,6 @@ target_include_directories(volray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volray_bench PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(volray_bench PRIVATE benchmark::benchmark volray_render volray_io
                       volray_warnings)
+
+volray_test(volray_extremes_tests extremes extremes/extremes_test.cpp)
+target_link_libraries(volray_extremes_tests PRIVATE volray_render volray_io)

@@ -1,0 +1,262 @@
+// Numerical stability at the extremes (ctest -L extremes). Each case asserts that no pixel
+// is NaN or infinite, and an error bound against an analytic value or the CPU reference.
+// Limits (not bugs) are documented in the README's "Extremes" table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/reference.hpp"
+#include "io/volume_reader.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/phantoms.hpp"
+#include "support/temp_dir.hpp"
+
+namespace volray {
+namespace {
+
+void expectFinite(const Image& im) {
+  for (std::size_t p = 0; p < im.pixels.size(); ++p)
+    for (int c = 0; c < 4; ++c)
+      ASSERT_TRUE(std::isfinite(im.pixels[p][c])) << "pixel " << p % im.width << ", " << p / im.width;
+}
+
+double maxDifference(const Image& a, const Image& b) {
+  double worst = 0;
+  for (std::size_t p = 0; p < a.pixels.size(); ++p)
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
+  return worst;
+}
+
+// An 11^3 cube of unit spacing seen straight on (orthographic): 10 mm deep everywhere.
+struct Cube {
+  Volume volume = test::constantCube(11, 1.0, 1.0);
+  Camera camera;
+  RenderSettings settings;
+  Cube() {
+    CameraSpec spec;
+    spec.parallelScale = 2;
+    camera = spec.resolve(volume.bounds());
+    settings.width = settings.height = 8;
+    settings.termination = 0;
+  }
+};
+
+TEST(Extremes, StepLengthsFromAThousandthToTenVoxels) {
+  Cube c;
+  const double a = 0.1;
+  for (double step : {1e-3, 1e-2, 0.1, 1.0, 3.3, 10.0}) {
+    for (Classification k : {Classification::post, Classification::pre, Classification::preintegrated}) {
+      c.settings.classification = k;
+      Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, a), c.camera, c.settings, step);
+      expectFinite(im);
+      // float accumulation over 10^4 segments: 1e-3 still holds
+      EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3) << "step " << step << " " << toString(k);
+    }
+  }
+}
+
+TEST(Extremes, OpacitiesZeroTinyNearOneAndOne) {
+  Cube c;
+  for (double a : {0.0, 1e-7, 1 - 1e-7, 1.0}) {
+    for (Classification k : {Classification::post, Classification::preintegrated}) {
+      c.settings.classification = k;
+      Image im = test::renderVolume(c.volume, test::constantTf({1, 0.5, 0.25}, a), c.camera, c.settings, 0.5);
+      expectFinite(im);
+      double alpha = a >= 1 ? 1.0 : -std::expm1(10 * std::log1p(-a));
+      EXPECT_NEAR(im.at(4, 4).a, alpha, 1e-5) << "a = " << a << " " << toString(k);
+      EXPECT_LE(im.at(4, 4).r, im.at(4, 4).a + 1e-6);  // premultiplied colour never exceeds alpha
+    }
+  }
+}
+
+TEST(Extremes, ExtinctionSoLargeOneStepIsOpaque) {
+  Cube c;
+  c.settings.background = {0, 1, 0};
+  TransferFunction tf = test::constantTf({1, 0, 0}, 1 - 1e-12);  // kappa = 27.6 per mm
+  tf.unitDistance = 1e-3;                                        // kappa = 27600 per mm
+  for (Classification k : {Classification::post, Classification::preintegrated}) {
+    c.settings.classification = k;
+    Image im = test::renderVolume(c.volume, tf, c.camera, c.settings, 2.0);
+    expectFinite(im);
+    EXPECT_FLOAT_EQ(im.at(4, 4).a, 1.0f) << toString(k);
+    EXPECT_NEAR(im.at(4, 4).r, 1.0, 1e-6);
+    EXPECT_NEAR(im.at(4, 4).g, 0.0, 1e-6);  // no background shows through
+  }
+}
+
+TEST(Extremes, ConstantVolumeHasNoGradientAndPreintegrationOnTheDiagonal) {
+  Cube c;
+  c.settings.shading.model = ShadingModel::blinnPhong;
+  for (GradientSource g : {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
+    for (Classification k : {Classification::post, Classification::preintegrated}) {
+      c.settings.gradient = g;
+      c.settings.classification = k;
+      Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.2), c.camera, c.settings, 0.5);
+      expectFinite(im);
+      double alpha = 1 - std::pow(0.8, 10.0);
+      EXPECT_NEAR(im.at(4, 4).r, 0.8 * alpha, 1e-4) << toString(g) << " " << toString(k);  // c (ka + kd)
+    }
+  }
+}
+
+// NaN and infinite voxels are rejected at load (documented), naming the voxel.
+TEST(Extremes, NanAndInfiniteVoxelsAreRejectedWithTheirIndex) {
+  test::TempDir dir;
+  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    Volume v = test::constantCube(3, 1.0, 1.0);
+    v.values[7] = bad;                     // voxel (1, 2, 0)
+    writeVolume(dir.file("bad.vti"), v);   // the writer does not validate
+    try {
+      readVolume(dir.file("bad.vti"));
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("voxel (1, 2, 0) is"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not supported"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Extremes, FullInt16RangeAndFloatsNearTenToThe30) {
+  Volume i16 = test::makeVolume({16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0), [](const glm::dvec3& p) {
+    return std::round(-32768 + 65535 * (p.x + 16 * p.y + 256 * p.z) / 4095.0);
+  }, ScalarType::i16);
+  EXPECT_EQ(i16.minValue, -32768);
+  EXPECT_EQ(i16.maxValue, 32767);
+  TransferFunction tf;
+  tf.color = {{-32768, {0, 0, 1}}, {32767, {1, 0, 0}}};
+  tf.opacity = {{-32768, 0}, {32767, 0.2}};
+  Camera cam = CameraSpec{}.resolve(i16.bounds());
+  RenderSettings s;
+  s.width = s.height = 16;
+  Image f32 = test::renderVolume(i16, tf, cam, s, 0.5, TextureFormat::r32f);
+  Image r16 = test::renderVolume(i16, tf, cam, s, 0.5, TextureFormat::r16);
+  expectFinite(f32);
+  expectFinite(r16);
+  EXPECT_LT(maxDifference(f32, r16), 2e-3);  // value - min fits 16 bits exactly
+
+  Volume huge = test::makeVolume({8, 8, 8}, glm::dvec3(1.0), glm::dvec3(0),
+                                 [](const glm::dvec3& p) { return (p.x - 3.5) * 2.5e29; });
+  TransferFunction htf;
+  htf.color = {{-1e30, {0, 1, 0}}, {1e30, {1, 0, 1}}};
+  htf.opacity = {{-1e30, 0.1}, {1e30, 0.5}};
+  s.shading.model = ShadingModel::blinnPhong;
+  Image im = test::renderVolume(huge, htf, CameraSpec{}.resolve(huge.bounds()), s, 0.5);
+  expectFinite(im);
+  EXPECT_GT(im.at(8, 8).a, 0.1f);
+}
+
+TEST(Extremes, DegenerateGridsOneByOneByNAndTwoCubed) {
+  // 1 x 1 x N: the box of voxel centres has no width, so no ray enters it (a limit).
+  Volume column = test::makeVolume({1, 1, 20}, glm::dvec3(1.0), glm::dvec3(0), [](auto&) { return 1.0; });
+  RenderSettings s;
+  s.width = s.height = 9;
+  s.background = {0.25, 0.5, 0.75};
+  Image im = test::renderVolume(column, test::constantTf({1, 1, 1}, 0.5), CameraSpec{}.resolve(column.bounds()), s, 0.5);
+  expectFinite(im);
+  EXPECT_FLOAT_EQ(im.at(4, 4).a, 0.0f);
+  EXPECT_FLOAT_EQ(im.at(4, 4).b, 0.75f);
+  // 2 x 2 x 2 against the reference.
+  Volume tiny = test::makeVolume({2, 2, 2}, glm::dvec3(1.0), glm::dvec3(0),
+                                 [](const glm::dvec3& p) { return p.x + 2 * p.y + 4 * p.z; });
+  TransferFunction tf;
+  tf.color = {{0, {0, 0, 1}}, {7, {1, 1, 0}}};
+  tf.opacity = {{0, 0.1}, {7, 0.9}};
+  s.termination = 0;
+  Camera cam = CameraSpec{}.resolve(tiny.bounds());
+  Image gpu = test::renderVolume(tiny, tf, cam, s, 0.01);
+  Image ref = renderReference(tiny, tf, cam, s).image;
+  expectFinite(gpu);
+  EXPECT_LT(maxDifference(gpu, ref), 2e-3);
+}
+
+TEST(Extremes, AnisotropicSpacingAgainstTheReference) {
+  Volume v = test::makeVolume({20, 20, 4}, {0.1, 0.1, 10}, glm::dvec3(0), [](const glm::dvec3& p) {
+    return std::sin(p.x * 3) + std::cos(p.y * 2) + 0.05 * p.z;
+  });
+  TransferFunction tf;
+  tf.color = {{-2, {0, 0, 1}}, {3, {1, 0.5, 0}}};
+  tf.opacity = {{-2, 0.0}, {3, 0.6}};
+  RenderSettings s;
+  s.width = s.height = 12;
+  s.termination = 0;
+  CameraSpec spec;
+  spec.azimuth = 30;
+  spec.elevation = 40;
+  Camera cam = spec.resolve(v.bounds());
+  Image gpu = test::renderVolume(v, tf, cam, s, 0.005);
+  Image ref = renderReference(v, tf, cam, s).image;
+  expectFinite(gpu);
+  EXPECT_LT(maxDifference(gpu, ref), 5e-3);
+}
+
+TEST(Extremes, CameraInsideTheVolumeSeesFromWhereItStands) {
+  Cube c;
+  CameraSpec spec;
+  spec.position = glm::dvec3(5, 5, 5);  // the cube's centre
+  spec.focalPoint = glm::dvec3(5, 6, 5);
+  spec.viewUp = glm::dvec3(0, 0, 1);
+  spec.viewAngle = 10;
+  RenderSettings s = c.settings;
+  s.width = s.height = 9;
+  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), spec.resolve(c.volume.bounds()), s, 0.1);
+  expectFinite(im);
+  EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(0.9, 5.0), 1e-3);  // 5 mm to the face
+}
+
+TEST(Extremes, RaysGrazingAnEdgeAndACorner) {
+  Cube c;
+  RenderSettings s = c.settings;
+  s.width = s.height = 11;
+  // Orthographic rays along +y on the plane x = 0 (a face) and through the edge x = z = 0.
+  CameraSpec spec;
+  spec.position = glm::dvec3(0, -50, 0);
+  spec.focalPoint = glm::dvec3(0, 5, 0);
+  spec.viewUp = glm::dvec3(0, 0, 1);
+  spec.parallelScale = 5.5;  // pixel (5, 5) is the edge x = z = 0
+  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), spec.resolve(c.volume.bounds()), s, 0.5);
+  expectFinite(im);
+  EXPECT_LE(im.at(5, 5).a, 1 - std::pow(0.9, 10.0) + 1e-3);  // at most the full depth
+  // A diagonal ray through two opposite corners.
+  CameraSpec diagonal;
+  diagonal.position = glm::dvec3(-10, -10, -10);
+  diagonal.focalPoint = glm::dvec3(10, 10, 10);
+  diagonal.viewUp = glm::dvec3(0, 0, 1);
+  diagonal.parallelScale = 1;
+  s.width = s.height = 3;
+  Image d = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), diagonal.resolve(c.volume.bounds()), s, 0.5);
+  expectFinite(d);
+  EXPECT_NEAR(d.at(1, 1).a, 1 - std::pow(0.9, 10 * std::sqrt(3.0)), 2e-3);
+}
+
+TEST(Extremes, SixteenBitAgainstFloatOnATwelveBitCt) {
+  Volume ct = test::makeVolume({32, 32, 32}, glm::dvec3(0.8), glm::dvec3(0), [](const glm::dvec3& p) {
+    return std::round(2047 + 2047 * std::sin(p.x * 0.4) * std::cos(p.y * 0.3) * std::sin(p.z * 0.2 + 1));
+  }, ScalarType::u16);
+  TransferFunction tf;
+  tf.color = {{0, {0, 0, 0}}, {4095, {1, 0.9, 0.8}}};
+  tf.opacity = {{0, 0}, {2000, 0}, {2100, 0.5}, {4095, 0.5}};
+  RenderSettings s;
+  s.width = s.height = 32;
+  s.shading.model = ShadingModel::blinnPhong;
+  Camera cam = CameraSpec{}.resolve(ct.bounds());
+  Image f32 = test::renderVolume(ct, tf, cam, s, 0.2, TextureFormat::r32f);
+  Image r16 = test::renderVolume(ct, tf, cam, s, 0.2, TextureFormat::r16);
+  expectFinite(r16);
+  EXPECT_LT(maxDifference(f32, r16), 1e-2);
+}
+
+TEST(Extremes, A4096By4096Image) {
+  Volume v = test::blobPhantom();
+  TransferFunction tf = test::constantTf({1, 0.7, 0.4}, 0.05);
+  tf.opacity = {{0, 0}, {300, 0.6}};
+  RenderSettings s;
+  s.width = s.height = 4096;
+  Image im = test::renderVolume(v, tf, CameraSpec{}.resolve(v.bounds()), s, 2.0);
+  expectFinite(im);
+  EXPECT_GT(im.at(2048, 2048).a, 0.1f);
+}
+
+}  // namespace
+}  // namespace volray
