@@ -57,7 +57,8 @@ volray_embed(volray_core embeddedPresets "${PROJECT_SOURCE_DIR}/data"
              "${PROJECT_SOURCE_DIR}/data/presets/*.json")
 
 # --- io: the only code that includes VTK and OpenImageIO headers -----------------------
-add_library(volray_io STATIC src/io/volume_reader.cpp src/io/image_io.cpp src/io/image_compare.cpp)
+add_library(volray_io STATIC src/io/volume_reader.cpp src/io/image_io.cpp src/io/image_compare.cpp
+  src/io/plot.cpp)
 target_link_libraries(volray_io PUBLIC volray_core
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
                               PkgConfig::OIIO volray_warnings)
@@ -80,7 +81,7 @@ volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
-  src/app/reference_command.cpp)
+  src/app/reference_command.cpp src/app/bench_command.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render CLI11::CLI11 volray_warnings)
 
 if(VOLRAY_BUILD_TESTS)

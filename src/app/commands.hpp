@@ -15,5 +15,6 @@ Command addInfoCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addTfCommand(CLI::App& app);
 Command addReferenceCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 }  // namespace volray

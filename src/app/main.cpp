@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<volray::Command> commands = {
       volray::addRenderCommand(app), volray::addInfoCommand(app), volray::addCompareCommand(app),
-      volray::addTfCommand(app), volray::addReferenceCommand(app)};
+      volray::addTfCommand(app), volray::addReferenceCommand(app),
+      volray::addBenchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
