@@ -117,7 +117,12 @@ class RayIntegrator {
       : v_(v), tf_(tf), cam_(cam), s_(s), o_(o), field_(v, s.interpolation),
         shader_{s, glm::normalize(s.shading.lightDirection.value_or(-cam.forward())),
                 1e-6 * (double(v.maxValue) - v.minValue) /
-                    std::min({v.spacing.x, v.spacing.y, v.spacing.z})} {}
+                    std::min({v.spacing.x, v.spacing.y, v.spacing.z})} {
+    for (const auto& c : tf.color) controlValues_.push_back(c.x);
+    for (const auto& point : tf.opacity) controlValues_.push_back(point.x);
+    std::sort(controlValues_.begin(), controlValues_.end());
+    controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()), controlValues_.end());
+  }
 
   PixelResult pixel(int i, int j) const {
     Ray ray = cam_.rayThroughPixel(i, j, s_.width, s_.height);
@@ -234,13 +239,66 @@ class RayIntegrator {
     refine(p, m, b, q2, tolPerMm, depth + 1, acc);
   }
 
+  // Where f crosses a TF control value inside the cell piece [a, b], so that between cuts
+  // the TF is linear in f and adaptive refinement cannot step over a narrow opacity peak
+  // (three samples that all miss a peak would agree that nothing is there). Trilinear f is
+  // a cubic in t within a cell: fitted exactly through four samples, split at its extrema
+  // into monotone parts, and each crossing found by bisection. The B-spline is of higher
+  // degree along a line: it is cut into 8 parts first, and each part fitted the same way.
+  void crossings(const Path& p, double a, double b, std::vector<double>& out) const {
+    if (s_.interpolation == Interpolation::nearest) return;  // constant within the piece
+    int parts = s_.interpolation == Interpolation::cubic ? 8 : 1;
+    for (int part = 0; part < parts; ++part) {
+      double pa = a + (b - a) * part / parts, pb = a + (b - a) * (part + 1) / parts;
+      double f[4];
+      for (int q = 0; q < 4; ++q) f[q] = field_.value(p.at(pa + (pb - pa) * q / 3));
+      // Newton form in u = 3 (t - pa) / (pb - pa), u in [0, 3].
+      double d1 = f[1] - f[0], d2 = f[2] - 2 * f[1] + f[0], d3 = f[3] - 3 * f[2] + 3 * f[1] - f[0];
+      auto F = [&](double u) { return f[0] + d1 * u + d2 * u * (u - 1) / 2 + d3 * u * (u - 1) * (u - 2) / 6; };
+      // F'(u) = A u^2 + B u + C
+      double A = d3 / 2, B = d2 - d3, C = d1 - d2 / 2 + d3 / 3;
+      std::vector<double> knots = {0, 3};
+      if (std::abs(A) > 1e-14 * (std::abs(B) + std::abs(C))) {
+        double disc = B * B - 4 * A * C;
+        if (disc > 0) {
+          double r = std::sqrt(disc);
+          for (double u : {(-B - r) / (2 * A), (-B + r) / (2 * A)})
+            if (u > 0 && u < 3) knots.push_back(u);
+        }
+      } else if (std::abs(B) > 0) {
+        double u = -C / B;
+        if (u > 0 && u < 3) knots.push_back(u);
+      }
+      std::sort(knots.begin(), knots.end());
+      for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+        double u0 = knots[k], u1 = knots[k + 1], f0 = F(u0), f1 = F(u1);
+        for (double x : controlValues_) {
+          if (!((x - f0) * (x - f1) < 0)) continue;
+          double lo = u0, hi = u1;
+          for (int it = 0; it < 50; ++it) {
+            double mid = 0.5 * (lo + hi);
+            if ((F(mid) - x) * (f0 - x) > 0) lo = mid;
+            else hi = mid;
+          }
+          out.push_back(pa + (pb - pa) * (0.5 * (lo + hi)) / 3);
+        }
+      }
+    }
+  }
+
   PixelResult composite(const Path& p, const std::vector<double>& cuts) const {
     Accumulator acc;
     double tolPerMm = o_.tolerance / p.length;
     for (std::size_t k = 0; k + 1 < cuts.size() && acc.T >= o_.tolerance * 0.01; ++k) {
       double a = cuts[k], b = cuts[k + 1];
       if (b <= a) continue;
-      refine(p, a, b, medium(p, 0.5 * (a + b)), tolPerMm, 0, acc);
+      std::vector<double> pieces = {a, b};
+      crossings(p, a, b, pieces);
+      std::sort(pieces.begin(), pieces.end());
+      for (std::size_t q = 0; q + 1 < pieces.size() && acc.T >= o_.tolerance * 0.01; ++q) {
+        double pa = pieces[q], pb = pieces[q + 1];
+        if (pb > pa) refine(p, pa, pb, medium(p, 0.5 * (pa + pb)), tolPerMm, 0, acc);
+      }
     }
     // What early exit leaves out is at most T times the brightest shaded colour.
     double brightest = 1 + (s_.shading.model != ShadingModel::none ? s_.shading.specular * 10 : 0);
@@ -334,6 +392,7 @@ class RayIntegrator {
   const ReferenceOptions& o_;
   Field field_;
   Shader shader_;
+  std::vector<double> controlValues_;  // where the TF has kinks or steps
 };
 
 }  // namespace

@@ -56,6 +56,23 @@ TEST(Reference, RampMatchesAnIndependentPathIntegral) {
   EXPECT_LE(r.maxErrorEstimate, o.tolerance);
 }
 
+// A steep ramp (100 units per mm) through an opacity peak 4 units wide: the ray crosses the
+// peak in 0.04 mm, between any samples an adaptive rule would start from.
+TEST(Reference, DoesNotStepOverANarrowPeak) {
+  Volume steep = test::makeVolume({4, 3, 3}, glm::dvec3(1.0), glm::dvec3(0), [](const glm::dvec3& p) { return 100 * p.x; });
+  TransferFunction tf;
+  tf.color = {{0, {1, 0.9, 0.8}}};
+  tf.opacity = {{0, 0.0}, {158, 0.0}, {160, 0.9}, {162, 0.0}};  // between samples at 150 and 175
+  CameraSpec spec;
+  spec.position = glm::dvec3(-100, 1, 1);
+  spec.focalPoint = glm::dvec3(1.5, 1, 1);
+  spec.parallelScale = 0.5;
+  ReferenceResult r = renderReference(steep, tf, spec.resolve(steep.bounds()), small(3));
+  auto truth = test::integratePath(tf, [](double t) { return 100 * t; }, 3.0, 1e-10);
+  EXPECT_GT(truth.alpha, 0.02);
+  EXPECT_NEAR(r.image.at(1, 1).a, truth.alpha, 1e-5);
+}
+
 // Halving the tolerance changes no pixel by more than the bound, for every mode.
 TEST(Reference, AgreesWithItsOwnRefinement) {
   Volume v = test::blobPhantom();
