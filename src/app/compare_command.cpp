@@ -24,14 +24,14 @@ void runCompare(const CompareFlags& f) {
   if (f.json) {
     Json j = {{"a", f.a}, {"b", f.b}, {"rmse", d.rmse}, {"psnr", d.psnr}, {"max_error", d.maxError},
               {"max_at", {d.maxX, d.maxY}}, {"share_above_1_255", d.shareAbove1},
-              {"share_above_8_255", d.shareAbove8}};
+              {"share_above_8_255", d.shareAbove8}, {"ssim", d.ssim}};
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::printf("RMSE %.6f (%.3f/255)  PSNR %.2f dB  max %.6f (%.2f/255) at (%d, %d)\n", d.rmse,
               d.rmse * 255, d.psnr, d.maxError, d.maxError * 255, d.maxX, d.maxY);
-  std::printf("pixels above 1/255: %.3f%%, above 8/255: %.3f%%\n", 100 * d.shareAbove1,
-              100 * d.shareAbove8);
+  std::printf("pixels above 1/255: %.3f%%, above 8/255: %.3f%%, SSIM %.5f\n", 100 * d.shareAbove1,
+              100 * d.shareAbove8, d.ssim);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Image differences on the RGB channels: RMSE, PSNR and max error through OpenImageIO's
 // ImageBufAlgo::compare, the share of pixels whose worst channel differs by more than
-// 1/255 and 8/255, and a false-colour error image.
+// 1/255 and 8/255, SSIM as a perceptual metric (OpenImageIO has none; no Debian package
+// offers SSIM or FLIP for C++), and a false-colour error image.
 #pragma once
 
 #include "core/image.hpp"
@@ -12,6 +13,7 @@ struct ImageDifference {
   int maxX = 0, maxY = 0;       // where the largest error is
   double shareAbove1 = 0;       // of pixels, worst channel > 1/255
   double shareAbove8 = 0;       // of pixels, worst channel > 8/255
+  double ssim = 1;              // mean SSIM of the luminance (Wang et al. 2004)
 };
 
 // Throws Error when the sizes differ.
