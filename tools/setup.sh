@@ -11,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri   # offscreen GL: OSMesa and EGL (llvmpipe)
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  fonts-dejavu-core      # the bench plot's text (OpenImageIO renders it with FreeType)
 )
 
 missing=()
