@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 $v render data/scenes/cranium_ct.json -o $d/cranium_ct.png
 $v render data/cranium_ct.vti --tf ct-skin-bone --azimuth 150 --elevation 10 -o $d/cranium_ct_skin.png
-$v render data/mri/ch2better.nii.gz --azimuth 180 -o $d/mri_ch2better.png
+$v render data/mri/ch2better.nii.gz -o $d/mri_ch2better.png
 
 # Classification modes: the narrow TF at a coarse step shows what each mode costs.
 for mode in post pre preintegrated; do
@@ -23,13 +23,13 @@ oiiotool "$tmp/post.png" "$tmp/pre.png" "$tmp/preintegrated.png" "$tmp/reference
 for p in ct-bone ct-skin-bone ct-soft-tissue ct-lung ct-angio; do
   $v render data/cranium_ct.vti --tf $p --azimuth 180 --size 256x256 -o "$tmp/$p.png"
 done
-$v render data/mri/ch2.nii.gz --tf mri-t1-brain --azimuth 180 --size 256x256 -o "$tmp/mri.png"
+$v render data/mri/ch2.nii.gz --tf mri-t1-brain --size 256x256 -o "$tmp/mri.png"
 oiiotool "$tmp"/ct-bone.png "$tmp"/ct-skin-bone.png "$tmp"/ct-soft-tissue.png "$tmp"/ct-lung.png \
   "$tmp"/ct-angio.png "$tmp"/mri.png --mosaic 6x1 -o $d/presets.png
 
 # Shading models and blend modes: the CT (top) and the MRI (bottom).
 ct=(data/cranium_ct.vti --azimuth 180 --size 256x256)
-mr=(data/mri/ch2better.nii.gz --azimuth 180 --size 256x256)
+mr=(data/mri/ch2better.nii.gz --size 256x256)
 $v render "${ct[@]}" --shading blinn-phong -o "$tmp/ct_bp.png"
 $v render "${ct[@]}" --shading cook-torrance -o "$tmp/ct_ct.png"
 $v render "${ct[@]}" --blend isosurface --iso 400 --shading blinn-phong -o "$tmp/ct_iso.png"

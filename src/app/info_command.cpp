@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/scene_flags.hpp"
 #include "core/json_fields.hpp"
 #include "io/volume_reader.hpp"
 
@@ -10,8 +11,8 @@ namespace volray {
 
 namespace {
 
-void runInfo(const std::string& path, bool json) {
-  Volume v = readVolume(path);
+void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
+  Volume v = readVolume(path, loadOptionsFromFlags(flags));
   Histogram h = v.histogram(256);
   const double percentiles[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
   Json dir = Json::array();
@@ -27,6 +28,8 @@ void runInfo(const std::string& path, bool json) {
               {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
               {"origin", {v.origin.x, v.origin.y, v.origin.z}},
               {"direction", dir},
+              {"frame", "LPS"},
+              {"anatomical_axes", v.anatomicalAxes()},
               {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
               {"scalar_type", toString(v.storedType)},
               {"range", {v.minValue, v.maxValue}},
@@ -48,6 +51,7 @@ void runInfo(const std::string& path, bool json) {
   for (int r = 0; r < 3; ++r)
     std::printf("%s [%8.5f %8.5f %8.5f]\n", r == 0 ? "direction  " : "           ",
                 v.direction[0][r], v.direction[1][r], v.direction[2][r]);
+  std::printf("axes        %s (patient frame LPS)\n", v.anatomicalAxes().c_str());
   std::printf("bounds      [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] mm\n", b.lo.x, b.hi.x, b.lo.y,
               b.hi.y, b.lo.z, b.hi.z);
   std::printf("type        %s\n", toString(v.storedType));
@@ -73,10 +77,12 @@ void runInfo(const std::string& path, bool json) {
 Command addInfoCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto volume = std::make_shared<VolumeFlags>();
   CLI::App* sub = app.add_subcommand("info", "Describe a volume file");
   sub->add_option("input", *path, "Volume file")->required();
   sub->add_flag("--json", *json, "Print JSON");
-  return {sub, [path, json] { runInfo(*path, *json); }};
+  addVolumeFlags(sub, *volume);
+  return {sub, [path, json, volume] { runInfo(*path, *json, *volume); }};
 }
 
 }  // namespace volray

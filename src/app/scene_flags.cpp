@@ -28,7 +28,7 @@ glm::dvec3 parseTriple(const std::string& flag, const std::string& text) {
   char c1 = 0, c2 = 0;
   std::istringstream s(text);
   if (!(s >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || !s.eof())
-    throw Error(flag, "\"" + text + "\" is not R,G,B");
+    throw Error(flag, "\"" + text + "\" is not three comma-separated numbers");
   return v;
 }
 
@@ -122,7 +122,41 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+void addVolumeFlags(CLI::App* sub, VolumeFlags& f) {
+  sub->add_option("--component", f.component, "Component of a multi-component file (0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--raw-dims", f.rawDims, "Read a raw file: NX,NY,NZ voxels (x fastest)");
+  sub->add_option("--raw-type", f.rawType, "Raw voxel type: u8 i8 u16 i16 u32 i32 f32 f64")
+      ->check(CLI::IsMember({"u8", "i8", "u16", "i16", "u32", "i32", "f32", "f64"}));
+  sub->add_option("--raw-spacing", f.rawSpacing, "Raw voxel spacing SX,SY,SZ in mm (1,1,1)");
+  sub->add_option("--raw-endian", f.rawEndian, "Raw byte order: little (default) or big")
+      ->check(CLI::IsMember({"little", "big"}));
+}
+
+VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
+  VolumeLoadOptions o;
+  o.component = f.component;
+  if (!f.rawDims && !f.rawType && !f.rawSpacing) return o;
+  if (!f.rawDims || !f.rawType) throw Error("--raw-dims", "a raw file needs --raw-dims and --raw-type");
+  RawLayout raw;
+  char c1 = 0, c2 = 0;
+  std::istringstream d(*f.rawDims);
+  if (!(d >> raw.dims.x >> c1 >> raw.dims.y >> c2 >> raw.dims.z) || c1 != ',' || c2 != ',')
+    throw Error("--raw-dims", "\"" + *f.rawDims + "\" is not NX,NY,NZ");
+  if (f.rawSpacing) raw.spacing = parseTriple("--raw-spacing", *f.rawSpacing);
+  const std::pair<const char*, ScalarType> types[] = {
+      {"u8", ScalarType::u8},   {"i8", ScalarType::i8},   {"u16", ScalarType::u16},
+      {"i16", ScalarType::i16}, {"u32", ScalarType::u32}, {"i32", ScalarType::i32},
+      {"f32", ScalarType::f32}, {"f64", ScalarType::f64}};
+  for (auto [name, type] : types)
+    if (*f.rawType == name) raw.type = type;
+  raw.bigEndian = f.rawEndian == "big";
+  o.raw = raw;
+  return o;
+}
+
 void addSceneFlags(CLI::App* sub, SceneFlags& f) {
+  addVolumeFlags(sub, f.volume);
   sub->add_option("input", f.input,
                   "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
   sub->add_option("--scene", f.sceneFile, "Scene file (SPEC §6); flags override its fields");

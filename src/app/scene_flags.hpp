@@ -8,8 +8,18 @@
 #include <vector>
 
 #include "core/scene.hpp"
+#include "io/volume_reader.hpp"
 
 namespace volray {
+
+// How the volume file is read: a component of a multi-component file, or a raw layout.
+struct VolumeFlags {
+  int component = 0;
+  std::optional<std::string> rawDims, rawType, rawSpacing;
+  std::string rawEndian = "little";
+};
+void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
+VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 
 struct SceneFlags {
   std::string input, sceneFile;
@@ -18,6 +28,7 @@ struct SceneFlags {
   std::optional<int> preintegrationSize;
   std::optional<double> iso, step, azimuth, elevation, termination;
   bool jitter = false;
+  VolumeFlags volume;
 };
 
 void addSceneFlags(CLI::App* sub, SceneFlags& f);

@@ -99,6 +99,24 @@ Histogram Volume::histogram(int bins) const {
   return h;
 }
 
+std::string Volume::anatomicalAxes() const {
+  // +x is the patient's left, +y posterior, +z superior (LPS).
+  const char* from[3][2] = {{"L", "R"}, {"P", "A"}, {"S", "I"}};  // [axis][positive?0:1] -> start
+  std::string out;
+  const char* names[3] = {"i", "j", "k"};
+  for (int a = 0; a < 3; ++a) {
+    glm::dvec3 d = direction[a];
+    int m = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(d[c]) > std::abs(d[m])) m = c;
+    bool positive = d[m] > 0;
+    std::string start = from[m][positive ? 1 : 0], end = from[m][positive ? 0 : 1];
+    out += std::string(a ? ", " : "") + names[a] + ": " + start + "->" + end +
+           (std::abs(d[m]) < 0.99 ? "~" : "");
+  }
+  return out;
+}
+
 double Histogram::percentile(double p) const {
   std::uint64_t total = 0;
   for (auto c : counts) total += c;

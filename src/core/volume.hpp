@@ -57,6 +57,9 @@ struct Volume {
   // orthonormal direction) and computes the value range; `source` names the file in errors.
   void finalize(const std::string& source);
   Histogram histogram(int bins) const;
+  // Where each index axis runs in the LPS patient frame, e.g. "i: R->L, j: A->P, k: I->S"
+  // (by the largest component of its direction; "~" marks an oblique axis).
+  std::string anatomicalAxes() const;
 };
 
 }  // namespace volray

@@ -11,7 +11,12 @@
 #include <vtkNIFTIImageHeader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNIFTIImageWriter.h>
+#include <vtkImageReader.h>
 #include <vtkNew.h>
+#include <vtkNrrdReader.h>
+#include <vtkStructuredPoints.h>
+#include <vtkStructuredPointsReader.h>
+#include <vtkStructuredPointsWriter.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLImageDataReader.h>
@@ -33,7 +38,7 @@ namespace volray {
 
 namespace {
 
-enum class Format { vti, nifti, metaImage };
+enum class Format { vti, legacyVtk, nifti, metaImage, nrrd };
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
@@ -43,6 +48,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 Format formatOf(const std::string& path) {
   if (endsWith(path, ".vti")) return Format::vti;
+  if (endsWith(path, ".vtk")) return Format::legacyVtk;
+  if (endsWith(path, ".nrrd") || endsWith(path, ".nhdr")) return Format::nrrd;
   if (endsWith(path, ".nii") || endsWith(path, ".nii.gz")) return Format::nifti;
   if (endsWith(path, ".mha") || endsWith(path, ".mhd")) return Format::metaImage;
   std::string list;
@@ -103,15 +110,24 @@ class VtkErrorTrap {
 };
 
 template <class T>
-void copyValues(const T* src, std::size_t n, int components, double slope, double intercept,
-                std::vector<float>& dst) {
+void copyValues(const T* src, std::size_t n, int stride, int offset, double slope,
+                double intercept, std::vector<float>& dst) {
   dst.resize(n);
   for (std::size_t k = 0; k < n; ++k)
-    dst[k] = float(double(src[k * components]) * slope + intercept);
+    dst[k] = float(double(src[k * stride + offset]) * slope + intercept);
 }
 
-Volume fromImageData(const std::string& path, vtkImageData* image, double slope = 1.0,
-                     double intercept = 0.0) {
+// How the reader's image becomes a Volume.
+struct Conversion {
+  double slope = 1, intercept = 0;  // data units = stored * slope + intercept
+  int component = 0;                // of a multi-component file
+  // The grid the file's header describes, when a reader may have taken its first axis for
+  // vector components (vtkNrrdReader does for a first size up to ~9): the values are the
+  // same, x fastest, and are taken as scalars on this grid.
+  std::optional<glm::ivec3> headerDims;
+};
+
+Volume fromImageData(const std::string& path, vtkImageData* image, const Conversion& conv = {}) {
   if (!image) throw Error(path, "the reader produced no image");
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars) throw Error(path, "the file holds no point scalars");
@@ -127,18 +143,30 @@ Volume fromImageData(const std::string& path, vtkImageData* image, double slope 
   vtkMatrix3x3* m = image->GetDirectionMatrix();
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) v.direction[c][r] = m->GetElement(r, c);
+  int comps = scalars->GetNumberOfComponents();
+  int stride = comps, offset = conv.component;
+  if (conv.headerDims && *conv.headerDims != v.dims) {
+    glm::ivec3 h = *conv.headerDims;
+    if (std::size_t(scalars->GetNumberOfTuples()) * comps != std::size_t(h.x) * h.y * h.z)
+      throw Error(path, "the reader's grid does not match the header's");
+    v.dims = h;
+    stride = 1;
+    offset = 0;
+  } else if (conv.component >= comps) {
+    throw Error(path, "has " + std::to_string(comps) + " component(s); component " +
+                          std::to_string(conv.component) + " does not exist");
+  }
   std::size_t n = v.voxelCount();
-  if (std::size_t(scalars->GetNumberOfTuples()) != n) {
+  if (std::size_t(scalars->GetNumberOfTuples()) * comps / stride != n) {
     std::ostringstream e;
     e << "holds " << scalars->GetNumberOfTuples() << " values for " << n << " voxels";
     throw Error(path, e.str());
   }
-  int comps = scalars->GetNumberOfComponents();
   const void* p = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType()) {
 #define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                          \
   case VTKTYPE:                                                                     \
-    copyValues(static_cast<const CTYPE*>(p), n, comps, slope, intercept, v.values); \
+    copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, v.values); \
     v.storedType = ScalarType::STYPE;                                               \
     break;
     VOLRAY_CASE(VTK_UNSIGNED_CHAR, unsigned char, u8)
@@ -160,7 +188,7 @@ Volume fromImageData(const std::string& path, vtkImageData* image, double slope 
 
 // --- .vti ------------------------------------------------------------------------------
 
-Volume readVti(const std::string& path) {
+Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   std::string head = readPrefix(path, 4096);
   if (head.find("<VTKFile") == std::string::npos)
     throw Error(path, "not a VTK XML file (no <VTKFile> element)");
@@ -179,14 +207,16 @@ Volume readVti(const std::string& path) {
   reader->SetFileName(path.c_str());
   reader->Update();
   trap.check(path);
-  return fromImageData(path, reader->GetOutput());
+  Conversion conv;
+  conv.component = options.component;
+  return fromImageData(path, reader->GetOutput(), conv);
 }
 
 // --- NIfTI -----------------------------------------------------------------------------
 
 // NIfTI's orientation (qform / sform) is kept in the file's own RAS frame: vtkNIFTIImageReader
 // returns origin 0 and identity direction, so the matrix is applied here.
-Volume readNifti(const std::string& path) {
+Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   std::string head = readPrefix(path, 2);
   bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
   if (!gz && fs::file_size(path) < 348)
@@ -210,7 +240,8 @@ Volume readNifti(const std::string& path) {
   trap.check(path);
   double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
   if (slope == 0 || !std::isfinite(slope)) slope = 1, intercept = 0;  // NIfTI: 0 means unset
-  Volume v = fromImageData(path, reader->GetOutput(), slope, intercept);
+  Conversion conv{slope, intercept, options.component, std::nullopt};
+  Volume v = fromImageData(path, reader->GetOutput(), conv);
 
   auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
     for (int c = 0; c < 3; ++c) {
@@ -236,6 +267,11 @@ Volume readNifti(const std::string& path) {
     v.direction = dir;
     v.origin = {chosen->GetElement(0, 3), chosen->GetElement(1, 3), chosen->GetElement(2, 3)};
   }
+  // NIfTI's world is RAS; volray's is LPS (DICOM's and ITK's): negate x and y.
+  const glm::dmat3 rasToLps(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+  v.direction = rasToLps * v.direction;
+  v.origin = rasToLps * v.origin;
+  v.finalize(path);
   return v;
 }
 
@@ -286,7 +322,7 @@ std::vector<double> metaNumbers(const std::string& path, const MetaHeader& h, co
   return out;
 }
 
-Volume readMetaImage(const std::string& path) {
+Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) {
   MetaHeader h = readMetaHeader(path);
   auto ndims = metaNumbers(path, h, "NDims", 1, true)[0];
   if (ndims != 3)
@@ -326,7 +362,9 @@ Volume readMetaImage(const std::string& path) {
   reader->SetFileName(path.c_str());
   reader->Update();
   trap.check(path);
-  Volume v = fromImageData(path, reader->GetOutput());
+  Conversion conv;
+  conv.component = options.component;
+  Volume v = fromImageData(path, reader->GetOutput(), conv);
   // vtkMetaImageReader ignores TransformMatrix: apply it here. Its nine numbers are the
   // directions of the i, j and k axes in turn (as ITK's MetaImageIO reads them).
   auto m = metaNumbers(path, h, "TransformMatrix", 9, false);
@@ -340,6 +378,234 @@ Volume readMetaImage(const std::string& path) {
   if (!o.empty()) v.origin = {o[0], o[1], o[2]};
   v.finalize(path);
   return v;
+}
+
+// --- legacy VTK (structured points) ---------------------------------------------------
+
+std::size_t typeSize(const std::string& vtkName) {
+  static const std::map<std::string, std::size_t> sizes = {
+      {"unsigned_char", 1}, {"char", 1},  {"signed_char", 1}, {"unsigned_short", 2},
+      {"short", 2},         {"unsigned_int", 4}, {"int", 4},   {"float", 4},
+      {"double", 8}};
+  auto it = sizes.find(vtkName);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+// vtkStructuredPointsReader only warns on a truncated file and returns garbage: the header
+// is read here, and a BINARY file's length checked against what it promises.
+Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("# vtk DataFile", 0) != 0) throw Error(path, "not a legacy VTK file (no \"# vtk DataFile\" line)");
+  std::getline(in, line);  // title
+  std::string format;
+  std::getline(in, format);
+  while (!format.empty() && std::isspace(static_cast<unsigned char>(format.back()))) format.pop_back();
+  if (format != "ASCII" && format != "BINARY") throw Error(path, "the format line is \"" + format + "\", not ASCII or BINARY");
+  std::int64_t dims[3] = {0, 0, 0}, points = -1;
+  std::string scalarType, word;
+  int components = 1;
+  bool structuredPoints = false;
+  std::size_t headerEnd = 0;
+  while (in >> word) {
+    if (word == "DATASET") {
+      in >> word;
+      structuredPoints = word == "STRUCTURED_POINTS";
+      if (!structuredPoints) throw Error(path, "holds a " + word + " dataset; volumes are STRUCTURED_POINTS");
+    } else if (word == "DIMENSIONS") {
+      in >> dims[0] >> dims[1] >> dims[2];
+    } else if (word == "POINT_DATA") {
+      in >> points;
+    } else if (word == "SCALARS") {
+      std::string rest;
+      in >> word >> scalarType;
+      std::getline(in, rest);
+      std::istringstream r(rest);
+      if (!(r >> components)) components = 1;
+    } else if (word == "LOOKUP_TABLE") {
+      in >> word;
+      std::getline(in, word);
+      headerEnd = std::size_t(in.tellg());
+      break;
+    }
+    if (!in) break;
+  }
+  if (!structuredPoints) throw Error(path, "no DATASET STRUCTURED_POINTS");
+  checkVoxelCount(path, dims[0], dims[1], dims[2]);
+  if (points != dims[0] * dims[1] * dims[2])
+    throw Error(path, "POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
+  if (typeSize(scalarType) == 0) throw Error(path, "unsupported SCALARS type \"" + scalarType + "\"");
+  if (format == "BINARY" && headerEnd > 0) {
+    std::uint64_t need = std::uint64_t(points) * typeSize(scalarType) * components;
+    std::uint64_t have = fs::file_size(path) - headerEnd;
+    if (have < need) {
+      std::ostringstream s;
+      s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
+      throw Error(path, s.str());
+    }
+  }
+  vtkNew<vtkStructuredPointsReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  trap.check(path);
+  Conversion conv;
+  conv.component = options.component;
+  return fromImageData(path, reader->GetOutput(), conv);
+}
+
+// --- NRRD ------------------------------------------------------------------------------
+
+struct NrrdHeader {
+  std::map<std::string, std::string> fields;
+  std::size_t headerBytes = 0;
+};
+
+NrrdHeader readNrrdHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("NRRD000", 0) != 0) throw Error(path, "not a NRRD file (no NRRD000x magic)");
+  NrrdHeader h;
+  h.headerBytes = line.size() + 1;
+  while (std::getline(in, line)) {
+    h.headerBytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) break;  // the blank line ends the header of an attached .nrrd
+    if (line[0] == '#') continue;
+    auto colon = line.find(": ");
+    if (colon == std::string::npos) {
+      if (line.find(":=") != std::string::npos) continue;  // key/value pairs
+      throw Error(path, "not a NRRD header line: \"" + line.substr(0, 40) + "\"");
+    }
+    h.fields[line.substr(0, colon)] = line.substr(colon + 2);
+    if (h.headerBytes > 65536) break;
+  }
+  return h;
+}
+
+// vtkNrrdReader ignores the sign of "space directions" and takes a small first axis for
+// vector components: the grid's geometry comes from this header instead.
+Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
+  NrrdHeader h = readNrrdHeader(path);
+  auto field = [&](const char* key) -> std::string {
+    auto it = h.fields.find(key);
+    return it == h.fields.end() ? "" : it->second;
+  };
+  int dimension = std::atoi(field("dimension").c_str());
+  if (dimension != 3) throw Error(path, "dimension " + field("dimension") + "; only 3D volumes are supported");
+  std::istringstream sz(field("sizes"));
+  std::int64_t sizes[3] = {0, 0, 0};
+  if (!(sz >> sizes[0] >> sizes[1] >> sizes[2])) throw Error(path, "\"sizes\" needs three integers");
+  checkVoxelCount(path, sizes[0], sizes[1], sizes[2]);
+  static const std::map<std::string, int> typeSizes = {
+      {"uchar", 1}, {"unsigned char", 1}, {"uint8", 1}, {"uint8_t", 1}, {"signed char", 1},
+      {"int8", 1}, {"int8_t", 1}, {"short", 2}, {"int16", 2}, {"int16_t", 2}, {"ushort", 2},
+      {"unsigned short", 2}, {"uint16", 2}, {"uint16_t", 2}, {"int", 4}, {"int32", 4},
+      {"int32_t", 4}, {"uint", 4}, {"unsigned int", 4}, {"uint32", 4}, {"uint32_t", 4},
+      {"float", 4}, {"double", 8}};
+  auto type = typeSizes.find(field("type"));
+  if (type == typeSizes.end()) throw Error(path, "unsupported type \"" + field("type") + "\"");
+  std::string encoding = field("encoding");
+  if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
+    throw Error(path, "encoding \"" + encoding + "\" is not supported (raw or gzip)");
+  std::string dataFile = field("data file").empty() ? field("datafile") : field("data file");
+  std::uint64_t have = 0;
+  if (dataFile.empty()) {
+    have = fs::file_size(path) - h.headerBytes;
+  } else {
+    fs::path data = fs::path(path).parent_path() / dataFile;
+    if (!fs::is_regular_file(data)) throw Error(path, "its data file " + data.string() + " does not exist");
+    have = fs::file_size(data);
+  }
+  std::uint64_t need = std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * type->second;
+  if (encoding == "raw" && have < need) {
+    std::ostringstream s;
+    s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
+    throw Error(path, s.str());
+  }
+  // Geometry: space directions (with their signs) give spacing and direction.
+  glm::dvec3 spacing(1.0), origin(0.0);
+  glm::dmat3 direction(1.0);
+  std::string dirs = field("space directions");
+  if (!dirs.empty()) {
+    std::istringstream d(dirs);
+    for (int a = 0; a < 3; ++a) {
+      char open = 0, c1 = 0, c2 = 0, close = 0;
+      glm::dvec3 v;
+      if (!(d >> open >> v.x >> c1 >> v.y >> c2 >> v.z >> close) || open != '(' || close != ')')
+        throw Error(path, "\"space directions\" needs three vectors (x,y,z)");
+      spacing[a] = glm::length(v);
+      if (!(spacing[a] > 0)) throw Error(path, "a space direction is zero");
+      direction[a] = v / spacing[a];
+    }
+  } else if (!field("spacings").empty()) {
+    std::istringstream s(field("spacings"));
+    s >> spacing.x >> spacing.y >> spacing.z;
+  }
+  std::string so = field("space origin");
+  if (!so.empty()) {
+    char open = 0, c1 = 0, c2 = 0;
+    std::istringstream s(so);
+    s >> open >> origin.x >> c1 >> origin.y >> c2 >> origin.z;
+  }
+  std::string space = field("space");
+  if (space == "right-anterior-superior" || space == "RAS") {
+    const glm::dmat3 rasToLps(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+    direction = rasToLps * direction;
+    origin = rasToLps * origin;
+  }
+  vtkNew<vtkNrrdReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  trap.check(path);
+  Conversion conv;
+  conv.component = options.component;
+  conv.headerDims = glm::ivec3(int(sizes[0]), int(sizes[1]), int(sizes[2]));
+  Volume v = fromImageData(path, reader->GetOutput(), conv);
+  v.spacing = spacing;
+  v.direction = direction;
+  v.origin = origin;
+  v.finalize(path);
+  return v;
+}
+
+// --- raw -------------------------------------------------------------------------------
+
+Volume readRaw(const std::string& path, const RawLayout& raw) {
+  checkVoxelCount(path, raw.dims.x, raw.dims.y, raw.dims.z);
+  static const std::map<ScalarType, std::pair<int, int>> types = {  // VTK type, bytes
+      {ScalarType::u8, {VTK_UNSIGNED_CHAR, 1}}, {ScalarType::i8, {VTK_SIGNED_CHAR, 1}},
+      {ScalarType::u16, {VTK_UNSIGNED_SHORT, 2}}, {ScalarType::i16, {VTK_SHORT, 2}},
+      {ScalarType::u32, {VTK_UNSIGNED_INT, 4}}, {ScalarType::i32, {VTK_INT, 4}},
+      {ScalarType::f32, {VTK_FLOAT, 4}}, {ScalarType::f64, {VTK_DOUBLE, 8}}};
+  auto [vtkType, bytes] = types.at(raw.type);
+  std::uint64_t need = std::uint64_t(raw.dims.x) * raw.dims.y * raw.dims.z * bytes + raw.headerBytes;
+  std::uint64_t have = fs::file_size(path);
+  if (have != need) {
+    std::ostringstream s;
+    s << "holds " << have << " bytes; " << raw.dims.x << " x " << raw.dims.y << " x " << raw.dims.z
+      << " " << toString(raw.type) << " voxels" << (raw.headerBytes ? " after the header" : "")
+      << " need " << need;
+    throw Error(path, s.str());
+  }
+  vtkNew<vtkImageReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->SetFileDimensionality(3);
+  reader->SetDataScalarType(vtkType);
+  reader->SetNumberOfScalarComponents(1);
+  reader->SetDataExtent(0, raw.dims.x - 1, 0, raw.dims.y - 1, 0, raw.dims.z - 1);
+  reader->SetDataSpacing(raw.spacing.x, raw.spacing.y, raw.spacing.z);
+  reader->SetHeaderSize(raw.headerBytes);
+  reader->FileLowerLeftOn();  // x fastest from the first row: no image-style row flip
+  if (raw.bigEndian) reader->SetDataByteOrderToBigEndian();
+  else reader->SetDataByteOrderToLittleEndian();
+  reader->Update();
+  trap.check(path);
+  return fromImageData(path, reader->GetOutput());
 }
 
 // --- writing ---------------------------------------------------------------------------
@@ -386,24 +652,29 @@ vtkSmartPointer<vtkImageData> toImageData(const Volume& v, bool withGeometry) {
 }  // namespace
 
 std::vector<std::string> supportedVolumeExtensions() {
-  return {".vti", ".nii", ".nii.gz", ".mha", ".mhd"};
+  return {".vti", ".vtk", ".nii", ".nii.gz", ".mha", ".mhd", ".nrrd", ".nhdr"};
 }
 
-Volume readVolume(const std::string& path) {
+Volume readVolume(const std::string& path, const VolumeLoadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path, "no such file");
   if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a volume file");
-  Format format = formatOf(path);
   if (fs::file_size(path, ec) == 0) throw Error(path, "the file is empty");
   if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
+  if (options.component < 0) throw Error(path, "the component index must not be negative");
   try {
-    switch (format) {
+    if (options.raw) return readRaw(path, *options.raw);
+    switch (formatOf(path)) {
       case Format::vti:
-        return readVti(path);
+        return readVti(path, options);
+      case Format::legacyVtk:
+        return readLegacyVtk(path, options);
       case Format::nifti:
-        return readNifti(path);
+        return readNifti(path, options);
       case Format::metaImage:
-        return readMetaImage(path);
+        return readMetaImage(path, options);
+      case Format::nrrd:
+        return readNrrd(path, options);
     }
   } catch (const std::bad_alloc&) {
     throw Error(path, "not enough memory to read this volume");
@@ -438,13 +709,27 @@ void writeVolume(const std::string& path, const Volume& v) {
       tmp = path;
       break;
     }
+    case Format::legacyVtk: {
+      vtkNew<vtkStructuredPointsWriter> w;
+      w->SetInputData(toImageData(v, true));
+      w->SetFileName(tmp.c_str());
+      w->SetFileTypeToBinary();
+      ok = w->Write() == 1;
+      break;
+    }
+    case Format::nrrd:
+      throw Error(path, "VTK has no NRRD writer");
     case Format::nifti: {
       vtkNew<vtkNIFTIImageWriter> w;
       w->SetInputData(toImageData(v, false));
       vtkNew<vtkMatrix4x4> m;
+      // volray's LPS back to NIfTI's RAS.
+      const glm::dmat3 lpsToRas(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+      glm::dmat3 direction = lpsToRas * v.direction;
+      glm::dvec3 origin = lpsToRas * v.origin;
       for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) m->SetElement(r, c, v.direction[c][r]);
-        m->SetElement(r, 3, v.origin[r]);
+        for (int c = 0; c < 3; ++c) m->SetElement(r, c, direction[c][r]);
+        m->SetElement(r, 3, origin[r]);
       }
       w->SetQFormMatrix(m);
       w->SetSFormMatrix(m);

@@ -3,6 +3,7 @@
 // checked here before a VTK reader sees a file, since VTK's readers do not always check.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,9 +11,26 @@
 
 namespace volray {
 
-// .vti, .nii / .nii.gz, .mha / .mhd. Throws Error naming the file and what is wrong.
-Volume readVolume(const std::string& path);
-// The same formats; values are written in the volume's storedType.
+// The layout of a headerless raw file (--raw-dims, --raw-type, --raw-spacing, --raw-endian).
+struct RawLayout {
+  glm::ivec3 dims{0};
+  ScalarType type = ScalarType::u8;
+  glm::dvec3 spacing{1.0};
+  bool bigEndian = false;
+  std::size_t headerBytes = 0;
+};
+
+struct VolumeLoadOptions {
+  int component = 0;              // of a multi-component file
+  std::optional<RawLayout> raw;   // read the file as raw voxels with this layout
+};
+
+// .vti, legacy .vtk (structured points), .nii / .nii.gz, .mha / .mhd, .nrrd / .nhdr, and
+// raw files given a layout. World coordinates are LPS (DICOM's and ITK's patient frame):
+// NIfTI's RAS, and NRRD's when its space says so, are converted; files that state no frame
+// (.vti, .vtk, raw) are taken as LPS. Throws Error naming the file and what is wrong.
+Volume readVolume(const std::string& path, const VolumeLoadOptions& options = {});
+// .vti, .vtk, .nii / .nii.gz, .mha / .mhd; values are written in the volume's storedType.
 void writeVolume(const std::string& path, const Volume& volume);
 
 std::vector<std::string> supportedVolumeExtensions();

@@ -103,6 +103,99 @@ TEST(VolumeReader, MetaImageHeaderOrientationIsApplied) {
   EXPECT_EQ(r.spacing, glm::dvec3(0.5, 0.5, 2));
 }
 
+TEST(VolumeReader, LegacyVtkRoundTripAndAComponentOfAnAsciiFile) {
+  test::TempDir dir;
+  Volume v = ctLike();
+  writeVolume(dir.file("v.vtk"), v);
+  Volume r = readVolume(dir.file("v.vtk"));
+  expectSameVoxels(v, r);
+  EXPECT_EQ(r.origin, v.origin);
+  // Two components per voxel, written by hand; --component picks one.
+  dir.write("two.vtk",
+            "# vtk DataFile Version 3.0\ntwo components\nASCII\nDATASET STRUCTURED_POINTS\n"
+            "DIMENSIONS 2 1 1\nORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 2\n"
+            "SCALARS v float 2\nLOOKUP_TABLE default\n1 10 2 20\n");
+  VolumeLoadOptions second;
+  second.component = 1;
+  EXPECT_EQ(readVolume(dir.file("two.vtk")).at(1, 0, 0), 2);
+  EXPECT_EQ(readVolume(dir.file("two.vtk"), second).at(1, 0, 0), 20);
+  second.component = 2;
+  EXPECT_THROW(readVolume(dir.file("two.vtk"), second), Error);
+}
+
+std::string nrrd(const std::string& sizes, const std::string& extra) {
+  return "NRRD0004\ntype: short\ndimension: 3\nsizes: " + sizes + "\nencoding: raw\nendian: little\n" + extra + "\n";
+}
+
+// A 2 x 2 x 2 NRRD (vtkNrrdReader takes a first axis this small for vector components)
+// with a negative space direction (whose sign vtkNrrdReader drops).
+TEST(VolumeReader, NrrdKeepsItsGridAndTheSignOfItsDirections) {
+  test::TempDir dir;
+  dir.write("s.nrrd", nrrd("2 2 2", "space: left-posterior-superior\nspace directions: (-0.5,0,0) (0,2,0) (0,0,3)\n"
+                                    "space origin: (10,20,30)\n") +
+                          shorts({0, 1, 2, 3, 4, 5, 6, 7}));
+  Volume v = readVolume(dir.file("s.nrrd"));
+  EXPECT_EQ(v.dims, glm::ivec3(2, 2, 2));
+  EXPECT_EQ(v.at(1, 0, 0), 1);
+  EXPECT_EQ(v.at(0, 1, 0), 2);
+  EXPECT_EQ(v.at(1, 1, 1), 7);
+  EXPECT_EQ(v.spacing, glm::dvec3(0.5, 2, 3));
+  EXPECT_EQ(v.direction[0], glm::dvec3(-1, 0, 0));
+  EXPECT_EQ(v.origin, glm::dvec3(10, 20, 30));
+  EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: A->P, k: I->S");
+  // RAS space is converted to LPS; a detached header finds its data file.
+  dir.write("d.raw", shorts({0, 1, 2, 3, 4, 5, 6, 7}));
+  dir.write("d.nhdr", nrrd("2 2 2", "space: right-anterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+                                    "space origin: (1,2,3)\ndata file: d.raw\n"));
+  Volume d = readVolume(dir.file("d.nhdr"));
+  EXPECT_EQ(d.direction[0], glm::dvec3(-1, 0, 0));
+  EXPECT_EQ(d.direction[1], glm::dvec3(0, -1, 0));
+  EXPECT_EQ(d.origin, glm::dvec3(-1, -2, 3));
+  EXPECT_EQ(d.at(1, 1, 1), 7);
+}
+
+TEST(VolumeReader, RawFilesWithAGivenLayout) {
+  test::TempDir dir;
+  std::string big;
+  for (std::int16_t x : {1, -2, 300, 4}) {  // big-endian int16
+    big.push_back(char((std::uint16_t(x) >> 8) & 0xff));
+    big.push_back(char(std::uint16_t(x) & 0xff));
+  }
+  dir.write("v.raw", big);
+  RawLayout layout;
+  layout.dims = {2, 2, 1};
+  layout.type = ScalarType::i16;
+  layout.spacing = {0.5, 0.5, 1};
+  layout.bigEndian = true;
+  VolumeLoadOptions o;
+  o.raw = layout;
+  Volume v = readVolume(dir.file("v.raw"), o);
+  EXPECT_EQ(v.at(0, 1, 0), 300);
+  EXPECT_EQ(v.at(1, 0, 0), -2);
+  EXPECT_EQ(v.spacing.x, 0.5);
+  o.raw->dims = {3, 2, 1};
+  try {
+    readVolume(dir.file("v.raw"), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds 8 bytes; 3 x 2 x 1 int16 voxels need 12"), std::string::npos) << e.what();
+  }
+}
+
+TEST(VolumeReader, NiftiIsConvertedFromRasToLps) {
+  std::filesystem::path mri = std::filesystem::path(VOLRAY_SOURCE_DIR) / "data/mri/ch2.nii.gz";
+  if (!std::filesystem::exists(mri)) GTEST_SKIP() << mri << " is absent: run tools/fetch_data.sh";
+  // The ch2 template is stored in RAS with identity axes and origin (-90, -125, -71).
+  Volume v = readVolume(mri.string());
+  EXPECT_EQ(v.direction[0], glm::dvec3(-1, 0, 0));
+  EXPECT_EQ(v.direction[1], glm::dvec3(0, -1, 0));
+  EXPECT_EQ(v.direction[2], glm::dvec3(0, 0, 1));
+  EXPECT_NEAR(v.origin.x, 90, 1e-4);
+  EXPECT_NEAR(v.origin.y, 125, 1e-4);
+  EXPECT_NEAR(v.origin.z, -71, 1e-4);
+  EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: P->A, k: I->S");
+}
+
 TEST(VolumeReader, BadFilesGetOneClearError) {
   test::TempDir dir;
   dir.write("empty.vti", "");
@@ -114,6 +207,13 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
   dir.write("zero.mha", mhaHeader("0 2 2", "LOCAL"));
   dir.write("huge.mha", mhaHeader("100000 100000 100000", "LOCAL"));
   dir.write("vol.xyz", "1234");
+  dir.write("cut.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
+                       "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 64\nSCALARS v short 1\nLOOKUP_TABLE default\n0123");
+  dir.write("mesh.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 0 float\n");
+  dir.write("cut.nrrd", nrrd("4 4 4", "") + shorts({1, 2, 3}));
+  dir.write("magic.nrrd", "NRRX0004\n");
+  dir.write("gone.nhdr", nrrd("2 2 2", "data file: nowhere.raw\n"));
+  dir.write("zip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n");
   const std::pair<std::string, std::string> cases[] = {
       {"missing.vti", "missing.vti: no such file"},
       {"empty.vti", "empty.vti: the file is empty"},
@@ -124,8 +224,15 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"nodata.mhd", "gone.raw does not exist"},
       {"zero.mha", "zero.mha: dimensions 0 x 2 x 2 are not positive"},
       {"huge.mha", "exceed the supported"},
+      {"cut.vtk", "cut.vtk: truncated: the header promises 128 bytes of voxels, the data has 4"},
+      {"mesh.vtk", "mesh.vtk: holds a POLYDATA dataset; volumes are STRUCTURED_POINTS"},
+      {"cut.nrrd", "cut.nrrd: truncated: the header promises 128 bytes of voxels, the data has 6"},
+      {"magic.nrrd", "magic.nrrd: not a NRRD file (no NRRD000x magic)"},
+      {"gone.nhdr", "nowhere.raw does not exist"},
+      {"zip.nrrd", "zip.nrrd: encoding \"bzip2\" is not supported (raw or gzip)"},
       {"vol.xyz",
-       "vol.xyz: unsupported volume format (expected one of .vti, .nii, .nii.gz, .mha, .mhd)"},
+       "vol.xyz: unsupported volume format (expected one of .vti, .vtk, .nii, .nii.gz, .mha, "
+       ".mhd, .nrrd, .nhdr)"},
   };
   for (const auto& [name, message] : cases) {
     std::string e = errorOf(dir.file(name));
