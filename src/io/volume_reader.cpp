@@ -22,8 +22,11 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +71,12 @@ std::string readPrefix(const std::string& path, std::size_t n) {
 // The largest volume we agree to allocate: float values must fit in memory twice over.
 constexpr std::uint64_t kMaxVoxels = std::uint64_t(1) << 32;
 
+// What loading may take: half the machine's memory, or VOLRAY_MAX_VOLUME_MB.
+double memoryLimitBytes() {
+  if (const char* env = std::getenv("VOLRAY_MAX_VOLUME_MB")) return std::atof(env) * 1048576.0;
+  return 0.5 * double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+}
+
 void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz) {
   if (nx <= 0 || ny <= 0 || nz <= 0) {
     std::ostringstream s;
@@ -78,6 +87,16 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
     std::ostringstream s;
     s << "dimensions " << nx << " x " << ny << " x " << nz << " exceed the supported " << kMaxVoxels
       << " voxels";
+    throw Error(path, s.str());
+  }
+  // The reader's array plus volray's float copy: up to 8 + 4 bytes a voxel.
+  double need = double(nx) * double(ny) * double(nz) * 12.0, limit = memoryLimitBytes();
+  if (need > limit) {
+    std::ostringstream s;
+    s.precision(4);
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " need about " << need / 1048576.0
+      << " MiB to load; the limit is " << limit / 1048576.0
+      << " MiB (half the machine's memory, or VOLRAY_MAX_VOLUME_MB)";
     throw Error(path, s.str());
   }
 }

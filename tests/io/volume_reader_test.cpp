@@ -206,6 +206,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
   dir.write("nodata.mhd", mhaHeader("2 2 2", "gone.raw"));
   dir.write("zero.mha", mhaHeader("0 2 2", "LOCAL"));
   dir.write("huge.mha", mhaHeader("100000 100000 100000", "LOCAL"));
+  dir.write("big.mha", mhaHeader("1500 1500 1500", "LOCAL"));  // 3.4e9 voxels: 40 GB to load
   dir.write("vol.xyz", "1234");
   dir.write("cut.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
                        "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 64\nSCALARS v short 1\nLOOKUP_TABLE default\n0123");
@@ -224,6 +225,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"nodata.mhd", "gone.raw does not exist"},
       {"zero.mha", "zero.mha: dimensions 0 x 2 x 2 are not positive"},
       {"huge.mha", "exceed the supported"},
+      {"big.mha", "need about 3.862e+04 MiB to load; the limit is"},
       {"cut.vtk", "cut.vtk: truncated: the header promises 128 bytes of voxels, the data has 4"},
       {"mesh.vtk", "mesh.vtk: holds a POLYDATA dataset; volumes are STRUCTURED_POINTS"},
       {"cut.nrrd", "cut.nrrd: truncated: the header promises 128 bytes of voxels, the data has 6"},
