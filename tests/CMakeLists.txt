@@ -18,7 +18,7 @@ volray_test(volray_unit_tests unit
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp
-  io/image_compare_test.cpp)
+  io/image_compare_test.cpp io/dicom_test.cpp)
 target_link_libraries(volray_io_tests PRIVATE volray_io)
 
 volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp

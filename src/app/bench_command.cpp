@@ -114,7 +114,7 @@ void runBench(const BenchFlags& f) {
   Scene scene = sceneFromFlags(f);
   std::vector<Axis> axes = parseSweeps(f.sweeps);
   if (axes.empty()) throw Error("bench", "give at least one --sweep KEY=V1,V2,...");
-  Volume volume = readVolume(scene.volume, loadOptionsFromFlags(f.volume));
+  Volume volume = loadVolume(scene.volume, f.volume);
   TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
   Camera camera = scene.camera.resolve(volume.bounds());
 

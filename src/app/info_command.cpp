@@ -1,5 +1,6 @@
 // volray info INPUT [--json]: what a user checks before rendering.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -12,7 +13,13 @@ namespace volray {
 namespace {
 
 void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
-  Volume v = readVolume(path, loadOptionsFromFlags(flags));
+  std::vector<DicomSeries> series;
+  if (std::filesystem::is_directory(path)) series = listDicomSeries(path);
+  if (!json)
+    for (const auto& s : series)
+      std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
+                  s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
+  Volume v = loadVolume(path, flags);
   Histogram h = v.histogram(256);
   const double percentiles[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
   Json dir = Json::array();
@@ -39,7 +46,12 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
                 {"hi", h.hi},
                 {"counts", h.counts},
                 {"percentiles", p}}},
-              {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}}};
+              {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}},
+              {"warnings", v.warnings}};
+    Json list = Json::array();
+    for (const auto& s : series)
+      list.push_back({{"uid", s.uid}, {"modality", s.modality}, {"description", s.description}, {"files", s.files}});
+    if (!series.empty()) j["series"] = list;
     std::cout << j.dump(2) << "\n";
     return;
   }

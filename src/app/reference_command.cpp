@@ -27,7 +27,7 @@ void runReference(const ReferenceFlags& f) {
   if (!f.errorImage.empty()) checkOutputPath(f.errorImage);
   if (!(f.tolerance > 0)) throw Error("--tolerance", "must be positive");
   Scene scene = sceneFromFlags(f);
-  Volume volume = readVolume(scene.volume, loadOptionsFromFlags(f.volume));
+  Volume volume = loadVolume(scene.volume, f.volume);
   TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
   Camera camera = scene.camera.resolve(volume.bounds());
   if (scene.render.blend == Blend::isosurface && !scene.render.iso)

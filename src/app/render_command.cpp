@@ -31,7 +31,7 @@ void runRender(const RenderFlags& flags) {
   Scene scene = sceneFromFlags(flags);
   Backend backend = backendFromString(*flags.backend);
 
-  Volume volume = readVolume(scene.volume, loadOptionsFromFlags(flags.volume));
+  Volume volume = loadVolume(scene.volume, flags.volume);
   TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
   Camera camera = scene.camera.resolve(volume.bounds());
   double step = resolveStep(scene.render, volume);

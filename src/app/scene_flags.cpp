@@ -1,6 +1,7 @@
 #include "app/scene_flags.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -131,11 +132,19 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f) {
   sub->add_option("--raw-spacing", f.rawSpacing, "Raw voxel spacing SX,SY,SZ in mm (1,1,1)");
   sub->add_option("--raw-endian", f.rawEndian, "Raw byte order: little (default) or big")
       ->check(CLI::IsMember({"little", "big"}));
+  sub->add_option("--series", f.series, "DICOM: the SeriesInstanceUID to read (volray info lists them)");
+}
+
+Volume loadVolume(const std::string& path, const VolumeFlags& f) {
+  Volume v = readVolume(path, loadOptionsFromFlags(f));
+  for (const auto& w : v.warnings) std::fprintf(stderr, "volray: warning: %s\n", w.c_str());
+  return v;
 }
 
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   VolumeLoadOptions o;
   o.component = f.component;
+  o.series = f.series;
   if (!f.rawDims && !f.rawType && !f.rawSpacing) return o;
   if (!f.rawDims || !f.rawType) throw Error("--raw-dims", "a raw file needs --raw-dims and --raw-type");
   RawLayout raw;

@@ -17,9 +17,12 @@ struct VolumeFlags {
   int component = 0;
   std::optional<std::string> rawDims, rawType, rawSpacing;
   std::string rawEndian = "little";
+  std::string series;  // DICOM SeriesInstanceUID
 };
 void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
+// readVolume with these flags; the reader's warnings go to stderr, one line each.
+Volume loadVolume(const std::string& path, const VolumeFlags& f);
 
 struct SceneFlags {
   std::string input, sceneFile;

@@ -36,6 +36,8 @@ struct Volume {
   ScalarType storedType = ScalarType::f32;  // the file's type, before conversion to float
   std::vector<float> values;                // data units, i fastest, then j, then k
   float minValue = 0, maxValue = 0;         // set by finalize()
+  // What the reader noticed but did not refuse (a DICOM gap, uneven slice spacing, ...).
+  std::vector<std::string> warnings;
 
   std::size_t voxelCount() const {
     return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);

@@ -23,10 +23,23 @@ struct RawLayout {
 struct VolumeLoadOptions {
   int component = 0;              // of a multi-component file
   std::optional<RawLayout> raw;   // read the file as raw voxels with this layout
+  std::string series;             // DICOM: the SeriesInstanceUID to read from a folder
 };
 
-// .vti, legacy .vtk (structured points), .nii / .nii.gz, .mha / .mhd, .nrrd / .nhdr, and
-// raw files given a layout. World coordinates are LPS (DICOM's and ITK's patient frame):
+struct DicomSeries {
+  std::string uid, modality, description;
+  int files = 0;
+};
+// The series in a DICOM folder (vtk-dicom's vtkDICOMDirectory), for `volray info`.
+std::vector<DicomSeries> listDicomSeries(const std::string& folder);
+// Writes `volume` as a DICOM series (CT, int16 with the given rescale), one file a slice,
+// named PREFIX0000.dcm, PREFIX0001.dcm, ... in `folder`; returns its SeriesInstanceUID.
+std::string writeDicomSeries(const std::string& folder, const std::string& prefix,
+                             const Volume& volume, double rescaleSlope = 1,
+                             double rescaleIntercept = -1024);
+
+// .vti, legacy .vtk (structured points), .nii / .nii.gz, .mha / .mhd, .nrrd / .nhdr, a
+// DICOM series (a folder, or any one file of it), and raw files given a layout. World coordinates are LPS (DICOM's and ITK's patient frame):
 // NIfTI's RAS, and NRRD's when its space says so, are converted; files that state no frame
 // (.vti, .vtk, raw) are taken as LPS. Throws Error naming the file and what is wrong.
 Volume readVolume(const std::string& path, const VolumeLoadOptions& options = {});

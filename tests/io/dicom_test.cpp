@@ -1,0 +1,124 @@
+// DICOM series written in the test (vtk-dicom's writer), read back through the folder.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numeric>
+#include <random>
+
+#include "core/error.hpp"
+#include "io/volume_reader.hpp"
+#include "support/phantoms.hpp"
+#include "support/temp_dir.hpp"
+
+namespace volray {
+namespace {
+
+namespace fs = std::filesystem;
+
+// int16 HU, 12 slices of 0.5 x 0.75 mm pixels 2.5 mm apart, rotated 90 degrees about z.
+Volume ct() {
+  Volume v = test::makeVolume({6, 5, 12}, {0.5, 0.75, 2.5}, glm::dvec3(0), [](const glm::dvec3& p) {
+    return std::round(-1000 + 120 * p.x + 40 * p.y + 9 * p.z);
+  }, ScalarType::i16);
+  v.direction = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  v.origin = {-20, 35, 100};
+  v.finalize("ct");
+  return v;
+}
+
+void expectSameGeometryAndValues(const Volume& a, const Volume& b) {
+  ASSERT_EQ(a.dims, b.dims);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.spacing[k], b.spacing[k], 1e-4) << k;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.origin[k], b.origin[k], 1e-3) << k;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(a.direction[c][r], b.direction[c][r], 1e-6);
+  for (std::size_t k = 0; k < a.values.size(); ++k) ASSERT_EQ(a.values[k], b.values[k]) << k;
+}
+
+std::vector<fs::path> files(const std::string& folder) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(folder)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Dicom, SeriesRoundTripAppliesRescaleAndPatientMatrix) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("s"));
+  Volume v = ct();
+  writeDicomSeries(dir.file("s"), "IM", v, 1.0, -1024);  // stored = HU + 1024
+  Volume r = readVolume(dir.file("s"));
+  expectSameGeometryAndValues(v, r);
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.anatomicalAxes(), "i: A->P, j: L->R, k: I->S");
+  // Any one file of the series reads the whole series.
+  expectSameGeometryAndValues(v, readVolume(files(dir.file("s"))[3].string()));
+}
+
+TEST(Dicom, SlicesAreOrderedByPositionNotByFileName) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("s"));
+  Volume v = ct();
+  writeDicomSeries(dir.file("s"), "IM", v);
+  auto names = files(dir.file("s"));
+  std::vector<int> order(names.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(11));
+  for (std::size_t k = 0; k < names.size(); ++k) fs::rename(names[k], dir.file("s/tmp" + std::to_string(k)));
+  for (std::size_t k = 0; k < names.size(); ++k)
+    fs::rename(dir.file("s/tmp" + std::to_string(k)), dir.file("s/x" + std::to_string(order[k]) + ".dcm"));
+  expectSameGeometryAndValues(v, readVolume(dir.file("s")));
+}
+
+TEST(Dicom, AMissingSliceIsAWarningWithTheNumbers) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("s"));
+  writeDicomSeries(dir.file("s"), "IM", ct());
+  fs::remove(files(dir.file("s"))[5]);
+  Volume r = readVolume(dir.file("s"));
+  EXPECT_EQ(r.dims.z, 11);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("slices 4 and 5 are 5 mm apart where the series' spacing is 2.5 mm (a gap"),
+            std::string::npos)
+      << r.warnings[0];
+}
+
+TEST(Dicom, TwoSeriesInOneFolderAreChosenByUid) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("s"));
+  Volume a = ct(), b = ct();
+  for (auto& x : b.values) x += 500;
+  b.finalize("b");
+  std::string uidA = writeDicomSeries(dir.file("s"), "A", a);
+  std::string uidB = writeDicomSeries(dir.file("s"), "B", b);
+  EXPECT_EQ(listDicomSeries(dir.file("s")).size(), 2u);
+  try {
+    readVolume(dir.file("s"));
+    FAIL();
+  } catch (const Error& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("holds 2 series: choose one with --series UID"), std::string::npos) << m;
+    EXPECT_NE(m.find(uidA), std::string::npos) << m;
+    EXPECT_NE(m.find(uidB), std::string::npos) << m;
+  }
+  VolumeLoadOptions o;
+  o.series = uidB;
+  expectSameGeometryAndValues(b, readVolume(dir.file("s"), o));
+  o.series = "1.2.3";
+  EXPECT_THROW(readVolume(dir.file("s"), o), Error);
+}
+
+TEST(Dicom, AFolderWithoutDicomIsAClearError) {
+  test::TempDir dir;
+  fs::create_directories(dir.file("empty"));
+  dir.write("empty/readme.txt", "not an image");
+  try {
+    readVolume(dir.file("empty"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no DICOM series with pixel data"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace volray
