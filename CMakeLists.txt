@@ -18,6 +18,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOImage IOXML IOLegacy)
 # vtk-dicom (Debian's libvtk-dicom-dev): VTK's own vtkDICOMImageReader is too limited.
 find_package(DICOM 0.8 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)  # to check .nii.gz headers before VTK reads them
 find_package(glfw3 3.3 REQUIRED)  # the viewer's window (not linked yet)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -63,7 +64,8 @@ add_library(volray_io STATIC src/io/volume_reader.cpp src/io/image_io.cpp src/io
   src/io/plot.cpp)
 target_link_libraries(volray_io PUBLIC volray_core
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOImage
-                              VTK::IOXML VTK::IOLegacy VTK::DICOM PkgConfig::OIIO volray_warnings)
+                              VTK::IOXML VTK::IOLegacy VTK::DICOM PkgConfig::OIIO ZLIB::ZLIB
+                              volray_warnings)
 
 # --- gl: contexts, the glad loader (committed, tools/regenerate_glad.sh), objects -------
 add_library(volray_glad STATIC src/gl/glad/src/gl.c)

@@ -7,6 +7,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config python3 git
   libvtk9-dev            # readers only (IO modules); VTK's rendering is never linked
   libvtk-dicom-dev       # DICOM series (vtk-dicom)
+  zlib1g-dev
   libopenimageio-dev     # image files and image comparison
   libglm-dev libglfw3-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri   # offscreen GL: OSMesa and EGL (llvmpipe)

@@ -36,6 +36,7 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -268,11 +269,76 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
 
 // NIfTI's orientation (qform / sform) is kept in the file's own RAS frame: vtkNIFTIImageReader
 // returns origin 0 and identity direction, so the matrix is applied here.
+// The NIfTI-1 single-file header, checked before vtkNIFTIImageReader sees it: the reader
+// dereferences null for some headers it accepts (found by tools/fuzz.sh: a .nii whose magic
+// is not "n+1" is read as Analyze 7.5 and crashes), takes dim[0] = 0 and pixdim 0 silently,
+// and throws std::bad_alloc for absurd dims.
+void checkNiftiHeader(const std::string& path, bool gz) {
+  // The bytes of the (decompressed) file: the header, and the total length.
+  std::string header;
+  std::uint64_t length = 0;
+  if (gz) {
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (!f) throw Error(path, "cannot open the gzip stream");
+    char buffer[65536];
+    int n;
+    while ((n = gzread(f, buffer, sizeof buffer)) > 0) {
+      if (header.size() < 352) header.append(buffer, std::min<std::size_t>(n, 352 - header.size()));
+      length += std::uint64_t(n);
+    }
+    int err = 0;
+    const char* message = gzerror(f, &err);
+    gzclose(f);
+    if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
+      throw Error(path, std::string("corrupt gzip stream: ") + (message ? message : "?"));
+  } else {
+    header = readPrefix(path, 352);
+    length = fs::file_size(path);
+  }
+  if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
+  auto i32 = [&](std::size_t at) { std::int32_t v; std::memcpy(&v, header.data() + at, 4); return v; };
+  auto i16 = [&](std::size_t at) { std::int16_t v; std::memcpy(&v, header.data() + at, 2); return v; };
+  auto f32 = [&](std::size_t at) { float v; std::memcpy(&v, header.data() + at, 4); return v; };
+  if (i32(0) != 348) {
+    std::int32_t swapped = __builtin_bswap32(std::uint32_t(i32(0)));
+    if (swapped == 348) throw Error(path, "big-endian NIfTI files are not supported");
+    if (i32(0) == 540) throw Error(path, "NIfTI-2 files are not supported");
+    throw Error(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(i32(0)) + ", not 348)");
+  }
+  if (header.compare(344, 4, std::string("n+1\0", 4)) != 0)
+    throw Error(path, "not a single-file NIfTI-1 (.nii) file: its magic is not \"n+1\"");
+  int rank = i16(40);
+  if (rank < 1 || rank > 7) throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
+  std::int64_t dims[3] = {1, 1, 1}, voxels = 1;
+  for (int a = 1; a <= rank; ++a) {
+    std::int64_t d = i16(40 + 2 * a);
+    if (d < 1) throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
+    if (a <= 3) dims[a - 1] = d;
+    voxels *= (a <= 3 ? d : 1);  // a 4th dimension (time) is read at its first step
+    if (a <= 3 && !(std::abs(f32(76 + 4 * a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(f32(76 + 4 * a)) +
+                            " is not a positive spacing");
+  }
+  checkVoxelCount(path, dims[0], dims[1], dims[2]);
+  static const std::map<int, int> bytes = {{2, 1}, {4, 2}, {8, 4}, {16, 4}, {64, 8}, {256, 1}, {512, 2}, {768, 4}};
+  auto type = bytes.find(i16(70));
+  if (type == bytes.end()) throw Error(path, "unsupported NIfTI datatype " + std::to_string(i16(70)));
+  if (i16(72) != type->second * 8)
+    throw Error(path, "bitpix " + std::to_string(i16(72)) + " does not match datatype " + std::to_string(i16(70)));
+  double offset = f32(108);
+  if (!(offset >= 348) || !std::isfinite(offset)) throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
+  std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) * std::uint64_t(type->second);
+  if (length < need) {
+    std::ostringstream s;
+    s << "truncated: the header promises " << need << " bytes, the file has " << length;
+    throw Error(path, s.str());
+  }
+}
+
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   std::string head = readPrefix(path, 2);
   bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
-  if (!gz && fs::file_size(path) < 348)
-    throw Error(path, "too short for a NIfTI header (348 bytes)");
+  checkNiftiHeader(path, gz);
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
   VtkErrorTrap trap(reader);

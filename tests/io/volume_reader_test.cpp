@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 
 #include "core/error.hpp"
 #include "support/phantoms.hpp"
@@ -194,6 +196,45 @@ TEST(VolumeReader, NiftiIsConvertedFromRasToLps) {
   EXPECT_NEAR(v.origin.y, 125, 1e-4);
   EXPECT_NEAR(v.origin.z, -71, 1e-4);
   EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: P->A, k: I->S");
+}
+
+// A NIfTI-1 header for 2 x 2 x 2 int16 with 8 voxels after it; `patch` breaks a field.
+std::string nifti(const std::function<void(std::string&)>& patch) {
+  std::string h(352, '\0');
+  auto put16 = [&](std::size_t at, std::int16_t v) { std::memcpy(&h[at], &v, 2); };
+  auto put32 = [&](std::size_t at, std::int32_t v) { std::memcpy(&h[at], &v, 4); };
+  auto putf = [&](std::size_t at, float v) { std::memcpy(&h[at], &v, 4); };
+  put32(0, 348);
+  for (int k = 0; k < 8; ++k) put16(40 + 2 * k, k == 0 ? 3 : (k <= 3 ? 2 : 1));
+  put16(70, 4);   // int16
+  put16(72, 16);  // bitpix
+  for (int k = 0; k < 8; ++k) putf(76 + 4 * k, 1.0f);
+  putf(108, 352);
+  h.replace(344, 4, std::string("n+1\0", 4));
+  patch(h);
+  return h + shorts({0, 1, 2, 3, 4, 5, 6, 7});
+}
+
+TEST(VolumeReader, NiftiHeadersAreCheckedBeforeVtkSeesThem) {
+  test::TempDir dir;
+  dir.write("ok.nii", nifti([](std::string&) {}));
+  EXPECT_EQ(readVolume(dir.file("ok.nii")).at(1, 1, 1), 7);
+  const std::pair<std::function<void(std::string&)>, std::string> cases[] = {
+      // what tools/fuzz.sh found: VTK reads a .nii without the n+1 magic as Analyze and crashes
+      {[](std::string& h) { h[344] = 'x'; }, "its magic is not \"n+1\""},
+      {[](std::string& h) { h[40] = 0; }, "dim[0] = 0 is not in 1..7"},
+      {[](std::string& h) { h[42] = 0; }, "dim[1] = 0 is not positive"},
+      {[](std::string& h) { std::memset(&h[80], 0, 4); }, "pixdim[1] = 0.000000 is not a positive spacing"},
+      {[](std::string& h) { h[70] = 99; }, "unsupported NIfTI datatype 99"},
+      {[](std::string& h) { h[72] = 8; }, "bitpix 8 does not match datatype 4"},
+      {[](std::string& h) { h[42] = 100; }, "truncated: the header promises 1152 bytes, the file has 368"},
+      {[](std::string& h) { h[0] = 0; h[1] = 0; h[2] = 1; h[3] = 0x5c; }, "big-endian NIfTI files are not supported"},
+  };
+  for (const auto& [patch, message] : cases) {
+    dir.write("bad.nii", nifti(patch));
+    std::string e = errorOf(dir.file("bad.nii"));
+    EXPECT_NE(e.find(message), std::string::npos) << e;
+  }
 }
 
 TEST(VolumeReader, BadFilesGetOneClearError) {
