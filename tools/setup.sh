@@ -7,6 +7,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config python3 git
   libvtk9-dev            # readers only (IO modules); VTK's rendering is never linked
   libvtk-dicom-dev       # DICOM series (vtk-dicom)
+  libgdcm-tools          # gdcmconv: the tests make compressed DICOM with it
   zlib1g-dev
   libopenimageio-dev     # image files and image comparison
   libglm-dev libglfw3-dev

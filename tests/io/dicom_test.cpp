@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <numeric>
+#include <cstdlib>
 #include <random>
 
 #include "core/error.hpp"
@@ -106,6 +107,26 @@ TEST(Dicom, TwoSeriesInOneFolderAreChosenByUid) {
   expectSameGeometryAndValues(b, readVolume(dir.file("s"), o));
   o.series = "1.2.3";
   EXPECT_THROW(readVolume(dir.file("s"), o), Error);
+}
+
+// Compressed transfer syntaxes, made by GDCM's gdcmconv (Debian's libgdcm-tools): vtk-dicom
+// reads JPEG-LS, JPEG lossless and RLE through GDCM.
+TEST(Dicom, CompressedTransferSyntaxesAreRead) {
+  if (std::system("command -v gdcmconv > /dev/null 2>&1") != 0) GTEST_SKIP() << "gdcmconv is absent";
+  test::TempDir dir;
+  fs::create_directories(dir.file("plain"));
+  Volume v = ct();
+  writeDicomSeries(dir.file("plain"), "IM", v);
+  for (const char* syntax : {"--jpegls", "--jpeg", "--rle"}) {
+    std::string out = dir.file(std::string("c") + (syntax + 2));
+    fs::create_directories(out);
+    for (const auto& f : files(dir.file("plain"))) {
+      std::string cmd = std::string("gdcmconv ") + syntax + " '" + f.string() + "' '" + out + "/" +
+                        f.filename().string() + "' > /dev/null 2>&1";
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    }
+    expectSameGeometryAndValues(v, readVolume(out));
+  }
 }
 
 TEST(Dicom, AFolderWithoutDicomIsAClearError) {
