@@ -578,6 +578,7 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
 struct NrrdHeader {
   std::map<std::string, std::string> fields;
   std::size_t headerBytes = 0;
+  bool terminated = false;  // by a blank line
 };
 
 NrrdHeader readNrrdHeader(const std::string& path) {
@@ -590,7 +591,13 @@ NrrdHeader readNrrdHeader(const std::string& path) {
   while (std::getline(in, line)) {
     h.headerBytes += line.size() + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) break;  // the blank line ends the header of an attached .nrrd
+    if (line.empty()) {  // the blank line ends the header of an attached .nrrd
+      h.terminated = true;
+      break;
+    }
+    // vtkNrrdReader's parser never returns on a header line holding a NUL (tools/fuzz.sh).
+    if (std::any_of(line.begin(), line.end(), [](char c) { return std::iscntrl(static_cast<unsigned char>(c)) && c != '\t'; }))
+      throw Error(path, "a NRRD header line holds control characters");
     if (line[0] == '#') continue;
     auto colon = line.find(": ");
     if (colon == std::string::npos) {
@@ -630,6 +637,8 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     throw Error(path, "encoding \"" + encoding + "\" is not supported (raw or gzip)");
   std::string dataFile = field("data file").empty() ? field("datafile") : field("data file");
   std::uint64_t have = 0;
+  if (dataFile.empty() && !h.terminated)
+    throw Error(path, "the NRRD header has no blank line before its data, and no data file");
   if (dataFile.empty()) {
     have = fs::file_size(path) - h.headerBytes;
   } else {
