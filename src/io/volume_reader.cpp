@@ -239,6 +239,22 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
   return v;
 }
 
+[[noreturn]] void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have) {
+  std::ostringstream s;
+  s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
+  throw Error(path, s.str());
+}
+
+// Runs a VTK reader on `path` with its errors trapped, and converts its output.
+template <class Reader>
+Volume readWith(const std::string& path, Reader* reader, const Conversion& conv) {
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  trap.check(path);
+  return fromImageData(path, reader->GetOutput(), conv);
+}
+
 // --- .vti ------------------------------------------------------------------------------
 
 Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
@@ -256,13 +272,9 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   checkVoxelCount(path, e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
 
   vtkNew<vtkXMLImageDataReader> reader;
-  VtkErrorTrap trap(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  trap.check(path);
   Conversion conv;
   conv.component = options.component;
-  return fromImageData(path, reader->GetOutput(), conv);
+  return readWith(path, reader.Get(), conv);
 }
 
 // --- NIfTI -----------------------------------------------------------------------------
@@ -470,19 +482,13 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
     have = fs::file_size(data);
   }
   if (!compressed && have < need) {
-    std::ostringstream s;
-    s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
-    throw Error(path, s.str());
+    throwTruncated(path, need, have);
   }
 
   vtkNew<vtkMetaImageReader> reader;
-  VtkErrorTrap trap(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  trap.check(path);
   Conversion conv;
   conv.component = options.component;
-  Volume v = fromImageData(path, reader->GetOutput(), conv);
+  Volume v = readWith(path, reader.Get(), conv);
   // vtkMetaImageReader ignores TransformMatrix: apply it here. Its nine numbers are the
   // directions of the i, j and k axes in turn (as ITK's MetaImageIO reads them).
   auto m = metaNumbers(path, h, "TransformMatrix", 9, false);
@@ -558,19 +564,13 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
     std::uint64_t need = std::uint64_t(points) * typeSize(scalarType) * components;
     std::uint64_t have = fs::file_size(path) - headerEnd;
     if (have < need) {
-      std::ostringstream s;
-      s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
-      throw Error(path, s.str());
+      throwTruncated(path, need, have);
     }
   }
   vtkNew<vtkStructuredPointsReader> reader;
-  VtkErrorTrap trap(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  trap.check(path);
   Conversion conv;
   conv.component = options.component;
-  return fromImageData(path, reader->GetOutput(), conv);
+  return readWith(path, reader.Get(), conv);
 }
 
 // --- NRRD ------------------------------------------------------------------------------
@@ -648,9 +648,7 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
   }
   std::uint64_t need = std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * type->second;
   if (encoding == "raw" && have < need) {
-    std::ostringstream s;
-    s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
-    throw Error(path, s.str());
+    throwTruncated(path, need, have);
   }
   // Geometry: space directions (with their signs) give spacing and direction.
   glm::dvec3 spacing(1.0), origin(0.0);
@@ -684,14 +682,10 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     origin = rasToLps * origin;
   }
   vtkNew<vtkNrrdReader> reader;
-  VtkErrorTrap trap(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  trap.check(path);
   Conversion conv;
   conv.component = options.component;
   conv.headerDims = glm::ivec3(int(sizes[0]), int(sizes[1]), int(sizes[2]));
-  Volume v = fromImageData(path, reader->GetOutput(), conv);
+  Volume v = readWith(path, reader.Get(), conv);
   v.spacing = spacing;
   v.direction = direction;
   v.origin = origin;

@@ -31,6 +31,18 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// A 3D texture with linear filtering and clamp-to-edge (SPEC §1's reconstruction).
+gl::Texture create3dTexture(GLenum format, const glm::ivec3& dims) {
+  gl::Texture texture = gl::createTexture(GL_TEXTURE_3D);
+  GLuint t = texture.id();
+  glTextureStorage3D(t, 1, format, dims.x, dims.y, dims.z);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
 }  // namespace
 
 Raycaster::Raycaster(GlContext& context) : context_(context) {
@@ -67,12 +79,11 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     throw Error("upload", "the volume's dimensions exceed GL_MAX_3D_TEXTURE_SIZE = " +
                               std::to_string(maxSize));
 
-  volumeTexture_ = gl::createTexture(GL_TEXTURE_3D);
+  volumeTexture_ = create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims_);
   GLuint t = volumeTexture_.id();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   quantisationError_ = 0;
   if (format == TextureFormat::r32f) {
-    glTextureStorage3D(t, 1, GL_R32F, dims_.x, dims_.y, dims_.z);
     glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_FLOAT,
                         volume.values.data());
     valueScale_ = 1;
@@ -92,16 +103,11 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
         quantisationError_ = std::max(
             quantisationError_, std::abs(texels[k] / 65535.0 * scale + lo - volume.values[k]));
     }
-    glTextureStorage3D(t, 1, GL_R16, dims_.x, dims_.y, dims_.z);
     glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,
                         texels.data());
     valueScale_ = scale;
     valueOffset_ = lo;
   }
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
   checkGl("volume upload");
 }
 
@@ -144,13 +150,8 @@ void Raycaster::ensureClassifiedVolume() {
   }
   // RGBA16F: half the memory of RGBA32F for a legacy comparison mode; opacities within
   // 2^-11 of 1 round to 1 (opaque).
-  classifiedVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  classifiedVolume_ = create3dTexture(GL_RGBA16F, dims_);
   GLuint t = classifiedVolume_.id();
-  glTextureStorage3D(t, 1, GL_RGBA16F, dims_.x, dims_.y, dims_.z);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
   GLuint prog = classifyProgram_.id();
   glUseProgram(prog);
   glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -179,14 +180,9 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   }
   // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
   // and the texture is 8 bytes a voxel.
-  gradientVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  gradientVolume_ = create3dTexture(GL_RGBA16F, dims_);
   gradientSource_ = source;
   GLuint t = gradientVolume_.id();
-  glTextureStorage3D(t, 1, GL_RGBA16F, dims_.x, dims_.y, dims_.z);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
   GLuint prog = it->second.id();
   glUseProgram(prog);
   glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
