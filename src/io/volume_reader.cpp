@@ -585,7 +585,9 @@ NrrdHeader readNrrdHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::getline(in, line);
-  if (line.rfind("NRRD000", 0) != 0) throw Error(path, "not a NRRD file (no NRRD000x magic)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.size() != 8 || line.rfind("NRRD000", 0) != 0 || line[7] < '1' || line[7] > '5')
+    throw Error(path, "not a NRRD file (no NRRD000x magic)");
   NrrdHeader h;
   h.headerBytes = line.size() + 1;
   while (std::getline(in, line)) {
