@@ -431,6 +431,14 @@ MetaHeader readMetaHeader(const std::string& path) {
       return s;
     };
     std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    // VTK's MetaIO copies field names into fixed buffers (tools/fuzz.sh overflowed one with
+    // a long name): names are short words, values printable.
+    bool wordKey = !key.empty() && key.size() <= 64 &&
+                   std::all_of(key.begin(), key.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+    if (!wordKey) throw Error(path, "not a MetaImage header (bad field name \"" + key.substr(0, 40) + "\")");
+    if (value.size() > 4096 ||
+        std::any_of(value.begin(), value.end(), [](unsigned char c) { return std::iscntrl(c) && c != '\t'; }))
+      throw Error(path, "the MetaImage field " + key + " has a value that is too long or not printable");
     h.fields[key] = value;
     if (key == "ElementDataFile") return h;  // the last header field by definition
     if (h.headerBytes > 65536) break;
