@@ -75,6 +75,13 @@ Format formatOf(const std::string& path) {
   throw Error(path, "unsupported volume format (expected one of " + list + ")");
 }
 
+// File text echoed in an error, with anything unprintable shown as '?'.
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+  return s;
+}
+
 std::string readPrefix(const std::string& path, std::size_t n) {
   std::ifstream in(path, std::ios::binary);
   std::string s(n, '\0');
@@ -423,7 +430,7 @@ MetaHeader readMetaHeader(const std::string& path) {
     if (eq == std::string::npos) {
       if (line.find_first_not_of(" \t") == std::string::npos) continue;
       throw Error(path,
-                  "not a MetaImage header (line without '=': \"" + line.substr(0, 40) + "\")");
+                  "not a MetaImage header (line without '=': \"" + printable(line.substr(0, 40)) + "\")");
     }
     auto trim = [](std::string s) {
       s.erase(0, s.find_first_not_of(" \t"));
@@ -435,7 +442,7 @@ MetaHeader readMetaHeader(const std::string& path) {
     // a long name): names are short words, values printable.
     bool wordKey = !key.empty() && key.size() <= 64 &&
                    std::all_of(key.begin(), key.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-    if (!wordKey) throw Error(path, "not a MetaImage header (bad field name \"" + key.substr(0, 40) + "\")");
+    if (!wordKey) throw Error(path, "not a MetaImage header (bad field name \"" + printable(key.substr(0, 40)) + "\")");
     if (value.size() > 4096 ||
         std::any_of(value.begin(), value.end(), [](unsigned char c) { return std::iscntrl(c) && c != '\t'; }))
       throw Error(path, "the MetaImage field " + key + " has a value that is too long or not printable");
@@ -612,7 +619,7 @@ NrrdHeader readNrrdHeader(const std::string& path) {
     auto colon = line.find(": ");
     if (colon == std::string::npos) {
       if (line.find(":=") != std::string::npos) continue;  // key/value pairs
-      throw Error(path, "not a NRRD header line: \"" + line.substr(0, 40) + "\"");
+      throw Error(path, "not a NRRD header line: \"" + printable(line.substr(0, 40)) + "\"");
     }
     h.fields[line.substr(0, colon)] = line.substr(colon + 2);
     if (h.headerBytes > 65536) break;
