@@ -255,6 +255,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
   dir.write("cut.nrrd", nrrd("4 4 4", "") + shorts({1, 2, 3}));
   dir.write("magic.nrrd", "NRRX0004\n");
   dir.write("gone.nhdr", nrrd("2 2 2", "data file: nowhere.raw\n"));
+  dir.write("long.mha", "ObjectType = Image\nNDims = 3\n" + std::string(300, 'T') + " = 1\n");  // overflowed MetaIO
   dir.write("nul.nrrd", std::string("NRRD0004\ntype: short\nendia\0\0n: little\n\n", 40));  // hung VTK
   dir.write("zip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n");
   const std::pair<std::string, std::string> cases[] = {
@@ -273,6 +274,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"cut.nrrd", "cut.nrrd: truncated: the header promises 128 bytes of voxels, the data has 6"},
       {"magic.nrrd", "magic.nrrd: not a NRRD file (no NRRD000x magic)"},
       {"gone.nhdr", "nowhere.raw does not exist"},
+      {"long.mha", "long.mha: not a MetaImage header (bad field name \"TTTT"},
       {"nul.nrrd", "nul.nrrd: a NRRD header line holds control characters"},
       {"zip.nrrd", "zip.nrrd: encoding \"bzip2\" is not supported (raw or gzip)"},
       {"vol.xyz",
