@@ -15,6 +15,6 @@ mkdir -p build-fuzz/findings
 # 2 GiB of memory, as a user's machine would refuse: volray must refuse first. Leak
 # detection is off: vtkXMLImageDataReader leaks ~1 KB of array iterators on some malformed
 # files (found here; VTK's, not volray's), which would stop every run.
-VOLRAY_MAX_VOLUME_MB=512 ./build-fuzz/volray_fuzz_volume_reader build-fuzz/corpus \
+ASAN_OPTIONS=detect_leaks=0 VOLRAY_MAX_VOLUME_MB=512 ./build-fuzz/volray_fuzz_volume_reader build-fuzz/corpus \
   -max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 -detect_leaks=0 \
   -artifact_prefix=build-fuzz/findings/ -print_final_stats=1
