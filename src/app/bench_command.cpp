@@ -36,9 +36,9 @@ struct Axis {
   std::vector<std::string> values;
 };
 
-const std::vector<std::string> kKeys = {"step", "classification", "interpolation", "size",
-                                        "shading", "gradient", "termination", "texture_format",
-                                        "preint_size"};
+const std::vector<std::string> kKeys = {"step",        "classification", "interpolation",
+                                        "size",        "shading",        "gradient",
+                                        "termination", "texture_format", "preint_size"};
 
 std::vector<Axis> parseSweeps(const std::vector<std::string>& sweeps) {
   std::vector<Axis> axes;
@@ -60,7 +60,8 @@ std::vector<Axis> parseSweeps(const std::vector<std::string>& sweeps) {
 }
 
 // Applies one sweep value by the same rules as the scene file's fields.
-void apply(const std::string& key, const std::string& value, const Volume& volume, RenderSettings& r) {
+void apply(const std::string& key, const std::string& value, const Volume& volume,
+           RenderSettings& r) {
   auto number = [&] {
     try {
       return std::stod(value);
@@ -86,10 +87,14 @@ void apply(const std::string& key, const std::string& value, const Volume& volum
     return;
   }
   // The rest are fields of the scene's render object: parse them the scene's way.
-  if (key == "termination") j["termination"] = number();
-  else if (key == "preint_size") j["preintegration"] = {{"table_size", int(number())}};
-  else if (key == "shading") j["shading"] = {{"model", value}};
-  else j[key] = value;
+  if (key == "termination")
+    j["termination"] = number();
+  else if (key == "preint_size")
+    j["preintegration"] = {{"table_size", int(number())}};
+  else if (key == "shading")
+    j["shading"] = {{"model", value}};
+  else
+    j[key] = value;
   Json scene = {{"volume", "-"}, {"render", j}};
   Scene parsed = Scene::parse(scene, "--sweep", "");
   const RenderSettings& p = parsed.render;
@@ -131,7 +136,8 @@ void runBench(const BenchFlags& f) {
   }
   for (Point& p : points) {
     p.settings = scene.render;
-    for (std::size_t k = 0; k < axes.size(); ++k) apply(axes[k].key, p.values[k], volume, p.settings);
+    for (std::size_t k = 0; k < axes.size(); ++k)
+      apply(axes[k].key, p.values[k], volume, p.settings);
     p.step = resolveStep(p.settings, volume);
   }
 
@@ -200,7 +206,8 @@ void runBench(const BenchFlags& f) {
   }
   std::vector<const Point*> sorted;
   for (const Point& p : points) sorted.push_back(&p);
-  std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->medianMs < b->medianMs; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](auto* a, auto* b) { return a->medianMs < b->medianMs; });
   std::ostringstream md;
   md << "|";
   for (const Axis& a : axes) md << " " << a.key << " |";
@@ -241,7 +248,8 @@ void runBench(const BenchFlags& f) {
         std::string name = p.values[seriesAxis];
         auto it = std::find(spec.series.begin(), spec.series.end(), name);
         if (it == spec.series.end()) spec.series.push_back(name), it = spec.series.end() - 1;
-        plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), int(it - spec.series.begin()), label, p.front});
+        plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), int(it - spec.series.begin()),
+                           label, p.front});
       } else {
         if (spec.series.empty()) spec.series.push_back("all");
         plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), 0, label, p.front});
@@ -256,11 +264,13 @@ void runBench(const BenchFlags& f) {
 
 Command addBenchCommand(CLI::App& app) {
   auto f = std::make_shared<BenchFlags>();
-  CLI::App* sub = app.add_subcommand("bench", "Sweep settings: frame time against error vs the reference");
+  CLI::App* sub =
+      app.add_subcommand("bench", "Sweep settings: frame time against error vs the reference");
   addSceneFlags(sub, *f);
-  sub->add_option("--sweep", f->sweeps,
-                  "KEY=V1,V2,... (repeatable): step (mm, or 0.5v for voxels), classification, "
-                  "interpolation, size, shading, gradient, termination, texture_format, preint_size")
+  sub->add_option(
+         "--sweep", f->sweeps,
+         "KEY=V1,V2,... (repeatable): step (mm, or 0.5v for voxels), classification, "
+         "interpolation, size, shading, gradient, termination, texture_format, preint_size")
       ->required();
   sub->add_option("--repeat", f->repeat, "Frames timed per point (5)")->check(CLI::PositiveNumber);
   sub->add_option("--csv", f->csv, "Write the points as CSV");
@@ -268,7 +278,8 @@ Command addBenchCommand(CLI::App& app) {
   sub->add_option("--plot", f->plot, "Write the error-against-time plot (.png)");
   sub->add_option("--title", f->title, "The plot's title");
   sub->add_option("--tolerance", f->tolerance, "The reference's error bound (1e-4)");
-  sub->add_option("--backend", f->backend, "osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
+  sub->add_option("--backend", f->backend, "osmesa (default) or egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   return {sub, [f] { runBench(*f); }};
 }
 

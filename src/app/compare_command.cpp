@@ -22,9 +22,15 @@ void runCompare(const CompareFlags& f) {
   ImageDifference d = compareImages(a, b);
   if (!f.errorImagePath.empty()) writeImage(f.errorImagePath, errorImage(a, b, f.scale));
   if (f.json) {
-    Json j = {{"a", f.a}, {"b", f.b}, {"rmse", d.rmse}, {"psnr", d.psnr}, {"max_error", d.maxError},
-              {"max_at", {d.maxX, d.maxY}}, {"share_above_1_255", d.shareAbove1},
-              {"share_above_8_255", d.shareAbove8}, {"ssim", d.ssim}};
+    Json j = {{"a", f.a},
+              {"b", f.b},
+              {"rmse", d.rmse},
+              {"psnr", d.psnr},
+              {"max_error", d.maxError},
+              {"max_at", {d.maxX, d.maxY}},
+              {"share_above_1_255", d.shareAbove1},
+              {"share_above_8_255", d.shareAbove8},
+              {"ssim", d.ssim}};
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -38,7 +44,8 @@ void runCompare(const CompareFlags& f) {
 
 Command addCompareCommand(CLI::App& app) {
   auto f = std::make_shared<CompareFlags>();
-  CLI::App* sub = app.add_subcommand("compare", "Compare two images (RMSE, PSNR, max error, shares)");
+  CLI::App* sub =
+      app.add_subcommand("compare", "Compare two images (RMSE, PSNR, max error, shares)");
   sub->add_option("a", f->a, "First image")->required();
   sub->add_option("b", f->b, "Second image")->required();
   sub->add_flag("--json", f->json, "Print JSON");

@@ -50,7 +50,10 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
               {"warnings", v.warnings}};
     Json list = Json::array();
     for (const auto& s : series)
-      list.push_back({{"uid", s.uid}, {"modality", s.modality}, {"description", s.description}, {"files", s.files}});
+      list.push_back({{"uid", s.uid},
+                      {"modality", s.modality},
+                      {"description", s.description},
+                      {"files", s.files}});
     if (!series.empty()) j["series"] = list;
     std::cout << j.dump(2) << "\n";
     return;

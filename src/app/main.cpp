@@ -9,9 +9,9 @@ int main(int argc, char** argv) {
   CLI::App app{"volray: a volume ray caster for CT and MRI"};
   app.require_subcommand(1);
   std::vector<volray::Command> commands = {
-      volray::addRenderCommand(app), volray::addInfoCommand(app), volray::addCompareCommand(app),
-      volray::addTfCommand(app), volray::addReferenceCommand(app),
-      volray::addBenchCommand(app)};
+      volray::addRenderCommand(app),    volray::addInfoCommand(app),
+      volray::addCompareCommand(app),   volray::addTfCommand(app),
+      volray::addReferenceCommand(app), volray::addBenchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -39,7 +39,8 @@ void runReference(const ReferenceFlags& f) {
   options.progress = [tty](double done) {
     if (!tty) return;
     int filled = int(done * 40);
-    std::fprintf(stderr, "\rreference [%-40s] %3d%%", std::string(filled, '#').c_str(), int(done * 100));
+    std::fprintf(stderr, "\rreference [%-40s] %3d%%", std::string(filled, '#').c_str(),
+                 int(done * 100));
     if (done >= 1) std::fprintf(stderr, "\n");
   };
   auto start = std::chrono::steady_clock::now();
@@ -47,18 +48,21 @@ void runReference(const ReferenceFlags& f) {
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeImage(f.output, r.image);
   if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);
-  std::printf("%s: %d x %d, tolerance %.3g: error estimate max %.3g, mean %.3g (bound %s), %.1f s\n",
-              f.output.c_str(), r.image.width, r.image.height, f.tolerance, r.maxErrorEstimate,
-              r.meanErrorEstimate, r.maxErrorEstimate <= f.tolerance ? "met" : "NOT met", seconds);
+  std::printf(
+      "%s: %d x %d, tolerance %.3g: error estimate max %.3g, mean %.3g (bound %s), %.1f s\n",
+      f.output.c_str(), r.image.width, r.image.height, f.tolerance, r.maxErrorEstimate,
+      r.meanErrorEstimate, r.maxErrorEstimate <= f.tolerance ? "met" : "NOT met", seconds);
 }
 
 }  // namespace
 
 Command addReferenceCommand(CLI::App& app) {
   auto f = std::make_shared<ReferenceFlags>();
-  CLI::App* sub = app.add_subcommand("reference", "The CPU reference integral of a scene, to a tolerance");
+  CLI::App* sub =
+      app.add_subcommand("reference", "The CPU reference integral of a scene, to a tolerance");
   addSceneFlags(sub, *f);
-  sub->add_option("-o,--output", f->output, "Output image (.exr keeps floats and alpha)")->required();
+  sub->add_option("-o,--output", f->output, "Output image (.exr keeps floats and alpha)")
+      ->required();
   sub->add_option("--tolerance", f->tolerance, "Error bound per pixel and channel (1e-4)");
   sub->add_option("--threads", f->threads, "Worker threads (0: all cores)");
   sub->add_option("--error-image", f->errorImage, "Write the per-pixel error estimate (.exr)");

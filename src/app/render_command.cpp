@@ -51,9 +51,8 @@ void runRender(const RenderFlags& flags) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
-      flags.output.c_str(), image.width, image.height, step,
-      toString(scene.render.classification), toString(raycaster.textureFormat()),
-      context->renderer().c_str(), median(frames),
+      flags.output.c_str(), image.width, image.height, step, toString(scene.render.classification),
+      toString(raycaster.textureFormat()), context->renderer().c_str(), median(frames),
       frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
       total);
 }

@@ -95,15 +95,15 @@ Scene sceneFromFlags(const SceneFlags& f) {
                       : *f.interpolation == "cubic" ? Interpolation::cubic
                                                     : Interpolation::linear;
   if (f.blend)
-    r.blend = enumNamed(*f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average,
-                                   Blend::isosurface});
+    r.blend = enumNamed(
+        *f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface});
   if (f.iso) r.iso = *f.iso;
   if (f.shading)
     r.shading.model = enumNamed(
         *f.shading, {ShadingModel::none, ShadingModel::blinnPhong, ShadingModel::cookTorrance});
   if (f.gradient)
-    r.gradient = enumNamed(*f.gradient, {GradientSource::central, GradientSource::precomputed,
-                                         GradientSource::sobel});
+    r.gradient = enumNamed(
+        *f.gradient, {GradientSource::central, GradientSource::precomputed, GradientSource::sobel});
   return scene;
 }
 
@@ -132,7 +132,8 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f) {
   sub->add_option("--raw-spacing", f.rawSpacing, "Raw voxel spacing SX,SY,SZ in mm (1,1,1)");
   sub->add_option("--raw-endian", f.rawEndian, "Raw byte order: little (default) or big")
       ->check(CLI::IsMember({"little", "big"}));
-  sub->add_option("--series", f.series, "DICOM: the SeriesInstanceUID to read (volray info lists them)");
+  sub->add_option("--series", f.series,
+                  "DICOM: the SeriesInstanceUID to read (volray info lists them)");
 }
 
 Volume loadVolume(const std::string& path, const VolumeFlags& f) {
@@ -146,7 +147,8 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   o.component = f.component;
   o.series = f.series;
   if (!f.rawDims && !f.rawType && !f.rawSpacing) return o;
-  if (!f.rawDims || !f.rawType) throw Error("--raw-dims", "a raw file needs --raw-dims and --raw-type");
+  if (!f.rawDims || !f.rawType)
+    throw Error("--raw-dims", "a raw file needs --raw-dims and --raw-type");
   RawLayout raw;
   char c1 = 0, c2 = 0;
   std::istringstream d(*f.rawDims);
@@ -166,15 +168,13 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
 
 void addSceneFlags(CLI::App* sub, SceneFlags& f) {
   addVolumeFlags(sub, f.volume);
-  sub->add_option("input", f.input,
-                  "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
+  sub->add_option("input", f.input, "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
   sub->add_option("--scene", f.sceneFile, "Scene file (SPEC §6); flags override its fields");
   sub->add_option("--size", f.size, "Image size WxH (default 512x512)");
   sub->add_option("--step", f.step, "Step length in mm (default: half the smallest spacing)");
   sub->add_option("--tf", f.tf, "Transfer function: a preset name or a JSON file");
   sub->add_option("--azimuth", f.azimuth, "Turn the camera about the view-up, degrees");
-  sub->add_option("--elevation", f.elevation,
-                  "Turn the camera up about its right axis, degrees");
+  sub->add_option("--elevation", f.elevation, "Turn the camera up about its right axis, degrees");
   sub->add_option("--background", f.background, "Background colour R,G,B in [0, 1]");
   sub->add_option("--termination", f.termination, "Early-termination transmittance (0 = off)");
   sub->add_flag("--jitter", f.jitter, "Jitter the sampling cuts per pixel");

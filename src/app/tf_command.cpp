@@ -37,12 +37,14 @@ void runTf(const TfFlags& f) {
 Command addTfCommand(CLI::App& app) {
   auto f = std::make_shared<TfFlags>();
   CLI::App* sub = app.add_subcommand("tf", "Export a preset or convert a transfer function file");
-  sub->add_option("input", f->input, "Preset name, or a volray / ParaView (.json) / Slicer (.vp) file")
+  sub->add_option("input", f->input,
+                  "Preset name, or a volray / ParaView (.json) / Slicer (.vp) file")
       ->required();
   sub->add_option("-o,--output", f->output, "Output file")->required();
   sub->add_option("--format", f->format, "volray (default), paraview, or slicer (default for .vp)")
       ->check(CLI::IsMember({"volray", "paraview", "slicer"}));
-  sub->add_option("--range", f->range, "LO,HI data range for presets in normalised intensity (0,1)");
+  sub->add_option("--range", f->range,
+                  "LO,HI data range for presets in normalised intensity (0,1)");
   return {sub, [f] { runTf(*f); }};
 }
 

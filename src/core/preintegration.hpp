@@ -14,29 +14,31 @@
 namespace volray {
 
 enum class PreintegrationMethod {
-  full,                  // with self-attenuation (default)
-  noSelfAttenuation,     // Engel's integral functions: C = d/(s_b - s_f) (KC(s_b) - KC(s_f))
+  full,               // with self-attenuation (default)
+  noSelfAttenuation,  // Engel's integral functions: C = d/(s_b - s_f) (KC(s_b) - KC(s_f))
 };
 const char* toString(PreintegrationMethod m);
 
 struct PreintegrationTable {
-  int size = 0;                  // n nodes per axis
-  double lo = 0, hi = 1;         // data values of the first and last node
-  double segmentLength = 0;      // d, mm
+  int size = 0;                    // n nodes per axis
+  double lo = 0, hi = 1;           // data values of the first and last node
+  double segmentLength = 0;        // d, mm
   std::vector<glm::vec4> entries;  // (C.rgb, alpha), index back * n + front
 
-  const glm::vec4& at(int front, int back) const { return entries[std::size_t(back) * size + front]; }
+  const glm::vec4& at(int front, int back) const {
+    return entries[std::size_t(back) * size + front];
+  }
 };
 
 // O(n^2): per diagonal (fixed s_b - s_f, hence fixed d / (s_b - s_f)) one sliding-window
 // recurrence over the bins between nodes; each bin is integrated exactly for constant
 // extinction and linearly varying colour. Stable: every term is bounded by 1.
-PreintegrationTable buildPreintegrationTable(const TransferFunction& tf, double lo, double hi,
-                                             int size, double segmentLength,
-                                             PreintegrationMethod method = PreintegrationMethod::full);
+PreintegrationTable buildPreintegrationTable(
+    const TransferFunction& tf, double lo, double hi, int size, double segmentLength,
+    PreintegrationMethod method = PreintegrationMethod::full);
 
 // The value range a table spans: the volume's (see the .cpp for why not the TF's).
-void preintegrationRange(const TransferFunction& tf, double volumeMin, double volumeMax,
-                         double& lo, double& hi);
+void preintegrationRange(const TransferFunction& tf, double volumeMin, double volumeMax, double& lo,
+                         double& hi);
 
 }  // namespace volray

@@ -49,7 +49,8 @@ class Field {
     glm::dvec4 wx = weights(f.x), wy = weights(f.y), wz = weights(f.z);
     for (int c = 0; c < 4; ++c)
       for (int b2 = 0; b2 < 4; ++b2)
-        for (int a = 0; a < 4; ++a) sum += wx[a] * wy[b2] * wz[c] * at(i - 1 + a, j - 1 + b2, k - 1 + c);
+        for (int a = 0; a < 4; ++a)
+          sum += wx[a] * wy[b2] * wz[c] * at(i - 1 + a, j - 1 + b2, k - 1 + c);
     return sum;
   }
 
@@ -114,14 +115,20 @@ class RayIntegrator {
  public:
   RayIntegrator(const Volume& v, const TransferFunction& tf, const Camera& cam,
                 const RenderSettings& s, const ReferenceOptions& o)
-      : v_(v), tf_(tf), cam_(cam), s_(s), o_(o), field_(v, s.interpolation),
+      : v_(v),
+        tf_(tf),
+        cam_(cam),
+        s_(s),
+        o_(o),
+        field_(v, s.interpolation),
         shader_{s, glm::normalize(s.shading.lightDirection.value_or(-cam.forward())),
                 1e-6 * (double(v.maxValue) - v.minValue) /
                     std::min({v.spacing.x, v.spacing.y, v.spacing.z})} {
     for (const auto& c : tf.color) controlValues_.push_back(c.x);
     for (const auto& point : tf.opacity) controlValues_.push_back(point.x);
     std::sort(controlValues_.begin(), controlValues_.end());
-    controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()), controlValues_.end());
+    controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()),
+                         controlValues_.end());
   }
 
   PixelResult pixel(int i, int j) const {
@@ -152,11 +159,15 @@ class RayIntegrator {
     std::sort(cuts.begin(), cuts.end());
     Path path{ray, o, d, t1 - t0};
     switch (s_.blend) {
-      case Blend::composite: return composite(path, cuts);
+      case Blend::composite:
+        return composite(path, cuts);
       case Blend::mip:
-      case Blend::minip: return extremum(path, cuts, s_.blend == Blend::mip);
-      case Blend::average: return average(path, cuts);
-      case Blend::isosurface: return isosurface(path, cuts);
+      case Blend::minip:
+        return extremum(path, cuts, s_.blend == Blend::mip);
+      case Blend::average:
+        return average(path, cuts);
+      case Blend::isosurface:
+        return isosurface(path, cuts);
     }
     return miss();
   }
@@ -199,7 +210,8 @@ class RayIntegrator {
         double lo = s_.gradientOpacity->x, hi = s_.gradientOpacity->y;
         m.extinction *= std::clamp((glm::length(g) - lo) / (hi - lo), 0.0, 1.0);
       }
-      if (s_.shading.model != ShadingModel::none) m.colour = shader_.shade(m.colour, g, -p.ray.direction);
+      if (s_.shading.model != ShadingModel::none)
+        m.colour = shader_.shade(m.colour, g, -p.ray.direction);
     }
     return m;
   }
@@ -254,7 +266,9 @@ class RayIntegrator {
       for (int q = 0; q < 4; ++q) f[q] = field_.value(p.at(pa + (pb - pa) * q / 3));
       // Newton form in u = 3 (t - pa) / (pb - pa), u in [0, 3].
       double d1 = f[1] - f[0], d2 = f[2] - 2 * f[1] + f[0], d3 = f[3] - 3 * f[2] + 3 * f[1] - f[0];
-      auto F = [&](double u) { return f[0] + d1 * u + d2 * u * (u - 1) / 2 + d3 * u * (u - 1) * (u - 2) / 6; };
+      auto F = [&](double u) {
+        return f[0] + d1 * u + d2 * u * (u - 1) / 2 + d3 * u * (u - 1) * (u - 2) / 6;
+      };
       // F'(u) = A u^2 + B u + C
       double A = d3 / 2, B = d2 - d3, C = d1 - d2 / 2 + d3 / 3;
       std::vector<double> knots = {0, 3};
@@ -277,8 +291,10 @@ class RayIntegrator {
           double lo = u0, hi = u1;
           for (int it = 0; it < 50; ++it) {
             double mid = 0.5 * (lo + hi);
-            if ((F(mid) - x) * (f0 - x) > 0) lo = mid;
-            else hi = mid;
+            if ((F(mid) - x) * (f0 - x) > 0)
+              lo = mid;
+            else
+              hi = mid;
           }
           out.push_back(pa + (pb - pa) * (0.5 * (lo + hi)) / 3);
         }
@@ -318,13 +334,16 @@ class RayIntegrator {
       }
     }
     double coarse = best, h = (cuts.back() - cuts.front()) / 16;
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) h = std::min(h, std::max(cuts[k + 1] - cuts[k], 1e-12));
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+      h = std::min(h, std::max(cuts[k + 1] - cuts[k], 1e-12));
     double lo = std::max(cuts.front(), bestT - h), hi = std::min(cuts.back(), bestT + h);
     const double g = (std::sqrt(5.0) - 1) / 2;
     for (int it = 0; it < 80; ++it) {
       double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-      if (sign * field_.value(p.at(x1)) > sign * field_.value(p.at(x2))) hi = x2;
-      else lo = x1;
+      if (sign * field_.value(p.at(x1)) > sign * field_.value(p.at(x2)))
+        hi = x2;
+      else
+        lo = x1;
     }
     best = std::max(best, sign * field_.value(p.at(0.5 * (lo + hi))));
     glm::dvec4 pixel = mapThroughTf(sign * best);
@@ -349,7 +368,8 @@ class RayIntegrator {
       coarseIntegral += simpson(2);
       integral += simpson(8);  // a cubic per cell: Simpson is exact for it
     }
-    glm::dvec4 pixel = mapThroughTf(integral / p.length), rough = mapThroughTf(coarseIntegral / p.length);
+    glm::dvec4 pixel = mapThroughTf(integral / p.length),
+               rough = mapThroughTf(coarseIntegral / p.length);
     double error = 0;
     for (int c = 0; c < 4; ++c) error = std::max(error, std::abs(pixel[c] - rough[c]));
     return {pixel, error};
@@ -369,8 +389,10 @@ class RayIntegrator {
           if (dPrev == 0) hi = lo;
           for (int it = 0; it < 60 && hi > lo; ++it) {
             double mid = 0.5 * (lo + hi), dm = field_.value(p.at(mid)) - iso;
-            if ((dLo < 0) == (dm < 0)) lo = mid, dLo = dm;
-            else hi = mid;
+            if ((dLo < 0) == (dm < 0))
+              lo = mid, dLo = dm;
+            else
+              hi = mid;
           }
           double tHit = 0.5 * (lo + hi);
           glm::dvec3 c = tf_.colorAt(iso);
@@ -397,13 +419,15 @@ class RayIntegrator {
 
 }  // namespace
 
-ReferenceResult renderReference(const Volume& volume, const TransferFunction& tf, const Camera& camera,
-                                const RenderSettings& settings, const ReferenceOptions& options) {
+ReferenceResult renderReference(const Volume& volume, const TransferFunction& tf,
+                                const Camera& camera, const RenderSettings& settings,
+                                const ReferenceOptions& options) {
   ReferenceResult r;
   r.image = Image(settings.width, settings.height);
   r.errorEstimate = Image(settings.width, settings.height);
   RayIntegrator integrator(volume, tf, camera, settings, options);
-  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = options.threads > 0 ? options.threads
+                                    : int(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<int> nextRow{0}, rowsDone{0};
   std::mutex progressMutex;
   auto work = [&] {

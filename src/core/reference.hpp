@@ -28,8 +28,8 @@ struct ReferenceOptions {
 };
 
 struct ReferenceResult {
-  Image image;               // as the GPU path's: (L.rgb, alpha), background included
-  Image errorEstimate;       // per pixel, in .r
+  Image image;          // as the GPU path's: (L.rgb, alpha), background included
+  Image errorEstimate;  // per pixel, in .r
   double maxErrorEstimate = 0;
   double meanErrorEstimate = 0;
 };

@@ -172,7 +172,8 @@ void parseRender(JsonFields f, RenderSettings& r) {
                                     GradientSource::sobel};
   if (auto g = enumField(f, "gradient", sources)) r.gradient = *g;
   if (auto g = f.numbers("gradient_opacity", 2)) {
-    if (!((*g)[1] > (*g)[0]) || (*g)[0] < 0) f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
+    if (!((*g)[1] > (*g)[0]) || (*g)[0] < 0)
+      f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
     r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
   }
   if (auto j = f.boolean("jitter")) r.jitter = *j;
@@ -256,30 +257,31 @@ Json Scene::toJson() const {
   if (camera.elevation != 0) cam["elevation"] = camera.elevation;
   j["camera"] = cam;
   const RenderSettings& r = render;
-  Json rj = {{"width", r.width},
-             {"height", r.height},
-             {"classification", toString(r.classification)},
-             {"interpolation", toString(r.interpolation)},
-             {"blend", toString(r.blend)},
-             {"termination", r.termination},
-             {"background", vec3Json(r.background)},
-             {"jitter", r.jitter},
-             {"texture_format", toString(r.textureFormat)},
-             {"tf_table_size", r.tfTableSize},
-             {"preintegration",
-              {{"table_size", r.preintegrationTableSize},
-               {"method", toString(r.preintegrationMethod)}}},
-             {"shading",
-              {{"model", toString(r.shading.model)},
-               {"ambient", r.shading.ambient},
-               {"diffuse", r.shading.diffuse},
-               {"specular", r.shading.specular},
-               {"shininess", r.shading.shininess},
-               {"roughness", r.shading.roughness},
-               {"fresnel_f0", r.shading.fresnelF0},
-               {"light_color", vec3Json(r.shading.lightColour)}}},
-             {"gradient", toString(r.gradient)}};
-  if (r.shading.lightDirection) rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
+  Json rj = {
+      {"width", r.width},
+      {"height", r.height},
+      {"classification", toString(r.classification)},
+      {"interpolation", toString(r.interpolation)},
+      {"blend", toString(r.blend)},
+      {"termination", r.termination},
+      {"background", vec3Json(r.background)},
+      {"jitter", r.jitter},
+      {"texture_format", toString(r.textureFormat)},
+      {"tf_table_size", r.tfTableSize},
+      {"preintegration",
+       {{"table_size", r.preintegrationTableSize}, {"method", toString(r.preintegrationMethod)}}},
+      {"shading",
+       {{"model", toString(r.shading.model)},
+        {"ambient", r.shading.ambient},
+        {"diffuse", r.shading.diffuse},
+        {"specular", r.shading.specular},
+        {"shininess", r.shading.shininess},
+        {"roughness", r.shading.roughness},
+        {"fresnel_f0", r.shading.fresnelF0},
+        {"light_color", vec3Json(r.shading.lightColour)}}},
+      {"gradient", toString(r.gradient)}};
+  if (r.shading.lightDirection)
+    rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
   if (r.step) rj["step"] = *r.step;
   if (r.iso) rj["iso"] = *r.iso;

@@ -11,9 +11,12 @@ namespace volray {
 
 const char* toString(TfFormat f) {
   switch (f) {
-    case TfFormat::volray: return "volray";
-    case TfFormat::paraview: return "paraview";
-    case TfFormat::slicer: return "slicer";
+    case TfFormat::volray:
+      return "volray";
+    case TfFormat::paraview:
+      return "paraview";
+    case TfFormat::slicer:
+      return "slicer";
   }
   return "?";
 }
@@ -31,7 +34,8 @@ std::vector<double> numberArray(const Json& o, const char* key, const std::strin
     v.push_back(a[k].get<double>());
   }
   if (v.empty() || v.size() % group != 0)
-    throw Error(where + "/" + key, "expected a non-empty multiple of " + std::to_string(group) + " numbers");
+    throw Error(where + "/" + key,
+                "expected a non-empty multiple of " + std::to_string(group) + " numbers");
   return v;
 }
 
@@ -82,31 +86,36 @@ Json writeParaViewPreset(const TransferFunction& tf, const std::string& name) {
     for (double v : {p.x, p.rgb.r, p.rgb.g, p.rgb.b}) rgb.push_back(v);
   for (const auto& p : tf.opacity)
     for (double v : {p.x, p.a, 0.5, 0.0}) pts.push_back(v);
-  return Json::array({{{"Name", name}, {"ColorSpace", "RGB"}, {"RGBPoints", rgb}, {"Points", pts}}});
+  return Json::array(
+      {{{"Name", name}, {"ColorSpace", "RGB"}, {"RGBPoints", rgb}, {"Points", pts}}});
 }
 
 TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::vector<double> head(6);
-  const char* names[] = {"interpolation type", "shading flag", "diffuse", "ambient", "specular",
-                         "specular power"};
+  const char* names[] = {"interpolation type", "shading flag",  "diffuse", "ambient",
+                         "specular",           "specular power"};
   for (int k = 0; k < 6; ++k)
     if (!(in >> head[k])) throw Error(source, std::string("not a Slicer .vp file: no ") + names[k]);
   auto function = [&](const char* what, int group) {
     double count = 0;
     if (!(in >> count) || count < group || std::fmod(count, group) != 0)
-      throw Error(source, std::string("the ") + what + " function's value count must be a positive multiple of " +
+      throw Error(source, std::string("the ") + what +
+                              " function's value count must be a positive multiple of " +
                               std::to_string(group));
     std::vector<double> v(static_cast<std::size_t>(count));
     for (auto& x : v)
-      if (!(in >> x)) throw Error(source, std::string("the ") + what + " function has fewer values than its count");
+      if (!(in >> x))
+        throw Error(source,
+                    std::string("the ") + what + " function has fewer values than its count");
     return v;
   };
   auto opacity = function("scalar opacity", 2);
   function("gradient opacity", 2);
   auto colour = function("colour", 4);
   TransferFunction tf;
-  for (std::size_t k = 0; k < opacity.size(); k += 2) tf.opacity.push_back({opacity[k], opacity[k + 1]});
+  for (std::size_t k = 0; k < opacity.size(); k += 2)
+    tf.opacity.push_back({opacity[k], opacity[k + 1]});
   for (std::size_t k = 0; k < colour.size(); k += 4)
     tf.color.push_back({colour[k], {colour[k + 1], colour[k + 2], colour[k + 3]}});
   tf.validate(source);
@@ -121,7 +130,8 @@ std::string writeSlicerVolumeProperty(const TransferFunction& tf) {
   out << tf.opacity.size() * 2;
   for (const auto& p : tf.opacity) out << " " << p.x << " " << p.a;
   out << "\n4 0 1 255 1\n" << tf.color.size() * 4;
-  for (const auto& p : tf.color) out << " " << p.x << " " << p.rgb.r << " " << p.rgb.g << " " << p.rgb.b;
+  for (const auto& p : tf.color)
+    out << " " << p.x << " " << p.rgb.r << " " << p.rgb.g << " " << p.rgb.b;
   out << "\n";
   return out.str();
 }
@@ -136,20 +146,27 @@ TransferFunction readTransferFunctionFile(const std::string& path, bool* normali
   } catch (const Json::parse_error& e) {
     throw Error(path, std::string("not valid JSON: ") + e.what());
   }
-  if (j.is_array() || (j.is_object() && j.contains("RGBPoints"))) return readParaViewPreset(j, path);
+  if (j.is_array() || (j.is_object() && j.contains("RGBPoints")))
+    return readParaViewPreset(j, path);
   return TransferFunction::fromJson(JsonFields(j, path, ""), normalized);
 }
 
-void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf, TfFormat format) {
+void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf,
+                               TfFormat format) {
   std::string text;
   switch (format) {
-    case TfFormat::volray: text = tf.toJson().dump(2) + "\n"; break;
+    case TfFormat::volray:
+      text = tf.toJson().dump(2) + "\n";
+      break;
     case TfFormat::paraview:
       text = writeParaViewPreset(tf, std::filesystem::path(path).stem().string()).dump(2) + "\n";
       break;
-    case TfFormat::slicer: text = writeSlicerVolumeProperty(tf); break;
+    case TfFormat::slicer:
+      text = writeSlicerVolumeProperty(tf);
+      break;
   }
-  std::filesystem::path target(path), tmp = target.parent_path() / (".part-" + target.filename().string());
+  std::filesystem::path target(path),
+      tmp = target.parent_path() / (".part-" + target.filename().string());
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;

@@ -28,6 +28,7 @@ std::string writeSlicerVolumeProperty(const TransferFunction& tf);
 // Reads any of the three by content: ".vp" files as Slicer, JSON with RGBPoints (or an
 // array) as ParaView, else volray's own object.
 TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized = nullptr);
-void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf, TfFormat format);
+void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf,
+                               TfFormat format);
 
 }  // namespace volray

@@ -102,8 +102,10 @@ double TransferFunction::extinctionIntegral(double v0, double v1) const {
 double TransferFunction::extinctionMoment(double v0, double v1) const {
   double total = 0;
   forEachOpacityPiece(*this, v0, v1, [&](double start, double, PieceMoments m) {
-    if (std::isinf(m.m0)) total = m.m0;
-    else total += m.m1 + (start - v0) * m.m0;
+    if (std::isinf(m.m0))
+      total = m.m0;
+    else
+      total += m.m1 + (start - v0) * m.m0;
   });
   return total / unitDistance;
 }

@@ -42,19 +42,22 @@ double meanSsim(const Image& a, const Image& b) {
     for (int j = 0; j < H; ++j)
       for (int i = 0; i < W; ++i) {
         double s = 0;
-        for (int k = -r; k <= r; ++k) s += g[k + r] * f[std::size_t(j) * W + std::clamp(i + k, 0, W - 1)];
+        for (int k = -r; k <= r; ++k)
+          s += g[k + r] * f[std::size_t(j) * W + std::clamp(i + k, 0, W - 1)];
         tmp[std::size_t(j) * W + i] = s;
       }
     for (int j = 0; j < H; ++j)
       for (int i = 0; i < W; ++i) {
         double s = 0;
-        for (int k = -r; k <= r; ++k) s += g[k + r] * tmp[std::size_t(std::clamp(j + k, 0, H - 1)) * W + i];
+        for (int k = -r; k <= r; ++k)
+          s += g[k + r] * tmp[std::size_t(std::clamp(j + k, 0, H - 1)) * W + i];
         out[std::size_t(j) * W + i] = s;
       }
     return out;
   };
   std::vector<double> xx(x.size()), yy(x.size()), xy(x.size());
-  for (std::size_t p = 0; p < x.size(); ++p) xx[p] = x[p] * x[p], yy[p] = y[p] * y[p], xy[p] = x[p] * y[p];
+  for (std::size_t p = 0; p < x.size(); ++p)
+    xx[p] = x[p] * x[p], yy[p] = y[p] * y[p], xy[p] = x[p] * y[p];
   auto mx = blur(x), my = blur(y), sxx = blur(xx), syy = blur(yy), sxy = blur(xy);
   const double C1 = 0.01 * 0.01, C2 = 0.03 * 0.03;
   double sum = 0;
@@ -99,10 +102,11 @@ Image errorImage(const Image& a, const Image& b, double fullScale) {
   for (std::size_t p = 0; p < a.pixels.size(); ++p) {
     float x = float(std::clamp(worstChannel(a.pixels[p], b.pixels[p]) / fullScale, 0.0, 1.0));
     // black -> blue -> yellow -> white, monotone in luminance
-    glm::vec3 c = x < 0.33f ? glm::mix(glm::vec3(0), glm::vec3(0.1f, 0.2f, 0.9f), x / 0.33f)
-                  : x < 0.66f
-                      ? glm::mix(glm::vec3(0.1f, 0.2f, 0.9f), glm::vec3(1.0f, 0.85f, 0.1f), (x - 0.33f) / 0.33f)
-                      : glm::mix(glm::vec3(1.0f, 0.85f, 0.1f), glm::vec3(1.0f), (x - 0.66f) / 0.34f);
+    glm::vec3 c =
+        x < 0.33f   ? glm::mix(glm::vec3(0), glm::vec3(0.1f, 0.2f, 0.9f), x / 0.33f)
+        : x < 0.66f ? glm::mix(glm::vec3(0.1f, 0.2f, 0.9f), glm::vec3(1.0f, 0.85f, 0.1f),
+                               (x - 0.33f) / 0.33f)
+                    : glm::mix(glm::vec3(1.0f, 0.85f, 0.1f), glm::vec3(1.0f), (x - 0.66f) / 0.34f);
     out.pixels[p] = glm::vec4(c, 1.0f);
   }
   return out;

@@ -10,10 +10,10 @@ namespace volray {
 
 struct ImageDifference {
   double rmse = 0, psnr = 0, maxError = 0;
-  int maxX = 0, maxY = 0;       // where the largest error is
-  double shareAbove1 = 0;       // of pixels, worst channel > 1/255
-  double shareAbove8 = 0;       // of pixels, worst channel > 8/255
-  double ssim = 1;              // mean SSIM of the luminance (Wang et al. 2004)
+  int maxX = 0, maxY = 0;  // where the largest error is
+  double shareAbove1 = 0;  // of pixels, worst channel > 1/255
+  double shareAbove8 = 0;  // of pixels, worst channel > 8/255
+  double ssim = 1;         // mean SSIM of the luminance (Wang et al. 2004)
 };
 
 // Throws Error when the sizes differ.

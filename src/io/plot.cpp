@@ -15,7 +15,7 @@ namespace volray {
 namespace {
 
 using Colour = std::array<float, 3>;
-const Colour kPalette[] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.5f, 0.05f}, {0.17f, 0.63f, 0.17f},
+const Colour kPalette[] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.5f, 0.05f},  {0.17f, 0.63f, 0.17f},
                            {0.84f, 0.15f, 0.16f}, {0.58f, 0.4f, 0.74f}, {0.55f, 0.34f, 0.29f},
                            {0.89f, 0.47f, 0.76f}, {0.5f, 0.5f, 0.5f}};
 
@@ -45,7 +45,8 @@ std::string decadeLabel(int e) {
 
 }  // namespace
 
-void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::vector<PlotPoint>& points) {
+void writeScatterPlot(const std::string& path, const PlotSpec& spec,
+                      const std::vector<PlotPoint>& points) {
   if (points.empty()) throw Error(path, "nothing to plot");
   for (const auto& p : points)
     if (!(p.x > 0) || !(p.y > 0)) throw Error(path, "log axes need positive values");
@@ -65,7 +66,8 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::
       int x = int(ax.map(v));
       A::render_line(img, x, top, x, H - bottom, grid);
       if (m == 1)
-        A::render_text(img, x, H - bottom + 22, decadeLabel(e), 15, "DejaVuSans", black, A::TextAlignX::Center);
+        A::render_text(img, x, H - bottom + 22, decadeLabel(e), 15, "DejaVuSans", black,
+                       A::TextAlignX::Center);
     }
   for (int e = int(ay.lo); e <= int(ay.hi); ++e)
     for (double m : {1.0, 2.0, 5.0}) {
@@ -74,7 +76,8 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::
       int y = int(ay.map(v));
       A::render_line(img, left, y, W - right, y, grid);
       if (m == 1)
-        A::render_text(img, left - 8, y + 5, decadeLabel(e), 15, "DejaVuSans", black, A::TextAlignX::Right);
+        A::render_text(img, left - 8, y + 5, decadeLabel(e), 15, "DejaVuSans", black,
+                       A::TextAlignX::Right);
     }
   A::render_box(img, left, top, W - right, H - bottom, black);
   A::render_text(img, W / 2, H - 22, spec.xLabel, 17, "DejaVuSans", black, A::TextAlignX::Center);
@@ -86,8 +89,8 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::
     if (p.front) front.push_back(p);
   std::sort(front.begin(), front.end(), [](auto& a, auto& b) { return a.x < b.x; });
   for (std::size_t k = 0; k + 1 < front.size(); ++k)
-    A::render_line(img, int(ax.map(front[k].x)), int(ay.map(front[k].y)), int(ax.map(front[k + 1].x)),
-                   int(ay.map(front[k + 1].y)), black);
+    A::render_line(img, int(ax.map(front[k].x)), int(ay.map(front[k].y)),
+                   int(ax.map(front[k + 1].x)), int(ay.map(front[k + 1].y)), black);
   for (const auto& p : points) {
     int x = int(ax.map(p.x)), y = int(ay.map(p.y));
     const Colour& c = kPalette[p.series % 8];
@@ -99,13 +102,15 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::
   int ly = top + 18;
   for (std::size_t s = 0; s < spec.series.size(); ++s, ly += 20) {
     const Colour& c = kPalette[s % 8];
-    A::render_box(img, W - right - 190, ly - 9, W - right - 180, ly + 1, OIIO::cspan<float>(c.data(), 3), true);
+    A::render_box(img, W - right - 190, ly - 9, W - right - 180, ly + 1,
+                  OIIO::cspan<float>(c.data(), 3), true);
     A::render_text(img, W - right - 172, ly, spec.series[s], 14, "DejaVuSans", black);
   }
   A::render_box(img, W - right - 197, ly - 9, W - right - 183, ly + 5, black);
   A::render_text(img, W - right - 172, ly + 2, "Pareto front", 14, "DejaVuSans", black);
 
-  std::filesystem::path target(path), tmp = target.parent_path() / (".part-" + target.filename().string());
+  std::filesystem::path target(path),
+      tmp = target.parent_path() / (".part-" + target.filename().string());
   if (!img.write(tmp.string())) throw Error(path, "could not write the plot: " + img.geterror());
   std::filesystem::rename(tmp, target);
 }

@@ -20,6 +20,7 @@ struct PlotSpec {
   int width = 900, height = 600;
 };
 
-void writeScatterPlot(const std::string& path, const PlotSpec& spec, const std::vector<PlotPoint>& points);
+void writeScatterPlot(const std::string& path, const PlotSpec& spec,
+                      const std::vector<PlotPoint>& points);
 
 }  // namespace volray

@@ -1,16 +1,8 @@
 #include "io/volume_reader.hpp"
 
+#include <unistd.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkDataArray.h>
-#include <vtkImageData.h>
-#include <vtkMatrix3x3.h>
-#include <vtkMatrix4x4.h>
-#include <vtkMetaImageReader.h>
-#include <vtkMetaImageWriter.h>
-#include <vtkNIFTIImageHeader.h>
-#include <vtkNIFTIImageReader.h>
-#include <vtkNIFTIImageWriter.h>
 #include <vtkDICOMCTGenerator.h>
 #include <vtkDICOMDictHash.h>
 #include <vtkDICOMDirectory.h>
@@ -19,23 +11,30 @@
 #include <vtkDICOMUIDGenerator.h>
 #include <vtkDICOMValue.h>
 #include <vtkDICOMWriter.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
 #include <vtkImageReader.h>
 #include <vtkIntArray.h>
-#include <vtkStringArray.h>
-#include <vtkNew.h>
 #include <vtkLogger.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMatrix4x4.h>
+#include <vtkMetaImageReader.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkNIFTIImageHeader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNIFTIImageWriter.h>
+#include <vtkNew.h>
 #include <vtkNrrdReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkStructuredPoints.h>
 #include <vtkStructuredPointsReader.h>
 #include <vtkStructuredPointsWriter.h>
-#include <vtkPointData.h>
-#include <vtkSmartPointer.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
-
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -128,8 +127,7 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
 class QuietOutputWindow : public vtkOutputWindow {
  public:
   static QuietOutputWindow* New();
-  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow)
-  void DisplayText(const char*) override {}
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow) void DisplayText(const char*) override {}
 };
 vtkStandardNewMacro(QuietOutputWindow);
 
@@ -170,8 +168,8 @@ class VtkErrorTrap {
 };
 
 template <class T>
-void copyValues(const T* src, std::size_t n, int stride, int offset, double slope,
-                double intercept, std::vector<float>& dst) {
+void copyValues(const T* src, std::size_t n, int stride, int offset, double slope, double intercept,
+                std::vector<float>& dst) {
   dst.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     dst[k] = float(double(src[k * stride + offset]) * slope + intercept);
@@ -224,10 +222,11 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
   }
   const void* p = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType()) {
-#define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                          \
-  case VTKTYPE:                                                                     \
-    copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, v.values); \
-    v.storedType = ScalarType::STYPE;                                               \
+#define VOLRAY_CASE(VTKTYPE, CTYPE, STYPE)                                                  \
+  case VTKTYPE:                                                                             \
+    copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, \
+               v.values);                                                                   \
+    v.storedType = ScalarType::STYPE;                                                       \
     break;
     VOLRAY_CASE(VTK_UNSIGNED_CHAR, unsigned char, u8)
     VOLRAY_CASE(VTK_SIGNED_CHAR, signed char, i8)
@@ -315,9 +314,21 @@ void checkNiftiHeader(const std::string& path, bool gz) {
     length = fs::file_size(path);
   }
   if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
-  auto i32 = [&](std::size_t at) { std::int32_t v; std::memcpy(&v, header.data() + at, 4); return v; };
-  auto i16 = [&](std::size_t at) { std::int16_t v; std::memcpy(&v, header.data() + at, 2); return v; };
-  auto f32 = [&](std::size_t at) { float v; std::memcpy(&v, header.data() + at, 4); return v; };
+  auto i32 = [&](std::size_t at) {
+    std::int32_t v;
+    std::memcpy(&v, header.data() + at, 4);
+    return v;
+  };
+  auto i16 = [&](std::size_t at) {
+    std::int16_t v;
+    std::memcpy(&v, header.data() + at, 2);
+    return v;
+  };
+  auto f32 = [&](std::size_t at) {
+    float v;
+    std::memcpy(&v, header.data() + at, 4);
+    return v;
+  };
   if (i32(0) != 348) {
     std::int32_t swapped = __builtin_bswap32(std::uint32_t(i32(0)));
     if (swapped == 348) throw Error(path, "big-endian NIfTI files are not supported");
@@ -327,11 +338,14 @@ void checkNiftiHeader(const std::string& path, bool gz) {
   if (header.compare(344, 4, std::string("n+1\0", 4)) != 0)
     throw Error(path, "not a single-file NIfTI-1 (.nii) file: its magic is not \"n+1\"");
   int rank = i16(40);
-  if (rank < 1 || rank > 7) throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
+  if (rank < 1 || rank > 7)
+    throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
   std::int64_t dims[3] = {1, 1, 1}, voxels = 1;
   for (int a = 1; a <= rank; ++a) {
     std::int64_t d = i16(40 + 2 * a);
-    if (d < 1) throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
+    if (d < 1)
+      throw Error(path,
+                  "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
     if (a <= 3) dims[a - 1] = d;
     voxels *= (a <= 3 ? d : 1);  // a 4th dimension (time) is read at its first step
     if (a <= 3 && !(std::abs(f32(76 + 4 * a)) > 0))
@@ -339,13 +353,17 @@ void checkNiftiHeader(const std::string& path, bool gz) {
                             " is not a positive spacing");
   }
   checkVoxelCount(path, dims[0], dims[1], dims[2]);
-  static const std::map<int, int> bytes = {{2, 1}, {4, 2}, {8, 4}, {16, 4}, {64, 8}, {256, 1}, {512, 2}, {768, 4}};
+  static const std::map<int, int> bytes = {{2, 1},  {4, 2},   {8, 4},   {16, 4},
+                                           {64, 8}, {256, 1}, {512, 2}, {768, 4}};
   auto type = bytes.find(i16(70));
-  if (type == bytes.end()) throw Error(path, "unsupported NIfTI datatype " + std::to_string(i16(70)));
+  if (type == bytes.end())
+    throw Error(path, "unsupported NIfTI datatype " + std::to_string(i16(70)));
   if (i16(72) != type->second * 8)
-    throw Error(path, "bitpix " + std::to_string(i16(72)) + " does not match datatype " + std::to_string(i16(70)));
+    throw Error(path, "bitpix " + std::to_string(i16(72)) + " does not match datatype " +
+                          std::to_string(i16(70)));
   double offset = f32(108);
-  if (!(offset >= 348) || !std::isfinite(offset)) throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
+  if (!(offset >= 348) || !std::isfinite(offset))
+    throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
   std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) * std::uint64_t(type->second);
   if (length < need) {
     std::ostringstream s;
@@ -429,8 +447,8 @@ MetaHeader readMetaHeader(const std::string& path) {
     auto eq = line.find('=');
     if (eq == std::string::npos) {
       if (line.find_first_not_of(" \t") == std::string::npos) continue;
-      throw Error(path,
-                  "not a MetaImage header (line without '=': \"" + printable(line.substr(0, 40)) + "\")");
+      throw Error(path, "not a MetaImage header (line without '=': \"" +
+                            printable(line.substr(0, 40)) + "\")");
     }
     auto trim = [](std::string s) {
       s.erase(0, s.find_first_not_of(" \t"));
@@ -441,11 +459,16 @@ MetaHeader readMetaHeader(const std::string& path) {
     // VTK's MetaIO copies field names into fixed buffers (tools/fuzz.sh overflowed one with
     // a long name): names are short words, values printable.
     bool wordKey = !key.empty() && key.size() <= 64 &&
-                   std::all_of(key.begin(), key.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-    if (!wordKey) throw Error(path, "not a MetaImage header (bad field name \"" + printable(key.substr(0, 40)) + "\")");
-    if (value.size() > 4096 ||
-        std::any_of(value.begin(), value.end(), [](unsigned char c) { return std::iscntrl(c) && c != '\t'; }))
-      throw Error(path, "the MetaImage field " + key + " has a value that is too long or not printable");
+                   std::all_of(key.begin(), key.end(),
+                               [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+    if (!wordKey)
+      throw Error(
+          path, "not a MetaImage header (bad field name \"" + printable(key.substr(0, 40)) + "\")");
+    if (value.size() > 4096 || std::any_of(value.begin(), value.end(), [](unsigned char c) {
+          return std::iscntrl(c) && c != '\t';
+        }))
+      throw Error(path,
+                  "the MetaImage field " + key + " has a value that is too long or not printable");
     h.fields[key] = value;
     if (key == "ElementDataFile") return h;  // the last header field by definition
     if (h.headerBytes > 65536) break;
@@ -523,9 +546,8 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
 
 std::size_t typeSize(const std::string& vtkName) {
   static const std::map<std::string, std::size_t> sizes = {
-      {"unsigned_char", 1}, {"char", 1},  {"signed_char", 1}, {"unsigned_short", 2},
-      {"short", 2},         {"unsigned_int", 4}, {"int", 4},   {"float", 4},
-      {"double", 8}};
+      {"unsigned_char", 1}, {"char", 1}, {"signed_char", 1}, {"unsigned_short", 2}, {"short", 2},
+      {"unsigned_int", 4},  {"int", 4},  {"float", 4},       {"double", 8}};
   auto it = sizes.find(vtkName);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -536,12 +558,15 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::getline(in, line);
-  if (line.rfind("# vtk DataFile", 0) != 0) throw Error(path, "not a legacy VTK file (no \"# vtk DataFile\" line)");
+  if (line.rfind("# vtk DataFile", 0) != 0)
+    throw Error(path, "not a legacy VTK file (no \"# vtk DataFile\" line)");
   std::getline(in, line);  // title
   std::string format;
   std::getline(in, format);
-  while (!format.empty() && std::isspace(static_cast<unsigned char>(format.back()))) format.pop_back();
-  if (format != "ASCII" && format != "BINARY") throw Error(path, "the format line is \"" + format + "\", not ASCII or BINARY");
+  while (!format.empty() && std::isspace(static_cast<unsigned char>(format.back())))
+    format.pop_back();
+  if (format != "ASCII" && format != "BINARY")
+    throw Error(path, "the format line is \"" + format + "\", not ASCII or BINARY");
   std::int64_t dims[3] = {0, 0, 0}, points = -1;
   std::string scalarType, word;
   int components = 1;
@@ -551,7 +576,8 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
     if (word == "DATASET") {
       in >> word;
       structuredPoints = word == "STRUCTURED_POINTS";
-      if (!structuredPoints) throw Error(path, "holds a " + word + " dataset; volumes are STRUCTURED_POINTS");
+      if (!structuredPoints)
+        throw Error(path, "holds a " + word + " dataset; volumes are STRUCTURED_POINTS");
     } else if (word == "DIMENSIONS") {
       in >> dims[0] >> dims[1] >> dims[2];
     } else if (word == "POINT_DATA") {
@@ -574,7 +600,8 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
   checkVoxelCount(path, dims[0], dims[1], dims[2]);
   if (points != dims[0] * dims[1] * dims[2])
     throw Error(path, "POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
-  if (typeSize(scalarType) == 0) throw Error(path, "unsupported SCALARS type \"" + scalarType + "\"");
+  if (typeSize(scalarType) == 0)
+    throw Error(path, "unsupported SCALARS type \"" + scalarType + "\"");
   if (format == "BINARY" && headerEnd > 0) {
     std::uint64_t need = std::uint64_t(points) * typeSize(scalarType) * components;
     std::uint64_t have = fs::file_size(path) - headerEnd;
@@ -613,7 +640,9 @@ NrrdHeader readNrrdHeader(const std::string& path) {
       break;
     }
     // vtkNrrdReader's parser never returns on a header line holding a NUL (tools/fuzz.sh).
-    if (std::any_of(line.begin(), line.end(), [](char c) { return std::iscntrl(static_cast<unsigned char>(c)) && c != '\t'; }))
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          return std::iscntrl(static_cast<unsigned char>(c)) && c != '\t';
+        }))
       throw Error(path, "a NRRD header line holds control characters");
     if (line[0] == '#') continue;
     auto colon = line.find(": ");
@@ -636,17 +665,20 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     return it == h.fields.end() ? "" : it->second;
   };
   int dimension = std::atoi(field("dimension").c_str());
-  if (dimension != 3) throw Error(path, "dimension " + field("dimension") + "; only 3D volumes are supported");
+  if (dimension != 3)
+    throw Error(path, "dimension " + field("dimension") + "; only 3D volumes are supported");
   std::istringstream sz(field("sizes"));
   std::int64_t sizes[3] = {0, 0, 0};
-  if (!(sz >> sizes[0] >> sizes[1] >> sizes[2])) throw Error(path, "\"sizes\" needs three integers");
+  if (!(sz >> sizes[0] >> sizes[1] >> sizes[2]))
+    throw Error(path, "\"sizes\" needs three integers");
   checkVoxelCount(path, sizes[0], sizes[1], sizes[2]);
   static const std::map<std::string, int> typeSizes = {
-      {"uchar", 1}, {"unsigned char", 1}, {"uint8", 1}, {"uint8_t", 1}, {"signed char", 1},
-      {"int8", 1}, {"int8_t", 1}, {"short", 2}, {"int16", 2}, {"int16_t", 2}, {"ushort", 2},
-      {"unsigned short", 2}, {"uint16", 2}, {"uint16_t", 2}, {"int", 4}, {"int32", 4},
-      {"int32_t", 4}, {"uint", 4}, {"unsigned int", 4}, {"uint32", 4}, {"uint32_t", 4},
-      {"float", 4}, {"double", 8}};
+      {"uchar", 1},       {"unsigned char", 1}, {"uint8", 1},        {"uint8_t", 1},
+      {"signed char", 1}, {"int8", 1},          {"int8_t", 1},       {"short", 2},
+      {"int16", 2},       {"int16_t", 2},       {"ushort", 2},       {"unsigned short", 2},
+      {"uint16", 2},      {"uint16_t", 2},      {"int", 4},          {"int32", 4},
+      {"int32_t", 4},     {"uint", 4},          {"unsigned int", 4}, {"uint32", 4},
+      {"uint32_t", 4},    {"float", 4},         {"double", 8}};
   auto type = typeSizes.find(field("type"));
   if (type == typeSizes.end()) throw Error(path, "unsupported type \"" + field("type") + "\"");
   std::string encoding = field("encoding");
@@ -660,7 +692,8 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     have = fs::file_size(path) - h.headerBytes;
   } else {
     fs::path data = fs::path(path).parent_path() / dataFile;
-    if (!fs::is_regular_file(data)) throw Error(path, "its data file " + data.string() + " does not exist");
+    if (!fs::is_regular_file(data))
+      throw Error(path, "its data file " + data.string() + " does not exist");
     have = fs::file_size(data);
   }
   std::uint64_t need = std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * type->second;
@@ -714,13 +747,15 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
 
 Volume readRaw(const std::string& path, const RawLayout& raw) {
   checkVoxelCount(path, raw.dims.x, raw.dims.y, raw.dims.z);
-  static const std::map<ScalarType, std::pair<int, int>> types = {  // VTK type, bytes
-      {ScalarType::u8, {VTK_UNSIGNED_CHAR, 1}}, {ScalarType::i8, {VTK_SIGNED_CHAR, 1}},
+  static const std::map<ScalarType, std::pair<int, int>> types = {
+      // VTK type, bytes
+      {ScalarType::u8, {VTK_UNSIGNED_CHAR, 1}},   {ScalarType::i8, {VTK_SIGNED_CHAR, 1}},
       {ScalarType::u16, {VTK_UNSIGNED_SHORT, 2}}, {ScalarType::i16, {VTK_SHORT, 2}},
-      {ScalarType::u32, {VTK_UNSIGNED_INT, 4}}, {ScalarType::i32, {VTK_INT, 4}},
-      {ScalarType::f32, {VTK_FLOAT, 4}}, {ScalarType::f64, {VTK_DOUBLE, 8}}};
+      {ScalarType::u32, {VTK_UNSIGNED_INT, 4}},   {ScalarType::i32, {VTK_INT, 4}},
+      {ScalarType::f32, {VTK_FLOAT, 4}},          {ScalarType::f64, {VTK_DOUBLE, 8}}};
   auto [vtkType, bytes] = types.at(raw.type);
-  std::uint64_t need = std::uint64_t(raw.dims.x) * raw.dims.y * raw.dims.z * bytes + raw.headerBytes;
+  std::uint64_t need =
+      std::uint64_t(raw.dims.x) * raw.dims.y * raw.dims.z * bytes + raw.headerBytes;
   std::uint64_t have = fs::file_size(path);
   if (have != need) {
     std::ostringstream s;
@@ -739,8 +774,10 @@ Volume readRaw(const std::string& path, const RawLayout& raw) {
   reader->SetDataSpacing(raw.spacing.x, raw.spacing.y, raw.spacing.z);
   reader->SetHeaderSize(raw.headerBytes);
   reader->FileLowerLeftOn();  // x fastest from the first row: no image-style row flip
-  if (raw.bigEndian) reader->SetDataByteOrderToBigEndian();
-  else reader->SetDataByteOrderToLittleEndian();
+  if (raw.bigEndian)
+    reader->SetDataByteOrderToBigEndian();
+  else
+    reader->SetDataByteOrderToLittleEndian();
   reader->Update();
   trap.check(path);
   return fromImageData(path, reader->GetOutput());
@@ -768,7 +805,8 @@ struct ScannedFolder {
 
 DicomSeries describe(ScannedFolder& scan, int s) {
   vtkDICOMMetaData* meta = scan.directory->GetMetaDataForSeries(s);
-  return {scan.uid(s), meta->Get(DC::Modality).AsString(), meta->Get(DC::SeriesDescription).AsString(),
+  return {scan.uid(s), meta->Get(DC::Modality).AsString(),
+          meta->Get(DC::SeriesDescription).AsString(),
           int(scan.directory->GetFileNamesForSeries(s)->GetNumberOfValues())};
 }
 
@@ -788,10 +826,12 @@ void checkSliceSpacing(const std::string& path, vtkDICOMReader* reader, Volume& 
   for (vtkIdType k = 0; k < files->GetNumberOfTuples(); ++k) {
     const vtkDICOMValue& ipp = meta->Get(int(files->GetComponent(k, 0)), DC::ImagePositionPatient);
     if (ipp.GetNumberOfValues() < 3) return;
-    positions.push_back(glm::dot(normal, glm::dvec3(ipp.GetDouble(0), ipp.GetDouble(1), ipp.GetDouble(2))));
+    positions.push_back(
+        glm::dot(normal, glm::dvec3(ipp.GetDouble(0), ipp.GetDouble(1), ipp.GetDouble(2))));
   }
   std::vector<double> gaps;
-  for (std::size_t k = 1; k < positions.size(); ++k) gaps.push_back(std::abs(positions[k] - positions[k - 1]));
+  for (std::size_t k = 1; k < positions.size(); ++k)
+    gaps.push_back(std::abs(positions[k] - positions[k - 1]));
   std::vector<double> sorted = gaps;
   std::sort(sorted.begin(), sorted.end());
   double typical = sorted[sorted.size() / 2];
@@ -799,9 +839,11 @@ void checkSliceSpacing(const std::string& path, vtkDICOMReader* reader, Volume& 
     if (std::abs(gaps[k] - typical) > 0.01 * typical + 1e-6) {
       std::ostringstream s;
       s.precision(4);
-      s << path << ": slices " << k << " and " << k + 1 << " are " << gaps[k] << " mm apart where the series' "
-        << "spacing is " << typical << " mm (" << (gaps[k] > typical ? "a gap: a missing slice?" : "uneven spacing")
-        << "); the grid uses " << v.spacing.z << " mm throughout";
+      s << path << ": slices " << k << " and " << k + 1 << " are " << gaps[k]
+        << " mm apart where the series' "
+        << "spacing is " << typical << " mm ("
+        << (gaps[k] > typical ? "a gap: a missing slice?" : "uneven spacing") << "); the grid uses "
+        << v.spacing.z << " mm throughout";
       v.warnings.push_back(s.str());
     }
   }
@@ -821,7 +863,9 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
     } else if (!isFolder) {
       vtkStringArray* names = scan.directory->GetFileNamesForSeries(s);
       for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k)
-        if (std::error_code e; fs::equivalent(fs::path(std::string(names->GetValue(k))), fs::path(path), e)) chosen = s;
+        if (std::error_code e;
+            fs::equivalent(fs::path(std::string(names->GetValue(k))), fs::path(path), e))
+          chosen = s;
     } else if (n == 1) {
       chosen = 0;
     }
@@ -830,17 +874,20 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
     std::string list;
     for (int s = 0; s < n; ++s) {
       DicomSeries d = describe(scan, s);
-      list += (s ? "; " : "") + d.uid + " (" + d.modality + ", " + std::to_string(d.files) + " files" +
-              (d.description.empty() ? "" : ", \"" + d.description + "\"") + ")";
+      list += (s ? "; " : "") + d.uid + " (" + d.modality + ", " + std::to_string(d.files) +
+              " files" + (d.description.empty() ? "" : ", \"" + d.description + "\"") + ")";
     }
-    throw Error(path, (options.series.empty() ? "holds " + std::to_string(n) + " series: choose one with --series UID: "
-                                              : "has no series " + options.series + "; it holds: ") + list);
+    throw Error(path,
+                (options.series.empty()
+                     ? "holds " + std::to_string(n) + " series: choose one with --series UID: "
+                     : "has no series " + options.series + "; it holds: ") +
+                    list);
   }
   vtkNew<vtkDICOMReader> reader;
   VtkErrorTrap trap(reader);
   reader->SetFileNames(scan.directory->GetFileNamesForSeries(chosen));
   reader->SetMemoryRowOrderToFileNative();  // rows as stored; the patient matrix places them
-  reader->AutoRescaleOn();                   // RescaleSlope / RescaleIntercept applied (CT in HU)
+  reader->AutoRescaleOn();                  // RescaleSlope / RescaleIntercept applied (CT in HU)
   reader->Update();
   trap.check(path);
   Conversion conv;
@@ -849,7 +896,8 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   // vtkDICOMReader's output is right only with its PatientMatrix applied (LPS).
   if (vtkMatrix4x4* m = reader->GetPatientMatrix()) {
     glm::dmat3 dir;
-    for (int c = 0; c < 3; ++c) dir[c] = glm::dvec3(m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c));
+    for (int c = 0; c < 3; ++c)
+      dir[c] = glm::dvec3(m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c));
     glm::dvec3 t(m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3));
     v.origin = dir * v.origin + t;
     v.direction = dir * v.direction;

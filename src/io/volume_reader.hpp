@@ -21,9 +21,9 @@ struct RawLayout {
 };
 
 struct VolumeLoadOptions {
-  int component = 0;              // of a multi-component file
-  std::optional<RawLayout> raw;   // read the file as raw voxels with this layout
-  std::string series;             // DICOM: the SeriesInstanceUID to read from a folder
+  int component = 0;             // of a multi-component file
+  std::optional<RawLayout> raw;  // read the file as raw voxels with this layout
+  std::string series;            // DICOM: the SeriesInstanceUID to read from a folder
 };
 
 struct DicomSeries {
@@ -39,8 +39,9 @@ std::string writeDicomSeries(const std::string& folder, const std::string& prefi
                              double rescaleIntercept = -1024);
 
 // .vti, legacy .vtk (structured points), .nii / .nii.gz, .mha / .mhd, .nrrd / .nhdr, a
-// DICOM series (a folder, or any one file of it), and raw files given a layout. World coordinates are LPS (DICOM's and ITK's patient frame):
-// NIfTI's RAS, and NRRD's when its space says so, are converted; files that state no frame
+// DICOM series (a folder, or any one file of it), and raw files given a layout. World coordinates
+// are LPS (DICOM's and ITK's patient frame): NIfTI's RAS, and NRRD's when its space says so, are
+// converted; files that state no frame
 // (.vti, .vtk, raw) are taken as LPS. Throws Error naming the file and what is wrong.
 Volume readVolume(const std::string& path, const VolumeLoadOptions& options = {});
 // .vti, .vtk, .nii / .nii.gz, .mha / .mhd; values are written in the volume's storedType.

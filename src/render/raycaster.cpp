@@ -175,7 +175,8 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   int sobel = source == GradientSource::sobel ? 1 : 0;
   auto it = gradientPrograms_.find(sobel);
   if (it == gradientPrograms_.end()) {
-    ShaderSource cs = assembleShader("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}}, shaderFile);
+    ShaderSource cs =
+        assembleShader("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}}, shaderFile);
     it = gradientPrograms_.emplace(sobel, compileComputeProgram(cs)).first;
   }
   // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
@@ -190,7 +191,8 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   glUniform1i(glGetUniformLocation(prog, "uVolume"), 0);
   glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
   glm::mat3 m(worldFromIndexGradient_);
-  glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(m));
+  glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE,
+                     glm::value_ptr(m));
   glUniform3i(glGetUniformLocation(prog, "uVoxels"), dims_.x, dims_.y, dims_.z);
   glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -239,7 +241,8 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   if (settings.classification == Classification::preintegrated)
     ensurePreintegrationTable(settings, step);
   bool shaded = settings.shading.model != ShadingModel::none || settings.gradientOpacity;
-  if (shaded && settings.gradient != GradientSource::central) ensureGradientVolume(settings.gradient);
+  if (shaded && settings.gradient != GradientSource::central)
+    ensureGradientVolume(settings.gradient);
   times_.tablesMs = millisecondsSince(tablesStart);
 
   gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);

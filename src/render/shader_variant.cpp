@@ -14,7 +14,8 @@ ShaderVariant shaderVariant(const RenderSettings& settings, bool parallelProject
     s.gradientOpacity.reset();
   }
   if (!composite && !iso) s.shading.model = ShadingModel::none;
-  if (s.shading.model == ShadingModel::none && !s.gradientOpacity) s.gradient = GradientSource::central;
+  if (s.shading.model == ShadingModel::none && !s.gradientOpacity)
+    s.gradient = GradientSource::central;
   ShaderVariant v;
   // The values are the enums' (shaders/lib/constants.glsl holds the same numbers).
   v.defines = {

@@ -39,16 +39,19 @@ const Feature kFeatures[] = {
        s.shading.model = ShadingModel::blinnPhong;
        s.gradient = GradientSource::sobel;
      }},
-    {"cook_torrance_central", [](RenderSettings& s) { s.shading.model = ShadingModel::cookTorrance; }},
+    {"cook_torrance_central",
+     [](RenderSettings& s) { s.shading.model = ShadingModel::cookTorrance; }},
     {"gradient_opacity", [](RenderSettings& s) { s.gradientOpacity = glm::dvec2(50, 500); }},
     {"blend_mip", [](RenderSettings& s) { s.blend = Blend::mip; }},
     {"blend_minip", [](RenderSettings& s) { s.blend = Blend::minip; }},
     {"blend_average", [](RenderSettings& s) { s.blend = Blend::average; }},
-    {"blend_isosurface", [](RenderSettings& s) {
+    {"blend_isosurface",
+     [](RenderSettings& s) {
        s.blend = Blend::isosurface;
        s.iso = 400;
      }},
-    {"blend_isosurface_shaded", [](RenderSettings& s) {
+    {"blend_isosurface_shaded",
+     [](RenderSettings& s) {
        s.blend = Blend::isosurface;
        s.iso = 400;
        s.shading.model = ShadingModel::blinnPhong;

@@ -11,7 +11,8 @@ void BuildPreintegrationTable(benchmark::State& state) {
   TransferFunction tf = preset("ct-bone", -1024, 3071);
   int n = int(state.range(0));
   auto method = PreintegrationMethod(state.range(1));
-  for (auto _ : state) benchmark::DoNotOptimize(buildPreintegrationTable(tf, -1024, 2986, n, 0.4785, method));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(buildPreintegrationTable(tf, -1024, 2986, n, 0.4785, method));
 }
 BENCHMARK(BuildPreintegrationTable)
     ->ArgsProduct({{256, 512, 1024},

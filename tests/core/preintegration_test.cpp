@@ -39,10 +39,12 @@ void expectEntryMatchesIntegral(const PreintegrationTable& t, const TransferFunc
                                 int b, double tol) {
   double sf = kLo + f * (kHi - kLo) / (kNodes - 1), sb = kLo + b * (kHi - kLo) / (kNodes - 1);
   double d = t.segmentLength;
-  auto truth = test::integratePath(tf, [&](double s) { return sf + (sb - sf) * s / d; }, d, 1e-7);
+  auto truth = test::integratePath(
+      tf, [&](double s) { return sf + (sb - sf) * s / d; }, d, 1e-7);
   const glm::vec4& e = t.at(f, b);
   EXPECT_NEAR(e.a, truth.alpha, tol) << "alpha (" << f << ", " << b << ") d=" << d;
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(e[c], truth.radiance[c], tol) << "C (" << f << ", " << b << ") d=" << d;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(e[c], truth.radiance[c], tol) << "C (" << f << ", " << b << ") d=" << d;
 }
 
 TEST(Preintegration, EntriesMatchNumericalIntegrationOfTheSegment) {
@@ -99,8 +101,8 @@ TEST(Preintegration, ExtremeOpacitiesStayFinite) {
     PreintegrationTable t = buildPreintegrationTable(tf, kLo, kHi, kNodes, d);
     for (const auto& e : t.entries)
       for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(e[c]) && e[c] >= 0 && e[c] <= 1);
-    EXPECT_EQ(t.at(0, 0).a, 0.0f);          // transparent stays transparent
-    EXPECT_EQ(t.at(220, 230).a, 1.0f);      // opaque stays opaque
+    EXPECT_EQ(t.at(0, 0).a, 0.0f);                    // transparent stays transparent
+    EXPECT_EQ(t.at(220, 230).a, 1.0f);                // opaque stays opaque
     EXPECT_NEAR(t.at(220, 220).r, 0.137255f, 1e-5f);  // colour of the opaque front value
     expectEntryMatchesIntegral(t, tf, 90, 160, 1e-5);
     expectEntryMatchesIntegral(t, tf, 160, 90, 1e-5);
@@ -116,7 +118,8 @@ TEST(Preintegration, WithoutSelfAttenuationIsTheCheaperApproximation) {
   double worst = 0;
   for (std::size_t k = 0; k < full.entries.size(); ++k) {
     EXPECT_FLOAT_EQ(full.entries[k].a, cheap.entries[k].a);  // opacity is exact in both
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(full.entries[k][c] - cheap.entries[k][c])));
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, double(std::abs(full.entries[k][c] - cheap.entries[k][c])));
   }
   EXPECT_GT(worst, 1e-3);  // dropping self-attenuation is visible ...
   EXPECT_LT(worst, 0.5);   // ... but it is an approximation of the same integral

@@ -54,12 +54,15 @@ TEST(TfFormats, ReadsAHandWrittenParaViewPreset) {
 }
 
 TEST(TfFormats, RefusesCurvedParaViewSegments) {
-  Json j = Json::parse(R"({"RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1], "Points": [0, 0, 0.5, 0, 1, 1, 0.3, 0.2]})");
+  Json j = Json::parse(
+      R"({"RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1], "Points": [0, 0, 0.5, 0, 1, 1, 0.3, 0.2]})");
   try {
     readParaViewPreset(j, "curved.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("curved.json: /Points/4: midpoint 0.300000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("curved.json: /Points/4: midpoint 0.300000"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -67,7 +70,8 @@ TEST(TfFormats, RefusesCurvedParaViewSegments) {
 TEST(TfFormats, ReadsSlicersDocumentedExample) {
   std::string vp =
       "1\n1\n0.9\n0.1\n0.2\n10\n"
-      "14 -3024 0 -86.9767 0 45.3791 0.169643 139.919 0.589286 347.907 0.607143 1224.16 0.607143 3071 0.616071\n"
+      "14 -3024 0 -86.9767 0 45.3791 0.169643 139.919 0.589286 347.907 0.607143 1224.16 0.607143 "
+      "3071 0.616071\n"
       "4 0 1 255 1\n"
       "28 -3024 0 0 0 -86.9767 0 0.25098 1 45.3791 1 0 0 139.919 1 0.894893 0.894893 347.907 1 1 "
       "0.25098 1224.16 1 1 1 3071 0.827451 0.658824 1\n";
@@ -88,16 +92,23 @@ TEST(TfFormats, BadFilesNameWhatIsWrong) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error([] { readSlicerVolumeProperty("1 1 0.9", "x.vp"); }), "x.vp: not a Slicer .vp file: no ambient");
-  EXPECT_NE(error([] { readSlicerVolumeProperty("1 1 0.9 0.1 0.2 10 3 0 0 1", "x.vp"); }).find("multiple of 2"),
+  EXPECT_EQ(error([] { readSlicerVolumeProperty("1 1 0.9", "x.vp"); }),
+            "x.vp: not a Slicer .vp file: no ambient");
+  EXPECT_NE(error([] {
+              readSlicerVolumeProperty("1 1 0.9 0.1 0.2 10 3 0 0 1", "x.vp");
+            }).find("multiple of 2"),
             std::string::npos);
-  EXPECT_NE(error([] { readSlicerVolumeProperty("1 1 0.9 0.1 0.2 10 4 0 0 1 1.5 2 0 1 4 0 0 0 0", "x.vp"); })
-                .find("x.vp: /opacity/1: opacity 1.500000 is outside [0, 1]"),
+  EXPECT_NE(error([] {
+              readSlicerVolumeProperty("1 1 0.9 0.1 0.2 10 4 0 0 1 1.5 2 0 1 4 0 0 0 0", "x.vp");
+            }).find("x.vp: /opacity/1: opacity 1.500000 is outside [0, 1]"),
             std::string::npos);
-  EXPECT_NE(error([] { readParaViewPreset(Json::parse(R"({"RGBPoints": [0, 1, 1]})"), "p.json"); })
-                .find("p.json: /RGBPoints: expected a non-empty multiple of 4 numbers"),
+  EXPECT_NE(error([] {
+              readParaViewPreset(Json::parse(R"({"RGBPoints": [0, 1, 1]})"), "p.json");
+            }).find("p.json: /RGBPoints: expected a non-empty multiple of 4 numbers"),
             std::string::npos);
-  EXPECT_NE(error([] { readParaViewPreset(Json::parse("[]"), "e.json"); }).find("e.json: the preset array is empty"),
+  EXPECT_NE(error([] {
+              readParaViewPreset(Json::parse("[]"), "e.json");
+            }).find("e.json: the preset array is empty"),
             std::string::npos);
 }
 

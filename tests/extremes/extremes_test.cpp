@@ -19,13 +19,15 @@ namespace {
 void expectFinite(const Image& im) {
   for (std::size_t p = 0; p < im.pixels.size(); ++p)
     for (int c = 0; c < 4; ++c)
-      ASSERT_TRUE(std::isfinite(im.pixels[p][c])) << "pixel " << p % im.width << ", " << p / im.width;
+      ASSERT_TRUE(std::isfinite(im.pixels[p][c]))
+          << "pixel " << p % im.width << ", " << p / im.width;
 }
 
 double maxDifference(const Image& a, const Image& b) {
   double worst = 0;
   for (std::size_t p = 0; p < a.pixels.size(); ++p)
-    for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
+    for (int c = 0; c < 4; ++c)
+      worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
   return worst;
 }
 
@@ -47,12 +49,15 @@ TEST(Extremes, StepLengthsFromAThousandthToTenVoxels) {
   Cube c;
   const double a = 0.1;
   for (double step : {1e-3, 1e-2, 0.1, 1.0, 3.3, 10.0}) {
-    for (Classification k : {Classification::post, Classification::pre, Classification::preintegrated}) {
+    for (Classification k :
+         {Classification::post, Classification::pre, Classification::preintegrated}) {
       c.settings.classification = k;
-      Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, a), c.camera, c.settings, step);
+      Image im =
+          test::renderVolume(c.volume, test::constantTf({1, 1, 1}, a), c.camera, c.settings, step);
       expectFinite(im);
       // float accumulation over 10^4 segments: 1e-3 still holds
-      EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3) << "step " << step << " " << toString(k);
+      EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3)
+          << "step " << step << " " << toString(k);
     }
   }
 }
@@ -62,7 +67,8 @@ TEST(Extremes, OpacitiesZeroTinyNearOneAndOne) {
   for (double a : {0.0, 1e-7, 1 - 1e-7, 1.0}) {
     for (Classification k : {Classification::post, Classification::preintegrated}) {
       c.settings.classification = k;
-      Image im = test::renderVolume(c.volume, test::constantTf({1, 0.5, 0.25}, a), c.camera, c.settings, 0.5);
+      Image im = test::renderVolume(c.volume, test::constantTf({1, 0.5, 0.25}, a), c.camera,
+                                    c.settings, 0.5);
       expectFinite(im);
       double alpha = a >= 1 ? 1.0 : -std::expm1(10 * std::log1p(-a));
       EXPECT_NEAR(im.at(4, 4).a, alpha, 1e-5) << "a = " << a << " " << toString(k);
@@ -89,14 +95,17 @@ TEST(Extremes, ExtinctionSoLargeOneStepIsOpaque) {
 TEST(Extremes, ConstantVolumeHasNoGradientAndPreintegrationOnTheDiagonal) {
   Cube c;
   c.settings.shading.model = ShadingModel::blinnPhong;
-  for (GradientSource g : {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
+  for (GradientSource g :
+       {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
     for (Classification k : {Classification::post, Classification::preintegrated}) {
       c.settings.gradient = g;
       c.settings.classification = k;
-      Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.2), c.camera, c.settings, 0.5);
+      Image im =
+          test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.2), c.camera, c.settings, 0.5);
       expectFinite(im);
       double alpha = 1 - std::pow(0.8, 10.0);
-      EXPECT_NEAR(im.at(4, 4).r, 0.8 * alpha, 1e-4) << toString(g) << " " << toString(k);  // c (ka + kd)
+      EXPECT_NEAR(im.at(4, 4).r, 0.8 * alpha, 1e-4)
+          << toString(g) << " " << toString(k);  // c (ka + kd)
     }
   }
 }
@@ -104,10 +113,11 @@ TEST(Extremes, ConstantVolumeHasNoGradientAndPreintegrationOnTheDiagonal) {
 // NaN and infinite voxels are rejected at load (documented), naming the voxel.
 TEST(Extremes, NanAndInfiniteVoxelsAreRejectedWithTheirIndex) {
   test::TempDir dir;
-  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+  for (float bad :
+       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     Volume v = test::constantCube(3, 1.0, 1.0);
-    v.values[7] = bad;                     // voxel (1, 2, 0)
-    writeVolume(dir.file("bad.vti"), v);   // the writer does not validate
+    v.values[7] = bad;                    // voxel (1, 2, 0)
+    writeVolume(dir.file("bad.vti"), v);  // the writer does not validate
     try {
       readVolume(dir.file("bad.vti"));
       ADD_FAILURE() << bad << " accepted";
@@ -119,9 +129,12 @@ TEST(Extremes, NanAndInfiniteVoxelsAreRejectedWithTheirIndex) {
 }
 
 TEST(Extremes, FullInt16RangeAndFloatsNearTenToThe30) {
-  Volume i16 = test::makeVolume({16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0), [](const glm::dvec3& p) {
-    return std::round(-32768 + 65535 * (p.x + 16 * p.y + 256 * p.z) / 4095.0);
-  }, ScalarType::i16);
+  Volume i16 = test::makeVolume(
+      {16, 16, 16}, glm::dvec3(1.0), glm::dvec3(0),
+      [](const glm::dvec3& p) {
+        return std::round(-32768 + 65535 * (p.x + 16 * p.y + 256 * p.z) / 4095.0);
+      },
+      ScalarType::i16);
   EXPECT_EQ(i16.minValue, -32768);
   EXPECT_EQ(i16.maxValue, 32767);
   TransferFunction tf;
@@ -149,11 +162,13 @@ TEST(Extremes, FullInt16RangeAndFloatsNearTenToThe30) {
 
 TEST(Extremes, DegenerateGridsOneByOneByNAndTwoCubed) {
   // 1 x 1 x N: the box of voxel centres has no width, so no ray enters it (a limit).
-  Volume column = test::makeVolume({1, 1, 20}, glm::dvec3(1.0), glm::dvec3(0), [](auto&) { return 1.0; });
+  Volume column =
+      test::makeVolume({1, 1, 20}, glm::dvec3(1.0), glm::dvec3(0), [](auto&) { return 1.0; });
   RenderSettings s;
   s.width = s.height = 9;
   s.background = {0.25, 0.5, 0.75};
-  Image im = test::renderVolume(column, test::constantTf({1, 1, 1}, 0.5), CameraSpec{}.resolve(column.bounds()), s, 0.5);
+  Image im = test::renderVolume(column, test::constantTf({1, 1, 1}, 0.5),
+                                CameraSpec{}.resolve(column.bounds()), s, 0.5);
   expectFinite(im);
   EXPECT_FLOAT_EQ(im.at(4, 4).a, 0.0f);
   EXPECT_FLOAT_EQ(im.at(4, 4).b, 0.75f);
@@ -200,7 +215,8 @@ TEST(Extremes, CameraInsideTheVolumeSeesFromWhereItStands) {
   spec.viewAngle = 10;
   RenderSettings s = c.settings;
   s.width = s.height = 9;
-  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), spec.resolve(c.volume.bounds()), s, 0.1);
+  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
+                                spec.resolve(c.volume.bounds()), s, 0.1);
   expectFinite(im);
   EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(0.9, 5.0), 1e-3);  // 5 mm to the face
 }
@@ -215,7 +231,8 @@ TEST(Extremes, RaysGrazingAnEdgeAndACorner) {
   spec.focalPoint = glm::dvec3(0, 5, 0);
   spec.viewUp = glm::dvec3(0, 0, 1);
   spec.parallelScale = 5.5;  // pixel (5, 5) is the edge x = z = 0
-  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), spec.resolve(c.volume.bounds()), s, 0.5);
+  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
+                                spec.resolve(c.volume.bounds()), s, 0.5);
   expectFinite(im);
   EXPECT_LE(im.at(5, 5).a, 1 - std::pow(0.9, 10.0) + 1e-3);  // at most the full depth
   // A diagonal ray through two opposite corners.
@@ -225,15 +242,20 @@ TEST(Extremes, RaysGrazingAnEdgeAndACorner) {
   diagonal.viewUp = glm::dvec3(0, 0, 1);
   diagonal.parallelScale = 1;
   s.width = s.height = 3;
-  Image d = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), diagonal.resolve(c.volume.bounds()), s, 0.5);
+  Image d = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
+                               diagonal.resolve(c.volume.bounds()), s, 0.5);
   expectFinite(d);
   EXPECT_NEAR(d.at(1, 1).a, 1 - std::pow(0.9, 10 * std::sqrt(3.0)), 2e-3);
 }
 
 TEST(Extremes, SixteenBitAgainstFloatOnATwelveBitCt) {
-  Volume ct = test::makeVolume({32, 32, 32}, glm::dvec3(0.8), glm::dvec3(0), [](const glm::dvec3& p) {
-    return std::round(2047 + 2047 * std::sin(p.x * 0.4) * std::cos(p.y * 0.3) * std::sin(p.z * 0.2 + 1));
-  }, ScalarType::u16);
+  Volume ct = test::makeVolume(
+      {32, 32, 32}, glm::dvec3(0.8), glm::dvec3(0),
+      [](const glm::dvec3& p) {
+        return std::round(2047 + 2047 * std::sin(p.x * 0.4) * std::cos(p.y * 0.3) *
+                                     std::sin(p.z * 0.2 + 1));
+      },
+      ScalarType::u16);
   TransferFunction tf;
   tf.color = {{0, {0, 0, 0}}, {4095, {1, 0.9, 0.8}}};
   tf.opacity = {{0, 0}, {2000, 0}, {2100, 0.5}, {4095, 0.5}};

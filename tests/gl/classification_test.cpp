@@ -62,7 +62,8 @@ TEST(Classification, PreintegratedIsExactOnALinearFieldAtAnyStep) {
   // The narrow peak's kinks and the cut values sit on table nodes with 1025 nodes over
   // [0, 32] (node spacing 1/32); with 1024 the bilinear lookup between nodes costs 2e-4.
   for (auto [tf, nodes] : {std::pair{smoothTf(), 1024}, std::pair{narrowTf(), 1025}}) {
-    auto truth = test::integratePath(tf, [](double t) { return t; }, 32.0, 1e-9);
+    auto truth = test::integratePath(
+        tf, [](double t) { return t; }, 32.0, 1e-9);
     RenderSettings s = tiny(Classification::preintegrated);
     s.preintegrationTableSize = nodes;
     for (double step : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
@@ -74,7 +75,8 @@ TEST(Classification, PreintegratedIsExactOnALinearFieldAtAnyStep) {
 
 TEST(Classification, PostInterpolativeConvergesAsTheStepSquared) {
   TransferFunction tf = smoothTf();
-  auto truth = test::integratePath(tf, [](double t) { return t; }, 32.0, 1e-9);
+  auto truth = test::integratePath(
+      tf, [](double t) { return t; }, 32.0, 1e-9);
   std::vector<double> errors;
   for (double step : {4.0, 2.0, 1.0}) {
     Image im = test::renderVolume(ramp(), tf, alongGradient(), tiny(Classification::post), step);
@@ -97,7 +99,8 @@ TEST(Classification, HomogeneousSlabIsTheSameAtEveryStep) {
   spec.parallelScale = 2;
   Camera cam = spec.resolve(slab.bounds());
   const double alpha = 1 - std::pow(0.85, 10.0);
-  for (Classification c : {Classification::post, Classification::pre, Classification::preintegrated}) {
+  for (Classification c :
+       {Classification::post, Classification::pre, Classification::preintegrated}) {
     RenderSettings s = tiny(c);
     s.width = s.height = 5;
     for (double step : {0.1, 0.5, 2.0}) {
@@ -113,7 +116,8 @@ TEST(Classification, HomogeneousSlabIsTheSameAtEveryStep) {
 TEST(Classification, PreInterpolativeInterpolatesClassifiedVoxels) {
   TransferFunction tf;
   tf.color = {{0, {1, 1, 1}}};
-  tf.opacity = {{0, 0.0}, {15.5, 0.0}, {15.5, 0.5}, {16.5, 0.5}, {16.5, 0.0}};  // a box in (15.5, 16.5)
+  tf.opacity = {
+      {0, 0.0}, {15.5, 0.0}, {15.5, 0.5}, {16.5, 0.5}, {16.5, 0.0}};  // a box in (15.5, 16.5)
   RenderSettings s = tiny(Classification::pre);
   Image pre = test::renderVolume(ramp(), tf, alongGradient(), s, 0.05);
   // Voxel 16 alone is classified opaque-ish (a = 0.5); interpolated, a falls linearly to 0

@@ -139,7 +139,8 @@ TEST(Golden, BlobPhantomShadingAndBlendModes) {
 
 TEST(Golden, RealCranialCtShadedAndIsosurface) {
   fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
-  if (!fs::exists(ct)) GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
+  if (!fs::exists(ct))
+    GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
   Volume v = readVolume(ct.string());
   Scene scene;
   scene.camera.azimuth = 180;
@@ -150,14 +151,15 @@ TEST(Golden, RealCranialCtShadedAndIsosurface) {
   Camera cam = scene.camera.resolve(v.bounds());
   compareWithGolden("cranium_ct_blinn_phong", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
   s.shading.model = ShadingModel::cookTorrance;
-  compareWithGolden("cranium_ct_cook_torrance", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  compareWithGolden("cranium_ct_cook_torrance",
+                    test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
   s.shading.model = ShadingModel::blinnPhong;
   s.blend = Blend::isosurface;
   s.iso = 400;
   compareWithGolden("cranium_ct_isosurface", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
   s.blend = Blend::mip;
-  compareWithGolden("cranium_ct_mip", test::renderVolume(v, preset("grey", v.minValue, v.maxValue), cam, s,
-                                                         resolveStep(s, v)));
+  compareWithGolden("cranium_ct_mip", test::renderVolume(v, preset("grey", v.minValue, v.maxValue),
+                                                         cam, s, resolveStep(s, v)));
 }
 
 TEST(Golden, RealCranialCt) {

@@ -12,9 +12,8 @@ namespace {
 
 // f = 20 - |x - centre|: a sphere field whose value falls by 1 per mm from its centre.
 Volume sphereField() {
-  static Volume v = test::makeVolume({41, 41, 41}, glm::dvec3(1.0), glm::dvec3(-20), [](const glm::dvec3& p) {
-    return 20 - glm::length(p);
-  });
+  static Volume v = test::makeVolume({41, 41, 41}, glm::dvec3(1.0), glm::dvec3(-20),
+                                     [](const glm::dvec3& p) { return 20 - glm::length(p); });
   return v;
 }
 
@@ -41,7 +40,8 @@ RenderSettings shaded(ShadingModel model) {
 TEST(Shading, HeadlightOnASphereGivesAmbientPlusDiffusePlusSpecular) {
   Camera cam = CameraSpec{}.resolve(sphereField().bounds());
   for (Blend blend : {Blend::composite, Blend::isosurface}) {
-    for (GradientSource g : {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
+    for (GradientSource g :
+         {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
       RenderSettings s = shaded(ShadingModel::blinnPhong);
       s.blend = blend;
       s.iso = 10;
@@ -71,9 +71,10 @@ TEST(Shading, CookTorranceAtNormalIncidenceMatchesItsFormula) {
 // A slab seen from the front and from the back gives the same image (two-sided lighting;
 // the slab is symmetric about its mid-plane).
 TEST(Shading, TwoSidedSlabLooksTheSameFromBothSides) {
-  Volume slab = test::makeVolume({21, 21, 21}, glm::dvec3(1.0), glm::dvec3(-10), [](const glm::dvec3& p) {
-    return std::max(0.0, 5 - std::abs(p.y));  // a tent profile across y
-  });
+  Volume slab =
+      test::makeVolume({21, 21, 21}, glm::dvec3(1.0), glm::dvec3(-10), [](const glm::dvec3& p) {
+        return std::max(0.0, 5 - std::abs(p.y));  // a tent profile across y
+      });
   TransferFunction tf;
   tf.color = {{0, {0.9, 0.7, 0.5}}};
   tf.opacity = {{0, 0.0}, {5, 0.3}};
@@ -85,7 +86,8 @@ TEST(Shading, TwoSidedSlabLooksTheSameFromBothSides) {
   double worst = 0;
   for (int j = 0; j < 33; ++j)
     for (int i = 0; i < 33; ++i)  // mirrored left-right
-      for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(a.at(i, j)[c] - b.at(32 - i, j)[c])));
+      for (int c = 0; c < 4; ++c)
+        worst = std::max(worst, double(std::abs(a.at(i, j)[c] - b.at(32 - i, j)[c])));
   EXPECT_LT(worst, 2e-3);
   EXPECT_GT(a.at(16, 16).a, 0.3f);
 }
@@ -95,13 +97,15 @@ TEST(Shading, ConstantVolumeHasNoNormalAndNoNan) {
   RenderSettings s = shaded(ShadingModel::blinnPhong);
   for (GradientSource g : {GradientSource::central, GradientSource::sobel}) {
     s.gradient = g;
-    Image im = test::renderVolume(flat, test::constantTf({1, 0.5, 0.25}, 0.2), CameraSpec{}.resolve(flat.bounds()), s, 0.5);
+    Image im = test::renderVolume(flat, test::constantTf({1, 0.5, 0.25}, 0.2),
+                                  CameraSpec{}.resolve(flat.bounds()), s, 0.5);
     for (const auto& p : im.pixels)
       for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(p[c]));
     // no normal: c' = c (ka + kd), so the image is the unshaded one scaled by 0.7
     RenderSettings plain = s;
     plain.shading.model = ShadingModel::none;
-    Image ref = test::renderVolume(flat, test::constantTf({1, 0.5, 0.25}, 0.2), CameraSpec{}.resolve(flat.bounds()), plain, 0.5);
+    Image ref = test::renderVolume(flat, test::constantTf({1, 0.5, 0.25}, 0.2),
+                                   CameraSpec{}.resolve(flat.bounds()), plain, 0.5);
     EXPECT_NEAR(im.at(16, 16).g, 0.7 * ref.at(16, 16).g, 1e-4);
     EXPECT_NEAR(im.at(16, 16).a, ref.at(16, 16).a, 1e-6);
   }
@@ -109,9 +113,11 @@ TEST(Shading, ConstantVolumeHasNoNormalAndNoNan) {
 
 // A volume whose maximum along the central ray is known: f peaks at 100 on the plane y = 0.
 TEST(Blend, MipAndMinipFindTheExtremeAndAverageTheMean) {
-  Volume v = test::makeVolume({21, 21, 21}, glm::dvec3(1.0), glm::dvec3(-10), [](const glm::dvec3& p) {
-    return 100 - 8 * std::abs(p.y) + p.x;  // along a +y ray: max 100 + x at y = 0, min at the faces
-  });
+  Volume v =
+      test::makeVolume({21, 21, 21}, glm::dvec3(1.0), glm::dvec3(-10), [](const glm::dvec3& p) {
+        return 100 - 8 * std::abs(p.y) +
+               p.x;  // along a +y ray: max 100 + x at y = 0, min at the faces
+      });
   TransferFunction tf;
   tf.color = {{0, {0, 0, 0}}, {200, {1, 1, 1}}};
   tf.opacity = {{0, 0.0}, {200, 1.0}};
@@ -149,7 +155,8 @@ TEST(Blend, IsosurfaceOfASphereHitsTheAnalyticRadius) {
   s.iso = 10;
   CameraSpec spec;
   spec.parallelScale = 12.8;  // 0.1 mm pixels
-  Image im = test::renderVolume(sphereField(), white(), spec.resolve(sphereField().bounds()), s, 0.5);
+  Image im =
+      test::renderVolume(sphereField(), white(), spec.resolve(sphereField().bounds()), s, 0.5);
   std::size_t hits = 0;
   for (const auto& p : im.pixels) hits += p.a == 1.0f;
   double radius = std::sqrt(hits * 0.01 / M_PI);
@@ -207,11 +214,14 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   RenderSettings mip;
   mip.blend = Blend::mip;
   mip.shading.model = ShadingModel::blinnPhong;  // ignored by MIP: same variant as unshaded
-  EXPECT_EQ(shaderVariant(mip, false).key, shaderVariant([] {
-              RenderSettings m;
-              m.blend = Blend::mip;
-              return m;
-            }(), false).key);
+  EXPECT_EQ(shaderVariant(mip, false).key, shaderVariant(
+                                               [] {
+                                                 RenderSettings m;
+                                                 m.blend = Blend::mip;
+                                                 return m;
+                                               }(),
+                                               false)
+                                               .key);
   auto [mipUniforms, mipText] = activeUniforms(mip);
   EXPECT_FALSE(mipUniforms.count("uTermination"));
   EXPECT_FALSE(mipUniforms.count("uShininess"));

@@ -1,9 +1,9 @@
 // DICOM series written in the test (vtk-dicom's writer), read back through the folder.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <numeric>
-#include <cstdlib>
 #include <random>
 
 #include "core/error.hpp"
@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 
 // int16 HU, 12 slices of 0.5 x 0.75 mm pixels 2.5 mm apart, rotated 90 degrees about z.
 Volume ct() {
-  Volume v = test::makeVolume({6, 5, 12}, {0.5, 0.75, 2.5}, glm::dvec3(0), [](const glm::dvec3& p) {
-    return std::round(-1000 + 120 * p.x + 40 * p.y + 9 * p.z);
-  }, ScalarType::i16);
+  Volume v = test::makeVolume(
+      {6, 5, 12}, {0.5, 0.75, 2.5}, glm::dvec3(0),
+      [](const glm::dvec3& p) { return std::round(-1000 + 120 * p.x + 40 * p.y + 9 * p.z); },
+      ScalarType::i16);
   v.direction = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
   v.origin = {-20, 35, 100};
   v.finalize("ct");
@@ -65,9 +66,11 @@ TEST(Dicom, SlicesAreOrderedByPositionNotByFileName) {
   std::vector<int> order(names.size());
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), std::mt19937(11));
-  for (std::size_t k = 0; k < names.size(); ++k) fs::rename(names[k], dir.file("s/tmp" + std::to_string(k)));
   for (std::size_t k = 0; k < names.size(); ++k)
-    fs::rename(dir.file("s/tmp" + std::to_string(k)), dir.file("s/x" + std::to_string(order[k]) + ".dcm"));
+    fs::rename(names[k], dir.file("s/tmp" + std::to_string(k)));
+  for (std::size_t k = 0; k < names.size(); ++k)
+    fs::rename(dir.file("s/tmp" + std::to_string(k)),
+               dir.file("s/x" + std::to_string(order[k]) + ".dcm"));
   expectSameGeometryAndValues(v, readVolume(dir.file("s")));
 }
 
@@ -79,7 +82,8 @@ TEST(Dicom, AMissingSliceIsAWarningWithTheNumbers) {
   Volume r = readVolume(dir.file("s"));
   EXPECT_EQ(r.dims.z, 11);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("slices 4 and 5 are 5 mm apart where the series' spacing is 2.5 mm (a gap"),
+  EXPECT_NE(r.warnings[0].find(
+                "slices 4 and 5 are 5 mm apart where the series' spacing is 2.5 mm (a gap"),
             std::string::npos)
       << r.warnings[0];
 }
@@ -112,7 +116,8 @@ TEST(Dicom, TwoSeriesInOneFolderAreChosenByUid) {
 // Compressed transfer syntaxes, made by GDCM's gdcmconv (Debian's libgdcm-tools): vtk-dicom
 // reads JPEG-LS, JPEG lossless and RLE through GDCM.
 TEST(Dicom, CompressedTransferSyntaxesAreRead) {
-  if (std::system("command -v gdcmconv > /dev/null 2>&1") != 0) GTEST_SKIP() << "gdcmconv is absent";
+  if (std::system("command -v gdcmconv > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gdcmconv is absent";
   test::TempDir dir;
   fs::create_directories(dir.file("plain"));
   Volume v = ct();
@@ -137,7 +142,8 @@ TEST(Dicom, AFolderWithoutDicomIsAClearError) {
     readVolume(dir.file("empty"));
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no DICOM series with pixel data"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no DICOM series with pixel data"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -39,16 +39,19 @@ TEST(ImageCompare, KnownDifferences) {
   EXPECT_NEAR(d.maxError, 0.5, 1e-6);
   EXPECT_EQ(d.maxX, 7);
   EXPECT_EQ(d.maxY, 9);
-  EXPECT_DOUBLE_EQ(d.shareAbove1, 1.0);       // 0.03 > 1/255 everywhere
-  EXPECT_DOUBLE_EQ(d.shareAbove8, 1.0 / n);   // only the one pixel exceeds 8/255
+  EXPECT_DOUBLE_EQ(d.shareAbove1, 1.0);      // 0.03 > 1/255 everywhere
+  EXPECT_DOUBLE_EQ(d.shareAbove8, 1.0 / n);  // only the one pixel exceeds 8/255
   EXPECT_LT(d.ssim, 1.0);
   EXPECT_GT(d.ssim, 0.9);
   Image noisy = a;
-  for (std::size_t p = 0; p < noisy.pixels.size(); ++p) noisy.pixels[p] += float((p * 7919 % 13) - 6) * 0.03f;
+  for (std::size_t p = 0; p < noisy.pixels.size(); ++p)
+    noisy.pixels[p] += float((p * 7919 % 13) - 6) * 0.03f;
   EXPECT_LT(compareImages(a, noisy).ssim, d.ssim);  // structure lost costs more than an offset
 }
 
-TEST(ImageCompare, SizesMustMatch) { EXPECT_THROW(compareImages(Image(3, 3), Image(3, 4)), Error); }
+TEST(ImageCompare, SizesMustMatch) {
+  EXPECT_THROW(compareImages(Image(3, 3), Image(3, 4)), Error);
+}
 
 }  // namespace
 }  // namespace volray

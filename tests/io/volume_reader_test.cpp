@@ -126,16 +126,19 @@ TEST(VolumeReader, LegacyVtkRoundTripAndAComponentOfAnAsciiFile) {
 }
 
 std::string nrrd(const std::string& sizes, const std::string& extra) {
-  return "NRRD0004\ntype: short\ndimension: 3\nsizes: " + sizes + "\nencoding: raw\nendian: little\n" + extra + "\n";
+  return "NRRD0004\ntype: short\ndimension: 3\nsizes: " + sizes +
+         "\nencoding: raw\nendian: little\n" + extra + "\n";
 }
 
 // A 2 x 2 x 2 NRRD (vtkNrrdReader takes a first axis this small for vector components)
 // with a negative space direction (whose sign vtkNrrdReader drops).
 TEST(VolumeReader, NrrdKeepsItsGridAndTheSignOfItsDirections) {
   test::TempDir dir;
-  dir.write("s.nrrd", nrrd("2 2 2", "space: left-posterior-superior\nspace directions: (-0.5,0,0) (0,2,0) (0,0,3)\n"
-                                    "space origin: (10,20,30)\n") +
-                          shorts({0, 1, 2, 3, 4, 5, 6, 7}));
+  dir.write("s.nrrd",
+            nrrd("2 2 2",
+                 "space: left-posterior-superior\nspace directions: (-0.5,0,0) (0,2,0) (0,0,3)\n"
+                 "space origin: (10,20,30)\n") +
+                shorts({0, 1, 2, 3, 4, 5, 6, 7}));
   Volume v = readVolume(dir.file("s.nrrd"));
   EXPECT_EQ(v.dims, glm::ivec3(2, 2, 2));
   EXPECT_EQ(v.at(1, 0, 0), 1);
@@ -147,8 +150,10 @@ TEST(VolumeReader, NrrdKeepsItsGridAndTheSignOfItsDirections) {
   EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: A->P, k: I->S");
   // RAS space is converted to LPS; a detached header finds its data file.
   dir.write("d.raw", shorts({0, 1, 2, 3, 4, 5, 6, 7}));
-  dir.write("d.nhdr", nrrd("2 2 2", "space: right-anterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
-                                    "space origin: (1,2,3)\ndata file: d.raw\n"));
+  dir.write("d.nhdr",
+            nrrd("2 2 2",
+                 "space: right-anterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+                 "space origin: (1,2,3)\ndata file: d.raw\n"));
   Volume d = readVolume(dir.file("d.nhdr"));
   EXPECT_EQ(d.direction[0], glm::dvec3(-1, 0, 0));
   EXPECT_EQ(d.direction[1], glm::dvec3(0, -1, 0));
@@ -180,7 +185,9 @@ TEST(VolumeReader, RawFilesWithAGivenLayout) {
     readVolume(dir.file("v.raw"), o);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("holds 8 bytes; 3 x 2 x 1 int16 voxels need 12"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds 8 bytes; 3 x 2 x 1 int16 voxels need 12"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -224,11 +231,19 @@ TEST(VolumeReader, NiftiHeadersAreCheckedBeforeVtkSeesThem) {
       {[](std::string& h) { h[344] = 'x'; }, "its magic is not \"n+1\""},
       {[](std::string& h) { h[40] = 0; }, "dim[0] = 0 is not in 1..7"},
       {[](std::string& h) { h[42] = 0; }, "dim[1] = 0 is not positive"},
-      {[](std::string& h) { std::memset(&h[80], 0, 4); }, "pixdim[1] = 0.000000 is not a positive spacing"},
+      {[](std::string& h) { std::memset(&h[80], 0, 4); },
+       "pixdim[1] = 0.000000 is not a positive spacing"},
       {[](std::string& h) { h[70] = 99; }, "unsupported NIfTI datatype 99"},
       {[](std::string& h) { h[72] = 8; }, "bitpix 8 does not match datatype 4"},
-      {[](std::string& h) { h[42] = 100; }, "truncated: the header promises 1152 bytes, the file has 368"},
-      {[](std::string& h) { h[0] = 0; h[1] = 0; h[2] = 1; h[3] = 0x5c; }, "big-endian NIfTI files are not supported"},
+      {[](std::string& h) { h[42] = 100; },
+       "truncated: the header promises 1152 bytes, the file has 368"},
+      {[](std::string& h) {
+         h[0] = 0;
+         h[1] = 0;
+         h[2] = 1;
+         h[3] = 0x5c;
+       },
+       "big-endian NIfTI files are not supported"},
   };
   for (const auto& [patch, message] : cases) {
     dir.write("bad.nii", nifti(patch));
@@ -249,14 +264,18 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
   dir.write("huge.mha", mhaHeader("100000 100000 100000", "LOCAL"));
   dir.write("big.mha", mhaHeader("1500 1500 1500", "LOCAL"));  // 3.4e9 voxels: 40 GB to load
   dir.write("vol.xyz", "1234");
-  dir.write("cut.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
-                       "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 64\nSCALARS v short 1\nLOOKUP_TABLE default\n0123");
+  dir.write(
+      "cut.vtk",
+      "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
+      "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 64\nSCALARS v short 1\nLOOKUP_TABLE default\n0123");
   dir.write("mesh.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 0 float\n");
   dir.write("cut.nrrd", nrrd("4 4 4", "") + shorts({1, 2, 3}));
   dir.write("magic.nrrd", "NRRX0004\n");
   dir.write("gone.nhdr", nrrd("2 2 2", "data file: nowhere.raw\n"));
-  dir.write("long.mha", "ObjectType = Image\nNDims = 3\n" + std::string(300, 'T') + " = 1\n");  // overflowed MetaIO
-  dir.write("nul.nrrd", std::string("NRRD0004\ntype: short\nendia\0\0n: little\n\n", 40));  // hung VTK
+  dir.write("long.mha", "ObjectType = Image\nNDims = 3\n" + std::string(300, 'T') +
+                            " = 1\n");  // overflowed MetaIO
+  dir.write("nul.nrrd",
+            std::string("NRRD0004\ntype: short\nendia\0\0n: little\n\n", 40));  // hung VTK
   dir.write("zip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n");
   const std::pair<std::string, std::string> cases[] = {
       {"missing.vti", "missing.vti: no such file"},

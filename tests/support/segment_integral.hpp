@@ -41,7 +41,8 @@ inline PathIntegral integratePath(const TransferFunction& tf,
     n *= 2;
     PathIntegral next = integrateOnce(tf, value, length, n);
     double change = std::abs(next.alpha - previous.alpha);
-    for (int c = 0; c < 3; ++c) change = std::max(change, std::abs(next.radiance[c] - previous.radiance[c]));
+    for (int c = 0; c < 3; ++c)
+      change = std::max(change, std::abs(next.radiance[c] - previous.radiance[c]));
     previous = next;
     // The midpoint rule converges as 1/N^2: the remaining error is about change / 3.
     if (change < tolerance) break;
