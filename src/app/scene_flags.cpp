@@ -75,25 +75,19 @@ Scene sceneFromFlags(const SceneFlags& f) {
     r.termination = *f.termination;
   }
   if (f.jitter) r.jitter = true;
-  if (f.textureFormat) {
-    const TextureFormat all[] = {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f};
-    auto it = std::find_if(std::begin(all), std::end(all),
-                           [&](TextureFormat t) { return *f.textureFormat == toString(t); });
-    r.textureFormat = *it;  // CLI11 has checked the choice
-  }
+  if (f.textureFormat)
+    r.textureFormat = enumNamed(*f.textureFormat,
+                                {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f});
   if (f.classification)
-    r.classification = *f.classification == "pre"             ? Classification::pre
-                       : *f.classification == "preintegrated" ? Classification::preintegrated
-                                                              : Classification::post;
+    r.classification = enumNamed(*f.classification, {Classification::post, Classification::pre,
+                                                     Classification::preintegrated});
   if (f.preintegrationSize) r.preintegrationTableSize = *f.preintegrationSize;
   if (f.preintegrationMethod)
-    r.preintegrationMethod = *f.preintegrationMethod == "full"
-                                 ? PreintegrationMethod::full
-                                 : PreintegrationMethod::noSelfAttenuation;
+    r.preintegrationMethod = enumNamed(
+        *f.preintegrationMethod, {PreintegrationMethod::full, PreintegrationMethod::noSelfAttenuation});
   if (f.interpolation)
-    r.interpolation = *f.interpolation == "nearest" ? Interpolation::nearest
-                      : *f.interpolation == "cubic" ? Interpolation::cubic
-                                                    : Interpolation::linear;
+    r.interpolation = enumNamed(
+        *f.interpolation, {Interpolation::nearest, Interpolation::linear, Interpolation::cubic});
   if (f.blend)
     r.blend = enumNamed(
         *f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface});
