@@ -76,15 +76,16 @@ Scene sceneFromFlags(const SceneFlags& f) {
   }
   if (f.jitter) r.jitter = true;
   if (f.textureFormat)
-    r.textureFormat = enumNamed(*f.textureFormat,
-                                {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f});
+    r.textureFormat = enumNamed(
+        *f.textureFormat, {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f});
   if (f.classification)
     r.classification = enumNamed(*f.classification, {Classification::post, Classification::pre,
                                                      Classification::preintegrated});
   if (f.preintegrationSize) r.preintegrationTableSize = *f.preintegrationSize;
   if (f.preintegrationMethod)
-    r.preintegrationMethod = enumNamed(
-        *f.preintegrationMethod, {PreintegrationMethod::full, PreintegrationMethod::noSelfAttenuation});
+    r.preintegrationMethod =
+        enumNamed(*f.preintegrationMethod,
+                  {PreintegrationMethod::full, PreintegrationMethod::noSelfAttenuation});
   if (f.interpolation)
     r.interpolation = enumNamed(
         *f.interpolation, {Interpolation::nearest, Interpolation::linear, Interpolation::cubic});

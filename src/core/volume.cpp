@@ -30,6 +30,24 @@ const char* toString(ScalarType t) {
   return "?";
 }
 
+std::size_t bytesPerValue(ScalarType t) {
+  switch (t) {
+    case ScalarType::u8:
+    case ScalarType::i8:
+      return 1;
+    case ScalarType::u16:
+    case ScalarType::i16:
+      return 2;
+    case ScalarType::u32:
+    case ScalarType::i32:
+    case ScalarType::f32:
+      return 4;
+    case ScalarType::f64:
+      return 8;
+  }
+  return 4;
+}
+
 Box Volume::bounds() const {
   Box box{glm::dvec3(INFINITY), glm::dvec3(-INFINITY)};
   for (int c = 0; c < 8; ++c) {

@@ -14,6 +14,7 @@ namespace volray {
 
 enum class ScalarType { u8, i8, u16, i16, u32, i32, f32, f64 };
 const char* toString(ScalarType t);
+std::size_t bytesPerValue(ScalarType t);
 
 // An axis-aligned box in world coordinates (mm).
 struct Box {

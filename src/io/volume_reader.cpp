@@ -743,17 +743,34 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
   return v;
 }
 
+int vtkTypeOf(ScalarType t) {
+  switch (t) {
+    case ScalarType::u8:
+      return VTK_UNSIGNED_CHAR;
+    case ScalarType::i8:
+      return VTK_SIGNED_CHAR;
+    case ScalarType::u16:
+      return VTK_UNSIGNED_SHORT;
+    case ScalarType::i16:
+      return VTK_SHORT;
+    case ScalarType::u32:
+      return VTK_UNSIGNED_INT;
+    case ScalarType::i32:
+      return VTK_INT;
+    case ScalarType::f32:
+      return VTK_FLOAT;
+    case ScalarType::f64:
+      return VTK_DOUBLE;
+  }
+  return VTK_FLOAT;
+}
+
 // --- raw -------------------------------------------------------------------------------
 
 Volume readRaw(const std::string& path, const RawLayout& raw) {
   checkVoxelCount(path, raw.dims.x, raw.dims.y, raw.dims.z);
-  static const std::map<ScalarType, std::pair<int, int>> types = {
-      // VTK type, bytes
-      {ScalarType::u8, {VTK_UNSIGNED_CHAR, 1}},   {ScalarType::i8, {VTK_SIGNED_CHAR, 1}},
-      {ScalarType::u16, {VTK_UNSIGNED_SHORT, 2}}, {ScalarType::i16, {VTK_SHORT, 2}},
-      {ScalarType::u32, {VTK_UNSIGNED_INT, 4}},   {ScalarType::i32, {VTK_INT, 4}},
-      {ScalarType::f32, {VTK_FLOAT, 4}},          {ScalarType::f64, {VTK_DOUBLE, 8}}};
-  auto [vtkType, bytes] = types.at(raw.type);
+  int vtkType = vtkTypeOf(raw.type);
+  std::size_t bytes = bytesPerValue(raw.type);
   std::uint64_t need =
       std::uint64_t(raw.dims.x) * raw.dims.y * raw.dims.z * bytes + raw.headerBytes;
   std::uint64_t have = fs::file_size(path);
@@ -908,28 +925,6 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
 }
 
 // --- writing ---------------------------------------------------------------------------
-
-int vtkTypeOf(ScalarType t) {
-  switch (t) {
-    case ScalarType::u8:
-      return VTK_UNSIGNED_CHAR;
-    case ScalarType::i8:
-      return VTK_SIGNED_CHAR;
-    case ScalarType::u16:
-      return VTK_UNSIGNED_SHORT;
-    case ScalarType::i16:
-      return VTK_SHORT;
-    case ScalarType::u32:
-      return VTK_UNSIGNED_INT;
-    case ScalarType::i32:
-      return VTK_INT;
-    case ScalarType::f32:
-      return VTK_FLOAT;
-    case ScalarType::f64:
-      return VTK_DOUBLE;
-  }
-  return VTK_FLOAT;
-}
 
 vtkSmartPointer<vtkImageData> toImageData(const Volume& v, bool withGeometry) {
   auto image = vtkSmartPointer<vtkImageData>::New();
