@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "core/scene.hpp"
 #include "io/image_io.hpp"
@@ -137,11 +138,21 @@ TEST(Golden, BlobPhantomShadingAndBlendModes) {
   }
 }
 
+// The real CT, read once for all tests that use it; null when it has not been fetched.
+const Volume* realCt() {
+  static const std::optional<Volume> ct = []() -> std::optional<Volume> {
+    fs::path path = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
+    if (!fs::exists(path)) return std::nullopt;
+    return readVolume(path.string());
+  }();
+  return ct ? &*ct : nullptr;
+}
+
 TEST(Golden, RealCranialCtShadedAndIsosurface) {
-  fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
-  if (!fs::exists(ct))
-    GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
-  Volume v = readVolume(ct.string());
+  const Volume* ct = realCt();
+  if (!ct)
+    GTEST_SKIP() << "data/cranium_ct.vti is absent: run tools/fetch_data.sh to include this test";
+  const Volume& v = *ct;
   Scene scene;
   scene.camera.azimuth = 180;
   RenderSettings s;
@@ -163,10 +174,10 @@ TEST(Golden, RealCranialCtShadedAndIsosurface) {
 }
 
 TEST(Golden, RealCranialCt) {
-  fs::path ct = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
-  if (!fs::exists(ct))
-    GTEST_SKIP() << ct << " is absent: run tools/fetch_data.sh to include this test";
-  Volume v = readVolume(ct.string());
+  const Volume* ct = realCt();
+  if (!ct)
+    GTEST_SKIP() << "data/cranium_ct.vti is absent: run tools/fetch_data.sh to include this test";
+  const Volume& v = *ct;
   Scene scene;
   scene.camera.azimuth = 180;
   RenderSettings s;
