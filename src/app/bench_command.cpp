@@ -172,7 +172,7 @@ void runBench(const BenchFlags& f) {
     std::vector<double> ms;
     for (int k = 0; k < f.repeat; ++k) {
       image = caster->render(camera, p.settings, p.step);
-      ms.push_back(caster->lastTimes().frameMs);
+      ms.push_back(caster->lastFrameMs());
     }
     p.medianMs = median(ms);
     p.minMs = *std::min_element(ms.begin(), ms.end());

@@ -2,9 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
-#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
@@ -39,12 +37,17 @@ void runRender(const RenderFlags& flags) {
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
   raycaster.upload(volume, scene.render.textureFormat);
+  if (raycaster.textureQuantisationError() > 0)
+    std::fprintf(stderr,
+                 "volray: warning: %s: the R16 texture quantises values by up to %.4g (data"
+                 " units): they are not integers spanning < 65536 steps; R32F keeps them\n",
+                 scene.volume.c_str(), raycaster.textureQuantisationError());
   raycaster.setTransferFunction(tf, scene.render.tfTableSize);
   Image image;
   std::vector<double> frames;
   for (int n = 0; n < std::max(flags.repeat, 1); ++n) {
     image = raycaster.render(camera, scene.render, step);
-    frames.push_back(raycaster.lastTimes().frameMs);
+    frames.push_back(raycaster.lastFrameMs());
   }
   writeImage(flags.output, image);
   double total =

@@ -24,10 +24,6 @@ void JsonFields::fail(const char* key, const std::string& what) const {
   throw Error(source_ + ": " + pathOf(key), what);
 }
 
-void JsonFields::failHere(const std::string& what) const {
-  throw Error(source_ + ": " + (pointer_.empty() ? "/" : pointer_), what);
-}
-
 const Json* JsonFields::take(const char* key) {
   read_.insert(key);
   auto it = object_.find(key);

@@ -20,10 +20,8 @@ class JsonFields {
   // `source` is the file (for errors), `pointer` where `object` sits in it ("" for the root).
   JsonFields(const Json& object, std::string source, std::string pointer);
 
-  bool has(const char* key) const { return object_.contains(key); }
   std::string pathOf(const char* key) const { return pointer_ + "/" + key; }
   [[noreturn]] void fail(const char* key, const std::string& what) const;
-  [[noreturn]] void failHere(const std::string& what) const;
 
   // Marks key as read and returns its value (nullptr when absent).
   const Json* take(const char* key);

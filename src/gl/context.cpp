@@ -27,11 +27,6 @@ std::string GlContext::renderer() const {
   return s ? reinterpret_cast<const char*>(s) : "?";
 }
 
-std::string GlContext::version() const {
-  const GLubyte* s = glGetString(GL_VERSION);
-  return s ? reinterpret_cast<const char*>(s) : "?";
-}
-
 bool GlContext::isSoftware() const {
   std::string r = renderer();
   return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos;

@@ -18,9 +18,8 @@ class GlContext {
   virtual ~GlContext() = default;
   virtual void makeCurrent() = 0;
   virtual Backend backend() const = 0;
-  // GL_RENDERER and GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  // GL_RENDERER of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string renderer() const;
-  std::string version() const;
   // True for Mesa's software rasterisers (llvmpipe, softpipe).
   bool isSoftware() const;
 

@@ -236,14 +236,12 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   if (settings.width > maxSize || settings.height > maxSize)
     throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
   GLuint prog = program(settings, camera.parallel);
-  auto tablesStart = std::chrono::steady_clock::now();
   if (settings.classification == Classification::pre) ensureClassifiedVolume();
   if (settings.classification == Classification::preintegrated)
     ensurePreintegrationTable(settings, step);
   bool shaded = settings.shading.model != ShadingModel::none || settings.gradientOpacity;
   if (shaded && settings.gradient != GradientSource::central)
     ensureGradientVolume(settings.gradient);
-  times_.tablesMs = millisecondsSince(tablesStart);
 
   gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(colour.id(), 1, GL_RGBA32F, settings.width, settings.height);
@@ -323,10 +321,9 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   auto start = std::chrono::steady_clock::now();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glFinish();
-  times_.frameMs = millisecondsSince(start);
+  frameMs_ = millisecondsSince(start);
   checkGl("draw");
 
-  start = std::chrono::steady_clock::now();
   Image image(settings.width, settings.height);
   std::vector<glm::vec4> rows(image.pixels.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -335,7 +332,6 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
   for (int j = 0; j < settings.height; ++j)
     std::copy_n(rows.begin() + std::size_t(settings.height - 1 - j) * settings.width,
                 settings.width, image.pixels.begin() + std::size_t(j) * settings.width);
-  times_.readbackMs = millisecondsSince(start);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGl("readback");
   return image;

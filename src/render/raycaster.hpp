@@ -14,12 +14,6 @@
 
 namespace volray {
 
-struct FrameTimes {
-  double frameMs = 0;     // draw until glFinish returns
-  double readbackMs = 0;  // glReadPixels into the Image
-  double tablesMs = 0;    // (re)building classification tables this frame, 0 when cached
-};
-
 class Raycaster {
  public:
   explicit Raycaster(GlContext& context);
@@ -35,7 +29,8 @@ class Raycaster {
   void setTransferFunction(const TransferFunction& tf, int tableSize);
 
   Image render(const Camera& camera, const RenderSettings& settings, double step);
-  const FrameTimes& lastTimes() const { return times_; }
+  // The last frame: draw until glFinish returns (tables and readback not included).
+  double lastFrameMs() const { return frameMs_; }
 
  private:
   GLuint program(const RenderSettings& settings, bool parallel);
@@ -65,7 +60,7 @@ class Raycaster {
   std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
-  FrameTimes times_;
+  double frameMs_ = 0;
 };
 
 }  // namespace volray

@@ -79,7 +79,7 @@ void FeatureCost(benchmark::State& state) {
   r.render(cam, s, step);  // warm-up: shader JIT, tables
   for (auto _ : state) {
     r.render(cam, s, step);
-    state.SetIterationTime(r.lastTimes().frameMs / 1000.0);  // the frame alone
+    state.SetIterationTime(r.lastFrameMs() / 1000.0);  // the frame alone
   }
 }
 BENCHMARK(FeatureCost)

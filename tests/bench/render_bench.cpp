@@ -24,7 +24,7 @@ void renderFrames(benchmark::State& state, const Volume& v, const TransferFuncti
   double step = resolveStep(s, v);
   r.render(cam, s, step);  // warm-up
   for (auto _ : state) benchmark::DoNotOptimize(r.render(cam, s, step));
-  state.counters["frame_ms"] = r.lastTimes().frameMs;
+  state.counters["frame_ms"] = r.lastFrameMs();
 }
 
 void RenderPhantom(benchmark::State& state) {

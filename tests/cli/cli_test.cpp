@@ -41,6 +41,12 @@ TEST(Cli, RendersAPhantomAndDescribesIt) {
       run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") + " --size 64x48 --step 1");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.file("p.png")));
+  // The phantom's values are not integers: a 16-bit texture quantises them, and says so.
+  Result r16 = run("render " + dir.file("p.vti") + " -o " + dir.file("q.png") +
+                   " --size 16x16 --texture-format r16");
+  EXPECT_EQ(r16.status, 0) << r16.output;
+  EXPECT_NE(r16.output.find("the R16 texture quantises values by up to"), std::string::npos)
+      << r16.output;
   Result info = run("info " + dir.file("p.vti") + " --json");
   EXPECT_EQ(info.status, 0) << info.output;
   auto j = nlohmann::json::parse(info.output);
