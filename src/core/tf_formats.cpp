@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 
 namespace volray {
 
@@ -165,14 +166,11 @@ void writeTransferFunctionFile(const std::string& path, const TransferFunction& 
       text = writeSlicerVolumeProperty(tf);
       break;
   }
-  std::filesystem::path target(path),
-      tmp = target.parent_path() / (".part-" + target.filename().string());
-  {
+  writeThroughTemporary(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
     if (!out) throw Error(path, "could not write the transfer function");
-  }
-  std::filesystem::rename(tmp, target);
+  });
 }
 
 }  // namespace volray

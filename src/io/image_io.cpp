@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,44 +32,37 @@ std::vector<T> quantise(const Image& image, double maxValue) {
   return out;
 }
 
-}  // namespace
-
-void writeImage(const std::string& path, const Image& image) {
+// Writes `image` at `tmp` in the format that `path`'s extension names.
+void writeImageFile(const std::string& path, const std::string& tmp, const Image& image) {
   std::string ext = lowerExtension(path);
-  fs::path target(path);
-  fs::path tmp = target.parent_path() / (".part-" + target.filename().string());
-  auto out = OIIO::ImageOutput::create(tmp.string());
+  auto out = OIIO::ImageOutput::create(tmp);
   if (!out) throw Error(path, "cannot write this image format: " + OIIO::geterror());
   bool ok = false;
   if (ext == ".png") {
     auto data = quantise<std::uint8_t>(image, 255.0);
     OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, data.data());
+    ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, data.data());
   } else if (ext == ".tif" || ext == ".tiff") {
     auto data = quantise<std::uint16_t>(image, 65535.0);
     OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT16);
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT16, data.data());
+    ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT16, data.data());
   } else if (ext == ".exr") {
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"R", "G", "B", "A"};
     spec.alpha_channel = 3;
-    ok = out->open(tmp.string(), spec) &&
-         out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
   } else {
     throw Error(path, "unsupported image extension \"" + ext + "\" (use .png, .tif or .exr)");
   }
   std::string err = out->geterror();
   ok = out->close() && ok;
-  std::error_code ec;
-  if (!ok) {
-    fs::remove(tmp, ec);
-    throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path, "could not move the image into place: " + ec.message());
-  }
+  if (!ok) throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
+}
+
+}  // namespace
+
+void writeImage(const std::string& path, const Image& image) {
+  writeThroughTemporary(path, [&](const std::string& tmp) { writeImageFile(path, tmp, image); });
 }
 
 Image readImage(const std::string& path) {

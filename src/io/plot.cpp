@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 
 namespace volray {
 
@@ -109,10 +110,9 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec,
   A::render_box(img, W - right - 197, ly - 9, W - right - 183, ly + 5, black);
   A::render_text(img, W - right - 172, ly + 2, "Pareto front", 14, "DejaVuSans", black);
 
-  std::filesystem::path target(path),
-      tmp = target.parent_path() / (".part-" + target.filename().string());
-  if (!img.write(tmp.string())) throw Error(path, "could not write the plot: " + img.geterror());
-  std::filesystem::rename(tmp, target);
+  writeThroughTemporary(path, [&](const std::string& tmp) {
+    if (!img.write(tmp)) throw Error(path, "could not write the plot: " + img.geterror());
+  });
 }
 
 }  // namespace volray

@@ -48,6 +48,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 
 namespace fs = std::filesystem;
 
@@ -1029,42 +1030,33 @@ Volume readVolume(const std::string& path, const VolumeLoadOptions& options) {
 void writeVolume(const std::string& path, const Volume& v) {
   quietVtk();
   Format format = formatOf(path);
-  // Written under a temporary name beside the target, renamed when complete, so that a
-  // failed write never leaves a half-written file under the real name.
-  fs::path target(path);
-  std::string tmp = (target.parent_path() / (".part-" + target.filename().string())).string();
-  bool ok = false;
-  switch (format) {
-    case Format::vti: {
+  if (format == Format::nrrd) throw Error(path, "VTK has no NRRD writer");
+  if (format == Format::metaImage) {
+    // vtkMetaImageWriter derives its .raw name from the file name, so it writes in place.
+    // It writes neither direction nor origin: it serves the voxels and spacing, and the
+    // tests check the rest with hand-written headers.
+    vtkNew<vtkMetaImageWriter> w;
+    w->SetInputData(toImageData(v, true));
+    w->SetFileName(path.c_str());
+    w->SetCompression(false);
+    w->Write();
+    if (!fs::exists(path)) throw Error(path, "could not write the volume");
+    return;
+  }
+  writeThroughTemporary(path, [&](const std::string& tmp) {
+    bool ok = false;
+    if (format == Format::vti) {
       vtkNew<vtkXMLImageDataWriter> w;
       w->SetInputData(toImageData(v, true));
       w->SetFileName(tmp.c_str());
       ok = w->Write() == 1;
-      break;
-    }
-    case Format::metaImage: {
-      // vtkMetaImageWriter writes neither direction nor origin; it is used for the voxels
-      // and spacing, and the tests check the rest with hand-written headers.
-      vtkNew<vtkMetaImageWriter> w;
-      w->SetInputData(toImageData(v, true));
-      w->SetFileName(path.c_str());  // it derives the .raw name from this
-      w->SetCompression(false);
-      w->Write();
-      ok = fs::exists(path);
-      tmp = path;
-      break;
-    }
-    case Format::legacyVtk: {
+    } else if (format == Format::legacyVtk) {
       vtkNew<vtkStructuredPointsWriter> w;
       w->SetInputData(toImageData(v, true));
       w->SetFileName(tmp.c_str());
       w->SetFileTypeToBinary();
       ok = w->Write() == 1;
-      break;
-    }
-    case Format::nrrd:
-      throw Error(path, "VTK has no NRRD writer");
-    case Format::nifti: {
+    } else {  // NIfTI
       vtkNew<vtkNIFTIImageWriter> w;
       w->SetInputData(toImageData(v, false));
       vtkNew<vtkMatrix4x4> m;
@@ -1081,11 +1073,9 @@ void writeVolume(const std::string& path, const Volume& v) {
       w->SetFileName(tmp.c_str());
       w->Write();
       ok = fs::exists(tmp);
-      break;
     }
-  }
-  if (!ok) throw Error(path, "could not write the volume");
-  if (tmp != path) fs::rename(tmp, path);
+    if (!ok) throw Error(path, "could not write the volume");
+  });
 }
 
 }  // namespace volray
