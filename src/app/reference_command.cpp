@@ -30,8 +30,6 @@ void runReference(const ReferenceFlags& f) {
   Volume volume = loadVolume(scene.volume, f.volume);
   TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
   Camera camera = scene.camera.resolve(volume.bounds());
-  if (scene.render.blend == Blend::isosurface && !scene.render.iso)
-    throw Error("reference", "blend isosurface needs an iso value (--iso, or render.iso)");
   ReferenceOptions options;
   options.tolerance = f.tolerance;
   options.threads = f.threads;

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace volray {
 
 namespace {
@@ -422,6 +424,8 @@ class RayIntegrator {
 ReferenceResult renderReference(const Volume& volume, const TransferFunction& tf,
                                 const Camera& camera, const RenderSettings& settings,
                                 const ReferenceOptions& options) {
+  if (settings.blend == Blend::isosurface && !settings.iso)
+    throw Error("reference", "blend isosurface needs an iso value (--iso, or render.iso)");
   ReferenceResult r;
   r.image = Image(settings.width, settings.height);
   r.errorEstimate = Image(settings.width, settings.height);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "support/phantoms.hpp"
 #include "support/segment_integral.hpp"
 
@@ -21,6 +22,15 @@ RenderSettings small(int n = 5) {
   RenderSettings s;
   s.width = s.height = n;
   return s;
+}
+
+TEST(Reference, IsosurfaceWithoutAnIsoValueIsAnError) {
+  Volume cube = test::constantCube(3, 1.0, 1.0);
+  RenderSettings s = small();
+  s.blend = Blend::isosurface;
+  EXPECT_THROW(
+      renderReference(cube, constantTf({1, 1, 1}, 0.5), CameraSpec{}.resolve(cube.bounds()), s),
+      Error);
 }
 
 TEST(Reference, ConstantCubeIsExact) {
