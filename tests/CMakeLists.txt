@@ -12,9 +12,10 @@ function(volray_test name label)
 endfunction()
 
 volray_test(volray_unit_tests unit
-  core/transfer_function_test.cpp core/scene_test.cpp core/camera_test.cpp
-  core/volume_test.cpp core/shader_constants_test.cpp core/shader_source_test.cpp
-  core/preintegration_test.cpp core/tf_formats_test.cpp core/reference_test.cpp)
+  core/transfer_function_test.cpp core/scene_test.cpp core/scene_patch_test.cpp
+  core/frame_test.cpp core/camera_test.cpp core/volume_test.cpp core/preintegration_test.cpp
+  core/tf_formats_test.cpp core/reference_test.cpp
+  gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp
@@ -22,6 +23,7 @@ volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp
 target_link_libraries(volray_io_tests PRIVATE volray_io)
 
 volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
+  render/raycaster_resources_test.cpp
   gl/classification_test.cpp gl/shading_blend_test.cpp)
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 

@@ -1,5 +1,6 @@
-// Values of the feature defines. They must equal the C++ enums in core/scene.hpp
-// (render/shader_variant.cpp maps them; a unit test checks this file against it).
+// Values of the feature defines. They must equal the C++ enums in core/settings.hpp
+// (render/shader_variant.cpp maps them; a unit test checks this file against the enums'
+// name tables: CLASSIFY_ + the name in capitals, '-' as '_').
 #define CLASSIFY_POST 0
 #define CLASSIFY_PRE 1
 #define CLASSIFY_PREINTEGRATED 2
@@ -17,10 +18,3 @@
 #define SHADING_NONE 0
 #define SHADING_BLINN_PHONG 1
 #define SHADING_COOK_TORRANCE 2
-
-#define GRADIENT_CENTRAL 0
-#define GRADIENT_PRECOMPUTED 1
-#define GRADIENT_SOBEL 2
-
-// Whether this variant needs the gradient at a sample at all.
-#define NEEDS_GRADIENT (SHADING != SHADING_NONE || GRADIENT_OPACITY)

@@ -1,4 +1,7 @@
-// The gradient of f in world units (SPEC §3), from one of three sources:
+// The gradient of f in world units (SPEC §3). NEEDS_GRADIENT and GRADIENT_VOLUME are set by
+// render/shader_variant.cpp from the resolved frame; GRADIENT_VOLUME = 1 reads a texture
+// filled by compute_gradients.comp (precomputed and sobel differ only in how it was filled,
+// so they share one variant). The three sources:
 //   central:     central differences of the reconstructed field, one voxel per axis
 //                (6 extra samples; at the faces the offset sample clamps to the face and the
 //                difference is still divided by 2 spacings);
@@ -6,13 +9,13 @@
 //   sobel:       the 3x3x3 Sobel-smoothed gradient at the voxels, interpolated.
 #if NEEDS_GRADIENT
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
-#if GRADIENT != GRADIENT_CENTRAL
+#if GRADIENT_VOLUME
 uniform sampler3D uGradientVolume;     // world gradient per voxel
 #endif
 
 vec3 gradientAt(vec3 world) {
   vec3 index = indexOf(world);
-#if GRADIENT == GRADIENT_CENTRAL
+#if !GRADIENT_VOLUME
   vec3 differences = vec3(sampleIndex(index + vec3(1, 0, 0)) - sampleIndex(index - vec3(1, 0, 0)),
                           sampleIndex(index + vec3(0, 1, 0)) - sampleIndex(index - vec3(0, 1, 0)),
                           sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));

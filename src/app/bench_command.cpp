@@ -1,8 +1,8 @@
 // volray bench SCENE --sweep KEY=V1,V2 ... : the speed/accuracy trade, measured. For every
 // point of the sweep's cartesian product: the median and spread of the frame time over
 // repeated frames (after two warm-up frames; glFinish bounds each), and the error against the
-// CPU reference of the same scene (SPEC's truth: linear reconstruction, the integral of §2).
-// Writes a CSV, a Markdown table and a log-log plot with the Pareto front.
+// CPU reference of the same scene (docs/CONTRACT.md's truth: linear reconstruction, the integral of
+// §2). Writes a CSV, a Markdown table and a log-log plot with the Pareto front.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -32,24 +32,22 @@ struct BenchFlags : SceneFlags {
 };
 
 struct Axis {
-  std::string key;
+  std::string name;  // as the user wrote it
+  const SettingKey* key;
   std::vector<std::string> values;
 };
 
-const std::vector<std::string> kKeys = {"step",        "classification", "interpolation",
-                                        "size",        "shading",        "gradient",
-                                        "termination", "texture_format", "preint_size"};
-
+// KEY=V1,V2,... with KEY any scene setting (core/scene_patch.hpp): each value becomes a
+// patch of the scene, checked by the scene's own rules.
 std::vector<Axis> parseSweeps(const std::vector<std::string>& sweeps) {
   std::vector<Axis> axes;
   for (const auto& s : sweeps) {
     auto eq = s.find('=');
-    Axis a{s.substr(0, eq), {}};
-    if (eq == std::string::npos || std::find(kKeys.begin(), kKeys.end(), a.key) == kKeys.end()) {
-      std::string list;
-      for (const auto& k : kKeys) list += (list.empty() ? "" : ", ") + k;
-      throw Error("--sweep", "\"" + s + "\" is not KEY=V1,V2,... with KEY one of " + list);
-    }
+    const SettingKey* key = eq == std::string::npos ? nullptr : findSettingKey(s.substr(0, eq));
+    if (!key)
+      throw Error("--sweep",
+                  "\"" + s + "\" is not KEY=V1,V2,... with KEY one of " + settingKeyNames());
+    Axis a{s.substr(0, eq), key, {}};
     std::istringstream values(s.substr(eq + 1));
     for (std::string v; std::getline(values, v, ',');)
       if (!v.empty()) a.values.push_back(v);
@@ -59,70 +57,46 @@ std::vector<Axis> parseSweeps(const std::vector<std::string>& sweeps) {
   return axes;
 }
 
-// Applies one sweep value by the same rules as the scene file's fields.
-void apply(const std::string& key, const std::string& value, const Volume& volume,
-           RenderSettings& r) {
-  auto number = [&] {
-    try {
-      return std::stod(value);
-    } catch (...) {
-      throw Error("--sweep " + key, "\"" + value + "\" is not a number");
-    }
-  };
-  Json j;
-  if (key == "step") {  // mm, or voxels with a trailing v (of the smallest spacing)
-    bool voxels = !value.empty() && value.back() == 'v';
-    double v = std::stod(voxels ? value.substr(0, value.size() - 1) : value);
-    r.step = voxels ? v * std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z}) : v;
-    return;
-  }
-  if (key == "size") {
-    int w = 0, h = 0;
-    char x = 0;
-    std::istringstream s(value);
-    if (!(s >> w)) throw Error("--sweep size", "\"" + value + "\" is not N or WxH");
-    h = (s >> x >> h) ? h : w;
-    r.width = w;
-    r.height = h;
-    return;
-  }
-  // The rest are fields of the scene's render object: parse them the scene's way.
-  if (key == "termination")
-    j["termination"] = number();
-  else if (key == "preint_size")
-    j["preintegration"] = {{"table_size", int(number())}};
-  else if (key == "shading")
-    j["shading"] = {{"model", value}};
-  else
-    j[key] = value;
-  Json scene = {{"volume", "-"}, {"render", j}};
-  Scene parsed = Scene::parse(scene, "--sweep", "");
-  const RenderSettings& p = parsed.render;
-  if (key == "classification") r.classification = p.classification;
-  if (key == "interpolation") r.interpolation = p.interpolation;
-  if (key == "shading") r.shading.model = p.shading.model;
-  if (key == "gradient") r.gradient = p.gradient;
-  if (key == "termination") r.termination = p.termination;
-  if (key == "texture_format") r.textureFormat = p.textureFormat;
-  if (key == "preint_size") r.preintegrationTableSize = p.preintegrationTableSize;
-}
-
 struct Point {
   std::vector<std::string> values;  // one per axis
-  RenderSettings settings;
-  double step = 0, medianMs = 0, minMs = 0, maxMs = 0;
+  Scene scene;
+  Frame frame;
+  double medianMs = 0, minMs = 0, maxMs = 0;
   ImageDifference error;
   bool front = false;
 };
 
+// The frame whose integral is the truth for `frame`: the same model (TF, camera, blend,
+// shading) with linear reconstruction and post-classification, integrated by the
+// reference to its tolerance; the sampling settings do not enter it.
+Frame truthOf(const Frame& frame, const Volume& volume) {
+  RenderSettings truth = frame.settings();
+  const RenderSettings defaults;
+  truth.interpolation = Interpolation::linear;
+  truth.classification = Classification::post;
+  truth.termination = defaults.termination;
+  truth.jitter = false;
+  truth.textureFormat = defaults.textureFormat;
+  truth.tfTableSize = defaults.tfTableSize;
+  return resolveFrame(truth, frame.tf(), frame.camera(), volume);
+}
+
+// Equal keys <=> equal reference images.
+std::string truthKey(const Frame& truth) {
+  Scene s;
+  s.render = truth.settings();
+  s.render.step.reset();
+  s.transferFunction = truth.tf();
+  const Camera& c = truth.camera();
+  Json camera = {c.position.x,   c.position.y,   c.position.z, c.focalPoint.x,
+                 c.focalPoint.y, c.focalPoint.z, c.viewUp.x,   c.viewUp.y,
+                 c.viewUp.z,     c.parallel,     c.viewAngle,  c.parallelScale};
+  return s.toJson().dump() + camera.dump();
+}
+
 void runBench(const BenchFlags& f) {
-  Scene scene = sceneFromFlags(f);
   std::vector<Axis> axes = parseSweeps(f.sweeps);
   if (axes.empty()) throw Error("bench", "give at least one --sweep KEY=V1,V2,...");
-  Volume volume = loadVolume(scene.volume, f.volume);
-  TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
-  Camera camera = scene.camera.resolve(volume.bounds());
-
   std::vector<Point> points(1);
   for (const Axis& a : axes) {
     std::vector<Point> next;
@@ -134,52 +108,55 @@ void runBench(const BenchFlags& f) {
       }
     points = next;
   }
+  // Every point's scene is parsed (and so checked) before the volume is read.
   for (Point& p : points) {
-    p.settings = scene.render;
+    ScenePatch patch;
     for (std::size_t k = 0; k < axes.size(); ++k)
-      apply(axes[k].key, p.values[k], volume, p.settings);
-    p.step = resolveStep(p.settings, volume);
+      patch.set(*axes[k].key, p.values[k], "--sweep " + axes[k].name);
+    p.scene = sceneFromFlags(f, patch);
   }
+  const Scene& scene = points.front().scene;
+  Volume volume = loadVolume(scene.volume, f.volume);
+  for (Point& p : points) p.frame = resolve(p.scene, volume);
 
   auto context = GlContext::create(backendFromString(f.backend));
   std::map<TextureFormat, std::unique_ptr<Raycaster>> casters;
-  std::map<std::pair<int, int>, Image> references;
+  std::map<std::string, Image> references;
   std::printf("%zu points, %d frames each after a warm-up; %s\n", points.size(), f.repeat,
               context->renderer().c_str());
   for (std::size_t n = 0; n < points.size(); ++n) {
     Point& p = points[n];
-    auto size = std::pair{p.settings.width, p.settings.height};
-    if (!references.count(size)) {
-      RenderSettings truth = p.settings;
-      truth.interpolation = Interpolation::linear;
-      truth.classification = Classification::post;
+    const RenderSettings& settings = p.frame.settings();
+    Frame truth = truthOf(p.frame, volume);
+    std::string key = truthKey(truth);
+    if (!references.count(key)) {
       ReferenceOptions o;
       o.tolerance = f.tolerance;
-      std::printf("reference %d x %d (tolerance %.3g) ...", size.first, size.second, f.tolerance);
+      std::printf("reference %d x %d (tolerance %.3g) ...", truth.width(), truth.height(),
+                  f.tolerance);
       std::fflush(stdout);
-      ReferenceResult r = renderReference(volume, tf, camera, truth, o);
+      ReferenceResult r = renderReference(volume, truth, o);
       std::printf(" error estimate max %.3g\n", r.maxErrorEstimate);
-      references[size] = r.image;
+      references[key] = r.image;
     }
-    auto& caster = casters[p.settings.textureFormat];
+    auto& caster = casters[settings.textureFormat];
     if (!caster) {
       caster = std::make_unique<Raycaster>(*context);
-      caster->upload(volume, p.settings.textureFormat);
-      caster->setTransferFunction(tf, p.settings.tfTableSize);
+      caster->upload(volume, settings.textureFormat);
     }
-    Image image = caster->render(camera, p.settings, p.step);  // warm-up: JIT, tables
-    image = caster->render(camera, p.settings, p.step);
+    Image image = caster->render(p.frame);  // warm-up: JIT, tables
+    image = caster->render(p.frame);
     std::vector<double> ms;
     for (int k = 0; k < f.repeat; ++k) {
-      image = caster->render(camera, p.settings, p.step);
+      image = caster->render(p.frame);
       ms.push_back(caster->lastFrameMs());
     }
     p.medianMs = median(ms);
     p.minMs = *std::min_element(ms.begin(), ms.end());
     p.maxMs = *std::max_element(ms.begin(), ms.end());
-    p.error = compareImages(image, references[size]);
+    p.error = compareImages(image, references[key]);
     std::string label;
-    for (std::size_t k = 0; k < axes.size(); ++k) label += axes[k].key + "=" + p.values[k] + " ";
+    for (std::size_t k = 0; k < axes.size(); ++k) label += axes[k].name + "=" + p.values[k] + " ";
     std::printf("[%zu/%zu] %s median %.1f ms (%.1f .. %.1f), RMSE %.5f\n", n + 1, points.size(),
                 label.c_str(), p.medianMs, p.minMs, p.maxMs, p.error.rmse);
     std::fflush(stdout);
@@ -193,10 +170,10 @@ void runBench(const BenchFlags& f) {
   if (!f.csv.empty()) {
     std::ofstream out(f.csv);
     out << "step_mm";
-    for (const Axis& a : axes) out << "," << a.key;
+    for (const Axis& a : axes) out << "," << a.name;
     out << ",median_ms,min_ms,max_ms,rmse,psnr,max_error,share_above_1_255,pareto\n";
     for (const Point& p : points) {
-      out << p.step;
+      out << p.frame.step();
       for (const auto& v : p.values) out << "," << v;
       out << "," << p.medianMs << "," << p.minMs << "," << p.maxMs << "," << p.error.rmse << ","
           << p.error.psnr << "," << p.error.maxError << "," << p.error.shareAbove1 << ","
@@ -210,7 +187,7 @@ void runBench(const BenchFlags& f) {
             [](auto* a, auto* b) { return a->medianMs < b->medianMs; });
   std::ostringstream md;
   md << "|";
-  for (const Axis& a : axes) md << " " << a.key << " |";
+  for (const Axis& a : axes) md << " " << a.name << " |";
   md << " ms (median) | RMSE | max error | Pareto |\n|";
   for (std::size_t k = 0; k < axes.size() + 4; ++k) md << " --- |";
   md << "\n";
@@ -232,7 +209,7 @@ void runBench(const BenchFlags& f) {
     // Colour by the first axis that is not the step; label points with the step.
     int seriesAxis = -1;
     for (std::size_t k = 0; k < axes.size() && seriesAxis < 0; ++k)
-      if (axes[k].key != "step") seriesAxis = int(k);
+      if (std::string(axes[k].key->name) != "step") seriesAxis = int(k);
     PlotSpec spec;
     spec.title = f.title.empty() ? "speed against accuracy: " + scene.volume : f.title;
     spec.xLabel = "frame time, ms (median)";
@@ -267,10 +244,9 @@ Command addBenchCommand(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("bench", "Sweep settings: frame time against error vs the reference");
   addSceneFlags(sub, *f);
-  sub->add_option(
-         "--sweep", f->sweeps,
-         "KEY=V1,V2,... (repeatable): step (mm, or 0.5v for voxels), classification, "
-         "interpolation, size, shading, gradient, termination, texture_format, preint_size")
+  sub->add_option("--sweep", f->sweeps,
+                  "KEY=V1,V2,... (repeatable), KEY any scene setting: " + settingKeyNames() +
+                      " (step in mm, or 0.5v for voxels)")
       ->required();
   sub->add_option("--repeat", f->repeat, "Frames timed per point (5)")->check(CLI::PositiveNumber);
   sub->add_option("--csv", f->csv, "Write the points as CSV");

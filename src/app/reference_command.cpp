@@ -28,8 +28,7 @@ void runReference(const ReferenceFlags& f) {
   if (!(f.tolerance > 0)) throw Error("--tolerance", "must be positive");
   Scene scene = sceneFromFlags(f);
   Volume volume = loadVolume(scene.volume, f.volume);
-  TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
-  Camera camera = scene.camera.resolve(volume.bounds());
+  Frame frame = resolve(scene, volume);
   ReferenceOptions options;
   options.tolerance = f.tolerance;
   options.threads = f.threads;
@@ -42,7 +41,7 @@ void runReference(const ReferenceFlags& f) {
     if (done >= 1) std::fprintf(stderr, "\n");
   };
   auto start = std::chrono::steady_clock::now();
-  ReferenceResult r = renderReference(volume, tf, camera, scene.render, options);
+  ReferenceResult r = renderReference(volume, frame, options);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeImage(f.output, r.image);
   if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);

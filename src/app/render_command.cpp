@@ -7,7 +7,7 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
@@ -30,23 +30,20 @@ void runRender(const RenderFlags& flags) {
   Backend backend = backendFromString(*flags.backend);
 
   Volume volume = loadVolume(scene.volume, flags.volume);
-  TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
-  Camera camera = scene.camera.resolve(volume.bounds());
-  double step = resolveStep(scene.render, volume);
+  Frame frame = resolve(scene, volume);
 
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
-  raycaster.upload(volume, scene.render.textureFormat);
+  raycaster.upload(volume, frame.settings().textureFormat);
   if (raycaster.textureQuantisationError() > 0)
     std::fprintf(stderr,
                  "volray: warning: %s: the R16 texture quantises values by up to %.4g (data"
                  " units): they are not integers spanning < 65536 steps; R32F keeps them\n",
                  scene.volume.c_str(), raycaster.textureQuantisationError());
-  raycaster.setTransferFunction(tf, scene.render.tfTableSize);
   Image image;
   std::vector<double> frames;
   for (int n = 0; n < std::max(flags.repeat, 1); ++n) {
-    image = raycaster.render(camera, scene.render, step);
+    image = raycaster.render(frame);
     frames.push_back(raycaster.lastFrameMs());
   }
   writeImage(flags.output, image);
@@ -54,8 +51,9 @@ void runRender(const RenderFlags& flags) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
-      flags.output.c_str(), image.width, image.height, step, toString(scene.render.classification),
-      toString(raycaster.textureFormat()), context->renderer().c_str(), median(frames),
+      flags.output.c_str(), image.width, image.height, frame.step(),
+      toString(frame.settings().classification), toString(raycaster.textureFormat()),
+      context->renderer().c_str(), median(frames),
       frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
       total);
 }

@@ -11,14 +11,6 @@ namespace volray {
 
 namespace {
 
-// The enum value whose toString is `name` (CLI11 has already checked the name).
-template <class E>
-E enumNamed(const std::string& name, std::initializer_list<E> values) {
-  for (E v : values)
-    if (name == toString(v)) return v;
-  return *values.begin();
-}
-
 bool isSceneFile(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   return e == ".json" || e == ".JSON";
@@ -35,71 +27,32 @@ glm::dvec3 parseTriple(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
+ScenePatch SceneFlags::patch() const {
+  ScenePatch p;
+  for (const SettingKey& key : settingKeys()) {
+    std::string flag = std::string("--") + key.name;
+    if (auto it = values.find(key.name); it != values.end() && it->second)
+      p.set(key, *it->second, flag);
+    if (auto it = switches.find(key.name); it != switches.end() && it->second)
+      p.set(key, "true", flag);
+  }
+  return p;
+}
+
 // Scene file (or defaults), then the flags: the only place flags touch the scene.
-Scene sceneFromFlags(const SceneFlags& f) {
-  Scene scene;
-  if (!f.sceneFile.empty()) {
-    scene = Scene::load(f.sceneFile);
-    if (!f.input.empty()) scene.volume = f.input;
-  } else if (isSceneFile(f.input)) {
-    scene = Scene::load(f.input);
-  } else if (!f.input.empty()) {
-    scene.volume = f.input;
-  } else {
-    throw Error("volray", "give a volume or a scene file");
+Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra) {
+  ScenePatch patch = f.patch();
+  patch.append(extra);
+  std::string file = !f.sceneFile.empty() ? f.sceneFile : isSceneFile(f.input) ? f.input : "";
+  if (!file.empty()) {
+    Scene scene = Scene::load(file, patch);
+    if (!f.sceneFile.empty() && !f.input.empty()) scene.volume = f.input;
+    return scene;
   }
-  RenderSettings& r = scene.render;
-  if (f.size) {
-    int w = 0, h = 0;
-    char x = 0;
-    std::istringstream s(*f.size);
-    if (!(s >> w >> x >> h) || (x != 'x' && x != 'X') || !s.eof() || w <= 0 || h <= 0)
-      throw Error("--size", "\"" + *f.size + "\" is not WxH with positive W and H");
-    r.width = w;
-    r.height = h;
-  }
-  if (f.step) {
-    if (!(*f.step > 0)) throw Error("--step", "must be positive");
-    r.step = *f.step;
-  }
-  if (f.tf) {
-    scene.transferFunction.reset();
-    scene.transferFunctionName = *f.tf;
-  }
-  if (f.azimuth) scene.camera.azimuth = *f.azimuth;
-  if (f.elevation) scene.camera.elevation = *f.elevation;
-  if (f.background) r.background = parseTriple("--background", *f.background);
-  if (f.termination) {
-    if (*f.termination < 0 || *f.termination >= 1)
-      throw Error("--termination", "must be in [0, 1)");
-    r.termination = *f.termination;
-  }
-  if (f.jitter) r.jitter = true;
-  if (f.textureFormat)
-    r.textureFormat = enumNamed(
-        *f.textureFormat, {TextureFormat::automatic, TextureFormat::r16, TextureFormat::r32f});
-  if (f.classification)
-    r.classification = enumNamed(*f.classification, {Classification::post, Classification::pre,
-                                                     Classification::preintegrated});
-  if (f.preintegrationSize) r.preintegrationTableSize = *f.preintegrationSize;
-  if (f.preintegrationMethod)
-    r.preintegrationMethod =
-        enumNamed(*f.preintegrationMethod,
-                  {PreintegrationMethod::full, PreintegrationMethod::noSelfAttenuation});
-  if (f.interpolation)
-    r.interpolation = enumNamed(
-        *f.interpolation, {Interpolation::nearest, Interpolation::linear, Interpolation::cubic});
-  if (f.blend)
-    r.blend = enumNamed(
-        *f.blend, {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface});
-  if (f.iso) r.iso = *f.iso;
-  if (f.shading)
-    r.shading.model = enumNamed(
-        *f.shading, {ShadingModel::none, ShadingModel::blinnPhong, ShadingModel::cookTorrance});
-  if (f.gradient)
-    r.gradient = enumNamed(
-        *f.gradient, {GradientSource::central, GradientSource::precomputed, GradientSource::sobel});
-  return scene;
+  if (f.input.empty()) throw Error("volray", "give a volume or a scene file");
+  Json j = {{"volume", f.input}};
+  patch.applyTo(j);
+  return Scene::parse(j, "command line", "", &patch.origins());
 }
 
 void checkOutputPath(const std::string& path) {
@@ -163,38 +116,20 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
 
 void addSceneFlags(CLI::App* sub, SceneFlags& f) {
   addVolumeFlags(sub, f.volume);
-  sub->add_option("input", f.input, "Volume file (.vti, .nii, .nii.gz, .mha, .mhd) or scene .json");
-  sub->add_option("--scene", f.sceneFile, "Scene file (SPEC §6); flags override its fields");
-  sub->add_option("--size", f.size, "Image size WxH (default 512x512)");
-  sub->add_option("--step", f.step, "Step length in mm (default: half the smallest spacing)");
-  sub->add_option("--tf", f.tf, "Transfer function: a preset name or a JSON file");
-  sub->add_option("--azimuth", f.azimuth, "Turn the camera about the view-up, degrees");
-  sub->add_option("--elevation", f.elevation, "Turn the camera up about its right axis, degrees");
-  sub->add_option("--background", f.background, "Background colour R,G,B in [0, 1]");
-  sub->add_option("--termination", f.termination, "Early-termination transmittance (0 = off)");
-  sub->add_flag("--jitter", f.jitter, "Jitter the sampling cuts per pixel");
-  sub->add_option("--interpolation", f.interpolation, "nearest|linear|cubic (B-spline)")
-      ->check(CLI::IsMember({"nearest", "linear", "cubic"}));
-  sub->add_option("--blend", f.blend, "composite (default), mip, minip, average, isosurface")
-      ->check(CLI::IsMember({"composite", "mip", "minip", "average", "isosurface"}));
-  sub->add_option("--iso", f.iso, "Iso value (data units) for --blend isosurface");
-  sub->add_option("--shading", f.shading, "none (default), blinn-phong, cook-torrance")
-      ->check(CLI::IsMember({"none", "blinn-phong", "cook-torrance"}));
-  sub->add_option("--gradient", f.gradient,
-                  "Shading gradient: central (default), precomputed, sobel (smoothed)")
-      ->check(CLI::IsMember({"central", "precomputed", "sobel"}));
-  sub->add_option("--classify", f.classification,
-                  "Classification: post (default), pre, preintegrated")
-      ->check(CLI::IsMember({"post", "pre", "preintegrated"}));
-  sub->add_option("--preint-size", f.preintegrationSize,
-                  "Pre-integration table nodes per axis (256)")
-      ->check(CLI::Range(2, 4096));
-  sub->add_option("--preint-method", f.preintegrationMethod,
-                  "Pre-integration: full (self-attenuation) or no-self-attenuation")
-      ->check(CLI::IsMember({"full", "no-self-attenuation"}));
-  sub->add_option("--texture-format", f.textureFormat,
-                  "Volume texture: auto (R32F on software GL, R16 on a GPU), r16, r32f")
-      ->check(CLI::IsMember({"auto", "r16", "r32f"}));
+  std::string formats;
+  for (const auto& e : supportedVolumeExtensions()) formats += (formats.empty() ? "" : ", ") + e;
+  sub->add_option("input", f.input,
+                  "Volume (" + formats + ", a DICOM folder) or a scene .json file");
+  sub->add_option("--scene", f.sceneFile,
+                  "Scene file (docs/CONTRACT.md §6); flags override its fields");
+  for (const SettingKey& key : settingKeys()) {
+    std::string names = std::string("--") + key.name;
+    if (key.alias) names += std::string(",--") + key.alias;
+    if (key.kind == SettingKey::Kind::boolean)
+      sub->add_flag(names, f.switches[key.name], key.help);
+    else
+      sub->add_option(names, f.values[key.name], key.help);
+  }
 }
 
 }  // namespace volray

@@ -1,8 +1,10 @@
 // The flags that set a Scene's fields, shared by render, reference and bench: a scene file
-// (or a volume and defaults), then these flags, in one place (sceneFromFlags).
+// (or a volume and defaults), then these flags as a patch of its JSON, parsed once
+// (sceneFromFlags).
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,18 +26,22 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 // readVolume with these flags; the reader's warnings go to stderr, one line each.
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
 
+// The input and the scene settings as flags: one flag per row of core's settingKeys()
+// (--step, --blend, ...), each turned into a ScenePatch entry, so a flag is checked by the
+// same rule and message as the scene field it sets (Scene::parse).
 struct SceneFlags {
   std::string input, sceneFile;
-  std::optional<std::string> size, tf, background, textureFormat, interpolation, classification,
-      preintegrationMethod, blend, shading, gradient;
-  std::optional<int> preintegrationSize;
-  std::optional<double> iso, step, azimuth, elevation, termination;
-  bool jitter = false;
+  std::map<std::string, std::optional<std::string>> values;  // by setting name
+  std::map<std::string, bool> switches;                      // boolean settings
   VolumeFlags volume;
+
+  ScenePatch patch() const;
 };
 
 void addSceneFlags(CLI::App* sub, SceneFlags& f);
-Scene sceneFromFlags(const SceneFlags& f);
+// The scene file (or the volume and defaults), the flags, then `extra` (a sweep point),
+// parsed once.
+Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra = {});
 
 // Throws unless `path` ends in .png, .tif, .tiff or .exr and its folder exists.
 void checkOutputPath(const std::string& path);

@@ -13,15 +13,21 @@ std::string typeName(const Json& j) {
   return "null";
 }
 
-JsonFields::JsonFields(const Json& object, std::string source, std::string pointer)
-    : object_(object), source_(std::move(source)), pointer_(std::move(pointer)) {
+JsonFields::JsonFields(const Json& object, std::string source, std::string pointer,
+                       const FieldOrigins* origins)
+    : object_(object), source_(std::move(source)), pointer_(std::move(pointer)), origins_(origins) {
   if (!object_.is_object())
     throw Error(source_ + ": " + (pointer_.empty() ? "/" : pointer_),
                 "expected an object, found " + typeName(object_));
 }
 
 void JsonFields::fail(const char* key, const std::string& what) const {
-  throw Error(source_ + ": " + pathOf(key), what);
+  std::string path = pathOf(key);
+  if (origins_) {
+    auto it = origins_->find(path);
+    if (it != origins_->end()) throw Error(it->second + " (" + path + ")", what);
+  }
+  throw Error(source_ + ": " + path, what);
 }
 
 const Json* JsonFields::take(const char* key) {
@@ -89,7 +95,7 @@ std::optional<JsonFields> JsonFields::object(const char* key) {
   const Json* j = take(key);
   if (!j) return std::nullopt;
   if (!j->is_object()) fail(key, "expected an object, found " + typeName(*j));
-  return JsonFields(*j, source_, pathOf(key));
+  return JsonFields(*j, source_, pathOf(key), origins_);
 }
 
 void JsonFields::finish() const {

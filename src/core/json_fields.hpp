@@ -3,22 +3,29 @@
 // field, e.g. "scene.json: /render/blend: ...".
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 
 namespace volray {
 
 using Json = nlohmann::json;
 
+// Who set a field, by its JSON pointer, when it was not the file: "--step", "--sweep step".
+// Errors in such a field name that origin instead of the file.
+using FieldOrigins = std::map<std::string, std::string>;
+
 class JsonFields {
  public:
   // `source` is the file (for errors), `pointer` where `object` sits in it ("" for the root).
-  JsonFields(const Json& object, std::string source, std::string pointer);
+  JsonFields(const Json& object, std::string source, std::string pointer,
+             const FieldOrigins* origins = nullptr);
 
   std::string pathOf(const char* key) const { return pointer_ + "/" + key; }
   [[noreturn]] void fail(const char* key, const std::string& what) const;
@@ -31,6 +38,13 @@ class JsonFields {
   std::optional<std::string> string(const char* key);
   // A string that must be one of `choices`.
   std::optional<std::string> choice(const char* key, const std::vector<std::string>& choices);
+  // A name from the enum's table (core/enum_names.hpp).
+  template <NamedEnum E>
+  std::optional<E> enumeration(const char* key) {
+    auto s = choice(key, enumNameList<E>());
+    if (!s) return std::nullopt;
+    return enumFromName<E>(*s);
+  }
   // An array of exactly `n` numbers.
   std::optional<std::vector<double>> numbers(const char* key, std::size_t n);
   // A nested object, read with the same rules.
@@ -46,6 +60,7 @@ class JsonFields {
   const Json& object_;
   std::string source_, pointer_;
   std::set<std::string> read_;
+  const FieldOrigins* origins_ = nullptr;
 };
 
 std::string typeName(const Json& j);

@@ -8,10 +8,6 @@
 
 namespace volray {
 
-const char* toString(PreintegrationMethod m) {
-  return m == PreintegrationMethod::full ? "full" : "no-self-attenuation";
-}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

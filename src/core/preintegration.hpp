@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
@@ -17,7 +18,12 @@ enum class PreintegrationMethod {
   full,               // with self-attenuation (default)
   noSelfAttenuation,  // Engel's integral functions: C = d/(s_b - s_f) (KC(s_b) - KC(s_f))
 };
-const char* toString(PreintegrationMethod m);
+inline constexpr EnumName<PreintegrationMethod> kPreintegrationMethodNames[] = {
+    {PreintegrationMethod::full, "full"},
+    {PreintegrationMethod::noSelfAttenuation, "no-self-attenuation"}};
+constexpr std::span<const EnumName<PreintegrationMethod>> enumNames(PreintegrationMethod) {
+  return kPreintegrationMethodNames;
+}
 
 struct PreintegrationTable {
   int size = 0;                    // n nodes per axis

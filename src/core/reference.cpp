@@ -115,9 +115,14 @@ struct PixelResult {
 
 class RayIntegrator {
  public:
-  RayIntegrator(const Volume& v, const TransferFunction& tf, const Camera& cam,
+  RayIntegrator(const Volume& v, const Frame& frame, const ReferenceOptions& o)
+      : RayIntegrator(v, frame, frame.tf(), frame.camera(), frame.settings(), o) {}
+
+ private:
+  RayIntegrator(const Volume& v, const Frame& frame, const TransferFunction& tf, const Camera& cam,
                 const RenderSettings& s, const ReferenceOptions& o)
       : v_(v),
+        frame_(frame),
         tf_(tf),
         cam_(cam),
         s_(s),
@@ -133,6 +138,7 @@ class RayIntegrator {
                          controlValues_.end());
   }
 
+ public:
   PixelResult pixel(int i, int j) const {
     Ray ray = cam_.rayThroughPixel(i, j, s_.width, s_.height);
     glm::dvec3 o = v_.indexFromWorld(ray.origin);
@@ -205,8 +211,7 @@ class RayIntegrator {
       m.colour = tf_.colorAt(v);
       m.extinction = tf_.extinctionAt(v);
     }
-    bool needsGradient = s_.shading.model != ShadingModel::none || s_.gradientOpacity;
-    if (needsGradient && m.extinction > 0) {
+    if (frame_.usesGradient() && m.extinction > 0) {
       glm::dvec3 g = field_.gradient(x);
       if (s_.gradientOpacity) {
         double lo = s_.gradientOpacity->x, hi = s_.gradientOpacity->y;
@@ -410,6 +415,7 @@ class RayIntegrator {
   }
 
   const Volume& v_;
+  const Frame& frame_;
   const TransferFunction& tf_;
   const Camera& cam_;
   const RenderSettings& s_;
@@ -421,15 +427,13 @@ class RayIntegrator {
 
 }  // namespace
 
-ReferenceResult renderReference(const Volume& volume, const TransferFunction& tf,
-                                const Camera& camera, const RenderSettings& settings,
+ReferenceResult renderReference(const Volume& volume, const Frame& frame,
                                 const ReferenceOptions& options) {
-  if (settings.blend == Blend::isosurface && !settings.iso)
-    throw Error("reference", "blend isosurface needs an iso value (--iso, or render.iso)");
+  const RenderSettings& settings = frame.settings();
   ReferenceResult r;
   r.image = Image(settings.width, settings.height);
   r.errorEstimate = Image(settings.width, settings.height);
-  RayIntegrator integrator(volume, tf, camera, settings, options);
+  RayIntegrator integrator(volume, frame, options);
   int threads = options.threads > 0 ? options.threads
                                     : int(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<int> nextRow{0}, rowsDone{0};

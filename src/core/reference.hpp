@@ -14,8 +14,8 @@
 #include <functional>
 
 #include "core/camera.hpp"
+#include "core/frame.hpp"
 #include "core/image.hpp"
-#include "core/scene.hpp"
 #include "core/volume.hpp"
 
 namespace volray {
@@ -38,8 +38,7 @@ struct ReferenceResult {
 // SPEC §2; pre-interpolative is its own continuous model: (c, a) of the voxels
 // interpolated), every reconstruction, shading model and blend mode. Early termination
 // and jitter do not apply: the reference integrates until T < tolerance / 100.
-ReferenceResult renderReference(const Volume& volume, const TransferFunction& tf,
-                                const Camera& camera, const RenderSettings& settings,
+ReferenceResult renderReference(const Volume& volume, const Frame& frame,
                                 const ReferenceOptions& options = {});
 
 }  // namespace volray

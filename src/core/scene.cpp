@@ -1,95 +1,14 @@
 #include "core/scene.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace volray {
 
-const char* toString(Classification c) {
-  switch (c) {
-    case Classification::post:
-      return "post";
-    case Classification::pre:
-      return "pre";
-    case Classification::preintegrated:
-      return "preintegrated";
-  }
-  return "?";
-}
-const char* toString(Interpolation i) {
-  switch (i) {
-    case Interpolation::nearest:
-      return "nearest";
-    case Interpolation::linear:
-      return "linear";
-    case Interpolation::cubic:
-      return "cubic";
-  }
-  return "?";
-}
-const char* toString(Blend b) {
-  switch (b) {
-    case Blend::composite:
-      return "composite";
-    case Blend::mip:
-      return "mip";
-    case Blend::minip:
-      return "minip";
-    case Blend::average:
-      return "average";
-    case Blend::isosurface:
-      return "isosurface";
-  }
-  return "?";
-}
-const char* toString(ShadingModel m) {
-  switch (m) {
-    case ShadingModel::none:
-      return "none";
-    case ShadingModel::cookTorrance:
-      return "cook-torrance";
-    case ShadingModel::blinnPhong:
-      return "blinn-phong";
-  }
-  return "?";
-}
-const char* toString(GradientSource g) {
-  switch (g) {
-    case GradientSource::central:
-      return "central";
-    case GradientSource::precomputed:
-      return "precomputed";
-    case GradientSource::sobel:
-      return "sobel";
-  }
-  return "?";
-}
-const char* toString(TextureFormat f) {
-  switch (f) {
-    case TextureFormat::automatic:
-      return "auto";
-    case TextureFormat::r16:
-      return "r16";
-    case TextureFormat::r32f:
-      return "r32f";
-  }
-  return "?";
-}
-
 namespace {
-
-// Maps a JSON string to an enum through its toString names.
-template <class E, std::size_t N>
-std::optional<E> enumField(JsonFields& f, const char* key, const E (&values)[N]) {
-  std::vector<std::string> names;
-  for (E v : values) names.push_back(toString(v));
-  auto s = f.choice(key, names);
-  if (!s) return std::nullopt;
-  for (E v : values)
-    if (*s == toString(v)) return v;
-  return std::nullopt;
-}
 
 std::optional<glm::dvec3> vec3Field(JsonFields& f, const char* key) {
   auto v = f.numbers(key, 3);
@@ -99,6 +18,25 @@ std::optional<glm::dvec3> vec3Field(JsonFields& f, const char* key) {
 
 Json vec3Json(const glm::dvec3& v) {
   return {v.x, v.y, v.z};
+}
+
+// A number (mm) or a string "0.5v" (voxels of the smallest spacing), positive.
+std::optional<StepLength> stepField(JsonFields& f, const char* key) {
+  const Json* j = f.take(key);
+  if (!j) return std::nullopt;
+  std::optional<StepLength> step;
+  if (j->is_number() && std::isfinite(j->get<double>())) {
+    step = StepLength(j->get<double>());
+  } else if (j->is_string()) {
+    const std::string& s = j->get_ref<const std::string&>();
+    double v = 0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec == std::errc() && end + 1 == s.data() + s.size() && *end == 'v' && std::isfinite(v))
+      step = StepLength(v, true);
+  }
+  if (!step) f.fail(key, "expected a length in mm (0.25) or in voxels (\"0.5v\")");
+  if (!(step->value > 0)) f.fail(key, "must be positive");
+  return step;
 }
 
 void parseCamera(JsonFields f, CameraSpec& c) {
@@ -120,9 +58,7 @@ void parseCamera(JsonFields f, CameraSpec& c) {
 }
 
 void parseShading(JsonFields f, Shading& s) {
-  const ShadingModel models[] = {ShadingModel::none, ShadingModel::blinnPhong,
-                                 ShadingModel::cookTorrance};
-  if (auto m = enumField(f, "model", models)) s.model = *m;
+  if (auto m = f.enumeration<ShadingModel>("model")) s.model = *m;
   if (auto v = f.number("ambient")) s.ambient = *v;
   if (auto v = f.number("diffuse")) s.diffuse = *v;
   if (auto v = f.number("specular")) s.specular = *v;
@@ -150,16 +86,10 @@ void parseRender(JsonFields f, RenderSettings& r) {
   };
   if (auto w = positive("width", f.integer("width"))) r.width = *w;
   if (auto h = positive("height", f.integer("height"))) r.height = *h;
-  r.step = positive("step", f.number("step"));
-  const Classification cls[] = {Classification::post, Classification::pre,
-                                Classification::preintegrated};
-  if (auto c = enumField(f, "classification", cls)) r.classification = *c;
-  const Interpolation ints[] = {Interpolation::nearest, Interpolation::linear,
-                                Interpolation::cubic};
-  if (auto i = enumField(f, "interpolation", ints)) r.interpolation = *i;
-  const Blend blends[] = {Blend::composite, Blend::mip, Blend::minip, Blend::average,
-                          Blend::isosurface};
-  if (auto b = enumField(f, "blend", blends)) r.blend = *b;
+  r.step = stepField(f, "step");
+  if (auto c = f.enumeration<Classification>("classification")) r.classification = *c;
+  if (auto i = f.enumeration<Interpolation>("interpolation")) r.interpolation = *i;
+  if (auto b = f.enumeration<Blend>("blend")) r.blend = *b;
   r.iso = f.number("iso");
   if (r.blend == Blend::isosurface && !r.iso) f.fail("iso", "is required with blend isosurface");
   if (auto t = f.number("termination")) {
@@ -168,18 +98,14 @@ void parseRender(JsonFields f, RenderSettings& r) {
   }
   if (auto bg = vec3Field(f, "background")) r.background = *bg;
   if (auto s = f.object("shading")) parseShading(*s, r.shading);
-  const GradientSource sources[] = {GradientSource::central, GradientSource::precomputed,
-                                    GradientSource::sobel};
-  if (auto g = enumField(f, "gradient", sources)) r.gradient = *g;
+  if (auto g = f.enumeration<GradientSource>("gradient")) r.gradient = *g;
   if (auto g = f.numbers("gradient_opacity", 2)) {
     if (!((*g)[1] > (*g)[0]) || (*g)[0] < 0)
       f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
     r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
   }
   if (auto j = f.boolean("jitter")) r.jitter = *j;
-  const TextureFormat formats[] = {TextureFormat::automatic, TextureFormat::r16,
-                                   TextureFormat::r32f};
-  if (auto t = enumField(f, "texture_format", formats)) r.textureFormat = *t;
+  if (auto t = f.enumeration<TextureFormat>("texture_format")) r.textureFormat = *t;
   if (auto n = f.integer("tf_table_size")) {
     if (*n < 2 || *n > 65536) f.fail("tf_table_size", "must be in [2, 65536]");
     r.tfTableSize = *n;
@@ -189,9 +115,7 @@ void parseRender(JsonFields f, RenderSettings& r) {
       if (*n < 2 || *n > 4096) p->fail("table_size", "must be in [2, 4096]");
       r.preintegrationTableSize = *n;
     }
-    const PreintegrationMethod methods[] = {PreintegrationMethod::full,
-                                            PreintegrationMethod::noSelfAttenuation};
-    if (auto m = enumField(*p, "method", methods)) r.preintegrationMethod = *m;
+    if (auto m = p->enumeration<PreintegrationMethod>("method")) r.preintegrationMethod = *m;
     p->finish();
   }
   f.finish();
@@ -199,9 +123,10 @@ void parseRender(JsonFields f, RenderSettings& r) {
 
 }  // namespace
 
-Scene Scene::parse(const Json& json, const std::string& source, const std::string& baseDir) {
+Scene Scene::parse(const Json& json, const std::string& source, const std::string& baseDir,
+                   const FieldOrigins* origins) {
   Scene scene;
-  JsonFields f(json, source, "");
+  JsonFields f(json, source, "", origins);
   auto volume = f.string("volume");
   if (!volume) f.fail("volume", "is required");
   std::filesystem::path p(*volume);
@@ -212,8 +137,9 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
     if (tf->is_string()) {
       scene.transferFunctionName = tf->get<std::string>();
     } else if (tf->is_object()) {
-      scene.transferFunction = TransferFunction::fromJson(
-          JsonFields(*tf, source, "/transfer_function"), &scene.transferFunctionNormalized);
+      scene.transferFunction =
+          TransferFunction::fromJson(JsonFields(*tf, source, "/transfer_function", origins),
+                                     &scene.transferFunctionNormalized);
     } else {
       f.fail("transfer_function", "expected a preset name or an object, found " + typeName(*tf));
     }
@@ -224,18 +150,23 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
   return scene;
 }
 
-Scene Scene::load(const std::string& path) {
+Json Scene::readJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open the scene file");
   std::stringstream text;
   text << in.rdbuf();
-  Json j;
+  if (in.bad()) throw Error(path, "could not read the scene file");
   try {
-    j = Json::parse(text.str());
+    return Json::parse(text.str());
   } catch (const Json::parse_error& e) {
     throw Error(path, std::string("not valid JSON: ") + e.what());
   }
-  return parse(j, path, std::filesystem::path(path).parent_path().string());
+}
+
+Scene Scene::load(const std::string& path, const ScenePatch& patch) {
+  Json j = readJson(path);
+  patch.applyTo(j);
+  return parse(j, path, std::filesystem::path(path).parent_path().string(), &patch.origins());
 }
 
 Json Scene::toJson() const {
@@ -283,7 +214,16 @@ Json Scene::toJson() const {
   if (r.shading.lightDirection)
     rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
-  if (r.step) rj["step"] = *r.step;
+  if (r.step) {
+    if (r.step->voxels) {
+      std::ostringstream v;
+      v.precision(17);
+      v << r.step->value << "v";
+      rj["step"] = v.str();
+    } else {
+      rj["step"] = r.step->value;
+    }
+  }
   if (r.iso) rj["iso"] = *r.iso;
   j["render"] = rj;
   return j;
@@ -318,11 +258,6 @@ Camera CameraSpec::resolve(const Box& box) const {
   c.elevation(elevation);
   c.orthogonalizeViewUp();
   return c;
-}
-
-double resolveStep(const RenderSettings& settings, const Volume& volume) {
-  if (settings.step) return *settings.step;
-  return 0.5 * std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
 }
 
 }  // namespace volray

@@ -10,18 +10,6 @@
 
 namespace volray {
 
-const char* toString(TfFormat f) {
-  switch (f) {
-    case TfFormat::volray:
-      return "volray";
-    case TfFormat::paraview:
-      return "paraview";
-    case TfFormat::slicer:
-      return "slicer";
-  }
-  return "?";
-}
-
 namespace {
 
 std::vector<double> numberArray(const Json& o, const char* key, const std::string& where,

@@ -5,12 +5,17 @@
 
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
 
 enum class TfFormat { volray, paraview, slicer };
-const char* toString(TfFormat f);
+inline constexpr EnumName<TfFormat> kTfFormatNames[] = {
+    {TfFormat::volray, "volray"}, {TfFormat::paraview, "paraview"}, {TfFormat::slicer, "slicer"}};
+constexpr std::span<const EnumName<TfFormat>> enumNames(TfFormat) {
+  return kTfFormatNames;
+}
 
 // ParaView: one preset object, or an array of them (the first is taken). Opacity points
 // are (x, a, midpoint, sharpness); only ParaView's linear segments (0.5, 0) are exact,

@@ -15,16 +15,20 @@ namespace volray {
 struct ColorPoint {
   double x;
   glm::dvec3 rgb;
+  bool operator==(const ColorPoint&) const = default;
 };
 struct OpacityPoint {
   double x;
   double a;
+  bool operator==(const OpacityPoint&) const = default;
 };
 
 struct TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   double unitDistance = 1.0;  // mm
+
+  bool operator==(const TransferFunction&) const = default;
 
   glm::dvec3 colorAt(double v) const;
   double opacityAt(double v) const;

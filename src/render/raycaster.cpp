@@ -131,8 +131,8 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   checkGl("transfer function upload");
 }
 
-GLuint Raycaster::program(const RenderSettings& settings, bool parallel) {
-  ShaderVariant variant = shaderVariant(settings, parallel);
+GLuint Raycaster::program(const Frame& frame) {
+  ShaderVariant variant = shaderVariant(frame);
   auto it = programs_.find(variant.key);
   if (it == programs_.end()) {
     ShaderSource vs = assembleShader("raycast.vert", {}, shaderFile);
@@ -225,23 +225,30 @@ void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double
   checkGl("pre-integration table upload");
 }
 
-Image Raycaster::render(const Camera& camera, const RenderSettings& settings, double step) {
+std::vector<std::string> Raycaster::derivedTextures() const {
+  std::vector<std::string> names;
+  if (classifiedVolume_) names.emplace_back("uClassifiedVolume");
+  if (gradientVolume_) names.emplace_back("uGradientVolume");
+  if (preintegrationTexture_) names.emplace_back("uPreintegrationTable");
+  return names;
+}
+
+Image Raycaster::render(const Frame& frame) {
   if (!volumeTexture_) throw Error("render", "no volume uploaded");
-  if (!tfTexture_) throw Error("render", "no transfer function set");
-  if (!(step > 0) || !std::isfinite(step)) throw Error("render", "the step must be positive");
-  if (settings.blend == Blend::isosurface && !settings.iso)
-    throw Error("render", "blend isosurface needs an iso value (--iso, or render.iso)");
+  const RenderSettings& settings = frame.settings();
+  const Camera& camera = frame.camera();
+  const double step = frame.step();
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (settings.width > maxSize || settings.height > maxSize)
     throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
-  GLuint prog = program(settings, camera.parallel);
-  if (settings.classification == Classification::pre) ensureClassifiedVolume();
-  if (settings.classification == Classification::preintegrated)
-    ensurePreintegrationTable(settings, step);
-  bool shaded = settings.shading.model != ShadingModel::none || settings.gradientOpacity;
-  if (shaded && settings.gradient != GradientSource::central)
-    ensureGradientVolume(settings.gradient);
+  if (!tfTexture_ || tableSize_ != settings.tfTableSize || !(tf_ == frame.tf()))
+    setTransferFunction(frame.tf(), settings.tfTableSize);
+  GLuint prog = program(frame);
+  lastProgram_ = prog;
+  if (frame.usesClassifiedVolume()) ensureClassifiedVolume();
+  if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
+  if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
 
   gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(colour.id(), 1, GL_RGBA32F, settings.width, settings.height);
@@ -292,25 +299,23 @@ Image Raycaster::render(const Camera& camera, const RenderSettings& settings, do
     glUniform1f(loc("uGradientOpacityHigh"), float(settings.gradientOpacity->y));
   }
   glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
-  glBindTextureUnit(0, volumeTexture_.id());
-  glUniform1i(loc("uVolume"), 0);
-  glBindTextureUnit(1, tfTexture_.id());
-  glUniform1i(loc("uTransferTable"), 1);
-  if (classifiedVolume_) {
-    glBindTextureUnit(2, classifiedVolume_.id());
-    glUniform1i(loc("uClassifiedVolume"), 2);
-  }
-  if (gradientVolume_) {
-    glBindTextureUnit(4, gradientVolume_.id());
-    glUniform1i(loc("uGradientVolume"), 4);
-  }
-  if (preintegrationTexture_) {
-    glBindTextureUnit(3, preintegrationTexture_.id());
-    glUniform1i(loc("uPreintegrationTable"), 3);
+  boundSamplers_.clear();
+  auto bind = [&](const char* sampler, int unit, const gl::Texture& texture) {
+    glBindTextureUnit(unit, texture.id());
+    glUniform1i(loc(sampler), unit);
+    boundSamplers_.emplace_back(sampler);
+  };
+  bind("uVolume", 0, volumeTexture_);
+  bind("uTransferTable", 1, tfTexture_);
+  if (frame.usesClassifiedVolume()) bind("uClassifiedVolume", 2, classifiedVolume_);
+  if (frame.usesGradientVolume()) bind("uGradientVolume", 4, gradientVolume_);
+  if (frame.usesPreintegrationTable()) {
+    bind("uPreintegrationTable", 3, preintegrationTexture_);
     glUniform1f(loc("uPreLo"), float(preintegration_.lo));
     glUniform1f(loc("uPreHi"), float(preintegration_.hi));
     glUniform1f(loc("uPreSize"), float(preintegration_.size));
   }
+  std::sort(boundSamplers_.begin(), boundSamplers_.end());
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   glViewport(0, 0, settings.width, settings.height);

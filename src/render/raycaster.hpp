@@ -4,10 +4,11 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/camera.hpp"
+#include "core/frame.hpp"
 #include "core/image.hpp"
-#include "core/scene.hpp"
 #include "core/volume.hpp"
 #include "gl/context.hpp"
 #include "gl/objects.hpp"
@@ -24,16 +25,25 @@ class Raycaster {
   // Largest |value - original| over the voxels the texture format introduces (0 when exact).
   double textureQuantisationError() const { return quantisationError_; }
 
-  // Uploads the TF table; tables derived from it (pre-integration for a step length, the
-  // pre-classified volume) are rebuilt lazily by the first render that needs them.
-  void setTransferFunction(const TransferFunction& tf, int tableSize);
-
-  Image render(const Camera& camera, const RenderSettings& settings, double step);
+  // Renders a resolved frame. The TF table is uploaded when the frame's TF or table size
+  // differs from the last frame's; the tables derived from it (pre-integration for a step
+  // length, the pre-classified volume, the gradient volume) are built when the frame
+  // uses them (Frame::uses*) and kept while they stay valid.
+  Image render(const Frame& frame);
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
+  // The sampler uniforms the last render bound a texture to, sorted: tests compare them
+  // with the samplers the compiled variant really reads.
+  const std::vector<std::string>& boundSamplers() const { return boundSamplers_; }
+  // The program the last render used.
+  GLuint lastProgram() const { return lastProgram_; }
+  // Which derived textures exist now: uClassifiedVolume, uPreintegrationTable,
+  // uGradientVolume (by the sampler that reads each), sorted.
+  std::vector<std::string> derivedTextures() const;
 
  private:
-  GLuint program(const RenderSettings& settings, bool parallel);
+  GLuint program(const Frame& frame);
+  void setTransferFunction(const TransferFunction& tf, int tableSize);
   void ensureClassifiedVolume();
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
   void ensureGradientVolume(GradientSource source);
@@ -61,6 +71,8 @@ class Raycaster {
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
   double frameMs_ = 0;
+  std::vector<std::string> boundSamplers_;
+  GLuint lastProgram_ = 0;
 };
 
 }  // namespace volray

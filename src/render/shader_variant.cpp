@@ -4,18 +4,8 @@
 
 namespace volray {
 
-ShaderVariant shaderVariant(const RenderSettings& settings, bool parallelProjection) {
-  // Features a blend mode does not use are set to their plain value, so that scenes that
-  // differ only in them share one compiled variant.
-  RenderSettings s = settings;
-  bool composite = s.blend == Blend::composite, iso = s.blend == Blend::isosurface;
-  if (!composite) {
-    s.classification = Classification::post;
-    s.gradientOpacity.reset();
-  }
-  if (!composite && !iso) s.shading.model = ShadingModel::none;
-  if (s.shading.model == ShadingModel::none && !s.gradientOpacity)
-    s.gradient = GradientSource::central;
+ShaderVariant shaderVariant(const Frame& frame) {
+  const RenderSettings& s = frame.settings();
   ShaderVariant v;
   // The values are the enums' (shaders/lib/constants.glsl holds the same numbers).
   v.defines = {
@@ -23,11 +13,12 @@ ShaderVariant shaderVariant(const RenderSettings& settings, bool parallelProject
       {"INTERP", std::to_string(int(s.interpolation))},
       {"BLEND", std::to_string(int(s.blend))},
       {"SHADING", std::to_string(int(s.shading.model))},
-      {"GRADIENT", std::to_string(int(s.gradient))},
       {"GRADIENT_OPACITY", s.gradientOpacity ? "1" : "0"},
-      {"EARLY_TERMINATION", s.termination > 0 && s.blend == Blend::composite ? "1" : "0"},
+      {"NEEDS_GRADIENT", frame.usesGradient() ? "1" : "0"},
+      {"GRADIENT_VOLUME", frame.usesGradientVolume() ? "1" : "0"},
+      {"EARLY_TERMINATION", frame.usesEarlyTermination() ? "1" : "0"},
       {"JITTER", s.jitter ? "1" : "0"},
-      {"PARALLEL_PROJECTION", parallelProjection ? "1" : "0"},
+      {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
   };
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
   return v;

@@ -1,11 +1,12 @@
-// RenderSettings -> the shader's feature defines and a cache key. The ONLY place where an
+// A resolved Frame -> the shader's feature defines and a cache key. The ONLY place where an
 // enum becomes a #define: a scene compiles only the features it uses (no run-time
-// branches on uniforms in the inner loop). Continuous values stay uniforms.
+// branches on uniforms in the inner loop). Continuous values stay uniforms. What is used
+// was decided by `resolve` (core/frame.hpp); this only spells it.
 #pragma once
 
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/frame.hpp"
 #include "gl/shader_source.hpp"
 
 namespace volray {
@@ -15,6 +16,6 @@ struct ShaderVariant {
   std::string key;  // equal keys <=> equal defines
 };
 
-ShaderVariant shaderVariant(const RenderSettings& settings, bool parallelProjection);
+ShaderVariant shaderVariant(const Frame& frame);
 
 }  // namespace volray

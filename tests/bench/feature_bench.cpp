@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "core/scene.hpp"
+#include "core/frame.hpp"
 #include "io/volume_reader.hpp"
 #include "support/gl_fixture.hpp"
 
@@ -73,12 +73,11 @@ void FeatureCost(benchmark::State& state) {
   feature.apply(s);
   Raycaster r(test::sharedContext());
   r.upload(v, s.textureFormat == TextureFormat::automatic ? TextureFormat::r32f : s.textureFormat);
-  r.setTransferFunction(scene.resolveTransferFunction(v.minValue, v.maxValue), s.tfTableSize);
-  Camera cam = scene.camera.resolve(v.bounds());
-  double step = resolveStep(s, v);
-  r.render(cam, s, step);  // warm-up: shader JIT, tables
+  scene.render = s;
+  Frame frame = resolve(scene, v);
+  r.render(frame);  // warm-up: shader JIT, tables
   for (auto _ : state) {
-    r.render(cam, s, step);
+    r.render(frame);
     state.SetIterationTime(r.lastFrameMs() / 1000.0);  // the frame alone
   }
 }

@@ -20,10 +20,9 @@ void renderFrames(benchmark::State& state, const Volume& v, const TransferFuncti
   s.width = s.height = int(state.range(0));
   Raycaster r(test::sharedContext());
   r.upload(v, format);
-  r.setTransferFunction(tf, s.tfTableSize);
-  double step = resolveStep(s, v);
-  r.render(cam, s, step);  // warm-up
-  for (auto _ : state) benchmark::DoNotOptimize(r.render(cam, s, step));
+  Frame frame = resolveFrame(s, tf, cam, v);
+  r.render(frame);  // warm-up
+  for (auto _ : state) benchmark::DoNotOptimize(r.render(frame));
   state.counters["frame_ms"] = r.lastFrameMs();
 }
 

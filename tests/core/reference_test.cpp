@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "support/frames.hpp"
 #include "support/phantoms.hpp"
 #include "support/segment_integral.hpp"
 
@@ -29,7 +30,7 @@ TEST(Reference, IsosurfaceWithoutAnIsoValueIsAnError) {
   RenderSettings s = small();
   s.blend = Blend::isosurface;
   EXPECT_THROW(
-      renderReference(cube, constantTf({1, 1, 1}, 0.5), CameraSpec{}.resolve(cube.bounds()), s),
+      test::reference(cube, constantTf({1, 1, 1}, 0.5), CameraSpec{}.resolve(cube.bounds()), s),
       Error);
 }
 
@@ -40,7 +41,7 @@ TEST(Reference, ConstantCubeIsExact) {
   RenderSettings s = small();
   s.background = {0.2, 0.3, 0.4};
   ReferenceResult r =
-      renderReference(cube, constantTf({1, 0.5, 0.25}, 0.3), spec.resolve(cube.bounds()), s);
+      test::reference(cube, constantTf({1, 0.5, 0.25}, 0.3), spec.resolve(cube.bounds()), s);
   double alpha = 1 - std::pow(0.7, 10.0);
   EXPECT_NEAR(r.image.at(2, 2).a, alpha, 1e-6);
   EXPECT_NEAR(r.image.at(2, 2).g, 0.5 * alpha + (1 - alpha) * 0.3, 1e-6);
@@ -61,7 +62,7 @@ TEST(Reference, RampMatchesAnIndependentPathIntegral) {
   RenderSettings s = small(3);
   ReferenceOptions o;
   o.tolerance = 1e-6;
-  ReferenceResult r = renderReference(ramp, tf, spec.resolve(ramp.bounds()), s, o);
+  ReferenceResult r = test::reference(ramp, tf, spec.resolve(ramp.bounds()), s, o);
   auto truth = test::integratePath(
       tf, [](double t) { return t; }, 32.0, 1e-10);
   EXPECT_NEAR(r.image.at(1, 1).a, truth.alpha, 1e-5);
@@ -81,7 +82,7 @@ TEST(Reference, DoesNotStepOverANarrowPeak) {
   spec.position = glm::dvec3(-100, 1, 1);
   spec.focalPoint = glm::dvec3(1.5, 1, 1);
   spec.parallelScale = 0.5;
-  ReferenceResult r = renderReference(steep, tf, spec.resolve(steep.bounds()), small(3));
+  ReferenceResult r = test::reference(steep, tf, spec.resolve(steep.bounds()), small(3));
   auto truth = test::integratePath(
       tf, [](double t) { return 100 * t; }, 3.0, 1e-10);
   EXPECT_GT(truth.alpha, 0.02);
@@ -109,8 +110,8 @@ TEST(Reference, AgreesWithItsOwnRefinement) {
     ReferenceOptions coarse, fine;
     coarse.tolerance = 1e-4;
     fine.tolerance = 5e-5;
-    ReferenceResult a = renderReference(v, tf, cam, s, coarse),
-                    b = renderReference(v, tf, cam, s, fine);
+    ReferenceResult a = test::reference(v, tf, cam, s, coarse),
+                    b = test::reference(v, tf, cam, s, fine);
     double worst = 0;
     for (std::size_t p = 0; p < a.image.pixels.size(); ++p)
       for (int c = 0; c < 4; ++c)
@@ -132,7 +133,7 @@ TEST(Reference, BlendModesAndShadingMatchAnalyticValues) {
   s.shading.ambient = 0.2;
   s.shading.diffuse = 0.5;
   s.shading.specular = 0.25;
-  ReferenceResult iso = renderReference(sphere, tf, CameraSpec{}.resolve(sphere.bounds()), s);
+  ReferenceResult iso = test::reference(sphere, tf, CameraSpec{}.resolve(sphere.bounds()), s);
   EXPECT_NEAR(iso.image.at(16, 16).g, 0.8 * 0.7 + 0.25, 1e-6);
   // MIP along +y of f = 100 - 8|y| + x: 100 + x.
   Volume tent = test::makeVolume({21, 21, 21}, glm::dvec3(1.0), glm::dvec3(-10),
@@ -147,7 +148,7 @@ TEST(Reference, BlendModesAndShadingMatchAnalyticValues) {
   for (auto [blend, value] :
        {std::pair{Blend::mip, 100.0}, {Blend::minip, 20.0}, {Blend::average, 60.0}}) {
     m.blend = blend;
-    ReferenceResult r = renderReference(tent, ramp, cam, m);
+    ReferenceResult r = test::reference(tent, ramp, cam, m);
     for (int i : {3, 10, 17})
       EXPECT_NEAR(r.image.at(i, 10).a, (value + i - 10) / 200, 1e-6) << toString(blend);
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/frame.hpp"
+
 namespace volray {
 namespace {
 
@@ -56,7 +58,8 @@ TEST(Scene, ReadsTheSpecExample) {
   EXPECT_DOUBLE_EQ(s.transferFunction->opacityAt(275), 0.2);
   EXPECT_EQ(*s.camera.position, glm::dvec3(128, -600, 80));
   EXPECT_EQ(s.render.width, 640);
-  EXPECT_DOUBLE_EQ(*s.render.step, 0.5);
+  EXPECT_DOUBLE_EQ(s.render.step->value, 0.5);
+  EXPECT_FALSE(s.render.step->voxels);
   EXPECT_EQ(s.render.classification, Classification::preintegrated);
   EXPECT_EQ(s.render.shading.model, ShadingModel::blinnPhong);
   EXPECT_DOUBLE_EQ(s.render.shading.shininess, 32);
@@ -101,10 +104,9 @@ TEST(Scene, TransferFunctionMayBeAPresetName) {
 TEST(Scene, DefaultStepIsHalfTheSmallestSpacing) {
   Volume v;
   v.spacing = {0.9, 0.7, 1.5};
-  EXPECT_DOUBLE_EQ(resolveStep(RenderSettings{}, v), 0.35);
-  RenderSettings r;
-  r.step = 0.1;
-  EXPECT_DOUBLE_EQ(resolveStep(r, v), 0.1);
+  EXPECT_DOUBLE_EQ(resolveStep(std::nullopt, v), 0.35);
+  EXPECT_DOUBLE_EQ(resolveStep(StepLength(0.1), v), 0.1);
+  EXPECT_DOUBLE_EQ(resolveStep(StepLength(2, true), v), 1.4);  // voxels of 0.7 mm
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/reference.hpp"
 #include "io/volume_reader.hpp"
+#include "support/frames.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/phantoms.hpp"
 #include "support/temp_dir.hpp"
@@ -181,7 +182,7 @@ TEST(Extremes, DegenerateGridsOneByOneByNAndTwoCubed) {
   s.termination = 0;
   Camera cam = CameraSpec{}.resolve(tiny.bounds());
   Image gpu = test::renderVolume(tiny, tf, cam, s, 0.01);
-  Image ref = renderReference(tiny, tf, cam, s).image;
+  Image ref = test::reference(tiny, tf, cam, s).image;
   expectFinite(gpu);
   EXPECT_LT(maxDifference(gpu, ref), 2e-3);
 }
@@ -201,7 +202,7 @@ TEST(Extremes, AnisotropicSpacingAgainstTheReference) {
   spec.elevation = 40;
   Camera cam = spec.resolve(v.bounds());
   Image gpu = test::renderVolume(v, tf, cam, s, 0.005);
-  Image ref = renderReference(v, tf, cam, s).image;
+  Image ref = test::reference(v, tf, cam, s).image;
   expectFinite(gpu);
   EXPECT_LT(maxDifference(gpu, ref), 5e-3);
 }

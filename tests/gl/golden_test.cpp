@@ -160,17 +160,19 @@ TEST(Golden, RealCranialCtShadedAndIsosurface) {
   s.shading.model = ShadingModel::blinnPhong;
   TransferFunction tf = scene.resolveTransferFunction(v.minValue, v.maxValue);
   Camera cam = scene.camera.resolve(v.bounds());
-  compareWithGolden("cranium_ct_blinn_phong", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  compareWithGolden("cranium_ct_blinn_phong",
+                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
   s.shading.model = ShadingModel::cookTorrance;
   compareWithGolden("cranium_ct_cook_torrance",
-                    test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
   s.shading.model = ShadingModel::blinnPhong;
   s.blend = Blend::isosurface;
   s.iso = 400;
-  compareWithGolden("cranium_ct_isosurface", test::renderVolume(v, tf, cam, s, resolveStep(s, v)));
+  compareWithGolden("cranium_ct_isosurface",
+                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
   s.blend = Blend::mip;
   compareWithGolden("cranium_ct_mip", test::renderVolume(v, preset("grey", v.minValue, v.maxValue),
-                                                         cam, s, resolveStep(s, v)));
+                                                         cam, s, resolveStep(s.step, v)));
 }
 
 TEST(Golden, RealCranialCt) {
@@ -182,9 +184,9 @@ TEST(Golden, RealCranialCt) {
   scene.camera.azimuth = 180;
   RenderSettings s;
   s.width = s.height = 128;
-  compareWithGolden("cranium_ct",
-                    test::renderVolume(v, scene.resolveTransferFunction(v.minValue, v.maxValue),
-                                       scene.camera.resolve(v.bounds()), s, resolveStep(s, v)));
+  compareWithGolden("cranium_ct", test::renderVolume(
+                                      v, scene.resolveTransferFunction(v.minValue, v.maxValue),
+                                      scene.camera.resolve(v.bounds()), s, resolveStep(s.step, v)));
 }
 
 }  // namespace

@@ -176,8 +176,7 @@ TEST(Backends, OsMesaAndEglInOneProcessGiveTheSameImage) {
     context.makeCurrent();
     Raycaster r(context);
     r.upload(v, TextureFormat::r32f);
-    r.setTransferFunction(tf, s.tfTableSize);
-    return r.render(cam, s, 0.5);
+    return r.render(test::frameOf(v, tf, cam, s, 0.5));
   };
   Image a = renderWith(test::sharedContext());
   Image b = renderWith(*egl);

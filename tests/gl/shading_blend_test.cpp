@@ -183,8 +183,11 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
     if (it == embeddedShaders().end()) return std::nullopt;
     return it->second;
   };
+  auto variantOf = [](const RenderSettings& s) {
+    return shaderVariant(test::frameOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1));
+  };
   auto activeUniforms = [&](const RenderSettings& s) {
-    ShaderVariant v = shaderVariant(s, false);
+    ShaderVariant v = variantOf(s);
     gl::Program p = compileProgram(assembleShader("raycast.vert", {}, files),
                                    assembleShader("raycast.frag", v.defines, files));
     std::set<std::string> names;
@@ -214,14 +217,9 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   RenderSettings mip;
   mip.blend = Blend::mip;
   mip.shading.model = ShadingModel::blinnPhong;  // ignored by MIP: same variant as unshaded
-  EXPECT_EQ(shaderVariant(mip, false).key, shaderVariant(
-                                               [] {
-                                                 RenderSettings m;
-                                                 m.blend = Blend::mip;
-                                                 return m;
-                                               }(),
-                                               false)
-                                               .key);
+  RenderSettings plainMip;
+  plainMip.blend = Blend::mip;
+  EXPECT_EQ(variantOf(mip).key, variantOf(plainMip).key);
   auto [mipUniforms, mipText] = activeUniforms(mip);
   EXPECT_FALSE(mipUniforms.count("uTermination"));
   EXPECT_FALSE(mipUniforms.count("uShininess"));

@@ -8,6 +8,7 @@
 
 #include "gl/context.hpp"
 #include "render/raycaster.hpp"
+#include "support/frames.hpp"
 
 namespace volray::test {
 
@@ -17,13 +18,17 @@ inline GlContext& sharedContext() {
   return *context;
 }
 
+inline Image renderFrame(const Volume& volume, const Frame& frame,
+                         TextureFormat format = TextureFormat::r32f) {
+  Raycaster raycaster(sharedContext());
+  raycaster.upload(volume, format);
+  return raycaster.render(frame);
+}
+
 inline Image renderVolume(const Volume& volume, const TransferFunction& tf, const Camera& camera,
                           const RenderSettings& settings, double step,
                           TextureFormat format = TextureFormat::r32f) {
-  Raycaster raycaster(sharedContext());
-  raycaster.upload(volume, format);
-  raycaster.setTransferFunction(tf, settings.tfTableSize);
-  return raycaster.render(camera, settings, step);
+  return renderFrame(volume, frameOf(volume, tf, camera, settings, step), format);
 }
 
 // A TF of one constant colour and opacity.

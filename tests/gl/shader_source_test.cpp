@@ -54,30 +54,5 @@ TEST(ShaderSource, MapsMesaAndNvidiaLogsToFileAndLine) {
             "raycast.frag:12: error C1008: undefined variable \"y\"\n");
 }
 
-TEST(ShaderVariant, KeyFollowsTheFeaturesInUseOnly) {
-  RenderSettings a, b;
-  b.termination = 0;
-  EXPECT_NE(shaderVariant(a, false).key, shaderVariant(b, false).key);
-  EXPECT_NE(shaderVariant(a, false).key, shaderVariant(a, true).key);
-  RenderSettings c = a;
-  c.step = 0.1;  // a uniform: same shader
-  c.background = {1, 1, 1};
-  EXPECT_EQ(shaderVariant(a, false).key, shaderVariant(c, false).key);
-  // Features a blend mode does not use do not make another variant.
-  RenderSettings mip, mipShaded;
-  mip.blend = mipShaded.blend = Blend::mip;
-  mipShaded.shading.model = ShadingModel::blinnPhong;
-  mipShaded.classification = Classification::preintegrated;
-  EXPECT_EQ(shaderVariant(mip, false).key, shaderVariant(mipShaded, false).key);
-  RenderSettings unshadedSobel = a;
-  unshadedSobel.gradient = GradientSource::sobel;  // no shading: no gradient is taken
-  EXPECT_EQ(shaderVariant(a, false).key, shaderVariant(unshadedSobel, false).key);
-  RenderSettings shaded = a, shadedSobel = a;
-  shaded.shading.model = shadedSobel.shading.model = ShadingModel::blinnPhong;
-  shadedSobel.gradient = GradientSource::sobel;
-  EXPECT_NE(shaderVariant(shaded, false).key, shaderVariant(shadedSobel, false).key);
-  EXPECT_NE(shaderVariant(a, false).key, shaderVariant(shaded, false).key);
-}
-
 }  // namespace
 }  // namespace volray

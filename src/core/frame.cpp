@@ -1,0 +1,75 @@
+#include "core/frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace volray {
+
+bool Frame::usesGradient() const {
+  return settings_.shading.model != ShadingModel::none || settings_.gradientOpacity.has_value();
+}
+bool Frame::usesGradientVolume() const {
+  return usesGradient() && settings_.gradient != GradientSource::central;
+}
+bool Frame::usesClassifiedVolume() const {
+  return settings_.classification == Classification::pre;
+}
+bool Frame::usesPreintegrationTable() const {
+  return settings_.classification == Classification::preintegrated;
+}
+bool Frame::usesEarlyTermination() const {
+  return settings_.blend == Blend::composite && settings_.termination > 0;
+}
+
+RenderSettings normalised(RenderSettings s) {
+  const RenderSettings defaults;
+  bool composite = s.blend == Blend::composite, iso = s.blend == Blend::isosurface;
+  // Only compositing classifies segments and terminates early; only the isosurface has an
+  // iso value; MIP, MinIP and average are unshaded (docs/CONTRACT.md §4).
+  if (!composite) {
+    s.classification = Classification::post;
+    s.gradientOpacity.reset();
+    s.termination = 0;
+  }
+  if (!iso) s.iso.reset();
+  if (!composite && !iso) s.shading.model = ShadingModel::none;
+  if (s.shading.model == ShadingModel::none) s.shading = defaults.shading;
+  if (s.shading.model == ShadingModel::none && !s.gradientOpacity)
+    s.gradient = GradientSource::central;
+  if (s.classification != Classification::preintegrated) {
+    s.preintegrationTableSize = defaults.preintegrationTableSize;
+    s.preintegrationMethod = defaults.preintegrationMethod;
+  }
+  return s;
+}
+
+double resolveStep(const std::optional<StepLength>& step, const Volume& volume) {
+  double smallest = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  if (!step) return 0.5 * smallest;
+  return step->voxels ? step->value * smallest : step->value;
+}
+
+Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
+                   const Volume& volume) {
+  Frame f;
+  f.step_ = resolveStep(settings.step, volume);
+  // Scene::parse refuses these with the field's path; here they are invariants of code
+  // that builds settings itself.
+  if (!(f.step_ > 0) || !std::isfinite(f.step_)) throw Error("render", "the step must be positive");
+  if (settings.blend == Blend::isosurface && !settings.iso)
+    throw Error("render", "blend isosurface needs an iso value (--iso, or render.iso)");
+  settings.step = StepLength(f.step_);
+  f.settings_ = normalised(settings);
+  f.tf_ = std::move(tf);
+  f.camera_ = camera;
+  return f;
+}
+
+Frame resolve(const Scene& scene, const Volume& volume) {
+  return resolveFrame(scene.render, scene.resolveTransferFunction(volume.minValue, volume.maxValue),
+                      scene.camera.resolve(volume.bounds()), volume);
+}
+
+}  // namespace volray

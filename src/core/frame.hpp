@@ -1,0 +1,56 @@
+// One frame, resolved: the transfer function, camera, step and settings a renderer reads,
+// with every decision already taken. `resolve` is the one place that decides what a scene
+// uses: features its blend mode does not use are turned off here (MIP has no shading and
+// no pre-classification, an unshaded frame no gradient source, ...), and the uses*()
+// questions below are the only answers to "is this table / texture needed". The GPU ray
+// caster, the CPU reference, bench, the tests (and the viewer and batch) consume Frames
+// only, so what is built equals what the shader samples.
+#pragma once
+
+#include "core/camera.hpp"
+#include "core/scene.hpp"
+#include "core/settings.hpp"
+#include "core/transfer_function.hpp"
+#include "core/volume.hpp"
+
+namespace volray {
+
+class Frame {
+ public:
+  const RenderSettings& settings() const { return settings_; }  // normalised; step in mm
+  const TransferFunction& tf() const { return tf_; }
+  const Camera& camera() const { return camera_; }
+  double step() const { return step_; }  // mm
+  int width() const { return settings_.width; }
+  int height() const { return settings_.height; }
+
+  // The gradient of the field at a sample: shading, or gradient-modulated opacity.
+  bool usesGradient() const;
+  // A texture of per-voxel gradients (precomputed or Sobel) instead of central differences.
+  bool usesGradientVolume() const;
+  // The volume classified per voxel (pre-interpolative classification).
+  bool usesClassifiedVolume() const;
+  bool usesPreintegrationTable() const;
+  bool usesEarlyTermination() const;
+
+ private:
+  friend Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
+                            const Volume& volume);
+  RenderSettings settings_;
+  TransferFunction tf_;
+  Camera camera_;
+  double step_ = 0;
+};
+
+// The scene's TF, camera and step against this volume.
+Frame resolve(const Scene& scene, const Volume& volume);
+// The same from parts (tests, and code that builds settings directly): the step comes
+// from settings.step against the volume's spacing; unused features are turned off.
+Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
+                   const Volume& volume);
+// The settings with what `blend` does not use turned off (their defaults).
+RenderSettings normalised(RenderSettings settings);
+// mm: the given length, voxels times the smallest spacing, or half the smallest spacing.
+double resolveStep(const std::optional<StepLength>& step, const Volume& volume);
+
+}  // namespace volray

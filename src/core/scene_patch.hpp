@@ -1,0 +1,58 @@
+// The settings a command line, a bench sweep or a batch override may change, one row
+// each: its name (the flag is --name, the sweep key is name), the scene field it sets and
+// how its text becomes a JSON value. Values are not checked here beyond their syntax:
+// they are written into the scene's JSON and checked by Scene::parse, the one place every
+// field is validated, so a flag and a scene field obey the same rule and the same message.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/json_fields.hpp"
+
+namespace volray {
+
+struct SettingKey {
+  enum class Kind {
+    number,   // "0.25"
+    integer,  // "256"
+    boolean,  // true|false (a flag without a value on the command line)
+    text,     // a name: the scene's parser checks it against the enum's table
+    triple,   // "R,G,B"
+    size,     // "WxH", or "N" for N x N: sets /render/width and /render/height
+    step,     // "0.5" (mm) or "0.5v" (voxels of the smallest spacing)
+  };
+  const char* name;     // canonical: as a flag "--name", as a sweep key "name"
+  const char* alias;    // an older flag spelling, or nullptr
+  const char* pointer;  // the JSON pointer of the scene field it sets
+  Kind kind;
+  std::string help;  // names of an enum's values come from its table
+};
+
+// Every row, in the order --help lists them.
+const std::vector<SettingKey>& settingKeys();
+// By name or alias; '_' and '-' are the same ("preint_size" = "preint-size"). nullptr if none.
+const SettingKey* findSettingKey(std::string_view name);
+// "step, size, ..." for error messages.
+std::string settingKeyNames();
+
+// JSON values to be written at pointers of a scene's JSON, remembering who set each.
+class ScenePatch {
+ public:
+  // Converts `text` by the key's kind; a syntax error names `origin` ("--step").
+  void set(const SettingKey& key, std::string_view text, const std::string& origin);
+  // "KEY=VALUE" with KEY any setting's name: what batch overrides and tests use.
+  void set(std::string_view assignment, const std::string& origin);
+  // Adds `other`'s values after this one's (they win where both set a field).
+  void append(const ScenePatch& other);
+  void applyTo(Json& scene) const;
+  const FieldOrigins& origins() const { return origins_; }
+  bool empty() const { return values_.empty(); }
+
+ private:
+  std::vector<std::pair<Json::json_pointer, Json>> values_;
+  FieldOrigins origins_;
+};
+
+}  // namespace volray

@@ -1,0 +1,112 @@
+// The render settings of a scene (docs/CONTRACT.md §6) and the names of their values.
+// Each enum's {value, name} table below is the only list of its names: the scene's JSON,
+// the command line (help and errors) and sweep keys all read it.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <optional>
+
+#include "core/enum_names.hpp"
+#include "core/preintegration.hpp"
+
+namespace volray {
+
+enum class Classification { post, pre, preintegrated };
+inline constexpr EnumName<Classification> kClassificationNames[] = {
+    {Classification::post, "post"},
+    {Classification::pre, "pre"},
+    {Classification::preintegrated, "preintegrated"}};
+constexpr std::span<const EnumName<Classification>> enumNames(Classification) {
+  return kClassificationNames;
+}
+
+enum class Interpolation { nearest, linear, cubic };
+inline constexpr EnumName<Interpolation> kInterpolationNames[] = {
+    {Interpolation::nearest, "nearest"},
+    {Interpolation::linear, "linear"},
+    {Interpolation::cubic, "cubic"}};
+constexpr std::span<const EnumName<Interpolation>> enumNames(Interpolation) {
+  return kInterpolationNames;
+}
+
+enum class Blend { composite, mip, minip, average, isosurface };
+inline constexpr EnumName<Blend> kBlendNames[] = {{Blend::composite, "composite"},
+                                                  {Blend::mip, "mip"},
+                                                  {Blend::minip, "minip"},
+                                                  {Blend::average, "average"},
+                                                  {Blend::isosurface, "isosurface"}};
+constexpr std::span<const EnumName<Blend>> enumNames(Blend) {
+  return kBlendNames;
+}
+
+enum class ShadingModel { none, blinnPhong, cookTorrance };
+inline constexpr EnumName<ShadingModel> kShadingModelNames[] = {
+    {ShadingModel::none, "none"},
+    {ShadingModel::blinnPhong, "blinn-phong"},
+    {ShadingModel::cookTorrance, "cook-torrance"}};
+constexpr std::span<const EnumName<ShadingModel>> enumNames(ShadingModel) {
+  return kShadingModelNames;
+}
+
+// Where the shading gradient comes from: central differences of the reconstructed field
+// at the sample, or a texture of per-voxel gradients (central or Sobel 3x3x3), interpolated.
+enum class GradientSource { central, precomputed, sobel };
+inline constexpr EnumName<GradientSource> kGradientSourceNames[] = {
+    {GradientSource::central, "central"},
+    {GradientSource::precomputed, "precomputed"},
+    {GradientSource::sobel, "sobel"}};
+constexpr std::span<const EnumName<GradientSource>> enumNames(GradientSource) {
+  return kGradientSourceNames;
+}
+
+// How the volume is stored on the GPU. `automatic`: R32F on llvmpipe (software samples
+// it ~1.5x faster than R16), R16 on a hardware GPU (half the memory and bandwidth).
+enum class TextureFormat { automatic, r16, r32f };
+inline constexpr EnumName<TextureFormat> kTextureFormatNames[] = {
+    {TextureFormat::automatic, "auto"}, {TextureFormat::r16, "r16"}, {TextureFormat::r32f, "r32f"}};
+constexpr std::span<const EnumName<TextureFormat>> enumNames(TextureFormat) {
+  return kTextureFormatNames;
+}
+
+struct Shading {
+  ShadingModel model = ShadingModel::none;
+  // vtkVolumeProperty's defaults (docs/CONTRACT.md §3).
+  double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10;
+  double roughness = 0.4, fresnelF0 = 0.04;  // Cook-Torrance (GGX); F0 of a dielectric
+  // Unit vector toward a directional light fixed in the scene; none: the headlight.
+  std::optional<glm::dvec3> lightDirection;
+  glm::dvec3 lightColour{1.0};
+};
+
+// A step length as the scene gives it: millimetres, or voxels (of the smallest spacing),
+// written "0.5v" in a scene file or on the command line. Resolved to mm by `resolve`.
+struct StepLength {
+  double value = 0;
+  bool voxels = false;
+  StepLength() = default;
+  StepLength(double mm) : value(mm) {}  // NOLINT: a plain number is millimetres
+  StepLength(double v, bool inVoxels) : value(v), voxels(inVoxels) {}
+};
+
+struct RenderSettings {
+  int width = 512, height = 512;
+  std::optional<StepLength> step;  // default: half the smallest spacing
+  Classification classification = Classification::post;
+  Interpolation interpolation = Interpolation::linear;
+  Blend blend = Blend::composite;
+  std::optional<double> iso;  // data units, for Blend::isosurface
+  double termination = 1e-3;  // stop when transmittance < this; 0 turns it off
+  glm::dvec3 background{0.0};
+  Shading shading;
+  GradientSource gradient = GradientSource::central;
+  // Surface enhancement: opacity scaled by a ramp of |grad f| from low (x0) to high (x1).
+  std::optional<glm::dvec2> gradientOpacity;
+  bool jitter = false;
+  TextureFormat textureFormat = TextureFormat::automatic;
+  int tfTableSize = 4096;  // texels of the transfer-function lookup table
+  // Pre-integration: nodes per axis of the (s_f, s_b) table (256, 512, 1024, ...).
+  int preintegrationTableSize = 256;
+  PreintegrationMethod preintegrationMethod = PreintegrationMethod::full;
+};
+
+}  // namespace volray

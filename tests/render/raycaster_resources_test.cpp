@@ -1,0 +1,71 @@
+// What the ray caster builds is exactly what the compiled variant samples: for every
+// blend x classification x shading x gradient source x gradient opacity, the derived
+// textures (classified volume, pre-integration table, gradient volume) that exist after a
+// render equal the derived samplers the program really reads (the GLSL compiler drops
+// unused uniforms), and every sampler it reads was bound.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "support/gl_fixture.hpp"
+#include "support/phantoms.hpp"
+
+namespace volray {
+namespace {
+
+std::set<std::string> activeSamplers(GLuint program) {
+  std::set<std::string> names;
+  GLint count = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint k = 0; k < count; ++k) {
+    char name[128];
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, GLuint(k), sizeof(name), &length, &size, &type, name);
+    if (type == GL_SAMPLER_1D || type == GL_SAMPLER_2D || type == GL_SAMPLER_3D) names.insert(name);
+  }
+  return names;
+}
+
+TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
+  Volume v = test::blobPhantom();
+  TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
+  Camera cam = CameraSpec{}.resolve(v.bounds());
+  Raycaster r(test::sharedContext());
+  const std::set<std::string> derived = {"uClassifiedVolume", "uGradientVolume",
+                                         "uPreintegrationTable"};
+  int combinations = 0;
+  for (const auto& blend : kBlendNames)
+    for (const auto& classification : kClassificationNames)
+      for (const auto& shading : kShadingModelNames)
+        for (const auto& gradient : kGradientSourceNames)
+          for (bool gradientOpacity : {false, true}) {
+            RenderSettings s;
+            s.width = s.height = 8;
+            s.blend = blend.value;
+            s.iso = blend.value == Blend::isosurface ? std::optional(0.5) : std::nullopt;
+            s.classification = classification.value;
+            s.shading.model = shading.value;
+            s.gradient = gradient.value;
+            if (gradientOpacity) s.gradientOpacity = glm::dvec2(0, 1);
+            std::string name = std::string(blend.name) + " " + classification.name + " " +
+                               shading.name + " " + gradient.name +
+                               (gradientOpacity ? " gradient-opacity" : "");
+            r.upload(v, TextureFormat::r32f);  // drops the derived textures
+            r.render(test::frameOf(v, tf, cam, s, 0.5));
+            std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
+            for (const auto& n : sampled)
+              if (derived.count(n)) sampledDerived.insert(n);
+            std::vector<std::string> built = r.derivedTextures();
+            EXPECT_EQ(std::set<std::string>(built.begin(), built.end()), sampledDerived) << name;
+            for (const auto& n : sampled)
+              EXPECT_TRUE(std::count(r.boundSamplers().begin(), r.boundSamplers().end(), n))
+                  << name << ": " << n << " is sampled but was not bound";
+            ++combinations;
+          }
+  EXPECT_EQ(combinations, 5 * 3 * 3 * 3 * 2);
+}
+
+}  // namespace
+}  // namespace volray
