@@ -3,6 +3,7 @@
 # render so that both see the same machine noise. Builds COMMIT in a worktree under /tmp.
 #   tools/bench_against_commit.sh COMMIT [N] [render arguments...]
 # default: 9 runs each of the real CT's default scene at 512 x 512 (--repeat 3 per run).
+# It reads the human line ("frame X ms"), not --json, because older commits lack --json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 commit=$1

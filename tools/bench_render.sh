@@ -7,16 +7,16 @@ n=${1:-7}
 shift || true
 [ $# -gt 0 ] || set -- data/cranium_ct.vti --size 512x512
 python3 - "$n" "$@" <<'PY'
-import re, statistics, subprocess, sys, tempfile, time
+import json, statistics, subprocess, sys, tempfile, time
 n, args = int(sys.argv[1]), sys.argv[2:]
 proc, frame = [], []
 with tempfile.TemporaryDirectory() as tmp:
     for _ in range(n):
         start = time.perf_counter()
-        line = subprocess.run(["./build/volray", "render", *args, "-o", f"{tmp}/b.png"],
-                              check=True, capture_output=True, text=True).stdout
+        out = subprocess.run(["./build/volray", "render", *args, "-o", f"{tmp}/b.png", "--json"],
+                             check=True, capture_output=True, text=True).stdout
         proc.append((time.perf_counter() - start) * 1000)
-        frame.append(float(re.search(r"frame ([0-9.]+) ms", line).group(1)))
+        frame.append(json.loads(out)["frame_ms"])
 print(f"runs {n}: process median {statistics.median(proc):.0f} ms (min {min(proc):.0f}, max {max(proc):.0f}); "
       f"frame median {statistics.median(frame):.1f} ms (min {min(frame):.1f}, max {max(frame):.1f})")
 PY

@@ -29,6 +29,7 @@ struct BenchFlags : SceneFlags {
   std::string backend = "osmesa";
   int repeat = 5;
   double tolerance = 1e-4;
+  bool json = false;
 };
 
 struct Axis {
@@ -122,8 +123,10 @@ void runBench(const BenchFlags& f) {
   auto context = GlContext::create(backendFromString(f.backend));
   std::map<TextureFormat, std::unique_ptr<Raycaster>> casters;
   std::map<std::string, Image> references;
-  std::printf("%zu points, %d frames each after a warm-up; %s\n", points.size(), f.repeat,
-              context->renderer().c_str());
+  // Progress goes to stderr when stdout carries the JSON summary.
+  std::FILE* log = f.json ? stderr : stdout;
+  std::fprintf(log, "%zu points, %d frames each after a warm-up; %s\n", points.size(), f.repeat,
+               context->renderer().c_str());
   for (std::size_t n = 0; n < points.size(); ++n) {
     Point& p = points[n];
     const RenderSettings& settings = p.frame.settings();
@@ -132,11 +135,11 @@ void runBench(const BenchFlags& f) {
     if (!references.count(key)) {
       ReferenceOptions o;
       o.tolerance = f.tolerance;
-      std::printf("reference %d x %d (tolerance %.3g) ...", truth.width(), truth.height(),
-                  f.tolerance);
-      std::fflush(stdout);
+      std::fprintf(log, "reference %d x %d (tolerance %.3g) ...", truth.width(), truth.height(),
+                   f.tolerance);
+      std::fflush(log);
       ReferenceResult r = renderReference(volume, truth, o);
-      std::printf(" error estimate max %.3g\n", r.maxErrorEstimate);
+      std::fprintf(log, " error estimate max %.3g\n", r.maxErrorEstimate);
       references[key] = r.image;
     }
     auto& caster = casters[settings.textureFormat];
@@ -157,9 +160,9 @@ void runBench(const BenchFlags& f) {
     p.error = compareImages(image, references[key]);
     std::string label;
     for (std::size_t k = 0; k < axes.size(); ++k) label += axes[k].name + "=" + p.values[k] + " ";
-    std::printf("[%zu/%zu] %s median %.1f ms (%.1f .. %.1f), RMSE %.5f\n", n + 1, points.size(),
-                label.c_str(), p.medianMs, p.minMs, p.maxMs, p.error.rmse);
-    std::fflush(stdout);
+    std::fprintf(log, "[%zu/%zu] %s median %.1f ms (%.1f .. %.1f), RMSE %.5f\n", n + 1,
+                 points.size(), label.c_str(), p.medianMs, p.minMs, p.maxMs, p.error.rmse);
+    std::fflush(log);
   }
   for (Point& p : points) {
     p.front = std::none_of(points.begin(), points.end(), [&](const Point& q) {
@@ -204,7 +207,27 @@ void runBench(const BenchFlags& f) {
     out << md.str();
     if (!out) throw Error(f.markdown, "could not write the table");
   }
-  std::printf("\n%s", md.str().c_str());
+  if (f.json) {
+    Json out = {{"renderer", context->renderer()}, {"volume", scene.volume}};
+    for (const Point& p : points) {
+      Json values = Json::object();
+      for (std::size_t k = 0; k < axes.size(); ++k) values[axes[k].key->name] = p.values[k];
+      out["points"].push_back({{"values", values},
+                               {"step_mm", p.frame.step()},
+                               {"median_ms", p.medianMs},
+                               {"min_ms", p.minMs},
+                               {"max_ms", p.maxMs},
+                               {"rmse", p.error.rmse},
+                               {"psnr", p.error.psnr},
+                               {"max_error", p.error.maxError},
+                               {"share_above_1_255", p.error.shareAbove1},
+                               {"pareto", p.front},
+                               {"frame", p.frame.toJson()}});
+    }
+    std::printf("%s\n", out.dump(1).c_str());
+  } else {
+    std::printf("\n%s", md.str().c_str());
+  }
   if (!f.plot.empty()) {
     // Colour by the first axis that is not the step; label points with the step.
     int seriesAxis = -1;
@@ -233,7 +256,7 @@ void runBench(const BenchFlags& f) {
       }
     }
     writeScatterPlot(f.plot, spec, plotted);
-    std::printf("wrote %s\n", f.plot.c_str());
+    std::fprintf(log, "wrote %s\n", f.plot.c_str());
   }
 }
 
@@ -254,6 +277,7 @@ Command addBenchCommand(CLI::App& app) {
   sub->add_option("--plot", f->plot, "Write the error-against-time plot (.png)");
   sub->add_option("--title", f->title, "The plot's title");
   sub->add_option("--tolerance", f->tolerance, "The reference's error bound (1e-4)");
+  sub->add_flag("--json", f->json, "Print the points as JSON on stdout (progress goes to stderr)");
   sub->add_option("--backend", f->backend, "osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   return {sub, [f] { runBench(*f); }};

@@ -1,6 +1,8 @@
 // volray: a volume ray caster for CT and MRI. Errors from every layer arrive here as
 // exceptions and become one line on stderr and exit status 1.
+#include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -20,6 +22,9 @@ int main(int argc, char** argv) {
   try {
     for (auto& [subcommand, run] : commands)
       if (subcommand->parsed()) run();
+    // What was printed must have reached its file or pipe (a full disk, a closed pipe).
+    if (std::fflush(stdout) != 0 || std::ferror(stdout))
+      throw std::runtime_error("could not write to standard output");
   } catch (const std::exception& e) {
     std::cerr << "volray: " << e.what() << "\n";
     return 1;

@@ -21,6 +21,7 @@ struct RenderFlags : SceneFlags {
   std::string output;
   std::optional<std::string> backend = "osmesa";
   int repeat = 1;
+  bool json = false;
 };
 
 void runRender(const RenderFlags& flags) {
@@ -49,6 +50,17 @@ void runRender(const RenderFlags& flags) {
   writeImage(flags.output, image);
   double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (flags.json) {
+    Json summary = {
+        {"output", flags.output},     {"volume", scene.volume},
+        {"width", image.width},       {"height", image.height},
+        {"frame_ms", median(frames)}, {"frames_ms", frames},
+        {"total_ms", total},          {"renderer", context->renderer()},
+        {"backend", *flags.backend},  {"texture_format", toString(raycaster.textureFormat())},
+        {"frame", frame.toJson()}};
+    std::printf("%s\n", summary.dump(1).c_str());
+    return;
+  }
   std::printf(
       "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
       flags.output.c_str(), image.width, image.height, frame.step(),
@@ -71,6 +83,9 @@ Command addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"osmesa", "egl"}));
   sub->add_option("--repeat", flags->repeat, "Render N frames and report the median frame time")
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--json", flags->json,
+                "Print a JSON summary (frame times, resolved settings, renderer) instead of "
+                "the line");
   return {sub, [flags] { runRender(*flags); }};
 }
 

@@ -125,10 +125,18 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f) {
   for (const SettingKey& key : settingKeys()) {
     std::string names = std::string("--") + key.name;
     if (key.alias) names += std::string(",--") + key.alias;
-    if (key.kind == SettingKey::Kind::boolean)
+    using Kind = SettingKey::Kind;
+    if (key.kind == Kind::boolean) {
       sub->add_flag(names, f.switches[key.name], key.help);
-    else
-      sub->add_option(names, f.values[key.name], key.help);
+      continue;
+    }
+    const char* type = key.kind == Kind::number    ? "NUMBER"
+                       : key.kind == Kind::integer ? "INT"
+                       : key.kind == Kind::triple  ? "R,G,B"
+                       : key.kind == Kind::size    ? "WxH"
+                       : key.kind == Kind::step    ? "MM|Nv"
+                                                   : "NAME";
+    sub->add_option(names, f.values[key.name], key.help)->type_name(type);
   }
 }
 

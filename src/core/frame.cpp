@@ -23,6 +23,21 @@ bool Frame::usesEarlyTermination() const {
   return settings_.blend == Blend::composite && settings_.termination > 0;
 }
 
+Json Frame::toJson() const {
+  auto vec3 = [](const glm::dvec3& v) { return Json{v.x, v.y, v.z}; };
+  Json camera = {{"position", vec3(camera_.position)},
+                 {"focal_point", vec3(camera_.focalPoint)},
+                 {"view_up", vec3(camera_.viewUp)}};
+  if (camera_.parallel)
+    camera["parallel_scale"] = camera_.parallelScale;
+  else
+    camera["view_angle"] = camera_.viewAngle;
+  return {{"step_mm", step_},
+          {"render", renderSettingsJson(settings_)},
+          {"camera", camera},
+          {"transfer_function", tf_.toJson()}};
+}
+
 RenderSettings normalised(RenderSettings s) {
   const RenderSettings defaults;
   bool composite = s.blend == Blend::composite, iso = s.blend == Blend::isosurface;

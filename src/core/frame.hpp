@@ -33,6 +33,10 @@ class Frame {
   bool usesPreintegrationTable() const;
   bool usesEarlyTermination() const;
 
+  // What was rendered, for summaries and image metadata: the step in mm, the normalised
+  // settings (as a scene's "render" object), the resolved camera and the TF.
+  Json toJson() const;
+
  private:
   friend Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
                             const Volume& volume);

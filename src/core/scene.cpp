@@ -169,25 +169,7 @@ Scene Scene::load(const std::string& path, const ScenePatch& patch) {
   return parse(j, path, std::filesystem::path(path).parent_path().string(), &patch.origins());
 }
 
-Json Scene::toJson() const {
-  Json j;
-  j["volume"] = volume;
-  if (transferFunction) {
-    j["transfer_function"] = transferFunction->toJson();
-    if (transferFunctionNormalized) j["transfer_function"]["normalized"] = true;
-  } else if (transferFunctionName) {
-    j["transfer_function"] = *transferFunctionName;
-  }
-  Json cam = Json::object();
-  if (camera.position) cam["position"] = vec3Json(*camera.position);
-  if (camera.focalPoint) cam["focal_point"] = vec3Json(*camera.focalPoint);
-  if (camera.viewUp) cam["view_up"] = vec3Json(*camera.viewUp);
-  if (camera.viewAngle) cam["view_angle"] = *camera.viewAngle;
-  if (camera.parallelScale) cam["parallel_scale"] = *camera.parallelScale;
-  if (camera.azimuth != 0) cam["azimuth"] = camera.azimuth;
-  if (camera.elevation != 0) cam["elevation"] = camera.elevation;
-  j["camera"] = cam;
-  const RenderSettings& r = render;
+Json renderSettingsJson(const RenderSettings& r) {
   Json rj = {
       {"width", r.width},
       {"height", r.height},
@@ -225,7 +207,28 @@ Json Scene::toJson() const {
     }
   }
   if (r.iso) rj["iso"] = *r.iso;
-  j["render"] = rj;
+  return rj;
+}
+
+Json Scene::toJson() const {
+  Json j;
+  j["volume"] = volume;
+  if (transferFunction) {
+    j["transfer_function"] = transferFunction->toJson();
+    if (transferFunctionNormalized) j["transfer_function"]["normalized"] = true;
+  } else if (transferFunctionName) {
+    j["transfer_function"] = *transferFunctionName;
+  }
+  Json cam = Json::object();
+  if (camera.position) cam["position"] = vec3Json(*camera.position);
+  if (camera.focalPoint) cam["focal_point"] = vec3Json(*camera.focalPoint);
+  if (camera.viewUp) cam["view_up"] = vec3Json(*camera.viewUp);
+  if (camera.viewAngle) cam["view_angle"] = *camera.viewAngle;
+  if (camera.parallelScale) cam["parallel_scale"] = *camera.parallelScale;
+  if (camera.azimuth != 0) cam["azimuth"] = camera.azimuth;
+  if (camera.elevation != 0) cam["elevation"] = camera.elevation;
+  j["camera"] = cam;
+  j["render"] = renderSettingsJson(render);
   return j;
 }
 

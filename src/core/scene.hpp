@@ -46,4 +46,7 @@ struct Scene {
   TransferFunction resolveTransferFunction(double minValue, double maxValue) const;
 };
 
+// The scene file's "render" object for these settings (what Scene::parse reads back).
+Json renderSettingsJson(const RenderSettings& settings);
+
 }  // namespace volray

@@ -54,6 +54,32 @@ TEST(Cli, RendersAPhantomAndDescribesIt) {
   EXPECT_EQ(j["scalar_type"], "float32");
 }
 
+TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  Result r = run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") +
+                 " --size 20x10 --step 2v --blend mip --shading blinn-phong --repeat 2 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["width"], 20);
+  EXPECT_EQ(j["height"], 10);
+  EXPECT_EQ(j["frames_ms"].size(), 2u);
+  EXPECT_GT(j["frame_ms"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(j["frame"]["step_mm"].get<double>(),
+                   2 * test::blobPhantom().spacing.x);  // 2 voxels of the smallest spacing
+  EXPECT_EQ(j["frame"]["render"]["blend"], "mip");
+  EXPECT_EQ(j["frame"]["render"]["shading"]["model"], "none");  // MIP is unshaded
+  Result b = run("bench " + dir.file("p.vti") +
+                 " --size 8x8 --repeat 1 --tolerance 1e-3 --sweep step=1,0.5 --json");
+  ASSERT_EQ(b.status, 0) << b.output;
+  auto points = nlohmann::json::parse(b.output.substr(b.output.find("\n{") + 1))["points"];
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[1]["values"]["step"], "0.5");
+  EXPECT_DOUBLE_EQ(points[1]["step_mm"].get<double>(), 0.5);
+  // Halving the step brings the image closer to the reference.
+  EXPECT_LT(points[1]["rmse"].get<double>(), points[0]["rmse"].get<double>());
+}
+
 TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
   test::TempDir dir;
   dir.write("bad.json", R"({"volume": "x.vti", "render": {"blend": "maxip"}})");
