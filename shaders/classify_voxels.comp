@@ -1,6 +1,6 @@
 #version 450 core
 // Pre-interpolative classification: (c, a) of every voxel through the TF table, written
-// to an RGBA texture that the ray caster then interpolates (SPEC §2, the legacy model).
+// to an RGBA texture that the ray caster then interpolates (CONTRACT §2, the legacy model).
 #include "lib/transfer_function.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;

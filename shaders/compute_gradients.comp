@@ -1,5 +1,5 @@
 #version 450 core
-// Precomputed gradients at the voxels, in world units (SPEC §3's central differences, or
+// Precomputed gradients at the voxels, in world units (CONTRACT §3's central differences, or
 // the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for GRADIENT_PRECOMPUTED / _SOBEL.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(rgba16f, binding = 0) uniform writeonly image3D uGradients;

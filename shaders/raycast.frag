@@ -1,6 +1,6 @@
 #version 450 core
 // The ray caster's only main(): cast the pixel's ray, walk it through the volume box in
-// segments of the step length, and hand each segment to the blend mode (SPEC §2, §4).
+// segments of the step length, and hand each segment to the blend mode (CONTRACT §2, §4).
 // Features arrive as defines (render/shader_variant.cpp); the stepping is kept apart from
 // what happens at each segment.
 #include "lib/constants.glsl"
@@ -33,7 +33,7 @@ void main() {
     return;
   }
   BlendState state = beginBlend(ray, span.x);
-  // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (SPEC §2, Sampling).
+  // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (CONTRACT §2, Sampling).
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
   for (int k = 0;; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;

@@ -1,4 +1,4 @@
-// Classification of one segment [ta, tb] of the ray (SPEC §2), one mode per variant:
+// Classification of one segment [ta, tb] of the ray (CONTRACT §2), one mode per variant:
 //   post-interpolative: sample f at the midpoint, then look the TF up;
 //   pre-interpolative:  interpolate the classified voxels (c, a) to the midpoint;
 //   pre-integrated:     look (f(ta), f(tb)) up in the segment table for length d

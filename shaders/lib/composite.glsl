@@ -1,4 +1,4 @@
-// BLEND_COMPOSITE: emission-absorption, front to back with early termination (SPEC §2):
+// BLEND_COMPOSITE: emission-absorption, front to back with early termination (CONTRACT §2):
 //   C += T * C_i,  T *= 1 - alpha_i;  stop when T < epsilon.
 // The pixel is L = C + T * background, alpha = 1 - T. Each segment is classified
 // (lib/classify.glsl), then, where it is not transparent, optionally modulated by the

@@ -1,4 +1,4 @@
-// BLEND_MIP, BLEND_MINIP, BLEND_AVERAGE (SPEC §4): the max, the min, or the length-weighted
+// BLEND_MIP, BLEND_MINIP, BLEND_AVERAGE (CONTRACT §4): the max, the min, or the length-weighted
 // mean m of f over the segments' midpoints; the pixel is c(m) a(m) + (1 - a(m)) background
 // with alpha a(m), a not corrected for the step. No shading.
 struct BlendState {

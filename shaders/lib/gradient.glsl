@@ -1,4 +1,4 @@
-// The gradient of f in world units (SPEC §3). NEEDS_GRADIENT and GRADIENT_VOLUME are set by
+// The gradient of f in world units (CONTRACT §3). NEEDS_GRADIENT and GRADIENT_VOLUME are set by
 // render/shader_variant.cpp from the resolved frame; GRADIENT_VOLUME = 1 reads a texture
 // filled by compute_gradients.comp (precomputed and sobel differ only in how it was filled,
 // so they share one variant). The three sources:

@@ -1,7 +1,7 @@
-// BLEND_ISOSURFACE (SPEC §4): the first crossing of f = iso along the ray, in either
+// BLEND_ISOSURFACE (CONTRACT §4): the first crossing of f = iso along the ray, in either
 // direction: the walk stops at the first segment whose cuts bracket it, and endBlend
 // refines it by bisection (outside the walk: llvmpipe runs masked inner loops for every
-// lane). The pixel is opaque with colour c(iso), shaded as SPEC §3 with the gradient at
+// lane). The pixel is opaque with colour c(iso), shaded as CONTRACT §3 with the gradient at
 // the hit when the scene shades.
 uniform float uIsoValue;
 

@@ -1,9 +1,9 @@
 // The jitter of the sampling cuts.
-// Where the first cut lies, as a fraction of the step (SPEC §2): 1 without jitter; with
+// Where the first cut lies, as a fraction of the step (CONTRACT §2): 1 without jitter; with
 // jitter a deterministic hash of the pixel in [0, 1) (PCG, Jarzynski & Olano 2020).
 float firstCutFraction(vec2 fragCoord) {
 #if JITTER
-  // Pixel (i, j) with j down from the top row, as SPEC §5 numbers them.
+  // Pixel (i, j) with j down from the top row, as CONTRACT §5 numbers them.
   uvec2 p = uvec2(fragCoord.x, uImageSize.y - fragCoord.y);
   uint state = (p.x + p.y * 65536u) * 747796405u + 2891336453u;
   uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;

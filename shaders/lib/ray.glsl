@@ -1,4 +1,4 @@
-// Camera rays and the volume box (SPEC §1, §5).
+// Camera rays and the volume box (CONTRACT §1, §5).
 uniform vec3 uEye;          // camera position, world mm
 uniform vec3 uForward;      // unit view direction
 uniform vec3 uRight;        // unit, image +x
@@ -14,7 +14,7 @@ struct Ray {
   vec3 direction;  // unit
 };
 
-// gl_FragCoord is the pixel centre, y up from the bottom row: the same centre that SPEC §5
+// gl_FragCoord is the pixel centre, y up from the bottom row: the same centre that CONTRACT §5
 // names ((i + 0.5) / W, (j + 0.5) / H) with j down from the top.
 Ray cameraRay(vec2 fragCoord) {
   vec2 ndc = 2.0 * fragCoord / uImageSize - 1.0;

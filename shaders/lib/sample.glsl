@@ -1,4 +1,4 @@
-// Reconstruction of the field f(x) in data units (SPEC §1): the texture holds texels
+// Reconstruction of the field f(x) in data units (CONTRACT §1): the texture holds texels
 // that map back to data units by value = texel * uValueScale + uValueOffset (R32F: scale 1,
 // offset 0; R16: the affine map of the 16-bit normalised values). Clamp-to-edge at the faces.
 uniform sampler3D uVolume;

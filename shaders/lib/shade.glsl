@@ -1,4 +1,4 @@
-// Shading of a classified colour (SPEC §3); opacity is unchanged. Two-sided, as VTK:
+// Shading of a classified colour (CONTRACT §3); opacity is unchanged. Two-sided, as VTK:
 //   Blinn-Phong:   c' = c (ka + kd |N.L|) + ks |N.H|^p  light
 //   Cook-Torrance: c' = c (ka + kd |N.L|) + ks D F G / (4 |N.V|)  light
 //                  (GGX D, Schlick F, Smith-Schlick G; Cook & Torrance 1982, Walter 2007)

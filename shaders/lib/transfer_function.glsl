@@ -1,4 +1,4 @@
-// The 1D transfer function as a lookup table, and the opacity correction (SPEC §2).
+// The 1D transfer function as a lookup table, and the opacity correction (CONTRACT §2).
 uniform sampler1D uTransferTable;  // rgb = colour, a = opacity per unit distance
 uniform float uTableLo;            // data value at the first texel's centre
 uniform float uTableHi;            // data value at the last texel's centre

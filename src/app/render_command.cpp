@@ -1,4 +1,4 @@
-// volray render INPUT_OR_SCENE -o OUT: one scene (SPEC §6), flags override its fields.
+// volray render INPUT_OR_SCENE -o OUT: one scene (CONTRACT §6), flags override its fields.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

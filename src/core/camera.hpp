@@ -1,4 +1,4 @@
-// A camera as VTK's vtkCamera (SPEC §5): position, focal point, view-up, and either a
+// A camera as VTK's vtkCamera (CONTRACT §5): position, focal point, view-up, and either a
 // vertical view angle (perspective) or a parallel scale (half the view height, mm).
 #pragma once
 
@@ -32,13 +32,13 @@ struct Camera {
   // Makes view-up perpendicular to the direction of projection (vtkCamera::OrthogonalizeViewUp).
   void orthogonalizeViewUp();
 
-  // The default view of SPEC §6: look at the box's centre along +y from the -y side,
+  // The default view of CONTRACT §6: look at the box's centre along +y from the -y side,
   // view-up +z, at VTK's ResetCamera distance r / sin(angle / 2), r the bounding-sphere
   // radius; parallel scale r for an orthographic camera.
   static Camera lookingAt(const Box& box, double viewAngle);
 
   // The ray through the centre of pixel (i, j), i to the right, j down from the top
-  // row (SPEC §5). Perspective rays start at the eye; orthographic ones on the plane
+  // row (CONTRACT §5). Perspective rays start at the eye; orthographic ones on the plane
   // through the position.
   Ray rayThroughPixel(double i, double j, int width, int height) const;
 };

@@ -1,4 +1,4 @@
-// A linear-RGB image with alpha, top row first (SPEC §5): pixel (i, j), i to the right,
+// A linear-RGB image with alpha, top row first (CONTRACT §5): pixel (i, j), i to the right,
 // j down from the top.
 #pragma once
 

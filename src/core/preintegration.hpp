@@ -1,5 +1,5 @@
 // The pre-integration table (Engel, Kraus & Ertl 2001): entry (s_f, s_b) is the exact
-// emission-absorption integral of SPEC §2 over one segment of length d along which the
+// emission-absorption integral of CONTRACT §2 over one segment of length d along which the
 // value runs linearly from s_f (front) to s_b (back), with self-attenuation:
 //   alpha = 1 - exp(-(d / (s_b - s_f)) (K(s_b) - K(s_f))),  K(s) = integral of kappa
 //   C     = integral over the segment of c kappa T dt          (premultiplied colour)

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The reconstructed field of SPEC §1 in voxel-index coordinates, clamped to the edge.
+// The reconstructed field of CONTRACT §1 in voxel-index coordinates, clamped to the edge.
 class Field {
  public:
   Field(const Volume& v, Interpolation interpolation) : v_(v), interpolation_(interpolation) {}
@@ -60,7 +60,7 @@ class Field {
     return reconstruct(x, [&](int i, int j, int k) { return double(v_.at(i, j, k)); });
   }
 
-  // SPEC §3: central differences of the reconstruction, one voxel per axis, world units.
+  // CONTRACT §3: central differences of the reconstruction, one voxel per axis, world units.
   glm::dvec3 gradient(const glm::dvec3& x) const {
     glm::dvec3 d;
     for (int a = 0; a < 3; ++a) {

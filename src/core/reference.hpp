@@ -1,4 +1,4 @@
-// The CPU reference integrator: SPEC §2-§4 computed to a known tolerance, in double
+// The CPU reference integrator: CONTRACT §2-§4 computed to a known tolerance, in double
 // precision, for the same Volume, TF, Camera and RenderSettings as the GPU path.
 //
 // Along each ray the span inside the box is cut at the voxel-cell faces (within a cell the
@@ -35,7 +35,7 @@ struct ReferenceResult {
 };
 
 // Supports every classification (post and pre-integrated have one truth, the integral of
-// SPEC §2; pre-interpolative is its own continuous model: (c, a) of the voxels
+// CONTRACT §2; pre-interpolative is its own continuous model: (c, a) of the voxels
 // interpolated), every reconstruction, shading model and blend mode. Early termination
 // and jitter do not apply: the reference integrates until T < tolerance / 100.
 ReferenceResult renderReference(const Volume& volume, const Frame& frame,

@@ -1,4 +1,4 @@
-// The 1D transfer function of SPEC §2: colour and opacity, each piecewise linear in the
+// The 1D transfer function of CONTRACT §2: colour and opacity, each piecewise linear in the
 // data value over its control points, constant beyond the ends; two points at one x make
 // a step (the later one holds from x on). Opacity a is that of a slab of thickness
 // `unitDistance` of constant value (VTK's ScalarOpacityUnitDistance).
@@ -54,7 +54,7 @@ struct TransferFunction {
   // errors read "SOURCE: POINTER/opacity/3: ...".
   void validate(const std::string& source, const std::string& pointer = "") const;
 
-  // The JSON object of SPEC §6 (`color`, `opacity`, `unit_distance`). Preset files may
+  // The JSON object of CONTRACT §6 (`color`, `opacity`, `unit_distance`). Preset files may
   // add `name` and `description`, and `"normalized": true`, which means the x values are
   // fractions of the volume's value range: `rescaled()` maps them to data units.
   static TransferFunction fromJson(JsonFields fields, bool* normalized = nullptr);
@@ -62,7 +62,7 @@ struct TransferFunction {
   TransferFunction rescaled(double lo, double hi) const;
 };
 
-// Opacity correction for a segment of length l (SPEC §2): 1 - (1 - a)^(l / u).
+// Opacity correction for a segment of length l (CONTRACT §2): 1 - (1 - a)^(l / u).
 double correctedOpacity(double a, double length, double unitDistance);
 
 // Built-in presets (data/presets/*.json, embedded in the binary).

@@ -1,4 +1,4 @@
-// A scalar field on a uniform grid (SPEC §1): voxel (i, j, k) is a sample at its centre,
+// A scalar field on a uniform grid (CONTRACT §1): voxel (i, j, k) is a sample at its centre,
 // world point origin + direction * (i*sx, j*sy, k*sz); the box spans the first to the
 // last voxel centre. Values are stored in data units (after the file's rescale).
 #pragma once

@@ -1,4 +1,4 @@
-// Image files through OpenImageIO (SPEC §5): 8-bit PNG and 16-bit TIFF hold RGB quantised
+// Image files through OpenImageIO (CONTRACT §5): 8-bit PNG and 16-bit TIFF hold RGB quantised
 // as floor(N * clamp(L, 0, 1) + 0.5); EXR holds float RGBA (L unclamped, and alpha).
 #pragma once
 

@@ -31,7 +31,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// A 3D texture with linear filtering and clamp-to-edge (SPEC §1's reconstruction).
+// A 3D texture with linear filtering and clamp-to-edge (CONTRACT §1's reconstruction).
 gl::Texture create3dTexture(GLenum format, const glm::ivec3& dims) {
   gl::Texture texture = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = texture.id();
@@ -59,7 +59,7 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   classifiedVolume_ = {};
   preintegrationTexture_ = {};
   gradientVolume_ = {};
-  // World gradient = R diag(1/spacing) (index-space differences); SPEC §3's threshold.
+  // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),
                                                           glm::dvec3(0, 0, 1 / volume.spacing.z));

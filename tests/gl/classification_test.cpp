@@ -1,4 +1,4 @@
-// The three classification modes against independent integrals (SPEC §2).
+// The three classification modes against independent integrals (CONTRACT §2).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Renders of analytic volumes, checked against numbers computed here from SPEC §2
+// Renders of analytic volumes, checked against numbers computed here from CONTRACT §2
 // independently of the renderer.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Shading and blend modes (SPEC §3, §4) against analytic values.
+// Shading and blend modes (CONTRACT §3, §4) against analytic values.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// An independent evaluation of SPEC §2's emission-absorption integral along a path on
+// An independent evaluation of CONTRACT §2's emission-absorption integral along a path on
 // which the value is a known function of distance: compositing of N slabs, each with the
 // exact exponential of its midpoint extinction, refined (N doubled) until two
 // refinements agree to `tolerance`. Shares nothing with the renderer's code but the TF.
