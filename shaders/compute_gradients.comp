@@ -1,20 +1,18 @@
 #version 450 core
 // Precomputed gradients at the voxels, in world units (CONTRACT §3's central differences, or
-// the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for GRADIENT_PRECOMPUTED / _SOBEL.
+// the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for gradient sources precomputed / sobel.
+#include "lib/volume.glsl"
+
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(rgba16f, binding = 0) uniform writeonly image3D uGradients;
-uniform sampler3D uVolume;
-uniform float uValueScale;
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
-uniform ivec3 uVoxels;
 
-float voxel(ivec3 p) {  // clamped to the edge, as the sampler's clamp-to-edge
-  return texelFetch(uVolume, clamp(p, ivec3(0), uVoxels - 1), 0).r * uValueScale;
-}
+// Differences only: the offset of the texel map cancels.
+float voxel(ivec3 p) { return voxelValue(p); }
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(p, uVoxels))) return;
+  if (any(greaterThanEqual(p, ivec3(uDims)))) return;
   vec3 g = vec3(0.0);
 #if SOBEL
   // d/dx = [-1 0 1] x [1 2 1] x [1 2 1] / 32: equals the central difference on linear fields.

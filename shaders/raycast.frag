@@ -3,15 +3,17 @@
 // segments of the step length, and hand each segment to the blend mode (CONTRACT §2, §4).
 // Features arrive as defines (render/shader_variant.cpp); the stepping is kept apart from
 // what happens at each segment.
+// Every lib file a blend file uses is included here, before the #if: the assembler includes
+// each file once, so a file first met inside a disabled branch would be missing elsewhere.
 #include "lib/constants.glsl"
+#include "lib/image.glsl"
+#include "lib/volume.glsl"
 #include "lib/ray.glsl"
 #include "lib/jitter.glsl"
 #include "lib/sample.glsl"
 #include "lib/transfer_function.glsl"
 #include "lib/gradient.glsl"
 #include "lib/shade.glsl"
-
-uniform vec3 uBackground;
 
 #if BLEND == BLEND_COMPOSITE
 #include "lib/composite.glsl"

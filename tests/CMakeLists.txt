@@ -23,7 +23,7 @@ volray_test(volray_io_tests io io/volume_reader_test.cpp io/image_io_test.cpp
 target_link_libraries(volray_io_tests PRIVATE volray_io)
 
 volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
-  render/raycaster_resources_test.cpp
+  render/raycaster_resources_test.cpp render/shader_library_test.cpp
   gl/classification_test.cpp gl/shading_blend_test.cpp)
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 

@@ -4,13 +4,16 @@
 //   pre-integrated:     look (f(ta), f(tb)) up in the segment table for length d
 //                       (Engel et al. 2001); a shorter first or last segment takes the
 //                       post-interpolative rule at its midpoint.
+#include "lib/constants.glsl"
+#include "lib/ray.glsl"
+#include "lib/sample.glsl"
 #include "lib/transfer_function.glsl"
 
 #if CLASSIFY == CLASSIFY_PRE
-uniform sampler3D uClassifiedVolume;  // (c, a) per voxel, from classify_voxels.comp
+layout(binding = TEXTURE_UNIT_CLASSIFIED_VOLUME) uniform sampler3D uClassifiedVolume;  // (c, a) per voxel
 
 vec4 classifiedAt(vec3 world) {
-  vec3 index = (uIndexFromWorld * vec4(world, 1.0)).xyz;
+  vec3 index = indexOf(world);
 #if INTERP == INTERP_NEAREST
   return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(uDims) - 1), 0);
 #else
@@ -20,7 +23,8 @@ vec4 classifiedAt(vec3 world) {
 #endif
 
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
-uniform sampler2D uPreintegrationTable;  // x: s_front, y: s_back; (C, alpha) for length d
+// x: s_front, y: s_back; (C, alpha) for a segment of length d
+layout(binding = TEXTURE_UNIT_PREINTEGRATION_TABLE) uniform sampler2D uPreintegrationTable;
 uniform float uPreLo;                    // data value of the first node
 uniform float uPreHi;                    // data value of the last node
 uniform float uPreSize;                  // nodes per axis

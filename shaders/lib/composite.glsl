@@ -4,6 +4,9 @@
 // (lib/classify.glsl), then, where it is not transparent, optionally modulated by the
 // gradient magnitude and shaded with the gradient at its midpoint.
 #include "lib/classify.glsl"
+#include "lib/gradient.glsl"
+#include "lib/image.glsl"
+#include "lib/shade.glsl"
 
 uniform float uTermination;  // epsilon
 #if GRADIENT_OPACITY

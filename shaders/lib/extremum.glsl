@@ -1,6 +1,12 @@
 // BLEND_MIP, BLEND_MINIP, BLEND_AVERAGE (CONTRACT §4): the max, the min, or the length-weighted
 // mean m of f over the segments' midpoints; the pixel is c(m) a(m) + (1 - a(m)) background
 // with alpha a(m), a not corrected for the step. No shading.
+#include "lib/constants.glsl"
+#include "lib/image.glsl"
+#include "lib/ray.glsl"
+#include "lib/sample.glsl"
+#include "lib/transfer_function.glsl"
+
 struct BlendState {
   float value;   // running max / min, or the length-weighted sum
   float length;  // length covered

@@ -7,10 +7,12 @@
 //                difference is still divided by 2 spacings);
 //   precomputed: central differences at the voxels (compute_gradients.comp), interpolated;
 //   sobel:       the 3x3x3 Sobel-smoothed gradient at the voxels, interpolated.
+#include "lib/sample.glsl"
+
 #if NEEDS_GRADIENT
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
 #if GRADIENT_VOLUME
-uniform sampler3D uGradientVolume;     // world gradient per voxel
+layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f per voxel
 #endif
 
 vec3 gradientAt(vec3 world) {

@@ -3,6 +3,14 @@
 // refines it by bisection (outside the walk: llvmpipe runs masked inner loops for every
 // lane). The pixel is opaque with colour c(iso), shaded as CONTRACT §3 with the gradient at
 // the hit when the scene shades.
+#include "lib/constants.glsl"
+#include "lib/gradient.glsl"
+#include "lib/image.glsl"
+#include "lib/ray.glsl"
+#include "lib/sample.glsl"
+#include "lib/shade.glsl"
+#include "lib/transfer_function.glsl"
+
 uniform float uIsoValue;
 
 struct BlendState {

@@ -1,4 +1,6 @@
 // The jitter of the sampling cuts.
+#include "lib/image.glsl"
+
 // Where the first cut lies, as a fraction of the step (CONTRACT §2): 1 without jitter; with
 // jitter a deterministic hash of the pixel in [0, 1) (PCG, Jarzynski & Olano 2020).
 float firstCutFraction(vec2 fragCoord) {

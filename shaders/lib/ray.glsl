@@ -1,13 +1,13 @@
 // Camera rays and the volume box (CONTRACT §1, §5).
+#include "lib/image.glsl"
+#include "lib/volume.glsl"
+
 uniform vec3 uEye;          // camera position, world mm
 uniform vec3 uForward;      // unit view direction
 uniform vec3 uRight;        // unit, image +x
 uniform vec3 uUp;           // unit, image +y (up)
 uniform float uTanHalfAngle;   // tan(view angle / 2), perspective
 uniform float uParallelScale;  // half the view height, orthographic
-uniform vec2 uImageSize;       // W, H in pixels
-uniform mat4 uIndexFromWorld;  // world mm -> voxel index (i, j, k)
-uniform vec3 uDims;            // voxels per axis
 
 struct Ray {
   vec3 origin;     // world mm
@@ -31,7 +31,7 @@ Ray cameraRay(vec2 fragCoord) {
 // The ray's span inside the box of voxel centres, [0, dims - 1] in index space (slab test),
 // with t >= 0 so that rays start at the eye. Empty when x >= y.
 vec2 boxSpan(Ray ray) {
-  vec3 o = (uIndexFromWorld * vec4(ray.origin, 1.0)).xyz;
+  vec3 o = indexOf(ray.origin);
   vec3 d = mat3(uIndexFromWorld) * ray.direction;
   float t0 = 0.0, t1 = 3.0e38;
   for (int a = 0; a < 3; ++a) {

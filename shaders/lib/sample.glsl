@@ -1,11 +1,7 @@
-// Reconstruction of the field f(x) in data units (CONTRACT §1): the texture holds texels
-// that map back to data units by value = texel * uValueScale + uValueOffset (R32F: scale 1,
-// offset 0; R16: the affine map of the 16-bit normalised values). Clamp-to-edge at the faces.
-uniform sampler3D uVolume;
-uniform float uValueScale;
-uniform float uValueOffset;
-
-vec3 indexOf(vec3 world) { return (uIndexFromWorld * vec4(world, 1.0)).xyz; }
+// Reconstruction of the field f(x) in data units (CONTRACT §1): nearest, trilinear or cubic
+// B-spline of the voxel values, clamp-to-edge at the faces.
+#include "lib/constants.glsl"
+#include "lib/volume.glsl"
 
 #if INTERP == INTERP_CUBIC
 // Uniform cubic B-spline of the voxel values (not prefiltered: it smooths), as 8 trilinear
@@ -31,15 +27,16 @@ float cubicTexel(vec3 index) {
 
 float sampleIndex(vec3 index) {
 #if INTERP == INTERP_NEAREST
-  ivec3 voxel = clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(uDims) - 1);
-  float texel = texelFetch(uVolume, voxel, 0).r;
+  return voxelValue(ivec3(floor(index + 0.5)));
 #elif INTERP == INTERP_CUBIC
   float texel = cubicTexel(index);
 #else
   // Voxel i's centre is at texture coordinate (i + 0.5) / dims: trilinear between centres.
   float texel = texture(uVolume, (index + 0.5) / uDims).r;
 #endif
+#if INTERP != INTERP_NEAREST
   return texel * uValueScale + uValueOffset;
+#endif
 }
 
 float sampleVolume(vec3 world) { return sampleIndex(indexOf(world)); }

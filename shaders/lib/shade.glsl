@@ -4,6 +4,8 @@
 //                  (GGX D, Schlick F, Smith-Schlick G; Cook & Torrance 1982, Walter 2007)
 // N = -grad f / |grad f|; where |grad f| <= uGradientThreshold there is no normal and
 // c' = c (ka + kd). L is the unit vector toward the light (the headlight: toward the camera).
+#include "lib/constants.glsl"
+
 #if SHADING != SHADING_NONE
 uniform float uAmbient, uDiffuse, uSpecular, uShininess;
 uniform float uRoughness, uFresnelF0;

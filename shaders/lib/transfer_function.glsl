@@ -1,5 +1,5 @@
 // The 1D transfer function as a lookup table, and the opacity correction (CONTRACT §2).
-uniform sampler1D uTransferTable;  // rgb = colour, a = opacity per unit distance
+layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable;  // rgb = c, a = opacity
 uniform float uTableLo;            // data value at the first texel's centre
 uniform float uTableHi;            // data value at the last texel's centre
 uniform float uTableSize;          // texels

@@ -55,19 +55,6 @@ std::string compileLog(GLuint shader) {
   return log.c_str();
 }
 
-gl::Shader compileShader(GLenum stage, const ShaderSource& source) {
-  gl::Shader shader(glCreateShader(stage));
-  const char* text = source.text.c_str();
-  glShaderSource(shader.id(), 1, &text, nullptr);
-  glCompileShader(shader.id());
-  GLint ok = 0;
-  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-  if (!ok)
-    throw Error(source.files.front(),
-                "does not compile:\n" + mapShaderLog(compileLog(shader.id()), source.files));
-  return shader;
-}
-
 }  // namespace
 
 ShaderSource assembleShader(const std::string& entry, const Defines& defines,
@@ -117,6 +104,19 @@ gl::Program link(std::initializer_list<const gl::Shader*> shaders, const ShaderS
 }
 
 }  // namespace
+
+gl::Shader compileShader(GLenum stage, const ShaderSource& source) {
+  gl::Shader shader(glCreateShader(stage));
+  const char* text = source.text.c_str();
+  glShaderSource(shader.id(), 1, &text, nullptr);
+  glCompileShader(shader.id());
+  GLint ok = 0;
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+  if (!ok)
+    throw Error(source.files.front(),
+                "does not compile:\n" + mapShaderLog(compileLog(shader.id()), source.files));
+  return shader;
+}
 
 gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
   gl::Shader vs = compileShader(GL_VERTEX_SHADER, vertex);

@@ -29,6 +29,8 @@ ShaderSource assembleShader(const std::string& entry, const Defines& defines,
 // "lib/classify.glsl:42: error: ...".
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& files);
 
+// Compiles one stage; throws Error with the mapped log.
+gl::Shader compileShader(GLenum stage, const ShaderSource& source);
 // Compiles and links; throws Error with the mapped log.
 gl::Program compileProgram(const ShaderSource& vertex, const ShaderSource& fragment);
 gl::Program compileComputeProgram(const ShaderSource& compute);

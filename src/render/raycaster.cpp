@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/shader_variant.hpp"
+#include "render/texture_units.hpp"
 
 namespace volray {
 
@@ -24,6 +25,13 @@ void checkGl(const char* what) {
   GLenum e = glGetError();
   if (e == GL_OUT_OF_MEMORY) throw Error(what, "the GPU ran out of memory");
   if (e != GL_NO_ERROR) throw Error(what, "OpenGL error " + std::to_string(e));
+}
+
+// The compute programs get the texture units as defines (render/texture_units.hpp), as
+// the fragment variants do through shaderVariant.
+ShaderSource assemble(const std::string& entry, Defines defines) {
+  for (auto& d : textureUnitDefines()) defines.push_back(d);
+  return assembleShader(entry, defines, shaderFile);
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -145,7 +153,7 @@ GLuint Raycaster::program(const Frame& frame) {
 void Raycaster::ensureClassifiedVolume() {
   if (classifiedVolume_) return;
   if (!classifyProgram_) {
-    ShaderSource cs = assembleShader("classify_voxels.comp", {}, shaderFile);
+    ShaderSource cs = assemble("classify_voxels.comp", {});
     classifyProgram_ = compileComputeProgram(cs);
   }
   // RGBA16F: half the memory of RGBA32F for a legacy comparison mode; opacities within
@@ -155,16 +163,14 @@ void Raycaster::ensureClassifiedVolume() {
   GLuint prog = classifyProgram_.id();
   glUseProgram(prog);
   glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindTextureUnit(0, volumeTexture_.id());
-  glUniform1i(glGetUniformLocation(prog, "uVolume"), 0);
-  glBindTextureUnit(1, tfTexture_.id());
-  glUniform1i(glGetUniformLocation(prog, "uTransferTable"), 1);
+  glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
+  glBindTextureUnit(kTransferTableUnit, tfTexture_.id());
   glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
   glUniform1f(glGetUniformLocation(prog, "uValueOffset"), float(valueOffset_));
   glUniform1f(glGetUniformLocation(prog, "uTableLo"), float(tableLo_));
   glUniform1f(glGetUniformLocation(prog, "uTableHi"), float(tableHi_));
   glUniform1f(glGetUniformLocation(prog, "uTableSize"), float(tableSize_));
-  glUniform3i(glGetUniformLocation(prog, "uVoxels"), dims_.x, dims_.y, dims_.z);
+  glUniform3f(glGetUniformLocation(prog, "uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
   glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   checkGl("voxel classification");
@@ -175,8 +181,7 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   int sobel = source == GradientSource::sobel ? 1 : 0;
   auto it = gradientPrograms_.find(sobel);
   if (it == gradientPrograms_.end()) {
-    ShaderSource cs =
-        assembleShader("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}}, shaderFile);
+    ShaderSource cs = assemble("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}});
     it = gradientPrograms_.emplace(sobel, compileComputeProgram(cs)).first;
   }
   // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
@@ -187,13 +192,13 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   GLuint prog = it->second.id();
   glUseProgram(prog);
   glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindTextureUnit(0, volumeTexture_.id());
-  glUniform1i(glGetUniformLocation(prog, "uVolume"), 0);
+  glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
+  // uValueOffset stays 0: differences do not need it, and adding it would cost precision.
   glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
   glm::mat3 m(worldFromIndexGradient_);
   glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE,
                      glm::value_ptr(m));
-  glUniform3i(glGetUniformLocation(prog, "uVoxels"), dims_.x, dims_.y, dims_.z);
+  glUniform3f(glGetUniformLocation(prog, "uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
   glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   checkGl("gradient precomputation");
@@ -300,17 +305,18 @@ Image Raycaster::render(const Frame& frame) {
   }
   glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
   boundSamplers_.clear();
-  auto bind = [&](const char* sampler, int unit, const gl::Texture& texture) {
+  // The samplers' units are fixed in the shaders (layout(binding), render/texture_units.hpp).
+  auto bind = [&](const char* sampler, TextureUnit unit, const gl::Texture& texture) {
     glBindTextureUnit(unit, texture.id());
-    glUniform1i(loc(sampler), unit);
     boundSamplers_.emplace_back(sampler);
   };
-  bind("uVolume", 0, volumeTexture_);
-  bind("uTransferTable", 1, tfTexture_);
-  if (frame.usesClassifiedVolume()) bind("uClassifiedVolume", 2, classifiedVolume_);
-  if (frame.usesGradientVolume()) bind("uGradientVolume", 4, gradientVolume_);
+  bind("uVolume", kVolumeUnit, volumeTexture_);
+  bind("uTransferTable", kTransferTableUnit, tfTexture_);
+  if (frame.usesClassifiedVolume())
+    bind("uClassifiedVolume", kClassifiedVolumeUnit, classifiedVolume_);
+  if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);
   if (frame.usesPreintegrationTable()) {
-    bind("uPreintegrationTable", 3, preintegrationTexture_);
+    bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
     glUniform1f(loc("uPreLo"), float(preintegration_.lo));
     glUniform1f(loc("uPreHi"), float(preintegration_.hi));
     glUniform1f(loc("uPreSize"), float(preintegration_.size));

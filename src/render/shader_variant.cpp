@@ -1,6 +1,7 @@
 #include "render/shader_variant.hpp"
 
 #include "core/error.hpp"
+#include "render/texture_units.hpp"
 
 namespace volray {
 
@@ -21,6 +22,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
   };
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
+  for (const auto& d : textureUnitDefines()) v.defines.push_back(d);  // the same for all
   return v;
 }
 

@@ -1,0 +1,25 @@
+// The texture units of the ray caster's samplers: the one list. The shaders bind each
+// sampler with layout(binding = TEXTURE_UNIT_...), given to every program as defines.
+#pragma once
+
+#include "gl/shader_source.hpp"
+
+namespace volray {
+
+enum TextureUnit : int {
+  kVolumeUnit = 0,               // uVolume: the field's texels
+  kTransferTableUnit = 1,        // uTransferTable: the 1D TF table
+  kClassifiedVolumeUnit = 2,     // uClassifiedVolume: (c, a) per voxel
+  kPreintegrationTableUnit = 3,  // uPreintegrationTable
+  kGradientVolumeUnit = 4,       // uGradientVolume: world gradient per voxel
+};
+
+inline Defines textureUnitDefines() {
+  return {{"TEXTURE_UNIT_VOLUME", std::to_string(kVolumeUnit)},
+          {"TEXTURE_UNIT_TRANSFER_TABLE", std::to_string(kTransferTableUnit)},
+          {"TEXTURE_UNIT_CLASSIFIED_VOLUME", std::to_string(kClassifiedVolumeUnit)},
+          {"TEXTURE_UNIT_PREINTEGRATION_TABLE", std::to_string(kPreintegrationTableUnit)},
+          {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)}};
+}
+
+}  // namespace volray
