@@ -8,15 +8,17 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "io/volume_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const char* extensions[] = {".vti", ".vtk", ".nii", ".mha", ".mhd", ".nrrd", ".nhdr"};
+  // The dispatcher's own list (its order is the seeds' first byte: tests/fuzz/make_seeds.py).
+  static const std::vector<std::string> extensions = volray::supportedVolumeExtensions();
   if (size < 1) return 0;
   static const std::string base = "/tmp/volray-fuzz-" + std::to_string(getpid());
-  std::string path = base + extensions[data[0] % 7];
+  std::string path = base + extensions[data[0] % extensions.size()];
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));

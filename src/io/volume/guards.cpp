@@ -1,0 +1,85 @@
+#include "io/volume/guards.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace volray {
+
+namespace {
+
+// The largest volume we agree to allocate: float values must fit in memory twice over.
+constexpr std::uint64_t kMaxVoxels = std::uint64_t(1) << 32;
+
+// What loading may take: half the machine's memory, or VOLRAY_MAX_VOLUME_MB.
+double memoryLimitBytes() {
+  if (const char* env = std::getenv("VOLRAY_MAX_VOLUME_MB")) {
+    char* end = nullptr;
+    double mb = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !(mb > 0) || !std::isfinite(mb))
+      throw Error("VOLRAY_MAX_VOLUME_MB", "\"" + printable(env) + "\" is not a positive number");
+    return mb * 1048576.0;
+  }
+  return 0.5 * double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+}
+
+}  // namespace
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+  return s;
+}
+
+std::string readPrefix(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s(n, '\0');
+  in.read(s.data(), std::streamsize(n));
+  s.resize(std::size_t(in.gcount()));
+  return s;
+}
+
+void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz) {
+  if (nx <= 0 || ny <= 0 || nz <= 0) {
+    std::ostringstream s;
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " are not positive";
+    throw Error(path, s.str());
+  }
+  if (double(nx) * double(ny) * double(nz) > double(kMaxVoxels)) {
+    std::ostringstream s;
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " exceed the supported " << kMaxVoxels
+      << " voxels";
+    throw Error(path, s.str());
+  }
+  // The reader's array plus volray's float copy: up to 8 + 4 bytes a voxel.
+  double need = double(nx) * double(ny) * double(nz) * 12.0, limit = memoryLimitBytes();
+  if (need > limit) {
+    std::ostringstream s;
+    s.precision(4);
+    s << "dimensions " << nx << " x " << ny << " x " << nz << " need about " << need / 1048576.0
+      << " MiB to load; the limit is " << limit / 1048576.0
+      << " MiB (half the machine's memory, or VOLRAY_MAX_VOLUME_MB)";
+    throw Error(path, s.str());
+  }
+}
+
+void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have) {
+  std::ostringstream s;
+  s << "truncated: the header promises " << need << " bytes of voxels, the data has " << have;
+  throw Error(path, s.str());
+}
+
+}  // namespace volray

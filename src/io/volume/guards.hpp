@@ -1,0 +1,29 @@
+// The checks every reader makes before a VTK reader sees a file, in plain C++: the voxel
+// count and memory guard, truncation against what a header declares, and small helpers.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+
+namespace volray {
+
+// Throws unless nx x ny x nz is positive, at most 2^32 voxels, and fits the memory limit:
+// half the machine's memory, or VOLRAY_MAX_VOLUME_MB (validated: a positive number).
+void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz);
+// "truncated: the header promises NEED bytes of voxels, the data has HAVE".
+[[noreturn]] void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have);
+
+// The first n bytes of a file (fewer if it is shorter).
+std::string readPrefix(const std::string& path, std::size_t n);
+// File text echoed in an error, with anything unprintable shown as '?'.
+std::string printable(std::string s);
+// Case-insensitive suffix test.
+bool endsWith(const std::string& s, const std::string& suffix);
+
+// RAS (NIfTI's world, NRRD's "right-anterior-superior") <-> LPS (volray's, DICOM's and
+// ITK's): negate x and y. Its own inverse.
+inline const glm::dmat3 kRasLpsFlip(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0),
+                                    glm::dvec3(0, 0, 1));
+
+}  // namespace volray

@@ -1,0 +1,195 @@
+// NIfTI-1 (.nii, .nii.gz): the header is checked here before vtkNIFTIImageReader sees it,
+// and the orientation (sform, else qform) applied and converted from RAS to LPS, since the
+// reader returns origin 0 and an identity direction.
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNIFTIImageHeader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNIFTIImageWriter.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/volume/formats.hpp"
+#include "io/volume/guards.hpp"
+#include "io/volume/vtk_bridge.hpp"
+
+namespace fs = std::filesystem;
+
+namespace volray {
+
+// The NIfTI-1 single-file header, checked before vtkNIFTIImageReader sees it: the reader
+// dereferences null for some headers it accepts (found by tools/fuzz.sh: a .nii whose magic
+// is not "n+1" is read as Analyze 7.5 and crashes), takes dim[0] = 0 and pixdim 0 silently,
+// and throws std::bad_alloc for absurd dims.
+namespace {
+
+void checkNiftiHeader(const std::string& path, bool gz) {
+  // The bytes of the (decompressed) file: the header, and the total length.
+  std::string header;
+  std::uint64_t length = 0;
+  if (gz) {
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (!f) throw Error(path, "cannot open the gzip stream");
+    char buffer[65536];
+    int n;
+    while ((n = gzread(f, buffer, sizeof buffer)) > 0) {
+      if (header.size() < 352) header.append(buffer, std::min<std::size_t>(n, 352 - header.size()));
+      length += std::uint64_t(n);
+    }
+    int err = 0;
+    const char* message = gzerror(f, &err);
+    gzclose(f);
+    if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
+      throw Error(path, std::string("corrupt gzip stream: ") + (message ? message : "?"));
+  } else {
+    header = readPrefix(path, 352);
+    length = fs::file_size(path);
+  }
+  if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
+  auto i32 = [&](std::size_t at) {
+    std::int32_t v;
+    std::memcpy(&v, header.data() + at, 4);
+    return v;
+  };
+  auto i16 = [&](std::size_t at) {
+    std::int16_t v;
+    std::memcpy(&v, header.data() + at, 2);
+    return v;
+  };
+  auto f32 = [&](std::size_t at) {
+    float v;
+    std::memcpy(&v, header.data() + at, 4);
+    return v;
+  };
+  if (i32(0) != 348) {
+    std::int32_t swapped = __builtin_bswap32(std::uint32_t(i32(0)));
+    if (swapped == 348) throw Error(path, "big-endian NIfTI files are not supported");
+    if (i32(0) == 540) throw Error(path, "NIfTI-2 files are not supported");
+    throw Error(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(i32(0)) + ", not 348)");
+  }
+  if (header.compare(344, 4, std::string("n+1\0", 4)) != 0)
+    throw Error(path, "not a single-file NIfTI-1 (.nii) file: its magic is not \"n+1\"");
+  int rank = i16(40);
+  if (rank < 1 || rank > 7)
+    throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
+  std::int64_t dims[3] = {1, 1, 1}, voxels = 1;
+  for (int a = 1; a <= rank; ++a) {
+    std::int64_t d = i16(40 + 2 * a);
+    if (d < 1)
+      throw Error(path,
+                  "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
+    if (a <= 3) dims[a - 1] = d;
+    voxels *= (a <= 3 ? d : 1);  // a 4th dimension (time) is read at its first step
+    if (a <= 3 && !(std::abs(f32(76 + 4 * a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(f32(76 + 4 * a)) +
+                            " is not a positive spacing");
+  }
+  checkVoxelCount(path, dims[0], dims[1], dims[2]);
+  // NIfTI's datatype codes of scalar voxels.
+  static const std::map<int, ScalarType> types = {
+      {2, ScalarType::u8},   {4, ScalarType::i16},  {8, ScalarType::i32},   {16, ScalarType::f32},
+      {64, ScalarType::f64}, {256, ScalarType::i8}, {512, ScalarType::u16}, {768, ScalarType::u32}};
+  auto type = types.find(i16(70));
+  if (type == types.end())
+    throw Error(path, "unsupported NIfTI datatype " + std::to_string(i16(70)));
+  const std::size_t bytes = bytesPerValue(type->second);
+  if (std::size_t(i16(72)) != bytes * 8)
+    throw Error(path, "bitpix " + std::to_string(i16(72)) + " does not match datatype " +
+                          std::to_string(i16(70)));
+  double offset = f32(108);
+  if (!(offset >= 348) || !std::isfinite(offset))
+    throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
+  std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) * std::uint64_t(bytes);
+  if (length < need) {
+    std::ostringstream s;
+    s << "truncated: the header promises " << need << " bytes, the file has " << length;
+    throw Error(path, s.str());
+  }
+}
+
+}  // namespace
+
+Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
+  std::string head = readPrefix(path, 2);
+  bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
+  checkNiftiHeader(path, gz);
+  vtkNew<vtkNIFTIImageReader> reader;
+  if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  trap.check(path);
+  vtkNIFTIImageHeader* h = reader->GetNIFTIHeader();
+  if (h->GetDim(0) < 1 || h->GetDim(0) > 7)
+    throw Error(path, "dim[0] = " + std::to_string(h->GetDim(0)) + " is not in 1..7");
+  checkVoxelCount(path, h->GetDim(1), h->GetDim(0) >= 2 ? h->GetDim(2) : 1,
+                  h->GetDim(0) >= 3 ? h->GetDim(3) : 1);
+  for (int a = 1; a <= std::min<int>(3, int(h->GetDim(0))); ++a)
+    if (!(std::abs(h->GetPixDim(a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(h->GetPixDim(a)) +
+                            " is not a positive spacing");
+  reader->Update();
+  trap.check(path);
+  double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
+  if (slope == 0 || !std::isfinite(slope)) slope = 1, intercept = 0;  // NIfTI: 0 means unset
+  Conversion conv{slope, intercept, options.component, std::nullopt};
+  Volume v = fromImageData(path, reader->GetOutput(), conv);
+
+  auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
+    for (int c = 0; c < 3; ++c) {
+      glm::dvec3 col(m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c));
+      if (glm::length(col) == 0) return false;
+      dir[c] = glm::normalize(col);
+    }
+    glm::dmat3 g = glm::transpose(dir) * dir;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(g[c][r] - (r == c ? 1.0 : 0.0)) > 1e-4) return false;
+    return true;
+  };
+  vtkMatrix4x4* chosen = nullptr;
+  glm::dmat3 dir(1.0);
+  if (h->GetSFormCode() > 0 && reader->GetSFormMatrix() &&
+      orthonormalColumns(reader->GetSFormMatrix(), dir))
+    chosen = reader->GetSFormMatrix();
+  else if (h->GetQFormCode() > 0 && reader->GetQFormMatrix() &&
+           orthonormalColumns(reader->GetQFormMatrix(), dir))
+    chosen = reader->GetQFormMatrix();
+  if (chosen) {
+    v.direction = dir;
+    v.origin = {chosen->GetElement(0, 3), chosen->GetElement(1, 3), chosen->GetElement(2, 3)};
+  }
+  // NIfTI's world is RAS; volray's is LPS (DICOM's and ITK's).
+  v.direction = kRasLpsFlip * v.direction;
+  v.origin = kRasLpsFlip * v.origin;
+  return v;
+}
+
+bool writeNifti(const std::string& file, const Volume& v) {
+  vtkNew<vtkNIFTIImageWriter> w;
+  w->SetInputData(toImageData(v, false));
+  vtkNew<vtkMatrix4x4> m;
+  // volray's LPS back to NIfTI's RAS.
+  glm::dmat3 direction = kRasLpsFlip * v.direction;
+  glm::dvec3 origin = kRasLpsFlip * v.origin;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m->SetElement(r, c, direction[c][r]);
+    m->SetElement(r, 3, origin[r]);
+  }
+  w->SetQFormMatrix(m);
+  w->SetSFormMatrix(m);
+  w->SetFileName(file.c_str());
+  w->Write();
+  return fs::exists(file);
+}
+
+}  // namespace volray
