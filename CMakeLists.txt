@@ -19,7 +19,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOIma
 # vtk-dicom (Debian's libvtk-dicom-dev): VTK's own vtkDICOMImageReader is too limited.
 find_package(DICOM 0.8 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # to check .nii.gz headers before VTK reads them
-find_package(glfw3 3.3 REQUIRED)  # the viewer's window (not linked yet)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

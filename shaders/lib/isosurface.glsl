@@ -49,9 +49,9 @@ vec4 endBlend(BlendState s, Ray ray) {
       hi = mid;
     }
   }
-  vec3 colour = transferFunction(uIsoValue).rgb;
+  vec3 color = transferFunction(uIsoValue).rgb;
 #if SHADING != SHADING_NONE
-  colour = shade(colour, gradientAt(ray.origin + 0.5 * (lo + hi) * ray.direction), -ray.direction);
+  color = shade(color, gradientAt(ray.origin + 0.5 * (lo + hi) * ray.direction), -ray.direction);
 #endif
-  return vec4(colour, 1.0);
+  return vec4(color, 1.0);
 }

@@ -10,12 +10,12 @@
 uniform float uAmbient, uDiffuse, uSpecular, uShininess;
 uniform float uRoughness, uFresnelF0;
 uniform vec3 uLightDirection;  // unit, toward the light
-uniform vec3 uLightColour;
+uniform vec3 uLightColor;
 uniform float uGradientThreshold;
 
-vec3 shade(vec3 colour, vec3 gradient, vec3 towardEye) {
+vec3 shade(vec3 color, vec3 gradient, vec3 towardEye) {
   float magnitude = length(gradient);
-  if (!(magnitude > uGradientThreshold)) return colour * (uAmbient + uDiffuse);
+  if (!(magnitude > uGradientThreshold)) return color * (uAmbient + uDiffuse);
   vec3 N = -gradient / magnitude, L = uLightDirection, V = towardEye, H = normalize(L + V);
   float NL = abs(dot(N, L)), NH = abs(dot(N, H));
 #if SHADING == SHADING_BLINN_PHONG
@@ -30,6 +30,6 @@ vec3 shade(vec3 colour, vec3 gradient, vec3 towardEye) {
   float G = (NL / (NL * (1.0 - k) + k)) * (NV / (NV * (1.0 - k) + k));
   float specular = D * F * G / (4.0 * NV);
 #endif
-  return colour * (uAmbient + uDiffuse * NL) + uSpecular * specular * uLightColour;
+  return color * (uAmbient + uDiffuse * NL) + uSpecular * specular * uLightColor;
 }
 #endif

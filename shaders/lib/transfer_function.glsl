@@ -18,7 +18,7 @@ float correctedOpacity(float a, float segmentLength) {
 }
 
 // Colour and opacity (c, a) -> premultiplied (C, alpha) of a segment of length l.
-vec4 segmentFromPoint(vec4 colourOpacity, float segmentLength) {
-  float alpha = correctedOpacity(colourOpacity.a, segmentLength);
-  return vec4(colourOpacity.rgb * alpha, alpha);
+vec4 segmentFromPoint(vec4 colorOpacity, float segmentLength) {
+  float alpha = correctedOpacity(colorOpacity.a, segmentLength);
+  return vec4(colorOpacity.rgb * alpha, alpha);
 }

@@ -279,7 +279,7 @@ Command addBenchCommand(CLI::App& app) {
   sub->add_option("--tolerance", f->tolerance, "The reference's error bound (1e-4)");
   sub->add_flag("--json", f->json, "Print the points as JSON on stdout (progress goes to stderr)");
   sub->add_option("--backend", f->backend, "osmesa (default) or egl")
-      ->check(CLI::IsMember({"osmesa", "egl"}));
+      ->check(CLI::IsMember(enumNameList<Backend>()));
   return {sub, [f] { runBench(*f); }};
 }
 

@@ -80,7 +80,7 @@ Command addRenderCommand(CLI::App& app) {
                   "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA)")
       ->required();
   sub->add_option("--backend", flags->backend, "Offscreen OpenGL: osmesa (default) or egl")
-      ->check(CLI::IsMember({"osmesa", "egl"}));
+      ->check(CLI::IsMember(enumNameList<Backend>()));
   sub->add_option("--repeat", flags->repeat, "Render N frames and report the median frame time")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", flags->json,

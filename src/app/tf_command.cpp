@@ -22,10 +22,9 @@ void runTf(const TfFlags& f) {
   if (!(s >> lo >> comma >> hi) || comma != ',' || !(hi > lo))
     throw Error("--range", "\"" + f.range + "\" is not LO,HI with LO < HI");
   TransferFunction tf = loadTransferFunction(f.input, lo, hi);
-  TfFormat format = TfFormat::volray;
-  if (f.format == "paraview") format = TfFormat::paraview;
-  if (f.format == "slicer" || (f.format.empty() && f.output.size() > 3 &&
-                               f.output.compare(f.output.size() - 3, 3, ".vp") == 0))
+  TfFormat format = enumFromName<TfFormat>(f.format).value_or(TfFormat::volray);
+  if (f.format.empty() && f.output.size() > 3 &&
+      f.output.compare(f.output.size() - 3, 3, ".vp") == 0)
     format = TfFormat::slicer;
   writeTransferFunctionFile(f.output, tf, format);
   std::printf("%s: %zu colour and %zu opacity points, %s format\n", f.output.c_str(),
@@ -42,7 +41,7 @@ Command addTfCommand(CLI::App& app) {
       ->required();
   sub->add_option("-o,--output", f->output, "Output file")->required();
   sub->add_option("--format", f->format, "volray (default), paraview, or slicer (default for .vp)")
-      ->check(CLI::IsMember({"volray", "paraview", "slicer"}));
+      ->check(CLI::IsMember(enumNameList<TfFormat>()));
   sub->add_option("--range", f->range,
                   "LO,HI data range for presets in normalised intensity (0,1)");
   return {sub, [f] { runTf(*f); }};

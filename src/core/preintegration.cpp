@@ -20,23 +20,23 @@ constexpr int kSubBins = 4;
 // The TF sampled along s in table order (front to back): colour at every sub-node, the
 // extinction at every node, and the integral of kappa over every sub-bin.
 struct Nodes {
-  std::vector<glm::dvec3> colour;  // c at s_k + j h / kSubBins, (n - 1) kSubBins + 1 of them
+  std::vector<glm::dvec3> color;   // c at s_k + j h / kSubBins, (n - 1) kSubBins + 1 of them
   std::vector<double> extinction;  // kappa(s_k), per mm, n of them
   std::vector<double> subDepth;    // integral of kappa over each sub-bin
   // kappa-weighted mean colour of each sub-bin minus its plain mean: with it, a thin
   // sub-bin emits exactly the integral of c kappa (the product of two linear functions).
-  std::vector<glm::dvec3> colourShift;
+  std::vector<glm::dvec3> colorShift;
 };
 
 Nodes sampleNodes(const TransferFunction& tf, double lo, double h, int n) {
   Nodes nodes;
   const int subNodes = (n - 1) * kSubBins + 1;
   const double hs = h / kSubBins;
-  nodes.colour.resize(subNodes);
+  nodes.color.resize(subNodes);
   nodes.extinction.resize(n);
   nodes.subDepth.resize(subNodes - 1);
-  nodes.colourShift.assign(subNodes - 1, glm::dvec3(0.0));
-  for (int k = 0; k < subNodes; ++k) nodes.colour[k] = tf.colorAt(lo + k * hs);
+  nodes.colorShift.assign(subNodes - 1, glm::dvec3(0.0));
+  for (int k = 0; k < subNodes; ++k) nodes.color[k] = tf.colorAt(lo + k * hs);
   for (int k = 0; k < n; ++k) nodes.extinction[k] = tf.extinctionAt(lo + k * h);
   for (int k = 0; k + 1 < subNodes; ++k) {
     // Exact for the piecewise-linear opacity, log singularities (a reaching 1) included.
@@ -45,9 +45,9 @@ Nodes sampleNodes(const TransferFunction& tf, double lo, double h, int n) {
     nodes.subDepth[k] = depth;  // inf when a = 1 across part of the sub-bin
     if (depth > 0 && std::isfinite(depth)) {
       // kappa-weighted mean of the linear colour: c0 + c' * moment / depth.
-      const glm::dvec3 &c0 = nodes.colour[k], &c1 = nodes.colour[k + 1];
+      const glm::dvec3 &c0 = nodes.color[k], &c1 = nodes.color[k + 1];
       glm::dvec3 weighted = c0 + (c1 - c0) / hs * (tf.extinctionMoment(s0, s1) / depth);
-      nodes.colourShift[k] = weighted - 0.5 * (c0 + c1);
+      nodes.colorShift[k] = weighted - 0.5 * (c0 + c1);
     }
   }
   return nodes;
@@ -83,7 +83,7 @@ void forwardHalf(const Nodes& nodes, double h, double d, PreintegrationMethod me
   // m = 0: a constant value along the segment.
   for (int i = 0; i < n; ++i) {
     double alpha = nodes.extinction[i] == kInf ? 1.0 : -std::expm1(-nodes.extinction[i] * d);
-    store(i, i, glm::dvec4(nodes.colour[i * kSubBins] * alpha, alpha));
+    store(i, i, glm::dvec4(nodes.color[i * kSubBins] * alpha, alpha));
   }
   std::vector<double> t(n);
   std::vector<glm::dvec3> w(n);
@@ -96,8 +96,8 @@ void forwardHalf(const Nodes& nodes, double h, double d, PreintegrationMethod me
       for (int j = 0; j < kSubBins; ++j) {
         int sub = k * kSubBins + j;
         double tau = lambda * nodes.subDepth[sub];
-        const glm::dvec3 c0 = nodes.colour[sub] + nodes.colourShift[sub],
-                         c1 = nodes.colour[sub + 1] + nodes.colourShift[sub];
+        const glm::dvec3 c0 = nodes.color[sub] + nodes.colorShift[sub],
+                         c1 = nodes.color[sub + 1] + nodes.colorShift[sub];
         if (method == PreintegrationMethod::full) {
           w[k] += t[k] * (c0 * (-std::expm1(-tau)) + (c1 - c0) * slopeWeight(tau));
           t[k] *= std::exp(-tau);
@@ -170,10 +170,10 @@ PreintegrationTable buildPreintegrationTable(const TransferFunction& tf, double 
   });
   // s_b < s_f: the same integral over the nodes taken in reverse order.
   Nodes reversed = nodes;
-  std::reverse(reversed.colour.begin(), reversed.colour.end());
+  std::reverse(reversed.color.begin(), reversed.color.end());
   std::reverse(reversed.extinction.begin(), reversed.extinction.end());
   std::reverse(reversed.subDepth.begin(), reversed.subDepth.end());
-  std::reverse(reversed.colourShift.begin(), reversed.colourShift.end());
+  std::reverse(reversed.colorShift.begin(), reversed.colorShift.end());
   forwardHalf(reversed, h, segmentLength, method, [&](int f, int b, const glm::dvec4& v) {
     if (f == b) return;
     table.entries[std::size_t(size - 1 - b) * size + (size - 1 - f)] = glm::vec4(v);

@@ -98,13 +98,13 @@ struct Shader {
       double G = (NL / (NL * (1 - k) + k)) * (NV / (NV * (1 - k) + k));
       specular = D * F * G / (4 * NV);
     }
-    return c * (sh.ambient + sh.diffuse * NL) + sh.specular * specular * sh.lightColour;
+    return c * (sh.ambient + sh.diffuse * NL) + sh.specular * specular * sh.lightColor;
   }
 };
 
 // Colour and extinction of the medium at a point.
 struct Medium {
-  glm::dvec3 colour;
+  glm::dvec3 color;
   double extinction;
 };
 
@@ -204,11 +204,11 @@ class RayIntegrator {
         double v = v_.at(i, j, k);
         return glm::dvec4(tf_.colorAt(v), tf_.opacityAt(v));
       });
-      m.colour = glm::dvec3(ca);
+      m.color = glm::dvec3(ca);
       m.extinction = ca.w >= 1 ? kInf : -std::log1p(-ca.w) / tf_.unitDistance;
     } else {
       double v = field_.value(x);
-      m.colour = tf_.colorAt(v);
+      m.color = tf_.colorAt(v);
       m.extinction = tf_.extinctionAt(v);
     }
     if (frame_.usesGradient() && m.extinction > 0) {
@@ -218,7 +218,7 @@ class RayIntegrator {
         m.extinction *= std::clamp((glm::length(g) - lo) / (hi - lo), 0.0, 1.0);
       }
       if (s_.shading.model != ShadingModel::none)
-        m.colour = shader_.shade(m.colour, g, -p.ray.direction);
+        m.color = shader_.shade(m.color, g, -p.ray.direction);
     }
     return m;
   }
@@ -230,7 +230,7 @@ class RayIntegrator {
 
   static void slab(const Medium& m, double length, glm::dvec3& C, double& alpha) {
     alpha = std::isinf(m.extinction) ? 1.0 : -std::expm1(-m.extinction * length);
-    C = m.colour * alpha;
+    C = m.color * alpha;
   }
 
   void refine(const Path& p, double a, double b, const Medium& mid, double tolPerMm, int depth,

@@ -75,7 +75,7 @@ void parseShading(JsonFields f, Shading& s) {
     if (glm::length(*d) == 0) f.fail("light_direction", "must not be zero");
     s.lightDirection = glm::normalize(*d);
   }
-  if (auto c = vec3Field(f, "light_color")) s.lightColour = *c;
+  if (auto c = vec3Field(f, "light_color")) s.lightColor = *c;
   f.finish();
 }
 
@@ -191,7 +191,7 @@ Json renderSettingsJson(const RenderSettings& r) {
         {"shininess", r.shading.shininess},
         {"roughness", r.shading.roughness},
         {"fresnel_f0", r.shading.fresnelF0},
-        {"light_color", vec3Json(r.shading.lightColour)}}},
+        {"light_color", vec3Json(r.shading.lightColor)}}},
       {"gradient", toString(r.gradient)}};
   if (r.shading.lightDirection)
     rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);

@@ -75,7 +75,7 @@ struct Shading {
   double roughness = 0.4, fresnelF0 = 0.04;  // Cook-Torrance (GGX); F0 of a dielectric
   // Unit vector toward a directional light fixed in the scene; none: the headlight.
   std::optional<glm::dvec3> lightDirection;
-  glm::dvec3 lightColour{1.0};
+  glm::dvec3 lightColor{1.0};
 };
 
 // A step length as the scene gives it: millimetres, or voxels (of the smallest spacing),

@@ -101,12 +101,12 @@ TransferFunction readSlicerVolumeProperty(const std::string& text, const std::st
   };
   auto opacity = function("scalar opacity", 2);
   function("gradient opacity", 2);
-  auto colour = function("colour", 4);
+  auto color = function("colour", 4);
   TransferFunction tf;
   for (std::size_t k = 0; k < opacity.size(); k += 2)
     tf.opacity.push_back({opacity[k], opacity[k + 1]});
-  for (std::size_t k = 0; k < colour.size(); k += 4)
-    tf.color.push_back({colour[k], {colour[k + 1], colour[k + 2], colour[k + 3]}});
+  for (std::size_t k = 0; k < color.size(); k += 4)
+    tf.color.push_back({color[k], {color[k + 1], color[k + 2], color[k + 3]}});
   tf.validate(source);
   return tf;
 }

@@ -6,20 +6,16 @@
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
 
+#include <cstdio>
 #include <vector>
 
 #include "core/error.hpp"
 
 namespace volray {
 
-const char* toString(Backend b) {
-  return b == Backend::osmesa ? "osmesa" : "egl";
-}
-
 Backend backendFromString(const std::string& s) {
-  if (s == "osmesa") return Backend::osmesa;
-  if (s == "egl") return Backend::egl;
-  throw Error("--backend", "\"" + s + "\" is not one of osmesa|egl");
+  if (auto b = enumFromName<Backend>(s)) return *b;
+  throw Error("--backend", "\"" + s + "\" is not one of " + enumChoices<Backend>());
 }
 
 std::string GlContext::renderer() const {
@@ -34,6 +30,14 @@ bool GlContext::isSoftware() const {
 
 namespace {
 
+#ifndef NDEBUG
+void GLAPIENTRY printDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                                  const GLchar* message, const void*) {
+  if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH)
+    std::fprintf(stderr, "volray: GL debug: %s\n", message);
+}
+#endif
+
 void loadGl(GLADloadfunc getProcAddress, const char* what) {
   int version = gladLoadGL(getProcAddress);
   if (version == 0) throw Error(what, "could not load the OpenGL entry points");
@@ -41,6 +45,11 @@ void loadGl(GLADloadfunc getProcAddress, const char* what) {
     throw Error(what, "OpenGL 4.5 is required, the context gives " +
                           std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
                           std::to_string(GLAD_VERSION_MINOR(version)));
+#ifndef NDEBUG
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the message arrives inside the failing call
+  glDebugMessageCallback(printDebugMessage, nullptr);
+#endif
 }
 
 class OsMesaContext final : public GlContext {
@@ -64,7 +73,12 @@ class OsMesaContext final : public GlContext {
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!context_)
       throw Error("osmesa", "OSMesaCreateContextAttribs failed to give a 4.5 core context");
-    makeCurrent();
+    try {
+      makeCurrent();
+    } catch (...) {  // the destructor does not run for a constructor that throws
+      OSMesaDestroyContext(context_);
+      throw;
+    }
   }
   ~OsMesaContext() override { OSMesaDestroyContext(context_); }
   void makeCurrent() override {
@@ -86,7 +100,10 @@ class EglContext final : public GlContext {
     display_ = openDisplay();
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display_, &major, &minor)) throw Error("egl", "eglInitialize failed");
-    if (!eglBindAPI(EGL_OPENGL_API)) throw Error("egl", "the display has no desktop OpenGL");
+    if (!eglBindAPI(EGL_OPENGL_API)) {
+      eglTerminate(display_);
+      throw Error("egl", "the display has no desktop OpenGL");
+    }
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
@@ -104,7 +121,13 @@ class EglContext final : public GlContext {
       eglTerminate(display_);
       throw Error("egl", "eglCreateContext failed to give a 4.5 core context");
     }
-    makeCurrent();
+    try {
+      makeCurrent();
+    } catch (...) {  // the destructor does not run for a constructor that throws
+      eglDestroyContext(display_, context_);
+      eglTerminate(display_);
+      throw;
+    }
   }
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

@@ -7,10 +7,17 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 namespace volray {
 
 enum class Backend { osmesa, egl };
-const char* toString(Backend b);
+inline constexpr EnumName<Backend> kBackendNames[] = {{Backend::osmesa, "osmesa"},
+                                                      {Backend::egl, "egl"}};
+constexpr std::span<const EnumName<Backend>> enumNames(Backend) {
+  return kBackendNames;
+}
+// Throws Error("--backend", ...) listing the names when `s` is none of them.
 Backend backendFromString(const std::string& s);
 
 class GlContext {
@@ -23,7 +30,9 @@ class GlContext {
   // True for Mesa's software rasterisers (llvmpipe, softpipe).
   bool isSoftware() const;
 
-  // Creates the context and makes it current. Throws Error when it cannot.
+  // Creates the context and makes it current. Throws Error when it cannot (and leaks
+  // nothing). Debug builds (no NDEBUG) also turn on KHR_debug output: GL errors and
+  // high-severity messages go to stderr as they happen.
   static std::unique_ptr<GlContext> create(Backend backend);
 };
 

@@ -15,10 +15,10 @@ namespace volray {
 
 namespace {
 
-using Colour = std::array<float, 3>;
-const Colour kPalette[] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.5f, 0.05f},  {0.17f, 0.63f, 0.17f},
-                           {0.84f, 0.15f, 0.16f}, {0.58f, 0.4f, 0.74f}, {0.55f, 0.34f, 0.29f},
-                           {0.89f, 0.47f, 0.76f}, {0.5f, 0.5f, 0.5f}};
+using Color = std::array<float, 3>;
+const Color kPalette[] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.5f, 0.05f},  {0.17f, 0.63f, 0.17f},
+                          {0.84f, 0.15f, 0.16f}, {0.58f, 0.4f, 0.74f}, {0.55f, 0.34f, 0.29f},
+                          {0.89f, 0.47f, 0.76f}, {0.5f, 0.5f, 0.5f}};
 
 struct LogAxis {
   double lo, hi;  // decades
@@ -94,7 +94,7 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec,
                    int(ax.map(front[k + 1].x)), int(ay.map(front[k + 1].y)), black);
   for (const auto& p : points) {
     int x = int(ax.map(p.x)), y = int(ay.map(p.y));
-    const Colour& c = kPalette[p.series % 8];
+    const Color& c = kPalette[p.series % 8];
     A::render_box(img, x - 4, y - 4, x + 4, y + 4, OIIO::cspan<float>(c.data(), 3), true);
     if (p.front) A::render_box(img, x - 7, y - 7, x + 7, y + 7, black);
     A::render_text(img, x + 9, y - 6, p.label, 12, "DejaVuSans", black);
@@ -102,7 +102,7 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec,
   // Legend.
   int ly = top + 18;
   for (std::size_t s = 0; s < spec.series.size(); ++s, ly += 20) {
-    const Colour& c = kPalette[s % 8];
+    const Color& c = kPalette[s % 8];
     A::render_box(img, W - right - 190, ly - 9, W - right - 180, ly + 1,
                   OIIO::cspan<float>(c.data(), 3), true);
     A::render_text(img, W - right - 172, ly, spec.series[s], 14, "DejaVuSans", black);

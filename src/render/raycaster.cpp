@@ -255,10 +255,10 @@ Image Raycaster::render(const Frame& frame) {
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
 
-  gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(colour.id(), 1, GL_RGBA32F, settings.width, settings.height);
+  gl::Texture color = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(color.id(), 1, GL_RGBA32F, settings.width, settings.height);
   gl::Framebuffer fbo = gl::createFramebuffer();
-  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, color.id(), 0);
   if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("render", "the float framebuffer is incomplete");
   checkGl("framebuffer");
@@ -295,7 +295,7 @@ Image Raycaster::render(const Frame& frame) {
   // The headlight: from the focal point toward the camera, the same for every pixel.
   glm::dvec3 light = sh.lightDirection.value_or(-camera.forward());
   glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(vec3(glm::normalize(light))));
-  glUniform3fv(loc("uLightColour"), 1, glm::value_ptr(vec3(sh.lightColour)));
+  glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(vec3(sh.lightColor)));
   glUniform1f(loc("uGradientThreshold"), float(gradientThreshold_));
   glm::mat3 gradientMatrix(worldFromIndexGradient_);
   glUniformMatrix3fv(loc("uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(gradientMatrix));

@@ -35,18 +35,18 @@ RenderSettings small(double termination = 0) {
 TEST(RenderAnalytic, ConstantCubeAlphaIsOneMinusExpOfOpticalDepth) {
   const double kappa = 0.1, depth = 10.0;       // per mm, mm
   const double a = 1 - std::exp(-kappa * 1.0);  // opacity per unit distance 1 mm
-  const glm::dvec3 colour(1.0, 0.5, 0.25), background(0.2, 0.3, 0.4);
+  const glm::dvec3 color(1.0, 0.5, 0.25), background(0.2, 0.3, 0.4);
   const double alpha = 1 - std::exp(-kappa * depth);
   RenderSettings s = small();
   s.background = background;
   for (bool parallel : {true, false}) {
     for (double step : {0.1, 0.37, 1.0, 2.5, 3.0, 7.0}) {
       Image im =
-          test::renderVolume(cube(), test::constantTf(colour, a), straightOn(parallel), s, step);
+          test::renderVolume(cube(), test::constantTf(color, a), straightOn(parallel), s, step);
       const glm::vec4 p = im.at(16, 16);
       EXPECT_NEAR(p.a, alpha, 1e-3) << "step " << step << " parallel " << parallel;
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(p[c], colour[c] * alpha + (1 - alpha) * background[c], 1e-3) << "step " << step;
+        EXPECT_NEAR(p[c], color[c] * alpha + (1 - alpha) * background[c], 1e-3) << "step " << step;
       if (parallel) {  // all of the orthographic view sees the same depth
         EXPECT_NEAR(im.at(0, 0).a, alpha, 1e-3);
         EXPECT_NEAR(im.at(32, 32).a, alpha, 1e-3);

@@ -32,9 +32,9 @@ inline Image renderVolume(const Volume& volume, const TransferFunction& tf, cons
 }
 
 // A TF of one constant colour and opacity.
-inline TransferFunction constantTf(glm::dvec3 colour, double opacity, double unitDistance = 1.0) {
+inline TransferFunction constantTf(glm::dvec3 color, double opacity, double unitDistance = 1.0) {
   TransferFunction tf;
-  tf.color = {{0, colour}};
+  tf.color = {{0, color}};
   tf.opacity = {{0, opacity}};
   tf.unitDistance = unitDistance;
   return tf;
