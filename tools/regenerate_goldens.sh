@@ -4,5 +4,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
-VOLRAY_UPDATE_GOLDEN=1 ./build/tests/volray_gl_tests --gtest_filter='Golden.*'
+VOLRAY_UPDATE_GOLDEN=1 ./build/tests/volray_gl_tests --gtest_filter='*Golden*'
 git status --short tests/golden

@@ -11,6 +11,7 @@
 #include "io/volume_reader.hpp"
 #include "support/frames.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
 #include "support/temp_dir.hpp"
 
@@ -25,11 +26,7 @@ void expectFinite(const Image& im) {
 }
 
 double maxDifference(const Image& a, const Image& b) {
-  double worst = 0;
-  for (std::size_t p = 0; p < a.pixels.size(); ++p)
-    for (int c = 0; c < 4; ++c)
-      worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
-  return worst;
+  return test::maxDifference(a, b, 4);
 }
 
 // An 11^3 cube of unit spacing seen straight on (orthographic): 10 mm deep everywhere.
@@ -235,7 +232,16 @@ TEST(Extremes, RaysGrazingAnEdgeAndACorner) {
   Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
                                 spec.resolve(c.volume.bounds()), s, 0.5);
   expectFinite(im);
-  EXPECT_LE(im.at(5, 5).a, 1 - std::pow(0.9, 10.0) + 1e-3);  // at most the full depth
+  // The box is closed (CONTRACT §1): rays on its face and along its edge cross its full
+  // 10 mm depth, as the reference integrates them.
+  Image ref = test::reference(c.volume, test::constantTf({1, 1, 1}, 0.1),
+                              spec.resolve(c.volume.bounds()), s)
+                  .image;
+  const double full = 1 - std::pow(0.9, 10.0);
+  EXPECT_NEAR(ref.at(5, 5).a, full, 1e-4);
+  EXPECT_NEAR(im.at(5, 5).a, full, 1e-3);  // the edge x = z = 0
+  EXPECT_NEAR(im.at(5, 2).a, full, 1e-3);  // the face x = 0
+  EXPECT_EQ(im.at(0, 5).a, 0.0f);          // beyond the face: x < 0 misses the box
   // A diagonal ray through two opposite corners.
   CameraSpec diagonal;
   diagonal.position = glm::dvec3(-10, -10, -10);
@@ -270,15 +276,37 @@ TEST(Extremes, SixteenBitAgainstFloatOnATwelveBitCt) {
   EXPECT_LT(maxDifference(f32, r16), 1e-2);
 }
 
+// A 4096 x 4096 image of the cube seen straight on (orthographic, the box's face filling
+// the middle half): every pixel whose ray crosses the face holds the analytic
+// 1 - 0.9^10, every other one the background, with the boundary where CONTRACT §5 puts it.
 TEST(Extremes, A4096By4096Image) {
-  Volume v = test::blobPhantom();
-  TransferFunction tf = test::constantTf({1, 0.7, 0.4}, 0.05);
-  tf.opacity = {{0, 0}, {300, 0.6}};
-  RenderSettings s;
+  Cube c;
+  RenderSettings s = c.settings;
   s.width = s.height = 4096;
-  Image im = test::renderVolume(v, tf, CameraSpec{}.resolve(v.bounds()), s, 2.0);
+  CameraSpec spec;
+  spec.parallelScale = 10;  // 20 mm of view over the 10 mm face
+  Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
+                                spec.resolve(c.volume.bounds()), s, 0.5);
   expectFinite(im);
-  EXPECT_GT(im.at(2048, 2048).a, 0.1f);
+  const double full = 1 - std::pow(0.9, 10.0);
+  int inside = 0, outside = 0;
+  for (int j = 1; j < 4096; j += 97)
+    for (int i = 3; i < 4096; i += 89) {
+      // Pixel centre in mm from the face's centre; the face spans [-5, 5].
+      double x = ((i + 0.5) / 4096 - 0.5) * 20, z = (0.5 - (j + 0.5) / 4096) * 20;
+      bool hit = std::abs(x) < 5 - 1e-3 && std::abs(z) < 5 - 1e-3;
+      bool miss = std::abs(x) > 5 + 1e-3 || std::abs(z) > 5 + 1e-3;
+      if (hit) {
+        EXPECT_NEAR(im.at(i, j).a, full, 1e-3) << i << ", " << j;
+        ++inside;
+      }
+      if (miss) {
+        EXPECT_EQ(im.at(i, j).a, 0.0f) << i << ", " << j;
+        ++outside;
+      }
+    }
+  EXPECT_GT(inside, 400);  // a quarter of the ~1900 samples
+  EXPECT_GT(outside, 1200);
 }
 
 }  // namespace

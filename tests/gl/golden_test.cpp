@@ -1,20 +1,25 @@
-// Golden images: small offscreen renders compared with committed PNGs (tests/golden/).
-// Tolerances, in 8-bit units of the PNG: RMSE over all channels <= 0.5 / 255 and max
-// absolute error <= 4 / 255. llvmpipe is deterministic on one machine; the slack covers
-// LLVM code generation on other CPUs. On failure the actual image and a x10 difference
-// image are written to $VOLRAY_GOLDEN_OUT (default: the working directory).
-// Regenerate with tools/regenerate_goldens.sh (sets VOLRAY_UPDATE_GOLDEN=1).
+// Golden images: every tests/golden/<case>.json is a scene with its tolerance,
+//   {"description": ..., "tolerance": {"rmse": R, "max_error": M}, "scene": {...}},
+// rendered as `volray render` renders a scene file (Scene::parse, readVolume, resolve, the
+// ray caster) and compared through the project's image comparison (io/image_compare: RMSE
+// and max error over RGB) with <case>.png, after quantising as the PNG writer does. The
+// tolerances, in [0, 1] units: RMSE 0.5/255 and max error 4/255 — llvmpipe is
+// deterministic on one machine; the slack covers LLVM code generation on other CPUs. On
+// failure the actual image and a x10 difference image go to $VOLRAY_GOLDEN_OUT.
+// Regenerate with tools/regenerate_goldens.sh (VOLRAY_UPDATE_GOLDEN=1) and look at them.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
+#include <fstream>
+#include <map>
 
-#include "core/scene.hpp"
+#include "core/frame.hpp"
+#include "io/image_compare.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
 
 #ifndef VOLRAY_SOURCE_DIR
@@ -26,167 +31,75 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxRmse = 0.5 / 255.0;
-constexpr double kMaxAbs = 4.0 / 255.0;
-
-// Quantises as the PNG writer does, so the comparison is on what the file holds.
-double quantised(float v) {
-  return std::floor(255.0 * std::clamp(double(v), 0.0, 1.0) + 0.5) / 255.0;
+fs::path goldenDir() {
+  return fs::path(VOLRAY_SOURCE_DIR) / "tests" / "golden";
 }
 
-void compareWithGolden(const std::string& name, const Image& actual) {
-  fs::path golden = fs::path(VOLRAY_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
+std::vector<std::string> caseNames() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(goldenDir()))
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Volumes read once per test binary (the CT is 512 x 512 x 200).
+const Volume& volumeAt(const std::string& path) {
+  static std::map<std::string, Volume> cache;
+  auto it = cache.find(path);
+  if (it == cache.end()) it = cache.emplace(path, readVolume(path)).first;
+  return it->second;
+}
+
+class Golden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Golden, MatchesItsImage) {
+  const std::string name = GetParam();
+  fs::path file = goldenDir() / (name + ".json");
+  std::ifstream in(file);
+  Json c = Json::parse(in);
+  double maxRmse = c.at("tolerance").at("rmse"), maxError = c.at("tolerance").at("max_error");
+  Scene scene = Scene::parse(c.at("scene"), file.string() + " /scene", goldenDir().string());
+  if (!fs::exists(scene.volume))
+    GTEST_SKIP() << scene.volume << " is absent: run tools/fetch_data.sh to include this case";
+  const Volume& volume = volumeAt(scene.volume);
+  Frame frame = resolve(scene, volume);
+  Raycaster raycaster(test::sharedContext());
+  raycaster.upload(volume, frame.settings().textureFormat);
+  Image actual = test::quantised8(raycaster.render(frame));
+
+  fs::path golden = goldenDir() / (name + ".png");
   if (std::getenv("VOLRAY_UPDATE_GOLDEN")) {
     writeImage(golden.string(), actual);
     GTEST_SKIP() << "wrote " << golden;
   }
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run tools/regenerate_goldens.sh";
   Image expected = readImage(golden.string());
-  ASSERT_EQ(expected.width, actual.width);
-  ASSERT_EQ(expected.height, actual.height);
-  double sum = 0, worst = 0;
-  Image diff(actual.width, actual.height);
-  for (std::size_t p = 0; p < actual.pixels.size(); ++p) {
-    for (int c = 0; c < 3; ++c) {
-      double e = std::abs(quantised(actual.pixels[p][c]) - expected.pixels[p][c]);
-      sum += e * e;
-      worst = std::max(worst, e);
-      diff.pixels[p][c] = float(std::min(1.0, 10 * e));
-    }
-    diff.pixels[p].a = 1;
-  }
-  double rmse = std::sqrt(sum / (3.0 * actual.pixels.size()));
-  bool ok = rmse <= kMaxRmse && worst <= kMaxAbs;
-  if (!ok) {
+  ImageDifference d = compareImages(actual, expected);
+  if (d.rmse > maxRmse || d.maxError > maxError) {
     const char* outDir = std::getenv("VOLRAY_GOLDEN_OUT");
     fs::path dir = outDir ? outDir : ".";
     fs::create_directories(dir);
     writeImage((dir / (name + ".actual.png")).string(), actual);
-    writeImage((dir / (name + ".diff.png")).string(), diff);
+    writeImage((dir / (name + ".diff.png")).string(), errorImage(actual, expected, 0.1));
   }
-  EXPECT_LE(rmse, kMaxRmse) << name << ": RMSE " << rmse * 255 << "/255";
-  EXPECT_LE(worst, kMaxAbs) << name << ": max error " << worst * 255 << "/255";
+  EXPECT_LE(d.rmse, maxRmse) << name << ": RMSE " << d.rmse * 255 << "/255";
+  EXPECT_LE(d.maxError, maxError) << name << ": max error " << d.maxError * 255 << "/255 at ("
+                                  << d.maxX << ", " << d.maxY << ")";
 }
 
-TransferFunction phantomTf() {
-  TransferFunction tf;
-  tf.color = {
-      {0, {0.1, 0.2, 0.6}}, {60, {0.2, 0.8, 0.4}}, {150, {1.0, 0.7, 0.2}}, {300, {1, 0.2, 0.1}}};
-  tf.opacity = {{0, 0}, {20, 0}, {60, 0.05}, {150, 0.3}, {300, 0.9}};
-  return tf;
-}
+INSTANTIATE_TEST_SUITE_P(Cases, Golden, ::testing::ValuesIn(caseNames()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-TEST(Golden, BlobPhantomPostInterpolative) {
-  Volume v = test::blobPhantom();
-  CameraSpec spec;
-  spec.azimuth = 30;
-  spec.elevation = 20;
-  RenderSettings s;
-  s.width = s.height = 128;
-  compareWithGolden("phantom_post",
-                    test::renderVolume(v, phantomTf(), spec.resolve(v.bounds()), s, 0.5));
-}
-
-TEST(Golden, BlobPhantomNearestOrthographicJitter) {
-  Volume v = test::blobPhantom();
-  CameraSpec spec;
-  spec.parallelScale = 30;
-  spec.azimuth = -60;
-  RenderSettings s;
-  s.width = 128;
-  s.height = 96;
-  s.interpolation = Interpolation::nearest;
-  s.jitter = true;
-  s.background = {0.2, 0.2, 0.25};
-  compareWithGolden("phantom_nearest_ortho_jitter",
-                    test::renderVolume(v, phantomTf(), spec.resolve(v.bounds()), s, 1.0));
-}
-
-// Each shading model and blend mode on the phantom (96 x 96).
-struct PhantomCase {
-  const char* name;
-  Blend blend;
-  ShadingModel shading;
-};
-
-TEST(Golden, BlobPhantomShadingAndBlendModes) {
-  Volume v = test::blobPhantom();
-  CameraSpec spec;
-  spec.azimuth = 30;
-  spec.elevation = 20;
-  Camera cam = spec.resolve(v.bounds());
-  const PhantomCase cases[] = {
-      {"phantom_blinn_phong", Blend::composite, ShadingModel::blinnPhong},
-      {"phantom_cook_torrance", Blend::composite, ShadingModel::cookTorrance},
-      {"phantom_mip", Blend::mip, ShadingModel::none},
-      {"phantom_minip", Blend::minip, ShadingModel::none},
-      {"phantom_average", Blend::average, ShadingModel::none},
-      {"phantom_isosurface", Blend::isosurface, ShadingModel::blinnPhong},
-  };
-  TransferFunction ramp;
-  ramp.color = {{0, {0, 0, 0}}, {300, {1, 0.9, 0.7}}};
-  ramp.opacity = {{0, 0}, {300, 1}};
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c.name);
-    RenderSettings s;
-    s.width = s.height = 96;
-    s.blend = c.blend;
-    s.iso = 60;
-    s.shading.model = c.shading;
-    bool composite = c.blend == Blend::composite || c.blend == Blend::isosurface;
-    compareWithGolden(c.name, test::renderVolume(v, composite ? phantomTf() : ramp, cam, s, 0.5));
-  }
-}
-
-// The real CT, read once for all tests that use it; null when it has not been fetched.
-const Volume* realCt() {
-  static const std::optional<Volume> ct = []() -> std::optional<Volume> {
-    fs::path path = fs::path(VOLRAY_SOURCE_DIR) / "data" / "cranium_ct.vti";
-    if (!fs::exists(path)) return std::nullopt;
-    return readVolume(path.string());
-  }();
-  return ct ? &*ct : nullptr;
-}
-
-TEST(Golden, RealCranialCtShadedAndIsosurface) {
-  const Volume* ct = realCt();
-  if (!ct)
-    GTEST_SKIP() << "data/cranium_ct.vti is absent: run tools/fetch_data.sh to include this test";
-  const Volume& v = *ct;
-  Scene scene;
-  scene.camera.azimuth = 180;
-  RenderSettings s;
-  s.width = s.height = 96;
-  s.shading.model = ShadingModel::blinnPhong;
-  TransferFunction tf = scene.resolveTransferFunction(v.minValue, v.maxValue);
-  Camera cam = scene.camera.resolve(v.bounds());
-  compareWithGolden("cranium_ct_blinn_phong",
-                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
-  s.shading.model = ShadingModel::cookTorrance;
-  compareWithGolden("cranium_ct_cook_torrance",
-                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
-  s.shading.model = ShadingModel::blinnPhong;
-  s.blend = Blend::isosurface;
-  s.iso = 400;
-  compareWithGolden("cranium_ct_isosurface",
-                    test::renderVolume(v, tf, cam, s, resolveStep(s.step, v)));
-  s.blend = Blend::mip;
-  compareWithGolden("cranium_ct_mip", test::renderVolume(v, preset("grey", v.minValue, v.maxValue),
-                                                         cam, s, resolveStep(s.step, v)));
-}
-
-TEST(Golden, RealCranialCt) {
-  const Volume* ct = realCt();
-  if (!ct)
-    GTEST_SKIP() << "data/cranium_ct.vti is absent: run tools/fetch_data.sh to include this test";
-  const Volume& v = *ct;
-  Scene scene;
-  scene.camera.azimuth = 180;
-  RenderSettings s;
-  s.width = s.height = 128;
-  compareWithGolden("cranium_ct", test::renderVolume(
-                                      v, scene.resolveTransferFunction(v.minValue, v.maxValue),
-                                      scene.camera.resolve(v.bounds()), s, resolveStep(s.step, v)));
+// The committed phantom is the one the tests build (tools/regenerate_goldens.sh rewrites it).
+TEST(GoldenPhantom, TheCommittedFileIsTheBlobPhantom) {
+  fs::path file = goldenDir() / "blob_phantom.vti";
+  if (std::getenv("VOLRAY_UPDATE_GOLDEN")) writeVolume(file.string(), test::blobPhantom());
+  Volume committed = readVolume(file.string()), built = test::blobPhantom();
+  ASSERT_EQ(committed.dims, built.dims);
+  EXPECT_EQ(committed.values, built.values);
+  EXPECT_EQ(committed.spacing, built.spacing);
+  EXPECT_EQ(committed.origin, built.origin);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
 
 namespace volray {
@@ -132,11 +133,8 @@ TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
   RenderSettings s = small();
   Image a = test::renderVolume(ct, tf, cam, s, 0.5, TextureFormat::r32f);
   Image b = test::renderVolume(ct, tf, cam, s, 0.5, TextureFormat::r16);
-  double worst = 0;
-  for (std::size_t p = 0; p < a.pixels.size(); ++p)
-    for (int c = 0; c < 4; ++c)
-      worst = std::max(worst, double(std::abs(a.pixels[p][c] - b.pixels[p][c])));
-  EXPECT_LT(worst, 2e-3);           // texel filtering precision differs slightly between formats
+  // texel filtering precision differs slightly between formats
+  EXPECT_LT(test::maxDifference(a, b, 4), 2e-3);
   EXPECT_GT(a.at(16, 16).a, 0.1f);  // and the image is not empty
 }
 
@@ -181,13 +179,8 @@ TEST(Backends, OsMesaAndEglInOneProcessGiveTheSameImage) {
   Image a = renderWith(test::sharedContext());
   Image b = renderWith(*egl);
   Image c = renderWith(test::sharedContext());  // and back again
-  double worst = 0;
-  for (std::size_t p = 0; p < a.pixels.size(); ++p)
-    for (int k = 0; k < 4; ++k) {
-      worst = std::max(worst, double(std::abs(a.pixels[p][k] - b.pixels[p][k])));
-      worst = std::max(worst, double(std::abs(a.pixels[p][k] - c.pixels[p][k])));
-    }
-  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(test::maxDifference(a, b, 4), 1e-5);
+  EXPECT_LT(test::maxDifference(a, c, 4), 1e-5);
   EXPECT_GT(a.at(32, 32).a, 0.05f);
 }
 

@@ -174,8 +174,8 @@ TEST(Blend, IsosurfaceOfASphereHitsTheAnalyticRadius) {
 namespace volray {
 namespace {
 
-// A scene compiles only what it uses: the shading-off variant has none of the shading
-// or gradient uniforms (they are not in its source), the shaded one has them.
+// A scene compiles only what it uses: the shading-off variant's source says SHADING 0 and
+// its program has none of the shading or gradient uniforms; the shaded one has them.
 TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   test::sharedContext();
   auto files = [](const std::string& p) -> std::optional<std::string_view> {
@@ -213,6 +213,10 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
     EXPECT_TRUE(onUniforms.count(u)) << u;
   }
   EXPECT_TRUE(offUniforms.count("uTransferTable"));
+  EXPECT_NE(offText.find("#define SHADING 0\n"), std::string::npos);
+  EXPECT_NE(onText.find("#define SHADING 1\n"), std::string::npos);
+  EXPECT_NE(onText.find("#define NEEDS_GRADIENT 1\n"), std::string::npos);
+  EXPECT_NE(offText.find("#define NEEDS_GRADIENT 0\n"), std::string::npos);
   // MIP compiles neither classification nor compositing.
   RenderSettings mip;
   mip.blend = Blend::mip;
@@ -223,6 +227,8 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   auto [mipUniforms, mipText] = activeUniforms(mip);
   EXPECT_FALSE(mipUniforms.count("uTermination"));
   EXPECT_FALSE(mipUniforms.count("uShininess"));
+  EXPECT_NE(mipText.find("#define SHADING 0\n"), std::string::npos);  // normalised away
+  EXPECT_NE(mipText.find("#define EARLY_TERMINATION 0\n"), std::string::npos);
 }
 
 }  // namespace
