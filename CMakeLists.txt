@@ -50,7 +50,7 @@ add_library(volray_core STATIC
   src/core/volume.cpp src/core/transfer_function.cpp src/core/camera.cpp
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
-  src/core/scene_patch.cpp)
+  src/core/scene_patch.cpp src/core/batch.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -88,7 +88,7 @@ volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
-  src/app/reference_command.cpp src/app/bench_command.cpp)
+  src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render CLI11::CLI11 volray_warnings)
 
 if(VOLRAY_BUILD_TESTS)

@@ -16,5 +16,6 @@ Command addCompareCommand(CLI::App& app);
 Command addTfCommand(CLI::App& app);
 Command addReferenceCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addBatchCommand(CLI::App& app);
 
 }  // namespace volray

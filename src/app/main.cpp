@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   std::vector<volray::Command> commands = {
       volray::addRenderCommand(app),    volray::addInfoCommand(app),
       volray::addCompareCommand(app),   volray::addTfCommand(app),
-      volray::addReferenceCommand(app), volray::addBenchCommand(app)};
+      volray::addReferenceCommand(app), volray::addBenchCommand(app),
+      volray::addBatchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

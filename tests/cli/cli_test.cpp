@@ -10,29 +10,14 @@
 
 #include "io/volume_reader.hpp"
 #include "support/phantoms.hpp"
+#include "support/run_volray.hpp"
 #include "support/temp_dir.hpp"
-
-#ifndef VOLRAY_EXE
-#error "VOLRAY_EXE must be defined by the build"
-#endif
 
 namespace volray {
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& args) {
-  std::string cmd = std::string(VOLRAY_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using test::Result;
+using test::run;
 
 TEST(Cli, RendersAPhantomAndDescribesIt) {
   test::TempDir dir;

@@ -14,9 +14,11 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    static int count = 0;  // several folders in one test
     path_ = std::filesystem::temp_directory_path() /
             ("volray-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-             std::to_string(::getpid()));
+             std::to_string(::getpid()) + (count ? "-" + std::to_string(count) : ""));
+    ++count;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,0 +1,376 @@
+// volray batch MANIFEST.json | --scene S.json --orbit N -o PATTERN VOLUME...: many images in
+// one process per worker. The plan (core/batch) and every view's scene are checked before
+// any volume is read; each volume is loaded once for its views, the GL context, shader
+// variants and tables are reused; one bad job is reported and the others go on. Workers
+// (--jobs N) are forked processes, each with its own context, reporting one line per view
+// through a pipe; --shard I/N takes a stable 1/N of the views for a scheduler's array job.
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/scene_flags.hpp"
+#include "core/batch.hpp"
+#include "core/error.hpp"
+#include "core/file_write.hpp"
+#include "core/frame.hpp"
+#include "gl/context.hpp"
+#include "io/image_io.hpp"
+#include "render/raycaster.hpp"
+
+namespace fs = std::filesystem;
+
+namespace volray {
+
+namespace {
+
+enum class Progress { automatic, bar, lines, none };
+inline constexpr EnumName<Progress> kProgressNames[] = {{Progress::automatic, "auto"},
+                                                        {Progress::bar, "bar"},
+                                                        {Progress::lines, "lines"},
+                                                        {Progress::none, "none"}};
+constexpr std::span<const EnumName<Progress>> enumNames(Progress) {
+  return kProgressNames;
+}
+
+struct BatchFlags {
+  std::vector<std::string> inputs;  // the manifest, or with --scene the volumes
+  std::string scene, output;
+  int orbit = 0, jobs = 1;
+  std::optional<double> elevation;
+  std::string shard = "1/1", backend = "osmesa", progress = "auto";
+  bool resume = false;
+};
+
+// One line a view, from a worker to the parent: "D item ms", "F item message", and once
+// "B backend renderer". Lines stay below PIPE_BUF, so writes from workers do not interleave.
+struct Report {
+  std::function<void(const std::string&)> send;
+  void backend(const std::string& name, const std::string& renderer) {
+    send("B " + name + " " + renderer);
+  }
+  void done(std::size_t item, double ms) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "D %zu %.1f", item, ms);
+    send(buf);
+  }
+  void failed(std::size_t item, std::string message) {
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    if (message.size() > 3000) message.resize(3000);
+    send("F " + std::to_string(item) + " " + message);
+  }
+};
+
+std::unique_ptr<GlContext> openContext(const std::string& backend, std::string& chosen) {
+  if (backend != "auto") {
+    chosen = backend;
+    return GlContext::create(backendFromString(backend));
+  }
+  // auto: EGL where a GPU answers; software EGL gains nothing over OSMesa's determinism.
+  try {
+    auto egl = GlContext::create(Backend::egl);
+    if (!egl->isSoftware()) {
+      chosen = "egl";
+      return egl;
+    }
+  } catch (const Error&) {
+  }
+  chosen = "osmesa";
+  return GlContext::create(Backend::osmesa);
+}
+
+// Renders the views `items` (indices into plan.views) in order, reporting each.
+void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& scenes,
+               const std::vector<std::string>& sceneErrors, const std::vector<std::size_t>& items,
+               const std::string& backend, Report& report) {
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Raycaster> raycaster;
+  std::string loadedPath, chosen;
+  TextureFormat uploadedFormat = TextureFormat::automatic;
+  Volume volume;
+  std::map<std::string, std::string> badVolumes;  // path -> why it could not be read
+  for (std::size_t item : items) {
+    const BatchView& view = plan.views[item];
+    try {
+      if (!scenes[item]) throw Error(sceneErrors[item]);
+      const Scene& scene = *scenes[item];
+      if (auto bad = badVolumes.find(scene.volume); bad != badVolumes.end())
+        throw Error(bad->second);
+      if (scene.volume != loadedPath) {
+        loadedPath.clear();
+        raycaster.reset();
+        try {
+          volume = loadVolume(scene.volume, VolumeFlags{});
+        } catch (const Error& e) {
+          badVolumes[scene.volume] = e.what();
+          throw;
+        }
+        loadedPath = scene.volume;
+      }
+      Frame frame = resolve(scene, volume);
+      if (!context) {
+        context = openContext(backend, chosen);
+        report.backend(chosen, context->renderer());
+      }
+      if (!raycaster || uploadedFormat != frame.settings().textureFormat) {
+        raycaster = std::make_unique<Raycaster>(*context);
+        raycaster->upload(volume, frame.settings().textureFormat);
+        uploadedFormat = frame.settings().textureFormat;
+      }
+      Image image = raycaster->render(frame);
+      fs::path out(view.output);
+      if (out.has_parent_path()) fs::create_directories(out.parent_path());
+      // The scene beside the image, so that `volray render IMAGE.json` makes it again.
+      std::string sceneText = scene.toJson().dump(2) + "\n";
+      writeThroughTemporary(view.output + ".json", [&](const std::string& tmp) {
+        std::FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f) throw Error(view.output + ".json", "cannot be written");
+        bool ok = std::fwrite(sceneText.data(), 1, sceneText.size(), f) == sceneText.size();
+        ok = std::fflush(f) == 0 && ok;
+        ok = std::fclose(f) == 0 && ok;
+        if (!ok) throw Error(view.output + ".json", "could not write the scene");
+      });
+      writeImage(view.output, image);
+      report.done(item, raycaster->lastFrameMs());
+    } catch (const std::exception& e) {
+      report.failed(item, e.what());
+    }
+  }
+}
+
+// Whole: readable, and of the scene's size.
+bool outputIsWhole(const BatchView& view, const Scene& scene) {
+  if (!fs::exists(view.output) || !fs::exists(view.output + ".json")) return false;
+  try {
+    Image im = readImage(view.output);
+    return im.width == scene.render.width && im.height == scene.render.height;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+std::pair<int, int> parseShard(const std::string& s) {
+  int i = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(s);
+  if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n < 1 || i < 1 || i > n)
+    throw Error("--shard", "\"" + s + "\" is not I/N with 1 <= I <= N");
+  return {i, n};
+}
+
+std::string clock(double seconds) {
+  int s = int(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  return buf;
+}
+
+class ProgressDisplay {
+ public:
+  ProgressDisplay(Progress mode, std::size_t total) : total_(total) {
+    mode_ = mode == Progress::automatic ? (isatty(STDERR_FILENO) ? Progress::bar : Progress::lines)
+                                        : mode;
+    start_ = std::chrono::steady_clock::now();
+  }
+  void update(std::size_t done, std::size_t failed, const std::string& line) {
+    double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double rate = t > 0 ? done / t : 0;
+    if (mode_ == Progress::lines && !line.empty()) {
+      std::fprintf(stderr, "[%zu/%zu] %s\n", done, total_, line.c_str());
+    } else if (mode_ == Progress::bar) {
+      int filled = total_ ? int(30.0 * done / total_) : 30;
+      std::string eta = rate > 0 ? clock((total_ - done) / rate) : "?";
+      std::fprintf(stderr, "\rbatch [%-30s] %zu/%zu  %.2f img/s  ETA %s%s",
+                   std::string(std::size_t(filled), '#').c_str(), done, total_, rate, eta.c_str(),
+                   failed ? ("  (" + std::to_string(failed) + " failed)").c_str() : "");
+      if (done == total_) std::fprintf(stderr, "\n");
+    }
+    std::fflush(stderr);
+  }
+  void failure(const std::string& message) {
+    if (mode_ == Progress::bar) std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "volray batch: %s\n", message.c_str());
+  }
+
+ private:
+  Progress mode_;
+  std::size_t total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void runBatch(const BatchFlags& f) {
+  auto start = std::chrono::steady_clock::now();
+  if (f.jobs < 1 || f.jobs > 256) throw Error("--jobs", "must be in [1, 256]");
+  auto [shardIndex, shardCount] = parseShard(f.shard);
+  auto progressMode = enumFromName<Progress>(f.progress);
+  if (!progressMode) throw Error("--progress", "is not one of " + enumChoices<Progress>());
+  if (f.backend != "auto") backendFromString(f.backend);  // the name, checked now
+  BatchPlan plan;
+  if (!f.scene.empty()) {
+    if (f.output.empty()) throw Error("-o", "the short form needs an output pattern");
+    plan = planOrbitBatch(f.scene, f.inputs, f.orbit, f.elevation, f.output);
+  } else {
+    if (f.inputs.size() != 1)
+      throw Error("batch", "give one manifest (or --scene S.json VOLUME...)");
+    if (f.orbit || !f.output.empty()) throw Error("batch", "--orbit and -o go with --scene");
+    plan = readBatchManifest(f.inputs[0]);
+  }
+  // Every view's scene parsed (checked) before any volume is read.
+  std::vector<std::optional<Scene>> scenes(plan.views.size());
+  std::vector<std::string> sceneErrors(plan.views.size());
+  for (std::size_t k = 0; k < plan.views.size(); ++k) {
+    const BatchView& v = plan.views[k];
+    const BatchJob& job = plan.jobs[v.job];
+    try {
+      Scene s = Scene::parse(v.scene, job.source + " (view " + std::to_string(v.frame) + ")",
+                             job.baseDir, &job.origins);
+      std::string ext = fs::path(v.output).extension().string();
+      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
+        throw Error(v.output, "unsupported image extension (use .png, .tif or .exr)");
+      scenes[k] = std::move(s);
+    } catch (const Error& e) {
+      sceneErrors[k] = e.what();
+    }
+  }
+  std::size_t failedJobs = 0;
+  for (const BatchJob& job : plan.jobs)
+    if (job.error) {
+      std::fprintf(stderr, "volray batch: %s\n", job.error->c_str());
+      ++failedJobs;
+    }
+
+  std::vector<std::size_t> items, mine = shardOf(plan.views.size(), shardIndex, shardCount);
+  std::size_t skipped = 0;
+  for (std::size_t k : mine) {
+    if (f.resume && scenes[k] && outputIsWhole(plan.views[k], *scenes[k]))
+      ++skipped;
+    else
+      items.push_back(k);
+  }
+  ProgressDisplay progress(*progressMode, items.size());
+  std::size_t done = 0, failed = 0;
+  std::vector<bool> reported(plan.views.size(), false);
+  bool backendPrinted = false;
+  auto receive = [&](const std::string& line) {
+    std::istringstream in(line);
+    char kind = 0;
+    in >> kind;
+    if (kind == 'B') {
+      std::string rest;
+      std::getline(in, rest);
+      if (!backendPrinted) std::printf("backend%s\n", rest.c_str());
+      backendPrinted = true;
+      return;
+    }
+    std::size_t item = 0;
+    in >> item;
+    if (item >= plan.views.size()) return;
+    reported[item] = true;
+    std::string rest;
+    std::getline(in, rest);
+    if (kind == 'D') {
+      ++done;
+      progress.update(done + failed, failed,
+                      plan.views[item].output + " (" + rest.substr(1) + " ms)");
+    } else {
+      ++failed;
+      progress.failure(plan.views[item].output + ": " + rest.substr(rest.empty() ? 0 : 1));
+      progress.update(done + failed, failed, "");
+    }
+  };
+  std::fflush(stdout);
+  if (f.jobs == 1 || items.size() < 2) {
+    Report report{receive};
+    runWorker(plan, scenes, sceneErrors, items, f.backend, report);
+  } else {
+    int fds[2];
+    if (pipe(fds) != 0) throw Error("batch", "cannot create a pipe for the workers");
+    std::vector<pid_t> workers;
+    int n = std::min<int>(f.jobs, int(items.size()));
+    for (int w = 0; w < n; ++w) {
+      pid_t pid = fork();
+      if (pid < 0) throw Error("batch", "cannot start a worker process");
+      if (pid == 0) {
+        close(fds[0]);
+        std::vector<std::size_t> share;
+        for (std::size_t k = std::size_t(w); k < items.size(); k += std::size_t(n))
+          share.push_back(items[k]);
+        Report report{[&](const std::string& line) {
+          std::string l = line + "\n";
+          if (write(fds[1], l.data(), l.size()) != ssize_t(l.size())) _exit(3);
+        }};
+        runWorker(plan, scenes, sceneErrors, share, f.backend, report);
+        close(fds[1]);
+        _exit(0);
+      }
+      workers.push_back(pid);
+    }
+    close(fds[1]);
+    // Until every worker has closed its end (exited or died): bounded by the workers.
+    std::string buffer;
+    char chunk[4096];
+    for (ssize_t got; (got = read(fds[0], chunk, sizeof chunk)) != 0;) {
+      if (got < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      buffer.append(chunk, std::size_t(got));
+      for (std::size_t nl; (nl = buffer.find('\n')) != std::string::npos;) {
+        receive(buffer.substr(0, nl));
+        buffer.erase(0, nl + 1);
+      }
+    }
+    close(fds[0]);
+    for (pid_t pid : workers) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+    }
+    for (std::size_t k : items)  // a worker that died took its views with it
+      if (!reported[k]) {
+        ++failed;
+        progress.failure(plan.views[k].output + ": its worker process died");
+      }
+  }
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%zu done, %zu skipped, %zu failed%s in %.1f s (%.2f images/s)\n", done, skipped,
+              failed, failedJobs ? (" (+" + std::to_string(failedJobs) + " jobs)").c_str() : "",
+              seconds, seconds > 0 ? done / seconds : 0.0);
+  if (failed || failedJobs)
+    throw Error("batch", std::to_string(failed) + " view(s) and " + std::to_string(failedJobs) +
+                             " job(s) failed");
+}
+
+}  // namespace
+
+Command addBatchCommand(CLI::App& app) {
+  auto f = std::make_shared<BatchFlags>();
+  CLI::App* sub = app.add_subcommand(
+      "batch", "Render many views of many volumes: a manifest, or --scene with volumes");
+  sub->add_option("inputs", f->inputs, "MANIFEST.json, or with --scene the volumes");
+  sub->add_option("--scene", f->scene, "The short form: this scene through every volume");
+  sub->add_option("--orbit", f->orbit, "The short form: N views turning about the view-up");
+  sub->add_option("--elevation", f->elevation, "The short form: the orbit's elevation, degrees");
+  sub->add_option("-o,--output", f->output,
+                  "The short form: output pattern with {name}, {frame}, {frame:03}; the "
+                  "extension picks the format");
+  sub->add_option("--jobs", f->jobs, "Worker processes (1)");
+  sub->add_option("--shard", f->shard, "I/N: render the I-th of N stable shares of the views");
+  sub->add_flag("--resume", f->resume, "Skip views whose image (and scene) exist and are whole");
+  sub->add_option("--backend", f->backend, "osmesa (default), egl, or auto (EGL on a GPU)")
+      ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
+  sub->add_option("--progress", f->progress,
+                  enumChoices<Progress>() + " (auto: a bar on a terminal)");
+  return {sub, [f] { runBatch(*f); }};
+}
+
+}  // namespace volray
