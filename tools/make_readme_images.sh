@@ -48,3 +48,7 @@ close=(data/cranium_ct.vti --azimuth 180 --size 384x384 --shading blinn-phong)
 $v render "${close[@]}" -o "$tmp/central.png"
 $v render "${close[@]}" --gradient sobel -o "$tmp/sobel.png"
 oiiotool "$tmp"/central.png "$tmp"/sobel.png --mosaic 2x1 -o $d/gradients.png
+# A batch turntable: 8 views of the CT in one process, joined as a strip.
+$v batch --scene data/scenes/cranium_ct.json --orbit 8 --elevation 10 --progress none \
+  -o "$tmp/turn/{name}_{frame:02}.png" data/cranium_ct.vti >/dev/null
+oiiotool "$tmp"/turn/cranium_ct_0{0..7}.png --mosaic 8x1 --resize 1536x192 -o $d/batch_orbit.png

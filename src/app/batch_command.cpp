@@ -12,7 +12,9 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -88,6 +90,21 @@ std::unique_ptr<GlContext> openContext(const std::string& backend, std::string& 
   return GlContext::create(Backend::osmesa);
 }
 
+// The image and, beside it, its scene, so that `volray render IMAGE.json` makes it again.
+void writeView(const BatchView& view, const std::string& sceneText, const Image& image) {
+  fs::path out(view.output);
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  writeThroughTemporary(view.output + ".json", [&](const std::string& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw Error(view.output + ".json", "cannot be written");
+    bool ok = std::fwrite(sceneText.data(), 1, sceneText.size(), f) == sceneText.size();
+    ok = std::fflush(f) == 0 && ok;
+    ok = std::fclose(f) == 0 && ok;
+    if (!ok) throw Error(view.output + ".json", "could not write the scene");
+  });
+  writeImage(view.output, image);
+}
+
 // Renders the views `items` (indices into plan.views) in order, reporting each.
 void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& scenes,
                const std::vector<std::string>& sceneErrors, const std::vector<std::size_t>& items,
@@ -98,6 +115,18 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
   TextureFormat uploadedFormat = TextureFormat::automatic;
   Volume volume;
   std::map<std::string, std::string> badVolumes;  // path -> why it could not be read
+  std::future<void> pending;
+  std::size_t pendingItem = 0;
+  double pendingMs = 0;
+  auto finishWrite = [&] {
+    if (!pending.valid()) return;
+    try {
+      pending.get();
+      report.done(pendingItem, pendingMs);
+    } catch (const std::exception& e) {
+      report.failed(pendingItem, e.what());
+    }
+  };
   for (std::size_t item : items) {
     const BatchView& view = plan.views[item];
     try {
@@ -127,24 +156,20 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         uploadedFormat = frame.settings().textureFormat;
       }
       Image image = raycaster->render(frame);
-      fs::path out(view.output);
-      if (out.has_parent_path()) fs::create_directories(out.parent_path());
-      // The scene beside the image, so that `volray render IMAGE.json` makes it again.
+      double ms = raycaster->lastFrameMs();
+      // The files are written while the next view renders (one write in flight).
+      finishWrite();
       std::string sceneText = scene.toJson().dump(2) + "\n";
-      writeThroughTemporary(view.output + ".json", [&](const std::string& tmp) {
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw Error(view.output + ".json", "cannot be written");
-        bool ok = std::fwrite(sceneText.data(), 1, sceneText.size(), f) == sceneText.size();
-        ok = std::fflush(f) == 0 && ok;
-        ok = std::fclose(f) == 0 && ok;
-        if (!ok) throw Error(view.output + ".json", "could not write the scene");
+      pending = std::async(std::launch::async, [&view, sceneText, image = std::move(image)] {
+        writeView(view, sceneText, image);
       });
-      writeImage(view.output, image);
-      report.done(item, raycaster->lastFrameMs());
+      pendingItem = item;
+      pendingMs = ms;
     } catch (const std::exception& e) {
       report.failed(item, e.what());
     }
   }
+  finishWrite();
 }
 
 // Whole: readable, and of the scene's size.
@@ -259,6 +284,7 @@ void runBatch(const BatchFlags& f) {
   }
   ProgressDisplay progress(*progressMode, items.size());
   std::size_t done = 0, failed = 0;
+  double frameMs = 0;  // the frames alone, summed over the workers
   std::vector<bool> reported(plan.views.size(), false);
   bool backendPrinted = false;
   auto receive = [&](const std::string& line) {
@@ -280,6 +306,7 @@ void runBatch(const BatchFlags& f) {
     std::getline(in, rest);
     if (kind == 'D') {
       ++done;
+      frameMs += std::atof(rest.c_str());
       progress.update(done + failed, failed,
                       plan.views[item].output + " (" + rest.substr(1) + " ms)");
     } else {
@@ -342,9 +369,12 @@ void runBatch(const BatchFlags& f) {
       }
   }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu done, %zu skipped, %zu failed%s in %.1f s (%.2f images/s)\n", done, skipped,
-              failed, failedJobs ? (" (+" + std::to_string(failedJobs) + " jobs)").c_str() : "",
-              seconds, seconds > 0 ? done / seconds : 0.0);
+  std::printf(
+      "%zu done, %zu skipped, %zu failed%s in %.1f s (%.2f images/s; frames %.1f s of "
+      "worker time)\n",
+      done, skipped, failed,
+      failedJobs ? (" (+" + std::to_string(failedJobs) + " jobs)").c_str() : "", seconds,
+      seconds > 0 ? done / seconds : 0.0, frameMs / 1000);
   if (failed || failedJobs)
     throw Error("batch", std::to_string(failed) + " view(s) and " + std::to_string(failedJobs) +
                              " job(s) failed");
