@@ -14,6 +14,7 @@
 #include "lib/transfer_function.glsl"
 #include "lib/gradient.glsl"
 #include "lib/shade.glsl"
+#include "lib/skip.glsl"
 
 #if BLEND == BLEND_COMPOSITE
 #include "lib/composite.glsl"
@@ -37,11 +38,34 @@ void main() {
   BlendState state = beginBlend(ray, span.x);
   // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (CONTRACT §2, Sampling).
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
+#if SKIP_EMPTY
+  float checkAfter = -1.0;  // the next t at which a brick is asked whether it may be skipped
+#endif
   for (int k = 0;; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
     if (ta >= span.y) break;
     float tb = min(span.x + firstCut + float(k) * uStep, span.y);
     if (tb <= ta) continue;
+#if SKIP_EMPTY
+    // A segment inside a brick the blend may pass: skip every segment up to the brick's
+    // exit (tb(j) = t0 + firstCut + j d <= exit), then resume on the same cuts. A brick
+    // that may not be passed is not asked again until the ray leaves it.
+    if (ta >= checkAfter) {
+      Brick brick = brickAt(ray, ray.origin + 0.5 * (ta + tb) * ray.direction);
+      if (!canSkip(state, brick.info)) {
+        checkAfter = brick.span.y;
+      } else if (ta >= brick.span.x && tb <= brick.span.y) {
+        int last = int(floor((brick.span.y - span.x - firstCut) / uStep));
+        if (last > k) {
+          k = last;
+          float resume = span.x + firstCut + float(k) * uStep;
+          if (resume >= span.y) break;
+          resumeAfterSkip(state, ray, resume);
+          continue;
+        }
+      }
+    }
+#endif
     // Full length d unless it is the (jittered) first or a shorter last segment; a last
     // segment within 0.1% of d (float rounding of the cuts) counts as full.
     bool fullLength = (k > 0 || JITTER == 0) && (tb < span.y || tb - ta >= 0.999 * uStep);

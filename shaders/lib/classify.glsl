@@ -44,6 +44,13 @@ void beginSegments(Ray ray, float t0) {
 #endif
 }
 
+// After skipped segments, the next segment's front cut is at t.
+void resumeSegments(Ray ray, float t) {
+#if CLASSIFY == CLASSIFY_PREINTEGRATED
+  gFrontValue = sampleVolume(ray.origin + t * ray.direction);
+#endif
+}
+
 vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   float segmentLength = tb - ta;
   vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;

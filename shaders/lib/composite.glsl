@@ -48,6 +48,12 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 #endif
 }
 
+#if SKIP_EMPTY
+// Transparent bricks: their segments add nothing and leave T as it is.
+bool canSkip(BlendState s, vec4 brick) { return brick.r > 0.5; }
+void resumeAfterSkip(inout BlendState s, Ray ray, float t) { resumeSegments(ray, t); }
+#endif
+
 vec4 endBlend(BlendState s, Ray ray) {
   return vec4(s.radiance + s.transmittance * uBackground, 1.0 - s.transmittance);
 }

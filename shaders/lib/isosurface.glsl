@@ -36,6 +36,17 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
   return false;
 }
 
+#if SKIP_EMPTY
+// A brick whose value range excludes the iso value holds no crossing.
+bool canSkip(BlendState s, vec4 brick) {
+  return s.tBracket < 0.0 && (brick.g > uIsoValue || brick.b < uIsoValue);
+}
+void resumeAfterSkip(inout BlendState s, Ray ray, float t) {
+  s.previous = sampleVolume(ray.origin + t * ray.direction) - uIsoValue;
+  s.tPrevious = t;
+}
+#endif
+
 vec4 endBlend(BlendState s, Ray ray) {
   if (s.tBracket < 0.0) return vec4(uBackground, 0.0);
   float lo = s.tPrevious, hi = s.tBracket, dLo = s.previous;

@@ -33,8 +33,6 @@ ScenePatch SceneFlags::patch() const {
     std::string flag = std::string("--") + key.name;
     if (auto it = values.find(key.name); it != values.end() && it->second)
       p.set(key, *it->second, flag);
-    if (auto it = switches.find(key.name); it != switches.end() && it->second)
-      p.set(key, "true", flag);
   }
   return p;
 }
@@ -126,8 +124,8 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f) {
     std::string names = std::string("--") + key.name;
     if (key.alias) names += std::string(",--") + key.alias;
     using Kind = SettingKey::Kind;
-    if (key.kind == Kind::boolean) {
-      sub->add_flag(names, f.switches[key.name], key.help);
+    if (key.kind == Kind::boolean) {  // --jitter alone is true; --jitter=false turns it off
+      sub->add_flag(names + "{true}", f.values[key.name], key.help);
       continue;
     }
     const char* type = key.kind == Kind::number    ? "NUMBER"

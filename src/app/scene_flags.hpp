@@ -32,7 +32,6 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f);
 struct SceneFlags {
   std::string input, sceneFile;
   std::map<std::string, std::optional<std::string>> values;  // by setting name
-  std::map<std::string, bool> switches;                      // boolean settings
   VolumeFlags volume;
 
   ScenePatch patch() const;

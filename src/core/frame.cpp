@@ -49,6 +49,10 @@ RenderSettings normalised(RenderSettings s) {
     s.termination = 0;
   }
   if (!iso) s.iso.reset();
+  // Skipping pays for compositing and the isosurface. MIP / MinIP could skip bricks that
+  // cannot beat the running extremum, but the per-brick test cost more than it saved on
+  // llvmpipe (the CT's MIP ran at 0.58x), and the average needs every sample.
+  if (!composite && !iso) s.skipEmpty = false;
   if (!composite && !iso) s.shading.model = ShadingModel::none;
   if (s.shading.model == ShadingModel::none) s.shading = defaults.shading;
   if (s.shading.model == ShadingModel::none && !s.gradientOpacity)

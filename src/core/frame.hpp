@@ -32,6 +32,8 @@ class Frame {
   bool usesClassifiedVolume() const;
   bool usesPreintegrationTable() const;
   bool usesEarlyTermination() const;
+  // The brick grid of empty-space skipping (compositing and the isosurface).
+  bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
 
   // What was rendered, for summaries and image metadata: the step in mm, the normalised
   // settings (as a scene's "render" object), the resolved camera and the TF.

@@ -105,6 +105,7 @@ void parseRender(JsonFields f, RenderSettings& r) {
     r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
   }
   if (auto j = f.boolean("jitter")) r.jitter = *j;
+  if (auto j = f.boolean("skip_empty")) r.skipEmpty = *j;
   if (auto t = f.enumeration<TextureFormat>("texture_format")) r.textureFormat = *t;
   if (auto n = f.integer("tf_table_size")) {
     if (*n < 2 || *n > 65536) f.fail("tf_table_size", "must be in [2, 65536]");
@@ -179,6 +180,7 @@ Json renderSettingsJson(const RenderSettings& r) {
       {"termination", r.termination},
       {"background", vec3Json(r.background)},
       {"jitter", r.jitter},
+      {"skip_empty", r.skipEmpty},
       {"texture_format", toString(r.textureFormat)},
       {"tf_table_size", r.tfTableSize},
       {"preintegration",

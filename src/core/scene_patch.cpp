@@ -65,6 +65,8 @@ const std::vector<SettingKey>& settingKeys() {
       {"termination", nullptr, "/render/termination", Kind::number,
        "Early-termination transmittance in [0, 1) (1e-3; 0 = off)"},
       {"jitter", nullptr, "/render/jitter", Kind::boolean, "Jitter the sampling cuts per pixel"},
+      {"skip-empty", nullptr, "/render/skip_empty", Kind::boolean,
+       "Skip bricks the TF makes empty (true; exact: the image does not change)"},
       {"interpolation", nullptr, "/render/interpolation", Kind::text,
        enumChoices<Interpolation>() + " (linear; cubic = B-spline)"},
       {"blend", nullptr, "/render/blend", Kind::text, enumChoices<Blend>() + " (composite)"},

@@ -102,6 +102,9 @@ struct RenderSettings {
   // Surface enhancement: opacity scaled by a ramp of |grad f| from low (x0) to high (x1).
   std::optional<glm::dvec2> gradientOpacity;
   bool jitter = false;
+  // Empty-space skipping (shaders/lib/skip.glsl): exact, so on unless a measurement wants
+  // it off.
+  bool skipEmpty = true;
   TextureFormat textureFormat = TextureFormat::automatic;
   int tfTableSize = 4096;  // texels of the transfer-function lookup table
   // Pre-integration: nodes per axis of the (s_f, s_b) table (256, 512, 1024, ...).

@@ -67,6 +67,9 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   classifiedVolume_ = {};
   preintegrationTexture_ = {};
   gradientVolume_ = {};
+  brickTexture_ = {};
+  brickKey_.clear();
+  bricks_ = buildBrickGrid(volume);
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),
@@ -127,6 +130,7 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   unitDistance_ = tf.unitDistance;
   tf_ = tf;
   classifiedVolume_ = {};
+  brickTexture_ = {};  // its emptiness follows the TF
   preintegrationTexture_ = {};
   std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
   tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
@@ -204,6 +208,35 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   checkGl("gradient precomputation");
 }
 
+void Raycaster::ensureBrickTexture(const Frame& frame) {
+  const RenderSettings& s = frame.settings();
+  // Which values the shader can map to an opacity differs by a table texel (linear
+  // filtering of the TF table) and, pre-integrated, a table node: widen the ranges by both,
+  // and by what a 16-bit texture quantises.
+  double margin = (tableHi_ - tableLo_) / std::max(tableSize_ - 1, 1) + quantisationError_ +
+                  1e-6 * (volumeMax_ - volumeMin_);
+  if (frame.usesPreintegrationTable()) {
+    double lo, hi;
+    preintegrationRange(tf_, volumeMin_, volumeMax_, lo, hi);
+    margin += (hi - lo) / std::max(s.preintegrationTableSize - 1, 1);
+  }
+  std::string key = std::to_string(margin);
+  if (brickTexture_ && key == brickKey_) return;
+  std::vector<std::uint8_t> empty = emptyBricks(bricks_, tf_, margin);
+  std::vector<glm::vec4> texels(empty.size());
+  for (std::size_t b = 0; b < texels.size(); ++b)
+    texels[b] = glm::vec4(float(empty[b]), bricks_.range[b].x, bricks_.range[b].y, 0.0f);
+  brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
+  GLuint t = brickTexture_.id();
+  const glm::ivec3& n = bricks_.count;
+  glTextureStorage3D(t, 1, GL_RGBA32F, n.x, n.y, n.z);
+  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RGBA, GL_FLOAT, texels.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  brickKey_ = key;
+  checkGl("brick grid upload");
+}
+
 void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double step) {
   const PreintegrationTable& p = preintegration_;
   if (preintegrationTexture_ && p.size == settings.preintegrationTableSize &&
@@ -234,6 +267,7 @@ std::vector<std::string> Raycaster::derivedTextures() const {
   std::vector<std::string> names;
   if (classifiedVolume_) names.emplace_back("uClassifiedVolume");
   if (gradientVolume_) names.emplace_back("uGradientVolume");
+  if (brickTexture_) names.emplace_back("uBricks");
   if (preintegrationTexture_) names.emplace_back("uPreintegrationTable");
   return names;
 }
@@ -254,6 +288,7 @@ Image Raycaster::render(const Frame& frame) {
   if (frame.usesClassifiedVolume()) ensureClassifiedVolume();
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
+  if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
 
   gl::Texture color = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(color.id(), 1, GL_RGBA32F, settings.width, settings.height);
@@ -315,6 +350,12 @@ Image Raycaster::render(const Frame& frame) {
   if (frame.usesClassifiedVolume())
     bind("uClassifiedVolume", kClassifiedVolumeUnit, classifiedVolume_);
   if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);
+  if (frame.usesEmptySpaceSkipping()) {
+    bind("uBricks", kBricksUnit, brickTexture_);
+    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
+    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
+                float(bricks_.count.z));
+  }
   if (frame.usesPreintegrationTable()) {
     bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
     glUniform1f(loc("uPreLo"), float(preintegration_.lo));

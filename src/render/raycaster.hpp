@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bricks.hpp"
 #include "core/camera.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
@@ -47,6 +48,7 @@ class Raycaster {
   void ensureClassifiedVolume();
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
   void ensureGradientVolume(GradientSource source);
+  void ensureBrickTexture(const Frame& frame);
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;
@@ -70,6 +72,9 @@ class Raycaster {
   std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
+  BrickGrid bricks_;          // of the uploaded volume
+  gl::Texture brickTexture_;  // for brickKey_, else empty
+  std::string brickKey_;
   double frameMs_ = 0;
   std::vector<std::string> boundSamplers_;
   GLuint lastProgram_ = 0;

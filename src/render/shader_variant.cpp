@@ -19,6 +19,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"GRADIENT_VOLUME", frame.usesGradientVolume() ? "1" : "0"},
       {"EARLY_TERMINATION", frame.usesEarlyTermination() ? "1" : "0"},
       {"JITTER", s.jitter ? "1" : "0"},
+      {"SKIP_EMPTY", frame.usesEmptySpaceSkipping() ? "1" : "0"},
       {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
   };
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";

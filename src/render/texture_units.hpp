@@ -12,6 +12,7 @@ enum TextureUnit : int {
   kClassifiedVolumeUnit = 2,     // uClassifiedVolume: (c, a) per voxel
   kPreintegrationTableUnit = 3,  // uPreintegrationTable
   kGradientVolumeUnit = 4,       // uGradientVolume: world gradient per voxel
+  kBricksUnit = 5,               // uBricks: empty-space skipping's brick grid
 };
 
 inline Defines textureUnitDefines() {
@@ -19,7 +20,8 @@ inline Defines textureUnitDefines() {
           {"TEXTURE_UNIT_TRANSFER_TABLE", std::to_string(kTransferTableUnit)},
           {"TEXTURE_UNIT_CLASSIFIED_VOLUME", std::to_string(kClassifiedVolumeUnit)},
           {"TEXTURE_UNIT_PREINTEGRATION_TABLE", std::to_string(kPreintegrationTableUnit)},
-          {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)}};
+          {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)},
+          {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)}};
 }
 
 }  // namespace volray

@@ -47,7 +47,8 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
   EXPECT_FALSE(mip.settings().gradientOpacity);
   EXPECT_FALSE(mip.settings().iso);
   EXPECT_FALSE(mip.usesGradient() || mip.usesGradientVolume() || mip.usesClassifiedVolume() ||
-               mip.usesPreintegrationTable() || mip.usesEarlyTermination());
+               mip.usesPreintegrationTable() || mip.usesEarlyTermination() ||
+               mip.usesEmptySpaceSkipping());
 
   s.blend = Blend::isosurface;  // shaded, with the iso; no classification, no opacity ramp
   Frame iso = frameWith(s);
@@ -62,6 +63,8 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
   EXPECT_TRUE(composite.usesPreintegrationTable());
   EXPECT_TRUE(composite.usesGradientVolume());
   EXPECT_TRUE(composite.usesEarlyTermination());
+  EXPECT_TRUE(composite.usesEmptySpaceSkipping());
+  EXPECT_TRUE(iso.usesEmptySpaceSkipping());
   EXPECT_FALSE(composite.settings().iso);
 }
 

@@ -131,6 +131,7 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"background", "1,1,1"},
       {"termination", "0"},
       {"jitter", "true"},
+      {"skip-empty", "false"},
       {"interpolation", "cubic"},
       {"blend", "average"},
       {"iso", "3"},

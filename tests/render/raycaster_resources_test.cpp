@@ -33,7 +33,7 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
   TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
   Camera cam = CameraSpec{}.resolve(v.bounds());
   Raycaster r(test::sharedContext());
-  const std::set<std::string> derived = {"uClassifiedVolume", "uGradientVolume",
+  const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
                                          "uPreintegrationTable"};
   int combinations = 0;
   for (const auto& blend : kBlendNames)

@@ -15,10 +15,12 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     static int count = 0;  // several folders in one test
-    path_ = std::filesystem::temp_directory_path() /
-            ("volray-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-             std::to_string(::getpid()) + (count ? "-" + std::to_string(count) : ""));
+    std::string name = "volray-";
+    name.append(info->test_suite_name()).append("-").append(info->name());
+    name.append("-").append(std::to_string(::getpid()));
+    if (count) name.append("-").append(std::to_string(count));
     ++count;
+    path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,0 +1,37 @@
+// The coarse grid of bricks that empty-space skipping walks (shaders/lib/skip.glsl): per
+// brick of kBrickVoxels^3 voxels, the range of f over every voxel a sample inside it can
+// touch (a two-voxel margin covers trilinear and cubic reconstruction), and, for a
+// transfer function, whether every sample in it is transparent. Plain C++.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "core/transfer_function.hpp"
+#include "core/volume.hpp"
+
+namespace volray {
+
+inline constexpr int kBrickVoxels = 8;
+
+struct BrickGrid {
+  glm::ivec3 count{0};           // bricks per axis
+  std::vector<glm::vec2> range;  // (min, max) of f per brick, x fastest
+};
+
+// One pass over the voxels (each read once per brick that covers it).
+BrickGrid buildBrickGrid(const Volume& volume);
+
+// Brick k is empty (1) when the opacity the shader can see for any value in its range
+// (widened by `margin`: a TF table texel and a pre-integration node, so that filtering
+// between table entries cannot reach an opaque value) is exactly 0: then every segment in
+// it has alpha 0 and skipping it leaves the image unchanged.
+std::vector<std::uint8_t> emptyBricks(const BrickGrid& grid, const TransferFunction& tf,
+                                      double margin);
+
+// The largest opacity of the piecewise-linear TF over [lo, hi] (exact: the ends and the
+// control points inside).
+double maxOpacity(const TransferFunction& tf, double lo, double hi);
+
+}  // namespace volray

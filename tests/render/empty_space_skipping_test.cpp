@@ -1,0 +1,117 @@
+// Empty-space skipping does not change the image: skipping on against off within 1/255 on
+// every channel, per blend mode and classification (MIP / MinIP never skip: they check
+// that the setting is inert there), on the blob phantom and (when fetched)
+// the real CT and MRI; and it does skip: most of the CT's bricks are empty under ct-bone.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/bricks.hpp"
+#include "io/volume_reader.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
+#include "support/phantoms.hpp"
+
+namespace volray {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  const char* name;
+  Blend blend;
+  Classification classification;
+  ShadingModel shading;
+};
+
+const Case kCases[] = {
+    {"composite post", Blend::composite, Classification::post, ShadingModel::none},
+    {"composite pre", Blend::composite, Classification::pre, ShadingModel::none},
+    {"composite preintegrated", Blend::composite, Classification::preintegrated,
+     ShadingModel::none},
+    {"composite shaded", Blend::composite, Classification::post, ShadingModel::blinnPhong},
+    {"mip", Blend::mip, Classification::post, ShadingModel::none},
+    {"minip", Blend::minip, Classification::post, ShadingModel::none},
+    {"isosurface", Blend::isosurface, Classification::post, ShadingModel::blinnPhong},
+};
+
+// `tf` for compositing and the isosurface; MIP and MinIP see every value through a grey
+// ramp that is nowhere transparent, so their images are not empty either.
+void expectSkippingChangesNothing(const Volume& v, const TransferFunction& tf, double iso,
+                                  int size) {
+  Camera cam = CameraSpec{}.resolve(v.bounds());
+  TransferFunction ramp;
+  ramp.color = {{v.minValue, {0, 0, 0}}, {v.maxValue, {1, 1, 1}}};
+  ramp.opacity = {{v.minValue, 0.2}, {v.maxValue, 1}};
+  for (const Case& c : kCases) {
+    bool extremum = c.blend == Blend::mip || c.blend == Blend::minip;
+    RenderSettings s;
+    s.width = s.height = size;
+    s.blend = c.blend;
+    s.classification = c.classification;
+    s.shading.model = c.shading;
+    s.iso = iso;
+    double step = 0.5 * std::min({v.spacing.x, v.spacing.y, v.spacing.z});
+    s.skipEmpty = true;
+    Image on = test::renderVolume(v, extremum ? ramp : tf, cam, s, step);
+    s.skipEmpty = false;
+    Image off = test::renderVolume(v, extremum ? ramp : tf, cam, s, step);
+    EXPECT_LE(test::maxDifference(on, off, 4), 1.0 / 255) << c.name;
+    EXPECT_GT(test::maxDifference(off, Image(size, size), 4), 0.05) << c.name << ": empty image";
+  }
+}
+
+TEST(EmptySpaceSkipping, ChangesNothingOnThePhantom) {
+  Volume v = test::blobPhantom();
+  TransferFunction tf;
+  tf.color = {{0, {0.2, 0.4, 0.8}}, {300, {1, 0.8, 0.6}}};
+  tf.opacity = {{0, 0}, {60, 0}, {120, 0.3}, {300, 0.9}};  // the outer shell is empty
+  expectSkippingChangesNothing(v, tf, 80, 64);
+}
+
+const Volume* fetched(const char* relative) {
+  static std::map<std::string, std::optional<Volume>> cache;
+  auto& slot = cache[relative];
+  fs::path p = fs::path(VOLRAY_SOURCE_DIR) / relative;
+  if (!slot && fs::exists(p)) slot = readVolume(p.string());
+  return slot ? &*slot : nullptr;
+}
+
+TEST(EmptySpaceSkipping, ChangesNothingOnTheRealCtAndMri) {
+  const Volume* ct = fetched("data/cranium_ct.vti");
+  const Volume* mri = fetched("data/mri/ch2better.nii.gz");
+  if (!ct || !mri) GTEST_SKIP() << "the real CT or MRI is absent: run tools/fetch_data.sh";
+  expectSkippingChangesNothing(*ct, preset("ct-bone", ct->minValue, ct->maxValue), 400, 96);
+  expectSkippingChangesNothing(*mri, preset("ramp", mri->minValue, mri->maxValue), 60, 96);
+  // Most bricks of the CT are empty for bone: the skipping has something to skip.
+  BrickGrid g = buildBrickGrid(*ct);
+  std::vector<std::uint8_t> empty =
+      emptyBricks(g, preset("ct-bone", ct->minValue, ct->maxValue), 1.0);
+  double share = double(std::count(empty.begin(), empty.end(), 1)) / double(empty.size());
+  EXPECT_GT(share, 0.4);
+}
+
+TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
+  // A single hot voxel is inside the range of every brick whose samples can touch it.
+  Volume v = test::constantCube(33, 1.0, 0.0);
+  v.values[(std::size_t(16) * 33 + 16) * 33 + 16] = 5;  // voxel (16, 16, 16)
+  v.finalize("cube");
+  BrickGrid g = buildBrickGrid(v);
+  ASSERT_EQ(g.count, glm::ivec3(5));
+  for (int b = 0; b < 5; ++b) {
+    // Brick b covers index points [8b, 8b + 8]; voxel 16 is touched by bricks 1 and 2
+    // (its cell neighbours, and cubic's margin) along each axis.
+    bool touches = b == 1 || b == 2;
+    glm::vec2 r = g.range[(std::size_t(b) * 5 + b) * 5 + b];
+    EXPECT_EQ(r.y, touches ? 5.0f : 0.0f) << b;
+  }
+  TransferFunction tf;
+  tf.color = {{0, {1, 1, 1}}};
+  tf.opacity = {{0, 0}, {1, 0}, {2, 0.5}};
+  EXPECT_DOUBLE_EQ(maxOpacity(tf, -1, 0.5), 0);
+  EXPECT_DOUBLE_EQ(maxOpacity(tf, 0.5, 1.5), 0.25);
+  EXPECT_DOUBLE_EQ(maxOpacity(tf, 1.5, 9), 0.5);
+}
+
+}  // namespace
+}  // namespace volray
