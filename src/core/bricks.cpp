@@ -12,11 +12,14 @@ BrickGrid buildBrickGrid(const Volume& v) {
   g.range.assign(
       std::size_t(g.count.x) * g.count.y * g.count.z,
       glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
-  // Brick b covers index points [8b, 8b + 8]; samples there touch voxels 8b - 1 .. 8b + 10.
+  // Brick b covers index points [B b, B b + B]; samples there touch voxels B b - 1 .. B b + B + 2
+  // (cubic reconstruction's reach), so voxel i belongs to bricks ceil((i - B - 2) / B) ..
+  // floor((i + 1) / B).
+  constexpr int B = kBrickVoxels;
   auto bricksOf = [&](int i, int axis, int& first, int& last) {
-    first = std::max(0, (i - 10 + kBrickVoxels - 1) / kBrickVoxels);
-    if (i - 10 < 0) first = 0;
-    last = std::min(g.count[axis] - 1, (i + 1) / kBrickVoxels);
+    int reach = i - B - 2;
+    first = reach <= 0 ? 0 : (reach + B - 1) / B;
+    last = std::min(g.count[axis] - 1, (i + 1) / B);
   };
   for (int k = 0; k < v.dims.z; ++k) {
     int k0, k1;
