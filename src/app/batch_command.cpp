@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <future>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -94,14 +95,7 @@ std::unique_ptr<GlContext> openContext(const std::string& backend, std::string& 
 void writeView(const BatchView& view, const std::string& sceneText, const Image& image) {
   fs::path out(view.output);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  writeThroughTemporary(view.output + ".json", [&](const std::string& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error(view.output + ".json", "cannot be written");
-    bool ok = std::fwrite(sceneText.data(), 1, sceneText.size(), f) == sceneText.size();
-    ok = std::fflush(f) == 0 && ok;
-    ok = std::fclose(f) == 0 && ok;
-    if (!ok) throw Error(view.output + ".json", "could not write the scene");
-  });
+  writeTextFile(view.output + ".json", sceneText);
   writeImage(view.output, image);
 }
 
@@ -170,6 +164,29 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
     }
   }
   finishWrite();
+}
+
+// ".NAME.part-XXXXXX.EXT" beside these outputs and their scenes: what
+// writeThroughTemporary leaves when the process is killed. One pass per folder.
+void removeStaleTemporaries(const std::vector<std::string>& outputs) {
+  std::map<fs::path, std::set<std::string>> byFolder;
+  for (const std::string& output : outputs) {
+    fs::path out(output);
+    auto& names = byFolder[out.has_parent_path() ? out.parent_path() : fs::path(".")];
+    names.insert(out.filename().string());
+    names.insert(out.filename().string() + ".json");
+  }
+  std::error_code ec;
+  for (const auto& [dir, names] : byFolder) {
+    if (!fs::is_directory(dir, ec)) continue;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      std::string f = e.path().filename().string();
+      std::size_t part = f.rfind(".part-");
+      if (f.size() > 1 && f[0] == '.' && part != std::string::npos &&
+          names.count(f.substr(1, part - 1)))
+        fs::remove(e.path(), ec);
+    }
+  }
 }
 
 // Whole: readable, and of the scene's size.
@@ -276,6 +293,11 @@ void runBatch(const BatchFlags& f) {
 
   std::vector<std::size_t> items, mine = shardOf(plan.views.size(), shardIndex, shardCount);
   std::size_t skipped = 0;
+  // A batch killed while writing (SIGKILL cannot be caught) leaves a temporary beside an
+  // output; this shard's views are its own, so their leftovers are removed.
+  std::vector<std::string> outputs;
+  for (std::size_t k : mine) outputs.push_back(plan.views[k].output);
+  removeStaleTemporaries(outputs);
   for (std::size_t k : mine) {
     if (f.resume && scenes[k] && outputIsWhole(plan.views[k], *scenes[k]))
       ++skipped;

@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 #include "core/reference.hpp"
 #include "gl/context.hpp"
 #include "io/image_compare.hpp"
@@ -171,7 +172,7 @@ void runBench(const BenchFlags& f) {
     });
   }
   if (!f.csv.empty()) {
-    std::ofstream out(f.csv);
+    std::ostringstream out;
     out << "step_mm";
     for (const Axis& a : axes) out << "," << a.name;
     out << ",median_ms,min_ms,max_ms,rmse,psnr,max_error,share_above_1_255,pareto\n";
@@ -182,7 +183,7 @@ void runBench(const BenchFlags& f) {
           << p.error.psnr << "," << p.error.maxError << "," << p.error.shareAbove1 << ","
           << (p.front ? 1 : 0) << "\n";
     }
-    if (!out) throw Error(f.csv, "could not write the CSV");
+    writeTextFile(f.csv, out.str());
   }
   std::vector<const Point*> sorted;
   for (const Point& p : points) sorted.push_back(&p);
@@ -203,9 +204,7 @@ void runBench(const BenchFlags& f) {
     md << buf;
   }
   if (!f.markdown.empty()) {
-    std::ofstream out(f.markdown);
-    out << md.str();
-    if (!out) throw Error(f.markdown, "could not write the table");
+    writeTextFile(f.markdown, md.str());
   }
   if (f.json) {
     Json out = {{"renderer", context->renderer()}, {"volume", scene.volume}};

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 #include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
@@ -29,6 +30,10 @@ void runRender(const RenderFlags& flags) {
   checkOutputPath(flags.output);  // fail before any work, and before anything is written
   Scene scene = sceneFromFlags(flags);
   Backend backend = backendFromString(*flags.backend);
+  refuseOutputOverInput(flags.output, scene.volume);
+  refuseOutputOverInput(flags.output, flags.sceneFile.empty() ? flags.input : flags.sceneFile);
+  // With the image on stdout, the summary goes to stderr.
+  std::FILE* log = flags.output == "-" ? stderr : stdout;
 
   Volume volume = loadVolume(scene.volume, flags.volume);
   Frame frame = resolve(scene, volume);
@@ -58,11 +63,11 @@ void runRender(const RenderFlags& flags) {
         {"total_ms", total},          {"renderer", context->renderer()},
         {"backend", *flags.backend},  {"texture_format", toString(raycaster.textureFormat())},
         {"frame", frame.toJson()}};
-    std::printf("%s\n", summary.dump(1).c_str());
+    std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
-  std::printf(
-      "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
+  std::fprintf(
+      log, "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
       flags.output.c_str(), image.width, image.height, frame.step(),
       toString(frame.settings().classification), toString(raycaster.textureFormat()),
       context->renderer().c_str(), median(frames),
@@ -77,7 +82,8 @@ Command addRenderCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("render", "Render a volume or a scene file to an image");
   addSceneFlags(sub, *flags);
   sub->add_option("-o,--output", flags->output,
-                  "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA)")
+                  "Output image: .png (8-bit RGB), .tif (16-bit RGB), .exr (float RGBA); - for PNG "
+                  "on stdout")
       ->required();
   sub->add_option("--backend", flags->backend, "Offscreen OpenGL: osmesa (default) or egl")
       ->check(CLI::IsMember(enumNameList<Backend>()));

@@ -54,6 +54,7 @@ Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra) {
 }
 
 void checkOutputPath(const std::string& path) {
+  if (path == "-") return;  // standard output (PNG)
   std::string e = std::filesystem::path(path).extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
   if (e != ".png" && e != ".tif" && e != ".tiff" && e != ".exr")

@@ -42,7 +42,8 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f);
 // parsed once.
 Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra = {});
 
-// Throws unless `path` ends in .png, .tif, .tiff or .exr and its folder exists.
+// Throws unless `path` is "-" (PNG on stdout) or ends in .png, .tif, .tiff or .exr and its
+// folder exists.
 void checkOutputPath(const std::string& path);
 double median(std::vector<double> v);
 

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 #include "core/tf_formats.hpp"
 
 namespace volray {
@@ -21,6 +22,7 @@ void runTf(const TfFlags& f) {
   std::istringstream s(f.range);
   if (!(s >> lo >> comma >> hi) || comma != ',' || !(hi > lo))
     throw Error("--range", "\"" + f.range + "\" is not LO,HI with LO < HI");
+  refuseOutputOverInput(f.output, f.input);
   TransferFunction tf = loadTransferFunction(f.input, lo, hi);
   TfFormat format = enumFromName<TfFormat>(f.format).value_or(TfFormat::volray);
   if (f.format.empty() && f.output.size() > 3 &&

@@ -1,6 +1,10 @@
-// Nothing half-written: a file is written under a temporary name beside its target
-// (".part-NAME", keeping the extension for writers that pick a format by it) and renamed
-// into place only when the write succeeded; on failure the temporary file is removed.
+// Nothing half-written, nothing lost: a file is written under a unique temporary name beside
+// its target (mkstemp in the target's folder, keeping the extension for writers that pick a
+// format by it), checked, flushed to the disk (fsync), and renamed into place only then; on
+// any failure, and on SIGINT / SIGTERM / SIGHUP while it is being written, the temporary is
+// removed and the target is left as it was. A target that is a symbolic link is written
+// through it (the link stays); one that is not a regular file (a pipe, /dev/stdout) is
+// written directly; "-" means standard output.
 #pragma once
 
 #include <functional>
@@ -8,8 +12,16 @@
 
 namespace volray {
 
-// `write` writes the file at the path it is given and throws Error when it cannot.
+// `write` writes the file at the path it is given and throws Error when it cannot;
+// `verify`, if given, reads the temporary back and throws when it is not whole.
 void writeThroughTemporary(const std::string& path,
-                           const std::function<void(const std::string& temporary)>& write);
+                           const std::function<void(const std::string& temporary)>& write,
+                           const std::function<void(const std::string& temporary)>& verify = {});
+
+// `text` to `path` through writeThroughTemporary, every write, flush and close checked.
+void writeTextFile(const std::string& path, const std::string& text);
+
+// Throws when `output` names the same file as `input` (an output must not replace an input).
+void refuseOutputOverInput(const std::string& output, const std::string& input);
 
 }  // namespace volray

@@ -154,11 +154,7 @@ void writeTransferFunctionFile(const std::string& path, const TransferFunction& 
       text = writeSlicerVolumeProperty(tf);
       break;
   }
-  writeThroughTemporary(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw Error(path, "could not write the transfer function");
-  });
+  writeTextFile(path, text);
 }
 
 }  // namespace volray

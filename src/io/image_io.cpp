@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -34,8 +36,8 @@ std::vector<T> quantise(const Image& image, double maxValue) {
 
 // Writes `image` at `tmp` in the format that `path`'s extension names.
 void writeImageFile(const std::string& path, const std::string& tmp, const Image& image) {
-  std::string ext = lowerExtension(path);
-  auto out = OIIO::ImageOutput::create(tmp);
+  std::string ext = path == "-" ? ".png" : lowerExtension(path);  // "-": PNG on stdout
+  auto out = OIIO::ImageOutput::create(ext.substr(1) == "tif" ? "tiff" : ext.substr(1));
   if (!out) throw Error(path, "cannot write this image format: " + OIIO::geterror());
   bool ok = false;
   if (ext == ".png") {
@@ -62,7 +64,35 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
 }  // namespace
 
 void writeImage(const std::string& path, const Image& image) {
-  writeThroughTemporary(path, [&](const std::string& tmp) { writeImageFile(path, tmp, image); });
+  // Read back before it replaces anything: some writers (libpng on a full disk) report no
+  // error for a file they cut short.
+  writeThroughTemporary(
+      path, [&](const std::string& tmp) { writeImageFile(path, tmp, image); },
+      [&](const std::string& tmp) {
+        if (path == "-" || lowerExtension(path) == ".png") {
+          // A whole PNG ends with its IEND chunk (checked without libpng, which would print).
+          static const unsigned char iend[12] = {0,   0,   0,    0,    'I',  'E',
+                                                 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+          std::ifstream in(tmp, std::ios::binary | std::ios::ate);
+          std::streamoff size = in ? std::streamoff(in.tellg()) : 0;
+          unsigned char tail[12] = {};
+          if (size >= 12) {
+            in.seekg(size - 12);
+            in.read(reinterpret_cast<char*>(tail), 12);
+          }
+          if (size < 12 || !in || std::memcmp(tail, iend, 12) != 0)
+            throw Error(path, "the written image is cut short (a full disk?)");
+          return;
+        }
+        Image back;
+        try {
+          back = readImage(tmp);
+        } catch (const Error&) {
+          throw Error(path, "the written image does not read back whole (a full disk?)");
+        }
+        if (back.width != image.width || back.height != image.height)
+          throw Error(path, "the written image does not read back at its size");
+      });
 }
 
 Image readImage(const std::string& path) {

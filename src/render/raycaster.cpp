@@ -15,11 +15,7 @@ namespace volray {
 
 namespace {
 
-std::optional<std::string_view> shaderFile(const std::string& path) {
-  auto it = embeddedShaders().find(path);
-  if (it == embeddedShaders().end()) return std::nullopt;
-  return it->second;
-}
+const auto& shaderFile = embeddedShaderFile;
 
 void checkGl(const char* what) {
   GLenum e = glGetError();

@@ -178,11 +178,7 @@ namespace {
 // its program has none of the shading or gradient uniforms; the shaded one has them.
 TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   test::sharedContext();
-  auto files = [](const std::string& p) -> std::optional<std::string_view> {
-    auto it = embeddedShaders().find(p);
-    if (it == embeddedShaders().end()) return std::nullopt;
-    return it->second;
-  };
+  const auto& files = embeddedShaderFile;
   auto variantOf = [](const RenderSettings& s) {
     return shaderVariant(test::frameOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1));
   };

@@ -44,9 +44,7 @@ TEST(ShaderLibrary, EveryLibFileCompilesAlone) {
     std::string entry = "#version 450 core\n#include \"" + path + "\"\nvoid main() {}\n";
     auto files = [&](const std::string& p) -> std::optional<std::string_view> {
       if (p == "alone.frag") return std::string_view(entry);
-      auto it = embeddedShaders().find(p);
-      if (it == embeddedShaders().end()) return std::nullopt;
-      return it->second;
+      return embeddedShaderFile(p);
     };
     for (const Defines& defines : variantDefines()) {
       EXPECT_NO_THROW(
@@ -60,11 +58,7 @@ TEST(ShaderLibrary, EveryLibFileCompilesAlone) {
 
 TEST(ShaderLibrary, ComputeShadersIncludeTheVolumeInsteadOfRedeclaringIt) {
   test::sharedContext();
-  auto files = [](const std::string& p) -> std::optional<std::string_view> {
-    auto it = embeddedShaders().find(p);
-    if (it == embeddedShaders().end()) return std::nullopt;
-    return it->second;
-  };
+  const auto& files = embeddedShaderFile;
   for (const char* entry : {"classify_voxels.comp", "compute_gradients.comp"}) {
     std::string text(embeddedShaders().at(entry));
     EXPECT_NE(text.find("#include \"lib/volume.glsl\""), std::string::npos) << entry;

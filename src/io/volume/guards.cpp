@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -74,6 +75,19 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
       << " MiB (half the machine's memory, or VOLRAY_MAX_VOLUME_MB)";
     throw Error(path, s.str());
   }
+}
+
+std::uint64_t dataBytes(const std::string& path, std::size_t headerBytes,
+                        const std::string& dataFile) {
+  namespace fs = std::filesystem;
+  if (dataFile.empty()) {
+    std::uint64_t size = fs::file_size(path);
+    return size > headerBytes ? size - headerBytes : 0;
+  }
+  fs::path data = fs::path(path).parent_path() / dataFile;
+  if (!fs::is_regular_file(data))
+    throw Error(path, "its data file " + data.string() + " does not exist");
+  return fs::file_size(data);
 }
 
 void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have) {

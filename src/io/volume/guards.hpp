@@ -11,6 +11,11 @@ namespace volray {
 // Throws unless nx x ny x nz is positive, at most 2^32 voxels, and fits the memory limit:
 // half the machine's memory, or VOLRAY_MAX_VOLUME_MB (validated: a positive number).
 void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz);
+// The bytes a header's voxels can come from: the rest of the file after `headerBytes` when
+// `dataFile` is empty, else the size of `dataFile` (relative to the header's folder), which
+// must exist.
+std::uint64_t dataBytes(const std::string& path, std::size_t headerBytes,
+                        const std::string& dataFile);
 // "truncated: the header promises NEED bytes of voxels, the data has HAVE".
 [[noreturn]] void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have);
 

@@ -106,15 +106,7 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
                     (h.fields["CompressedData"] == "True" || h.fields["CompressedData"] == "true");
   std::uint64_t need = std::uint64_t(dims[0]) * std::uint64_t(dims[1]) * std::uint64_t(dims[2]) *
                        std::uint64_t(bytesPerValue(types.at(type))) * std::uint64_t(components);
-  std::uint64_t have = 0;
-  if (dataFile == "LOCAL") {
-    have = fs::file_size(path) - h.headerBytes;
-  } else {
-    fs::path data = fs::path(path).parent_path() / dataFile;
-    if (!fs::is_regular_file(data))
-      throw Error(path, "its data file " + data.string() + " does not exist");
-    have = fs::file_size(data);
-  }
+  std::uint64_t have = dataBytes(path, h.headerBytes, dataFile == "LOCAL" ? "" : dataFile);
   if (!compressed && have < need) {
     throwTruncated(path, need, have);
   }

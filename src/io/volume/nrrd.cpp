@@ -96,17 +96,9 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
   if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
     throw Error(path, "encoding \"" + encoding + "\" is not supported (raw or gzip)");
   std::string dataFile = field("data file").empty() ? field("datafile") : field("data file");
-  std::uint64_t have = 0;
   if (dataFile.empty() && !h.terminated)
     throw Error(path, "the NRRD header has no blank line before its data, and no data file");
-  if (dataFile.empty()) {
-    have = fs::file_size(path) - h.headerBytes;
-  } else {
-    fs::path data = fs::path(path).parent_path() / dataFile;
-    if (!fs::is_regular_file(data))
-      throw Error(path, "its data file " + data.string() + " does not exist");
-    have = fs::file_size(data);
-  }
+  std::uint64_t have = dataBytes(path, h.headerBytes, dataFile);
   std::uint64_t need = std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * bytesPerValue(type->second);
   if (encoding == "raw" && have < need) {
     throwTruncated(path, need, have);
