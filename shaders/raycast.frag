@@ -24,7 +24,8 @@
 #include "lib/extremum.glsl"
 #endif
 
-uniform float uStep;  // segment length d, mm
+uniform float uStep;       // segment length d, mm
+uniform int uMaxSegments;  // bound of the loop: the box diagonal / d, and 2 more
 
 layout(location = 0) out vec4 fragColor;
 
@@ -41,7 +42,7 @@ void main() {
 #if SKIP_EMPTY
   float checkAfter = -1.0;  // the next t at which a brick is asked whether it may be skipped
 #endif
-  for (int k = 0;; ++k) {
+  for (int k = 0; k <= uMaxSegments; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
     if (ta >= span.y) break;
     float tb = min(span.x + firstCut + float(k) * uStep, span.y);

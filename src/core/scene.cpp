@@ -96,7 +96,12 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (*t < 0 || *t >= 1) f.fail("termination", "must be in [0, 1)");
     r.termination = *t;
   }
-  if (auto bg = vec3Field(f, "background")) r.background = *bg;
+  if (auto bg = vec3Field(f, "background")) {
+    if (glm::any(glm::lessThan(*bg, glm::dvec3(0))) ||
+        glm::any(glm::greaterThan(*bg, glm::dvec3(1))))
+      f.fail("background", "each component must be in [0, 1]");
+    r.background = *bg;
+  }
   if (auto s = f.object("shading")) parseShading(*s, r.shading);
   if (auto g = f.enumeration<GradientSource>("gradient")) r.gradient = *g;
   if (auto g = f.numbers("gradient_opacity", 2)) {

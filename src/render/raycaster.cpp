@@ -58,6 +58,7 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     format = context_.isSoftware() ? TextureFormat::r32f : TextureFormat::r16;
   format_ = format;
   dims_ = volume.dims;
+  boxDiagonal_ = glm::length(glm::dvec3(volume.dims - 1) * volume.spacing);
   volumeMin_ = volume.minValue;
   volumeMax_ = volume.maxValue;
   classifiedVolume_ = {};
@@ -277,6 +278,21 @@ Image Raycaster::render(const Frame& frame) {
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (settings.width > maxSize || settings.height > maxSize)
     throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
+  // The float framebuffer and its read-back hold 16 bytes a pixel twice over.
+  constexpr double kMaxPixels = double(1 << 27);
+  if (double(settings.width) * settings.height > kMaxPixels)
+    throw Error("render", std::to_string(settings.width) + " x " + std::to_string(settings.height) +
+                              " pixels exceed the supported " + std::to_string(1 << 27) +
+                              " (4 GiB of float image)");
+  // Every ray's loop is bounded by the segments the longest ray through the box can have;
+  // llvmpipe also caps a loop at 65535 iterations, which would cut rays short silently.
+  double segments = std::ceil(boxDiagonal_ / step) + 2;
+  if (context_.isSoftware() && segments > 65535)
+    throw Error("--step", "a step of " + std::to_string(step) + " mm needs " +
+                              std::to_string(std::int64_t(segments)) +
+                              " segments along the box's diagonal; software GL runs at most "
+                              "65535: use a step of at least " +
+                              std::to_string(boxDiagonal_ / 65533) + " mm");
   if (!tfTexture_ || tableSize_ != settings.tfTableSize || !(tf_ == frame.tf()))
     setTransferFunction(frame.tf(), settings.tfTableSize);
   GLuint prog = program(frame);
@@ -314,6 +330,7 @@ Image Raycaster::render(const Frame& frame) {
   glUniform1f(loc("uTableSize"), float(tableSize_));
   glUniform1f(loc("uUnitDistance"), float(unitDistance_));
   glUniform1f(loc("uStep"), float(step));
+  glUniform1i(loc("uMaxSegments"), int(std::min(segments, 2.0e9)));
   glUniform1f(loc("uTermination"), float(settings.termination));
   if (settings.iso) glUniform1f(loc("uIsoValue"), float(*settings.iso));
   const Shading& sh = settings.shading;

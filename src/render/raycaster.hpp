@@ -75,6 +75,7 @@ class Raycaster {
   BrickGrid bricks_;          // of the uploaded volume
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
+  double boxDiagonal_ = 0;  // mm: the longest ray through the box
   double frameMs_ = 0;
   std::vector<std::string> boundSamplers_;
   GLuint lastProgram_ = 0;
