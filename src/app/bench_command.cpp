@@ -97,6 +97,9 @@ std::string truthKey(const Frame& truth) {
 }
 
 void runBench(const BenchFlags& f) {
+  ReferenceOptions check;
+  check.tolerance = f.tolerance;
+  checkReferenceOptions(check);
   std::vector<Axis> axes = parseSweeps(f.sweeps);
   if (axes.empty()) throw Error("bench", "give at least one --sweep KEY=V1,V2,...");
   std::vector<Point> points(1);

@@ -25,13 +25,13 @@ struct ReferenceFlags : SceneFlags {
 void runReference(const ReferenceFlags& f) {
   checkOutputPath(f.output);
   if (!f.errorImage.empty()) checkOutputPath(f.errorImage);
-  if (!(f.tolerance > 0)) throw Error("--tolerance", "must be positive");
-  Scene scene = sceneFromFlags(f);
-  Volume volume = loadVolume(scene.volume, f.volume);
-  Frame frame = resolve(scene, volume);
   ReferenceOptions options;
   options.tolerance = f.tolerance;
   options.threads = f.threads;
+  checkReferenceOptions(options);
+  Scene scene = sceneFromFlags(f);
+  Volume volume = loadVolume(scene.volume, f.volume);
+  Frame frame = resolve(scene, volume);
   bool tty = isatty(STDERR_FILENO);
   options.progress = [tty](double done) {
     if (!tty) return;

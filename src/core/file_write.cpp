@@ -192,6 +192,14 @@ void writeTextFile(const std::string& path, const std::string& text) {
   });
 }
 
+void requireRegularFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path, "no such file");
+  if (!fs::is_regular_file(path, ec))
+    throw Error(
+        path, "is not a regular file (a folder, pipe or device); " + what + " is read from a file");
+}
+
 void refuseOutputOverInput(const std::string& output, const std::string& input) {
   std::error_code ec;
   if (output == "-" || input.empty()) return;

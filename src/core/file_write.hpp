@@ -21,6 +21,10 @@ void writeThroughTemporary(const std::string& path,
 // `text` to `path` through writeThroughTemporary, every write, flush and close checked.
 void writeTextFile(const std::string& path, const std::string& text);
 
+// Throws unless `path` is a regular file (after links): opening a pipe or a device to read
+// would wait for a writer that may never come.
+void requireRegularFile(const std::string& path, const std::string& what);
+
 // Throws when `output` names the same file as `input` (an output must not replace an input).
 void refuseOutputOverInput(const std::string& output, const std::string& input);
 

@@ -427,8 +427,15 @@ class RayIntegrator {
 
 }  // namespace
 
+void checkReferenceOptions(const ReferenceOptions& o) {
+  if (!(o.tolerance >= 1e-7) || !std::isfinite(o.tolerance))
+    throw Error("--tolerance", "must be at least 1e-7 (and finite)");
+  if (o.threads < 0 || o.threads > 256) throw Error("--threads", "must be in [0, 256]");
+}
+
 ReferenceResult renderReference(const Volume& volume, const Frame& frame,
                                 const ReferenceOptions& options) {
+  checkReferenceOptions(options);
   const RenderSettings& settings = frame.settings();
   ReferenceResult r;
   r.image = Image(settings.width, settings.height);

@@ -38,6 +38,10 @@ struct ReferenceResult {
 // CONTRACT §2; pre-interpolative is its own continuous model: (c, a) of the voxels
 // interpolated), every reconstruction, shading model and blend mode. Early termination
 // and jitter do not apply: the reference integrates until T < tolerance / 100.
+// Throws unless tolerance >= 1e-7 (double precision leaves no room below it within a
+// bounded time) and threads is in [0, 256]; the commands call it before reading any file.
+void checkReferenceOptions(const ReferenceOptions& options);
+
 ReferenceResult renderReference(const Volume& volume, const Frame& frame,
                                 const ReferenceOptions& options = {});
 

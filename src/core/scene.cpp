@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_write.hpp"
+
 namespace volray {
 
 namespace {
@@ -157,6 +159,7 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
 }
 
 Json Scene::readJson(const std::string& path) {
+  requireRegularFile(path, "a scene");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open the scene file");
   std::stringstream text;

@@ -29,6 +29,7 @@ std::vector<double> numberArray(const Json& o, const char* key, const std::strin
 }
 
 std::string readWhole(const std::string& path) {
+  requireRegularFile(path, "a transfer function");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open the transfer function file");
   std::stringstream s;

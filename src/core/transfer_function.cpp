@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -248,7 +249,8 @@ TransferFunction preset(const std::string& name, double lo, double hi) {
 
 TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi) {
   if (isPreset(nameOrPath)) return preset(nameOrPath, lo, hi);
-  if (!std::ifstream(nameOrPath).good()) return preset(nameOrPath, lo, hi);  // "neither ... nor"
+  std::error_code ec;  // not a file: the preset lookup says "neither a preset nor a file"
+  if (!std::filesystem::exists(nameOrPath, ec)) return preset(nameOrPath, lo, hi);
   bool normalized = false;
   TransferFunction tf = readTransferFunctionFile(nameOrPath, &normalized);
   return normalized ? tf.rescaled(lo, hi) : tf;

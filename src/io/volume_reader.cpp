@@ -47,6 +47,7 @@ Volume readFile(const std::string& path, const VolumeLoadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path, "no such file");
   if (fs::is_directory(path, ec)) return readDicom(path, options);
+  requireRegularFile(path, "a volume");
   if (fs::file_size(path, ec) == 0) throw Error(path, "the file is empty");
   if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
   if (options.component < 0) throw Error(path, "the component index must not be negative");

@@ -1,6 +1,7 @@
 // The volray program as a user runs it: exit codes, the one-line errors, and that a
 // failure leaves no output file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -70,6 +71,8 @@ TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
   dir.write("bad.json", R"({"volume": "x.vti", "render": {"blend": "maxip"}})");
   dir.write("junk.vti", "junk");
   writeVolume(dir.file("p.vti"), test::blobPhantom());
+  ASSERT_EQ(mkfifo(dir.file("fifo.vti").c_str(), 0600), 0);
+  ASSERT_EQ(mkfifo(dir.file("fifo.json").c_str(), 0600), 0);
   const std::pair<std::string, std::string> cases[] = {
       {"render " + dir.file("missing.vti") + " -o OUT", dir.file("missing.vti") + ": no such file"},
       {"render " + dir.file("junk.vti") + " -o OUT", "not a VTK XML file"},
