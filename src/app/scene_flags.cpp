@@ -47,7 +47,7 @@ Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra) {
     if (!f.sceneFile.empty() && !f.input.empty()) scene.volume = f.input;
     return scene;
   }
-  if (f.input.empty()) throw Error("volray", "give a volume or a scene file");
+  if (f.input.empty()) throw Error("", "give a volume or a scene file (INPUT, or --scene)");
   Json j = {{"volume", f.input}};
   patch.applyTo(j);
   return Scene::parse(j, "command line", "", &patch.origins());
