@@ -38,6 +38,7 @@ add_dependencies(volray_cli_tests volray)
 # Benchmarks report figures; they are not tests and ctest does not run them.
 find_package(benchmark REQUIRED)
 add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp
+  bench/bricks_bench.cpp
   bench/feature_bench.cpp)
 target_include_directories(volray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volray_bench PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

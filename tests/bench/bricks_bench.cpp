@@ -1,0 +1,50 @@
+// What empty-space skipping costs outside the frame: building the brick grid at upload, and
+// the occupancy rebuilt on every TF edit, on the real CT and on a 512^3 synthetic volume.
+//   ./build/tests/volray_bench --benchmark_filter=Brick
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "core/bricks.hpp"
+#include "io/volume_reader.hpp"
+#include "support/phantoms.hpp"
+
+namespace volray {
+namespace {
+
+const Volume* volumeFor(int which) {
+  static std::optional<Volume> ct, big;
+  if (which == 0) {
+    std::filesystem::path p = std::filesystem::path(VOLRAY_SOURCE_DIR) / "data/cranium_ct.vti";
+    if (!ct && std::filesystem::exists(p)) ct = readVolume(p.string());
+    return ct ? &*ct : nullptr;
+  }
+  if (!big)
+    big =
+        test::makeVolume({512, 512, 512}, glm::dvec3(0.5), glm::dvec3(0), [](const glm::dvec3& x) {
+          return 1000 * std::sin(x.x * 0.05) * std::cos(x.y * 0.04) + 200 * std::sin(x.z * 0.03);
+        });
+  return &*big;
+}
+
+void BrickGridBuild(benchmark::State& state) {
+  const Volume* v = volumeFor(int(state.range(0)));
+  if (!v) return state.SkipWithError("data/cranium_ct.vti is absent: run tools/fetch_data.sh");
+  state.SetLabel(state.range(0) == 0 ? "CT" : "512^3");
+  for (auto _ : state) benchmark::DoNotOptimize(buildBrickGrid(*v));
+}
+BENCHMARK(BrickGridBuild)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+void BrickOccupancyOnTfEdit(benchmark::State& state) {
+  const Volume* v = volumeFor(int(state.range(0)));
+  if (!v) return state.SkipWithError("data/cranium_ct.vti is absent: run tools/fetch_data.sh");
+  state.SetLabel(state.range(0) == 0 ? "CT, ct-bone" : "512^3, ct-bone");
+  BrickGrid g = buildBrickGrid(*v);
+  TransferFunction tf = preset("ct-bone", v->minValue, v->maxValue);
+  for (auto _ : state) benchmark::DoNotOptimize(emptyBricks(g, tf, 1.0));
+  state.counters["bricks"] = double(g.range.size());
+}
+BENCHMARK(BrickOccupancyOnTfEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace volray
