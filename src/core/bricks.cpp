@@ -6,41 +6,56 @@
 namespace volray {
 
 BrickGrid buildBrickGrid(const Volume& v) {
-  BrickGrid g;
-  g.count = (v.dims + kBrickVoxels - 1) / kBrickVoxels;
-  g.count = glm::max(g.count, glm::ivec3(1));
-  g.range.assign(
-      std::size_t(g.count.x) * g.count.y * g.count.z,
-      glm::vec2(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()));
-  // Brick b covers index points [B b, B b + B]; samples there touch voxels B b - 1 .. B b + B + 2
-  // (cubic reconstruction's reach), so voxel i belongs to bricks ceil((i - B - 2) / B) ..
-  // floor((i + 1) / B).
+  // Brick b covers index points [B b, B b + B]; samples there touch voxels B b - 1 ..
+  // B b + B + 2 (cubic reconstruction's reach). The ranges are separable: min / max along x
+  // per row, then along y over those, then along z, each voxel read once.
   constexpr int B = kBrickVoxels;
-  auto bricksOf = [&](int i, int axis, int& first, int& last) {
-    int reach = i - B - 2;
-    first = reach <= 0 ? 0 : (reach + B - 1) / B;
-    last = std::min(g.count[axis] - 1, (i + 1) / B);
+  BrickGrid g;
+  g.count = glm::max((v.dims + B - 1) / B, glm::ivec3(1));
+  const glm::ivec3 n = v.dims, c = g.count;
+  auto reach = [](int b, int size, int& lo, int& hi) {
+    lo = std::max(0, B * b - 1);
+    hi = std::min(size - 1, B * b + B + 2);
   };
-  for (int k = 0; k < v.dims.z; ++k) {
-    int k0, k1;
-    bricksOf(k, 2, k0, k1);
-    for (int j = 0; j < v.dims.y; ++j) {
-      int j0, j1;
-      bricksOf(j, 1, j0, j1);
-      const float* row = &v.values[(std::size_t(k) * v.dims.y + j) * v.dims.x];
-      for (int i = 0; i < v.dims.x; ++i) {
-        int i0, i1;
-        bricksOf(i, 0, i0, i1);
-        float f = row[i];
-        for (int bk = k0; bk <= k1; ++bk)
-          for (int bj = j0; bj <= j1; ++bj)
-            for (int bi = i0; bi <= i1; ++bi) {
-              glm::vec2& r = g.range[(std::size_t(bk) * g.count.y + bj) * g.count.x + bi];
-              r.x = std::min(r.x, f);
-              r.y = std::max(r.y, f);
-            }
+  using Range = glm::vec2;
+  const Range empty(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
+  auto merge = [](Range& r, Range o) {
+    r.x = std::min(r.x, o.x);
+    r.y = std::max(r.y, o.y);
+  };
+  // x: per (bx, j, k)
+  std::vector<Range> rx(std::size_t(c.x) * n.y * n.z, empty);
+  for (int k = 0; k < n.z; ++k)
+    for (int j = 0; j < n.y; ++j) {
+      const float* row = &v.values[(std::size_t(k) * n.y + j) * n.x];
+      for (int bx = 0; bx < c.x; ++bx) {
+        int lo, hi;
+        reach(bx, n.x, lo, hi);
+        auto [mn, mx] = std::minmax_element(row + lo, row + hi + 1);
+        rx[(std::size_t(k) * n.y + j) * c.x + bx] = Range(*mn, *mx);
       }
     }
+  // y: per (bx, by, k)
+  std::vector<Range> ry(std::size_t(c.x) * c.y * n.z, empty);
+  for (int k = 0; k < n.z; ++k)
+    for (int by = 0; by < c.y; ++by) {
+      int lo, hi;
+      reach(by, n.y, lo, hi);
+      for (int j = lo; j <= hi; ++j)
+        for (int bx = 0; bx < c.x; ++bx)
+          merge(ry[(std::size_t(k) * c.y + by) * c.x + bx],
+                rx[(std::size_t(k) * n.y + j) * c.x + bx]);
+    }
+  // z: per brick
+  g.range.assign(std::size_t(c.x) * c.y * c.z, empty);
+  for (int bz = 0; bz < c.z; ++bz) {
+    int lo, hi;
+    reach(bz, n.z, lo, hi);
+    for (int k = lo; k <= hi; ++k)
+      for (int by = 0; by < c.y; ++by)
+        for (int bx = 0; bx < c.x; ++bx)
+          merge(g.range[(std::size_t(bz) * c.y + by) * c.x + bx],
+                ry[(std::size_t(k) * c.y + by) * c.x + bx]);
   }
   return g;
 }
