@@ -48,9 +48,9 @@ struct BatchFlags {
   std::vector<std::string> inputs;  // the manifest, or with --scene the volumes
   std::string scene, output;
   int orbit = 0, jobs = 1;
-  std::optional<double> elevation;
   std::string shard = "1/1", backend = "osmesa", progress = "auto";
   bool resume = false;
+  SettingValues settings;  // scene settings as flags: applied to every view
 };
 
 // One line a view, from a worker to the parent: "D item ms", "F item message", and once
@@ -259,12 +259,12 @@ void runBatch(const BatchFlags& f) {
   BatchPlan plan;
   if (!f.scene.empty()) {
     if (f.output.empty()) throw Error("-o", "the short form needs an output pattern");
-    plan = planOrbitBatch(f.scene, f.inputs, f.orbit, f.elevation, f.output);
+    plan = planOrbitBatch(f.scene, f.inputs, f.orbit, f.output, settingPatch(f.settings));
   } else {
     if (f.inputs.size() != 1)
       throw Error("batch", "give one manifest (or --scene S.json VOLUME...)");
     if (f.orbit || !f.output.empty()) throw Error("batch", "--orbit and -o go with --scene");
-    plan = readBatchManifest(f.inputs[0]);
+    plan = readBatchManifest(f.inputs[0], settingPatch(f.settings));
   }
   // Every view's scene parsed (checked) before any volume is read.
   std::vector<std::optional<Scene>> scenes(plan.views.size());
@@ -411,7 +411,6 @@ Command addBatchCommand(CLI::App& app) {
   sub->add_option("inputs", f->inputs, "MANIFEST.json, or with --scene the volumes");
   sub->add_option("--scene", f->scene, "The short form: this scene through every volume");
   sub->add_option("--orbit", f->orbit, "The short form: N views turning about the view-up");
-  sub->add_option("--elevation", f->elevation, "The short form: the orbit's elevation, degrees");
   sub->add_option("-o,--output", f->output,
                   "The short form: output pattern with {name}, {frame}, {frame:03}; the "
                   "extension picks the format");
@@ -420,6 +419,8 @@ Command addBatchCommand(CLI::App& app) {
   sub->add_flag("--resume", f->resume, "Skip views whose image (and scene) exist and are whole");
   sub->add_option("--backend", f->backend, "osmesa (default), egl, or auto (EGL on a GPU)")
       ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
+  // --size, --step, --tf, --elevation, ...: every job's scene, before its views are made.
+  addSettingFlags(sub, f->settings);
   sub->add_option("--progress", f->progress,
                   enumChoices<Progress>() + " (auto: a bar on a terminal)");
   return {sub, [f] { runBatch(*f); }};

@@ -27,7 +27,7 @@ glm::dvec3 parseTriple(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
-ScenePatch SceneFlags::patch() const {
+ScenePatch settingPatch(const SettingValues& values) {
   ScenePatch p;
   for (const SettingKey& key : settingKeys()) {
     std::string flag = std::string("--") + key.name;
@@ -35,6 +35,29 @@ ScenePatch SceneFlags::patch() const {
       p.set(key, *it->second, flag);
   }
   return p;
+}
+
+ScenePatch SceneFlags::patch() const {
+  return settingPatch(values);
+}
+
+void addSettingFlags(CLI::App* sub, SettingValues& values) {
+  for (const SettingKey& key : settingKeys()) {
+    std::string names = std::string("--") + key.name;
+    if (key.alias) names += std::string(",--") + key.alias;
+    using Kind = SettingKey::Kind;
+    if (key.kind == Kind::boolean) {  // --jitter alone is true; --jitter=false turns it off
+      sub->add_flag(names + "{true}", values[key.name], key.help);
+      continue;
+    }
+    const char* type = key.kind == Kind::number    ? "NUMBER"
+                       : key.kind == Kind::integer ? "INT"
+                       : key.kind == Kind::triple  ? "R,G,B"
+                       : key.kind == Kind::size    ? "WxH"
+                       : key.kind == Kind::step    ? "MM|Nv"
+                                                   : "NAME";
+    sub->add_option(names, values[key.name], key.help)->type_name(type);
+  }
 }
 
 // Scene file (or defaults), then the flags: the only place flags touch the scene.
@@ -121,22 +144,7 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f) {
                   "Volume (" + formats + ", a DICOM folder) or a scene .json file");
   sub->add_option("--scene", f.sceneFile,
                   "Scene file (docs/CONTRACT.md §6); flags override its fields");
-  for (const SettingKey& key : settingKeys()) {
-    std::string names = std::string("--") + key.name;
-    if (key.alias) names += std::string(",--") + key.alias;
-    using Kind = SettingKey::Kind;
-    if (key.kind == Kind::boolean) {  // --jitter alone is true; --jitter=false turns it off
-      sub->add_flag(names + "{true}", f.values[key.name], key.help);
-      continue;
-    }
-    const char* type = key.kind == Kind::number    ? "NUMBER"
-                       : key.kind == Kind::integer ? "INT"
-                       : key.kind == Kind::triple  ? "R,G,B"
-                       : key.kind == Kind::size    ? "WxH"
-                       : key.kind == Kind::step    ? "MM|Nv"
-                                                   : "NAME";
-    sub->add_option(names, f.values[key.name], key.help)->type_name(type);
-  }
+  addSettingFlags(sub, f.values);
 }
 
 }  // namespace volray

@@ -29,9 +29,15 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f);
 // The input and the scene settings as flags: one flag per row of core's settingKeys()
 // (--step, --blend, ...), each turned into a ScenePatch entry, so a flag is checked by the
 // same rule and message as the scene field it sets (Scene::parse).
+// A flag per row of settingKeys() (--step, --blend, ...), its text by setting name.
+using SettingValues = std::map<std::string, std::optional<std::string>>;
+void addSettingFlags(CLI::App* sub, SettingValues& values);
+// The flags given, as a patch of the scene JSON (errors name the flag).
+ScenePatch settingPatch(const SettingValues& values);
+
 struct SceneFlags {
   std::string input, sceneFile;
-  std::map<std::string, std::optional<std::string>> values;  // by setting name
+  SettingValues values;  // by setting name
   VolumeFlags volume;
 
   ScenePatch patch() const;

@@ -41,7 +41,7 @@ std::string volumeStem(const std::string& path) {
 void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
              const std::optional<std::string>& volume, const Json* overrides,
              const std::string& overridesWhere, const Views& views, const std::string& pattern,
-             const std::string& outputBase) {
+             const std::string& outputBase, const ScenePatch& flags) {
   Json scene;
   try {
     scene = Scene::readJson(scenePath);
@@ -63,6 +63,8 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
       job.origins[pointer] = overridesWhere + pointer;
     scene.merge_patch(*overrides);
   }
+  flags.applyTo(scene);
+  for (const auto& [pointer, who] : flags.origins()) job.origins[pointer] = who;
   if (job.name.empty())
     job.name = scene.contains("volume") && scene["volume"].is_string()
                    ? volumeStem(scene["volume"].get<std::string>())
@@ -139,7 +141,7 @@ std::string expandOutputPattern(const std::string& pattern, const std::string& n
   return out;
 }
 
-BatchPlan readBatchManifest(const std::string& path) {
+BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags) {
   Json manifest = Scene::readJson(path);
   std::string dir = fs::path(path).parent_path().string();
   JsonFields root(manifest, path, "");
@@ -186,25 +188,24 @@ BatchPlan readBatchManifest(const std::string& path) {
     f.finish();
     planJob(plan, job, absolute(*scene, dir),
             volume ? std::optional(absolute(*volume, dir)) : std::nullopt, overrides,
-            path + ": " + pointer + "/overrides", views, *output, dir);
+            path + ": " + pointer + "/overrides", views, *output, dir, flags);
   }
   checkDistinctOutputs(plan);
   return plan;
 }
 
 BatchPlan planOrbitBatch(const std::string& scenePath, const std::vector<std::string>& volumes,
-                         int frames, std::optional<double> elevation, const std::string& pattern) {
+                         int frames, const std::string& pattern, const ScenePatch& flags) {
   if (frames < 0 || frames > kMaxFrames)
     throw Error("--orbit", "must be in [0, " + std::to_string(kMaxFrames) + "]");
   if (volumes.empty()) throw Error("batch", "give a manifest, or --scene with volumes");
   BatchPlan plan;
   Views views;
   views.orbitFrames = frames;
-  views.orbitElevation = elevation;
   for (const std::string& volume : volumes) {
     BatchJob job;
     job.source = volume;
-    planJob(plan, job, scenePath, absolute(volume, ""), nullptr, "", views, pattern, "");
+    planJob(plan, job, scenePath, absolute(volume, ""), nullptr, "", views, pattern, "", flags);
   }
   checkDistinctOutputs(plan);
   return plan;

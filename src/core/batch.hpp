@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/json_fields.hpp"
+#include "core/scene_patch.hpp"
 
 namespace volray {
 
@@ -43,12 +44,14 @@ struct BatchPlan {
 
 // Reads the manifest; a job whose scene file is missing or not JSON gets an error and no
 // views, the others go on. Throws for an invalid manifest (an unknown key names its path).
-BatchPlan readBatchManifest(const std::string& path);
+// `flags` (command-line settings) are applied to every job's scene after its overrides,
+// before its views are made (so --azimuth turns an orbit's start).
+BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags = {});
 
 // The short form: one scene template through several volumes, an orbit of `frames` views
 // each (0: the scene's camera only), outputs by `pattern` (relative to the current folder).
 BatchPlan planOrbitBatch(const std::string& scenePath, const std::vector<std::string>& volumes,
-                         int frames, std::optional<double> elevation, const std::string& pattern);
+                         int frames, const std::string& pattern, const ScenePatch& flags = {});
 
 // "{name}", "{frame}" and "{frame:0N}" (zero-padded to N digits) filled in.
 std::string expandOutputPattern(const std::string& pattern, const std::string& name, int frame,

@@ -171,6 +171,17 @@ TEST(Batch, TheShortFormAndTheEglBackend) {
                d.dir.file("b.vti"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(d.dir.file("turn/b-2.exr")));
+  // Scene flags apply to every job, before its views are made (--azimuth turns the start).
+  auto sized =
+      run("batch --scene " + d.dir.file("scene.json") + " --orbit 2 --size 20x10 " +
+          "--azimuth 30 -o '" + d.dir.file("sized/{frame}.png") + "' " + d.dir.file("a.vti"));
+  ASSERT_EQ(sized.status, 0) << sized.output;
+  EXPECT_EQ(readImage(d.dir.file("sized/1.png")).width, 20);
+  EXPECT_NE(bytes(d.dir.file("sized/1.png.json")).find("\"azimuth\": 210.0"), std::string::npos);
+  EXPECT_NE(run("batch --scene " + d.dir.file("scene.json") + " --step -1 -o x.png " +
+                d.dir.file("a.vti"))
+                .output.find("--step (/render/step): must be positive"),
+            std::string::npos);
   auto egl = run("batch --scene " + d.dir.file("scene.json") + " --orbit 3 --backend egl -o '" +
                  d.dir.file("egl/{name}-{frame}.exr") + "' " + d.dir.file("a.vti"));
   if (egl.status != 0) GTEST_SKIP() << "EGL is not available here: " << egl.output;
