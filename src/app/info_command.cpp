@@ -94,7 +94,9 @@ Command addInfoCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto volume = std::make_shared<VolumeFlags>();
   CLI::App* sub = app.add_subcommand("info", "Describe a volume file");
-  sub->add_option("input", *path, "Volume file")->required();
+  std::string formats;
+  for (const auto& e : supportedVolumeExtensions()) formats += (formats.empty() ? "" : ", ") + e;
+  sub->add_option("input", *path, "Volume (" + formats + ") or a DICOM folder")->required();
   sub->add_flag("--json", *json, "Print JSON");
   addVolumeFlags(sub, *volume);
   return {sub, [path, json, volume] { runInfo(*path, *json, *volume); }};
