@@ -35,6 +35,19 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
   dir.write("nul.nrrd",
             std::string("NRRD0004\ntype: short\nendia\0\0n: little\n\n", 40));  // hung VTK
   dir.write("zip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n");
+  dir.write("few.vtk",
+            "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+            "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 8\nSCALARS v float 1\nLOOKUP_TABLE "
+            "default\n1 2 3 4 5\n");
+  {  // a piece smaller than the whole extent
+    writeVolume(dir.file("whole.vti"), test::constantCube(4, 1.0, 2.0));
+    std::ifstream in(dir.file("whole.vti"), std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    auto at = text.find("<Piece Extent=\"0 3 0 3 0 3\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 28, "<Piece Extent=\"0 3 0 3 0 1\"");
+    dir.write("piece.vti", text);
+  }
   const std::pair<std::string, std::string> cases[] = {
       {"missing.vti", "missing.vti: no such file"},
       {"empty.vti", "empty.vti: the file is empty"},
@@ -54,6 +67,8 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"long.mha", "long.mha: not a MetaImage header (bad field name \"TTTT"},
       {"nul.nrrd", "nul.nrrd: a NRRD header line holds control characters"},
       {"zip.nrrd", "zip.nrrd: encoding \"bzip2\" is not supported (raw or gzip)"},
+      {"few.vtk", "few.vtk: holds 5 values; its header declares 8"},
+      {"piece.vti", "piece.vti: its Piece extent is not its WholeExtent"},
       {"vol.xyz",
        "vol.xyz: unsupported volume format (expected one of .vti, .vtk, .nii, .nii.gz, .mha, "
        ".mhd, .nrrd, .nhdr)"},

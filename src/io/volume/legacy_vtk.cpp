@@ -95,6 +95,14 @@ Volume readLegacyVtk(const std::string& path, const VolumeLoadOptions& options) 
       throwTruncated(path, need, have);
     }
   }
+  if (format == "ASCII") {
+    // vtkStructuredPointsReader leaves the voxels it did not find uninitialised: count them.
+    std::uint64_t need = std::uint64_t(points) * std::uint64_t(components), have = 0;
+    for (double value; have < need && in >> value;) ++have;
+    if (have < need)
+      throw Error(path, "holds " + std::to_string(have) + " values; its header declares " +
+                            std::to_string(need));
+  }
   vtkNew<vtkStructuredPointsReader> reader;
   Conversion conv;
   conv.component = options.component;

@@ -33,6 +33,20 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   for (auto& x : e)
     if (!(ext >> x)) throw Error(path, "WholeExtent is not six integers");
   checkVoxelCount(path, e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+  // One piece covering the whole extent: VTK leaves the voxels outside a smaller piece
+  // uninitialised.
+  auto piece = head.find("<Piece", at);
+  if (piece != std::string::npos) {
+    auto pe = head.find("Extent=\"", piece);
+    std::istringstream pext(pe == std::string::npos ? "" : head.substr(pe + 8));
+    for (std::int64_t x : e) {
+      std::int64_t y = 0;
+      if (!(pext >> y) || y != x)
+        throw Error(path,
+                    "its Piece extent is not its WholeExtent (pieces that do not cover the "
+                    "whole image are not supported)");
+    }
+  }
 
   vtkNew<vtkXMLImageDataReader> reader;
   Conversion conv;
