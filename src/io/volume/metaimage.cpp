@@ -4,6 +4,7 @@
 #include <vtkImageData.h>
 #include <vtkMetaImageReader.h>
 #include <vtkMetaImageWriter.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,37 @@ std::vector<double> metaNumbers(const std::string& path, const MetaHeader& h, co
   return out;
 }
 
+// The bytes a zlib stream from `offset` of `file` inflates to (counting stops past `limit`);
+// throws for a corrupt stream. VTK's MetaIO reports neither and renders what it got.
+std::uint64_t inflatedBytes(const std::string& file, std::size_t offset, std::uint64_t limit,
+                            const std::string& path) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(std::streamoff(offset));
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw Error(path, "cannot start zlib");
+  std::vector<unsigned char> input(1 << 16), output(1 << 16);
+  std::uint64_t total = 0;
+  int status = Z_OK;
+  while (status != Z_STREAM_END && total <= limit) {
+    in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+    z.next_in = input.data();
+    z.avail_in = uInt(in.gcount());
+    if (z.avail_in == 0) break;  // the stream ends before its end marker
+    do {
+      z.next_out = output.data();
+      z.avail_out = uInt(output.size());
+      status = inflate(&z, Z_NO_FLUSH);
+      if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR) {
+        inflateEnd(&z);
+        throw Error(path, "its compressed data is corrupt (zlib)");
+      }
+      total += output.size() - z.avail_out;
+    } while (z.avail_out == 0 && status != Z_STREAM_END && total <= limit);
+  }
+  inflateEnd(&z);
+  return total;
+}
+
 }  // namespace
 
 Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) {
@@ -99,8 +131,12 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
   auto type = h.fields.count("ElementType") ? h.fields["ElementType"] : "";
   if (!types.count(type)) throw Error(path, "unsupported ElementType \"" + type + "\"");
   int components = 1;
-  if (h.fields.count("ElementNumberOfChannels"))
-    components = int(metaNumbers(path, h, "ElementNumberOfChannels", 1, true)[0]);
+  if (h.fields.count("ElementNumberOfChannels")) {
+    double n = metaNumbers(path, h, "ElementNumberOfChannels", 1, true)[0];
+    if (!(n >= 1 && n <= 64) || n != std::floor(n))
+      throw Error(path, "ElementNumberOfChannels must be an integer in [1, 64]");
+    components = int(n);
+  }
   std::string dataFile = h.fields["ElementDataFile"];
   bool compressed = h.fields.count("CompressedData") &&
                     (h.fields["CompressedData"] == "True" || h.fields["CompressedData"] == "true");
@@ -109,6 +145,23 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
   std::uint64_t have = dataBytes(path, h.headerBytes, dataFile == "LOCAL" ? "" : dataFile);
   if (!compressed && have < need) {
     throwTruncated(path, need, have);
+  }
+  if (compressed) {
+    // Without its size VTK's MetaIO reads a compressed block as zeros, silently.
+    auto declared = metaNumbers(path, h, "CompressedDataSize", 1, false);
+    if (declared.empty())
+      throw Error(path, "compressed data without CompressedDataSize cannot be read reliably");
+    if (!(declared[0] > 0) || declared[0] > double(have))
+      throw Error(path, "CompressedDataSize " + std::to_string(std::int64_t(declared[0])) +
+                            " is not within the " + std::to_string(have) + " bytes of data");
+    std::uint64_t inflated = inflatedBytes(
+        dataFile == "LOCAL" ? path : (fs::path(path).parent_path() / dataFile).string(),
+        dataFile == "LOCAL" ? h.headerBytes : 0, need, path);
+    if (inflated < need) {
+      std::ostringstream s;
+      s << "its compressed data inflates to " << inflated << " bytes; the header declares " << need;
+      throw Error(path, s.str());
+    }
   }
 
   vtkNew<vtkMetaImageReader> reader;
