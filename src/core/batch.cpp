@@ -27,15 +27,12 @@ std::string absolute(const std::string& path, const std::string& base) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-// "ct.nii.gz" -> "ct", "brain.vti" -> "brain".
+// "ct.nii.gz" -> "ct", "brain.vti" -> "brain": the extension, and one more under ".gz"
+// (core cannot see io's format table; this rule needs none).
 std::string volumeStem(const std::string& path) {
-  std::string name = fs::path(path).filename().string();
-  for (const char* ext : {".nii.gz", ".vti", ".vtk", ".nii", ".mha", ".mhd", ".nrrd", ".nhdr"}) {
-    std::string e(ext);
-    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
-      return name.substr(0, name.size() - e.size());
-  }
-  return fs::path(name).stem().string();
+  fs::path name = fs::path(path).filename();
+  if (name.extension() == ".gz") name = name.stem();
+  return name.stem().string();
 }
 
 void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,

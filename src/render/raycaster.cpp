@@ -15,8 +15,6 @@ namespace volray {
 
 namespace {
 
-const auto& shaderFile = embeddedShaderFile;
-
 void checkGl(const char* what) {
   GLenum e = glGetError();
   if (e == GL_OUT_OF_MEMORY) throw Error(what, "the GPU ran out of memory");
@@ -27,7 +25,7 @@ void checkGl(const char* what) {
 // the fragment variants do through shaderVariant.
 ShaderSource assemble(const std::string& entry, Defines defines) {
   for (auto& d : textureUnitDefines()) defines.push_back(d);
-  return assembleShader(entry, defines, shaderFile);
+  return assembleShader(entry, defines, embeddedShaderFile);
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -144,8 +142,8 @@ GLuint Raycaster::program(const Frame& frame) {
   ShaderVariant variant = shaderVariant(frame);
   auto it = programs_.find(variant.key);
   if (it == programs_.end()) {
-    ShaderSource vs = assembleShader("raycast.vert", {}, shaderFile);
-    ShaderSource fs = assembleShader("raycast.frag", variant.defines, shaderFile);
+    ShaderSource vs = assembleShader("raycast.vert", {}, embeddedShaderFile);
+    ShaderSource fs = assembleShader("raycast.frag", variant.defines, embeddedShaderFile);
     it = programs_.emplace(variant.key, compileProgram(vs, fs)).first;
   }
   return it->second.id();
