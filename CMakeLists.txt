@@ -25,6 +25,10 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # Through pkg-config: Debian's OpenImageIO CMake config also demands its command-line tools
 # and Python bindings (OpenImageIO::iconvert, PyImath) and fails without them.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The viewer: GLFW for the window, Dear ImGui (Debian's libimgui-dev, with its GLFW and
+# OpenGL3 backends in the library) for the panels.
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # Warnings on everywhere for our code; third-party headers are included as SYSTEM.
 add_library(volray_warnings INTERFACE)
@@ -85,11 +89,23 @@ volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
              "${PROJECT_SOURCE_DIR}/shaders/*.glsl" "${PROJECT_SOURCE_DIR}/shaders/*.vert"
              "${PROJECT_SOURCE_DIR}/shaders/*.frag" "${PROJECT_SOURCE_DIR}/shaders/*.comp")
 
+# --- gl: the viewer's window context (the only code that includes GLFW) --------------
+add_library(volray_window STATIC src/gl/window.cpp)
+target_link_libraries(volray_window PUBLIC volray_gl PRIVATE PkgConfig::GLFW volray_warnings)
+
+# --- app/view: the viewer's model (plain C++, unit-tested) and its window and panels ---
+add_library(volray_view_model STATIC src/app/view/tf_edit.cpp src/app/view/camera_control.cpp
+  src/app/view/viewer_model.cpp)
+target_link_libraries(volray_view_model PUBLIC volray_core PRIVATE volray_warnings)
+
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
-  src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp)
-target_link_libraries(volray PRIVATE volray_io volray_render CLI11::CLI11 volray_warnings)
+  src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp
+  src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/tf_editor_panel.cpp
+  src/app/view/settings_panel.cpp)
+target_link_libraries(volray PRIVATE volray_io volray_render volray_window volray_view_model
+                      PkgConfig::IMGUI PkgConfig::GLFW CLI11::CLI11 volray_warnings)
 
 if(VOLRAY_BUILD_TESTS)
   enable_testing()

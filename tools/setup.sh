@@ -10,7 +10,7 @@ PACKAGES=(
   libgdcm-tools          # gdcmconv: the tests make compressed DICOM with it
   zlib1g-dev
   libopenimageio-dev     # image files and image comparison
-  libglm-dev libglfw3-dev
+  libglm-dev libglfw3-dev libimgui-dev   # the viewer: window (GLFW) and panels (Dear ImGui)
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri   # offscreen GL: OSMesa and EGL (llvmpipe)
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev

@@ -17,5 +17,6 @@ Command addTfCommand(CLI::App& app);
 Command addReferenceCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addBatchCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
 }  // namespace volray

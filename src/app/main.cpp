@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
       volray::addRenderCommand(app),    volray::addInfoCommand(app),
       volray::addCompareCommand(app),   volray::addTfCommand(app),
       volray::addReferenceCommand(app), volray::addBenchCommand(app),
-      volray::addBatchCommand(app)};
+      volray::addBatchCommand(app),     volray::addViewCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -87,7 +87,6 @@ class OsMesaContext final : public GlContext {
       throw Error("osmesa", "OSMesaMakeCurrent failed");
     loadGl(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress), "osmesa");
   }
-  Backend backend() const override { return Backend::osmesa; }
 
  private:
   OSMesaContext context_ = nullptr;
@@ -140,7 +139,6 @@ class EglContext final : public GlContext {
                   "eglMakeCurrent without a surface failed (needs EGL_KHR_surfaceless_context)");
     loadGl(reinterpret_cast<GLADloadfunc>(eglGetProcAddress), "egl");
   }
-  Backend backend() const override { return Backend::egl; }
 
  private:
   // The first EGL device (a GPU, or Mesa's software device), else Mesa's surfaceless
@@ -170,6 +168,10 @@ class EglContext final : public GlContext {
 };
 
 }  // namespace
+
+void loadGlEntryPoints(GlProc (*getProcAddress)(const char*), const char* what) {
+  loadGl(getProcAddress, what);
+}
 
 std::unique_ptr<GlContext> GlContext::create(Backend backend) {
   if (backend == Backend::osmesa) return std::make_unique<OsMesaContext>();

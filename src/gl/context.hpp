@@ -1,7 +1,7 @@
 // Offscreen OpenGL 4.5 core contexts. makeCurrent() also (re)loads the glad entry points
 // from this context type's get-proc-address, so one process can switch between OSMesa,
-// EGL and (later) a GLFW window. libGL is never linked: calls through its exported symbols
-// silently draw nothing into an OSMesa context.
+// EGL and the viewer's GLFW window (app/view). libGL is never linked: calls through its exported
+// symbols silently draw nothing into an OSMesa context.
 #pragma once
 
 #include <memory>
@@ -24,7 +24,6 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void makeCurrent() = 0;
-  virtual Backend backend() const = 0;
   // GL_RENDERER of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string renderer() const;
   // True for Mesa's software rasterisers (llvmpipe, softpipe).
@@ -35,5 +34,11 @@ class GlContext {
   // high-severity messages go to stderr as they happen.
   static std::unique_ptr<GlContext> create(Backend backend);
 };
+
+// Loads the glad entry points through a context type's get-proc-address and checks for
+// 4.5 (Error naming `what` otherwise); for context types outside this file (the viewer's
+// GLFW window).
+using GlProc = void (*)();
+void loadGlEntryPoints(GlProc (*getProcAddress)(const char*), const char* what);
 
 }  // namespace volray

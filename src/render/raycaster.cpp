@@ -267,7 +267,7 @@ std::vector<std::string> Raycaster::derivedTextures() const {
   return names;
 }
 
-Image Raycaster::render(const Frame& frame) {
+void Raycaster::draw(const Frame& frame) {
   if (!volumeTexture_) throw Error("render", "no volume uploaded");
   const RenderSettings& settings = frame.settings();
   const Camera& camera = frame.camera();
@@ -300,13 +300,7 @@ Image Raycaster::render(const Frame& frame) {
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
 
-  gl::Texture color = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(color.id(), 1, GL_RGBA32F, settings.width, settings.height);
-  gl::Framebuffer fbo = gl::createFramebuffer();
-  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, color.id(), 0);
-  if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("render", "the float framebuffer is incomplete");
-  checkGl("framebuffer");
+  ensureTarget(settings.width, settings.height);
 
   glUseProgram(prog);
   auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
@@ -375,10 +369,13 @@ Image Raycaster::render(const Frame& frame) {
   }
   std::sort(boundSamplers_.begin(), boundSamplers_.end());
 
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
   glViewport(0, 0, settings.width, settings.height);
+  // State a user interface in the same context may have left on.
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
   glBindVertexArray(vertexArray_.id());
   glFinish();
   auto start = std::chrono::steady_clock::now();
@@ -386,7 +383,27 @@ Image Raycaster::render(const Frame& frame) {
   glFinish();
   frameMs_ = millisecondsSince(start);
   checkGl("draw");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
+void Raycaster::ensureTarget(int width, int height) {
+  if (target_ && targetSize_ == glm::ivec2(width, height)) return;
+  target_ = {};
+  targetColor_ = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(targetColor_.id(), 1, GL_RGBA32F, width, height);
+  gl::Framebuffer fbo = gl::createFramebuffer();
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, targetColor_.id(), 0);
+  if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("render", "the float framebuffer is incomplete");
+  checkGl("framebuffer");
+  target_ = std::move(fbo);
+  targetSize_ = {width, height};
+}
+
+Image Raycaster::render(const Frame& frame) {
+  draw(frame);
+  const RenderSettings& settings = frame.settings();
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
   Image image(settings.width, settings.height);
   std::vector<glm::vec4> rows(image.pixels.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);

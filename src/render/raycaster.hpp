@@ -31,6 +31,12 @@ class Raycaster {
   // length, the pre-classified volume, the gradient volume) are built when the frame
   // uses them (Frame::uses*) and kept while they stay valid.
   Image render(const Frame& frame);
+  // The same frame drawn into the ray caster's float framebuffer and left there (the
+  // viewer blits it to its window): render() is draw() and a read-back.
+  void draw(const Frame& frame);
+  // The framebuffer the last draw() filled (RGBA32F, the frame's size, bottom row first).
+  GLuint targetFramebuffer() const { return target_.id(); }
+  glm::ivec2 targetSize() const { return targetSize_; }
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
   // The sampler uniforms the last render bound a texture to, sorted: tests compare them
@@ -49,6 +55,7 @@ class Raycaster {
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
   void ensureGradientVolume(GradientSource source);
   void ensureBrickTexture(const Frame& frame);
+  void ensureTarget(int width, int height);
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;
@@ -76,6 +83,9 @@ class Raycaster {
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
   double boxDiagonal_ = 0;  // mm: the longest ray through the box
+  gl::Framebuffer target_;  // kept while the frame size stays
+  gl::Texture targetColor_;
+  glm::ivec2 targetSize_{0};
   double frameMs_ = 0;
   std::vector<std::string> boundSamplers_;
   GLuint lastProgram_ = 0;

@@ -1,0 +1,82 @@
+// The viewer's Dear ImGui panels: the transfer-function editor and the settings panel.
+// They draw and edit a ViewerModel; what needs the window or the GPU (opening a file,
+// saving, a screenshot, preset thumbnails) they ask of the viewer through ViewerActions.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/view/viewer_model.hpp"
+#include "core/volume.hpp"
+
+namespace volray::view {
+
+struct ViewerActions {
+  std::function<void(const std::string&)> open;                       // a volume, scene or TF file
+  std::function<void(const std::string&)> saveScene;                  // the scene file of the view
+  std::function<void(const std::string&, int, int)> screenshot;       // PNG at W x H (0: view)
+  std::function<void(const std::string&)> applyPreset;                // a built-in preset's name
+  std::function<std::uintptr_t(const std::string&)> presetThumbnail;  // GL texture, 0: none
+  std::function<void(const std::string&)> loadTf, saveTf;             // TF files
+};
+
+// What the panels show of the last frame.
+struct FrameInfo {
+  double frameMs = 0;
+  bool fullQuality = true;
+  int width = 0, height = 0;
+};
+
+class TfEditorPanel {
+ public:
+  // The volume's histogram (counts per bin over its value range).
+  void setHistogram(Histogram histogram) { histogram_ = std::move(histogram); }
+  // Draws the editor filling the current window; edits go through model.history.
+  void draw(ViewerModel& model);
+  // Whether a drag on the curve is under way (interaction quality while it lasts).
+  bool dragging() const { return dragOpacity_ >= 0 || dragColor_ >= 0 || windowDrag_; }
+  // Removes the selected point (the Delete key).
+  void removeSelected(ViewerModel& model);
+
+ private:
+  void drawCurve(ViewerModel& model);
+  void drawColorBar(ViewerModel& model);
+
+  Histogram histogram_;
+  bool logScale_ = true;
+  int selectedOpacity_ = -1, selectedColor_ = -1;
+  int dragOpacity_ = -1, dragColor_ = -1;
+  bool windowDrag_ = false;
+  TransferFunction windowBase_;
+  float opacityFactor_ = 1.0f;
+  TransferFunction factorBase_;
+  double axisLo_ = 0, axisHi_ = 1;  // the editor's data range
+};
+
+class SettingsPanel {
+ public:
+  SettingsPanel(std::string scenePath, std::string screenshotPath)
+      : scenePath_(std::move(scenePath)), screenshotPath_(std::move(screenshotPath)) {}
+  void draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions);
+  void setStatus(std::string text, bool error) { status_ = std::move(text), error_ = error; }
+  const std::string& scenePath() const { return scenePath_; }
+  const std::string& screenshotPath() const { return screenshotPath_; }
+
+ private:
+  std::string openPath_, scenePath_, screenshotPath_, tfPath_ = "tf.json";
+  int shotSize_[2] = {3840, 2160};
+  std::string status_;
+  bool error_ = false;
+};
+
+// Records the edit a widget just made in model.history: call right after the widget with
+// the state from before it and whether it changed anything. A drag or slider is one entry
+// (from its activation to its release); a one-shot widget (combo, checkbox) one each.
+void trackEdit(ViewerModel& model, const EditState& before, bool changed);
+
+// The bindings, one line each, for the help overlay (and the README).
+const std::vector<std::pair<const char*, const char*>>& keyBindings();
+
+}  // namespace volray::view

@@ -1,0 +1,184 @@
+// The settings panel: files, presets, the render settings of the scene file (each widget
+// edits the RenderSettings field the scene's "render" object holds), quality and status.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/view/panels.hpp"
+#include "core/settings.hpp"
+
+namespace volray::view {
+
+void trackEdit(ViewerModel& model, const EditState& before, bool changed) {
+  if (changed && !model.history.editing()) model.history.begin(before);
+  if (ImGui::IsItemDeactivated() || (changed && !ImGui::IsItemActive()))
+    model.history.end(model.state);
+}
+
+const std::vector<std::pair<const char*, const char*>>& keyBindings() {
+  static const std::vector<std::pair<const char*, const char*>> bindings = {
+      {"left-drag", "rotate (trackball)"},
+      {"middle-drag, Shift+left-drag", "pan"},
+      {"right-drag, wheel", "zoom"},
+      {"Ctrl+left-drag", "window/level of the TF (left-right: level, up-down: width)"},
+      {"r", "reset the camera"},
+      {"1 2 3 4 5 6", "anterior, posterior, left, right, superior, inferior view"},
+      {"Ctrl+Z, Ctrl+Shift+Z (Ctrl+Y)", "undo, redo (TF and settings)"},
+      {"Ctrl+S", "save the scene"},
+      {"F12", "screenshot (PNG, the view's size)"},
+      {"Delete", "remove the selected TF point"},
+      {"h, ?", "this help"},
+      {"Ctrl+Q, Esc", "quit (Esc closes this help first)"},
+      {"TF: click / drag / right-click", "add / move / remove a point"},
+      {"drop a file on the window", "open a volume, scene or TF file"},
+  };
+  return bindings;
+}
+
+namespace {
+
+// A combo over an enum's name table (core/settings.hpp): the names the scene file uses.
+template <class E>
+bool enumCombo(const char* label, E& value) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, toString(value))) {
+    for (const auto& entry : enumNames(E{})) {
+      if (ImGui::Selectable(entry.name, entry.value == value) && entry.value != value) {
+        value = entry.value;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+bool sliderDouble(const char* label, double& value, double lo, double hi, const char* format,
+                  bool logarithmic = false) {
+  float f = float(value);
+  bool changed = ImGui::SliderFloat(label, &f, float(lo), float(hi), format,
+                                    logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+  if (changed) value = f;
+  return changed;
+}
+
+}  // namespace
+
+void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
+  RenderSettings& r = model.state.render;
+  auto edit = [&](auto&& widget) {
+    EditState before = model.state;
+    bool changed = widget();
+    trackEdit(model, before, changed);
+  };
+
+  ImGui::Text("%s frame: %.0f ms, %d x %d", info.fullQuality ? "full-quality" : "interaction",
+              info.frameMs, info.width, info.height);
+  if (!status_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text,
+                          error_ ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.6f, 1, 0.6f, 1));
+    ImGui::TextWrapped("%s", status_.c_str());
+    ImGui::PopStyleColor();
+  }
+
+  if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int column = 0;
+    for (const std::string& name : presetNames()) {
+      ImGui::PushID(name.c_str());
+      std::uintptr_t texture = actions.presetThumbnail(name);
+      ImGui::BeginGroup();
+      bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
+                                                  ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
+                             : ImGui::Button("?", ImVec2(64, 64));
+      ImGui::TextUnformatted(name.c_str());
+      ImGui::EndGroup();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", name.c_str());
+      if (clicked) {
+        EditState before = model.state;
+        actions.applyPreset(name);
+        model.history.begin(before);
+        model.history.end(model.state);
+      }
+      ImGui::PopID();
+      if (++column % 4 != 0) ImGui::SameLine(0, 8);
+    }
+    ImGui::NewLine();
+  }
+
+  if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) {
+    edit([&] { return enumCombo("blend", r.blend); });
+    if (r.blend == Blend::isosurface) {
+      double iso = r.iso.value_or(0.5 * (model.valueMin() + model.valueMax()));
+      edit([&] {
+        bool c = sliderDouble("iso value", iso, model.valueMin(), model.valueMax(), "%.1f");
+        if (c || !r.iso) r.iso = iso;
+        return c;
+      });
+    }
+    edit([&] { return enumCombo("classification", r.classification); });
+    edit([&] { return enumCombo("interpolation", r.interpolation); });
+    double spacing =
+        std::min({model.volume().spacing.x, model.volume().spacing.y, model.volume().spacing.z});
+    double step = resolveStep(r.step, model.volume());
+    edit([&] {
+      bool c = sliderDouble("step (mm)", step, 0.05 * spacing, 4.0 * spacing, "%.3f", true);
+      if (c) r.step = StepLength(step);
+      return c;
+    });
+    edit([&] { return enumCombo("shading", r.shading.model); });
+    if (r.shading.model != ShadingModel::none) {
+      edit([&] { return sliderDouble("ambient", r.shading.ambient, 0, 1, "%.2f"); });
+      edit([&] { return sliderDouble("diffuse", r.shading.diffuse, 0, 1, "%.2f"); });
+      edit([&] { return sliderDouble("specular", r.shading.specular, 0, 1, "%.2f"); });
+      if (r.shading.model == ShadingModel::blinnPhong)
+        edit([&] { return sliderDouble("shininess", r.shading.shininess, 1, 128, "%.0f", true); });
+      else
+        edit([&] { return sliderDouble("roughness", r.shading.roughness, 0.02, 1, "%.2f"); });
+      edit([&] { return enumCombo("gradient", r.gradient); });
+    }
+    glm::vec3 background(r.background);
+    edit([&] {
+      bool c = ImGui::ColorEdit3("background", &background.x);
+      if (c) r.background = glm::dvec3(background);
+      return c;
+    });
+  }
+
+  if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float idle = float(model.quality.idleSeconds);
+    if (ImGui::SliderFloat("idle delay (s)", &idle, 0.0f, 2.0f, "%.2f"))
+      model.quality.idleSeconds = idle;
+    ImGui::Checkbox("always full quality", &model.quality.alwaysFull);
+    ImGui::Text("interaction: %.0f%% of the pixels, step x2",
+                100 * model.quality.scale * model.quality.scale);
+  }
+
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::InputText("##open", &openPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("open")) actions.open(openPath_);
+    ImGui::InputText("##scene", &scenePath_);
+    ImGui::SameLine();
+    if (ImGui::Button("save scene")) actions.saveScene(scenePath_);
+    ImGui::InputText("##tf", &tfPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("save TF")) actions.saveTf(tfPath_);
+    ImGui::InputText("##shot", &screenshotPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt2("##shotsize", shotSize_);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot at size"))
+      actions.screenshot(screenshotPath_, std::clamp(shotSize_[0], 1, 16384),
+                         std::clamp(shotSize_[1], 1, 16384));
+    ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
+                        model.history.redoCount());
+  }
+}
+
+}  // namespace volray::view

@@ -1,0 +1,25 @@
+// `volray view`: the window, its main loop and the actions the panels ask for.
+#pragma once
+
+#include <string>
+
+#include "app/scene_flags.hpp"
+#include "core/scene.hpp"
+
+namespace volray::view {
+
+struct ViewOptions {
+  Scene scene;
+  VolumeFlags volumeFlags;         // how the first volume is read
+  int width = 1280, height = 800;  // the window
+  double idleSeconds = 0.2;
+  bool alwaysFull = false;
+  std::string scenePath = "volray_scene.json";  // where "save scene" (Ctrl+S) writes
+  std::string screenshotPath = "volray_screenshot.png";
+};
+
+// Opens the window and runs until it is closed. Throws Error when no window can be opened
+// or the first volume cannot be read; later failures show in the window.
+void runViewer(const ViewOptions& options);
+
+}  // namespace volray::view

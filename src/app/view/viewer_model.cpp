@@ -1,0 +1,102 @@
+#include "app/view/viewer_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace volray::view {
+
+bool EditState::operator==(const EditState& o) const {
+  // RenderSettings has optionals of glm vectors; its scene JSON is its identity.
+  return tf == o.tf && renderSettingsJson(render) == renderSettingsJson(o.render);
+}
+
+void EditHistory::begin(const EditState& current) {
+  if (editing_) return;
+  editing_ = true;
+  before_ = current;
+}
+
+void EditHistory::end(const EditState& current) {
+  if (!editing_) return;
+  editing_ = false;
+  if (before_ == current) return;
+  undo_.push_back(std::move(before_));
+  if (undo_.size() > limit_) undo_.erase(undo_.begin());
+  redo_.clear();
+}
+
+bool EditHistory::undo(EditState& current) {
+  end(current);
+  if (undo_.empty()) return false;
+  redo_.push_back(current);
+  current = std::move(undo_.back());
+  undo_.pop_back();
+  return true;
+}
+
+bool EditHistory::redo(EditState& current) {
+  end(current);
+  if (redo_.empty()) return false;
+  undo_.push_back(current);
+  current = std::move(redo_.back());
+  redo_.pop_back();
+  return true;
+}
+
+void QualityPolicy::adapt(double interactionFrameMs) {
+  if (!(interactionFrameMs > 0)) return;
+  // Frame time goes with the pixel count, the square of the scale; damped by halves.
+  double ideal = scale * std::sqrt(targetMs / interactionFrameMs);
+  scale = std::clamp(0.5 * (scale + ideal), 0.125, 1.0);
+}
+
+ViewerModel::ViewerModel(Scene scene, const Volume& volume)
+    : scene_(std::move(scene)), volume_(&volume) {
+  state.tf = scene_.resolveTransferFunction(volume.minValue, volume.maxValue);
+  state.render = scene_.render;
+  camera = resetCamera();
+}
+
+Camera ViewerModel::resetCamera() const {
+  return scene_.camera.resolve(volume_->bounds());
+}
+
+Frame ViewerModel::frame(int width, int height, bool fullQuality) const {
+  RenderSettings settings = state.render;
+  settings.width = std::max(width, 1);
+  settings.height = std::max(height, 1);
+  if (!fullQuality) {
+    settings.width = std::max(int(std::lround(settings.width * quality.scale)), 1);
+    settings.height = std::max(int(std::lround(settings.height * quality.scale)), 1);
+    settings.step = StepLength(2.0 * resolveStep(settings.step, *volume_));
+  }
+  return resolveFrame(settings, state.tf, camera, *volume_);
+}
+
+Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneFolder) const {
+  namespace fs = std::filesystem;
+  Scene s = scene_;
+  s.transferFunctionName.reset();
+  s.transferFunction = state.tf;
+  s.transferFunctionNormalized = false;
+  s.render = state.render;
+  s.render.width = width;
+  s.render.height = height;
+  s.camera = CameraSpec{};
+  s.camera.position = camera.position;
+  s.camera.focalPoint = camera.focalPoint;
+  s.camera.viewUp = camera.viewUp;
+  if (camera.parallel)
+    s.camera.parallelScale = camera.parallelScale;
+  else
+    s.camera.viewAngle = camera.viewAngle;
+  std::error_code ec;
+  fs::path volume = fs::absolute(scene_.volume, ec);
+  fs::path folder = fs::absolute(sceneFolder.empty() ? "." : sceneFolder, ec);
+  fs::path relative = fs::relative(volume, folder, ec);
+  s.volume = (ec || relative.empty()) ? volume.string() : relative.string();
+  return s;
+}
+
+}  // namespace volray::view

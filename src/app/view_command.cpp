@@ -1,0 +1,59 @@
+// volray view INPUT_OR_SCENE: the interactive viewer (app/view/). The scene flags are
+// render's, so a view opens as `volray render` with the same flags would draw it.
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/scene_flags.hpp"
+#include "app/view/viewer.hpp"
+#include "core/error.hpp"
+
+namespace volray {
+
+namespace {
+
+struct ViewFlags : SceneFlags {
+  std::string window = "1280x800";
+  double idleDelay = 0.2;
+  bool fullQuality = false;
+  std::string sceneOut = "volray_scene.json", screenshot = "volray_screenshot.png";
+};
+
+void runView(const ViewFlags& f) {
+  view::ViewOptions options;
+  char x = 0, extra = 0;
+  if (std::sscanf(f.window.c_str(), "%d%c%d%c", &options.width, &x, &options.height, &extra) != 3 ||
+      x != 'x' || options.width < 320 || options.height < 240 || options.width > 16384 ||
+      options.height > 16384)
+    throw Error("--window", "\"" + f.window + "\" is not WIDTHxHEIGHT within 320x240..16384x16384");
+  if (!(f.idleDelay >= 0 && f.idleDelay <= 60))
+    throw Error("--idle-delay", "must be between 0 and 60 seconds");
+  options.scene = sceneFromFlags(f);
+  options.volumeFlags = f.volume;
+  options.idleSeconds = f.idleDelay;
+  options.alwaysFull = f.fullQuality;
+  options.scenePath = f.sceneOut;
+  options.screenshotPath = f.screenshot;
+  view::runViewer(options);
+}
+
+}  // namespace
+
+Command addViewCommand(CLI::App& app) {
+  auto f = std::make_shared<ViewFlags>();
+  CLI::App* sub = app.add_subcommand(
+      "view", "Open the interactive viewer (a window; press h in it for the controls)");
+  addSceneFlags(sub, *f);
+  sub->add_option("--window", f->window, "Window size WIDTHxHEIGHT (1280x800)");
+  sub->add_option("--idle-delay", f->idleDelay,
+                  "Seconds without input before the full-quality frame (0.2)");
+  sub->add_flag("--full-quality", f->fullQuality,
+                "Always render full quality, also while dragging");
+  sub->add_option("--save-scene", f->sceneOut,
+                  "Where \"save scene\" and Ctrl+S write (volray_scene.json)");
+  sub->add_option("--screenshot", f->screenshot,
+                  "Where \"screenshot\" and F12 write (volray_screenshot.png)");
+  return {sub, [f] { runView(*f); }};
+}
+
+}  // namespace volray
