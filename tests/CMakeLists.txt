@@ -18,6 +18,10 @@ volray_test(volray_unit_tests unit
   gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
+volray_test(volray_view_model_tests unit app/view/tf_edit_test.cpp
+  app/view/camera_control_test.cpp app/view/viewer_model_test.cpp)
+target_link_libraries(volray_view_model_tests PRIVATE volray_view_model)
+
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/volume/vti_test.cpp
   io/volume/nifti_test.cpp io/volume/metaimage_test.cpp io/volume/legacy_vtk_test.cpp
   io/volume/nrrd_test.cpp io/volume/raw_test.cpp io/image_io_test.cpp
@@ -34,6 +38,17 @@ volray_test(volray_cli_tests cli cli/cli_test.cpp cli/batch_test.cpp cli/write_t
 target_link_libraries(volray_cli_tests PRIVATE volray_io)
 target_compile_definitions(volray_cli_tests PRIVATE VOLRAY_EXE="$<TARGET_FILE:volray>")
 add_dependencies(volray_cli_tests volray)
+
+# The viewer driven by real X input on its own Xvfb (tests/view/viewer_x11_test.py): the
+# real CT when fetched (tools/fetch_data.sh), else the committed phantom; 77 = skipped
+# (the X tools missing, outside CI).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME viewer.x11_session
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/view/viewer_x11_test.py
+                 $<TARGET_FILE:volray> ${PROJECT_BINARY_DIR}/viewer-test
+                 ${PROJECT_SOURCE_DIR}/data/cranium_ct.vti
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/blob_phantom.vti)
+set_tests_properties(viewer.x11_session PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Benchmarks report figures; they are not tests and ctest does not run them.
 find_package(benchmark REQUIRED)

@@ -15,6 +15,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   fonts-dejavu-core      # the bench plot's text (OpenImageIO renders it with FreeType)
+  xvfb xdotool x11-apps netpbm   # the viewer's tests: an X server, real input, xwd screenshots
 )
 
 missing=()

@@ -40,9 +40,10 @@ enum class Drag { none, rotate, pan, zoom, windowLevel };
 
 class Viewer {
  public:
-  explicit Viewer(const ViewOptions& options)
+  Viewer(const ViewOptions& options, std::unique_ptr<Volume> volume,
+         std::chrono::steady_clock::time_point start)
       : options_(options),
-        start_(std::chrono::steady_clock::now()),
+        start_(start),
         window_(options.width, options.height, windowTitle(options.scene.volume)),
         raycaster_(window_),
         settings_(options.scenePath, options.screenshotPath) {
@@ -61,8 +62,7 @@ class Viewer {
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
-    setVolume(std::make_unique<Volume>(loadVolume(options.scene.volume, options.volumeFlags)),
-              options.scene);
+    setVolume(std::move(volume), options.scene);
   }
 
   ~Viewer() {
@@ -260,7 +260,7 @@ class Viewer {
     ImGui::End();
     ImGui::SetNextWindowPos(ImVec2(float(viewWidth_), 0));
     ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), float(fbHeight)));
-    ImGui::Begin("volray", nullptr, fixed);
+    ImGui::Begin("volray   (h: help)", nullptr, fixed);
     settings_.draw(*model_, info_, actions());
     ImGui::End();
     if (ImGui::IsAnyItemActive() || tf_.dragging()) lastInput_ = glfwGetTime();
@@ -279,9 +279,6 @@ class Viewer {
         ImGui::EndTable();
       }
       ImGui::End();
-    } else {
-      ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(200, 200, 200, 200),
-                                              "h: help");
     }
   }
 
@@ -453,7 +450,10 @@ class Viewer {
 }  // namespace
 
 void runViewer(const ViewOptions& options) {
-  Viewer viewer(options);
+  auto start = std::chrono::steady_clock::now();
+  // The volume first: a file that cannot be read fails before a window opens.
+  auto volume = std::make_unique<Volume>(loadVolume(options.scene.volume, options.volumeFlags));
+  Viewer viewer(options, std::move(volume), start);
   viewer.run();
 }
 

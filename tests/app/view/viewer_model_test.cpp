@@ -1,0 +1,128 @@
+#include "app/view/viewer_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/phantoms.hpp"
+
+namespace volray::view {
+namespace {
+
+EditState stateWithStep(double mm) {
+  EditState s;
+  s.tf.opacity = {{0, 0}, {1, 1}};
+  s.tf.color = {{0, {1, 1, 1}}};
+  s.render.step = StepLength(mm);
+  return s;
+}
+
+TEST(EditHistory, AnEditThatChangedNothingLeavesNoEntry) {
+  EditHistory h;
+  EditState s = stateWithStep(1);
+  h.begin(s);
+  h.end(s);
+  EXPECT_EQ(h.undoCount(), 0u);
+  EXPECT_FALSE(h.undo(s));
+}
+
+TEST(EditHistory, UndoAndRedoWalkTheEdits) {
+  EditHistory h;
+  EditState s = stateWithStep(1);
+  for (double step : {2.0, 3.0}) {
+    h.begin(s);
+    s.render.step = StepLength(step);
+    h.end(s);
+  }
+  ASSERT_TRUE(h.undo(s));
+  EXPECT_EQ(s.render.step->value, 2.0);
+  ASSERT_TRUE(h.undo(s));
+  EXPECT_EQ(s.render.step->value, 1.0);
+  EXPECT_FALSE(h.undo(s));
+  ASSERT_TRUE(h.redo(s));
+  EXPECT_EQ(s.render.step->value, 2.0);
+  // A new edit drops what could have been redone.
+  h.begin(s);
+  s.tf.opacity[1].a = 0.5;
+  h.end(s);
+  EXPECT_EQ(h.redoCount(), 0u);
+  EXPECT_FALSE(h.redo(s));
+}
+
+TEST(EditHistory, ADragIsOneEntryAndTheHistoryIsBounded) {
+  EditHistory h(3);
+  EditState s = stateWithStep(1);
+  h.begin(s);
+  for (int frame = 0; frame < 30; ++frame) {
+    s.tf.opacity[1].x = 1 + frame;
+    h.begin(s);  // ignored while the drag is under way
+  }
+  h.end(s);
+  EXPECT_EQ(h.undoCount(), 1u);
+  ASSERT_TRUE(h.undo(s));
+  EXPECT_EQ(s.tf.opacity[1].x, 1);
+  for (int i = 0; i < 10; ++i) {
+    h.begin(s);
+    s.render.step = StepLength(10.0 + i);
+    h.end(s);
+  }
+  EXPECT_EQ(h.undoCount(), 3u);
+}
+
+TEST(QualityPolicy, TheScaleSettlesWhereInteractionFramesTakeTheTarget) {
+  QualityPolicy q;
+  q.targetMs = 40;
+  // A renderer whose frame time goes with the pixel count: 400 ms at full size.
+  for (int i = 0; i < 30; ++i) q.adapt(400 * q.scale * q.scale);
+  EXPECT_NEAR(400 * q.scale * q.scale, 40, 1);
+  // A fast renderer gets full-size interaction frames, never more.
+  for (int i = 0; i < 30; ++i) q.adapt(5 * q.scale * q.scale);
+  EXPECT_EQ(q.scale, 1.0);
+  EXPECT_FALSE(q.full(0.1));
+  EXPECT_TRUE(q.full(0.2));
+  q.alwaysFull = true;
+  EXPECT_TRUE(q.full(0));
+}
+
+TEST(ViewerModel, TheSavedSceneRendersTheViewersFullQualityFrame) {
+  Volume volume = test::blobPhantom();
+  Scene scene;
+  scene.volume = "/data/blob.vti";
+  scene.transferFunctionName = "ramp";
+  ViewerModel model(scene, volume);
+  model.state.render.shading.model = ShadingModel::blinnPhong;
+  model.state.tf.opacity.push_back({volume.maxValue * 2, 0.3});
+  model.camera.azimuth(33);
+  model.camera.elevation(-12);
+  Frame viewed = model.frame(320, 200, true);
+  Scene saved = model.sceneForView(320, 200, "/data/scenes");
+  EXPECT_EQ(saved.volume, "../blob.vti");
+  // Through the file's JSON, as `volray render saved.json` reads it.
+  Scene reread = Scene::parse(saved.toJson(), "saved.json", "/data/scenes");
+  Frame rendered = resolve(reread, volume);
+  // The same settings, TF and step; the camera to rounding (resolve re-normalises view-up).
+  Json a = rendered.toJson(), b = viewed.toJson();
+  a.erase("camera"), b.erase("camera");
+  EXPECT_EQ(a, b);
+  const Camera &ca = rendered.camera(), &cb = viewed.camera();
+  EXPECT_LT(glm::length(ca.position - cb.position), 1e-9);
+  EXPECT_LT(glm::length(ca.focalPoint - cb.focalPoint), 1e-9);
+  EXPECT_LT(glm::length(ca.up() - cb.up()), 1e-12);
+  EXPECT_EQ(ca.viewAngle, cb.viewAngle);
+}
+
+TEST(ViewerModel, InteractionFramesHaveFewerPixelsAndALongerStep) {
+  Volume volume = test::blobPhantom();
+  Scene scene;
+  ViewerModel model(scene, volume);
+  model.quality.scale = 0.5;
+  Frame full = model.frame(400, 300, true);
+  Frame quick = model.frame(400, 300, false);
+  EXPECT_EQ(quick.width(), 200);
+  EXPECT_EQ(quick.height(), 150);
+  EXPECT_DOUBLE_EQ(quick.step(), 2 * full.step());
+  EXPECT_EQ(quick.tf(), full.tf());
+}
+
+}  // namespace
+}  // namespace volray::view
