@@ -15,7 +15,7 @@ namespace {
 struct ViewFlags : SceneFlags {
   std::string window = "1280x800";
   double idleDelay = 0.2;
-  bool fullQuality = false;
+  bool fullQuality = false, logFrames = false;
   std::string sceneOut = "volray_scene.json", screenshot = "volray_screenshot.png";
 };
 
@@ -32,6 +32,7 @@ void runView(const ViewFlags& f) {
   options.volumeFlags = f.volume;
   options.idleSeconds = f.idleDelay;
   options.alwaysFull = f.fullQuality;
+  options.logFrames = f.logFrames;
   options.scenePath = f.sceneOut;
   options.screenshotPath = f.screenshot;
   view::runViewer(options);
@@ -49,6 +50,8 @@ Command addViewCommand(CLI::App& app) {
                   "Seconds without input before the full-quality frame (0.2)");
   sub->add_flag("--full-quality", f->fullQuality,
                 "Always render full quality, also while dragging");
+  sub->add_flag("--log-frames", f->logFrames,
+                "Print each rendered frame's size and times (tools/measure_viewer.py)");
   sub->add_option("--save-scene", f->sceneOut,
                   "Where \"save scene\" and Ctrl+S write (volray_scene.json)");
   sub->add_option("--screenshot", f->screenshot,

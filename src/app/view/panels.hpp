@@ -31,8 +31,12 @@ struct FrameInfo {
 
 class TfEditorPanel {
  public:
-  // The volume's histogram (counts per bin over its value range).
-  void setHistogram(Histogram histogram) { histogram_ = std::move(histogram); }
+  // The volume's histogram (counts per bin over its value range) and its value unit
+  // ("HU" for CT, else empty).
+  void setVolume(Histogram histogram, std::string unit) {
+    histogram_ = std::move(histogram);
+    unit_ = std::move(unit);
+  }
   // Draws the editor filling the current window; edits go through model.history.
   void draw(ViewerModel& model);
   // Whether a drag on the curve is under way (interaction quality while it lasts).
@@ -45,6 +49,7 @@ class TfEditorPanel {
   void drawColorBar(ViewerModel& model);
 
   Histogram histogram_;
+  std::string unit_;
   bool logScale_ = true;
   int selectedOpacity_ = -1, selectedColor_ = -1;
   int dragOpacity_ = -1, dragColor_ = -1;

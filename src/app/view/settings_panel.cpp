@@ -68,6 +68,7 @@ bool sliderDouble(const char* label, double& value, double lo, double hi, const 
 
 void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
   RenderSettings& r = model.state.render;
+  ImGui::PushItemWidth(-130);  // room for the labels on the right
   auto edit = [&](auto&& widget) {
     EditState before = model.state;
     bool changed = widget();
@@ -84,27 +85,27 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
   }
 
   if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int column = 0;
-    for (const std::string& name : presetNames()) {
-      ImGui::PushID(name.c_str());
-      std::uintptr_t texture = actions.presetThumbnail(name);
-      ImGui::BeginGroup();
-      bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
-                                                  ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
-                             : ImGui::Button("?", ImVec2(64, 64));
-      ImGui::TextUnformatted(name.c_str());
-      ImGui::EndGroup();
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", name.c_str());
-      if (clicked) {
-        EditState before = model.state;
-        actions.applyPreset(name);
-        model.history.begin(before);
-        model.history.end(model.state);
+    if (ImGui::BeginTable("presets", 4)) {
+      for (const std::string& name : presetNames()) {
+        ImGui::TableNextColumn();
+        ImGui::PushID(name.c_str());
+        std::uintptr_t texture = actions.presetThumbnail(name);
+        bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
+                                                    ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
+                               : ImGui::Button("...", ImVec2(64, 64));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", name.c_str());
+        ImGui::TextUnformatted(name.size() > 11 ? (name.substr(0, 10) + ".").c_str()
+                                                : name.c_str());
+        if (clicked) {
+          EditState before = model.state;
+          actions.applyPreset(name);
+          model.history.begin(before);
+          model.history.end(model.state);
+        }
+        ImGui::PopID();
       }
-      ImGui::PopID();
-      if (++column % 4 != 0) ImGui::SameLine(0, 8);
+      ImGui::EndTable();
     }
-    ImGui::NewLine();
   }
 
   if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -179,6 +180,7 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
                         model.history.redoCount());
   }
+  ImGui::PopItemWidth();
 }
 
 }  // namespace volray::view

@@ -50,10 +50,15 @@ void TfEditorPanel::draw(ViewerModel& model) {
   if (ImGui::IsItemDeactivated()) opacityFactor_ = 1.0f;  // applied; the slider restarts at 1
   ImGui::SameLine();
   Window w = windowOf(model.state.tf);
-  ImGui::Text(
-      "  window %.0f  level %.0f   |  click: add  drag: move  right-click/Del: remove"
-      "  Ctrl+drag: window/level",
-      w.width, w.level);
+  ImGui::Text("   window %.0f  level %.0f %s", w.width, w.level, unit_.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("  (how?)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "opacity curve: click adds a point, drag moves it, right-click or Delete "
+        "removes it\ncolour bar: the same for colour points; a selected one gets "
+        "a colour picker\nCtrl+drag (here or in the view): window/level of the "
+        "whole TF\nCtrl+Z / Ctrl+Shift+Z: undo / redo");
   drawCurve(model);
   drawColorBar(model);
 }
@@ -107,6 +112,15 @@ void TfEditorPanel::drawCurve(ViewerModel& model) {
                         colorU32(tf.colorAt(0.5 * (x0 + x1)), 0.35f));
     draw->AddLine(p0, p1, c, 2.0f);
   }
+  // The value axis, in data units.
+  for (int t = 0; t <= 4; ++t) {
+    double x = axisLo_ + (axisHi_ - axisLo_) * t / 4;
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f", std::abs(x) < 0.5 ? 0.0 : x);
+    float width = ImGui::CalcTextSize(label).x;
+    float px = std::clamp(toScreenX(x) - 0.5f * width, origin.x + 2, end.x - width - 2);
+    draw->AddText(ImVec2(px, origin.y + 2), IM_COL32(170, 170, 180, 255), label);
+  }
   double unitsPerPixel = (axisHi_ - axisLo_) / size.x;
   ImVec2 mouse = ImGui::GetIO().MousePos;
   double mouseX = fromScreenX(mouse.x), mouseA = fromScreenY(mouse.y);
@@ -159,8 +173,8 @@ void TfEditorPanel::drawCurve(ViewerModel& model) {
                            histogram_.counts.size());
       count = histogram_.counts[std::min(b, histogram_.counts.size() - 1)];
     }
-    ImGui::SetTooltip("value %.1f   opacity %.3f   voxels %llu", mouseX, tf.opacityAt(mouseX),
-                      static_cast<unsigned long long>(count));
+    ImGui::SetTooltip("value %.1f %s   opacity %.3f   voxels %llu", mouseX, unit_.c_str(),
+                      tf.opacityAt(mouseX), static_cast<unsigned long long>(count));
   }
 }
 

@@ -76,6 +76,8 @@ class Viewer {
     bool first = true;
     while (!glfwWindowShouldClose(window_.handle())) {
       glfwWaitEventsTimeout(waitSeconds());
+      auto turnStart = std::chrono::steady_clock::now();
+      bool rendered = false;
       openDropped();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -87,7 +89,7 @@ class Viewer {
       handleViewMouse();
       drawPanels(fbWidth, fbHeight);
       ImGui::Render();
-      renderVolume();
+      rendered = renderVolume();
       renderThumbnail();
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbWidth, fbHeight);
@@ -100,6 +102,20 @@ class Viewer {
                              info_.fullQuality ? GL_NEAREST : GL_LINEAR);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(window_.handle());
+      // From the events to the frame on screen: tables, draw, panels and swap.
+      double turnMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - turnStart)
+              .count();
+      if (rendered && !info_.fullQuality)
+        model_->quality.adapt(info_.frameMs, turnMs - info_.frameMs);
+      if (rendered && options_.logFrames) {
+        std::printf(
+            "volray view: frame %s %d x %d: draw %.1f ms, tables %.1f ms, on screen "
+            "after %.1f ms\n",
+            info_.fullQuality ? "full" : "interaction", info_.width, info_.height, info_.frameMs,
+            tablesMs_, turnMs);
+        std::fflush(stdout);
+      }
       if (first) {
         first = false;
         std::printf(
@@ -128,7 +144,9 @@ class Viewer {
     raycaster_.upload(*volume, scene.render.textureFormat);
     volume_ = std::move(volume);
     model_ = std::move(model);
-    tf_.setHistogram(volume_->histogram(256));
+    // CT in Hounsfield units by the same test that picks the CT preset (core/transfer_function).
+    bool ct = defaultPresetFor(volume_->minValue, volume_->maxValue) == "ct-bone";
+    tf_.setVolume(volume_->histogram(256), ct ? "HU" : "");
     thumbnails_.clear();
     lastKey_.clear();
     glfwSetWindowTitle(window_.handle(), windowTitle(scene.volume).c_str());
@@ -374,21 +392,28 @@ class Viewer {
   }
 
   // --- rendering ---------------------------------------------------------------------
-  void renderVolume() {
+  // Draws the frame the model asks for when it differs from the last; true when it did.
+  bool renderVolume() {
     bool full = model_->quality.full(glfwGetTime() - lastInput_);
     try {
       Frame frame = model_->frame(viewWidth_, viewHeight_, full);
       std::string key = frame.toJson().dump();
-      if (key == lastKey_) return;
+      if (key == lastKey_) return false;
+      auto start = std::chrono::steady_clock::now();
       raycaster_.draw(frame);
+      double drawMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
       lastKey_ = key;
       info_ = {raycaster_.lastFrameMs(), full, frame.width(), frame.height()};
-      if (!full) model_->quality.adapt(info_.frameMs);
+      tablesMs_ = std::max(drawMs - info_.frameMs, 0.0);  // uniforms and tables rebuilt
+      return true;
     } catch (const std::exception& e) {
       // A setting the renderer refuses (a step too small for software GL): say so, and
       // return to the last state that rendered.
       report(e.what(), true);
       if (!model_->undo()) model_->state = EditState{model_->state.tf, Scene{}.render};
+      return false;
     }
   }
 
@@ -434,6 +459,7 @@ class Viewer {
   TfEditorPanel tf_;
   SettingsPanel settings_;
   FrameInfo info_;
+  double tablesMs_ = 0;
   std::string lastKey_;
   std::map<std::string, gl::Texture> thumbnails_;
   std::deque<std::string> thumbnailQueue_;

@@ -14,6 +14,7 @@ struct ViewOptions {
   int width = 1280, height = 800;  // the window
   double idleSeconds = 0.2;
   bool alwaysFull = false;
+  bool logFrames = false;  // one line per rendered frame on stdout (tools/measure_viewer.py)
   std::string scenePath = "volray_scene.json";  // where "save scene" (Ctrl+S) writes
   std::string screenshotPath = "volray_screenshot.png";
 };

@@ -44,10 +44,12 @@ bool EditHistory::redo(EditState& current) {
   return true;
 }
 
-void QualityPolicy::adapt(double interactionFrameMs) {
-  if (!(interactionFrameMs > 0)) return;
-  // Frame time goes with the pixel count, the square of the scale; damped by halves.
-  double ideal = scale * std::sqrt(targetMs / interactionFrameMs);
+void QualityPolicy::adapt(double drawMs, double otherMs) {
+  if (!(drawMs > 0)) return;
+  // Ray casting time goes with the pixel count, the square of the scale; what the rest
+  // takes is left to it, but at least a quarter of the target. Damped by halves.
+  double budget = std::max(targetMs - std::max(otherMs, 0.0), 0.25 * targetMs);
+  double ideal = scale * std::sqrt(budget / drawMs);
   scale = std::clamp(0.5 * (scale + ideal), 0.125, 1.0);
 }
 

@@ -48,18 +48,21 @@ class EditHistory {
 };
 
 // Interaction frames while the user drags, full quality after an idle delay. The
-// interaction frame has the step doubled and its pixel count scaled so that it takes
-// about `targetMs` (the scale adapts to the last interaction frames' times).
+// interaction frame has the step doubled and its pixel count scaled so that the frame is
+// on screen about `targetMs` after the input (the scale adapts to the last interaction
+// frames' times: the ray casting goes with the pixel count, the rest, drawing the panels
+// and presenting, does not).
 struct QualityPolicy {
   double idleSeconds = 0.2;
   bool alwaysFull = false;
-  double targetMs = 40;
+  double targetMs = 45;
   double scale = 0.5;  // of the view's width and height, in [1/8, 1]
 
   bool full(double secondsSinceInput) const {
     return alwaysFull || secondsSinceInput >= idleSeconds;
   }
-  void adapt(double interactionFrameMs);
+  // drawMs: the ray casting; otherMs: the rest of the turn from the input to the screen.
+  void adapt(double drawMs, double otherMs = 0);
 };
 
 class ViewerModel {

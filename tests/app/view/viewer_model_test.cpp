@@ -75,6 +75,9 @@ TEST(QualityPolicy, TheScaleSettlesWhereInteractionFramesTakeTheTarget) {
   // A renderer whose frame time goes with the pixel count: 400 ms at full size.
   for (int i = 0; i < 30; ++i) q.adapt(400 * q.scale * q.scale);
   EXPECT_NEAR(400 * q.scale * q.scale, 40, 1);
+  // With 15 ms of panels and presenting, the ray casting gets the other 25.
+  for (int i = 0; i < 30; ++i) q.adapt(400 * q.scale * q.scale, 15);
+  EXPECT_NEAR(400 * q.scale * q.scale + 15, 40, 1);
   // A fast renderer gets full-size interaction frames, never more.
   for (int i = 0; i < 30; ++i) q.adapt(5 * q.scale * q.scale);
   EXPECT_EQ(q.scale, 1.0);

@@ -1,0 +1,157 @@
+"""Driving an X client as a person would, for the viewer's test and measurements: an
+Xvfb of its own, xdotool (XTEST input), screenshots with xwd from the server, and the
+window manager's close (WM_DELETE_WINDOW)."""
+import ctypes
+import json
+import os
+import re
+import select
+import shutil
+import subprocess
+import sys
+import time
+
+TOOLS = ["Xvfb", "xdotool", "xwd", "xwdtopnm", "pnmcut", "pnmtopng"]
+
+
+def missing_tools():
+    return [t for t in TOOLS if shutil.which(t) is None]
+
+
+def start_xvfb():
+    """Its own server on a free display (-displayfd), so tests can run side by side."""
+    read_end, write_end = os.pipe()
+    xvfb = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+        pass_fds=[write_end], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_end)
+    ready, _, _ = select.select([read_end], [], [], 20)
+    if not ready:
+        xvfb.kill()
+        sys.exit("Xvfb did not start within 20 s")
+    display = os.read(read_end, 64).decode().strip()
+    os.close(read_end)
+    return xvfb, ":" + display
+
+
+def run(args, timeout=60, **kw):
+    return subprocess.run(args, timeout=timeout, check=True, capture_output=True, text=True, **kw)
+
+
+def xdotool(*args):
+    return run(["xdotool", *map(str, args)]).stdout.strip()
+
+
+def capture(window, view, path):
+    """The view's rectangle of the window, from the X server."""
+    xwd = subprocess.run(["xwd", "-silent", "-id", window], capture_output=True, timeout=30,
+                         check=True).stdout
+    pnm = subprocess.run(["xwdtopnm"], input=xwd, capture_output=True, timeout=30,
+                         check=True).stdout
+    cut = subprocess.run(["pnmcut", "-left", "0", "-top", "0", "-width", str(view[0]),
+                          "-height", str(view[1])], input=pnm, capture_output=True, timeout=30,
+                         check=True).stdout
+    png = subprocess.run(["pnmtopng"], input=cut, capture_output=True, timeout=30,
+                         check=True).stdout
+    with open(path, "wb") as f:
+        f.write(png)
+    return path
+
+
+def compare(volray, a, b):
+    out = run([volray, "compare", a, b, "--json"]).stdout
+    return json.loads(out)
+
+
+def settle(volray, work, window, view, name, timeout=30):
+    """Screenshots until two in a row agree: the full-quality frame has arrived."""
+    deadline = time.time() + timeout
+    previous = capture(window, view, os.path.join(work, name + "_a.png"))
+    n = 0
+    while time.time() < deadline:
+        time.sleep(0.4)
+        n += 1
+        current = capture(window, view, os.path.join(work, "%s_%d.png" % (name, n % 2)))
+        if compare(volray, previous, current)["max_error"] == 0:
+            final = os.path.join(work, name + ".png")
+            shutil.copyfile(current, final)
+            return final
+        previous = current
+    sys.exit("the view did not settle within %d s (%s)" % (timeout, name))
+
+
+def close_window(display, window):
+    """What a window manager's close button does: a WM_DELETE_WINDOW client message."""
+    x = ctypes.cdll.LoadLibrary("libX11.so.6")
+    x.XOpenDisplay.restype = ctypes.c_void_p
+    x.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    x.XInternAtom.restype = ctypes.c_ulong
+    x.XInternAtom.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
+    x.XSendEvent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_int, ctypes.c_long,
+                             ctypes.c_void_p]
+    x.XFlush.argtypes = [ctypes.c_void_p]
+    x.XCloseDisplay.argtypes = [ctypes.c_void_p]
+
+    class ClientMessage(ctypes.Structure):  # XClientMessageEvent, format 32
+        _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong),
+                    ("send_event", ctypes.c_int), ("display", ctypes.c_void_p),
+                    ("window", ctypes.c_ulong), ("message_type", ctypes.c_ulong),
+                    ("format", ctypes.c_int), ("data", ctypes.c_long * 5),
+                    ("pad", ctypes.c_long * 24)]
+
+    d = x.XOpenDisplay(display.encode())
+    event = ClientMessage()
+    event.type = 33  # ClientMessage
+    event.window = int(window)
+    event.message_type = x.XInternAtom(d, b"WM_PROTOCOLS", 0)
+    event.format = 32
+    event.data[0] = x.XInternAtom(d, b"WM_DELETE_WINDOW", 0)
+    event.data[1] = 0  # CurrentTime
+    x.XSendEvent(d, int(window), 0, 0, ctypes.byref(event))
+    x.XFlush(d)
+    x.XCloseDisplay(d)
+
+
+
+def start_viewer(volray, args, log_path, timeout=60):
+    """Starts `volray view ARGS`; waits for its first frame. Returns (process, view size,
+    window id, first-frame ms as the viewer measured it)."""
+    log = open(log_path, "w+")
+    viewer = subprocess.Popen([volray, "view", *args], stdout=log, stderr=subprocess.STDOUT,
+                              text=True)
+    deadline = time.time() + timeout
+    while time.time() < deadline and viewer.poll() is None:
+        time.sleep(0.1)
+        log.seek(0)
+        m = re.search(r"view (\d+) x (\d+) at \(0, 0\).*first frame after (\d+) ms", log.read())
+        if m:
+            window = xdotool("search", "--sync", "--onlyvisible", "--name", "^volray").split()[0]
+            xdotool("windowfocus", "--sync", window)
+            return viewer, (int(m.group(1)), int(m.group(2))), window, int(m.group(3))
+    viewer.kill()
+    log.seek(0)
+    sys.exit("the viewer showed no first frame:\n" + log.read())
+
+
+def drag(window, points, button=1, pause=0.03, modifiers=()):
+    """Presses at the first point, moves through the others, releases (window coordinates)."""
+    xdotool("mousemove", "--window", window, *points[0])
+    for key in modifiers:
+        xdotool("keydown", key)
+    xdotool("mousedown", button)
+    for p in points[1:]:
+        xdotool("mousemove", "--window", window, *p)
+        time.sleep(pause)
+    xdotool("mouseup", button)
+    for key in modifiers:
+        xdotool("keyup", key)
+
+
+def stop(process, timeout=10):
+    if process is None:
+        return
+    process.terminate()
+    try:
+        process.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        process.kill()
