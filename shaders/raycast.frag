@@ -9,6 +9,7 @@
 #include "lib/image.glsl"
 #include "lib/volume.glsl"
 #include "lib/ray.glsl"
+#include "lib/crop.glsl"
 #include "lib/jitter.glsl"
 #include "lib/sample.glsl"
 #include "lib/transfer_function.glsl"
@@ -31,7 +32,7 @@ layout(location = 0) out vec4 fragColor;
 
 void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
-  vec2 span = boxSpan(ray);  // [t0, t1], mm along the ray, clipped to t >= 0
+  vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
   if (span.x >= span.y) {
     fragColor = vec4(uBackground, 0.0);
     return;

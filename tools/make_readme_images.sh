@@ -52,3 +52,12 @@ oiiotool "$tmp"/central.png "$tmp"/sobel.png --mosaic 2x1 -o $d/gradients.png
 $v batch --scene data/scenes/cranium_ct.json --orbit 8 --elevation 10 --progress none \
   -o "$tmp/turn/{name}_{frame:02}.png" data/cranium_ct.vti >/dev/null
 oiiotool "$tmp"/turn/cranium_ct_0{0..7}.png --mosaic 8x1 --resize 1536x192 -o $d/batch_orbit.png
+# Cropping: the whole head, a crop box (the right half), an oblique clip plane, an axial crop.
+cut=(data/cranium_ct.vti --tf ct-skin-bone --azimuth 150 --elevation 10 --shading blinn-phong --size 320x320)
+$v render "${cut[@]}" -o "$tmp/whole.png"
+$v render "${cut[@]}" --crop=0,122,0,244,0,160.5 -o "$tmp/crop.png"
+$v render "${cut[@]}" --clip-plane 122,140,80,0,-1,0.3 -o "$tmp/clip.png"
+$v render "${cut[@]}" --crop=0,244,0,244,0,60 -o "$tmp/axial.png"
+oiiotool "$tmp"/whole.png "$tmp"/crop.png "$tmp"/clip.png "$tmp"/axial.png --mosaic 4x1 -o $d/cropping.png
+# The viewer (tools/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
+python3 tools/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png

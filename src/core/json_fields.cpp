@@ -24,8 +24,12 @@ JsonFields::JsonFields(const Json& object, std::string source, std::string point
 void JsonFields::fail(const char* key, const std::string& what) const {
   std::string path = pathOf(key);
   if (origins_) {
-    auto it = origins_->find(path);
-    if (it != origins_->end()) throw Error(it->second + " (" + path + ")", what);
+    // The field itself, or the object a patch set as a whole (--clip-plane sets
+    // /render/clip_plane, whose /normal may be what is wrong).
+    for (std::string p = path; !p.empty(); p = p.substr(0, p.rfind('/'))) {
+      auto it = origins_->find(p);
+      if (it != origins_->end()) throw Error(it->second + " (" + path + ")", what);
+    }
   }
   throw Error(source_ + ": " + path, what);
 }

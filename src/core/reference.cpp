@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/cropping.hpp"
 #include "core/error.hpp"
 
 namespace volray {
@@ -154,6 +155,7 @@ class RayIntegrator {
       t0 = std::max(t0, std::min(ta, tb));
       t1 = std::min(t1, std::max(ta, tb));
     }
+    cropSpan(ray, s_.crop, s_.clipPlane, t0, t1);
     if (!(t0 < t1)) return miss();
     // Cuts at the cell faces (integer index planes; half-integer for nearest).
     std::vector<double> cuts = {t0, t1};

@@ -111,6 +111,21 @@ void parseRender(JsonFields f, RenderSettings& r) {
       f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
     r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
   }
+  if (auto c = f.numbers("crop", 6)) {
+    const auto& n = *c;
+    if (!(n[0] < n[1] && n[2] < n[3] && n[4] < n[5]))
+      f.fail("crop", "must be [xmin, xmax, ymin, ymax, zmin, zmax] (world mm) with each min < max");
+    r.crop = CropBox{{n[0], n[2], n[4]}, {n[1], n[3], n[5]}};
+  }
+  if (auto p = f.object("clip_plane")) {
+    auto origin = vec3Field(*p, "origin");
+    auto normal = vec3Field(*p, "normal");
+    if (!origin) p->fail("origin", "is required (a point on the plane, world mm)");
+    if (!normal) p->fail("normal", "is required (it points to the side that is kept)");
+    if (!(glm::length(*normal) > 0)) p->fail("normal", "must not be zero");
+    r.clipPlane = ClipPlane{*origin, glm::normalize(*normal)};
+    p->finish();
+  }
   if (auto j = f.boolean("jitter")) r.jitter = *j;
   if (auto j = f.boolean("skip_empty")) r.skipEmpty = *j;
   if (auto t = f.enumeration<TextureFormat>("texture_format")) r.textureFormat = *t;
@@ -206,6 +221,12 @@ Json renderSettingsJson(const RenderSettings& r) {
   if (r.shading.lightDirection)
     rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
+  if (r.crop)
+    rj["crop"] = {r.crop->lo.x, r.crop->hi.x, r.crop->lo.y,
+                  r.crop->hi.y, r.crop->lo.z, r.crop->hi.z};
+  if (r.clipPlane)
+    rj["clip_plane"] = {{"origin", vec3Json(r.clipPlane->origin)},
+                        {"normal", vec3Json(r.clipPlane->normal)}};
   if (r.step) {
     if (r.step->voxels) {
       std::ostringstream v;

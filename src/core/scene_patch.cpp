@@ -62,6 +62,11 @@ const std::vector<SettingKey>& settingKeys() {
        "Turn the camera up about its right axis, degrees"},
       {"background", nullptr, "/render/background", Kind::triple,
        "Background colour R,G,B in [0, 1]"},
+      {"crop", nullptr, "/render/crop", Kind::numbers,
+       "Crop box xmin,xmax,ymin,ymax,zmin,zmax (world mm): only the inside is rendered (write "
+       "--crop=-50,... when the first is negative)"},
+      {"clip-plane", nullptr, "/render/clip_plane", Kind::plane,
+       "Clip plane ox,oy,oz,nx,ny,nz (world mm): the side the normal points to is kept"},
       {"termination", nullptr, "/render/termination", Kind::number,
        "Early-termination transmittance in [0, 1) (1e-3; 0 = off)"},
       {"jitter", nullptr, "/render/jitter", Kind::boolean, "Jitter the sampling cuts per pixel"},
@@ -125,6 +130,15 @@ void ScenePatch::set(const SettingKey& key, std::string_view text, const std::st
       Json a = Json::array();
       for (auto p : parts) a.push_back(toNumber(p, origin));
       return put(key.pointer, a);
+    }
+    case Kind::numbers:
+    case Kind::plane: {
+      Json a = Json::array();
+      for (auto p : split(text, ',')) a.push_back(toNumber(p, origin));
+      if (key.kind == Kind::numbers) return put(key.pointer, a);
+      if (a.size() != 6)
+        throw Error(origin, "\"" + std::string(text) + "\" is not six numbers ox,oy,oz,nx,ny,nz");
+      return put(key.pointer, Json{{"origin", {a[0], a[1], a[2]}}, {"normal", {a[3], a[4], a[5]}}});
     }
     case Kind::size: {
       std::size_t x = text.find_first_of("xX");

@@ -20,6 +20,8 @@ struct SettingKey {
     boolean,  // true|false (a flag without a value on the command line)
     text,     // a name: the scene's parser checks it against the enum's table
     triple,   // "R,G,B"
+    numbers,  // "a,b,c,...": an array; the scene's parser checks the count
+    plane,    // "ox,oy,oz,nx,ny,nz": an object {origin, normal}
     size,     // "WxH", or "N" for N x N: sets /render/width and /render/height
     step,     // "0.5" (mm) or "0.5v" (voxels of the smallest spacing)
   };

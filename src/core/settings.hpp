@@ -88,6 +88,19 @@ struct StepLength {
   StepLength(double v, bool inVoxels) : value(v), voxels(inVoxels) {}
 };
 
+// Cropping (CONTRACT §1): only what lies inside the crop box (world mm, axis-aligned; VTK's
+// cropping region planes xmin, xmax, ymin, ymax, zmin, zmax with its subvolume region) and
+// on the side of the clip plane its normal points to (as VTK's clipping planes keep) is
+// rendered.
+struct CropBox {
+  glm::dvec3 lo{0.0}, hi{0.0};
+  bool operator==(const CropBox&) const = default;
+};
+struct ClipPlane {
+  glm::dvec3 origin{0.0}, normal{0, 0, 1};  // normal: unit
+  bool operator==(const ClipPlane&) const = default;
+};
+
 struct RenderSettings {
   int width = 512, height = 512;
   std::optional<StepLength> step;  // default: half the smallest spacing
@@ -101,6 +114,8 @@ struct RenderSettings {
   GradientSource gradient = GradientSource::central;
   // Surface enhancement: opacity scaled by a ramp of |grad f| from low (x0) to high (x1).
   std::optional<glm::dvec2> gradientOpacity;
+  std::optional<CropBox> crop;
+  std::optional<ClipPlane> clipPlane;
   bool jitter = false;
   // Empty-space skipping (shaders/lib/skip.glsl): exact, so on unless a measurement wants
   // it off.

@@ -344,6 +344,14 @@ void Raycaster::draw(const Frame& frame) {
     glUniform1f(loc("uGradientOpacityHigh"), float(settings.gradientOpacity->y));
   }
   glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
+  if (settings.crop) {
+    glUniform3fv(loc("uCropLo"), 1, glm::value_ptr(vec3(settings.crop->lo)));
+    glUniform3fv(loc("uCropHi"), 1, glm::value_ptr(vec3(settings.crop->hi)));
+  }
+  if (settings.clipPlane) {
+    glUniform3fv(loc("uClipOrigin"), 1, glm::value_ptr(vec3(settings.clipPlane->origin)));
+    glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
+  }
   boundSamplers_.clear();
   // The samplers' units are fixed in the shaders (layout(binding), render/texture_units.hpp).
   auto bind = [&](const char* sampler, TextureUnit unit, const gl::Texture& texture) {

@@ -21,6 +21,8 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"JITTER", s.jitter ? "1" : "0"},
       {"SKIP_EMPTY", frame.usesEmptySpaceSkipping() ? "1" : "0"},
       {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
+      {"CROP", s.crop ? "1" : "0"},
+      {"CLIP_PLANE", s.clipPlane ? "1" : "0"},
   };
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
   for (const auto& d : textureUnitDefines()) v.defines.push_back(d);  // the same for all

@@ -129,6 +129,8 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"azimuth", "10"},
       {"elevation", "-5"},
       {"background", "1,1,1"},
+      {"crop", "0,1,0,1,0,1"},
+      {"clip-plane", "0,0,0,1,0,0"},
       {"termination", "0"},
       {"jitter", "true"},
       {"skip-empty", "false"},
@@ -152,6 +154,52 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       EXPECT_TRUE(written.contains(Json::json_pointer(key.pointer))) << key.name;
     }
   }
+}
+
+}  // namespace
+}  // namespace volray
+
+namespace volray {
+namespace {
+
+TEST(ScenePatch, CropAndClipPlaneFlagsSetTheRenderFields) {
+  Scene s = patched(patchOf({{"crop", "-50,50,0,100,10,20"}, {"clip-plane", "1,2,3,0,0,2"}}));
+  ASSERT_TRUE(s.render.crop);
+  EXPECT_EQ(s.render.crop->lo, glm::dvec3(-50, 0, 10));
+  EXPECT_EQ(s.render.crop->hi, glm::dvec3(50, 100, 20));
+  ASSERT_TRUE(s.render.clipPlane);
+  EXPECT_EQ(s.render.clipPlane->origin, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(s.render.clipPlane->normal, glm::dvec3(0, 0, 1));  // normalised
+  // Written and read back, the same settings.
+  Scene again = Scene::parse(s.toJson(), "again.json", "");
+  EXPECT_EQ(again.render.crop, s.render.crop);
+  EXPECT_EQ(again.render.clipPlane, s.render.clipPlane);
+}
+
+TEST(ScenePatch, CropAndClipPlaneErrorsNameTheFlag) {
+  EXPECT_EQ(errorOf([] {
+              patched(patchOf({{"crop", "0,1,0,1,5,4"}}));
+            }),
+            "--crop (/render/crop): must be [xmin, xmax, ymin, ymax, zmin, zmax] (world mm) "
+            "with each min < max");
+  EXPECT_EQ(errorOf([] {
+              patched(patchOf({{"crop", "0,1,0,1"}}));
+            }),
+            "--crop (/render/crop): expected an array of 6 numbers");
+  EXPECT_EQ(errorOf([] {
+              patched(patchOf({{"clip-plane", "0,0,0,0,0,0"}}));
+            }),
+            "--clip-plane (/render/clip_plane/normal): must not be zero");
+  EXPECT_EQ(errorOf([] {
+              patched(patchOf({{"clip-plane", "0,0,0,1"}}));
+            }),
+            "--clip-plane: \"0,0,0,1\" is not six numbers ox,oy,oz,nx,ny,nz");
+  EXPECT_EQ(errorOf([] {
+              Scene::parse(
+                  {{"volume", "a.vti"}, {"render", {{"clip_plane", {{"origin", {0, 0, 0}}}}}}},
+                  "s.json", "");
+            }),
+            "s.json: /render/clip_plane/normal: is required (it points to the side that is kept)");
 }
 
 }  // namespace

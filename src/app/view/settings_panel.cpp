@@ -64,6 +64,70 @@ bool sliderDouble(const char* label, double& value, double lo, double hi, const 
   return changed;
 }
 
+// The crop box (world mm, per axis) and one clip plane, as the scene's render.crop and
+// render.clip_plane hold them.
+void drawCropping(ViewerModel& model) {
+  RenderSettings& r = model.state.render;
+  const Box box = model.volume().bounds();
+  auto edit = [&](auto&& widget) {
+    EditState before = model.state;
+    bool changed = widget();
+    trackEdit(model, before, changed);
+  };
+  bool cropOn = r.crop.has_value();
+  edit([&] {
+    bool c = ImGui::Checkbox("crop box", &cropOn);
+    if (c) r.crop = cropOn ? std::optional<CropBox>(CropBox{box.lo, box.hi}) : std::nullopt;
+    return c;
+  });
+  if (r.crop) {
+    const char* axes[3] = {"x: R..L (mm)", "y: A..P (mm)", "z: I..S (mm)"};
+    for (int a = 0; a < 3; ++a) {
+      float lo = float(r.crop->lo[a]), hi = float(r.crop->hi[a]);
+      float speed = float((box.hi[a] - box.lo[a]) / 400.0);
+      edit([&] {
+        bool c =
+            ImGui::DragFloatRange2(axes[a], &lo, &hi, speed, float(box.lo[a]), float(box.hi[a]),
+                                   "%.1f", "%.1f", ImGuiSliderFlags_AlwaysClamp);
+        if (c && lo < hi) r.crop->lo[a] = lo, r.crop->hi[a] = hi;
+        return c;
+      });
+    }
+  }
+  bool clipOn = r.clipPlane.has_value();
+  edit([&] {
+    bool c = ImGui::Checkbox("clip plane", &clipOn);
+    // A new plane through the centre, facing the camera: the near half is cut away.
+    if (c)
+      r.clipPlane = clipOn
+                        ? std::optional<ClipPlane>(ClipPlane{box.centre(), model.camera.forward()})
+                        : std::nullopt;
+    return c;
+  });
+  if (r.clipPlane) {
+    ClipPlane& p = *r.clipPlane;
+    double offset = glm::dot(p.origin - box.centre(), p.normal);
+    double reach = 0.5 * glm::length(box.size());
+    edit([&] {
+      bool c = sliderDouble("offset (mm)", offset, -reach, reach, "%.1f");
+      if (c) p.origin = box.centre() + offset * p.normal;
+      return c;
+    });
+    edit([&] {
+      bool c = ImGui::Button("face the camera");
+      if (c) p.normal = model.camera.forward(), p.origin = box.centre() + offset * p.normal;
+      return c;
+    });
+    ImGui::SameLine();
+    edit([&] {
+      bool c = ImGui::Button("flip");
+      if (c) p.normal = -p.normal;
+      return c;
+    });
+    ImGui::TextDisabled("normal %.2f %.2f %.2f (kept side)", p.normal.x, p.normal.y, p.normal.z);
+  }
+}
+
 }  // namespace
 
 void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
@@ -146,6 +210,8 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
       return c;
     });
   }
+
+  if (ImGui::CollapsingHeader("Crop and clip")) drawCropping(model);
 
   if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
     float idle = float(model.quality.idleSeconds);

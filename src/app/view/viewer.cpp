@@ -95,11 +95,12 @@ class Viewer {
       glViewport(0, 0, fbWidth, fbHeight);
       glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      glm::ivec2 size = raycaster_.targetSize();
+      glm::ivec2 size = displaySize_;
       // The view's top-left corner is the window's; GL counts rows from the bottom.
-      glBlitNamedFramebuffer(raycaster_.targetFramebuffer(), 0, 0, 0, size.x, size.y, 0,
-                             fbHeight - viewHeight_, viewWidth_, fbHeight, GL_COLOR_BUFFER_BIT,
-                             info_.fullQuality ? GL_NEAREST : GL_LINEAR);
+      if (display_)
+        glBlitNamedFramebuffer(display_.id(), 0, 0, 0, size.x, size.y, 0, fbHeight - viewHeight_,
+                               viewWidth_, fbHeight, GL_COLOR_BUFFER_BIT,
+                               info_.fullQuality ? GL_NEAREST : GL_LINEAR);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(window_.handle());
       // From the events to the frame on screen: tables, draw, panels and swap.
@@ -378,7 +379,6 @@ class Viewer {
   void screenshot(const std::string& path, int width, int height) {
     if (width <= 0 || height <= 0) width = viewWidth_, height = viewHeight_;
     writeImage(path, raycaster_.render(model_->frame(width, height, true)));
-    lastKey_.clear();  // the render used the view's framebuffer
     report("wrote " + path + " (" + std::to_string(width) + " x " + std::to_string(height) + ")",
            false);
   }
@@ -401,6 +401,7 @@ class Viewer {
       if (key == lastKey_) return false;
       auto start = std::chrono::steady_clock::now();
       raycaster_.draw(frame);
+      keepForDisplay(raycaster_.targetSize());
       double drawMs =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
@@ -415,6 +416,21 @@ class Viewer {
       if (!model_->undo()) model_->state = EditState{model_->state.tf, Scene{}.render};
       return false;
     }
+  }
+
+  // The view's frame, copied out of the ray caster's framebuffer: thumbnails and
+  // screenshots render there too, and must not show in the view.
+  void keepForDisplay(glm::ivec2 size) {
+    if (!display_ || displaySize_ != size) {
+      display_ = {};
+      displayColor_ = gl::createTexture(GL_TEXTURE_2D);
+      glTextureStorage2D(displayColor_.id(), 1, GL_RGBA32F, size.x, size.y);
+      display_ = gl::createFramebuffer();
+      glNamedFramebufferTexture(display_.id(), GL_COLOR_ATTACHMENT0, displayColor_.id(), 0);
+      displaySize_ = size;
+    }
+    glBlitNamedFramebuffer(raycaster_.targetFramebuffer(), display_.id(), 0, 0, size.x, size.y, 0,
+                           0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
 
   std::uintptr_t thumbnail(const std::string& name) {
@@ -447,7 +463,6 @@ class Viewer {
                           GL_UNSIGNED_BYTE, rgba.data());
       thumbnails_[name] = std::move(texture);
     });
-    lastKey_.clear();  // the thumbnail used the view's framebuffer
   }
 
   ViewOptions options_;
@@ -459,6 +474,9 @@ class Viewer {
   TfEditorPanel tf_;
   SettingsPanel settings_;
   FrameInfo info_;
+  gl::Framebuffer display_;  // the view's last frame (keepForDisplay)
+  gl::Texture displayColor_;
+  glm::ivec2 displaySize_{0};
   double tablesMs_ = 0;
   std::string lastKey_;
   std::map<std::string, gl::Texture> thumbnails_;
