@@ -18,20 +18,44 @@ def missing_tools():
     return [t for t in TOOLS if shutil.which(t) is None]
 
 
-def start_xvfb():
-    """Its own server on a free display (-displayfd), so tests can run side by side."""
-    read_end, write_end = os.pipe()
-    xvfb = subprocess.Popen(
-        ["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
-        pass_fds=[write_end], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write_end)
-    ready, _, _ = select.select([read_end], [], [], 20)
-    if not ready:
-        xvfb.kill()
-        sys.exit("Xvfb did not start within 20 s")
-    display = os.read(read_end, 64).decode().strip()
-    os.close(read_end)
-    return xvfb, ":" + display
+def start_xvfb(attempts=5):
+    """Its own server on a free display (-displayfd), so tests can run side by side. A
+    server that announces a display and then exits (it lost a race for that display to one
+    still shutting down) is started again, a bounded number of times."""
+    for attempt in range(attempts):
+        read_end, write_end = os.pipe()
+        xvfb = subprocess.Popen(
+            ["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x1024x24",
+             "-nolisten", "tcp"],
+            pass_fds=[write_end], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write_end)
+        number = b""
+        deadline = time.time() + 20
+        while not number.endswith(b"\n") and time.time() < deadline:
+            ready, _, _ = select.select([read_end], [], [], max(deadline - time.time(), 0))
+            chunk = os.read(read_end, 64) if ready else b""
+            if not chunk:
+                break
+            number += chunk
+        os.close(read_end)
+        display = ":" + number.decode().strip()
+        if number.strip() and alive(xvfb, display):
+            return xvfb, display
+        stop(xvfb)
+        time.sleep(0.5 * (attempt + 1))
+    sys.exit("Xvfb did not start (%d attempts)" % attempts)
+
+
+def alive(xvfb, display, timeout=10):
+    """The server still runs and answers a client."""
+    deadline = time.time() + timeout
+    while time.time() < deadline and xvfb.poll() is None:
+        probe = subprocess.run(["xdotool", "getdisplaygeometry"], capture_output=True,
+                               env=dict(os.environ, DISPLAY=display), timeout=10)
+        if probe.returncode == 0:
+            return True
+        time.sleep(0.2)
+    return False
 
 
 def run(args, timeout=60, **kw):
