@@ -87,8 +87,10 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
 }
 
 Frame resolve(const Scene& scene, const Volume& volume) {
-  return resolveFrame(scene.render, scene.resolveTransferFunction(volume.minValue, volume.maxValue),
-                      scene.camera.resolve(volume.bounds()), volume);
+  std::optional<Shading> technique;
+  TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue, &technique);
+  return resolveFrame(scene.renderWith(technique), tf, scene.camera.resolve(volume.bounds()),
+                      volume);
 }
 
 }  // namespace volray

@@ -168,7 +168,10 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
     }
   }
   if (auto c = f.object("camera")) parseCamera(*c, scene.camera);
-  if (auto r = f.object("render")) parseRender(*r, scene.render);
+  if (auto r = f.object("render")) {
+    scene.shadingGiven = json["render"].contains("shading");
+    parseRender(*r, scene.render);
+  }
   f.finish();
   return scene;
 }
@@ -263,12 +266,20 @@ Json Scene::toJson() const {
   return j;
 }
 
-TransferFunction Scene::resolveTransferFunction(double minValue, double maxValue) const {
+TransferFunction Scene::resolveTransferFunction(double minValue, double maxValue,
+                                                std::optional<Shading>* technique) const {
+  if (technique) technique->reset();
   if (transferFunction)
     return transferFunctionNormalized ? transferFunction->rescaled(minValue, maxValue)
                                       : *transferFunction;
   return loadTransferFunction(transferFunctionName.value_or(defaultPresetFor(minValue, maxValue)),
-                              minValue, maxValue);
+                              minValue, maxValue, technique);
+}
+
+RenderSettings Scene::renderWith(const std::optional<Shading>& technique) const {
+  RenderSettings r = render;
+  if (technique && !shadingGiven) r.shading = *technique;
+  return r;
 }
 
 Camera CameraSpec::resolve(const Box& box) const {

@@ -31,6 +31,9 @@ struct Scene {
   bool transferFunctionNormalized = false;
   CameraSpec camera;
   RenderSettings render;
+  // Whether the scene (or a flag) set render.shading: a TF file's technique (a Slicer .vp's
+  // shade flag and coefficients) applies only when it did not.
+  bool shadingGiven = false;
 
   // `source` names the file in errors; `baseDir` resolves a relative volume path;
   // `origins` names who set the fields that did not come from the file (a patch's).
@@ -42,8 +45,12 @@ struct Scene {
   static Scene load(const std::string& path, const ScenePatch& patch = {});
   Json toJson() const;
 
-  // The transfer function for a volume with this value range.
-  TransferFunction resolveTransferFunction(double minValue, double maxValue) const;
+  // The transfer function for a volume with this value range; `technique`: the shading
+  // its file carries, if any.
+  TransferFunction resolveTransferFunction(double minValue, double maxValue,
+                                           std::optional<Shading>* technique = nullptr) const;
+  // The render settings with the TF's technique applied (unless shadingGiven).
+  RenderSettings renderWith(const std::optional<Shading>& technique) const;
 };
 
 // The scene file's "render" object for these settings (what Scene::parse reads back).

@@ -76,6 +76,7 @@ struct Shading {
   // Unit vector toward a directional light fixed in the scene; none: the headlight.
   std::optional<glm::dvec3> lightDirection;
   glm::dvec3 lightColor{1.0};
+  bool operator==(const Shading&) const = default;
 };
 
 // A step length as the scene gives it: millimetres, or voxels (of the smallest spacing),

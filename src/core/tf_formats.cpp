@@ -80,7 +80,8 @@ Json writeParaViewPreset(const TransferFunction& tf, const std::string& name) {
       {{{"Name", name}, {"ColorSpace", "RGB"}, {"RGBPoints", rgb}, {"Points", pts}}});
 }
 
-TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source) {
+TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source,
+                                          std::optional<Shading>* technique) {
   std::istringstream in(text);
   std::vector<double> head(6);
   const char* names[] = {"interpolation type", "shading flag",  "diffuse", "ambient",
@@ -109,14 +110,35 @@ TransferFunction readSlicerVolumeProperty(const std::string& text, const std::st
   for (std::size_t k = 0; k < color.size(); k += 4)
     tf.color.push_back({color[k], {color[k + 1], color[k + 2], color[k + 3]}});
   tf.validate(source);
+  if (technique) {
+    if (head[1] != 0 && head[1] != 1) throw Error(source, "the shading flag must be 0 or 1");
+    for (int k = 2; k < 6; ++k)
+      if (head[k] < 0 || (k < 5 && head[k] > 1))
+        throw Error(source, std::string("the ") + names[k] +
+                                (k < 5 ? " must be in [0, 1]" : " must not be negative"));
+    Shading s;  // light direction and colour, roughness: the scene's defaults
+    s.model = head[1] == 1 ? ShadingModel::blinnPhong : ShadingModel::none;
+    if (head[1] == 1) {
+      s.diffuse = head[2], s.ambient = head[3], s.specular = head[4], s.shininess = head[5];
+    }
+    *technique = s;
+  }
   return tf;
 }
 
-std::string writeSlicerVolumeProperty(const TransferFunction& tf) {
+std::string writeSlicerVolumeProperty(const TransferFunction& tf, const Shading* technique) {
   std::ostringstream out;
   out.precision(17);
-  // Linear interpolation, no shading, vtkVolumeProperty's default coefficients.
-  out << "1\n0\n0.7\n0.1\n0.2\n10\n";
+  // Linear interpolation; the shade flag and coefficients (vtkVolumeProperty's defaults
+  // when unshaded).
+  if (technique && technique->model != ShadingModel::none)
+    out << "1\n1\n"
+        << technique->diffuse << "\n"
+        << technique->ambient << "\n"
+        << technique->specular << "\n"
+        << technique->shininess << "\n";
+  else
+    out << "1\n0\n0.7\n0.1\n0.2\n10\n";
   out << tf.opacity.size() * 2;
   for (const auto& p : tf.opacity) out << " " << p.x << " " << p.a;
   out << "\n4 0 1 255 1\n" << tf.color.size() * 4;
@@ -126,10 +148,13 @@ std::string writeSlicerVolumeProperty(const TransferFunction& tf) {
   return out.str();
 }
 
-TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized) {
+TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized,
+                                          std::optional<Shading>* technique) {
   if (normalized) *normalized = false;
+  if (technique) technique->reset();
   std::string text = readWhole(path);
-  if (std::filesystem::path(path).extension() == ".vp") return readSlicerVolumeProperty(text, path);
+  if (std::filesystem::path(path).extension() == ".vp")
+    return readSlicerVolumeProperty(text, path, technique);
   Json j;
   try {
     j = Json::parse(text);
@@ -141,8 +166,8 @@ TransferFunction readTransferFunctionFile(const std::string& path, bool* normali
   return TransferFunction::fromJson(JsonFields(j, path, ""), normalized);
 }
 
-void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf,
-                               TfFormat format) {
+void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf, TfFormat format,
+                               const Shading* technique) {
   std::string text;
   switch (format) {
     case TfFormat::volray:
@@ -152,7 +177,7 @@ void writeTransferFunctionFile(const std::string& path, const TransferFunction& 
       text = writeParaViewPreset(tf, std::filesystem::path(path).stem().string()).dump(2) + "\n";
       break;
     case TfFormat::slicer:
-      text = writeSlicerVolumeProperty(tf);
+      text = writeSlicerVolumeProperty(tf, technique);
       break;
   }
   writeTextFile(path, text);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/enum_names.hpp"
+#include "core/settings.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
@@ -25,15 +26,22 @@ TransferFunction readParaViewPreset(const Json& json, const std::string& source)
 Json writeParaViewPreset(const TransferFunction& tf, const std::string& name);
 
 // Slicer .vp: interpolation, shade, diffuse, ambient, specular, power, then the scalar
-// opacity, gradient opacity and colour functions, each "count v1 v2 ...". The shading
-// values and the gradient opacity are not part of a 1D TF and are not imported.
-TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source);
-std::string writeSlicerVolumeProperty(const TransferFunction& tf);
+// opacity, gradient opacity and colour functions, each "count v1 v2 ...". The shade flag
+// and coefficients are the preset's technique, as Slicer applies them: `technique` gets
+// Blinn-Phong with them when the flag is 1, no shading when it is 0 (CONTRACT §6: a scene
+// that sets render.shading overrides it). The gradient opacity is not imported.
+TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source,
+                                          std::optional<Shading>* technique = nullptr);
+// `technique`: the shade flag and coefficients to write (none: unshaded, VTK's defaults).
+std::string writeSlicerVolumeProperty(const TransferFunction& tf,
+                                      const Shading* technique = nullptr);
 
 // Reads any of the three by content: ".vp" files as Slicer, JSON with RGBPoints (or an
 // array) as ParaView, else volray's own object.
-TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized = nullptr);
-void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf,
-                               TfFormat format);
+// `technique`: a Slicer file's shading (other formats carry none).
+TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized = nullptr,
+                                          std::optional<Shading>* technique = nullptr);
+void writeTransferFunctionFile(const std::string& path, const TransferFunction& tf, TfFormat format,
+                               const Shading* technique = nullptr);
 
 }  // namespace volray

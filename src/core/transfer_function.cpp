@@ -247,12 +247,14 @@ TransferFunction preset(const std::string& name, double lo, double hi) {
   return parseTf(std::string(it->second), "preset " + name, lo, hi);
 }
 
-TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi) {
+TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi,
+                                      std::optional<Shading>* technique) {
+  if (technique) technique->reset();
   if (isPreset(nameOrPath)) return preset(nameOrPath, lo, hi);
   std::error_code ec;  // not a file: the preset lookup says "neither a preset nor a file"
   if (!std::filesystem::exists(nameOrPath, ec)) return preset(nameOrPath, lo, hi);
   bool normalized = false;
-  TransferFunction tf = readTransferFunctionFile(nameOrPath, &normalized);
+  TransferFunction tf = readTransferFunctionFile(nameOrPath, &normalized, technique);
   return normalized ? tf.rescaled(lo, hi) : tf;
 }
 

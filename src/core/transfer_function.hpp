@@ -5,6 +5,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,10 @@ std::vector<std::string> presetNames();
 bool isPreset(const std::string& name);
 // The preset, rescaled to [lo, hi] when it is given in normalised intensity.
 TransferFunction preset(const std::string& name, double lo, double hi);
-// A TF from a preset name or a JSON file path.
-TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi);
+// A TF from a preset name or a file path; `technique` gets a Slicer file's shading.
+struct Shading;
+TransferFunction loadTransferFunction(const std::string& nameOrPath, double lo, double hi,
+                                      std::optional<Shading>* technique = nullptr);
 // The TF a scene without one gets: `ct-bone` when the value range looks like CT in
 // Hounsfield units (min <= -900 and max >= 1000), else the grey `ramp` preset.
 std::string defaultPresetFor(double minValue, double maxValue);

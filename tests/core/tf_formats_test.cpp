@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/scene.hpp"
 #include "support/temp_dir.hpp"
 
 namespace volray {
@@ -81,6 +82,48 @@ TEST(TfFormats, ReadsSlicersDocumentedExample) {
   EXPECT_DOUBLE_EQ(tf.opacityAt(3071), 0.616071);
   EXPECT_DOUBLE_EQ(tf.colorAt(45.3791).r, 1.0);
   EXPECT_DOUBLE_EQ(tf.unitDistance, 1.0);
+  // The technique: shade flag 1, diffuse 0.9, ambient 0.1, specular 0.2, power 10.
+  std::optional<Shading> technique;
+  readSlicerVolumeProperty(vp, "aaa.vp", &technique);
+  ASSERT_TRUE(technique);
+  EXPECT_EQ(technique->model, ShadingModel::blinnPhong);
+  EXPECT_DOUBLE_EQ(technique->diffuse, 0.9);
+  EXPECT_DOUBLE_EQ(technique->ambient, 0.1);
+  EXPECT_DOUBLE_EQ(technique->specular, 0.2);
+  EXPECT_DOUBLE_EQ(technique->shininess, 10);
+  // Unshaded: the flag 0.
+  readSlicerVolumeProperty("1\n0" + vp.substr(3), "flat.vp", &technique);
+  ASSERT_TRUE(technique);
+  EXPECT_EQ(technique->model, ShadingModel::none);
+}
+
+TEST(TfFormats, ASlicerPresetsTechniqueAppliesUnlessTheSceneSetsShading) {
+  test::TempDir dir;
+  TransferFunction tf;
+  tf.opacity = {{0, 0}, {100, 0.5}};
+  tf.color = {{0, {1, 1, 1}}};
+  Shading shiny;
+  shiny.model = ShadingModel::blinnPhong;
+  shiny.diffuse = 0.6, shiny.ambient = 0.3, shiny.specular = 0.5, shiny.shininess = 40;
+  writeTransferFunctionFile(dir.file("shiny.vp"), tf, TfFormat::slicer, &shiny);
+  std::optional<Shading> technique;
+  readTransferFunctionFile(dir.file("shiny.vp"), nullptr, &technique);
+  ASSERT_TRUE(technique);
+  EXPECT_EQ(*technique, shiny);  // written and read back
+
+  Json json = {{"volume", "a.vti"}, {"transfer_function", dir.file("shiny.vp")}};
+  Scene plain = Scene::parse(json, "s.json", "");
+  std::optional<Shading> t;
+  plain.resolveTransferFunction(0, 100, &t);
+  EXPECT_EQ(plain.renderWith(t).shading, shiny);
+  json["render"] = {{"shading", {{"model", "none"}}}};
+  Scene overridden = Scene::parse(json, "s.json", "");
+  overridden.resolveTransferFunction(0, 100, &t);
+  EXPECT_EQ(overridden.renderWith(t).shading.model, ShadingModel::none);
+  // A preset or inline TF carries no technique.
+  Scene preset = Scene::parse({{"volume", "a.vti"}, {"transfer_function", "ramp"}}, "p.json", "");
+  preset.resolveTransferFunction(0, 100, &t);
+  EXPECT_FALSE(t);
 }
 
 TEST(TfFormats, BadFilesNameWhatIsWrong) {

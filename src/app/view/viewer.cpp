@@ -316,8 +316,9 @@ class Viewer {
     a.saveTf = [this](const std::string& p) {
       guarded([&] {
         bool slicer = std::filesystem::path(p).extension() == ".vp";
-        writeTransferFunctionFile(p, model_->state.tf,
-                                  slicer ? TfFormat::slicer : TfFormat::volray);
+        // A Slicer file carries the shading, as Slicer's presets do.
+        writeTransferFunctionFile(p, model_->state.tf, slicer ? TfFormat::slicer : TfFormat::volray,
+                                  &model_->state.render.shading);
         report("saved the TF to " + p, false);
       });
     };
@@ -359,10 +360,12 @@ class Viewer {
 
   void loadTf(const std::string& path) {
     bool normalized = false;
-    TransferFunction tf = readTransferFunctionFile(path, &normalized);
+    std::optional<Shading> technique;  // a Slicer preset's shading comes with it
+    TransferFunction tf = readTransferFunctionFile(path, &normalized, &technique);
     if (normalized) tf = tf.rescaled(model_->valueMin(), model_->valueMax());
     model_->history.begin(model_->state);
     model_->state.tf = tf;
+    if (technique) model_->state.render.shading = *technique;
     model_->history.end(model_->state);
     report("loaded the TF " + path, false);
   }

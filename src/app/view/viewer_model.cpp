@@ -55,8 +55,9 @@ void QualityPolicy::adapt(double drawMs, double otherMs) {
 
 ViewerModel::ViewerModel(Scene scene, const Volume& volume)
     : scene_(std::move(scene)), volume_(&volume) {
-  state.tf = scene_.resolveTransferFunction(volume.minValue, volume.maxValue);
-  state.render = scene_.render;
+  std::optional<Shading> technique;
+  state.tf = scene_.resolveTransferFunction(volume.minValue, volume.maxValue, &technique);
+  state.render = scene_.renderWith(technique);
   camera = resetCamera();
 }
 
