@@ -29,6 +29,7 @@ void runView(const ViewFlags& f) {
   if (!(f.idleDelay >= 0 && f.idleDelay <= 60))
     throw Error("--idle-delay", "must be between 0 and 60 seconds");
   options.scene = sceneFromFlags(f);
+  options.inputPath = f.sceneFile.empty() ? f.input : f.sceneFile;
   options.volumeFlags = f.volume;
   options.idleSeconds = f.idleDelay;
   options.alwaysFull = f.fullQuality;

@@ -6,7 +6,8 @@ taken from the X server (xwd), not from inside the program.
   viewer_x11_test.py VOLRAY WORKDIR VOLUME [FALLBACK_VOLUME...]   (the first that exists)
 
 Checks: the volume is drawn; a left-drag turns it; a click on the TF curve changes it;
-Ctrl+Z brings the previous image back and Ctrl+Shift+Z the edit; Ctrl+S saves a scene
+Ctrl+Z brings the previous image back and Ctrl+Shift+Z the edit; a bad file typed into
+the open field shows the reader's error and keeps the volume; Ctrl+S saves a scene
 that `volray render` draws as the viewer showed it (max 1/255); a bad file given on the
 command line exits 1 naming it; WM_DELETE_WINDOW (the window manager's close) exits 0.
 Exits 77 (skipped) when the X tools are missing outside CI.
@@ -40,6 +41,7 @@ def main():
     print("volume: " + VOLUME)
     xvfb, display = x11.start_xvfb()
     os.environ["DISPLAY"] = display  # for the viewer, xdotool and xwd
+    os.environ["XDG_CONFIG_HOME"] = os.path.join(WORK, "config")  # the recent-files list
     viewer = None
     try:
         bad = subprocess.run([VOLRAY, "view", os.path.join(WORK, "missing.vti")],
@@ -90,6 +92,32 @@ def main():
         x11.xdotool("key", "ctrl+shift+z")
         shot4 = x11.settle(VOLRAY, WORK, window, view, "4_redone")
         check(x11.compare(VOLRAY, shot2, shot4)["max_error"] == 0, "Ctrl+Shift+Z redid the edit")
+
+        # A file that cannot be read, typed into the open field: its error shows, the view
+        # keeps the volume it had.
+        bad = os.path.join(WORK, "not_a_volume.vti")
+        with open(bad, "w") as f:
+            f.write("garbage\n")
+        x11.xdotool("mousemove", "--window", window, w + 130, 76)
+        x11.xdotool("click", "1")
+        x11.xdotool("type", "--delay", "5", bad)
+        # Held for a moment, as a hand would: Dear ImGui 1.86 misses a key pressed and
+        # released between two of its frames.
+        x11.xdotool("keydown", "Return")
+        time.sleep(0.15)
+        x11.xdotool("keyup", "Return")
+        x11.xdotool("mousemove", "--window", window, w // 2, h // 2)
+        x11.xdotool("click", "1")  # a click in the view takes the keyboard back from the field
+        shot5 = x11.settle(VOLRAY, WORK, window, view, "5_bad_file")
+        with open(os.path.join(WORK, "viewer.log")) as f:
+            log = f.read()
+        check("not_a_volume.vti" in log and "volray view: " in log,
+              "a bad file typed into the open field reports the reader's error: " +
+              next((l for l in log.splitlines() if "not_a_volume" in l), "(none)"))
+        check(x11.compare(VOLRAY, shot4, shot5)["max_error"] == 0,
+              "after the bad file the view shows the volume it had")
+        with open(os.path.join(WORK, "config", "volray", "recent.json")) as f:
+            check(os.path.abspath(VOLUME) in f.read(), "the opened volume is in the recent-files list")
 
         x11.xdotool("key", "ctrl+s")
         deadline = time.time() + 20

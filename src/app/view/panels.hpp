@@ -20,6 +20,7 @@ struct ViewerActions {
   std::function<void(const std::string&)> applyPreset;                // a built-in preset's name
   std::function<std::uintptr_t(const std::string&)> presetThumbnail;  // GL texture, 0: none
   std::function<void(const std::string&)> loadTf, saveTf;             // TF files
+  const std::vector<std::string>* recent = nullptr;  // recent volumes and scenes, newest first
 };
 
 // What the panels show of the last frame.

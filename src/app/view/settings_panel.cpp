@@ -148,6 +148,36 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     ImGui::PopStyleColor();
   }
 
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool enter = ImGui::InputTextWithHint("##open", "a volume, scene or TF file; or drop one",
+                                          &openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ImGui::Button("open") || enter) actions.open(openPath_);
+    if (actions.recent && !actions.recent->empty() && ImGui::BeginCombo("recent", "recent files")) {
+      for (const std::string& path : *actions.recent)
+        if (ImGui::Selectable(path.c_str())) actions.open(path);
+      ImGui::EndCombo();
+    }
+    ImGui::InputText("##scene", &scenePath_);
+    ImGui::SameLine();
+    if (ImGui::Button("save scene")) actions.saveScene(scenePath_);
+    ImGui::InputText("##tf", &tfPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("save TF")) actions.saveTf(tfPath_);
+    ImGui::InputText("##shot", &screenshotPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt2("##shotsize", shotSize_);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot at size"))
+      actions.screenshot(screenshotPath_, std::clamp(shotSize_[0], 1, 16384),
+                         std::clamp(shotSize_[1], 1, 16384));
+    ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
+                        model.history.redoCount());
+  }
   if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::BeginTable("presets", 4)) {
       for (const std::string& name : presetNames()) {
@@ -222,30 +252,6 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
                 100 * model.quality.scale * model.quality.scale);
   }
 
-  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::InputText("##open", &openPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("open")) actions.open(openPath_);
-    ImGui::InputText("##scene", &scenePath_);
-    ImGui::SameLine();
-    if (ImGui::Button("save scene")) actions.saveScene(scenePath_);
-    ImGui::InputText("##tf", &tfPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("save TF")) actions.saveTf(tfPath_);
-    ImGui::InputText("##shot", &screenshotPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);
-    ImGui::SetNextItemWidth(120);
-    ImGui::InputInt2("##shotsize", shotSize_);
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot at size"))
-      actions.screenshot(screenshotPath_, std::clamp(shotSize_[0], 1, 16384),
-                         std::clamp(shotSize_[1], 1, 16384));
-    ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
-                        model.history.redoCount());
-  }
   ImGui::PopItemWidth();
 }
 

@@ -19,6 +19,7 @@
 
 #include "app/view/camera_control.hpp"
 #include "app/view/panels.hpp"
+#include "app/view/recent_files.hpp"
 #include "app/view/tf_edit.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -63,6 +64,10 @@ class Viewer {
     ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
     setVolume(std::move(volume), options.scene);
+    std::string problem;
+    recent_ = RecentFiles::load(recentFile_, &problem);
+    if (!problem.empty()) report(problem, true);
+    remember(options.inputPath.empty() ? options.scene.volume : options.inputPath);
   }
 
   ~Viewer() {
@@ -312,6 +317,7 @@ class Viewer {
       guarded([&] { model_->state.tf = preset(name, model_->valueMin(), model_->valueMax()); });
     };
     a.presetThumbnail = [this](const std::string& name) { return thumbnail(name); };
+    a.recent = &recent_.paths();
     a.loadTf = [this](const std::string& p) { guarded([&] { loadTf(p); }); };
     a.saveTf = [this](const std::string& p) {
       guarded([&] {
@@ -355,7 +361,17 @@ class Viewer {
       scene.render = model_->state.render;
       setVolume(std::make_unique<Volume>(loadVolume(path, {})), scene);
     }
+    remember(path);
     report("opened " + path, false);
+  }
+
+  void remember(const std::string& path) {
+    recent_.add(path);
+    try {
+      recent_.save(recentFile_);
+    } catch (const std::exception& e) {
+      report(std::string("the recent-files list was not saved: ") + e.what(), true);
+    }
   }
 
   void loadTf(const std::string& path) {
@@ -485,6 +501,8 @@ class Viewer {
   std::map<std::string, gl::Texture> thumbnails_;
   std::deque<std::string> thumbnailQueue_;
   std::deque<std::string> drops_;
+  std::string recentFile_ = RecentFiles::defaultFile();
+  RecentFiles recent_;
   int viewWidth_ = 0, viewHeight_ = 0;
   Drag drag_ = Drag::none;
   TransferFunction windowBase_;

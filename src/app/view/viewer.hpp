@@ -10,6 +10,7 @@ namespace volray::view {
 
 struct ViewOptions {
   Scene scene;
+  std::string inputPath;           // what was opened (a volume or a scene file): the recent list
   VolumeFlags volumeFlags;         // how the first volume is read
   int width = 1280, height = 800;  // the window
   double idleSeconds = 0.2;
