@@ -14,10 +14,13 @@
 namespace volray::view {
 
 struct ViewerActions {
-  std::function<void(const std::string&)> open;                       // a volume, scene or TF file
-  std::function<void(const std::string&)> saveScene;                  // the scene file of the view
-  std::function<void(const std::string&, int, int)> screenshot;       // PNG at W x H (0: view)
-  std::function<void(const std::string&)> applyPreset;                // a built-in preset's name
+  std::function<void(const std::string&)> open;                  // a volume, scene or TF file
+  std::function<void(const std::string&)> saveScene;             // the scene file of the view
+  std::function<void(const std::string&, int, int)> screenshot;  // PNG at W x H (0: view)
+  // A preset: a built-in's name or a user preset's path (core's loadTransferFunction).
+  std::function<void(const std::string&)> applyPreset;
+  std::function<void(const std::string&)> savePreset;  // the TF as a user preset NAME
+  const std::vector<std::string>* presets = nullptr;   // built-ins, then the user's
   std::function<std::uintptr_t(const std::string&)> presetThumbnail;  // GL texture, 0: none
   std::function<void(const std::string&)> loadTf, saveTf;             // TF files
   const std::vector<std::string>* recent = nullptr;  // recent volumes and scenes, newest first
@@ -71,7 +74,7 @@ class SettingsPanel {
   const std::string& screenshotPath() const { return screenshotPath_; }
 
  private:
-  std::string openPath_, scenePath_, screenshotPath_, tfPath_ = "tf.json";
+  std::string openPath_, scenePath_, screenshotPath_, tfPath_ = "tf.json", presetName_;
   int shotSize_[2] = {3840, 2160};
   std::string status_;
   bool error_ = false;

@@ -1,13 +1,27 @@
-// The viewer's recent files: the last volumes and scenes opened, newest first, kept in
-// $XDG_CONFIG_HOME/volray/recent.json (else ~/.config/volray/recent.json). Plain C++.
+// What the viewer keeps between sessions, in its config folder ($XDG_CONFIG_HOME/volray,
+// else ~/.config/volray): the recent files (recent.json) and the user's presets
+// (presets/NAME.json). Plain C++.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "core/transfer_function.hpp"
+
 namespace volray::view {
 
+// The config folder; empty when neither XDG_CONFIG_HOME nor HOME is an absolute path.
+std::string configFolder();
+
+// The user's presets: the TF files in FOLDER (*.json, *.vp), sorted, at most 64.
+std::vector<std::string> listUserPresets(const std::string& folder);
+// Saves `tf` as FOLDER/NAME.json (volray's TF JSON) and returns the path; the name must be
+// 1 to 64 letters, digits, '-', '_' or ' ' (Error otherwise).
+std::string saveUserPreset(const std::string& folder, const std::string& name,
+                           const TransferFunction& tf);
+
+// The last volumes and scenes opened, newest first.
 class RecentFiles {
  public:
   static constexpr std::size_t kLimit = 10;

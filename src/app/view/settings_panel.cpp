@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/view/panels.hpp"
 #include "core/settings.hpp"
@@ -180,19 +181,20 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
   }
   if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::BeginTable("presets", 4)) {
-      for (const std::string& name : presetNames()) {
+      for (const std::string& key : *actions.presets) {
+        std::string name = std::filesystem::path(key).stem().string();
         ImGui::TableNextColumn();
-        ImGui::PushID(name.c_str());
-        std::uintptr_t texture = actions.presetThumbnail(name);
+        ImGui::PushID(key.c_str());
+        std::uintptr_t texture = actions.presetThumbnail(key);
         bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
                                                     ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
                                : ImGui::Button("...", ImVec2(64, 64));
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", name.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key.c_str());
         ImGui::TextUnformatted(name.size() > 11 ? (name.substr(0, 10) + ".").c_str()
                                                 : name.c_str());
         if (clicked) {
           EditState before = model.state;
-          actions.applyPreset(name);
+          actions.applyPreset(key);
           model.history.begin(before);
           model.history.end(model.state);
         }
@@ -200,6 +202,9 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
       }
       ImGui::EndTable();
     }
+    ImGui::InputTextWithHint("##presetname", "name", &presetName_);
+    ImGui::SameLine();
+    if (ImGui::Button("save as preset")) actions.savePreset(presetName_);
   }
 
   if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) {

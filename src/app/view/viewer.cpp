@@ -64,6 +64,7 @@ class Viewer {
     ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
     setVolume(std::move(volume), options.scene);
+    listPresets();
     std::string problem;
     recent_ = RecentFiles::load(recentFile_, &problem);
     if (!problem.empty()) report(problem, true);
@@ -313,9 +314,22 @@ class Viewer {
     a.screenshot = [this](const std::string& p, int w, int h) {
       guarded([&] { screenshot(p, w, h); });
     };
-    a.applyPreset = [this](const std::string& name) {
-      guarded([&] { model_->state.tf = preset(name, model_->valueMin(), model_->valueMax()); });
+    a.applyPreset = [this](const std::string& key) {
+      guarded([&] {
+        std::optional<Shading> technique;  // a Slicer preset's shading comes with it
+        model_->state.tf =
+            loadTransferFunction(key, model_->valueMin(), model_->valueMax(), &technique);
+        if (technique) model_->state.render.shading = *technique;
+      });
     };
+    a.savePreset = [this](const std::string& name) {
+      guarded([&] {
+        std::string path = saveUserPreset(userPresetFolder(), name, model_->state.tf);
+        listPresets();
+        report("saved the preset " + path, false);
+      });
+    };
+    a.presets = &presets_;
     a.presetThumbnail = [this](const std::string& name) { return thumbnail(name); };
     a.recent = &recent_.paths();
     a.loadTf = [this](const std::string& p) { guarded([&] { loadTf(p); }); };
@@ -363,6 +377,16 @@ class Viewer {
     }
     remember(path);
     report("opened " + path, false);
+  }
+
+  static std::string userPresetFolder() {
+    std::string folder = configFolder();
+    return folder.empty() ? "" : (std::filesystem::path(folder) / "presets").string();
+  }
+
+  void listPresets() {
+    presets_ = presetNames();
+    for (const std::string& path : listUserPresets(userPresetFolder())) presets_.push_back(path);
   }
 
   void remember(const std::string& path) {
@@ -468,8 +492,9 @@ class Viewer {
     guarded([&] {
       RenderSettings settings = model_->state.render;
       settings.width = settings.height = kThumbnailSize;
-      Frame frame = resolveFrame(settings, preset(name, model_->valueMin(), model_->valueMax()),
-                                 model_->resetCamera(), *volume_);
+      Frame frame =
+          resolveFrame(settings, loadTransferFunction(name, model_->valueMin(), model_->valueMax()),
+                       model_->resetCamera(), *volume_);
       Image image = raycaster_.render(frame);
       std::vector<unsigned char> rgba(image.pixels.size() * 4);
       for (std::size_t i = 0; i < image.pixels.size(); ++i)
@@ -503,6 +528,7 @@ class Viewer {
   std::deque<std::string> drops_;
   std::string recentFile_ = RecentFiles::defaultFile();
   RecentFiles recent_;
+  std::vector<std::string> presets_;  // built-in names, then user preset paths
   int viewWidth_ = 0, viewHeight_ = 0;
   Drag drag_ = Drag::none;
   TransferFunction windowBase_;

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace volray::view {
@@ -44,6 +45,26 @@ TEST(RecentFiles, ABrokenFileIsAnEmptyListAndAWarning) {
   RecentFiles mixed = RecentFiles::load(file, &problem);
   EXPECT_EQ(mixed.paths(), (std::vector<std::string>{"/a.vti", "/b.vti"}));
   EXPECT_TRUE(RecentFiles::load(dir.file("missing.json")).paths().empty());
+}
+
+}  // namespace
+}  // namespace volray::view
+
+namespace volray::view {
+namespace {
+
+TEST(UserPresets, ASavedPresetIsListedAndLoadsAsItWasSaved) {
+  test::TempDir dir;
+  std::string folder = dir.file("presets");
+  TransferFunction tf;
+  tf.opacity = {{-100, 0}, {300, 0.8}};
+  tf.color = {{-100, {1, 0.5, 0}}, {300, {1, 1, 1}}};
+  std::string path = saveUserPreset(folder, "my bone_2", tf);
+  EXPECT_EQ(listUserPresets(folder), (std::vector<std::string>{path}));
+  EXPECT_EQ(loadTransferFunction(path, -1000, 1000), tf);
+  for (const char* bad : {"", "../escape", "a/b", "semi;colon"})
+    EXPECT_THROW(saveUserPreset(folder, bad, tf), Error) << bad;
+  EXPECT_TRUE(listUserPresets(dir.file("none")).empty());
 }
 
 }  // namespace
