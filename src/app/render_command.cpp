@@ -12,6 +12,7 @@
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
+#include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 
 namespace volray {
@@ -46,6 +47,8 @@ void runRender(const RenderFlags& flags) {
                  "volray: warning: %s: the R16 texture quantises values by up to %.4g (data"
                  " units): they are not integers spanning < 65536 steps; R32F keeps them\n",
                  scene.volume.c_str(), raycaster.textureQuantisationError());
+  AccuracyChoice accuracy;
+  frame = frameForMaxError(raycaster, frame, volume, &accuracy);
   Image image;
   std::vector<double> frames;
   for (int n = 0; n < std::max(flags.repeat, 1); ++n) {
@@ -63,9 +66,19 @@ void runRender(const RenderFlags& flags) {
         {"total_ms", total},          {"renderer", context->renderer()},
         {"backend", *flags.backend},  {"texture_format", toString(raycaster.textureFormat())},
         {"frame", frame.toJson()}};
+    if (frame.settings().maxError) summary["max_error"] = accuracy.toJson();
     std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
+  if (frame.settings().maxError)
+    std::fprintf(log,
+                 "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (order %.2f)%s; %zu "
+                 "probes at %d x %d, %.0f ms\n",
+                 *frame.settings().maxError, toString(frame.settings().classification),
+                 frame.step(), accuracy.estimate, accuracy.order,
+                 accuracy.met ? "" : " - NOT met: the finest probed setting",
+                 accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight,
+                 accuracy.probeMs);
   std::fprintf(
       log, "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
       flags.output.c_str(), image.width, image.height, frame.step(),

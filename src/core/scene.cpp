@@ -111,6 +111,10 @@ void parseRender(JsonFields f, RenderSettings& r) {
       f.fail("gradient_opacity", "must be [low, high] with 0 <= low < high");
     r.gradientOpacity = glm::dvec2((*g)[0], (*g)[1]);
   }
+  if (auto e = f.number("max_error")) {
+    if (!(*e > 0 && *e < 1)) f.fail("max_error", "must be in (0, 1) (RGB RMSE; 1/255 = 0.0039)");
+    r.maxError = *e;
+  }
   if (auto c = f.numbers("crop", 6)) {
     const auto& n = *c;
     if (!(n[0] < n[1] && n[2] < n[3] && n[4] < n[5]))
@@ -224,6 +228,7 @@ Json renderSettingsJson(const RenderSettings& r) {
   if (r.shading.lightDirection)
     rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
+  if (r.maxError) rj["max_error"] = *r.maxError;
   if (r.crop)
     rj["crop"] = {r.crop->lo.x, r.crop->hi.x, r.crop->lo.y,
                   r.crop->hi.y, r.crop->lo.z, r.crop->hi.z};

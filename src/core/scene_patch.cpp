@@ -62,6 +62,9 @@ const std::vector<SettingKey>& settingKeys() {
        "Turn the camera up about its right axis, degrees"},
       {"background", nullptr, "/render/background", Kind::triple,
        "Background colour R,G,B in [0, 1]"},
+      {"max-error", nullptr, "/render/max_error", Kind::number,
+       "Choose the step and classification for this RMSE against the exact image (RGB in "
+       "[0, 1]; 1/255 = 0.0039)"},
       {"crop", nullptr, "/render/crop", Kind::numbers,
        "Crop box xmin,xmax,ymin,ymax,zmin,zmax (world mm): only the inside is rendered (write "
        "--crop=-50,... when the first is negative)"},

@@ -115,6 +115,9 @@ struct RenderSettings {
   GradientSource gradient = GradientSource::central;
   // Surface enhancement: opacity scaled by a ramp of |grad f| from low (x0) to high (x1).
   std::optional<glm::dvec2> gradientOpacity;
+  // --max-error: the RMSE (RGB in [0, 1]) against the exact integral that the step and
+  // classification are chosen to meet (core/accuracy.hpp); none: the settings as given.
+  std::optional<double> maxError;
   std::optional<CropBox> crop;
   std::optional<ClipPlane> clipPlane;
   bool jitter = false;

@@ -37,6 +37,9 @@ class Raycaster {
   // The framebuffer the last draw() filled (RGBA32F, the frame's size, bottom row first).
   GLuint targetFramebuffer() const { return target_.id(); }
   glm::ivec2 targetSize() const { return targetSize_; }
+  // The smallest step this context can render the uploaded volume at (software GL caps a
+  // loop at 65535 iterations; 0 on a GPU).
+  double minimumStep() const { return context_.isSoftware() ? boxDiagonal_ / 65533 : 0.0; }
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
   // The sampler uniforms the last render bound a texture to, sorted: tests compare them

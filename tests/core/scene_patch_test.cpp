@@ -129,6 +129,7 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"azimuth", "10"},
       {"elevation", "-5"},
       {"background", "1,1,1"},
+      {"max-error", "0.004"},
       {"crop", "0,1,0,1,0,1"},
       {"clip-plane", "0,0,0,1,0,0"},
       {"termination", "0"},

@@ -1,0 +1,130 @@
+#include "core/accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace volray {
+
+double rmseRgb(const Image& a, const Image& b) {
+  double sum = 0;
+  std::size_t n = std::min(a.pixels.size(), b.pixels.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c) {
+      double d = double(a.pixels[p][c]) - double(b.pixels[p][c]);
+      sum += d * d;
+    }
+  return n ? std::sqrt(sum / double(3 * n)) : 0.0;
+}
+
+Json AccuracyChoice::toJson() const {
+  Json t = Json::array();
+  for (const AccuracyTrial& trial : trials) {
+    Json j = {{"classification", toString(trial.classification)},
+              {"step_mm", trial.step},
+              {"probe_ms", trial.ms}};
+    if (trial.estimate >= 0) j["estimated_rmse"] = trial.estimate;
+    if (trial.order > 0) j["order"] = trial.order;
+    t.push_back(j);
+  }
+  return {{"met", met},
+          {"classification", toString(settings.classification)},
+          {"step_mm", settings.step ? settings.step->value : 0.0},
+          {"estimated_rmse", estimate},
+          {"order", order},
+          {"probe_ms", probeMs},
+          {"probe_size", {probeWidth, probeHeight}},
+          {"trials", t}};
+}
+
+namespace {
+
+constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
+
+struct Ladder {
+  std::vector<AccuracyTrial> trials;
+  int accepted = -1;  // index of the coarsest trial whose estimate meets E
+};
+
+// Probes one classification from coarse to fine until a step's estimate meets E (and
+// the estimate rests on two measured orders), or the finest step.
+Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
+             int width, int height, const RenderProbe& probe, double minStep) {
+  double spacing = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  Ladder ladder;
+  std::vector<Image> images;
+  std::vector<double> orders;
+  for (int k = 0; k < kLevels; ++k) {
+    double step = 4.0 * spacing / std::pow(2.0, k);
+    if (step < minStep) break;
+    RenderSettings s = frame.settings();
+    s.width = width, s.height = height;
+    s.classification = mode;
+    s.step = StepLength(step);
+    ProbeImage probed = probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+    AccuracyTrial t;
+    t.classification = mode;
+    t.step = step;
+    t.ms = probed.ms;
+    images.push_back(std::move(probed.image));
+    ladder.trials.push_back(t);
+    if (k == 0) continue;
+    ladder.trials[k - 1].difference = rmseRgb(images[k - 1], images[k]);
+    if (k < 2) continue;
+    // D_{k-2}, D_{k-1}: the order at step k-1, and the estimate of I_{k-1}.
+    double d0 = ladder.trials[k - 2].difference, d1 = ladder.trials[k - 1].difference;
+    double order = (d0 > 0 && d1 > 0) ? std::log2(d0 / d1) : 2.0;
+    // Clamped: below 1/2 the extrapolation means little (the estimate grows fast), above
+    // 4 no scheme here converges.
+    orders.push_back(std::clamp(order, 0.5, 4.0));
+    // The smaller of the last two orders; with only one measured, at most first order (a
+    // coarse step may not yet be in the asymptotic regime: assuming less is safer).
+    double p = orders.size() > 1 ? std::min(orders[orders.size() - 1], orders[orders.size() - 2])
+                                 : std::min(orders.back(), 1.0);
+    AccuracyTrial& at = ladder.trials[k - 1];
+    at.order = p;
+    at.estimate = d1 / (1.0 - std::pow(2.0, -p));
+    if (d0 == 0 && d1 == 0) at.estimate = 0;  // nothing changes with the step: exact
+    if (at.estimate <= maxError) {
+      ladder.accepted = k - 1;
+      break;
+    }
+  }
+  return ladder;
+}
+
+}  // namespace
+
+AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
+                                 const RenderProbe& probe, double minStep) {
+  AccuracyChoice choice;
+  choice.probeWidth = std::max(frame.width() / 8, std::min(frame.width(), 48));
+  choice.probeHeight = std::max(frame.height() / 8, std::min(frame.height(), 48));
+  std::vector<Ladder> ladders;
+  for (Classification mode : {Classification::post, Classification::preintegrated})
+    ladders.push_back(climb(frame, volume, mode, maxError, choice.probeWidth, choice.probeHeight,
+                            probe, minStep));
+  const AccuracyTrial* best = nullptr;
+  const AccuracyTrial* finest = nullptr;
+  for (const Ladder& l : ladders) {
+    for (const AccuracyTrial& t : l.trials) {
+      choice.probeMs += t.ms;
+      choice.trials.push_back(t);
+    }
+    if (l.accepted >= 0 && (!best || l.trials[l.accepted].ms < best->ms))
+      best = &l.trials[l.accepted];
+    for (const AccuracyTrial& t : l.trials)
+      if (t.estimate >= 0 && (!finest || t.estimate < finest->estimate)) finest = &t;
+  }
+  choice.met = best != nullptr;
+  const AccuracyTrial* chosen = best ? best : finest;
+  choice.settings = frame.settings();
+  if (chosen) {
+    choice.settings.classification = chosen->classification;
+    choice.settings.step = StepLength(chosen->step);
+    choice.estimate = chosen->estimate;
+    choice.order = chosen->order;
+  }
+  return choice;
+}
+
+}  // namespace volray

@@ -1,0 +1,60 @@
+// `--max-error E`: the cheapest step and classification whose image is within E of the
+// exact integral (CONTRACT §9), chosen by an a-posteriori estimate.
+//
+// The estimate (Richardson extrapolation with the order measured, not assumed): probe
+// images of the same camera at 1/8 of the resolution per axis (a regular subset of the
+// rays, so their RMSE estimates the full image's) are rendered at steps h_k = h_0 / 2^k.
+// If the error of I_k against the exact image behaves as C h_k^p, then
+//   D_k = RMSE(I_k - I_{k+1}) = C h_k^p (1 - 2^-p),  p = log2(D_k / D_{k+1}),
+// and the error of I_{k+1} is D_{k+1} / (1 - 2^-p). The order is taken as the smaller of
+// the last two measured (at most 1 while only one is known), which only makes the
+// estimate larger. A setting is accepted when its estimate is at most E; the cheapest
+// accepted one (probe time) wins.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/frame.hpp"
+#include "core/image.hpp"
+
+namespace volray {
+
+struct AccuracyTrial {
+  Classification classification = Classification::post;
+  double step = 0;         // mm
+  double ms = 0;           // the probe's frame time
+  double difference = -1;  // RMSE to the next finer probe (-1: not yet known)
+  double order = 0;        // measured convergence order at this step (0: not yet known)
+  double estimate = -1;    // estimated RMSE against the exact image (-1: not yet known)
+};
+
+struct AccuracyChoice {
+  bool met = false;         // false: no probed setting reached E (the finest one is chosen)
+  RenderSettings settings;  // the frame's settings with the chosen step and classification
+  double estimate = 0;      // the chosen setting's estimated RMSE
+  double order = 0;
+  double probeMs = 0;  // frame time spent on probes
+  int probeWidth = 0, probeHeight = 0;
+  std::vector<AccuracyTrial> trials;
+  Json toJson() const;
+};
+
+// What the search asks of a renderer: the image and frame time of a probe frame.
+struct ProbeImage {
+  Image image;
+  double ms = 0;
+};
+using RenderProbe = std::function<ProbeImage(const Frame&)>;
+
+// RMSE over pixels and RGB of a - b (images of one size).
+double rmseRgb(const Image& a, const Image& b);
+
+// The settings of `frame` with its step and classification chosen for `maxError`:
+// post-interpolative and pre-integrated classification are probed from a step of four
+// voxels down to 1/64 voxel (fewer where `minStep` forbids: the renderer's own bound).
+AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
+                                 const RenderProbe& probe, double minStep = 0);
+
+}  // namespace volray
