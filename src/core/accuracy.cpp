@@ -5,6 +5,26 @@
 
 namespace volray {
 
+// An upper bound of the RMSE of the whole image from the probe's pixels: the mean squared
+// difference plus twice its standard error (the probe is a sample of the image's rays).
+double rmseUpperBound(const Image& a, const Image& b) {
+  std::size_t n = std::min(a.pixels.size(), b.pixels.size());
+  if (n < 2) return rmseRgb(a, b);
+  double sum = 0, sumSquares = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    double e = 0;
+    for (int c = 0; c < 3; ++c) {
+      double d = double(a.pixels[p][c]) - double(b.pixels[p][c]);
+      e += d * d / 3;
+    }
+    sum += e;
+    sumSquares += e * e;
+  }
+  double mean = sum / n;
+  double variance = std::max(sumSquares / n - mean * mean, 0.0) * n / (n - 1);
+  return std::sqrt(mean + 2 * std::sqrt(variance / n));
+}
+
 double rmseRgb(const Image& a, const Image& b) {
   double sum = 0;
   std::size_t n = std::min(a.pixels.size(), b.pixels.size());
@@ -32,6 +52,7 @@ Json AccuracyChoice::toJson() const {
           {"estimated_rmse", estimate},
           {"order", order},
           {"probe_ms", probeMs},
+          {"preintegration_cost", preintegrationCost},
           {"probe_size", {probeWidth, probeHeight}},
           {"trials", t}};
 }
@@ -45,14 +66,19 @@ struct Ladder {
   int accepted = -1;  // index of the coarsest trial whose estimate meets E
 };
 
-// Probes one classification from coarse to fine until a step's estimate meets E (and
-// the estimate rests on two measured orders), or the finest step.
+// Probes one classification from coarse to fine until the Richardson estimate of a step
+// is a quarter of E (so the steps that may meet E lie at least one level coarser and have
+// a finer probe to be measured against), or the finest step. Then each step's estimate
+// is its distance to the finest probe plus the finest probe's own Richardson estimate:
+// by the triangle inequality an upper bound of its error as long as that last estimate
+// is, and within that last estimate of the truth.
 Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
              int width, int height, const RenderProbe& probe, double minStep) {
   double spacing = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
   Ladder ladder;
   std::vector<Image> images;
   std::vector<double> orders;
+  double order = 1.0;  // the order used for the finest probe's estimate
   for (int k = 0; k < kLevels; ++k) {
     double step = 4.0 * spacing / std::pow(2.0, k);
     if (step < minStep) break;
@@ -70,24 +96,34 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     if (k == 0) continue;
     ladder.trials[k - 1].difference = rmseRgb(images[k - 1], images[k]);
     if (k < 2) continue;
-    // D_{k-2}, D_{k-1}: the order at step k-1, and the estimate of I_{k-1}.
+    // D_{k-2}, D_{k-1}: the order at step k-1.
     double d0 = ladder.trials[k - 2].difference, d1 = ladder.trials[k - 1].difference;
-    double order = (d0 > 0 && d1 > 0) ? std::log2(d0 / d1) : 2.0;
+    double measured = (d0 > 0 && d1 > 0) ? std::log2(d0 / d1) : 2.0;
     // Clamped: below 1/2 the extrapolation means little (the estimate grows fast), above
     // 4 no scheme here converges.
-    orders.push_back(std::clamp(order, 0.5, 4.0));
+    orders.push_back(std::clamp(measured, 0.5, 4.0));
     // The smaller of the last two orders; with only one measured, at most first order (a
     // coarse step may not yet be in the asymptotic regime: assuming less is safer).
-    double p = orders.size() > 1 ? std::min(orders[orders.size() - 1], orders[orders.size() - 2])
-                                 : std::min(orders.back(), 1.0);
-    AccuracyTrial& at = ladder.trials[k - 1];
-    at.order = p;
-    at.estimate = d1 / (1.0 - std::pow(2.0, -p));
-    if (d0 == 0 && d1 == 0) at.estimate = 0;  // nothing changes with the step: exact
-    if (at.estimate <= maxError) {
-      ladder.accepted = k - 1;
-      break;
-    }
+    order = orders.size() > 1 ? std::min(orders[orders.size() - 1], orders[orders.size() - 2])
+                              : std::min(orders.back(), 1.0);
+    ladder.trials[k - 1].order = order;
+    double richardson = d1 / (1.0 - std::pow(2.0, -order));
+    if (richardson <= 0.25 * maxError) break;
+  }
+  if (images.empty()) return ladder;
+  // The finest probe's own error: D_{K-1} 2^-p / (1 - 2^-p); none known with one probe.
+  const int finest = int(images.size()) - 1;
+  double tail = 0;
+  if (finest > 0) {
+    double d = ladder.trials[finest - 1].difference;
+    tail = d * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
+    ladder.trials[finest].order = order;
+  }
+  for (int k = finest; k >= 0; --k) {
+    AccuracyTrial& t = ladder.trials[k];
+    t.estimate = (k == finest ? 0.0 : rmseUpperBound(images[k], images[finest])) + tail;
+    if (t.order == 0) t.order = order;
+    if (finest > 0 && t.estimate <= maxError) ladder.accepted = k;  // the coarsest wins
   }
   return ladder;
 }
@@ -103,6 +139,18 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
   for (Classification mode : {Classification::post, Classification::preintegrated})
     ladders.push_back(climb(frame, volume, mode, maxError, choice.probeWidth, choice.probeHeight,
                             probe, minStep));
+  // The cost of a setting: segments per ray (1 / step) times the mode's cost per segment,
+  // measured as the ratio of the two modes' probe times summed over the steps both probed
+  // (one probe's time is too noisy to rank two settings by).
+  double postMs = 0, preintMs = 0;
+  std::size_t common = std::min(ladders[0].trials.size(), ladders[1].trials.size());
+  for (std::size_t k = 0; k < common; ++k)
+    postMs += ladders[0].trials[k].ms, preintMs += ladders[1].trials[k].ms;
+  choice.preintegrationCost = postMs > 0 ? std::clamp(preintMs / postMs, 1.0, 4.0) : 1.5;
+  auto cost = [&](const AccuracyTrial& t) {
+    return (t.classification == Classification::preintegrated ? choice.preintegrationCost : 1.0) /
+           t.step;
+  };
   const AccuracyTrial* best = nullptr;
   const AccuracyTrial* finest = nullptr;
   for (const Ladder& l : ladders) {
@@ -110,7 +158,7 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
       choice.probeMs += t.ms;
       choice.trials.push_back(t);
     }
-    if (l.accepted >= 0 && (!best || l.trials[l.accepted].ms < best->ms))
+    if (l.accepted >= 0 && (!best || cost(l.trials[l.accepted]) < cost(*best)))
       best = &l.trials[l.accepted];
     for (const AccuracyTrial& t : l.trials)
       if (t.estimate >= 0 && (!finest || t.estimate < finest->estimate)) finest = &t;

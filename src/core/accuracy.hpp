@@ -6,10 +6,14 @@
 // rays, so their RMSE estimates the full image's) are rendered at steps h_k = h_0 / 2^k.
 // If the error of I_k against the exact image behaves as C h_k^p, then
 //   D_k = RMSE(I_k - I_{k+1}) = C h_k^p (1 - 2^-p),  p = log2(D_k / D_{k+1}),
-// and the error of I_{k+1} is D_{k+1} / (1 - 2^-p). The order is taken as the smaller of
-// the last two measured (at most 1 while only one is known), which only makes the
-// estimate larger. A setting is accepted when its estimate is at most E; the cheapest
-// accepted one (probe time) wins.
+// and the error of I_{k+1} is D_{k+1} 2^-p / (1 - 2^-p) too. The order is the smaller of
+// the last two measured (at most 1 while only one is known), which only makes estimates
+// larger. The probes go on until a step's estimate is a quarter of E; then the estimate
+// of each step k is RMSE(I_k - I_K) + the finest probe K's own estimate (an upper bound
+// by the triangle inequality, tight when K is much finer than k; the RMSE is taken at the
+// upper end of its probe-sampling uncertainty, + 2 standard errors). The cheapest step
+// and classification whose estimate meets E wins: cost = segments (1 / step) times the
+// mode's time per segment relative to post-interpolative, measured on the probes.
 #pragma once
 
 #include <functional>
@@ -36,6 +40,9 @@ struct AccuracyChoice {
   double estimate = 0;      // the chosen setting's estimated RMSE
   double order = 0;
   double probeMs = 0;  // frame time spent on probes
+  // Pre-integrated over post-interpolative time per segment, from the probes (the cost
+  // model: segments / step times this for pre-integration).
+  double preintegrationCost = 1;
   int probeWidth = 0, probeHeight = 0;
   std::vector<AccuracyTrial> trials;
   Json toJson() const;
