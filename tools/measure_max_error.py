@@ -7,8 +7,12 @@ unshaded and shaded, for E = 1/255, 4/255, 16/255 (the issue's table).
 For each row: the chosen classification and step, the estimate, the true RMSE against
 `volray reference` (RGB, EXR files, no 8-bit rounding), the final frame's time and the
 probes' time; and the fastest fixed setting (post or pre-integrated, steps 4 to 1/16 voxel)
-whose true RMSE meets E, timed in the same run (median of 5 frames each).
+whose true RMSE meets E. The chosen setting and that fixed one are then timed again in
+alternation (three runs of 5 frames each, the median of the run medians), because runs of
+one setting in separate processes differ by up to 40% on this shared machine; `segments`
+is the ratio of segments per ray (1 / step), the cost the choice is made on.
 """
+import statistics
 import json
 import os
 import subprocess
@@ -17,7 +21,8 @@ import tempfile
 
 VOLRAY = sys.argv[1] if len(sys.argv) > 1 else "build/volray"
 SIZE = int(sys.argv[2]) if len(sys.argv) > 2 else 256
-DATA = [("CT", "data/cranium_ct.vti", []), ("MRI", "data/mri/ch2better.nii.gz", [])]
+DATA = [("CT", "data/cranium_ct.vti", []), ("MRI", "data/mri/ch2better.nii.gz", []),
+        ("CT, 40-HU peak", "data/scenes/cranium_ct_narrow.json", [])]
 SHADING = ["none", "blinn-phong"]
 TARGETS = [1, 4, 16]
 FIXED_STEPS = ["4v", "2v", "1v", "0.5v", "0.25v", "0.125v", "0.0625v"]
@@ -42,8 +47,22 @@ def rmse(a, b):
     return json.loads(volray("compare", a, b, "--json"))["rmse"]
 
 
-print("| data | shading | E | chosen | step mm | estimate | true RMSE | est/true | frame ms |"
-      " probes ms | fastest fixed meeting E | its frame ms | ratio |")
+def timed(volume, extra):
+    path = os.path.join(work, "timing.exr")
+    return json.loads(volray("render", volume, "--size", "%dx%d" % (SIZE, SIZE), "--json",
+                             "--repeat", "5", "-o", path, *extra))["frame_ms"]
+
+
+def alternate(volume, a, b, runs=3):
+    ta, tb = [], []
+    for _ in range(runs):
+        ta.append(timed(volume, a))
+        tb.append(timed(volume, b))
+    return statistics.median(ta), statistics.median(tb)
+
+
+print("| data | shading | E | chosen | step mm | estimate | true RMSE | est/true | probes ms |"
+      " fastest fixed meeting E | frame ms chosen / fixed | ratio | segments |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for label, volume, base in DATA:
     if not os.path.exists(volume):
@@ -67,11 +86,22 @@ for label, volume, base in DATA:
             truth = rmse(path, ref)
             meeting = [f for f in fixed if f[1] <= target]
             best = min(meeting) if meeting else None
-            print("| %s | %s | %d/255 | %s%s | %.3f | %.4f | %.4f | %.2f | %.1f | %.0f | %s | %s | %s |" % (
+            spacing_step = None
+            timing, ratio, segments = "-", "-", "-"
+            if best:
+                chosen_flags = extra + ["--classification", m["classification"], "--step",
+                                        "%.6f" % m["step_mm"]]
+                fixed_flags = extra + ["--classification", best[2], "--step", best[3]]
+                t_chosen, t_fixed = alternate(volume, chosen_flags, fixed_flags)
+                fixed_mm = json.loads(volray("render", volume, "--size", "8x8", "--json", "-o",
+                                             os.path.join(work, "s.exr"), *fixed_flags))
+                fixed_mm = fixed_mm["frame"]["step_mm"]
+                timing = "%.1f / %.1f" % (t_chosen, t_fixed)
+                ratio = "%.2f" % (t_chosen / t_fixed)
+                segments = "%.2f" % (fixed_mm / m["step_mm"])
+            print("| %s | %s | %d/255 | %s%s | %.3f | %.4f | %.4f | %.2f | %.0f | %s | %s | %s | %s |" % (
                 label, shading, e, m["classification"], "" if m["met"] else " (NOT met)",
                 m["step_mm"], m["estimated_rmse"], truth,
-                m["estimated_rmse"] / truth if truth > 0 else float("inf"), s["frame_ms"],
-                m["probe_ms"],
+                m["estimated_rmse"] / truth if truth > 0 else float("inf"), m["probe_ms"],
                 "%s %s (RMSE %.4f)" % (best[2], best[3], best[1]) if best else "none",
-                "%.1f" % best[0] if best else "-",
-                "%.2f" % (s["frame_ms"] / best[0]) if best else "-"), flush=True)
+                timing, ratio, segments), flush=True)

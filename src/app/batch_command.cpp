@@ -27,6 +27,7 @@
 #include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
+#include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 
 namespace fs = std::filesystem;
@@ -92,11 +93,12 @@ std::unique_ptr<GlContext> openContext(const std::string& backend, std::string& 
 }
 
 // The image and, beside it, its scene, so that `volray render IMAGE.json` makes it again.
-void writeView(const BatchView& view, const std::string& sceneText, const Image& image) {
+void writeView(const BatchView& view, const std::string& sceneText, const Image& image,
+               const std::string& description) {
   fs::path out(view.output);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   writeTextFile(view.output + ".json", sceneText);
-  writeImage(view.output, image);
+  writeImage(view.output, image, description);
 }
 
 // Renders the views `items` (indices into plan.views) in order, reporting each.
@@ -149,14 +151,24 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         raycaster->upload(volume, frame.settings().textureFormat);
         uploadedFormat = frame.settings().textureFormat;
       }
+      AccuracyChoice accuracy;
+      frame = frameForMaxError(*raycaster, frame, volume, &accuracy);
       Image image = raycaster->render(frame);
       double ms = raycaster->lastFrameMs();
-      // The files are written while the next view renders (one write in flight).
+      // The files are written while the next view renders (one write in flight). With
+      // --max-error the scene beside the image and the image itself carry what it achieved.
       finishWrite();
-      std::string sceneText = scene.toJson().dump(2) + "\n";
-      pending = std::async(std::launch::async, [&view, sceneText, image = std::move(image)] {
-        writeView(view, sceneText, image);
-      });
+      Json sceneJson = scene.toJson();
+      Json description = {{"volray_frame", frame.toJson()}};
+      if (frame.settings().maxError) {
+        sceneJson["accuracy"] = accuracy.toJson();
+        description["max_error"] = accuracy.toJson();
+      }
+      std::string sceneText = sceneJson.dump(2) + "\n";
+      pending = std::async(std::launch::async,
+                           [&view, sceneText, image = std::move(image), text = description.dump()] {
+                             writeView(view, sceneText, image, text);
+                           });
       pendingItem = item;
       pendingMs = ms;
     } catch (const std::exception& e) {

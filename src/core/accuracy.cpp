@@ -60,6 +60,7 @@ Json AccuracyChoice::toJson() const {
 namespace {
 
 constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
+constexpr double kPreintegrationCost = 1.5;
 
 struct Ladder {
   std::vector<AccuracyTrial> trials;
@@ -72,8 +73,11 @@ struct Ladder {
 // is its distance to the finest probe plus the finest probe's own Richardson estimate:
 // by the triangle inequality an upper bound of its error as long as that last estimate
 // is, and within that last estimate of the truth.
+// `winningStep`: a probe finer than it cannot win (another mode met E at that step more
+// cheaply): the climb stops one level below it, that level being the reference.
 Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
-             int width, int height, const RenderProbe& probe, double minStep) {
+             int width, int height, const RenderProbe& probe, double minStep,
+             double winningStep = 0) {
   double spacing = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
   Ladder ladder;
   std::vector<Image> images;
@@ -109,6 +113,7 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     ladder.trials[k - 1].order = order;
     double richardson = d1 / (1.0 - std::pow(2.0, -order));
     if (richardson <= 0.25 * maxError) break;
+    if (ladder.trials[k - 1].step < winningStep) break;
   }
   if (images.empty()) return ladder;
   // The finest probe's own error: D_{K-1} 2^-p / (1 - 2^-p); none known with one probe.
@@ -125,6 +130,31 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     if (t.order == 0) t.order = order;
     if (finest > 0 && t.estimate <= maxError) ladder.accepted = k;  // the coarsest wins
   }
+  // Between the accepted step and the next coarser one (which failed), the step where the
+  // estimate crosses E by log-log interpolation of the two; probed and estimated against
+  // the same finest probe, and taken when its own estimate meets E. Halving steps alone
+  // could cost up to twice the time that E needs.
+  const int a = ladder.accepted;
+  if (a > 0 && a < finest && ladder.trials[a].estimate > 0) {
+    double coarse = ladder.trials[a - 1].estimate, fine = ladder.trials[a].estimate;
+    double t = std::log(maxError / fine) / std::log(coarse / fine);  // in [0, 1)
+    double step = ladder.trials[a].step * std::pow(2.0, std::clamp(t, 0.0, 1.0));
+    if (step > 1.05 * ladder.trials[a].step) {
+      RenderSettings s = frame.settings();
+      s.width = width, s.height = height;
+      s.classification = mode;
+      s.step = StepLength(step);
+      ProbeImage probed = probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+      AccuracyTrial between;
+      between.classification = mode;
+      between.step = step;
+      between.ms = probed.ms;
+      between.order = order;
+      between.estimate = rmseUpperBound(probed.image, images[finest]) + tail;
+      ladder.trials.push_back(between);
+      if (between.estimate <= maxError) ladder.accepted = int(ladder.trials.size()) - 1;
+    }
+  }
   return ladder;
 }
 
@@ -133,20 +163,21 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
 AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
                                  const RenderProbe& probe, double minStep) {
   AccuracyChoice choice;
-  choice.probeWidth = std::max(frame.width() / 8, std::min(frame.width(), 48));
-  choice.probeHeight = std::max(frame.height() / 8, std::min(frame.height(), 48));
+  choice.probeWidth = std::max(frame.width() / 8, std::min(frame.width(), 32));
+  choice.probeHeight = std::max(frame.height() / 8, std::min(frame.height(), 32));
   std::vector<Ladder> ladders;
-  for (Classification mode : {Classification::post, Classification::preintegrated})
-    ladders.push_back(climb(frame, volume, mode, maxError, choice.probeWidth, choice.probeHeight,
-                            probe, minStep));
-  // The cost of a setting: segments per ray (1 / step) times the mode's cost per segment,
-  // measured as the ratio of the two modes' probe times summed over the steps both probed
-  // (one probe's time is too noisy to rank two settings by).
-  double postMs = 0, preintMs = 0;
-  std::size_t common = std::min(ladders[0].trials.size(), ladders[1].trials.size());
-  for (std::size_t k = 0; k < common; ++k)
-    postMs += ladders[0].trials[k].ms, preintMs += ladders[1].trials[k].ms;
-  choice.preintegrationCost = postMs > 0 ? std::clamp(preintMs / postMs, 1.0, 4.0) : 1.5;
+  ladders.push_back(climb(frame, volume, Classification::post, maxError, choice.probeWidth,
+                          choice.probeHeight, probe, minStep));
+  // Pre-integration costs at least as much per segment: it can win only at a longer step.
+  const Ladder& post = ladders[0];
+  double postStep = post.accepted >= 0 ? post.trials[post.accepted].step : 0.0;
+  ladders.push_back(climb(frame, volume, Classification::preintegrated, maxError, choice.probeWidth,
+                          choice.probeHeight, probe, minStep, postStep));
+  // The cost of a setting: segments per ray (1 / step) times the mode's cost per segment.
+  // A constant, so that a scene's choice does not depend on how busy the machine was (the
+  // viewer's saved scene renders its image): pre-integration took 1.2 to 1.7 times post-
+  // interpolative's time per segment on llvmpipe (CT and MRI, 256^2, shaded and not).
+  choice.preintegrationCost = kPreintegrationCost;
   auto cost = [&](const AccuracyTrial& t) {
     return (t.classification == Classification::preintegrated ? choice.preintegrationCost : 1.0) /
            t.step;

@@ -2,7 +2,7 @@
 // exact integral (CONTRACT §9), chosen by an a-posteriori estimate.
 //
 // The estimate (Richardson extrapolation with the order measured, not assumed): probe
-// images of the same camera at 1/8 of the resolution per axis (a regular subset of the
+// images of the same camera at 1/8 of the resolution per axis, at least 32 (a regular subset of the
 // rays, so their RMSE estimates the full image's) are rendered at steps h_k = h_0 / 2^k.
 // If the error of I_k against the exact image behaves as C h_k^p, then
 //   D_k = RMSE(I_k - I_{k+1}) = C h_k^p (1 - 2^-p),  p = log2(D_k / D_{k+1}),
@@ -11,9 +11,12 @@
 // larger. The probes go on until a step's estimate is a quarter of E; then the estimate
 // of each step k is RMSE(I_k - I_K) + the finest probe K's own estimate (an upper bound
 // by the triangle inequality, tight when K is much finer than k; the RMSE is taken at the
-// upper end of its probe-sampling uncertainty, + 2 standard errors). The cheapest step
+// upper end of its probe-sampling uncertainty, + 2 standard errors). Between the coarsest
+// step that meets E and the next coarser one, the step where the estimates cross E (by
+// log-log interpolation) is probed and estimated too. The cheapest step
 // and classification whose estimate meets E wins: cost = segments (1 / step) times the
-// mode's time per segment relative to post-interpolative, measured on the probes.
+// mode's time per segment relative to post-interpolative (a constant measured once, so
+// that the choice is the same on every run).
 #pragma once
 
 #include <functional>
@@ -40,8 +43,8 @@ struct AccuracyChoice {
   double estimate = 0;      // the chosen setting's estimated RMSE
   double order = 0;
   double probeMs = 0;  // frame time spent on probes
-  // Pre-integrated over post-interpolative time per segment, from the probes (the cost
-  // model: segments / step times this for pre-integration).
+  // Pre-integrated over post-interpolative time per segment (the cost model: segments,
+  // 1 / step, times this for pre-integration).
   double preintegrationCost = 1;
   int probeWidth = 0, probeHeight = 0;
   std::vector<AccuracyTrial> trials;

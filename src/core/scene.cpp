@@ -172,6 +172,9 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
     }
   }
   if (auto c = f.object("camera")) parseCamera(*c, scene.camera);
+  // What a --max-error render achieved (batch writes it beside the image): not a setting.
+  if (const Json* a = f.take("accuracy"); a && !a->is_object())
+    f.fail("accuracy", "expected an object (what a --max-error render achieved)");
   if (auto r = f.object("render")) {
     scene.shadingGiven = json["render"].contains("shading");
     parseRender(*r, scene.render);

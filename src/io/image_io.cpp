@@ -35,7 +35,8 @@ std::vector<T> quantise(const Image& image, double maxValue) {
 }
 
 // Writes `image` at `tmp` in the format that `path`'s extension names.
-void writeImageFile(const std::string& path, const std::string& tmp, const Image& image) {
+void writeImageFile(const std::string& path, const std::string& tmp, const Image& image,
+                    const std::string& description) {
   std::string ext = path == "-" ? ".png" : lowerExtension(path);  // "-": PNG on stdout
   auto out = OIIO::ImageOutput::create(ext.substr(1) == "tif" ? "tiff" : ext.substr(1));
   if (!out) throw Error(path, "cannot write this image format: " + OIIO::geterror());
@@ -43,15 +44,18 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
   if (ext == ".png") {
     auto data = quantise<std::uint8_t>(image, 255.0);
     OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
+    if (!description.empty()) spec.attribute("ImageDescription", description);
     ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, data.data());
   } else if (ext == ".tif" || ext == ".tiff") {
     auto data = quantise<std::uint16_t>(image, 65535.0);
     OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT16);
+    if (!description.empty()) spec.attribute("ImageDescription", description);
     ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT16, data.data());
   } else if (ext == ".exr") {
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"R", "G", "B", "A"};
     spec.alpha_channel = 3;
+    if (!description.empty()) spec.attribute("ImageDescription", description);
     ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
   } else {
     throw Error(path, "unsupported image extension \"" + ext + "\" (use .png, .tif or .exr)");
@@ -63,11 +67,11 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
 
 }  // namespace
 
-void writeImage(const std::string& path, const Image& image) {
+void writeImage(const std::string& path, const Image& image, const std::string& description) {
   // Read back before it replaces anything: some writers (libpng on a full disk) report no
   // error for a file they cut short.
   writeThroughTemporary(
-      path, [&](const std::string& tmp) { writeImageFile(path, tmp, image); },
+      path, [&](const std::string& tmp) { writeImageFile(path, tmp, image, description); },
       [&](const std::string& tmp) {
         if (path == "-" || lowerExtension(path) == ".png") {
           // A whole PNG ends with its IEND chunk (checked without libpng, which would print).
@@ -112,6 +116,14 @@ Image readImage(const std::string& path) {
     image.pixels[p] = v;
   }
   return image;
+}
+
+std::string readImageDescription(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw Error(path, "cannot read the image: " + OIIO::geterror());
+  std::string description = in->spec().get_string_attribute("ImageDescription");
+  in->close();
+  return description;
 }
 
 }  // namespace volray

@@ -9,8 +9,12 @@
 namespace volray {
 
 // Writes to a temporary file beside `path` and renames it, so a failure leaves nothing.
-void writeImage(const std::string& path, const Image& image);
+// `description` (the frame's JSON: what the image means, and what --max-error achieved)
+// goes into the file's ImageDescription (PNG text chunk, TIFF tag, EXR attribute).
+void writeImage(const std::string& path, const Image& image, const std::string& description = "");
 // Any format OpenImageIO reads; RGB(A) as floats in [0, 1] for integer formats.
 Image readImage(const std::string& path);
+// The file's ImageDescription ("" when it has none).
+std::string readImageDescription(const std::string& path);
 
 }  // namespace volray

@@ -60,16 +60,16 @@ TEST(Accuracy, TheChoiceMeetsTheTargetAndTheEstimateBoundsTheTruth) {
       EXPECT_GT(trueError(post, 2 * step), target * 0.5) << order << " " << target;
       // The order used is the measured one, or less (at most 1 while only one is known).
       EXPECT_LE(c.order, order + 1e-3);
-      // The probes are a fraction of the frame: 1/8 per axis, at least 48.
-      EXPECT_EQ(c.probeWidth, 48);
+      // The probes are a fraction of the frame: 1/8 per axis, at least 32.
+      EXPECT_EQ(c.probeWidth, 32);
     }
   }
 }
 
 TEST(Accuracy, TheCheaperModeThatMeetsTheTargetWins) {
   Volume v = test::constantCube(9, 1.0, 1.0);
-  // Pre-integration: ten times less error, 1.5 times the cost per sample: it meets 4/255 at
-  // a step twice as long (2 mm against 1), so it is cheaper.
+  // Pre-integration: ten times less error; it meets 4/255 at a step about three times as
+  // long, more than its 1.5 times the cost per segment, so it is cheaper.
   Model post{0.01, 2.0, 1.0}, preint{0.001, 2.0, 1.5};
   AccuracyChoice c = chooseForMaxError(frameOf(v), v, 4.0 / 255, syntheticProbe(post, preint));
   ASSERT_TRUE(c.met);

@@ -31,6 +31,10 @@ struct FrameInfo {
   double frameMs = 0;
   bool fullQuality = true;
   int width = 0, height = 0;
+  // With --max-error: the target, what was chosen and its estimated RMSE (target 0: none).
+  double maxError = 0, estimate = 0, step = 0;
+  bool met = false;
+  std::string classification;
 };
 
 class TfEditorPanel {

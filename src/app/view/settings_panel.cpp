@@ -142,6 +142,11 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
 
   ImGui::Text("%s frame: %.0f ms, %d x %d", info.fullQuality ? "full-quality" : "interaction",
               info.frameMs, info.width, info.height);
+  if (info.maxError > 0)
+    ImGui::TextColored(info.met ? ImVec4(0.6f, 1, 0.6f, 1) : ImVec4(1, 0.6f, 0.4f, 1),
+                       "error %.2f/255 (target %.2f/255%s): %s, step %.3f mm", info.estimate * 255,
+                       info.maxError * 255, info.met ? "" : ", NOT met",
+                       info.classification.c_str(), info.step);
   if (!status_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text,
                           error_ ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.6f, 1, 0.6f, 1));
@@ -214,6 +219,25 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
       edit([&] {
         bool c = sliderDouble("iso value", iso, model.valueMin(), model.valueMax(), "%.1f");
         if (c || !r.iso) r.iso = iso;
+        return c;
+      });
+    }
+    bool bounded = r.maxError.has_value();
+    edit([&] {
+      bool c = ImGui::Checkbox("max error", &bounded);
+      if (c) r.maxError = bounded ? std::optional<double>(4.0 / 255) : std::nullopt;
+      return c;
+    });
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "Choose the step and classification for this RMSE against the exact "
+          "image (full-quality frames; the choice shows above)");
+    if (r.maxError) {
+      ImGui::SameLine();
+      double units = *r.maxError * 255;
+      edit([&] {
+        bool c = sliderDouble("/255##maxerror", units, 0.25, 32, "%.2f", true);
+        if (c) r.maxError = units / 255;
         return c;
       });
     }

@@ -27,6 +27,7 @@
 #include "gl/objects.hpp"
 #include "gl/window.hpp"
 #include "io/image_io.hpp"
+#include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 
 namespace volray::view {
@@ -443,6 +444,10 @@ class Viewer {
       std::string key = frame.toJson().dump();
       if (key == lastKey_) return false;
       auto start = std::chrono::steady_clock::now();
+      // --max-error: full-quality frames search the step and classification (the probes
+      // render first; the view keeps its last frame until the chosen one is drawn).
+      AccuracyChoice accuracy;
+      if (full) frame = frameForMaxError(raycaster_, frame, *volume_, &accuracy);
       raycaster_.draw(frame);
       keepForDisplay(raycaster_.targetSize());
       double drawMs =
@@ -450,6 +455,13 @@ class Viewer {
               .count();
       lastKey_ = key;
       info_ = {raycaster_.lastFrameMs(), full, frame.width(), frame.height()};
+      if (full && frame.settings().maxError) {
+        info_.maxError = *frame.settings().maxError;
+        info_.estimate = accuracy.estimate;
+        info_.step = frame.step();
+        info_.met = accuracy.met;
+        info_.classification = toString(frame.settings().classification);
+      }
       tablesMs_ = std::max(drawMs - info_.frameMs, 0.0);  // uniforms and tables rebuilt
       return true;
     } catch (const std::exception& e) {
