@@ -2,7 +2,7 @@
 """--max-error against the truth and against the best fixed setting, on the real CT and MRI,
 unshaded and shaded, for E = 1/255, 4/255, 16/255 (the issue's table).
 
-  tools/measure_max_error.py [VOLRAY] [SIZE]      (SIZE: 256 by default)
+  tools/measure_max_error.py [VOLRAY] [SIZE] [LABEL]   (SIZE: 256; LABEL: only rows of that data)
 
 For each row: the chosen classification and step, the estimate, the true RMSE against
 `volray reference` (RGB, EXR files, no 8-bit rounding), the final frame's time and the
@@ -21,6 +21,7 @@ import tempfile
 
 VOLRAY = sys.argv[1] if len(sys.argv) > 1 else "build/volray"
 SIZE = int(sys.argv[2]) if len(sys.argv) > 2 else 256
+ONLY = sys.argv[3] if len(sys.argv) > 3 else ""  # rows whose data label contains this
 DATA = [("CT", "data/cranium_ct.vti", []), ("MRI", "data/mri/ch2better.nii.gz", []),
         ("CT, 40-HU peak", "data/scenes/cranium_ct_narrow.json", [])]
 SHADING = ["none", "blinn-phong"]
@@ -65,6 +66,8 @@ print("| data | shading | E | chosen | step mm | estimate | true RMSE | est/true
       " fastest fixed meeting E | frame ms chosen / fixed | ratio | segments |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for label, volume, base in DATA:
+    if ONLY not in label:
+        continue
     if not os.path.exists(volume):
         print("| %s | (absent: tools/fetch_data.sh) |" % label)
         continue

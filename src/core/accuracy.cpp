@@ -74,7 +74,8 @@ struct Ladder {
 // by the triangle inequality an upper bound of its error as long as that last estimate
 // is, and within that last estimate of the truth.
 // `winningStep`: a probe finer than it cannot win (another mode met E at that step more
-// cheaply): the climb stops one level below it, that level being the reference.
+// cheaply): the climb stops two levels below it, those levels being the reference (a
+// slowly converging mode needs a fine one: its Richardson tail is D / (2^p - 1)).
 Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
              int width, int height, const RenderProbe& probe, double minStep,
              double winningStep = 0) {
@@ -113,7 +114,7 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     ladder.trials[k - 1].order = order;
     double richardson = d1 / (1.0 - std::pow(2.0, -order));
     if (richardson <= 0.25 * maxError) break;
-    if (ladder.trials[k - 1].step < winningStep) break;
+    if (ladder.trials[k - 1].step < 0.25 * winningStep) break;
   }
   if (images.empty()) return ladder;
   // The finest probe's own error: D_{K-1} 2^-p / (1 - 2^-p); none known with one probe.
