@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/view/viewer_model.hpp"
+#include "core/tf_formats.hpp"
 #include "core/volume.hpp"
 
 namespace volray::view {
@@ -22,7 +23,8 @@ struct ViewerActions {
   std::function<void(const std::string&)> savePreset;  // the TF as a user preset NAME
   const std::vector<std::string>* presets = nullptr;   // built-ins, then the user's
   std::function<std::uintptr_t(const std::string&)> presetThumbnail;  // GL texture, 0: none
-  std::function<void(const std::string&)> loadTf, saveTf;             // TF files
+  std::function<void(const std::string&)> loadTf;                     // TF files
+  std::function<void(const std::string&, TfFormat)> saveTf;
   const std::vector<std::string>* recent = nullptr;  // recent volumes and scenes, newest first
 };
 
@@ -80,6 +82,7 @@ class SettingsPanel {
  private:
   std::string openPath_, scenePath_, screenshotPath_, tfPath_ = "tf.json", presetName_;
   int shotSize_[2] = {3840, 2160};
+  TfFormat tfFormat_ = TfFormat::volray;
   std::string status_;
   bool error_ = false;
 };

@@ -171,7 +171,11 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     ImGui::SameLine();
     if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
     ImGui::SameLine();
-    if (ImGui::Button("save TF")) actions.saveTf(tfPath_);
+    if (ImGui::Button("save TF")) actions.saveTf(tfPath_, tfFormat_);
+    ImGui::SetNextItemWidth(120);
+    enumCombo("format of save TF", tfFormat_);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("volray JSON, ParaView JSON, or Slicer .vp (with the shading)");
     ImGui::InputText("##shot", &screenshotPath_);
     ImGui::SameLine();
     if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);

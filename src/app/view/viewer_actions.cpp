@@ -40,12 +40,12 @@ ViewerActions Viewer::actions() {
   a.presetThumbnail = [this](const std::string& name) { return thumbnail(name); };
   a.recent = &recent_.paths();
   a.loadTf = [this](const std::string& p) { guarded([&] { loadTf(p); }); };
-  a.saveTf = [this](const std::string& p) {
+  a.saveTf = [this](const std::string& p, TfFormat format) {
     guarded([&] {
-      bool slicer = std::filesystem::path(p).extension() == ".vp";
-      // A Slicer file carries the shading, as Slicer's presets do.
-      writeTransferFunctionFile(p, model_->state.tf, slicer ? TfFormat::slicer : TfFormat::volray,
-                                &model_->state.render.shading);
+      // A .vp is a Slicer file whatever the menu says; it carries the shading, as Slicer's
+      // presets do.
+      if (std::filesystem::path(p).extension() == ".vp") format = TfFormat::slicer;
+      writeTransferFunctionFile(p, model_->state.tf, format, &model_->state.render.shading);
       report("saved the TF to " + p, false);
     });
   };
