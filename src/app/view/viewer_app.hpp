@@ -36,32 +36,24 @@ class Viewer {
  public:
   Viewer(const ViewOptions& options, std::unique_ptr<Volume> volume,
          std::chrono::steady_clock::time_point start);
-
   ~Viewer();
-
   void run();
 
  private:
   static Viewer* self(GLFWwindow* w) { return static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
   static std::string windowTitle(const std::string& path);
   double secondsSinceStart() const;
-
   void setVolume(std::unique_ptr<Volume> volume, const Scene& scene);
-
   double waitSeconds() const;
-
   void noteEvent() { lastEvent_ = glfwGetTime(); }
 
   // --- input -------------------------------------------------------------------------
   void onKey(int key, int action, int mods);
-
   void onChar(unsigned c);
-
   void handleViewMouse();
 
   // --- panels ------------------------------------------------------------------------
   void drawPanels(int fbWidth, int fbHeight);
-
   ViewerActions actions();
 
   template <class F>
@@ -77,19 +69,12 @@ class Viewer {
 
   // --- actions -----------------------------------------------------------------------
   void open(const std::string& path);
-
   static std::string userPresetFolder();
-
   void listPresets();
-
   void remember(const std::string& path);
-
   void loadTf(const std::string& path);
-
   void saveScene(const std::string& path);
-
   void screenshot(const std::string& path, int width, int height);
-
   void openDropped();
 
   // --- rendering ---------------------------------------------------------------------
@@ -99,12 +84,10 @@ class Viewer {
   // The view's frame, copied out of the ray caster's framebuffer: thumbnails and
   // screenshots render there too, and must not show in the view.
   void keepForDisplay(glm::ivec2 size);
-
   std::uintptr_t thumbnail(const std::string& name);
 
   // One preset thumbnail a loop turn, so the first frames do not wait for all of them.
   void renderThumbnail();
-
   ViewOptions options_;
   std::chrono::steady_clock::time_point start_;
   GlfwWindow window_;
