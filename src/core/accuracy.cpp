@@ -68,11 +68,11 @@ struct Ladder {
 };
 
 // Probes one classification from coarse to fine until the Richardson estimate of a step
-// is a quarter of E (so the steps that may meet E lie at least one level coarser and have
-// a finer probe to be measured against), or the finest step. Then each step's estimate
-// is its distance to the finest probe plus the finest probe's own Richardson estimate:
-// by the triangle inequality an upper bound of its error as long as that last estimate
-// is, and within that last estimate of the truth.
+// is a quarter of E (the steps that may meet E then lie at least one level coarser, with a
+// finer probe to be measured against), or the steps that meet E are settled (see the
+// loop), or the finest step. Then each step's estimate is its distance to the finest probe
+// plus the finest probe's own Richardson estimate: by the triangle inequality an upper
+// bound of its error as long as that last estimate is one, and within it of the truth.
 // `winningStep`: a probe finer than it cannot win (another mode met E at that step more
 // cheaply): the climb stops two levels below it, those levels being the reference (a
 // slowly converging mode needs a fine one: its Richardson tail is D / (2^p - 1)).
@@ -115,6 +115,17 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     double richardson = d1 / (1.0 - std::pow(2.0, -order));
     if (richardson <= 0.25 * maxError) break;
     if (ladder.trials[k - 1].step < 0.25 * winningStep) break;
+    // Enough reference already: with this probe as the finest, some step meets E, and the
+    // next coarser one misses it by more than a finer reference could take back (the
+    // estimates against probe k can fall by at most twice its own tail).
+    double tailK = d1 * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
+    int coarsestMeeting = -1;
+    for (int j = k - 1; j >= 0; --j)
+      if (rmseUpperBound(images[j], images[k]) + tailK <= maxError) coarsestMeeting = j;
+    if (coarsestMeeting >= 0 && coarsestMeeting < k - 1 &&
+        (coarsestMeeting == 0 ||
+         rmseUpperBound(images[coarsestMeeting - 1], images[k]) - tailK > maxError))
+      break;
   }
   if (images.empty()) return ladder;
   // The finest probe's own error: D_{K-1} 2^-p / (1 - 2^-p); none known with one probe.
