@@ -13,7 +13,8 @@ namespace volray::view {
 
 // A drag of (dx, dy) pixels in a view `viewHeight` pixels high: dx right, dy down.
 // Rotation: a drag across the view's height turns the camera 180 degrees (azimuth about
-// the view-up for dx, elevation about the right axis for dy), as VTK's MotionFactor does.
+// the view-up for dx, elevation about the right axis for dy; VTK's trackball, with its
+// MotionFactor 10, turns 200: a half turn per view height is easier to aim).
 void rotate(Camera& camera, double dx, double dy, int viewHeight);
 // The focal plane follows the pointer: a drag across the view moves the scene by the
 // view's extent at the focal distance.
