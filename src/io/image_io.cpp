@@ -62,6 +62,11 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
   }
   std::string err = out->geterror();
   ok = out->close() && ok;
+  err += out->geterror();
+  // OpenImageIO names the file it was given, the temporary: the user knows only `path`.
+  for (std::size_t at = err.find(tmp); !tmp.empty() && at != std::string::npos;
+       at = err.find(tmp, at + path.size()))
+    err.replace(at, tmp.size(), path);
   if (!ok) throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
 }
 

@@ -47,6 +47,8 @@ TEST(Writes, AFullDiskNeverReplacesAGoodImage) {
     auto r = shell("ulimit -f 1; volray render " + d.volume() + " --size 300x300 -o " + out);
     EXPECT_EQ(r.status, 1) << ext << ": " << r.output;
     EXPECT_NE(r.output.find(std::string("good") + ext), std::string::npos) << r.output;
+    // The message names the file asked for, never the temporary it was written through.
+    EXPECT_EQ(r.output.find(".part-"), std::string::npos) << r.output;
     EXPECT_EQ(bytes(out), before) << ext;
     EXPECT_FALSE(hasTemporaries(d.folder())) << ext;
   }
