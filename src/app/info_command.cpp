@@ -1,4 +1,5 @@
 // volray info INPUT [--json]: what a user checks before rendering.
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -6,13 +7,53 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/json_fields.hpp"
+#include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
 
 namespace volray {
 
 namespace {
 
+bool isImageFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".exr";
+}
+
+// An image volray wrote says what it is (its ImageDescription: the frame, and what
+// --max-error achieved).
+void runImageInfo(const std::string& path, bool json) {
+  Image image = readImage(path);
+  std::string text = readImageDescription(path);
+  Json description = Json::parse(text, nullptr, false);
+  bool ours = description.is_object() && description.contains("volray_frame");
+  if (json) {
+    Json j = {{"file", path}, {"width", image.width}, {"height", image.height}};
+    j["description"] = ours ? description : Json(text);
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("file        %s\n", path.c_str());
+  std::printf("image       %d x %d\n", image.width, image.height);
+  if (!ours) {
+    std::printf("description %s\n", text.empty() ? "(none: not written by volray)" : text.c_str());
+    return;
+  }
+  const Json& frame = description["volray_frame"];
+  const Json& render = frame["render"];
+  std::printf("rendered    step %.4g mm, %s, %s, shading %s\n", frame.value("step_mm", 0.0),
+              render.value("classification", "?").c_str(), render.value("blend", "?").c_str(),
+              render["shading"].value("model", "?").c_str());
+  if (description.contains("max_error")) {
+    const Json& m = description["max_error"];
+    std::printf("max error   target %.4g: estimated RMSE %.4g (order %.2f)%s\n",
+                render.value("max_error", 0.0), m.value("estimated_rmse", 0.0),
+                m.value("order", 0.0), m.value("met", false) ? "" : ", NOT met");
+  }
+}
+
 void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
+  if (isImageFile(path)) return runImageInfo(path, json);
   std::vector<DicomSeries> series;
   if (std::filesystem::is_directory(path)) series = listDicomSeries(path);
   if (!json)
@@ -93,10 +134,13 @@ Command addInfoCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto volume = std::make_shared<VolumeFlags>();
-  CLI::App* sub = app.add_subcommand("info", "Describe a volume file");
+  CLI::App* sub =
+      app.add_subcommand("info", "Describe a volume file, or an image volray wrote (what it is)");
   std::string formats;
   for (const auto& e : supportedVolumeExtensions()) formats += (formats.empty() ? "" : ", ") + e;
-  sub->add_option("input", *path, "Volume (" + formats + ") or a DICOM folder")->required();
+  sub->add_option("input", *path,
+                  "Volume (" + formats + ") or a DICOM folder; or a .png/.tif/.exr image")
+      ->required();
   sub->add_flag("--json", *json, "Print JSON");
   addVolumeFlags(sub, *volume);
   return {sub, [path, json, volume] { runInfo(*path, *json, *volume); }};

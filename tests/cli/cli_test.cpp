@@ -40,6 +40,32 @@ TEST(Cli, RendersAPhantomAndDescribesIt) {
   EXPECT_EQ(j["scalar_type"], "float32");
 }
 
+// An image says what it is: the frame it was rendered with and what --max-error achieved,
+// in its ImageDescription, which `volray info IMAGE` reads back (PNG and EXR).
+TEST(Cli, ImagesCarryTheirFrameAndTheirAccuracy) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  for (const char* ext : {".png", ".exr"}) {
+    std::string out = dir.file(std::string("m") + ext);
+    Result r = run("render " + dir.file("p.vti") + " -o " + out +
+                   " --size 48x48 --max-error 0.01 --shading blinn-phong --json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    auto summary = nlohmann::json::parse(r.output);
+    Result info = run("info " + out + " --json");
+    ASSERT_EQ(info.status, 0) << info.output;
+    auto j = nlohmann::json::parse(info.output);
+    EXPECT_EQ(j["width"], 48);
+    const auto& d = j["description"];
+    EXPECT_EQ(d["max_error"]["estimated_rmse"], summary["max_error"]["estimated_rmse"]) << ext;
+    EXPECT_EQ(d["volray_frame"]["render"]["max_error"], 0.01);
+    EXPECT_EQ(d["volray_frame"]["step_mm"], summary["frame"]["step_mm"]);
+    EXPECT_EQ(d["volray_frame"]["render"]["shading"]["model"], "blinn-phong");
+    Result text = run("info " + out);
+    EXPECT_NE(text.output.find("max error   target 0.01: estimated RMSE"), std::string::npos)
+        << text.output;
+  }
+}
+
 TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
   test::TempDir dir;
   writeVolume(dir.file("p.vti"), test::blobPhantom());
