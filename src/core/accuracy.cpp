@@ -84,14 +84,18 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
   std::vector<Image> images;
   std::vector<double> orders;
   double order = 1.0;  // the order used for the finest probe's estimate
-  for (int k = 0; k < kLevels; ++k) {
-    double step = 4.0 * spacing / std::pow(2.0, k);
-    if (step < minStep) break;
+  // The frame's settings at the probe's size, this mode and this step.
+  auto probeAt = [&](double step) {
     RenderSettings s = frame.settings();
     s.width = width, s.height = height;
     s.classification = mode;
     s.step = StepLength(step);
-    ProbeImage probed = probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+    return probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+  };
+  for (int k = 0; k < kLevels; ++k) {
+    double step = 4.0 * spacing / std::pow(2.0, k);
+    if (step < minStep) break;
+    ProbeImage probed = probeAt(step);
     AccuracyTrial t;
     t.classification = mode;
     t.step = step;
@@ -152,11 +156,7 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     double t = std::log(maxError / fine) / std::log(coarse / fine);  // in [0, 1)
     double step = ladder.trials[a].step * std::pow(2.0, std::clamp(t, 0.0, 1.0));
     if (step > 1.05 * ladder.trials[a].step) {
-      RenderSettings s = frame.settings();
-      s.width = width, s.height = height;
-      s.classification = mode;
-      s.step = StepLength(step);
-      ProbeImage probed = probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+      ProbeImage probed = probeAt(step);
       AccuracyTrial between;
       between.classification = mode;
       between.step = step;
