@@ -123,16 +123,7 @@ TEST(Cropping, VariantsWithoutCroppingHoldNoneOfItsUniforms) {
     gl::Program p = compileProgram(assembleShader("raycast.vert", {}, embeddedShaderFile),
                                    assembleShader("raycast.frag", v.defines, embeddedShaderFile));
     std::set<std::string> names;
-    GLint count = 0;
-    glGetProgramiv(p.id(), GL_ACTIVE_UNIFORMS, &count);
-    for (GLint k = 0; k < count; ++k) {
-      char name[128];
-      GLsizei length = 0;
-      GLint size = 0;
-      GLenum type = 0;
-      glGetActiveUniform(p.id(), GLuint(k), sizeof(name), &length, &size, &type, name);
-      names.insert(name);
-    }
+    for (const auto& [name, type] : test::activeUniforms(p.id())) names.insert(name);
     return names;
   };
   RenderSettings plain, cut;

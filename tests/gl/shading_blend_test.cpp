@@ -187,16 +187,7 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
     gl::Program p = compileProgram(assembleShader("raycast.vert", {}, files),
                                    assembleShader("raycast.frag", v.defines, files));
     std::set<std::string> names;
-    GLint count = 0;
-    glGetProgramiv(p.id(), GL_ACTIVE_UNIFORMS, &count);
-    for (GLint k = 0; k < count; ++k) {
-      char name[128];
-      GLsizei length = 0;
-      GLint size = 0;
-      GLenum type = 0;
-      glGetActiveUniform(p.id(), GLuint(k), sizeof(name), &length, &size, &type, name);
-      names.insert(name);
-    }
+    for (const auto& [name, type] : test::activeUniforms(p.id())) names.insert(name);
     ShaderSource src = assembleShader("raycast.frag", v.defines, files);
     return std::pair{names, src.text};
   };

@@ -15,16 +15,8 @@ namespace {
 
 std::set<std::string> activeSamplers(GLuint program) {
   std::set<std::string> names;
-  GLint count = 0;
-  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
-  for (GLint k = 0; k < count; ++k) {
-    char name[128];
-    GLsizei length = 0;
-    GLint size = 0;
-    GLenum type = 0;
-    glGetActiveUniform(program, GLuint(k), sizeof(name), &length, &size, &type, name);
+  for (const auto& [name, type] : test::activeUniforms(program))
     if (type == GL_SAMPLER_1D || type == GL_SAMPLER_2D || type == GL_SAMPLER_3D) names.insert(name);
-  }
   return names;
 }
 

@@ -4,10 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include "gl/context.hpp"
+#include "gl/shader_source.hpp"
+#include "render/embedded_shaders.hpp"
 #include "render/raycaster.hpp"
+#include "render/shader_variant.hpp"
 #include "support/frames.hpp"
 
 namespace volray::test {
@@ -29,6 +34,23 @@ inline Image renderVolume(const Volume& volume, const TransferFunction& tf, cons
                           const RenderSettings& settings, double step,
                           TextureFormat format = TextureFormat::r32f) {
   return renderFrame(volume, frameOf(volume, tf, camera, settings, step), format);
+}
+
+// The uniforms the GLSL compiler kept in `program` (it drops those the variant does not
+// use), by name, with their types.
+inline std::map<std::string, GLenum> activeUniforms(GLuint program) {
+  std::map<std::string, GLenum> uniforms;
+  GLint count = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint k = 0; k < count; ++k) {
+    char name[128];
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, GLuint(k), sizeof(name), &length, &size, &type, name);
+    uniforms[name] = type;
+  }
+  return uniforms;
 }
 
 // A TF of one constant colour and opacity.
