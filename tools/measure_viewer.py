@@ -90,9 +90,7 @@ def main():
         x11.close_window(display, window)
         viewer.wait(timeout=20)
     finally:
-        if viewer is not None and viewer.poll() is None:
-            viewer.kill()
-        x11.stop(xvfb)
+        x11.shut_down(viewer, xvfb)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,6 @@ the pointer resting on the TF curve (its tooltip shows the value there), taken w
   tools/readme_viewer_shot.py VOLRAY VOLUME OUT.png
 """
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -25,14 +24,8 @@ try:
     time.sleep(3)  # the preset thumbnails, then the full-quality frame
     x11.xdotool("mousemove", "--window", window, view[0] // 2 + 40, view[1] + 110)
     time.sleep(1.5)
-    xwd = subprocess.run(["xwd", "-silent", "-id", window], capture_output=True, check=True).stdout
-    pnm = subprocess.run(["xwdtopnm"], input=xwd, capture_output=True, check=True).stdout
-    png = subprocess.run(["pnmtopng"], input=pnm, capture_output=True, check=True).stdout
-    with open(out, "wb") as f:
-        f.write(png)
+    x11.capture(window, None, out)
     x11.close_window(display, window)
     viewer.wait(timeout=20)
 finally:
-    if viewer is not None and viewer.poll() is None:
-        viewer.kill()
-    x11.stop(xvfb)
+    x11.shut_down(viewer, xvfb)

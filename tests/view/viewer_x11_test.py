@@ -138,9 +138,7 @@ def main():
             rc = None
         check(rc == 0, "closing the window exits 0 (got %s)" % rc)
     finally:
-        if viewer is not None and viewer.poll() is None:
-            viewer.kill()
-        x11.stop(xvfb)
+        x11.shut_down(viewer, xvfb)
     if FAILURES:
         sys.exit("%d check(s) failed; screenshots in %s" % (len(FAILURES), WORK))
 

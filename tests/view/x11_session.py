@@ -67,15 +67,16 @@ def xdotool(*args):
 
 
 def capture(window, view, path):
-    """The view's rectangle of the window, from the X server."""
+    """The window (view None) or the view's rectangle at its top left, from the X server."""
     xwd = subprocess.run(["xwd", "-silent", "-id", window], capture_output=True, timeout=30,
                          check=True).stdout
     pnm = subprocess.run(["xwdtopnm"], input=xwd, capture_output=True, timeout=30,
                          check=True).stdout
-    cut = subprocess.run(["pnmcut", "-left", "0", "-top", "0", "-width", str(view[0]),
-                          "-height", str(view[1])], input=pnm, capture_output=True, timeout=30,
-                         check=True).stdout
-    png = subprocess.run(["pnmtopng"], input=cut, capture_output=True, timeout=30,
+    if view is not None:
+        pnm = subprocess.run(["pnmcut", "-left", "0", "-top", "0", "-width", str(view[0]),
+                              "-height", str(view[1])], input=pnm, capture_output=True,
+                             timeout=30, check=True).stdout
+    png = subprocess.run(["pnmtopng"], input=pnm, capture_output=True, timeout=30,
                          check=True).stdout
     with open(path, "wb") as f:
         f.write(png)
@@ -169,6 +170,13 @@ def drag(window, points, button=1, pause=0.03, modifiers=()):
     xdotool("mouseup", button)
     for key in modifiers:
         xdotool("keyup", key)
+
+
+def shut_down(viewer, xvfb):
+    """A viewer still running is killed, then the X server stopped (the scripts' finally)."""
+    if viewer is not None and viewer.poll() is None:
+        viewer.kill()
+    stop(xvfb)
 
 
 def stop(process, timeout=10):
