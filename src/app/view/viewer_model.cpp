@@ -26,22 +26,28 @@ void EditHistory::end(const EditState& current) {
   redo_.clear();
 }
 
+namespace {
+
+// Undo and redo are one move: the newest state of `from` becomes current, and current goes
+// onto `to`.
+bool step(std::vector<EditState>& from, std::vector<EditState>& to, EditState& current) {
+  if (from.empty()) return false;
+  to.push_back(std::move(current));
+  current = std::move(from.back());
+  from.pop_back();
+  return true;
+}
+
+}  // namespace
+
 bool EditHistory::undo(EditState& current) {
   end(current);
-  if (undo_.empty()) return false;
-  redo_.push_back(current);
-  current = std::move(undo_.back());
-  undo_.pop_back();
-  return true;
+  return step(undo_, redo_, current);
 }
 
 bool EditHistory::redo(EditState& current) {
   end(current);
-  if (redo_.empty()) return false;
-  undo_.push_back(current);
-  current = std::move(redo_.back());
-  redo_.pop_back();
-  return true;
+  return step(redo_, undo_, current);
 }
 
 void QualityPolicy::adapt(double drawMs, double otherMs) {
