@@ -28,7 +28,7 @@ Viewer::Viewer(const ViewOptions& options, std::unique_ptr<Volume> volume,
   });
   glfwSetCharCallback(window_.handle(), [](GLFWwindow* w, unsigned c) { self(w)->onChar(c); });
   glfwSetDropCallback(window_.handle(), [](GLFWwindow* w, int n, const char** paths) {
-    for (int i = 0; i < n; ++i) self(w)->drops_.emplace_back(paths[i]);
+    for (int i = 0; i < n; ++i) self(w)->pendingOpens_.emplace_back(paths[i]);
   });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -57,7 +57,7 @@ void Viewer::run() {
     glfwWaitEventsTimeout(waitSeconds());
     auto turnStart = std::chrono::steady_clock::now();
     bool rendered = false;
-    openDropped();
+    openPending();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -132,7 +132,7 @@ void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
 }
 
 double Viewer::waitSeconds() const {
-  if (!drops_.empty() || !thumbnailQueue_.empty() || ImGui::GetCurrentContext() == nullptr)
+  if (!pendingOpens_.empty() || !thumbnailQueue_.empty() || ImGui::GetCurrentContext() == nullptr)
     return 0;
   double sinceInput = glfwGetTime() - lastInput_;
   if (!info_.fullQuality) return std::max(model_->quality.idleSeconds - sinceInput, 0.0) + 1e-3;

@@ -16,7 +16,9 @@ namespace volray::view {
 
 ViewerActions Viewer::actions() {
   ViewerActions a;
-  a.open = [this](const std::string& p) { guarded([&] { open(p); }); };
+  // Opened at the start of the next loop turn, as a dropped file is: opening replaces the
+  // model the panel that asked is still drawing from.
+  a.open = [this](const std::string& p) { pendingOpens_.push_back(p); };
   a.saveScene = [this](const std::string& p) { guarded([&] { saveScene(p); }); };
   a.screenshot = [this](const std::string& p, int w, int h) {
     guarded([&] { screenshot(p, w, h); });
@@ -64,7 +66,8 @@ void Viewer::open(const std::string& path) {
   if (ext == ".json") {
     Json json = Scene::readJson(path);
     if (!json.is_object() || !json.contains("volume")) return loadTf(path);
-    Scene scene = Scene::load(path);
+    // Parsed from the JSON already read (Scene::load would read the file again).
+    Scene scene = Scene::parse(json, path, std::filesystem::path(path).parent_path().string());
     setVolume(std::make_unique<Volume>(loadVolume(scene.volume, {})), scene);
   } else {
     Scene scene;
@@ -123,10 +126,10 @@ void Viewer::screenshot(const std::string& path, int width, int height) {
          false);
 }
 
-void Viewer::openDropped() {
-  while (!drops_.empty()) {
-    std::string path = drops_.front();
-    drops_.pop_front();
+void Viewer::openPending() {
+  while (!pendingOpens_.empty()) {
+    std::string path = pendingOpens_.front();
+    pendingOpens_.pop_front();
     guarded([&] { open(path); });
   }
 }

@@ -75,7 +75,8 @@ class Viewer {
   void loadTf(const std::string& path);
   void saveScene(const std::string& path);
   void screenshot(const std::string& path, int width, int height);
-  void openDropped();
+  // Opens what was dropped on the window or asked for by the panels, between frames.
+  void openPending();
 
   // --- rendering ---------------------------------------------------------------------
   // Draws the frame the model asks for when it differs from the last; true when it did.
@@ -104,7 +105,7 @@ class Viewer {
   std::string lastKey_;
   std::map<std::string, gl::Texture> thumbnails_;
   std::deque<std::string> thumbnailQueue_;
-  std::deque<std::string> drops_;
+  std::deque<std::string> pendingOpens_;  // files to open before the next frame
   std::string recentFile_ = RecentFiles::defaultFile();
   RecentFiles recent_;
   std::vector<std::string> presets_;  // built-in names, then user preset paths
