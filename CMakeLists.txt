@@ -55,7 +55,7 @@ add_library(volray_core STATIC
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
-  src/core/accuracy.cpp)
+  src/core/accuracy.cpp src/core/lighting.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -84,7 +84,8 @@ target_link_libraries(volray_gl PUBLIC volray_core volray_glad
                       PRIVATE PkgConfig::OSMESA PkgConfig::EGL volray_warnings)
 
 # --- render: shader variants and the ray caster ----------------------------------------
-add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycaster.cpp)
+add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycaster.cpp
+  src/render/lighting.cpp)
 target_link_libraries(volray_render PUBLIC volray_gl PRIVATE volray_warnings)
 volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"
              "${PROJECT_SOURCE_DIR}/shaders/*.glsl" "${PROJECT_SOURCE_DIR}/shaders/*.vert"

@@ -16,8 +16,17 @@
 #include "lib/gradient.glsl"
 #include "lib/shade.glsl"
 #include "lib/skip.glsl"
+#include "lib/lights.glsl"
+#include "lib/phase.glsl"
+#include "lib/shadow.glsl"
+#include "lib/scattering.glsl"
+#include "lib/classify.glsl"
 
-#if BLEND == BLEND_COMPOSITE
+#if BLEND == BLEND_COMPOSITE && MODEL == MODEL_EMISSION_ONLY
+#include "lib/emission_only.glsl"
+#elif BLEND == BLEND_COMPOSITE && MODEL == MODEL_ABSORPTION_ONLY
+#include "lib/absorption_only.glsl"
+#elif BLEND == BLEND_COMPOSITE
 #include "lib/composite.glsl"
 #elif BLEND == BLEND_ISOSURFACE
 #include "lib/isosurface.glsl"

@@ -51,6 +51,17 @@ void resumeSegments(Ray ray, float t) {
 #endif
 }
 
+// The colour and opacity (c, a) at the segment's midpoint, not corrected for its length:
+// what the models other than emission-absorption classify (post or pre-interpolative).
+vec4 classifyPoint(Ray ray, float ta, float tb) {
+  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+#if CLASSIFY == CLASSIFY_PRE
+  return classifiedAt(midpoint);
+#else
+  return transferFunction(sampleVolume(midpoint));
+#endif
+}
+
 vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   float segmentLength = tb - ta;
   vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;

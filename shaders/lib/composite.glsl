@@ -2,11 +2,15 @@
 //   C += T * C_i,  T *= 1 - alpha_i;  stop when T < epsilon.
 // The pixel is L = C + T * background, alpha = 1 - T. Each segment is classified
 // (lib/classify.glsl), then, where it is not transparent, optionally modulated by the
-// gradient magnitude and shaded with the gradient at its midpoint.
+// gradient magnitude and shaded with the gradient at its midpoint. Single scattering
+// (MODEL_SINGLE_SCATTERING) composites the same way; its segments' colour is the source
+// term of lib/scattering.glsl at the midpoint (for a constant segment, the integral of
+// S T over it is (S / kappa) alpha_i).
 #include "lib/classify.glsl"
 #include "lib/gradient.glsl"
 #include "lib/image.glsl"
 #include "lib/shade.glsl"
+#include "lib/scattering.glsl"
 
 uniform float uTermination;  // epsilon
 #if GRADIENT_OPACITY
@@ -26,18 +30,23 @@ BlendState beginBlend(Ray ray, float t0) {
 // Returns true when the ray may stop.
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   vec4 segment = classifySegment(ray, ta, tb, fullLength);  // premultiplied (C, alpha)
+  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+  vec3 gradient = vec3(0.0);
 #if NEEDS_GRADIENT
   if (segment.a > 0.0) {
-    vec3 gradient = gradientAt(ray.origin + 0.5 * (ta + tb) * ray.direction);
+    gradient = gradientAt(midpoint);
 #if GRADIENT_OPACITY
     // Surface enhancement: scales the segment's (corrected) opacity.
     segment *= clamp((length(gradient) - uGradientOpacityLow) /
                          max(uGradientOpacityHigh - uGradientOpacityLow, 1e-30), 0.0, 1.0);
 #endif
-#if SHADING != SHADING_NONE
-    if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, gradient, -ray.direction) * segment.a;
-#endif
   }
+#endif
+#if MODEL == MODEL_SINGLE_SCATTERING
+  if (segment.a > 0.0)
+    segment.rgb = scatteredColor(segment.rgb / segment.a, midpoint, ray.direction, gradient) * segment.a;
+#elif SHADING != SHADING_NONE
+  if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, gradient, -ray.direction) * segment.a;
 #endif
   s.radiance += s.transmittance * segment.rgb;
   s.transmittance *= 1.0 - segment.a;

@@ -49,6 +49,35 @@ RenderSettings normalised(RenderSettings s) {
     s.termination = 0;
   }
   if (!iso) s.iso.reset();
+  // The optical models other than emission-absorption (CONTRACT §10) are post- or
+  // pre-interpolative (the pre-integration table holds emission-absorption's segments);
+  // emission-only and absorption-only have no surfaces to shade, and emission-only no
+  // transmittance that could end a ray early.
+  if (!composite) s.model = OpticalModel::emissionAbsorption;
+  if (s.model != OpticalModel::emissionAbsorption && s.classification == Classification::preintegrated)
+    s.classification = Classification::post;
+  if (s.model == OpticalModel::emissionOnly || s.model == OpticalModel::absorptionOnly)
+    s.shading.model = ShadingModel::none;
+  if (s.model == OpticalModel::emissionOnly) s.termination = 0;
+  if (s.model != OpticalModel::singleScattering) {
+    s.scattering = defaults.scattering;
+  } else {
+    if (s.scattering.shadows == ShadowMethod::ray)
+      s.scattering.lightVolumeScale = defaults.scattering.lightVolumeScale;
+    if (s.shading.model == ShadingModel::none)
+      s.scattering.surfaceWeight = defaults.scattering.surfaceWeight;
+    const Phase& p = s.scattering.phase;
+    Phase kept;  // only what the phase function reads
+    kept.function = p.function;
+    if (p.function == PhaseFunction::henyeyGreenstein || p.function == PhaseFunction::schlick ||
+        p.function == PhaseFunction::mixture)
+      kept.g = p.g;
+    if (p.function == PhaseFunction::mixture) {
+      kept.g2 = p.g2;
+      kept.weight = p.weight;
+    }
+    s.scattering.phase = kept;
+  }
   // Skipping pays for compositing and the isosurface. MIP / MinIP could skip bricks that
   // cannot beat the running extremum, but the per-brick test cost more than it saved on
   // llvmpipe (the CT's MIP ran at 0.58x), and the average needs every sample.

@@ -34,6 +34,15 @@ class Frame {
   bool usesEarlyTermination() const;
   // The brick grid of empty-space skipping (compositing and the isosurface).
   bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
+  // The light volume of single scattering's shadows (CONTRACT §10).
+  bool usesLightVolume() const {
+    return settings_.model == OpticalModel::singleScattering &&
+           settings_.scattering.shadows == ShadowMethod::lightVolume;
+  }
+  // The lights of single scattering, the headlight resolved for this camera.
+  std::vector<Light> lights() const {
+    return resolvedLights(settings_.scattering, camera_.forward());
+  }
 
   // What was rendered, for summaries and image metadata: the step in mm, the normalised
   // settings (as a scene's "render" object), the resolved camera and the TF.

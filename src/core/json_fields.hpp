@@ -55,6 +55,7 @@ class JsonFields {
 
   const std::string& source() const { return source_; }
   const std::string& pointer() const { return pointer_; }
+  const FieldOrigins* origins() const { return origins_; }
 
  private:
   const Json& object_;

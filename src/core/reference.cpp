@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/cropping.hpp"
+#include "core/field.hpp"
 #include "core/error.hpp"
 
 namespace volray {
@@ -16,92 +17,6 @@ namespace volray {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The reconstructed field of CONTRACT §1 in voxel-index coordinates, clamped to the edge.
-class Field {
- public:
-  Field(const Volume& v, Interpolation interpolation) : v_(v), interpolation_(interpolation) {}
-
-  // Reconstruction of any per-voxel quantity get(i, j, k) (the value, or its classification).
-  template <class Get>
-  auto reconstruct(const glm::dvec3& x, Get get) const {
-    using T = decltype(get(0, 0, 0));
-    auto at = [&](int i, int j, int k) {
-      return get(std::clamp(i, 0, v_.dims.x - 1), std::clamp(j, 0, v_.dims.y - 1),
-                 std::clamp(k, 0, v_.dims.z - 1));
-    };
-    if (interpolation_ == Interpolation::nearest)
-      return at(int(std::floor(x.x + 0.5)), int(std::floor(x.y + 0.5)), int(std::floor(x.z + 0.5)));
-    glm::dvec3 b = glm::floor(x), f = x - b;
-    int i = int(b.x), j = int(b.y), k = int(b.z);
-    T sum{};
-    if (interpolation_ == Interpolation::linear) {
-      for (int c = 0; c < 8; ++c) {
-        int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-        double w = (di ? f.x : 1 - f.x) * (dj ? f.y : 1 - f.y) * (dk ? f.z : 1 - f.z);
-        sum += w * at(i + di, j + dj, k + dk);
-      }
-      return sum;
-    }
-    // Uniform cubic B-spline weights of the four voxels i-1 .. i+2 per axis.
-    auto weights = [](double t) {
-      double t2 = t * t, t3 = t2 * t;
-      return glm::dvec4((1 - 3 * t + 3 * t2 - t3) / 6, (4 - 6 * t2 + 3 * t3) / 6,
-                        (1 + 3 * t + 3 * t2 - 3 * t3) / 6, t3 / 6);
-    };
-    glm::dvec4 wx = weights(f.x), wy = weights(f.y), wz = weights(f.z);
-    for (int c = 0; c < 4; ++c)
-      for (int b2 = 0; b2 < 4; ++b2)
-        for (int a = 0; a < 4; ++a)
-          sum += wx[a] * wy[b2] * wz[c] * at(i - 1 + a, j - 1 + b2, k - 1 + c);
-    return sum;
-  }
-
-  double value(const glm::dvec3& x) const {
-    return reconstruct(x, [&](int i, int j, int k) { return double(v_.at(i, j, k)); });
-  }
-
-  // CONTRACT §3: central differences of the reconstruction, one voxel per axis, world units.
-  glm::dvec3 gradient(const glm::dvec3& x) const {
-    glm::dvec3 d;
-    for (int a = 0; a < 3; ++a) {
-      glm::dvec3 e(0.0);
-      e[a] = 1;
-      d[a] = 0.5 * (value(x + e) - value(x - e)) / v_.spacing[a];
-    }
-    return v_.direction * d;
-  }
-
- private:
-  const Volume& v_;
-  Interpolation interpolation_;
-};
-
-struct Shader {
-  const RenderSettings& s;
-  glm::dvec3 light;
-  double threshold;
-
-  glm::dvec3 shade(const glm::dvec3& c, const glm::dvec3& gradient, const glm::dvec3& V) const {
-    const Shading& sh = s.shading;
-    double magnitude = glm::length(gradient);
-    if (!(magnitude > threshold)) return c * (sh.ambient + sh.diffuse);
-    glm::dvec3 N = -gradient / magnitude, H = glm::normalize(light + V);
-    double NL = std::abs(glm::dot(N, light)), NH = std::abs(glm::dot(N, H)), specular;
-    if (sh.model == ShadingModel::blinnPhong) {
-      specular = std::pow(NH, sh.shininess);
-    } else {
-      double NV = std::max(std::abs(glm::dot(N, V)), 1e-4), VH = std::abs(glm::dot(V, H));
-      double a2 = std::pow(sh.roughness, 4.0), d = NH * NH * (a2 - 1) + 1;
-      double D = a2 / (M_PI * d * d);
-      double F = sh.fresnelF0 + (1 - sh.fresnelF0) * std::pow(1 - VH, 5.0);
-      double k = sh.roughness * sh.roughness / 2;
-      double G = (NL / (NL * (1 - k) + k)) * (NV / (NV * (1 - k) + k));
-      specular = D * F * G / (4 * NV);
-    }
-    return c * (sh.ambient + sh.diffuse * NL) + sh.specular * specular * sh.lightColor;
-  }
-};
 
 // Colour and extinction of the medium at a point.
 struct Medium {
@@ -260,57 +175,6 @@ class RayIntegrator {
     refine(p, m, b, q2, tolPerMm, depth + 1, acc);
   }
 
-  // Where f crosses a TF control value inside the cell piece [a, b], so that between cuts
-  // the TF is linear in f and adaptive refinement cannot step over a narrow opacity peak
-  // (three samples that all miss a peak would agree that nothing is there). Trilinear f is
-  // a cubic in t within a cell: fitted exactly through four samples, split at its extrema
-  // into monotone parts, and each crossing found by bisection. The B-spline is of higher
-  // degree along a line: it is cut into 8 parts first, and each part fitted the same way.
-  void crossings(const Path& p, double a, double b, std::vector<double>& out) const {
-    if (s_.interpolation == Interpolation::nearest) return;  // constant within the piece
-    int parts = s_.interpolation == Interpolation::cubic ? 8 : 1;
-    for (int part = 0; part < parts; ++part) {
-      double pa = a + (b - a) * part / parts, pb = a + (b - a) * (part + 1) / parts;
-      double f[4];
-      for (int q = 0; q < 4; ++q) f[q] = field_.value(p.at(pa + (pb - pa) * q / 3));
-      // Newton form in u = 3 (t - pa) / (pb - pa), u in [0, 3].
-      double d1 = f[1] - f[0], d2 = f[2] - 2 * f[1] + f[0], d3 = f[3] - 3 * f[2] + 3 * f[1] - f[0];
-      auto F = [&](double u) {
-        return f[0] + d1 * u + d2 * u * (u - 1) / 2 + d3 * u * (u - 1) * (u - 2) / 6;
-      };
-      // F'(u) = A u^2 + B u + C
-      double A = d3 / 2, B = d2 - d3, C = d1 - d2 / 2 + d3 / 3;
-      std::vector<double> knots = {0, 3};
-      if (std::abs(A) > 1e-14 * (std::abs(B) + std::abs(C))) {
-        double disc = B * B - 4 * A * C;
-        if (disc > 0) {
-          double r = std::sqrt(disc);
-          for (double u : {(-B - r) / (2 * A), (-B + r) / (2 * A)})
-            if (u > 0 && u < 3) knots.push_back(u);
-        }
-      } else if (std::abs(B) > 0) {
-        double u = -C / B;
-        if (u > 0 && u < 3) knots.push_back(u);
-      }
-      std::sort(knots.begin(), knots.end());
-      for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
-        double u0 = knots[k], u1 = knots[k + 1], f0 = F(u0), f1 = F(u1);
-        for (double x : controlValues_) {
-          if (!((x - f0) * (x - f1) < 0)) continue;
-          double lo = u0, hi = u1;
-          for (int it = 0; it < 50; ++it) {
-            double mid = 0.5 * (lo + hi);
-            if ((F(mid) - x) * (f0 - x) > 0)
-              lo = mid;
-            else
-              hi = mid;
-          }
-          out.push_back(pa + (pb - pa) * (0.5 * (lo + hi)) / 3);
-        }
-      }
-    }
-  }
-
   PixelResult composite(const Path& p, const std::vector<double>& cuts) const {
     Accumulator acc;
     double tolPerMm = o_.tolerance / p.length;
@@ -318,7 +182,7 @@ class RayIntegrator {
       double a = cuts[k], b = cuts[k + 1];
       if (b <= a) continue;
       std::vector<double> pieces = {a, b};
-      crossings(p, a, b, pieces);
+      field_.crossings(p.o, p.d, a, b, controlValues_, pieces);
       std::sort(pieces.begin(), pieces.end());
       for (std::size_t q = 0; q + 1 < pieces.size() && acc.T >= o_.tolerance * 0.01; ++q) {
         double pa = pieces[q], pb = pieces[q + 1];
@@ -423,7 +287,7 @@ class RayIntegrator {
   const RenderSettings& s_;
   const ReferenceOptions& o_;
   Field field_;
-  Shader shader_;
+  SurfaceShader shader_;
   std::vector<double> controlValues_;  // where the TF has kinks or steps
 };
 

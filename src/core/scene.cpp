@@ -92,6 +92,8 @@ void parseRender(JsonFields f, RenderSettings& r) {
   if (auto c = f.enumeration<Classification>("classification")) r.classification = *c;
   if (auto i = f.enumeration<Interpolation>("interpolation")) r.interpolation = *i;
   if (auto b = f.enumeration<Blend>("blend")) r.blend = *b;
+  if (auto m = f.enumeration<OpticalModel>("model")) r.model = *m;
+  if (auto s = f.object("scattering")) parseScattering(*s, r.scattering);
   r.iso = f.number("iso");
   if (r.blend == Blend::isosurface && !r.iso) f.fail("iso", "is required with blend isosurface");
   if (auto t = f.number("termination")) {
@@ -210,6 +212,7 @@ Json renderSettingsJson(const RenderSettings& r) {
       {"classification", toString(r.classification)},
       {"interpolation", toString(r.interpolation)},
       {"blend", toString(r.blend)},
+      {"model", toString(r.model)},
       {"termination", r.termination},
       {"background", vec3Json(r.background)},
       {"jitter", r.jitter},
@@ -230,6 +233,8 @@ Json renderSettingsJson(const RenderSettings& r) {
       {"gradient", toString(r.gradient)}};
   if (r.shading.lightDirection)
     rj["shading"]["light_direction"] = vec3Json(*r.shading.lightDirection);
+  if (r.model == OpticalModel::singleScattering || !(r.scattering == Scattering{}))
+    rj["scattering"] = scatteringJson(r.scattering);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
   if (r.maxError) rj["max_error"] = *r.maxError;
   if (r.crop)

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/enum_names.hpp"
+#include "core/lighting.hpp"
 #include "core/preintegration.hpp"
 
 namespace volray {
@@ -108,6 +109,10 @@ struct RenderSettings {
   Classification classification = Classification::post;
   Interpolation interpolation = Interpolation::linear;
   Blend blend = Blend::composite;
+  // What matter does to light along a composite ray (core/lighting.hpp, CONTRACT §10), and
+  // single scattering's albedo, phase function, lights and shadows.
+  OpticalModel model = OpticalModel::emissionAbsorption;
+  Scattering scattering;
   std::optional<double> iso;  // data units, for Blend::isosurface
   double termination = 1e-3;  // stop when transmittance < this; 0 turns it off
   glm::dvec3 background{0.0};

@@ -44,6 +44,12 @@ struct TransferFunction {
   // with extinctionIntegral it gives the kappa-weighted mean of a linear colour.
   double extinctionMoment(double v0, double v1) const;
   // The span of all control points: outside it both functions are constant.
+  // Every colour point has r = g = b (absorption-only then attenuates all channels alike).
+  bool isGrey() const {
+    for (const auto& c : color)
+      if (c.rgb.r != c.rgb.g || c.rgb.g != c.rgb.b) return false;
+    return true;
+  }
   double lowest() const;
   double highest() const;
 

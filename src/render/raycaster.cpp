@@ -78,6 +78,10 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
                                        glm::dvec3(0, 0, volume.spacing.z)));
   worldFromIndex[3] = glm::dvec4(volume.origin, 1.0);
   indexFromWorld_ = glm::inverse(worldFromIndex);
+  worldFromIndex_ = worldFromIndex;
+  smallestSpacing_ = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  lightVolume_ = {};
+  lightVolumeKey_.clear();
 
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
@@ -126,6 +130,7 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   tf_ = tf;
   classifiedVolume_ = {};
   brickTexture_ = {};  // its emptiness follows the TF
+  lightVolume_ = {};   // and so does the light's transmittance
   preintegrationTexture_ = {};
   std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
   tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
@@ -264,13 +269,13 @@ std::vector<std::string> Raycaster::derivedTextures() const {
   if (gradientVolume_) names.emplace_back("uGradientVolume");
   if (brickTexture_) names.emplace_back("uBricks");
   if (preintegrationTexture_) names.emplace_back("uPreintegrationTable");
+  if (lightVolume_) names.emplace_back("uLightVolume");
   return names;
 }
 
 void Raycaster::draw(const Frame& frame) {
   if (!volumeTexture_) throw Error("render", "no volume uploaded");
   const RenderSettings& settings = frame.settings();
-  const Camera& camera = frame.camera();
   const double step = frame.step();
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -299,10 +304,67 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
+  if (frame.usesLightVolume()) ensureLightVolume(frame);
 
   ensureTarget(settings.width, settings.height);
 
   glUseProgram(prog);
+  setUniforms(prog, frame);
+  boundSamplers_.clear();
+  // The samplers' units are fixed in the shaders (layout(binding), render/texture_units.hpp).
+  auto bind = [&](const char* sampler, TextureUnit unit, const gl::Texture& texture) {
+    glBindTextureUnit(unit, texture.id());
+    boundSamplers_.emplace_back(sampler);
+  };
+  auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
+  bind("uVolume", kVolumeUnit, volumeTexture_);
+  bind("uTransferTable", kTransferTableUnit, tfTexture_);
+  if (frame.usesClassifiedVolume())
+    bind("uClassifiedVolume", kClassifiedVolumeUnit, classifiedVolume_);
+  if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);
+  if (frame.usesEmptySpaceSkipping()) {
+    bind("uBricks", kBricksUnit, brickTexture_);
+    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
+    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
+                float(bricks_.count.z));
+  }
+  if (frame.usesPreintegrationTable()) {
+    bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
+    glUniform1f(loc("uPreLo"), float(preintegration_.lo));
+    glUniform1f(loc("uPreHi"), float(preintegration_.hi));
+    glUniform1f(loc("uPreSize"), float(preintegration_.size));
+  }
+  if (frame.usesLightVolume()) {
+    bind("uLightVolume", kLightVolumeUnit, lightVolume_);
+    glUniform3fv(loc("uLightVolumeSize"), 1, glm::value_ptr(glm::vec3(lightVolumeTexels_)));
+  }
+  std::sort(boundSamplers_.begin(), boundSamplers_.end());
+
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
+  glViewport(0, 0, settings.width, settings.height);
+  // State a user interface in the same context may have left on.
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(vertexArray_.id());
+  glFinish();
+  auto start = std::chrono::steady_clock::now();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
+  frameMs_ = millisecondsSince(start);
+  checkGl("draw");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// The uniforms of the frame's camera, volume, TF, step, shading, cropping and lights: the
+// fragment program's, and the light volume's compute program's (a location the compiler
+// dropped is -1, which GL ignores).
+void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
+  const RenderSettings& settings = frame.settings();
+  const Camera& camera = frame.camera();
+  const double step = frame.step();
+  double segments = std::ceil(boxDiagonal_ / step) + 2;
   auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
   auto vec3 = [](const glm::dvec3& v) { return glm::vec3(v); };
   glUniform3fv(loc("uEye"), 1, glm::value_ptr(vec3(camera.position)));
@@ -352,46 +414,9 @@ void Raycaster::draw(const Frame& frame) {
     glUniform3fv(loc("uClipOrigin"), 1, glm::value_ptr(vec3(settings.clipPlane->origin)));
     glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
   }
-  boundSamplers_.clear();
-  // The samplers' units are fixed in the shaders (layout(binding), render/texture_units.hpp).
-  auto bind = [&](const char* sampler, TextureUnit unit, const gl::Texture& texture) {
-    glBindTextureUnit(unit, texture.id());
-    boundSamplers_.emplace_back(sampler);
-  };
-  bind("uVolume", kVolumeUnit, volumeTexture_);
-  bind("uTransferTable", kTransferTableUnit, tfTexture_);
-  if (frame.usesClassifiedVolume())
-    bind("uClassifiedVolume", kClassifiedVolumeUnit, classifiedVolume_);
-  if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);
-  if (frame.usesEmptySpaceSkipping()) {
-    bind("uBricks", kBricksUnit, brickTexture_);
-    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
-    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
-                float(bricks_.count.z));
-  }
-  if (frame.usesPreintegrationTable()) {
-    bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
-    glUniform1f(loc("uPreLo"), float(preintegration_.lo));
-    glUniform1f(loc("uPreHi"), float(preintegration_.hi));
-    glUniform1f(loc("uPreSize"), float(preintegration_.size));
-  }
-  std::sort(boundSamplers_.begin(), boundSamplers_.end());
-
-  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
-  glViewport(0, 0, settings.width, settings.height);
-  // State a user interface in the same context may have left on.
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_CULL_FACE);
-  glBindVertexArray(vertexArray_.id());
-  glFinish();
-  auto start = std::chrono::steady_clock::now();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glFinish();
-  frameMs_ = millisecondsSince(start);
-  checkGl("draw");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (settings.model == OpticalModel::absorptionOnly)
+    glUniform1i(loc("uTinted"), frame.tf().isGrey() ? 0 : 1);
+  if (settings.model == OpticalModel::singleScattering) setScatteringUniforms(prog, frame);
 }
 
 void Raycaster::ensureTarget(int width, int height) {

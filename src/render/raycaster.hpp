@@ -42,6 +42,8 @@ class Raycaster {
   double minimumStep() const { return context_.isSoftware() ? boxDiagonal_ / 65533 : 0.0; }
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
+  // The last light-volume build (compute pass until glFinish), 0 when none was built.
+  double lastLightVolumeMs() const { return lightVolumeMs_; }
   // The sampler uniforms the last render bound a texture to, sorted: tests compare them
   // with the samplers the compiled variant really reads.
   const std::vector<std::string>& boundSamplers() const { return boundSamplers_; }
@@ -59,6 +61,10 @@ class Raycaster {
   void ensureGradientVolume(GradientSource source);
   void ensureBrickTexture(const Frame& frame);
   void ensureTarget(int width, int height);
+  void setUniforms(GLuint program, const Frame& frame);
+  // render/lighting.cpp: single scattering's lights, phase function and shadows.
+  void setScatteringUniforms(GLuint program, const Frame& frame);
+  void ensureLightVolume(const Frame& frame);
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;
@@ -85,6 +91,13 @@ class Raycaster {
   BrickGrid bricks_;          // of the uploaded volume
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
+  gl::Texture lightVolume_;  // for lightVolumeKey_, else empty
+  std::string lightVolumeKey_;
+  glm::ivec3 lightVolumeTexels_{0};
+  std::map<std::string, gl::Program> lightVolumePrograms_;  // by variant key
+  double lightVolumeMs_ = 0;
+  double smallestSpacing_ = 1;
+  glm::dmat4 worldFromIndex_{1.0};
   double boxDiagonal_ = 0;  // mm: the longest ray through the box
   gl::Framebuffer target_;  // kept while the frame size stays
   gl::Texture targetColor_;

@@ -14,6 +14,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"INTERP", std::to_string(int(s.interpolation))},
       {"BLEND", std::to_string(int(s.blend))},
       {"SHADING", std::to_string(int(s.shading.model))},
+      {"MODEL", std::to_string(int(s.model))},
       {"GRADIENT_OPACITY", s.gradientOpacity ? "1" : "0"},
       {"NEEDS_GRADIENT", frame.usesGradient() ? "1" : "0"},
       {"GRADIENT_VOLUME", frame.usesGradientVolume() ? "1" : "0"},
@@ -24,6 +25,11 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"CROP", s.crop ? "1" : "0"},
       {"CLIP_PLANE", s.clipPlane ? "1" : "0"},
   };
+  if (s.model == OpticalModel::singleScattering) {
+    v.defines.push_back({"PHASE", std::to_string(int(s.scattering.phase.function))});
+    v.defines.push_back({"LIGHTS", std::to_string(frame.lights().size())});
+    v.defines.push_back({"LIGHT_VOLUME", frame.usesLightVolume() ? "1" : "0"});
+  }
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
   for (const auto& d : textureUnitDefines()) v.defines.push_back(d);  // the same for all
   return v;

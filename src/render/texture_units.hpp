@@ -13,6 +13,7 @@ enum TextureUnit : int {
   kPreintegrationTableUnit = 3,  // uPreintegrationTable
   kGradientVolumeUnit = 4,       // uGradientVolume: world gradient per voxel
   kBricksUnit = 5,               // uBricks: empty-space skipping's brick grid
+  kLightVolumeUnit = 6,          // uLightVolume: single scattering's light transmittance
 };
 
 inline Defines textureUnitDefines() {
@@ -21,7 +22,8 @@ inline Defines textureUnitDefines() {
           {"TEXTURE_UNIT_CLASSIFIED_VOLUME", std::to_string(kClassifiedVolumeUnit)},
           {"TEXTURE_UNIT_PREINTEGRATION_TABLE", std::to_string(kPreintegrationTableUnit)},
           {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)},
-          {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)}};
+          {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)},
+          {"TEXTURE_UNIT_LIGHT_VOLUME", std::to_string(kLightVolumeUnit)}};
 }
 
 }  // namespace volray

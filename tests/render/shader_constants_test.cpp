@@ -40,6 +40,8 @@ TEST(ShaderConstants, EqualTheCppEnumTables) {
   want.merge(expected<Interpolation>("interp"));
   want.merge(expected<Blend>("blend"));
   want.merge(expected<ShadingModel>("shading"));
+  want.merge(expected<OpticalModel>("model"));
+  want.merge(expected<PhaseFunction>("phase"));
   EXPECT_EQ(glslConstants(), want);
   EXPECT_EQ(want.at("SHADING_BLINN_PHONG"), int(ShadingModel::blinnPhong));  // the naming rule
 }

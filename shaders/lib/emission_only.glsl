@@ -1,0 +1,38 @@
+// BLEND_COMPOSITE with MODEL_EMISSION_ONLY (CONTRACT §10): matter emits and nothing
+// attenuates, the lecture's first integrator:
+//   L = sum_i c_i kappa_i l_i + background,  alpha = 1 - exp(-sum_i kappa_i l_i),
+// kappa from the opacity capped at 1 - 1e-6 (an opaque TF value would emit without bound).
+// No early termination: nothing in front hides what lies behind.
+#include "lib/classify.glsl"
+#include "lib/image.glsl"
+#include "lib/transfer_function.glsl"
+
+struct BlendState {
+  vec3 radiance;        // sum c kappa l
+  float transmittance;  // exp(-sum kappa l), for alpha only
+};
+
+BlendState beginBlend(Ray ray, float t0) {
+  beginSegments(ray, t0);
+  return BlendState(vec3(0.0), 1.0);
+}
+
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  vec4 ca = classifyPoint(ray, ta, tb);
+  if (ca.a > 0.0) {
+    // kappa l = -ln(1 - a) l / u, as log2 for the table's opacity.
+    float opticalDepth = -0.693147181 * log2(1.0 - min(ca.a, 1.0 - 1e-6)) * (tb - ta) / uUnitDistance;
+    s.radiance += ca.rgb * opticalDepth;
+    s.transmittance *= exp(-opticalDepth);
+  }
+  return false;
+}
+
+#if SKIP_EMPTY
+bool canSkip(BlendState s, vec4 brick) { return brick.r > 0.5; }
+void resumeAfterSkip(inout BlendState s, Ray ray, float t) { resumeSegments(ray, t); }
+#endif
+
+vec4 endBlend(BlendState s, Ray ray) {
+  return vec4(s.radiance + uBackground, 1.0 - s.transmittance);
+}

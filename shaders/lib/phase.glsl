@@ -1,0 +1,35 @@
+// Phase functions p(cos theta) per steradian (CONTRACT §10), theta between the light's
+// direction of travel and the direction of scattering; each integrates to 1 over the
+// sphere. The same formulas as core/lighting.cpp (phaseValue).
+#include "lib/constants.glsl"
+
+#if MODEL == MODEL_SINGLE_SCATTERING
+uniform float uPhaseG;       // mean cosine: Henyey-Greenstein, Schlick, the mixture's first lobe
+uniform float uPhaseG2;      // the mixture's second lobe
+uniform float uPhaseWeight;  // the mixture's weight of the first lobe
+
+const float kInverseFourPi = 0.0795774715;
+
+// Henyey & Greenstein 1941.
+float henyeyGreenstein(float g, float cosTheta) {
+  float d = 1.0 + g * g - 2.0 * g * cosTheta;
+  return kInverseFourPi * (1.0 - g * g) / (d * sqrt(d));
+}
+
+float phase(float cosTheta) {
+#if PHASE == PHASE_ISOTROPIC
+  return kInverseFourPi;
+#elif PHASE == PHASE_HENYEY_GREENSTEIN
+  return henyeyGreenstein(uPhaseG, cosTheta);
+#elif PHASE == PHASE_SCHLICK
+  // Blasi, Le Saec & Schlick 1993: HG's shape without the power 3/2.
+  float k = 1.55 * uPhaseG - 0.55 * uPhaseG * uPhaseG * uPhaseG, d = 1.0 - k * cosTheta;
+  return kInverseFourPi * (1.0 - k * k) / (d * d);
+#elif PHASE == PHASE_RAYLEIGH
+  return 0.0596831037 * (1.0 + cosTheta * cosTheta);  // 3 / (16 pi)
+#else
+  return uPhaseWeight * henyeyGreenstein(uPhaseG, cosTheta) +
+         (1.0 - uPhaseWeight) * henyeyGreenstein(uPhaseG2, cosTheta);
+#endif
+}
+#endif

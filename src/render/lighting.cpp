@@ -1,0 +1,124 @@
+// Single scattering on the GPU (CONTRACT §10): the lights, phase function and shadow
+// uniforms of a frame, and the light volume (shaders/compute_light_volume.comp), built
+// when the frame uses it and kept while its lights, TF, step and cropping stay.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.hpp"
+#include "render/embedded_shaders.hpp"
+#include "render/raycaster.hpp"
+#include "render/shader_variant.hpp"
+#include "render/texture_units.hpp"
+
+namespace volray {
+
+namespace {
+
+double shadowStepMm(const Frame& frame) {
+  return frame.settings().scattering.shadowStep * frame.step();
+}
+
+}  // namespace
+
+void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
+  const Scattering& s = frame.settings().scattering;
+  auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
+  std::vector<Light> lights = frame.lights();
+  std::vector<glm::vec4> placement;
+  std::vector<glm::vec3> radiance;
+  for (const Light& l : lights) {
+    placement.push_back(l.direction ? glm::vec4(glm::vec3(*l.direction), 0.0f)
+                                    : glm::vec4(glm::vec3(*l.position), 1.0f));
+    radiance.push_back(glm::vec3(l.color * l.intensity));
+  }
+  glUniform4fv(loc("uLightPlacement"), GLsizei(lights.size()), glm::value_ptr(placement[0]));
+  glUniform3fv(loc("uLightRadiance"), GLsizei(lights.size()), glm::value_ptr(radiance[0]));
+  glUniform1f(loc("uLightMinDistance2"), float(smallestSpacing_ * smallestSpacing_));
+  glUniform1f(loc("uAlbedo"), float(s.albedo));
+  glUniform1f(loc("uSurfaceWeight"), float(s.surfaceWeight));
+  glUniform1f(loc("uPhaseG"), float(s.phase.g));
+  glUniform1f(loc("uPhaseG2"), float(s.phase.g2));
+  glUniform1f(loc("uPhaseWeight"), float(s.phase.weight));
+  double shadowStep = shadowStepMm(frame);
+  double segments = std::ceil(boxDiagonal_ / shadowStep) + 2;
+  if (context_.isSoftware() && segments > 65535)
+    throw Error("render.scattering.shadow_step",
+                "shadow rays of " + std::to_string(shadowStep) +
+                    " mm need more than the 65535 segments software GL runs along the box's "
+                    "diagonal: use a longer shadow step");
+  glUniform1f(loc("uShadowStep"), float(shadowStep));
+  glUniform1i(loc("uMaxShadowSegments"), int(std::min(segments, 2.0e9)));
+  glUniform1f(loc("uShadowTermination"), float(frame.settings().termination));
+  // The surface shading's light (scattering.glsl blends it in): the first light, a point
+  // light's direction taken from the box's centre.
+  const Light& first = lights.front();
+  glm::dvec3 centre = glm::dvec3(worldFromIndex_ * glm::dvec4(glm::dvec3(dims_ - 1) * 0.5, 1.0));
+  glm::dvec3 toward = first.direction ? *first.direction : *first.position - centre;
+  if (glm::length(toward) > 0) toward = glm::normalize(toward);
+  glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(glm::vec3(toward)));
+  glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(glm::vec3(first.color)));
+}
+
+void Raycaster::ensureLightVolume(const Frame& frame) {
+  const RenderSettings& r = frame.settings();
+  // What the light's transmittance depends on (the TF: setTransferFunction drops the volume).
+  Json key = {{"lights", scatteringJson({.lights = frame.lights()})["lights"]},
+              {"shadow_step_mm", shadowStepMm(frame)},
+              {"scale", r.scattering.lightVolumeScale},
+              {"interpolation", toString(r.interpolation)},
+              {"termination", r.termination}};
+  Json render = renderSettingsJson(r);
+  for (const char* k : {"crop", "clip_plane"})
+    if (render.contains(k)) key[k] = render[k];
+  std::string keyText = key.dump();
+  lightVolumeMs_ = 0;
+  if (lightVolume_ && keyText == lightVolumeKey_) return;
+
+  ShaderVariant variant = shaderVariant(frame);
+  auto it = lightVolumePrograms_.find(variant.key);
+  if (it == lightVolumePrograms_.end()) {
+    ShaderSource cs = assembleShader("compute_light_volume.comp", variant.defines,
+                                     embeddedShaderFile);
+    it = lightVolumePrograms_.emplace(variant.key, compileComputeProgram(cs)).first;
+  }
+  glm::ivec3 n;
+  for (int a = 0; a < 3; ++a)
+    n[a] = std::max(2, int(std::ceil(dims_[a] * r.scattering.lightVolumeScale)));
+  n = glm::min(n, dims_);
+  n = glm::max(n, glm::ivec3(1));
+  lightVolumeTexels_ = n;
+  // RGBA16F: a transmittance in [0, 1] to ~3 digits, one channel per light.
+  lightVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  GLuint t = lightVolume_.id();
+  glTextureStorage3D(t, 1, GL_RGBA16F, n.x, n.y, n.z);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  GLuint prog = it->second.id();
+  glUseProgram(prog);
+  setUniforms(prog, frame);
+  glUniform3fv(glGetUniformLocation(prog, "uLightVolumeTexels"), 1,
+               glm::value_ptr(glm::vec3(n)));
+  glm::mat4 worldFromIndex(worldFromIndex_);
+  glUniformMatrix4fv(glGetUniformLocation(prog, "uWorldFromIndex"), 1, GL_FALSE,
+                     glm::value_ptr(worldFromIndex));
+  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
+  glBindTextureUnit(kTransferTableUnit, tfTexture_.id());
+  glFinish();
+  auto start = std::chrono::steady_clock::now();
+  glDispatchCompute((n.x + 3) / 4, (n.y + 3) / 4, (n.z + 3) / 4);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  glFinish();
+  lightVolumeMs_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY) throw Error("light volume", "the GPU ran out of memory");
+  if (e != GL_NO_ERROR) throw Error("light volume", "OpenGL error " + std::to_string(e));
+  lightVolumeKey_ = keyText;
+}
+
+}  // namespace volray
