@@ -22,8 +22,10 @@ float phase(float cosTheta) {
 #elif PHASE == PHASE_HENYEY_GREENSTEIN
   return henyeyGreenstein(uPhaseG, cosTheta);
 #elif PHASE == PHASE_SCHLICK
-  // Blasi, Le Saec & Schlick 1993: HG's shape without the power 3/2.
-  float k = 1.55 * uPhaseG - 0.55 * uPhaseG * uPhaseG * uPhaseG, d = 1.0 - k * cosTheta;
+  // Blasi, Le Saec & Schlick 1993: HG's shape without the power 3/2; |k| <= 0.9999 (the
+  // cubic exceeds 1 for |g| > 0.938).
+  float k = clamp(1.55 * uPhaseG - 0.55 * uPhaseG * uPhaseG * uPhaseG, -0.9999, 0.9999);
+  float d = 1.0 - k * cosTheta;
   return kInverseFourPi * (1.0 - k * k) / (d * d);
 #elif PHASE == PHASE_RAYLEIGH
   return 0.0596831037 * (1.0 + cosTheta * cosTheta);  // 3 / (16 pi)

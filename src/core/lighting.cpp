@@ -44,9 +44,9 @@ Light parseLight(JsonFields f) {
   Light l;
   l.direction = vec3(f, "direction");
   l.position = vec3(f, "position");
-  if (l.direction.has_value() == l.position.has_value())
-    f.fail("direction", "give either direction (toward a directional light) or position "
-                        "(a point light, world mm)");
+  if (l.direction && l.position)
+    f.fail("position", "give either direction (toward a directional light) or position "
+                       "(a point light, world mm), not both");
   if (l.direction) {
     if (!(glm::length(*l.direction) > 0)) f.fail("direction", "must not be zero");
     l.direction = glm::normalize(*l.direction);
@@ -138,10 +138,10 @@ Json scatteringJson(const Scattering& s) {
 }
 
 std::vector<Light> resolvedLights(const Scattering& s, const glm::dvec3& cameraForward) {
-  if (!s.lights.empty()) return s.lights;
-  Light headlight;
-  headlight.direction = -glm::normalize(cameraForward);
-  return {headlight};
+  std::vector<Light> lights = s.lights.empty() ? std::vector<Light>(1) : s.lights;
+  for (Light& l : lights)
+    if (!l.direction && !l.position) l.direction = -glm::normalize(cameraForward);
+  return lights;
 }
 
 }  // namespace volray

@@ -60,8 +60,13 @@ struct Phase {
 // p(cos theta) per steradian, theta between the light's direction of travel and the
 // direction of scattering; each integrates to 1 over the sphere.
 double phaseValue(const Phase& phase, double cosTheta);
-// Schlick's k for a mean cosine g (Blasi, Le Saec & Schlick 1993): k = 1.55 g - 0.55 g^3.
-inline double schlickK(double g) { return 1.55 * g - 0.55 * g * g * g; }
+// Schlick's k for a mean cosine g (Blasi, Le Saec & Schlick 1993): k = 1.55 g - 0.55 g^3,
+// bounded to |k| <= 0.9999: the cubic exceeds 1 for |g| > 0.938, where the phase function
+// would turn negative and pass through infinity.
+inline double schlickK(double g) {
+  double k = 1.55 * g - 0.55 * g * g * g;
+  return k > 0.9999 ? 0.9999 : (k < -0.9999 ? -0.9999 : k);
+}
 
 // 4 pi: a light of this intensity and colour c makes an unshadowed isotropic scatterer of
 // albedo 1 as bright as its TF colour, as emission-absorption would show it.
@@ -69,8 +74,9 @@ inline constexpr double kDefaultLightIntensity = 4 * std::numbers::pi;
 inline constexpr int kMaxLights = 4;
 
 struct Light {
-  // One of the two: the unit direction toward a directional light (world), or the world
-  // position (mm) of a point light, whose irradiance falls off as 1 / r^2.
+  // At most one of the two: the unit direction toward a directional light (world), or the
+  // world position (mm) of a point light, whose irradiance falls off as 1 / r^2. Neither:
+  // the headlight, a directional light toward the camera.
   std::optional<glm::dvec3> direction, position;
   glm::dvec3 color{1.0};
   double intensity = kDefaultLightIntensity;
@@ -94,7 +100,8 @@ struct Scattering {
 void parseScattering(JsonFields fields, Scattering& scattering);
 Json scatteringJson(const Scattering& scattering);
 
-// The lights a frame uses: the scene's, or the headlight for this view direction.
+// The lights a frame uses: the scene's (one headlight when it names none), each headlight
+// resolved to the direction toward the camera.
 std::vector<Light> resolvedLights(const Scattering& scattering, const glm::dvec3& cameraForward);
 
 }  // namespace volray

@@ -18,11 +18,24 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Colour and extinction of the medium at a point.
+// Colour and extinction of the medium at a point: for single scattering the colour is the
+// source term per unit extinction (CONTRACT §10).
 struct Medium {
   glm::dvec3 color;
   double extinction;
 };
+
+// A slab's effect on what lies behind it, for every optical model (CONTRACT §2, §10): the
+// radiance it adds, the transmittance of colour (per channel: absorption-only may tint)
+// and the transmittance alpha is made of. Front to back: L = C_f + Tc_f L_b.
+struct Slab {
+  glm::dvec3 C{0.0}, Tc{1.0};
+  double T = 1;
+  Slab then(const Slab& back) const { return {C + Tc * back.C, Tc * back.Tc, T * back.T}; }
+};
+
+// Emission-only caps the opacity at 1 - 1e-6, as shaders/lib/emission_only.glsl does.
+constexpr double kEmissionOnlyMaxOpacity = 1 - 1e-6;
 
 struct PixelResult {
   glm::dvec4 pixel;
@@ -44,9 +57,13 @@ class RayIntegrator {
         s_(s),
         o_(o),
         field_(v, s.interpolation),
-        shader_{s, glm::normalize(s.shading.lightDirection.value_or(-cam.forward())),
+        shader_{s, surfaceLight(v, frame),
                 1e-6 * (double(v.maxValue) - v.minValue) /
-                    std::min({v.spacing.x, v.spacing.y, v.spacing.z})} {
+                    std::min({v.spacing.x, v.spacing.y, v.spacing.z})},
+        lights_(frame.lights()),
+        tinted_(s.model == OpticalModel::absorptionOnly && !tf.isGrey()) {
+    double smallest = std::min({v.spacing.x, v.spacing.y, v.spacing.z});
+    minDistance2_ = smallest * smallest;
     for (const auto& c : tf.color) controlValues_.push_back(c.x);
     for (const auto& point : tf.opacity) controlValues_.push_back(point.x);
     std::sort(controlValues_.begin(), controlValues_.end());
@@ -57,31 +74,10 @@ class RayIntegrator {
  public:
   PixelResult pixel(int i, int j) const {
     Ray ray = cam_.rayThroughPixel(i, j, s_.width, s_.height);
-    glm::dvec3 o = v_.indexFromWorld(ray.origin);
-    glm::dvec3 d = (glm::transpose(v_.direction) * ray.direction) / v_.spacing;
-    double t0 = 0, t1 = kInf;
-    for (int a = 0; a < 3; ++a) {
-      double hi = v_.dims[a] - 1;
-      if (d[a] == 0) {
-        if (o[a] < 0 || o[a] > hi) return miss();
-        continue;
-      }
-      double ta = -o[a] / d[a], tb = (hi - o[a]) / d[a];
-      t0 = std::max(t0, std::min(ta, tb));
-      t1 = std::min(t1, std::max(ta, tb));
-    }
-    cropSpan(ray, s_.crop, s_.clipPlane, t0, t1);
-    if (!(t0 < t1)) return miss();
-    // Cuts at the cell faces (integer index planes; half-integer for nearest).
-    std::vector<double> cuts = {t0, t1};
-    double offset = s_.interpolation == Interpolation::nearest ? 0.5 : 0.0;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] == 0) continue;
-      double xa = o[a] + t0 * d[a], xb = o[a] + t1 * d[a];
-      for (double p = std::ceil(std::min(xa, xb) - offset) + offset; p < std::max(xa, xb); p += 1)
-        cuts.push_back((p - o[a]) / d[a]);
-    }
-    std::sort(cuts.begin(), cuts.end());
+    glm::dvec3 o, d;
+    double t0, t1;
+    if (!visibleSpan(ray, o, d, t0, t1)) return miss();
+    std::vector<double> cuts = cellCuts(o, d, t0, t1);
     Path path{ray, o, d, t1 - t0};
     switch (s_.blend) {
       case Blend::composite:
@@ -98,6 +94,52 @@ class RayIntegrator {
   }
 
  private:
+  // The surface shading's light: the scene's (or the headlight), or for single scattering
+  // its first light (a point light's direction taken from the box's centre).
+  static glm::dvec3 surfaceLight(const Volume& v, const Frame& frame) {
+    const RenderSettings& s = frame.settings();
+    if (s.model != OpticalModel::singleScattering)
+      return glm::normalize(s.shading.lightDirection.value_or(-frame.camera().forward()));
+    Light first = frame.lights().front();
+    glm::dvec3 toward = first.direction ? *first.direction : *first.position - v.bounds().centre();
+    return glm::length(toward) > 0 ? glm::normalize(toward) : toward;
+  }
+
+  // The ray's span inside the box of voxel centres, the crop box and the clip plane's kept
+  // side, t >= 0; o, d: its origin and direction (per mm of t) in index space.
+  bool visibleSpan(const Ray& ray, glm::dvec3& o, glm::dvec3& d, double& t0, double& t1) const {
+    o = v_.indexFromWorld(ray.origin);
+    d = (glm::transpose(v_.direction) * ray.direction) / v_.spacing;
+    t0 = 0, t1 = kInf;
+    for (int a = 0; a < 3; ++a) {
+      double hi = v_.dims[a] - 1;
+      if (d[a] == 0) {
+        if (o[a] < 0 || o[a] > hi) return false;
+        continue;
+      }
+      double ta = -o[a] / d[a], tb = (hi - o[a]) / d[a];
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
+    }
+    cropSpan(ray, s_.crop, s_.clipPlane, t0, t1);
+    return t0 < t1;
+  }
+
+  // Cuts at the cell faces (integer index planes; half-integer for nearest), sorted.
+  std::vector<double> cellCuts(const glm::dvec3& o, const glm::dvec3& d, double t0,
+                               double t1) const {
+    std::vector<double> cuts = {t0, t1};
+    double offset = s_.interpolation == Interpolation::nearest ? 0.5 : 0.0;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] == 0) continue;
+      double xa = o[a] + t0 * d[a], xb = o[a] + t1 * d[a];
+      for (double p = std::ceil(std::min(xa, xb) - offset) + offset; p < std::max(xa, xb); p += 1)
+        cuts.push_back((p - o[a]) / d[a]);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    return cuts;
+  }
+
   struct Path {
     Ray ray;
     glm::dvec3 o, d;  // index-space origin and direction per mm of t
@@ -113,86 +155,190 @@ class RayIntegrator {
     return glm::dvec4(c * a + (1 - a) * s_.background, a);
   }
 
-  Medium medium(const Path& p, double t) const {
-    glm::dvec3 x = p.at(t);
-    Medium m;
+  // The TF's colour and extinction at index-space point x (CONTRACT §2).
+  Medium classified(const glm::dvec3& x) const {
     if (s_.classification == Classification::pre) {
       glm::dvec4 ca = field_.reconstruct(x, [&](int i, int j, int k) {
         double v = v_.at(i, j, k);
         return glm::dvec4(tf_.colorAt(v), tf_.opacityAt(v));
       });
-      m.color = glm::dvec3(ca);
-      m.extinction = ca.w >= 1 ? kInf : -std::log1p(-ca.w) / tf_.unitDistance;
-    } else {
-      double v = field_.value(x);
-      m.color = tf_.colorAt(v);
-      m.extinction = tf_.extinctionAt(v);
+      return {glm::dvec3(ca), ca.w >= 1 ? kInf : -std::log1p(-ca.w) / tf_.unitDistance};
     }
+    double v = field_.value(x);
+    return {tf_.colorAt(v), tf_.extinctionAt(v)};
+  }
+
+  Medium medium(const Path& p, double t) const {
+    glm::dvec3 x = p.at(t);
+    Medium m = classified(x);
+    glm::dvec3 g(0.0);
     if (frame_.usesGradient() && m.extinction > 0) {
-      glm::dvec3 g = field_.gradient(x);
+      g = field_.gradient(x);
       if (s_.gradientOpacity) {
         double lo = s_.gradientOpacity->x, hi = s_.gradientOpacity->y;
         m.extinction *= std::clamp((glm::length(g) - lo) / (hi - lo), 0.0, 1.0);
       }
-      if (s_.shading.model != ShadingModel::none)
-        m.color = shader_.shade(m.color, g, -p.ray.direction);
+    }
+    if (s_.model == OpticalModel::singleScattering) {
+      if (m.extinction > 0)
+        m.color = scatteredColor(m.color, p.ray.origin + t * p.ray.direction, p.ray.direction, g);
+    } else if (frame_.usesGradient() && m.extinction > 0 && s_.shading.model != ShadingModel::none) {
+      m.color = shader_.shade(m.color, g, -p.ray.direction);
     }
     return m;
   }
 
+  // CONTRACT §10: c ((1 - albedo) + albedo sum_l T_l E_l p(cos theta_l)), blended with the
+  // shadowed surface shading when a shading model is on (shaders/lib/scattering.glsl).
+  glm::dvec3 scatteredColor(const glm::dvec3& c, const glm::dvec3& x, const glm::dvec3& rayDir,
+                            const glm::dvec3& gradient) const {
+    const Scattering& sc = s_.scattering;
+    glm::dvec3 inscattered(0.0);
+    double firstTransmittance = 1;
+    for (std::size_t l = 0; l < lights_.size(); ++l) {
+      const Light& light = lights_[l];
+      glm::dvec3 toward = light.direction.value_or(glm::dvec3(0.0));
+      double distance = kInf, falloff = 1;
+      if (light.position) {
+        glm::dvec3 dx = *light.position - x;
+        double r2 = glm::dot(dx, dx);
+        toward = r2 > 0 ? dx / std::sqrt(r2) : glm::dvec3(0, 0, 1);
+        distance = std::sqrt(r2);
+        falloff = 1 / std::max(r2, minDistance2_);
+      }
+      double T = lightTransmittance(x, toward, distance);
+      if (l == 0) firstTransmittance = T;
+      inscattered += T * falloff * light.intensity * light.color *
+                     phaseValue(sc.phase, glm::dot(toward, rayDir));
+    }
+    glm::dvec3 scattered = c * ((1 - sc.albedo) + sc.albedo * inscattered);
+    if (s_.shading.model == ShadingModel::none) return scattered;
+    glm::dvec3 ambient = c * s_.shading.ambient;
+    glm::dvec3 surface =
+        ambient + firstTransmittance * (shader_.shade(c, gradient, -rayDir) - ambient);
+    return (1 - sc.surfaceWeight) * scattered + sc.surfaceWeight * surface;
+  }
+
+  // T_l(x) = exp(-optical depth) from world point x toward a light, inside the visible span
+  // and at most `distance` (CONTRACT §10). The TF's extinction only (as the shader's shadow
+  // rays: gradient opacity shapes what is seen, not what shadows). The depth is integrated
+  // by adaptive Simpson between cell faces and TF control-value crossings, where the
+  // integrand is smooth.
+  double lightTransmittance(const glm::dvec3& x, const glm::dvec3& toward, double distance) const {
+    glm::dvec3 o, d;
+    double t0, t1;
+    if (!visibleSpan(Ray{x, toward}, o, d, t0, t1)) return 1;
+    t1 = std::min(t1, distance);
+    if (!(t0 < t1)) return 1;
+    std::vector<double> cuts = cellCuts(o, d, t0, t1);
+    auto kappa = [&](double t) { return classified(o + t * d).extinction; };
+    double depth = 0;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      std::vector<double> pieces = {cuts[k], cuts[k + 1]};
+      field_.crossings(o, d, cuts[k], cuts[k + 1], controlValues_, pieces);
+      std::sort(pieces.begin(), pieces.end());
+      for (std::size_t q = 0; q + 1 < pieces.size(); ++q) {
+        double a = pieces[q], b = pieces[q + 1];
+        if (!(b > a)) continue;
+        double fa = kappa(a), fm = kappa(0.5 * (a + b)), fb = kappa(b);
+        depth += simpson(kappa, a, b, fa, fm, fb, (b - a) * (fa + 4 * fm + fb) / 6, 1e-9, 0);
+        if (!(depth < 60)) return 0;  // exp(-60) ~ 1e-26; also an opaque (infinite) sample
+      }
+    }
+    return std::exp(-depth);
+  }
+
+  template <class F>
+  static double simpson(const F& f, double a, double b, double fa, double fm, double fb,
+                        double whole, double eps, int depth) {
+    if (!std::isfinite(whole)) return kInf;
+    double m = 0.5 * (a + b), lm = f(0.5 * (a + m)), rm = f(0.5 * (m + b));
+    double left = (m - a) * (fa + 4 * lm + fm) / 6, right = (b - m) * (fm + 4 * rm + fb) / 6;
+    if (depth >= 24 || std::abs(left + right - whole) <= 15 * eps)
+      return left + right + (left + right - whole) / 15;
+    return simpson(f, a, m, fa, lm, fm, left, eps / 2, depth + 1) +
+           simpson(f, m, b, fm, rm, fb, right, eps / 2, depth + 1);
+  }
+
   struct Accumulator {
-    glm::dvec3 C{0.0};
-    double T = 1, error = 0;
+    Slab slab;  // of everything in front
+    double error = 0;
+    double visible() const { return std::max({slab.Tc.r, slab.Tc.g, slab.Tc.b}); }
   };
 
-  static void slab(const Medium& m, double length, glm::dvec3& C, double& alpha) {
-    alpha = std::isinf(m.extinction) ? 1.0 : -std::expm1(-m.extinction * length);
-    C = m.color * alpha;
+  // A slab of constant medium of length l in the frame's optical model.
+  Slab slab(const Medium& m, double l) const {
+    bool opaque = std::isinf(m.extinction);
+    switch (s_.model) {
+      case OpticalModel::emissionOnly: {
+        double kappa = std::min(m.extinction, -std::log1p(-kEmissionOnlyMaxOpacity) / tf_.unitDistance);
+        return {m.color * kappa * l, glm::dvec3(1.0), std::exp(-kappa * l)};
+      }
+      case OpticalModel::absorptionOnly: {
+        glm::dvec3 share = tinted_ ? 1.0 - glm::clamp(m.color, 0.0, 1.0) : glm::dvec3(1.0);
+        glm::dvec3 Tc;
+        for (int c = 0; c < 3; ++c)
+          Tc[c] = opaque ? (share[c] > 0 ? 0.0 : 1.0) : std::exp(-m.extinction * share[c] * l);
+        return {glm::dvec3(0.0), Tc, opaque ? 0.0 : std::exp(-m.extinction * l)};
+      }
+      default: {  // emission-absorption, single scattering
+        double alpha = opaque ? 1.0 : -std::expm1(-m.extinction * l);
+        return {m.color * alpha, glm::dvec3(1 - alpha), 1 - alpha};
+      }
+    }
   }
 
   void refine(const Path& p, double a, double b, const Medium& mid, double tolPerMm, int depth,
               Accumulator& acc) const {
     double l = b - a, m = 0.5 * (a + b);
-    glm::dvec3 Cc, C1, C2;
-    double ac, a1, a2;
-    slab(mid, l, Cc, ac);
+    Slab coarse = slab(mid, l);
     Medium q1 = medium(p, 0.5 * (a + m)), q2 = medium(p, 0.5 * (m + b));
-    slab(q1, 0.5 * l, C1, a1);
-    slab(q2, 0.5 * l, C2, a2);
-    glm::dvec3 Cf = C1 + (1 - a1) * C2;
-    double af = 1 - (1 - a1) * (1 - a2);
-    double diff = std::abs(af - ac);
-    for (int c = 0; c < 3; ++c) diff = std::max(diff, std::abs(Cf[c] - Cc[c]));
-    double e = acc.T * diff;
+    Slab fine = slab(q1, 0.5 * l).then(slab(q2, 0.5 * l));
+    double diff = std::abs(fine.T - coarse.T);
+    for (int c = 0; c < 3; ++c)
+      diff = std::max({diff, std::abs(fine.C[c] - coarse.C[c]), std::abs(fine.Tc[c] - coarse.Tc[c])});
+    double e = acc.visible() * diff;
     if (e <= tolPerMm * l || depth >= 48) {
-      acc.C += acc.T * Cf;
-      acc.T *= 1 - af;
+      acc.slab = acc.slab.then(fine);
       acc.error += e;
       return;
     }
     refine(p, a, m, q1, tolPerMm, depth + 1, acc);
-    if (acc.T < o_.tolerance * 0.01) return;
+    if (acc.visible() < o_.tolerance * 0.01) return;
     refine(p, m, b, q2, tolPerMm, depth + 1, acc);
+  }
+
+  // The brightest colour a sample can have: the TF's (at most 1), shaded or scattered.
+  double brightestSource() const {
+    double brightest = 1 + (s_.shading.model != ShadingModel::none ? s_.shading.specular * 10 : 0);
+    if (s_.model != OpticalModel::singleScattering) return brightest;
+    double scattered = 0;
+    for (const Light& l : lights_)
+      scattered += l.intensity * std::max({l.color.r, l.color.g, l.color.b}) *
+                   std::max({phaseValue(s_.scattering.phase, 1), phaseValue(s_.scattering.phase, -1),
+                             phaseValue(s_.scattering.phase, 0)}) /
+                   (l.position ? minDistance2_ : 1.0);
+    return brightest + scattered;
   }
 
   PixelResult composite(const Path& p, const std::vector<double>& cuts) const {
     Accumulator acc;
-    double tolPerMm = o_.tolerance / p.length;
-    for (std::size_t k = 0; k + 1 < cuts.size() && acc.T >= o_.tolerance * 0.01; ++k) {
+    double tolPerMm = o_.tolerance / p.length, stop = o_.tolerance * 0.01;
+    for (std::size_t k = 0; k + 1 < cuts.size() && acc.visible() >= stop; ++k) {
       double a = cuts[k], b = cuts[k + 1];
       if (b <= a) continue;
       std::vector<double> pieces = {a, b};
       field_.crossings(p.o, p.d, a, b, controlValues_, pieces);
       std::sort(pieces.begin(), pieces.end());
-      for (std::size_t q = 0; q + 1 < pieces.size() && acc.T >= o_.tolerance * 0.01; ++q) {
+      for (std::size_t q = 0; q + 1 < pieces.size() && acc.visible() >= stop; ++q) {
         double pa = pieces[q], pb = pieces[q + 1];
         if (pb > pa) refine(p, pa, pb, medium(p, 0.5 * (pa + pb)), tolPerMm, 0, acc);
       }
     }
-    // What early exit leaves out is at most T times the brightest shaded colour.
-    double brightest = 1 + (s_.shading.model != ShadingModel::none ? s_.shading.specular * 10 : 0);
-    if (acc.T < o_.tolerance * 0.01) acc.error += acc.T * brightest;
-    return {glm::dvec4(acc.C + acc.T * s_.background, 1 - acc.T), acc.error};
+    // What early exit leaves out is at most T times the brightest source.
+    if (acc.visible() < stop) acc.error += acc.visible() * brightestSource();
+    const Slab& r = acc.slab;
+    return {glm::dvec4(r.C + r.Tc * s_.background, 1 - r.T), acc.error};
   }
 
   // The continuous max (min) of f: 16 samples per cell piece, then golden-section search
@@ -288,6 +434,9 @@ class RayIntegrator {
   const ReferenceOptions& o_;
   Field field_;
   SurfaceShader shader_;
+  std::vector<Light> lights_;  // single scattering's, the headlight resolved
+  bool tinted_;                // absorption-only with a TF that is not grey
+  double minDistance2_;        // a point light's r^2 is at least the smallest spacing squared
   std::vector<double> controlValues_;  // where the TF has kinks or steps
 };
 

@@ -144,7 +144,17 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"preintegration-table-size", "64"},
       {"preintegration-method", "no-self-attenuation"},
       {"texture-format", "r16"},
-      {"tf-table-size", "256"}};
+      {"tf-table-size", "256"},
+      {"model", "absorption-only"},
+      {"albedo", "0.5"},
+      {"phase", "rayleigh"},
+      {"phase-g", "0.3"},
+      {"light-direction", "1,0,0"},
+      {"light-position", "0,0,100"},
+      {"light-intensity", "20"},
+      {"shadows", "light-volume"},
+      {"shadow-step", "1"},
+      {"light-volume-scale", "0.25"}};
   EXPECT_EQ(samples.size(), settingKeys().size()) << "a key was added: give it a sample here";
   for (const SettingKey& key : settingKeys()) {
     ScenePatch p;
