@@ -1,7 +1,8 @@
 // BLEND_COMPOSITE with MODEL_EMISSION_ONLY (CONTRACT §10): matter emits and nothing
 // attenuates, the lecture's first integrator:
 //   L = sum_i c_i kappa_i l_i + background,  alpha = 1 - exp(-sum_i kappa_i l_i),
-// kappa from the opacity capped at 1 - 1e-6 (an opaque TF value would emit without bound).
+// kappa u capped at -ln(1e-6) = 13.8155, the opacity 1 - 1e-6 (an opaque TF value would
+// emit without bound).
 // No early termination: nothing in front hides what lies behind.
 #include "lib/classify.glsl"
 #include "lib/image.glsl"
@@ -21,7 +22,8 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
   vec4 ca = classifyPoint(ray, ta, tb);
   if (ca.a > 0.0) {
     // kappa l = -ln(1 - a) l / u, as log2 for the table's opacity.
-    float opticalDepth = -0.693147181 * log2(1.0 - min(ca.a, 1.0 - 1e-6)) * (tb - ta) / uUnitDistance;
+    float perUnit = ca.a >= 1.0 ? 13.8155106 : min(-0.693147181 * log2(1.0 - ca.a), 13.8155106);
+    float opticalDepth = perUnit * (tb - ta) / uUnitDistance;
     s.radiance += ca.rgb * opticalDepth;
     s.transmittance *= exp(-opticalDepth);
   }

@@ -34,8 +34,9 @@ struct Slab {
   Slab then(const Slab& back) const { return {C + Tc * back.C, Tc * back.Tc, T * back.T}; }
 };
 
-// Emission-only caps the opacity at 1 - 1e-6, as shaders/lib/emission_only.glsl does.
-constexpr double kEmissionOnlyMaxOpacity = 1 - 1e-6;
+// Emission-only caps kappa u at -ln(1e-6) (an opacity of 1 - 1e-6), as
+// shaders/lib/emission_only.glsl does.
+constexpr double kEmissionOnlyMaxDepthPerUnit = 13.815510557964274;
 
 struct PixelResult {
   glm::dvec4 pixel;
@@ -271,7 +272,7 @@ class RayIntegrator {
     bool opaque = std::isinf(m.extinction);
     switch (s_.model) {
       case OpticalModel::emissionOnly: {
-        double kappa = std::min(m.extinction, -std::log1p(-kEmissionOnlyMaxOpacity) / tf_.unitDistance);
+        double kappa = std::min(m.extinction, kEmissionOnlyMaxDepthPerUnit / tf_.unitDistance);
         return {m.color * kappa * l, glm::dvec3(1.0), std::exp(-kappa * l)};
       }
       case OpticalModel::absorptionOnly: {
