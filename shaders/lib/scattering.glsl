@@ -20,7 +20,7 @@ vec3 scatteredColor(vec3 c, vec3 x, vec3 rayDirection, vec3 gradient) {
     float T = lightTransmittance(l, x, light);
     if (l == 0) firstTransmittance = T;
     // The light travels along -toward and is scattered toward the eye, along -rayDirection.
-    inscattered += T * light.irradiance * phase(dot(light.toward, rayDirection));
+    inscattered += T * light.irradiance * phase(light.toward, rayDirection);
   }
   vec3 scattered = c * ((1.0 - uAlbedo) + uAlbedo * inscattered);
 #if SHADING != SHADING_NONE

@@ -311,3 +311,83 @@ TEST(Extremes, A4096By4096Image) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// Single scattering (CONTRACT §10) in the cube lit from behind along the view axis: every
+// sample scatters at cos theta = +1, so L = (1 - A) c (1 - e^-kD) + A c E p(1) k D e^-kD
+// + bg e^-kD for any phase function (the derivation is in tests/gl/optical_models_test.cpp).
+// Anisotropy g = +-0.999 (p(1) ~ 1.6e5 or ~1e-8), albedo 0 and 1, extinction 0 and
+// infinite, the light volume at its smallest, and a point light inside the volume.
+TEST(Extremes, SingleScatteringAtItsLimits) {
+  Cube c;
+  c.settings.model = OpticalModel::singleScattering;
+  c.settings.background = {0.25, 0.25, 0.25};
+  const glm::dvec3 color(0.8, 0.5, 0.2);
+  const double kappa = 0.2, D = 10, E = 1e-3;  // E small: p(1) E stays ~100 at g = 0.999
+  Light behind;
+  behind.direction = glm::dvec3(0, 1, 0);
+  behind.intensity = E;
+  c.settings.scattering.lights = {behind};
+  auto expected = [&](double A, const Phase& phase) {
+    double through = std::exp(-kappa * D);
+    return (1 - A) * color * (1 - through) + A * color * E * phaseValue(phase, 1) * kappa * D * through +
+           c.settings.background * through;
+  };
+  TransferFunction tf = test::constantTf(color, 1 - std::exp(-kappa));
+  for (PhaseFunction f : {PhaseFunction::henyeyGreenstein, PhaseFunction::schlick})
+    for (double g : {-0.999, 0.999})
+      for (double A : {0.0, 1.0}) {
+        c.settings.scattering.albedo = A;
+        c.settings.scattering.phase.function = f;
+        c.settings.scattering.phase.g = g;
+        Image im = test::renderVolume(c.volume, tf, c.camera, c.settings, 0.25);
+        expectFinite(im);
+        glm::dvec3 want = expected(A, c.settings.scattering.phase);
+        for (int ch = 0; ch < 3; ++ch)
+          EXPECT_NEAR(im.at(4, 4)[ch], want[ch], 1e-3 * std::max(1.0, want[ch]))
+              << toString(f) << " g " << g << " albedo " << A;
+      }
+  c.settings.scattering.phase = Phase{};
+  c.settings.scattering.albedo = 0.5;
+  // No extinction: the background, exactly.
+  Image clear = test::renderVolume(c.volume, test::constantTf(color, 0.0), c.camera, c.settings, 0.25);
+  expectFinite(clear);
+  EXPECT_FLOAT_EQ(clear.at(4, 4).r, 0.25f);
+  // Infinite extinction lit from the front: the first segment is opaque and its midpoint
+  // lies behind half a segment of it, in full shadow: L = (1 - A) c. (The integral's limit
+  // as k -> inf keeps a lit skin of zero thickness, (1 - A) c + A c E p / 2: a limit of
+  // sampling, stated in the README.)
+  Light front = behind;
+  front.direction = glm::dvec3(0, -1, 0);
+  c.settings.scattering.lights = {front};
+  for (ShadowMethod m : {ShadowMethod::ray, ShadowMethod::lightVolume}) {
+    c.settings.scattering.shadows = m;
+    c.settings.scattering.lightVolumeScale = 0.01;  // 2 texels per axis, the fewest
+    Image opaque = test::renderVolume(c.volume, test::constantTf(color, 1.0), c.camera, c.settings, 0.25);
+    expectFinite(opaque);
+    if (m == ShadowMethod::ray) {
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(opaque.at(4, 4)[ch], 0.5 * color[ch], 1e-5);
+    }
+  }
+  // A point light at the cube's centre: 1 / r^2 is bounded by the smallest spacing, so
+  // nothing is infinite; what reaches the eye is at most (1 - A) c + A c E' p / s^2.
+  c.settings.scattering.shadows = ShadowMethod::ray;
+  Light inside;
+  inside.position = c.volume.bounds().centre();
+  inside.intensity = 4 * M_PI;
+  c.settings.scattering.lights = {inside};
+  Frame frame = test::frameOf(c.volume, tf, c.camera, c.settings, 0.25);
+  Image lit = test::renderFrame(c.volume, frame);
+  expectFinite(lit);
+  ReferenceResult ref = renderReference(c.volume, frame, {});
+  expectFinite(ref.image);
+  for (const Image* im : {&lit, &ref.image})
+    for (const auto& p : im->pixels)
+      for (int ch = 0; ch < 3; ++ch) EXPECT_LE(p[ch], 0.5 * color[ch] + 0.5 * color[ch] * 1.0 + 0.25);
+  EXPECT_LT(maxDifference(lit, ref.image), 0.02);
+}
+
+}  // namespace
+}  // namespace volray

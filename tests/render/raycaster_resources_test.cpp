@@ -13,6 +13,9 @@
 namespace volray {
 namespace {
 
+const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
+                                       "uPreintegrationTable", "uLightVolume"};
+
 std::set<std::string> activeSamplers(GLuint program) {
   std::set<std::string> names;
   for (const auto& [name, type] : test::activeUniforms(program))
@@ -25,8 +28,6 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
   TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
   Camera cam = CameraSpec{}.resolve(v.bounds());
   Raycaster r(test::sharedContext());
-  const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
-                                         "uPreintegrationTable"};
   int combinations = 0;
   for (const auto& blend : kBlendNames)
     for (const auto& classification : kClassificationNames)
@@ -57,6 +58,41 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
             ++combinations;
           }
   EXPECT_EQ(combinations, 5 * 3 * 3 * 3 * 2);
+}
+
+// The optical models (CONTRACT §10) with every classification and shading model: the light
+// volume exists exactly when single scattering's shadows come from it.
+TEST(RaycasterResources, BuiltEqualsSampledForEveryOpticalModel) {
+  Volume v = test::blobPhantom();
+  TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
+  Camera cam = CameraSpec{}.resolve(v.bounds());
+  Raycaster r(test::sharedContext());
+  int combinations = 0;
+  for (const auto& model : kOpticalModelNames)
+    for (const auto& shadows : kShadowMethodNames)
+      for (const auto& classification : kClassificationNames)
+        for (const auto& shading : kShadingModelNames) {
+          RenderSettings s;
+          s.width = s.height = 8;
+          s.model = model.value;
+          s.scattering.shadows = shadows.value;
+          s.classification = classification.value;
+          s.shading.model = shading.value;
+          std::string name = std::string(model.name) + " " + shadows.name + " " +
+                             classification.name + " " + shading.name;
+          r.upload(v, TextureFormat::r32f);
+          r.render(test::frameOf(v, tf, cam, s, 0.5));
+          std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
+          for (const auto& n : sampled)
+            if (derived.count(n)) sampledDerived.insert(n);
+          std::vector<std::string> built = r.derivedTextures();
+          EXPECT_EQ(std::set<std::string>(built.begin(), built.end()), sampledDerived) << name;
+          for (const auto& n : sampled)
+            EXPECT_TRUE(std::count(r.boundSamplers().begin(), r.boundSamplers().end(), n))
+                << name << ": " << n << " is sampled but was not bound";
+          ++combinations;
+        }
+  EXPECT_EQ(combinations, 4 * 2 * 3 * 3);
 }
 
 }  // namespace
