@@ -5,6 +5,7 @@
 // voxel index k (dims - 1) / (size - 1), so the grid spans the box.
 #include "lib/constants.glsl"
 #include "lib/volume.glsl"
+#include "lib/skip.glsl"
 #include "lib/lights.glsl"
 #include "lib/shadow.glsl"
 

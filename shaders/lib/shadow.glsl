@@ -8,6 +8,7 @@
 #include "lib/lights.glsl"
 #include "lib/ray.glsl"
 #include "lib/sample.glsl"
+#include "lib/skip.glsl"
 #include "lib/transfer_function.glsl"
 
 #if MODEL == MODEL_SINGLE_SCATTERING
@@ -15,17 +16,38 @@ uniform float uShadowStep;         // mm
 uniform int uMaxShadowSegments;    // the box diagonal / uShadowStep, and 2 more
 uniform float uShadowTermination;  // a shadow ray stops once T_l is below this (0: never)
 
+// Segment k is [t0 + k d, t0 + (k + 1) d], the last one cut at the span's end. With
+// empty-space skipping the segments inside a transparent brick are passed over and the
+// march resumes on the same cuts (as lib/skip.glsl's primary rays do), so T_l is unchanged.
 float shadowRayTransmittance(vec3 x, LightPath light) {
   Ray ray = Ray(x, light.toward);
   vec2 span = visibleSpan(ray);
-  float t = max(span.x, 0.0), end = min(span.y, light.distance);
+  float t0 = max(span.x, 0.0), end = min(span.y, light.distance);
   float transmittance = 1.0;
-  for (int k = 0; k < uMaxShadowSegments && t < end; ++k) {
+#if SKIP_EMPTY
+  float checkAfter = -1.0;
+#endif
+  for (int k = 0; k < uMaxShadowSegments; ++k) {
+    float t = t0 + float(k) * uShadowStep;
+    if (t >= end) break;
     float tb = min(t + uShadowStep, end);
+#if SKIP_EMPTY
+    if (t >= checkAfter) {
+      Brick brick = brickAt(ray, x + 0.5 * (t + tb) * light.toward);
+      if (brick.info.r < 0.5) {
+        checkAfter = brick.span.y;
+      } else if (t >= brick.span.x && tb <= brick.span.y) {
+        int last = int(floor((brick.span.y - t0) / uShadowStep));  // segments k .. last - 1 lie inside
+        if (last > k) {
+          k = last - 1;
+          continue;
+        }
+      }
+    }
+#endif
     float a = transferFunction(sampleVolume(x + 0.5 * (t + tb) * light.toward)).a;
     transmittance *= 1.0 - correctedOpacity(a, tb - t);
     if (transmittance < uShadowTermination) break;
-    t = tb;
   }
   return transmittance;
 }

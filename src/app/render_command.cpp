@@ -51,9 +51,11 @@ void runRender(const RenderFlags& flags) {
   frame = frameForMaxError(raycaster, frame, volume, &accuracy);
   Image image;
   std::vector<double> frames;
+  double lightVolumeMs = 0;  // the light volume is built by the first frame that needs it
   for (int n = 0; n < std::max(flags.repeat, 1); ++n) {
     image = raycaster.render(frame);
     frames.push_back(raycaster.lastFrameMs());
+    lightVolumeMs = std::max(lightVolumeMs, raycaster.lastLightVolumeMs());
   }
   // The image says what it is: the frame (settings, camera, TF), and what --max-error chose.
   Json description = {{"volray_frame", frame.toJson()}};
@@ -70,6 +72,7 @@ void runRender(const RenderFlags& flags) {
         {"backend", *flags.backend},  {"texture_format", toString(raycaster.textureFormat())},
         {"frame", frame.toJson()}};
     if (frame.settings().maxError) summary["max_error"] = accuracy.toJson();
+    if (frame.usesLightVolume()) summary["light_volume_ms"] = lightVolumeMs;
     std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
@@ -82,10 +85,17 @@ void runRender(const RenderFlags& flags) {
                  accuracy.met ? "" : " - NOT met: the finest probed setting",
                  accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight,
                  accuracy.probeMs);
+  const RenderSettings& r = frame.settings();
+  std::string model;  // what is not emission-absorption is named
+  if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);
+  if (r.model == OpticalModel::singleScattering)
+    model += frame.usesLightVolume()
+                 ? " (light-volume shadows, built in " + std::to_string(int(lightVolumeMs + 0.5)) + " ms)"
+                 : std::string(" (shadow rays)");
   std::fprintf(
-      log, "%s: %d x %d, step %.4g mm, %s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
+      log, "%s: %d x %d, step %.4g mm, %s%s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
       flags.output.c_str(), image.width, image.height, frame.step(),
-      toString(frame.settings().classification), toString(raycaster.textureFormat()),
+      toString(r.classification), model.c_str(), toString(raycaster.textureFormat()),
       context->renderer().c_str(), median(frames),
       frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
       total);

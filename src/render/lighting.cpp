@@ -68,7 +68,8 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
               {"shadow_step_mm", shadowStepMm(frame)},
               {"scale", r.scattering.lightVolumeScale},
               {"interpolation", toString(r.interpolation)},
-              {"termination", r.termination}};
+              {"termination", r.termination},
+              {"skip_empty", r.skipEmpty}};
   Json render = renderSettingsJson(r);
   for (const char* k : {"crop", "clip_plane"})
     if (render.contains(k)) key[k] = render[k];
@@ -108,6 +109,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
   glBindTextureUnit(kTransferTableUnit, tfTexture_.id());
+  if (frame.usesEmptySpaceSkipping()) glBindTextureUnit(kBricksUnit, brickTexture_.id());
   glFinish();
   auto start = std::chrono::steady_clock::now();
   glDispatchCompute((n.x + 3) / 4, (n.y + 3) / 4, (n.z + 3) / 4);

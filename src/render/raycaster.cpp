@@ -324,9 +324,6 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);
   if (frame.usesEmptySpaceSkipping()) {
     bind("uBricks", kBricksUnit, brickTexture_);
-    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
-    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
-                float(bricks_.count.z));
   }
   if (frame.usesPreintegrationTable()) {
     bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
@@ -413,6 +410,11 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
   if (settings.clipPlane) {
     glUniform3fv(loc("uClipOrigin"), 1, glm::value_ptr(vec3(settings.clipPlane->origin)));
     glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
+  }
+  if (frame.usesEmptySpaceSkipping()) {
+    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
+    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
+                float(bricks_.count.z));
   }
   if (settings.model == OpticalModel::absorptionOnly)
     glUniform1i(loc("uTinted"), frame.tf().isGrey() ? 0 : 1);
