@@ -59,5 +59,28 @@ $v render "${cut[@]}" --crop=0,122,0,244,0,160.5 -o "$tmp/crop.png"
 $v render "${cut[@]}" --clip-plane 122,140,80,0,-1,0.3 -o "$tmp/clip.png"
 $v render "${cut[@]}" --crop=0,244,0,244,0,60 -o "$tmp/axial.png"
 oiiotool "$tmp"/whole.png "$tmp"/crop.png "$tmp"/clip.png "$tmp"/axial.png --mosaic 4x1 -o $d/cropping.png
+# Light through the volume (CONTRACT §10), the CT (top) and the MRI (bottom): surface
+# shading under the headlight; single scattering lit from the upper left with shadow
+# rays, with the light volume, and blended with the surface shading.
+lit=(--model single-scattering --light-intensity 18)
+ctv=(data/cranium_ct.vti --azimuth 150 --elevation 10 --size 320x320)
+ctl=(--light-direction 1.366,0.366,1)
+mrv=(data/mri/ch2better.nii.gz --azimuth 30 --elevation 10 --size 320x320)
+mrl=(--light-direction -0.5,-1.2,1)
+for s in ct mr; do
+  if [ $s = ct ]; then view=("${ctv[@]}"); light=("${ctl[@]}"); else view=("${mrv[@]}"); light=("${mrl[@]}"); fi
+  $v render "${view[@]}" --shading blinn-phong -o "$tmp/l_${s}_surface.png"
+  $v render "${view[@]}" "${lit[@]}" "${light[@]}" -o "$tmp/l_${s}_rays.png"
+  $v render "${view[@]}" "${lit[@]}" "${light[@]}" --shadows light-volume -o "$tmp/l_${s}_volume.png"
+  $v render "${view[@]}" "${lit[@]}" "${light[@]}" --shading blinn-phong -o "$tmp/l_${s}_blend.png"
+done
+oiiotool "$tmp"/l_ct_{surface,rays,volume,blend}.png "$tmp"/l_mr_{surface,rays,volume,blend}.png \
+  --mosaic 4x2 -o $d/lighting.png
+# The lecture's other integrators on the CT: emission-absorption, emission only (a bright
+# projection of what emits), absorption only (the background seen through the head).
+$v render "${ctv[@]}" -o "$tmp/m_ea.png"
+$v render "${ctv[@]}" --model emission-only --tf attenuation -o "$tmp/m_eo.png"
+$v render "${ctv[@]}" --model absorption-only --tf attenuation --background 1,1,1 -o "$tmp/m_ao.png"
+oiiotool "$tmp"/m_ea.png "$tmp"/m_eo.png "$tmp"/m_ao.png --mosaic 3x1 -o $d/optical_models.png
 # The viewer (tools/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
 python3 tools/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png

@@ -129,6 +129,53 @@ void drawCropping(ViewerModel& model) {
   }
 }
 
+// The optical model and single scattering's albedo, phase function, light and shadows, as
+// the scene's render.model and render.scattering hold them (CONTRACT §10).
+void drawLighting(ViewerModel& model) {
+  RenderSettings& r = model.state.render;
+  Scattering& sc = r.scattering;
+  auto edit = [&](auto&& widget) {
+    EditState before = model.state;
+    bool changed = widget();
+    trackEdit(model, before, changed);
+  };
+  edit([&] { return enumCombo("model", r.model); });
+  if (r.model != OpticalModel::singleScattering) return;
+  edit([&] { return sliderDouble("albedo", sc.albedo, 0, 1, "%.2f"); });
+  edit([&] { return enumCombo("phase", sc.phase.function); });
+  PhaseFunction f = sc.phase.function;
+  if (f == PhaseFunction::henyeyGreenstein || f == PhaseFunction::schlick ||
+      f == PhaseFunction::mixture)
+    edit([&] { return sliderDouble("g (mean cosine)", sc.phase.g, -0.99, 0.99, "%.2f"); });
+  if (f == PhaseFunction::mixture) {
+    edit([&] { return sliderDouble("g2", sc.phase.g2, -0.99, 0.99, "%.2f"); });
+    edit([&] { return sliderDouble("weight of g", sc.phase.weight, 0, 1, "%.2f"); });
+  }
+  if (sc.lights.empty()) sc.lights.emplace_back();  // the headlight, made editable
+  Light& light = sc.lights.front();
+  edit([&] {
+    bool c = ImGui::Button("light from the upper left");
+    // Fixed in the scene: toward the camera, to its left and up, as the view is now.
+    const Camera& cam = model.camera;
+    if (c) light.direction = glm::normalize(-cam.forward() - cam.right() + cam.up()), light.position.reset();
+    return c;
+  });
+  ImGui::SameLine();
+  edit([&] {
+    bool c = ImGui::Button("headlight");
+    if (c) light.direction.reset(), light.position.reset();
+    return c;
+  });
+  edit([&] { return sliderDouble("intensity", light.intensity, 0.1, 1000, "%.1f", true); });
+  edit([&] { return enumCombo("shadows", sc.shadows); });
+  if (sc.shadows == ShadowMethod::ray)
+    edit([&] { return sliderDouble("shadow step (steps)", sc.shadowStep, 0.5, 8, "%.2f", true); });
+  else
+    edit([&] { return sliderDouble("light volume scale", sc.lightVolumeScale, 0.125, 1, "%.3f", true); });
+  if (r.shading.model != ShadingModel::none)
+    edit([&] { return sliderDouble("surface weight", sc.surfaceWeight, 0, 1, "%.2f"); });
+}
+
 }  // namespace
 
 void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
@@ -274,6 +321,7 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     });
   }
 
+  if (ImGui::CollapsingHeader("Light")) drawLighting(model);
   if (ImGui::CollapsingHeader("Crop and clip")) drawCropping(model);
 
   if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
