@@ -89,14 +89,14 @@ void runRender(const RenderFlags& flags) {
   std::string model;  // what is not emission-absorption is named
   if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);
   if (r.model == OpticalModel::singleScattering)
-    model += frame.usesLightVolume()
-                 ? " (light-volume shadows, built in " + std::to_string(int(lightVolumeMs + 0.5)) + " ms)"
-                 : std::string(" (shadow rays)");
+    model += frame.usesLightVolume() ? " (light-volume shadows, built in " +
+                                           std::to_string(int(lightVolumeMs + 0.5)) + " ms)"
+                                     : std::string(" (shadow rays)");
   std::fprintf(
       log, "%s: %d x %d, step %.4g mm, %s%s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
-      flags.output.c_str(), image.width, image.height, frame.step(),
-      toString(r.classification), model.c_str(), toString(raycaster.textureFormat()),
-      context->renderer().c_str(), median(frames),
+      flags.output.c_str(), image.width, image.height, frame.step(), toString(r.classification),
+      model.c_str(), toString(raycaster.textureFormat()), context->renderer().c_str(),
+      median(frames),
       frames.size() > 1 ? (" (median of " + std::to_string(frames.size()) + ")").c_str() : "",
       total);
 }

@@ -54,7 +54,8 @@ RenderSettings normalised(RenderSettings s) {
   // emission-only and absorption-only have no surfaces to shade, and emission-only no
   // transmittance that could end a ray early.
   if (!composite) s.model = OpticalModel::emissionAbsorption;
-  if (s.model != OpticalModel::emissionAbsorption && s.classification == Classification::preintegrated)
+  if (s.model != OpticalModel::emissionAbsorption &&
+      s.classification == Classification::preintegrated)
     s.classification = Classification::post;
   if (s.model == OpticalModel::emissionOnly || s.model == OpticalModel::absorptionOnly)
     s.shading.model = ShadingModel::none;

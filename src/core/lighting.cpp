@@ -20,7 +20,9 @@ std::optional<glm::dvec3> vec3(JsonFields& f, const char* key) {
   return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-Json vec3Json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+Json vec3Json(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 // The mean cosine of an anisotropic lobe: open (-1, 1); +-0.999 renders (tests/extremes).
 double meanCosine(JsonFields& f, const char* key, double fallback) {
@@ -45,8 +47,9 @@ Light parseLight(JsonFields f) {
   l.direction = vec3(f, "direction");
   l.position = vec3(f, "position");
   if (l.direction && l.position)
-    f.fail("position", "give either direction (toward a directional light) or position "
-                       "(a point light, world mm), not both");
+    f.fail("position",
+           "give either direction (toward a directional light) or position "
+           "(a point light, world mm), not both");
   if (l.direction) {
     if (!(glm::length(*l.direction) > 0)) f.fail("direction", "must not be zero");
     l.direction = glm::normalize(*l.direction);
@@ -96,9 +99,8 @@ void parseScattering(JsonFields f, Scattering& s) {
       f.fail("lights", "at most " + std::to_string(kMaxLights) + " lights");
     s.lights.clear();
     for (std::size_t k = 0; k < lights->size(); ++k)
-      s.lights.push_back(parseLight(JsonFields((*lights)[k], f.source(),
-                                               f.pathOf("lights") + "/" + std::to_string(k),
-                                               f.origins())));
+      s.lights.push_back(parseLight(JsonFields(
+          (*lights)[k], f.source(), f.pathOf("lights") + "/" + std::to_string(k), f.origins())));
   }
   if (auto m = f.enumeration<ShadowMethod>("shadows")) s.shadows = *m;
   if (auto d = f.number("shadow_step")) {

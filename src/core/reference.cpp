@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/cropping.hpp"
-#include "core/field.hpp"
 #include "core/error.hpp"
+#include "core/field.hpp"
 
 namespace volray {
 
@@ -183,7 +183,8 @@ class RayIntegrator {
     if (s_.model == OpticalModel::singleScattering) {
       if (m.extinction > 0)
         m.color = scatteredColor(m.color, p.ray.origin + t * p.ray.direction, p.ray.direction, g);
-    } else if (frame_.usesGradient() && m.extinction > 0 && s_.shading.model != ShadingModel::none) {
+    } else if (frame_.usesGradient() && m.extinction > 0 &&
+               s_.shading.model != ShadingModel::none) {
       m.color = shader_.shade(m.color, g, -p.ray.direction);
     }
     return m;
@@ -297,7 +298,8 @@ class RayIntegrator {
     Slab fine = slab(q1, 0.5 * l).then(slab(q2, 0.5 * l));
     double diff = std::abs(fine.T - coarse.T);
     for (int c = 0; c < 3; ++c)
-      diff = std::max({diff, std::abs(fine.C[c] - coarse.C[c]), std::abs(fine.Tc[c] - coarse.Tc[c])});
+      diff =
+          std::max({diff, std::abs(fine.C[c] - coarse.C[c]), std::abs(fine.Tc[c] - coarse.Tc[c])});
     double e = acc.visible() * diff;
     if (e <= tolPerMm * l || depth >= 48) {
       acc.slab = acc.slab.then(fine);
@@ -315,10 +317,11 @@ class RayIntegrator {
     if (s_.model != OpticalModel::singleScattering) return brightest;
     double scattered = 0;
     for (const Light& l : lights_)
-      scattered += l.intensity * std::max({l.color.r, l.color.g, l.color.b}) *
-                   std::max({phaseValue(s_.scattering.phase, 1), phaseValue(s_.scattering.phase, -1),
-                             phaseValue(s_.scattering.phase, 0)}) /
-                   (l.position ? minDistance2_ : 1.0);
+      scattered +=
+          l.intensity * std::max({l.color.r, l.color.g, l.color.b}) *
+          std::max({phaseValue(s_.scattering.phase, 1), phaseValue(s_.scattering.phase, -1),
+                    phaseValue(s_.scattering.phase, 0)}) /
+          (l.position ? minDistance2_ : 1.0);
     return brightest + scattered;
   }
 

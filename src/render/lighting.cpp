@@ -80,8 +80,8 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   ShaderVariant variant = shaderVariant(frame);
   auto it = lightVolumePrograms_.find(variant.key);
   if (it == lightVolumePrograms_.end()) {
-    ShaderSource cs = assembleShader("compute_light_volume.comp", variant.defines,
-                                     embeddedShaderFile);
+    ShaderSource cs =
+        assembleShader("compute_light_volume.comp", variant.defines, embeddedShaderFile);
     it = lightVolumePrograms_.emplace(variant.key, compileComputeProgram(cs)).first;
   }
   glm::ivec3 n;
@@ -101,8 +101,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   GLuint prog = it->second.id();
   glUseProgram(prog);
   setUniforms(prog, frame);
-  glUniform3fv(glGetUniformLocation(prog, "uLightVolumeTexels"), 1,
-               glm::value_ptr(glm::vec3(n)));
+  glUniform3fv(glGetUniformLocation(prog, "uLightVolumeTexels"), 1, glm::value_ptr(glm::vec3(n)));
   glm::mat4 worldFromIndex(worldFromIndex_);
   glUniformMatrix4fv(glGetUniformLocation(prog, "uWorldFromIndex"), 1, GL_FALSE,
                      glm::value_ptr(worldFromIndex));

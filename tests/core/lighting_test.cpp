@@ -54,9 +54,9 @@ TEST(PhaseFunction, EachIntegratesToOneOverTheSphere) {
       EXPECT_NEAR(overSphere(phaseOf(f, g), [](double) { return 1.0; }), 1.0, 1e-4)
           << toString(f) << " g " << g;
     }
-    EXPECT_NEAR(overSphere(phaseOf(PhaseFunction::mixture, g, -0.4, 0.7),
-                           [](double) { return 1.0; }),
-                1.0, 1e-4);
+    EXPECT_NEAR(
+        overSphere(phaseOf(PhaseFunction::mixture, g, -0.4, 0.7), [](double) { return 1.0; }), 1.0,
+        1e-4);
   }
   // At the extremes the peak is ~1e5 per steradian and 1e-3 rad wide.
   for (double g : {-0.999, 0.999})
@@ -70,9 +70,9 @@ TEST(PhaseFunction, HenyeyGreensteinsMeanCosineIsG) {
     EXPECT_NEAR(overSphere(phaseOf(PhaseFunction::henyeyGreenstein, g), [](double c) { return c; }),
                 g, 1e-4);
   // The mixture's is the weighted mean of its lobes'; Rayleigh's and isotropic's are 0.
-  EXPECT_NEAR(overSphere(phaseOf(PhaseFunction::mixture, 0.6, -0.3, 0.25),
-                         [](double c) { return c; }),
-              0.25 * 0.6 + 0.75 * -0.3, 1e-4);
+  EXPECT_NEAR(
+      overSphere(phaseOf(PhaseFunction::mixture, 0.6, -0.3, 0.25), [](double c) { return c; }),
+      0.25 * 0.6 + 0.75 * -0.3, 1e-4);
   EXPECT_NEAR(overSphere(phaseOf(PhaseFunction::rayleigh), [](double c) { return c; }), 0, 1e-6);
 }
 
@@ -116,8 +116,8 @@ TEST(PhaseFunction, StaysFiniteAtTheExtremes) {
 }
 
 Scene parse(const std::string& render) {
-  return Scene::parse(Json::parse(R"({"volume": "v.vti", "render": )" + render + "}"),
-                      "scene.json", "");
+  return Scene::parse(Json::parse(R"({"volume": "v.vti", "render": )" + render + "}"), "scene.json",
+                      "");
 }
 
 std::string errorOf(const std::string& render) {
@@ -171,9 +171,10 @@ TEST(ScatteringScene, RefusesWhatIsOutOfRangeWithItsPath) {
             "scene.json: /render/scattering/lights: at most 4 lights");
   EXPECT_EQ(errorOf(R"({"scattering": {"lights": [{"direction": [0, 0, 0]}]}})"),
             "scene.json: /render/scattering/lights/0/direction: must not be zero");
-  EXPECT_EQ(errorOf(R"({"scattering": {"lights": [{"direction": [1, 0, 0], "position": [0, 0, 0]}]}})"),
-            "scene.json: /render/scattering/lights/0/position: give either direction (toward a "
-            "directional light) or position (a point light, world mm), not both");
+  EXPECT_EQ(
+      errorOf(R"({"scattering": {"lights": [{"direction": [1, 0, 0], "position": [0, 0, 0]}]}})"),
+      "scene.json: /render/scattering/lights/0/position: give either direction (toward a "
+      "directional light) or position (a point light, world mm), not both");
   EXPECT_EQ(errorOf(R"({"scattering": {"lights": [{"intensity": -1}]}})"),
             "scene.json: /render/scattering/lights/0/intensity: must be in [0, 1e12]");
   EXPECT_EQ(errorOf(R"({"scattering": {"shadow_step": 0}})"),
@@ -193,7 +194,9 @@ Volume grid() {
   return v;
 }
 
-RenderSettings settingsOf(const std::string& render) { return parse(render).render; }
+RenderSettings settingsOf(const std::string& render) {
+  return parse(render).render;
+}
 
 Frame frameOf(const RenderSettings& s) {
   TransferFunction tf;
@@ -226,7 +229,8 @@ TEST(ScatteringFrame, KeepsOnlyWhatTheModelUses) {
   EXPECT_EQ(ss.settings().scattering.surfaceWeight, 0.5);     // unshaded: no surface term
   EXPECT_FALSE(ss.usesLightVolume());
   EXPECT_TRUE(frameOf(settingsOf(R"({"model": "single-scattering",
-      "scattering": {"shadows": "light-volume"}})")).usesLightVolume());
+      "scattering": {"shadows": "light-volume"}})"))
+                  .usesLightVolume());
   // Only compositing has an optical model.
   Frame mip = frameOf(settingsOf(R"({"model": "single-scattering", "blend": "mip"})"));
   EXPECT_EQ(mip.settings().model, OpticalModel::emissionAbsorption);

@@ -332,7 +332,8 @@ TEST(Extremes, SingleScatteringAtItsLimits) {
   c.settings.scattering.lights = {behind};
   auto expected = [&](double A, const Phase& phase) {
     double through = std::exp(-kappa * D);
-    return (1 - A) * color * (1 - through) + A * color * E * phaseValue(phase, 1) * kappa * D * through +
+    return (1 - A) * color * (1 - through) +
+           A * color * E * phaseValue(phase, 1) * kappa * D * through +
            c.settings.background * through;
   };
   TransferFunction tf = test::constantTf(color, 1 - std::exp(-kappa));
@@ -352,7 +353,8 @@ TEST(Extremes, SingleScatteringAtItsLimits) {
   c.settings.scattering.phase = Phase{};
   c.settings.scattering.albedo = 0.5;
   // No extinction: the background, exactly.
-  Image clear = test::renderVolume(c.volume, test::constantTf(color, 0.0), c.camera, c.settings, 0.25);
+  Image clear =
+      test::renderVolume(c.volume, test::constantTf(color, 0.0), c.camera, c.settings, 0.25);
   expectFinite(clear);
   EXPECT_FLOAT_EQ(clear.at(4, 4).r, 0.25f);
   // Infinite extinction lit from the front: the first segment is opaque and its midpoint
@@ -365,7 +367,8 @@ TEST(Extremes, SingleScatteringAtItsLimits) {
   for (ShadowMethod m : {ShadowMethod::ray, ShadowMethod::lightVolume}) {
     c.settings.scattering.shadows = m;
     c.settings.scattering.lightVolumeScale = 0.01;  // 2 texels per axis, the fewest
-    Image opaque = test::renderVolume(c.volume, test::constantTf(color, 1.0), c.camera, c.settings, 0.25);
+    Image opaque =
+        test::renderVolume(c.volume, test::constantTf(color, 1.0), c.camera, c.settings, 0.25);
     expectFinite(opaque);
     if (m == ShadowMethod::ray) {
       for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(opaque.at(4, 4)[ch], 0.5 * color[ch], 1e-5);
@@ -385,7 +388,8 @@ TEST(Extremes, SingleScatteringAtItsLimits) {
   expectFinite(ref.image);
   for (const Image* im : {&lit, &ref.image})
     for (const auto& p : im->pixels)
-      for (int ch = 0; ch < 3; ++ch) EXPECT_LE(p[ch], 0.5 * color[ch] + 0.5 * color[ch] * 1.0 + 0.25);
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_LE(p[ch], 0.5 * color[ch] + 0.5 * color[ch] * 1.0 + 0.25);
   EXPECT_LT(maxDifference(lit, ref.image), 0.02);
 }
 

@@ -38,7 +38,9 @@ RenderSettings slabSettings(OpticalModel model) {
 // kappa = 0.2 per mm: kappa D = 2.
 const double kKappa = 0.2, kOpacity = 1 - std::exp(-kKappa);  // per 1 mm unit distance
 
-glm::dvec3 centre(const Image& im) { return glm::dvec3(im.at(4, 4)); }
+glm::dvec3 centre(const Image& im) {
+  return glm::dvec3(im.at(4, 4));
+}
 
 void expectNear(const glm::dvec3& got, const glm::dvec3& want, double tolerance,
                 const std::string& what) {

@@ -157,7 +157,9 @@ void drawLighting(ViewerModel& model) {
     bool c = ImGui::Button("light from the upper left");
     // Fixed in the scene: toward the camera, to its left and up, as the view is now.
     const Camera& cam = model.camera;
-    if (c) light.direction = glm::normalize(-cam.forward() - cam.right() + cam.up()), light.position.reset();
+    if (c)
+      light.direction = glm::normalize(-cam.forward() - cam.right() + cam.up()),
+      light.position.reset();
     return c;
   });
   ImGui::SameLine();
@@ -171,7 +173,9 @@ void drawLighting(ViewerModel& model) {
   if (sc.shadows == ShadowMethod::ray)
     edit([&] { return sliderDouble("shadow step (steps)", sc.shadowStep, 0.5, 8, "%.2f", true); });
   else
-    edit([&] { return sliderDouble("light volume scale", sc.lightVolumeScale, 0.125, 1, "%.3f", true); });
+    edit([&] {
+      return sliderDouble("light volume scale", sc.lightVolumeScale, 0.125, 1, "%.3f", true);
+    });
   if (r.shading.model != ShadingModel::none)
     edit([&] { return sliderDouble("surface weight", sc.surfaceWeight, 0, 1, "%.2f"); });
 }
