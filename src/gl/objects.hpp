@@ -3,7 +3,11 @@
 
 #include <glad/gl.h>
 
+#include <glm/glm.hpp>
+#include <string>
 #include <utility>
+
+#include "core/error.hpp"
 
 namespace volray::gl {
 
@@ -69,6 +73,25 @@ inline VertexArray createVertexArray() {
   GLuint id = 0;
   glCreateVertexArrays(1, &id);
   return VertexArray(id);
+}
+
+// A 3D texture with linear filtering and clamp-to-edge (CONTRACT §1's reconstruction).
+inline Texture create3dTexture(GLenum format, const glm::ivec3& dims) {
+  Texture texture = createTexture(GL_TEXTURE_3D);
+  GLuint t = texture.id();
+  glTextureStorage3D(t, 1, format, dims.x, dims.y, dims.z);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
+// Throws an Error naming `what` if GL reports one (out of memory said as such).
+inline void checkError(const char* what) {
+  GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY) throw Error(what, "the GPU ran out of memory");
+  if (e != GL_NO_ERROR) throw Error(what, "OpenGL error " + std::to_string(e));
 }
 
 }  // namespace volray::gl

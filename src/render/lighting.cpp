@@ -91,13 +91,8 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   n = glm::max(n, glm::ivec3(1));
   lightVolumeTexels_ = n;
   // RGBA16F: a transmittance in [0, 1] to ~3 digits, one channel per light.
-  lightVolume_ = gl::createTexture(GL_TEXTURE_3D);
+  lightVolume_ = gl::create3dTexture(GL_RGBA16F, n);
   GLuint t = lightVolume_.id();
-  glTextureStorage3D(t, 1, GL_RGBA16F, n.x, n.y, n.z);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
   GLuint prog = it->second.id();
   glUseProgram(prog);
   setUniforms(prog, frame);
@@ -116,9 +111,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   glFinish();
   lightVolumeMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  GLenum e = glGetError();
-  if (e == GL_OUT_OF_MEMORY) throw Error("light volume", "the GPU ran out of memory");
-  if (e != GL_NO_ERROR) throw Error("light volume", "OpenGL error " + std::to_string(e));
+  gl::checkError("light volume");
   lightVolumeKey_ = keyText;
 }
 

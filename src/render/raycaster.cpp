@@ -15,12 +15,6 @@ namespace volray {
 
 namespace {
 
-void checkGl(const char* what) {
-  GLenum e = glGetError();
-  if (e == GL_OUT_OF_MEMORY) throw Error(what, "the GPU ran out of memory");
-  if (e != GL_NO_ERROR) throw Error(what, "OpenGL error " + std::to_string(e));
-}
-
 // The compute programs get the texture units as defines (render/texture_units.hpp), as
 // the fragment variants do through shaderVariant.
 ShaderSource assemble(const std::string& entry, Defines defines) {
@@ -31,18 +25,6 @@ ShaderSource assemble(const std::string& entry, Defines defines) {
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
-}
-
-// A 3D texture with linear filtering and clamp-to-edge (CONTRACT §1's reconstruction).
-gl::Texture create3dTexture(GLenum format, const glm::ivec3& dims) {
-  gl::Texture texture = gl::createTexture(GL_TEXTURE_3D);
-  GLuint t = texture.id();
-  glTextureStorage3D(t, 1, format, dims.x, dims.y, dims.z);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
-  return texture;
 }
 
 }  // namespace
@@ -89,7 +71,7 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     throw Error("upload", "the volume's dimensions exceed GL_MAX_3D_TEXTURE_SIZE = " +
                               std::to_string(maxSize));
 
-  volumeTexture_ = create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims_);
+  volumeTexture_ = gl::create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims_);
   GLuint t = volumeTexture_.id();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   quantisationError_ = 0;
@@ -118,7 +100,7 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     valueScale_ = scale;
     valueOffset_ = lo;
   }
-  checkGl("volume upload");
+  gl::checkError("volume upload");
 }
 
 void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
@@ -140,7 +122,7 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  checkGl("transfer function upload");
+  gl::checkError("transfer function upload");
 }
 
 GLuint Raycaster::program(const Frame& frame) {
@@ -162,7 +144,7 @@ void Raycaster::ensureClassifiedVolume() {
   }
   // RGBA16F: half the memory of RGBA32F for a legacy comparison mode; opacities within
   // 2^-11 of 1 round to 1 (opaque).
-  classifiedVolume_ = create3dTexture(GL_RGBA16F, dims_);
+  classifiedVolume_ = gl::create3dTexture(GL_RGBA16F, dims_);
   GLuint t = classifiedVolume_.id();
   GLuint prog = classifyProgram_.id();
   glUseProgram(prog);
@@ -177,7 +159,7 @@ void Raycaster::ensureClassifiedVolume() {
   glUniform3f(glGetUniformLocation(prog, "uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
   glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  checkGl("voxel classification");
+  gl::checkError("voxel classification");
 }
 
 void Raycaster::ensureGradientVolume(GradientSource source) {
@@ -190,7 +172,7 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   }
   // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
   // and the texture is 8 bytes a voxel.
-  gradientVolume_ = create3dTexture(GL_RGBA16F, dims_);
+  gradientVolume_ = gl::create3dTexture(GL_RGBA16F, dims_);
   gradientSource_ = source;
   GLuint t = gradientVolume_.id();
   GLuint prog = it->second.id();
@@ -205,7 +187,7 @@ void Raycaster::ensureGradientVolume(GradientSource source) {
   glUniform3f(glGetUniformLocation(prog, "uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
   glDispatchCompute((dims_.x + 7) / 8, (dims_.y + 7) / 8, dims_.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  checkGl("gradient precomputation");
+  gl::checkError("gradient precomputation");
 }
 
 void Raycaster::ensureBrickTexture(const Frame& frame) {
@@ -234,7 +216,7 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   brickKey_ = key;
-  checkGl("brick grid upload");
+  gl::checkError("brick grid upload");
 }
 
 void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double step) {
@@ -260,7 +242,7 @@ void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double
   glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   preintegration_.entries.clear();
   preintegration_.entries.shrink_to_fit();
-  checkGl("pre-integration table upload");
+  gl::checkError("pre-integration table upload");
 }
 
 std::vector<std::string> Raycaster::derivedTextures() const {
@@ -350,7 +332,7 @@ void Raycaster::draw(const Frame& frame) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glFinish();
   frameMs_ = millisecondsSince(start);
-  checkGl("draw");
+  gl::checkError("draw");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -430,7 +412,7 @@ void Raycaster::ensureTarget(int width, int height) {
   glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, targetColor_.id(), 0);
   if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("render", "the float framebuffer is incomplete");
-  checkGl("framebuffer");
+  gl::checkError("framebuffer");
   target_ = std::move(fbo);
   targetSize_ = {width, height};
 }
@@ -448,7 +430,7 @@ Image Raycaster::render(const Frame& frame) {
     std::copy_n(rows.begin() + std::size_t(settings.height - 1 - j) * settings.width,
                 settings.width, image.pixels.begin() + std::size_t(j) * settings.width);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  checkGl("readback");
+  gl::checkError("readback");
   return image;
 }
 

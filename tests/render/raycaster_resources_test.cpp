@@ -13,14 +13,26 @@
 namespace volray {
 namespace {
 
-const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
-                                       "uPreintegrationTable", "uLightVolume"};
-
 std::set<std::string> activeSamplers(GLuint program) {
   std::set<std::string> names;
   for (const auto& [name, type] : test::activeUniforms(program))
     if (type == GL_SAMPLER_1D || type == GL_SAMPLER_2D || type == GL_SAMPLER_3D) names.insert(name);
   return names;
+}
+
+// The derived textures the last render built are exactly those its program samples, and
+// every sampler it reads was bound.
+void expectBuiltEqualsSampled(const Raycaster& r, const std::string& name) {
+  const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
+                                         "uPreintegrationTable", "uLightVolume"};
+  std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
+  for (const auto& n : sampled)
+    if (derived.count(n)) sampledDerived.insert(n);
+  std::vector<std::string> built = r.derivedTextures();
+  EXPECT_EQ(std::set<std::string>(built.begin(), built.end()), sampledDerived) << name;
+  for (const auto& n : sampled)
+    EXPECT_TRUE(std::count(r.boundSamplers().begin(), r.boundSamplers().end(), n))
+        << name << ": " << n << " is sampled but was not bound";
 }
 
 TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
@@ -47,14 +59,7 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
                                (gradientOpacity ? " gradient-opacity" : "");
             r.upload(v, TextureFormat::r32f);  // drops the derived textures
             r.render(test::frameOf(v, tf, cam, s, 0.5));
-            std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
-            for (const auto& n : sampled)
-              if (derived.count(n)) sampledDerived.insert(n);
-            std::vector<std::string> built = r.derivedTextures();
-            EXPECT_EQ(std::set<std::string>(built.begin(), built.end()), sampledDerived) << name;
-            for (const auto& n : sampled)
-              EXPECT_TRUE(std::count(r.boundSamplers().begin(), r.boundSamplers().end(), n))
-                  << name << ": " << n << " is sampled but was not bound";
+            expectBuiltEqualsSampled(r, name);
             ++combinations;
           }
   EXPECT_EQ(combinations, 5 * 3 * 3 * 3 * 2);
@@ -82,14 +87,7 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryOpticalModel) {
                              classification.name + " " + shading.name;
           r.upload(v, TextureFormat::r32f);
           r.render(test::frameOf(v, tf, cam, s, 0.5));
-          std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
-          for (const auto& n : sampled)
-            if (derived.count(n)) sampledDerived.insert(n);
-          std::vector<std::string> built = r.derivedTextures();
-          EXPECT_EQ(std::set<std::string>(built.begin(), built.end()), sampledDerived) << name;
-          for (const auto& n : sampled)
-            EXPECT_TRUE(std::count(r.boundSamplers().begin(), r.boundSamplers().end(), n))
-                << name << ": " << n << " is sampled but was not bound";
+          expectBuiltEqualsSampled(r, name);
           ++combinations;
         }
   EXPECT_EQ(combinations, 4 * 2 * 3 * 3);
