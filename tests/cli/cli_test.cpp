@@ -92,6 +92,35 @@ TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
   EXPECT_LT(points[1]["rmse"].get<double>(), points[0]["rmse"].get<double>());
 }
 
+// The optical-model flags set render.model and render.scattering: the summary names the
+// model and the light volume's build, the frame carries the light, and a value out of
+// range is refused with the flag's name.
+TEST(Cli, OpticalModelFlagsReachTheFrame) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  std::string base = "render " + dir.file("p.vti") + " -o " + dir.file("p.exr") + " --size 16x16 ";
+  Result r = run(base + "--model single-scattering --light-direction 0,0,2 --shadows light-volume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("single-scattering (light-volume shadows, built in"), std::string::npos)
+      << r.output;
+  Result j = run(base + "--model single-scattering --phase henyey-greenstein --phase-g 0.5 "
+                        "--light-position 1,2,3 --light-intensity 50 --json");
+  ASSERT_EQ(j.status, 0) << j.output;
+  auto sc = nlohmann::json::parse(j.output)["frame"]["render"]["scattering"];
+  EXPECT_EQ(sc["phase"]["function"], "henyey-greenstein");
+  EXPECT_EQ(sc["phase"]["g"], 0.5);
+  EXPECT_EQ(sc["lights"][0]["position"], nlohmann::json({1, 2, 3}));
+  EXPECT_EQ(sc["lights"][0]["intensity"], 50);
+  Result bad = run(base + "--model single-scattering --phase-g 1");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("--phase-g (/render/scattering/phase/g): must be in (-1, 1)"),
+            std::string::npos)
+      << bad.output;
+  Result both = run(base + "--light-direction 1,0,0 --light-position 0,0,0");
+  EXPECT_NE(both.status, 0);
+  EXPECT_NE(both.output.find("give either direction"), std::string::npos) << both.output;
+}
+
 TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
   test::TempDir dir;
   dir.write("bad.json", R"({"volume": "x.vti", "render": {"blend": "maxip"}})");
