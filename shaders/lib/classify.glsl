@@ -30,6 +30,7 @@ uniform float uPreHi;                    // data value of the last node
 uniform float uPreSize;                  // nodes per axis
 
 float gFrontValue;  // f at the current segment's front cut
+bool gFrontValid;   // and whether that sample is valid (CONTRACT §11)
 
 vec4 preintegratedSegment(float front, float back) {
   vec2 x = clamp((vec2(front, back) - uPreLo) / (uPreHi - uPreLo), 0.0, 1.0);
@@ -41,6 +42,7 @@ vec4 preintegratedSegment(float front, float back) {
 void beginSegments(Ray ray, float t0) {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
   gFrontValue = sampleVolume(ray.origin + t0 * ray.direction);
+  gFrontValid = validAt(ray.origin + t0 * ray.direction);
 #endif
 }
 
@@ -48,6 +50,7 @@ void beginSegments(Ray ray, float t0) {
 void resumeSegments(Ray ray, float t) {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
   gFrontValue = sampleVolume(ray.origin + t * ray.direction);
+  gFrontValid = validAt(ray.origin + t * ray.direction);
 #endif
 }
 
@@ -55,6 +58,7 @@ void resumeSegments(Ray ray, float t) {
 // what the models other than emission-absorption classify (post or pre-interpolative).
 vec4 classifyPoint(Ray ray, float ta, float tb) {
   vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+  if (!validAt(midpoint)) return vec4(0.0);  // CONTRACT §11: empty
 #if CLASSIFY == CLASSIFY_PRE
   return classifiedAt(midpoint);
 #else
@@ -62,23 +66,32 @@ vec4 classifyPoint(Ray ray, float ta, float tb) {
 #endif
 }
 
+// A segment touching a non-finite voxel is empty (CONTRACT §11): post and pre by the
+// validity of the midpoint, pre-integrated by that of both cuts.
 vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   float segmentLength = tb - ta;
   vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
 #if CLASSIFY == CLASSIFY_POST
+  if (!validAt(midpoint)) return vec4(0.0);
   return segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
 #elif CLASSIFY == CLASSIFY_PRE
+  if (!validAt(midpoint)) return vec4(0.0);
   return segmentFromPoint(classifiedAt(midpoint), segmentLength);
 #else
-  float back = sampleVolume(ray.origin + tb * ray.direction);
+  vec3 backPoint = ray.origin + tb * ray.direction;
+  float back = sampleVolume(backPoint);
+  bool backValid = validAt(backPoint);
   vec4 segment;
   // if/else, not ?: -- llvmpipe evaluates both arms of a ?: for every segment.
   if (fullLength) {
     segment = preintegratedSegment(gFrontValue, back);
+    if (!gFrontValid || !backValid) segment = vec4(0.0);
   } else {
     segment = segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+    if (!validAt(midpoint)) segment = vec4(0.0);
   }
   gFrontValue = back;
+  gFrontValid = backValid;
   return segment;
 #endif
 }

@@ -18,6 +18,14 @@ layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume
 vec3 gradientAt(vec3 world) {
   vec3 index = indexOf(world);
 #if !GRADIENT_VOLUME
+#if MASKED
+  // No normal where an offset sample is not valid (CONTRACT §11).
+  for (int a = 0; a < 3; ++a) {
+    vec3 e = vec3(0.0);
+    e[a] = 1.0;
+    if (!validIndex(index + e) || !validIndex(index - e)) return vec3(0.0);
+  }
+#endif
   vec3 differences = vec3(sampleIndex(index + vec3(1, 0, 0)) - sampleIndex(index - vec3(1, 0, 0)),
                           sampleIndex(index + vec3(0, 1, 0)) - sampleIndex(index - vec3(0, 1, 0)),
                           sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));

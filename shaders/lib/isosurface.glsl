@@ -14,25 +14,32 @@
 uniform float uIsoValue;
 
 struct BlendState {
-  float previous;    // f - iso at the last cut
-  float tPrevious;   // that cut
-  float tBracket;    // < 0: no crossing yet; else the cut after the crossing
+  float previous;      // f - iso at the last cut
+  float tPrevious;     // that cut
+  float tBracket;      // < 0: no crossing yet; else the cut after the crossing
+  bool previousValid;  // the last cut's sample is valid (CONTRACT §11)
 };
 
 BlendState beginBlend(Ray ray, float t0) {
-  float d = sampleVolume(ray.origin + t0 * ray.direction) - uIsoValue;
-  return BlendState(d, t0, d == 0.0 ? t0 : -1.0);
+  vec3 x = ray.origin + t0 * ray.direction;
+  float d = sampleVolume(x) - uIsoValue;
+  bool valid = validAt(x);
+  return BlendState(d, t0, d == 0.0 && valid ? t0 : -1.0, valid);
 }
 
+// A crossing counts between two valid cuts only.
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   if (s.tBracket >= 0.0) return true;
-  float d = sampleVolume(ray.origin + tb * ray.direction) - uIsoValue;
-  if ((s.previous < 0.0) != (d < 0.0) || d == 0.0) {
+  vec3 x = ray.origin + tb * ray.direction;
+  float d = sampleVolume(x) - uIsoValue;
+  bool valid = validAt(x);
+  if (valid && s.previousValid && ((s.previous < 0.0) != (d < 0.0) || d == 0.0)) {
     s.tBracket = tb;
     return true;
   }
   s.previous = d;
   s.tPrevious = tb;
+  s.previousValid = valid;
   return false;
 }
 
@@ -44,6 +51,7 @@ bool canSkip(BlendState s, vec4 brick) {
 void resumeAfterSkip(inout BlendState s, Ray ray, float t) {
   s.previous = sampleVolume(ray.origin + t * ray.direction) - uIsoValue;
   s.tPrevious = t;
+  s.previousValid = validAt(ray.origin + t * ray.direction);
 }
 #endif
 

@@ -45,7 +45,8 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
       }
     }
 #endif
-    float a = transferFunction(sampleVolume(x + 0.5 * (t + tb) * light.toward)).a;
+    vec3 midpoint = x + 0.5 * (t + tb) * light.toward;
+    float a = validAt(midpoint) ? transferFunction(sampleVolume(midpoint)).a : 0.0;
     transmittance *= 1.0 - correctedOpacity(a, tb - t);
     if (transmittance < uShadowTermination) break;
   }

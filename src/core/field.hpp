@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/settings.hpp"
@@ -56,14 +57,26 @@ class Field {
   }
 
   // CONTRACT §3: central differences of the reconstruction, one voxel per axis, world units.
+  // With a masked volume (CONTRACT §11), no normal (a zero gradient) where an offset
+  // sample is not valid.
   glm::dvec3 gradient(const glm::dvec3& x) const {
     glm::dvec3 d;
     for (int a = 0; a < 3; ++a) {
       glm::dvec3 e(0.0);
       e[a] = 1;
+      if (!valid(x + e) || !valid(x - e)) return glm::dvec3(0.0);
       d[a] = 0.5 * (value(x + e) - value(x - e)) / v_.spacing[a];
     }
     return v_.direction * d;
+  }
+
+  // CONTRACT §11: a sample is valid unless its reconstruction weighs the non-finite voxels
+  // by 1/512 or more in all (half a step of a GPU's 8-bit filtering weights); nearest: its
+  // voxel is finite.
+  bool valid(const glm::dvec3& x) const {
+    if (!v_.masked()) return true;
+    double weight = reconstruct(x, [&](int i, int j, int k) { return v_.finiteAt(i, j, k) ? 0.0 : 1.0; });
+    return weight < 1.0 / 512;
   }
 
   // Where f crosses a TF control value inside the cell piece [a, b], so that between cuts
@@ -150,5 +163,20 @@ struct SurfaceShader {
     return c * (sh.ambient + sh.diffuse * NL) + sh.specular * specular * sh.lightColor;
   }
 };
+
+// The integral of f over [a, b] by adaptive Simpson (with Richardson's correction) to an
+// absolute tolerance eps, given f at a, the midpoint and b and the whole interval's
+// Simpson estimate; an infinite estimate returns infinity.
+template <class F>
+double adaptiveSimpson(const F& f, double a, double b, double fa, double fm, double fb,
+                       double whole, double eps, int depth) {
+  if (!std::isfinite(whole)) return std::numeric_limits<double>::infinity();
+  double m = 0.5 * (a + b), lm = f(0.5 * (a + m)), rm = f(0.5 * (m + b));
+  double left = (m - a) * (fa + 4 * lm + fm) / 6, right = (b - m) * (fm + 4 * rm + fb) / 6;
+  if (depth >= 24 || std::abs(left + right - whole) <= 15 * eps)
+    return left + right + (left + right - whole) / 15;
+  return adaptiveSimpson(f, a, m, fa, lm, fm, left, eps / 2, depth + 1) +
+         adaptiveSimpson(f, m, b, fm, rm, fb, right, eps / 2, depth + 1);
+}
 
 }  // namespace volray

@@ -111,6 +111,11 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
     throw Error("render", "blend isosurface needs an iso value (--iso, or render.iso)");
   settings.step = StepLength(f.step_);
   f.settings_ = normalised(settings);
+  // A masked volume's gradient is central differences, which see which offset samples are
+  // valid (CONTRACT §11); a per-voxel gradient texture would difference the masked voxels'
+  // stand-in values.
+  f.masked_ = volume.masked();
+  if (f.masked_) f.settings_.gradient = GradientSource::central;
   f.tf_ = std::move(tf);
   f.camera_ = camera;
   return f;

@@ -34,6 +34,8 @@ class Frame {
   bool usesEarlyTermination() const;
   // The brick grid of empty-space skipping (compositing and the isosurface).
   bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
+  // The texture of which voxels are finite (CONTRACT §11): the volume has NaN or inf voxels.
+  bool usesValidityMask() const { return masked_; }
   // The light volume of single scattering's shadows (CONTRACT §10).
   bool usesLightVolume() const {
     return settings_.model == OpticalModel::singleScattering &&
@@ -55,6 +57,7 @@ class Frame {
   TransferFunction tf_;
   Camera camera_;
   double step_ = 0;
+  bool masked_ = false;
 };
 
 // The scene's TF, camera and step against this volume.

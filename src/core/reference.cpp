@@ -158,6 +158,7 @@ class RayIntegrator {
 
   // The TF's colour and extinction at index-space point x (CONTRACT §2).
   Medium classified(const glm::dvec3& x) const {
+    if (!field_.valid(x)) return {glm::dvec3(0.0), 0.0};  // CONTRACT §11: empty
     if (s_.classification == Classification::pre) {
       glm::dvec4 ca = field_.reconstruct(x, [&](int i, int j, int k) {
         double v = v_.at(i, j, k);
@@ -243,24 +244,14 @@ class RayIntegrator {
         double a = pieces[q], b = pieces[q + 1];
         if (!(b > a)) continue;
         double fa = kappa(a), fm = kappa(0.5 * (a + b)), fb = kappa(b);
-        depth += simpson(kappa, a, b, fa, fm, fb, (b - a) * (fa + 4 * fm + fb) / 6, 1e-9, 0);
+        depth += adaptiveSimpson(kappa, a, b, fa, fm, fb, (b - a) * (fa + 4 * fm + fb) / 6, 1e-9, 0);
         if (!(depth < 60)) return 0;  // exp(-60) ~ 1e-26; also an opaque (infinite) sample
       }
     }
     return std::exp(-depth);
   }
 
-  template <class F>
-  static double simpson(const F& f, double a, double b, double fa, double fm, double fb,
-                        double whole, double eps, int depth) {
-    if (!std::isfinite(whole)) return kInf;
-    double m = 0.5 * (a + b), lm = f(0.5 * (a + m)), rm = f(0.5 * (m + b));
-    double left = (m - a) * (fa + 4 * lm + fm) / 6, right = (b - m) * (fm + 4 * rm + fb) / 6;
-    if (depth >= 24 || std::abs(left + right - whole) <= 15 * eps)
-      return left + right + (left + right - whole) / 15;
-    return simpson(f, a, m, fa, lm, fm, left, eps / 2, depth + 1) +
-           simpson(f, m, b, fm, rm, fb, right, eps / 2, depth + 1);
-  }
+
 
   struct Accumulator {
     Slab slab;  // of everything in front
@@ -345,17 +336,22 @@ class RayIntegrator {
     return {glm::dvec4(r.C + r.Tc * s_.background, 1 - r.T), acc.error};
   }
 
-  // The continuous max (min) of f: 16 samples per cell piece, then golden-section search
-  // around the best one.
+  // The continuous max (min) of f over the valid samples (CONTRACT §11): 16 samples per
+  // cell piece, then golden-section search around the best one.
   PixelResult extremum(const Path& p, const std::vector<double>& cuts, bool max) const {
     double sign = max ? 1 : -1, best = -kInf, bestT = cuts.front();
+    auto signedValue = [&](double t) {
+      glm::dvec3 x = p.at(t);
+      return field_.valid(x) ? sign * field_.value(x) : -kInf;
+    };
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       double a = cuts[k], b = cuts[k + 1];
       for (int q = 0; q <= 16; ++q) {
-        double t = a + (b - a) * q / 16, v = sign * field_.value(p.at(t));
+        double t = a + (b - a) * q / 16, v = signedValue(t);
         if (v > best) best = v, bestT = t;
       }
     }
+    if (best == -kInf) return miss();  // no valid sample on the ray
     double coarse = best, h = (cuts.back() - cuts.front()) / 16;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
       h = std::min(h, std::max(cuts[k + 1] - cuts[k], 1e-12));
@@ -363,12 +359,12 @@ class RayIntegrator {
     const double g = (std::sqrt(5.0) - 1) / 2;
     for (int it = 0; it < 80; ++it) {
       double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-      if (sign * field_.value(p.at(x1)) > sign * field_.value(p.at(x2)))
+      if (signedValue(x1) > signedValue(x2))
         hi = x2;
       else
         lo = x1;
     }
-    best = std::max(best, sign * field_.value(p.at(0.5 * (lo + hi))));
+    best = std::max(best, signedValue(0.5 * (lo + hi)));
     glm::dvec4 pixel = mapThroughTf(sign * best);
     glm::dvec4 rough = mapThroughTf(sign * coarse);
     double error = 0;
@@ -376,13 +372,15 @@ class RayIntegrator {
     return {pixel, error};
   }
 
-  // The length-weighted mean of f: Simpson's rule per cell piece, refined until two
+  // The length-weighted mean of f over the valid length (CONTRACT §11: a cell piece is
+  // valid as its midpoint is): Simpson's rule per cell piece, refined until two
   // refinements agree.
   PixelResult average(const Path& p, const std::vector<double>& cuts) const {
-    double integral = 0, coarseIntegral = 0;
+    double integral = 0, coarseIntegral = 0, length = 0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       double a = cuts[k], b = cuts[k + 1];
-      if (b <= a) continue;
+      if (b <= a || !field_.valid(p.at(0.5 * (a + b)))) continue;
+      length += b - a;
       auto simpson = [&](int n) {
         double h = (b - a) / n, sum = field_.value(p.at(a)) + field_.value(p.at(b));
         for (int q = 1; q < n; ++q) sum += field_.value(p.at(a + q * h)) * (q % 2 ? 4 : 2);
@@ -391,23 +389,25 @@ class RayIntegrator {
       coarseIntegral += simpson(2);
       integral += simpson(8);  // a cubic per cell: Simpson is exact for it
     }
-    glm::dvec4 pixel = mapThroughTf(integral / p.length),
-               rough = mapThroughTf(coarseIntegral / p.length);
+    if (!(length > 0)) return miss();
+    glm::dvec4 pixel = mapThroughTf(integral / length), rough = mapThroughTf(coarseIntegral / length);
     double error = 0;
     for (int c = 0; c < 4; ++c) error = std::max(error, std::abs(pixel[c] - rough[c]));
     return {pixel, error};
   }
 
-  // The first crossing of f = iso: 16 samples per cell piece for a sign change, then
-  // bisection to machine precision.
+  // The first crossing of f = iso between two valid samples (CONTRACT §11): 16 samples per
+  // cell piece for a sign change, then bisection to machine precision.
   PixelResult isosurface(const Path& p, const std::vector<double>& cuts) const {
     double iso = *s_.iso;
     double tPrev = cuts.front(), dPrev = field_.value(p.at(tPrev)) - iso;
+    bool validPrev = field_.valid(p.at(tPrev));
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       double a = cuts[k], b = cuts[k + 1];
       for (int q = 1; q <= 16; ++q) {
         double t = a + (b - a) * q / 16, d = field_.value(p.at(t)) - iso;
-        if (dPrev == 0 || (dPrev < 0) != (d < 0) || d == 0) {
+        bool valid = field_.valid(p.at(t));
+        if (valid && validPrev && (dPrev == 0 || (dPrev < 0) != (d < 0) || d == 0)) {
           double lo = tPrev, hi = t, dLo = dPrev;
           if (dPrev == 0) hi = lo;
           for (int it = 0; it < 60 && hi > lo; ++it) {
@@ -425,6 +425,7 @@ class RayIntegrator {
         }
         tPrev = t;
         dPrev = d;
+        validPrev = valid;
       }
     }
     return miss();

@@ -87,18 +87,34 @@ void Volume::finalize(const std::string& source) {
     for (int c = 0; c < 3; ++c)
       if (std::abs(gram[c][r] - (r == c ? 1.0 : 0.0)) > 1e-4)
         throw Error(source, "direction matrix is not orthonormal");
+  // A second finalize (after an edit of the values) keeps the voxels masked before.
+  std::vector<std::uint8_t> before = std::move(finite);
+  if (before.empty()) nanCount = positiveInfCount = negativeInfCount = 0;
   float lo = INFINITY, hi = -INFINITY;
+  std::size_t nonFinite = 0;
   for (std::size_t n = 0; n < values.size(); ++n) {
     float v = values[n];
-    if (!std::isfinite(v)) {
-      std::size_t i = n % dims.x, j = (n / dims.x) % dims.y, k = n / (std::size_t(dims.x) * dims.y);
-      std::ostringstream s;
-      s << "voxel (" << i << ", " << j << ", " << k << ") is " << v
-        << "; NaN and infinite values are not supported";
-      throw Error(source, s.str());
+    if (!std::isfinite(v)) ++(std::isnan(v) ? nanCount : v > 0 ? positiveInfCount : negativeInfCount);
+    if (std::isfinite(v) && (before.empty() || before[n])) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    } else {
+      ++nonFinite;
     }
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
+  }
+  if (nonFinite == values.size())
+    throw Error(source, "no voxel is finite (" + std::to_string(nanCount) + " NaN, " +
+                            std::to_string(positiveInfCount) + " +inf, " +
+                            std::to_string(negativeInfCount) + " -inf)");
+  if (nonFinite > 0) {
+    finite.assign(values.size(), 1);
+    for (std::size_t n = 0; n < values.size(); ++n)
+      if (!std::isfinite(values[n]) || (!before.empty() && !before[n])) finite[n] = 0, values[n] = lo;
+    std::ostringstream s;
+    s << nonFinite << " of " << values.size() << " voxels are not finite (" << nanCount << " NaN, "
+      << positiveInfCount << " +inf, " << negativeInfCount
+      << " -inf): rendered as empty; the value range and histogram are over the finite ones";
+    if (before.empty()) warnings.push_back(s.str());
   }
   minValue = lo;
   maxValue = hi;
@@ -110,8 +126,9 @@ Histogram Volume::histogram(int bins) const {
   h.hi = maxValue;
   h.counts.assign(std::max(bins, 1), 0);
   double width = (h.hi - h.lo) / h.counts.size();
-  for (float v : values) {
-    std::size_t b = width > 0 ? std::size_t((v - h.lo) / width) : 0;
+  for (std::size_t n = 0; n < values.size(); ++n) {
+    if (!finite.empty() && !finite[n]) continue;
+    std::size_t b = width > 0 ? std::size_t((values[n] - h.lo) / width) : 0;
     ++h.counts[std::min(b, h.counts.size() - 1)];
   }
   return h;

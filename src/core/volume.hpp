@@ -39,6 +39,16 @@ struct Volume {
   float minValue = 0, maxValue = 0;         // set by finalize()
   // What the reader noticed but did not refuse (a DICOM gap, uneven slice spacing, ...).
   std::vector<std::string> warnings;
+  // NaN and infinite voxels (CONTRACT §11): finalize() counts them, sets `finite` (1 per
+  // finite voxel; empty when every voxel is finite) and replaces their values by minValue
+  // so that everything that reads `values` sees finite numbers; the renderers treat any
+  // sample whose reconstruction weighs such a voxel as empty.
+  std::vector<std::uint8_t> finite;
+  std::size_t nanCount = 0, positiveInfCount = 0, negativeInfCount = 0;
+  bool masked() const { return !finite.empty(); }
+  bool finiteAt(int i, int j, int k) const {
+    return finite.empty() || finite[(std::size_t(k) * dims.y + j) * dims.x + i];
+  }
 
   std::size_t voxelCount() const {
     return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
@@ -56,8 +66,9 @@ struct Volume {
   // value - minValue exactly when the range spans fewer than 65536 steps.
   bool integerValued() const;
 
-  // Checks the invariants (positive dims, spacing, one value per voxel, finite values,
-  // orthonormal direction) and computes the value range; `source` names the file in errors.
+  // Checks the invariants (positive dims, spacing, one value per voxel, orthonormal
+  // direction, at least one finite value), computes the value range over the finite
+  // voxels and masks the others (a warning with their counts); `source` names the file.
   void finalize(const std::string& source);
   Histogram histogram(int bins) const;
   // Where each index axis runs in the LPS patient frame, e.g. "i: R->L, j: A->P, k: I->S"

@@ -104,6 +104,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
   glBindTextureUnit(kTransferTableUnit, tfTexture_.id());
   if (frame.usesEmptySpaceSkipping()) glBindTextureUnit(kBricksUnit, brickTexture_.id());
+  if (frame.usesValidityMask()) glBindTextureUnit(kValidityUnit, validityTexture_.id());
   glFinish();
   auto start = std::chrono::steady_clock::now();
   glDispatchCompute((n.x + 3) / 4, (n.y + 3) / 4, (n.z + 3) / 4);

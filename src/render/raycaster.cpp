@@ -100,6 +100,14 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
     valueScale_ = scale;
     valueOffset_ = lo;
   }
+  validityTexture_ = {};
+  if (volume.masked()) {
+    std::vector<std::uint8_t> texels(volume.finite.size());
+    for (std::size_t k = 0; k < texels.size(); ++k) texels[k] = volume.finite[k] ? 255 : 0;
+    validityTexture_ = gl::create3dTexture(GL_R8, dims_);
+    glTextureSubImage3D(validityTexture_.id(), 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED,
+                        GL_UNSIGNED_BYTE, texels.data());
+  }
   gl::checkError("volume upload");
 }
 
@@ -282,6 +290,8 @@ void Raycaster::draw(const Frame& frame) {
     setTransferFunction(frame.tf(), settings.tfTableSize);
   GLuint prog = program(frame);
   lastProgram_ = prog;
+  if (frame.usesValidityMask() != bool(validityTexture_))
+    throw Error("render", "the frame was resolved against another volume (masked or not)");
   if (frame.usesClassifiedVolume()) ensureClassifiedVolume();
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
@@ -301,6 +311,7 @@ void Raycaster::draw(const Frame& frame) {
   auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
   bind("uVolume", kVolumeUnit, volumeTexture_);
   bind("uTransferTable", kTransferTableUnit, tfTexture_);
+  if (frame.usesValidityMask()) bind("uValidity", kValidityUnit, validityTexture_);
   if (frame.usesClassifiedVolume())
     bind("uClassifiedVolume", kClassifiedVolumeUnit, classifiedVolume_);
   if (frame.usesGradientVolume()) bind("uGradientVolume", kGradientVolumeUnit, gradientVolume_);

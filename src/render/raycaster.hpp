@@ -70,6 +70,7 @@ class Raycaster {
   std::map<std::string, gl::Program> programs_;
   gl::VertexArray vertexArray_;
   gl::Texture volumeTexture_, tfTexture_;
+  gl::Texture validityTexture_;  // R8: 1 where the voxel is finite; only for a masked volume
   glm::ivec3 dims_{0};
   glm::dmat4 indexFromWorld_{1.0};
   TextureFormat format_ = TextureFormat::r32f;

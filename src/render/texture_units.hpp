@@ -14,6 +14,7 @@ enum TextureUnit : int {
   kGradientVolumeUnit = 4,       // uGradientVolume: world gradient per voxel
   kBricksUnit = 5,               // uBricks: empty-space skipping's brick grid
   kLightVolumeUnit = 6,          // uLightVolume: single scattering's light transmittance
+  kValidityUnit = 7,             // uValidity: 1 where a voxel is finite (masked volumes)
 };
 
 inline Defines textureUnitDefines() {
@@ -23,7 +24,8 @@ inline Defines textureUnitDefines() {
           {"TEXTURE_UNIT_PREINTEGRATION_TABLE", std::to_string(kPreintegrationTableUnit)},
           {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)},
           {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)},
-          {"TEXTURE_UNIT_LIGHT_VOLUME", std::to_string(kLightVolumeUnit)}};
+          {"TEXTURE_UNIT_LIGHT_VOLUME", std::to_string(kLightVolumeUnit)},
+          {"TEXTURE_UNIT_VALIDITY", std::to_string(kValidityUnit)}};
 }
 
 }  // namespace volray

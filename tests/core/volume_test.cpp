@@ -31,16 +31,51 @@ TEST(Volume, IndexAndWorldAreInverse) {
   EXPECT_NEAR(b.hi.z, 1 + 15, 1e-12);
 }
 
-TEST(Volume, FinalizeRejectsBadVolumesByName) {
-  Volume v = test::constantCube(3, 1.0, 2.0);
-  v.values[13] = NAN;
+// CONTRACT §11: NaN and infinite voxels are counted, masked and replaced by the smallest
+// finite value; the range and the histogram are over the finite voxels.
+TEST(Volume, FinalizeMasksNonFiniteVoxelsAndCountsThem) {
+  Volume v = test::makeVolume({3, 3, 3}, glm::dvec3(1.0), glm::dvec3(0.0),
+                              [](const glm::dvec3& p) { return p.x + 10 * p.y + 100 * p.z; });  // 0 .. 222
+  v.values[13] = NAN;        // (1, 1, 1)
+  v.values[26] = INFINITY;   // (2, 2, 2): would be the maximum
+  v.values[0] = -INFINITY;   // (0, 0, 0): would be the minimum
+  v.values[1] = NAN;         // (1, 0, 0)
+  v.finalize("x.vti");
+  EXPECT_EQ(v.nanCount, 2u);
+  EXPECT_EQ(v.positiveInfCount, 1u);
+  EXPECT_EQ(v.negativeInfCount, 1u);
+  ASSERT_TRUE(v.masked());
+  EXPECT_FALSE(v.finiteAt(1, 1, 1));
+  EXPECT_FALSE(v.finiteAt(2, 2, 2));
+  EXPECT_TRUE(v.finiteAt(2, 1, 1));
+  EXPECT_EQ(v.minValue, 2.0f);   // (2, 0, 0)
+  EXPECT_EQ(v.maxValue, 221.0f);  // (1, 2, 2)
+  for (float x : v.values) EXPECT_TRUE(std::isfinite(x));
+  EXPECT_EQ(v.values[13], 2.0f);  // the stand-in: the smallest finite value
+  std::uint64_t counted = 0;
+  for (auto c : v.histogram(8).counts) counted += c;
+  EXPECT_EQ(counted, 23u);  // 27 voxels, 4 not finite
+  ASSERT_EQ(v.warnings.size(), 1u);
+  EXPECT_EQ(v.warnings[0],
+            "4 of 27 voxels are not finite (2 NaN, 1 +inf, 1 -inf): rendered as empty; the value "
+            "range and histogram are over the finite ones");
+  v.finalize("again");  // a second finalize keeps the mask and says nothing new
+  EXPECT_FALSE(v.finiteAt(1, 1, 1));
+  EXPECT_EQ(v.warnings.size(), 1u);
+  EXPECT_EQ(v.minValue, 2.0f);
+  // A volume with no finite voxel is refused.
+  Volume none = test::constantCube(2, 1.0, 0);
+  for (float& x : none.values) x = NAN;
   try {
-    v.finalize("x.vti");
+    none.finalize("n.vti");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(),
-                 "x.vti: voxel (1, 1, 1) is nan; NaN and infinite values are not supported");
+    EXPECT_STREQ(e.what(), "n.vti: no voxel is finite (8 NaN, 0 +inf, 0 -inf)");
   }
+  EXPECT_FALSE(test::constantCube(2, 1.0, 0).masked());  // no mask when every voxel is finite
+}
+
+TEST(Volume, FinalizeRejectsBadVolumesByName) {
   Volume z;
   z.dims = {0, 3, 3};
   EXPECT_THROW(z.finalize("z"), Error);

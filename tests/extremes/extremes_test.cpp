@@ -109,21 +109,29 @@ TEST(Extremes, ConstantVolumeHasNoGradientAndPreintegrationOnTheDiagonal) {
 }
 
 // NaN and infinite voxels are rejected at load (documented), naming the voxel.
-TEST(Extremes, NanAndInfiniteVoxelsAreRejectedWithTheirIndex) {
+// A file with NaN and infinite voxels loads with a warning giving the counts (CONTRACT §11)
+// and renders with no NaN or Inf in any pixel, whatever the blend or texture format.
+TEST(Extremes, NanAndInfiniteVoxelsLoadMaskedAndRenderFinite) {
   test::TempDir dir;
-  for (float bad :
-       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
-    Volume v = test::constantCube(3, 1.0, 1.0);
-    v.values[7] = bad;                    // voxel (1, 2, 0)
-    writeVolume(dir.file("bad.vti"), v);  // the writer does not validate
-    try {
-      readVolume(dir.file("bad.vti"));
-      ADD_FAILURE() << bad << " accepted";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("voxel (1, 2, 0) is"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("not supported"), std::string::npos) << e.what();
+  Volume v = test::blobPhantom();
+  for (std::size_t n = 0; n < v.values.size(); n += 7)
+    v.values[n] = n % 3 == 0 ? NAN : (n % 3 == 1 ? INFINITY : -INFINITY);
+  writeVolume(dir.file("bad.vti"), v);  // the writer does not validate
+  Volume read = readVolume(dir.file("bad.vti"));
+  ASSERT_TRUE(read.masked());
+  ASSERT_FALSE(read.warnings.empty());
+  EXPECT_NE(read.warnings.back().find("voxels are not finite"), std::string::npos);
+  TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
+  Camera camera = CameraSpec{}.resolve(read.bounds());
+  for (Blend blend : {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface})
+    for (TextureFormat format : {TextureFormat::r32f, TextureFormat::r16}) {
+      RenderSettings s;
+      s.width = s.height = 16;
+      s.blend = blend;
+      if (blend == Blend::isosurface) s.iso = 50;
+      s.shading.model = ShadingModel::blinnPhong;
+      expectFinite(test::renderVolume(read, tf, camera, s, 0.5, format));
     }
-  }
 }
 
 TEST(Extremes, FullInt16RangeAndFloatsNearTenToThe30) {
