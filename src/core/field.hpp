@@ -73,11 +73,7 @@ class Field {
   // CONTRACT §11: a sample is valid unless its reconstruction weighs the non-finite voxels
   // by 1/512 or more in all (half a step of a GPU's 8-bit filtering weights); nearest: its
   // voxel is finite.
-  bool valid(const glm::dvec3& x) const {
-    if (!v_.masked()) return true;
-    double weight = reconstruct(x, [&](int i, int j, int k) { return v_.finiteAt(i, j, k) ? 0.0 : 1.0; });
-    return weight < 1.0 / 512;
-  }
+  bool valid(const glm::dvec3& x) const { return !v_.masked() || invalidWeight(x) < 1.0 / 512; }
 
   // Where f crosses a TF control value inside the cell piece [a, b], so that between cuts
   // the TF is linear in f and adaptive refinement cannot step over a narrow opacity peak
@@ -86,9 +82,26 @@ class Field {
   // into monotone parts, and each crossing found by bisection. The B-spline is of higher
   // degree along a line: it is cut into 8 parts first, and each part fitted the same way.
   // Along the line o + t d (index space), the t in (a, b) where f crosses one of `values`.
+  // With a masked volume the validity boundary (the non-finite voxels' weight crossing
+  // 1/512, a polynomial of the same degree) is a crossing too.
   void crossings(const glm::dvec3& o, const glm::dvec3& d, double a, double b,
                  const std::vector<double>& values, std::vector<double>& out) const {
     if (interpolation_ == Interpolation::nearest) return;  // constant within the piece
+    crossingsOf([&](const glm::dvec3& x) { return value(x); }, o, d, a, b, values, out);
+    if (v_.masked())
+      crossingsOf([&](const glm::dvec3& x) { return invalidWeight(x); }, o, d, a, b,
+                  {1.0 / 512}, out);
+  }
+
+  // The reconstruction's weight on non-finite voxels at x.
+  double invalidWeight(const glm::dvec3& x) const {
+    return reconstruct(x, [&](int i, int j, int k) { return v_.finiteAt(i, j, k) ? 0.0 : 1.0; });
+  }
+
+ private:
+  template <class Quantity>
+  void crossingsOf(const Quantity& value, const glm::dvec3& o, const glm::dvec3& d, double a,
+                   double b, const std::vector<double>& values, std::vector<double>& out) const {
     int parts = interpolation_ == Interpolation::cubic ? 8 : 1;
     for (int part = 0; part < parts; ++part) {
       double pa = a + (b - a) * part / parts, pb = a + (b - a) * (part + 1) / parts;

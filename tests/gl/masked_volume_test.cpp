@@ -56,9 +56,11 @@ TEST(MaskedVolume, OnlyTheValidDepthAttenuates) {
 
 // The blob phantom with a NaN slab through it and scattered infinite voxels: every blend
 // mode, classification and model agrees with the reference, and no pixel is NaN. The
-// valid region's boundary is a discontinuity of the integrand that the ray caster's
-// midpoint samples place to within half a step, hence 1e-2 rather than the unmasked 4e-3
-// (a first-order error: tests/gl/masked_volume_test's step 0.1 mm).
+// valid region's boundary is a discontinuity the ray caster's midpoint samples place to
+// within half a step (pre-integrated: a segment with an invalid cut is dropped whole;
+// shaded: no normal where an offset sample is invalid), so the tolerances are wider than
+// the unmasked 4e-3; measured at steps 0.1 / 0.05 mm: post 0.0041 / 0.0020, pre-integrated
+// 0.0091 / 0.0059, Blinn-Phong 0.0094 / 0.0083, single scattering 0.0045 at 0.1.
 TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
   Volume blob = test::blobPhantom();
   for (int k = 0; k < blob.dims.z; ++k)
@@ -87,11 +89,11 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
   };
   for (const Case& k :
        {Case{"composite post", Blend::composite, Classification::post, ShadingModel::none,
-             OpticalModel::emissionAbsorption, 1e-2},
+             OpticalModel::emissionAbsorption, 6e-3},
         Case{"composite pre-integrated", Blend::composite, Classification::preintegrated,
-             ShadingModel::none, OpticalModel::emissionAbsorption, 8e-3},
+             ShadingModel::none, OpticalModel::emissionAbsorption, 1.2e-2},
         Case{"composite Blinn-Phong", Blend::composite, Classification::post,
-             ShadingModel::blinnPhong, OpticalModel::emissionAbsorption, 1e-2},
+             ShadingModel::blinnPhong, OpticalModel::emissionAbsorption, 1.2e-2},
         Case{"single scattering", Blend::composite, Classification::post, ShadingModel::none,
              OpticalModel::singleScattering, 8e-3},
         Case{"mip", Blend::mip, Classification::post, ShadingModel::none,
@@ -110,7 +112,7 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
     s.shading.model = k.shading;
     s.model = k.model;
     if (k.blend == Blend::isosurface) s.iso = 60;
-    Frame frame = test::frameOf(blob, tf, camera, s, std::getenv("MSTEP") ? std::atof(std::getenv("MSTEP")) : 0.1);
+    Frame frame = test::frameOf(blob, tf, camera, s, 0.1);
     Image gpu = test::renderFrame(blob, frame);
     for (const auto& p : gpu.pixels)
       for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(p[c])) << k.name;
@@ -123,7 +125,6 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
       EXPECT_LE(differing, 8) << k.name;
     } else {
       EXPECT_LT(test::maxDifference(gpu, ref.image, 4), k.tolerance) << k.name;
-      if (std::getenv("MSTEP")) printf("%s %g\n", k.name, test::maxDifference(gpu, ref.image, 4));
     }
   }
 }
