@@ -38,12 +38,22 @@ uniform float uStep;       // segment length d, mm
 uniform int uMaxSegments;  // bound of the loop: the box diagonal / d, and 2 more
 
 layout(location = 0) out vec4 fragColor;
+#if LOOP_BUDGET
+// Software GL (llvmpipe) ends every loop of a pixel once their iterations together reach
+// 65535 (one counter per shader invocation, not per loop), silently; shadow rays inside
+// the walk can get there. 1 where the walk did not end by its own rule: the ray caster
+// refuses such an image (render/lighting.cpp).
+layout(location = 1) out float fragWalkCut;
+#endif
 
 void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
   if (span.x >= span.y) {
     fragColor = vec4(uBackground, 0.0);
+#if LOOP_BUDGET
+    fragWalkCut = 0.0;
+#endif
     return;
   }
   BlendState state = beginBlend(ray, span.x);
@@ -52,9 +62,14 @@ void main() {
 #if SKIP_EMPTY
   float checkAfter = -1.0;  // the next t at which a brick is asked whether it may be skipped
 #endif
-  for (int k = 0; k <= uMaxSegments; ++k) {
+  bool finished = false;  // the walk ended by its own rule (LOOP_BUDGET)
+  int k = 0;
+  for (; k <= uMaxSegments; ++k) {
     float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
-    if (ta >= span.y) break;
+    if (ta >= span.y) {
+      finished = true;
+      break;
+    }
     float tb = min(span.x + firstCut + float(k) * uStep, span.y);
     if (tb <= ta) continue;
 #if SKIP_EMPTY
@@ -70,7 +85,10 @@ void main() {
         if (last > k) {
           k = last;
           float resume = span.x + firstCut + float(k) * uStep;
-          if (resume >= span.y) break;
+          if (resume >= span.y) {
+            finished = true;
+            break;
+          }
           resumeAfterSkip(state, ray, resume);
           continue;
         }
@@ -80,7 +98,13 @@ void main() {
     // Full length d unless it is the (jittered) first or a shorter last segment; a last
     // segment within 0.1% of d (float rounding of the cuts) counts as full.
     bool fullLength = (k > 0 || JITTER == 0) && (tb < span.y || tb - ta >= 0.999 * uStep);
-    if (blendSegment(state, ray, ta, tb, fullLength)) break;
+    if (blendSegment(state, ray, ta, tb, fullLength)) {
+      finished = true;
+      break;
+    }
   }
   fragColor = endBlend(state, ray);
+#if LOOP_BUDGET
+  fragWalkCut = finished || k > uMaxSegments ? 0.0 : 1.0;
+#endif
 }

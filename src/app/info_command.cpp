@@ -81,6 +81,8 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
               {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
               {"scalar_type", toString(v.storedType)},
               {"range", {v.minValue, v.maxValue}},
+              {"non_finite",
+               {{"nan", v.nanCount}, {"+inf", v.positiveInfCount}, {"-inf", v.negativeInfCount}}},
               {"histogram",
                {{"bins", h.counts.size()},
                 {"lo", h.lo},
@@ -111,7 +113,11 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
   std::printf("bounds      [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] mm\n", b.lo.x, b.hi.x, b.lo.y,
               b.hi.y, b.lo.z, b.hi.z);
   std::printf("type        %s\n", toString(v.storedType));
-  std::printf("range       %.6g .. %.6g\n", v.minValue, v.maxValue);
+  std::printf("range       %.6g .. %.6g%s\n", v.minValue, v.maxValue,
+              v.masked() ? " (finite voxels)" : "");
+  if (v.masked())
+    std::printf("non-finite  %zu NaN, %zu +inf, %zu -inf: rendered as empty\n", v.nanCount,
+                v.positiveInfCount, v.negativeInfCount);
   std::printf("percentiles");
   for (double q : percentiles) std::printf(" p%d=%.5g", int(q * 100), h.percentile(q));
   std::printf("\nhistogram   ");

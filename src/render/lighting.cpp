@@ -61,6 +61,28 @@ void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
   glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(glm::vec3(first.color)));
 }
 
+bool Raycaster::countsLoopIterations(const Frame& frame) const {
+  return context_.isSoftware() && frame.settings().model == OpticalModel::singleScattering &&
+         frame.settings().scattering.shadows == ShadowMethod::ray;
+}
+
+// llvmpipe ends all of a pixel's loops once they have run 65535 iterations together
+// (shaders/raycast.frag, LOOP_BUDGET): a pixel whose walk did not end by its own rule was
+// cut short.
+void Raycaster::checkLoopIterations() const {
+  glm::ivec2 n = targetSize_;
+  std::vector<float> cut(std::size_t(n.x) * n.y);
+  glGetTextureImage(targetLoopCount_.id(), 0, GL_RED, GL_FLOAT, GLsizei(cut.size() * sizeof(float)),
+                    cut.data());
+  gl::checkError("walk read-back");
+  std::size_t over = std::count_if(cut.begin(), cut.end(), [](float c) { return c > 0.5f; });
+  if (over > 0)
+    throw Error("render", std::to_string(over) + " pixels' shadow rays need more than the 65535 "
+                          "loop iterations software GL runs per pixel, so their image would be "
+                          "cut short: use --shadows light-volume, a longer --shadow-step or "
+                          "--step, or a GPU");
+}
+
 void Raycaster::ensureLightVolume(const Frame& frame) {
   const RenderSettings& r = frame.settings();
   // What the light's transmittance depends on (the TF: setTransferFunction drops the volume).

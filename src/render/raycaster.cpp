@@ -135,6 +135,9 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
 
 GLuint Raycaster::program(const Frame& frame) {
   ShaderVariant variant = shaderVariant(frame);
+  std::string budget = countsLoopIterations(frame) ? "1" : "0";
+  variant.defines.push_back({"LOOP_BUDGET", budget});
+  variant.key += "LOOP_BUDGET=" + budget + ";";
   auto it = programs_.find(variant.key);
   if (it == programs_.end()) {
     ShaderSource vs = assembleShader("raycast.vert", {}, embeddedShaderFile);
@@ -298,7 +301,7 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
   if (frame.usesLightVolume()) ensureLightVolume(frame);
 
-  ensureTarget(settings.width, settings.height);
+  ensureTarget(settings.width, settings.height, countsLoopIterations(frame));
 
   glUseProgram(prog);
   setUniforms(prog, frame);
@@ -344,6 +347,7 @@ void Raycaster::draw(const Frame& frame) {
   glFinish();
   frameMs_ = millisecondsSince(start);
   gl::checkError("draw");
+  if (countsLoopIterations(frame)) checkLoopIterations();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -414,13 +418,24 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
   if (settings.model == OpticalModel::singleScattering) setScatteringUniforms(prog, frame);
 }
 
-void Raycaster::ensureTarget(int width, int height) {
-  if (target_ && targetSize_ == glm::ivec2(width, height)) return;
+// The float colour target, and with `loopCount` a second one for each pixel's loop
+// iterations (shaders/lib/loop_budget.glsl).
+void Raycaster::ensureTarget(int width, int height, bool loopCount) {
+  if (target_ && targetSize_ == glm::ivec2(width, height) && bool(targetLoopCount_) == loopCount)
+    return;
   target_ = {};
   targetColor_ = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(targetColor_.id(), 1, GL_RGBA32F, width, height);
   gl::Framebuffer fbo = gl::createFramebuffer();
   glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, targetColor_.id(), 0);
+  targetLoopCount_ = {};
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  if (loopCount) {
+    targetLoopCount_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(targetLoopCount_.id(), 1, GL_R32F, width, height);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, targetLoopCount_.id(), 0);
+  }
+  glNamedFramebufferDrawBuffers(fbo.id(), loopCount ? 2 : 1, buffers);
   if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("render", "the float framebuffer is incomplete");
   gl::checkError("framebuffer");

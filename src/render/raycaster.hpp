@@ -60,7 +60,10 @@ class Raycaster {
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
   void ensureGradientVolume(GradientSource source);
   void ensureBrickTexture(const Frame& frame);
-  void ensureTarget(int width, int height);
+  void ensureTarget(int width, int height, bool loopCount);
+  // Software GL with shadow rays: the shader counts each pixel's loop iterations.
+  bool countsLoopIterations(const Frame& frame) const;
+  void checkLoopIterations() const;
   void setUniforms(GLuint program, const Frame& frame);
   // render/lighting.cpp: single scattering's lights, phase function and shadows.
   void setScatteringUniforms(GLuint program, const Frame& frame);
@@ -102,6 +105,7 @@ class Raycaster {
   double boxDiagonal_ = 0;  // mm: the longest ray through the box
   gl::Framebuffer target_;  // kept while the frame size stays
   gl::Texture targetColor_;
+  gl::Texture targetLoopCount_;  // R32F, only while the frame counts loop iterations
   glm::ivec2 targetSize_{0};
   double frameMs_ = 0;
   std::vector<std::string> boundSamplers_;

@@ -112,6 +112,8 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
     s.shading.model = k.shading;
     s.model = k.model;
     if (k.blend == Blend::isosurface) s.iso = 60;
+    // Shadow rays of 0.4 mm: at 0.2 mm some walks pass software GL's 65535 iterations.
+    s.scattering.shadowStep = 4;
     Frame frame = test::frameOf(blob, tf, camera, s, 0.1);
     Image gpu = test::renderFrame(blob, frame);
     for (const auto& p : gpu.pixels)

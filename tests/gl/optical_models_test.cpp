@@ -187,3 +187,36 @@ TEST(OpticalModels, EachModelAgreesWithTheReferenceOnThePhantom) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// llvmpipe ends all of a pixel's loops once they have run 65535 iterations together, so
+// shadow rays inside a fine walk would be cut short silently: the ray caster sees which
+// walks did not end by their own rule and refuses the image, naming the way out.
+TEST(OpticalModels, ShadowRaysBeyondSoftwareGlsLoopBudgetAreRefusedNotShown) {
+  ASSERT_TRUE(test::sharedContext().isSoftware());  // the OSMesa context of the tests
+  RenderSettings s = slabSettings(OpticalModel::singleScattering);
+  Light light;
+  light.direction = glm::dvec3(0, 1, 0);
+  s.scattering.lights = {light};
+  TransferFunction tf = test::constantTf({1, 1, 1}, kOpacity);
+  // 1000 segments along the slab, each with a shadow ray of up to 500: far past 65535.
+  Frame fine = test::frameOf(cube(), tf, straightOn(), s, 0.01);
+  try {
+    test::renderFrame(cube(), fine);
+    ADD_FAILURE() << "a cut-short image was returned";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pixels' shadow rays need more than the 65535 loop "
+                                         "iterations software GL runs per pixel"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same slab with the light volume (one shadow ray per texel) renders.
+  s.scattering.shadows = ShadowMethod::lightVolume;
+  Image im = test::renderFrame(cube(), test::frameOf(cube(), tf, straightOn(), s, 0.01));
+  EXPECT_GT(im.at(4, 4).a, 0.8f);
+}
+
+}  // namespace
+}  // namespace volray
