@@ -1,6 +1,8 @@
 // The volray program as a user runs it: exit codes, the one-line errors, and that a
 // failure leaves no output file.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -119,6 +121,29 @@ TEST(Cli, OpticalModelFlagsReachTheFrame) {
   Result both = run(base + "--light-direction 1,0,0 --light-position 0,0,0");
   EXPECT_NE(both.status, 0);
   EXPECT_NE(both.output.find("give either direction"), std::string::npos) << both.output;
+}
+
+// A NaN-masked file (CONTRACT §11): render warns with the counts and writes the image;
+// info reports them and the finite range.
+TEST(Cli, NanMaskedVolumesRenderWithAWarning) {
+  test::TempDir dir;
+  Volume v = test::blobPhantom();
+  for (std::size_t n = 0; n < v.values.size(); n += 10) v.values[n] = NAN;
+  v.values[1] = INFINITY;
+  writeVolume(dir.file("m.vti"), v);
+  Result r = run("render " + dir.file("m.vti") + " -o " + dir.file("m.png") + " --size 16x16");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("voxels are not finite (" + std::to_string((v.values.size() + 9) / 10) +
+                          " NaN, 1 +inf, 0 -inf): rendered as empty"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("m.png")));
+  Result info = run("info " + dir.file("m.vti") + " --json");
+  ASSERT_EQ(info.status, 0) << info.output;
+  EXPECT_NE(info.output.find("voxels are not finite"), std::string::npos);  // the warning
+  auto j = nlohmann::json::parse(info.output.substr(info.output.find('{')));
+  EXPECT_EQ(j["non_finite"]["+inf"], 1);
+  EXPECT_TRUE(std::isfinite(j["range"][1].get<double>()));
 }
 
 TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
