@@ -71,26 +71,31 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
   if (json) {
     Json p = Json::object();
     for (double q : percentiles) p[std::to_string(int(q * 100))] = h.percentile(q);
-    Json j = {{"file", path},
-              {"dims", {v.dims.x, v.dims.y, v.dims.z}},
-              {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
-              {"origin", {v.origin.x, v.origin.y, v.origin.z}},
-              {"direction", dir},
-              {"frame", "LPS"},
-              {"anatomical_axes", v.anatomicalAxes()},
-              {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
-              {"scalar_type", toString(v.storedType)},
-              {"range", {v.minValue, v.maxValue}},
-              {"non_finite",
-               {{"nan", v.nanCount}, {"+inf", v.positiveInfCount}, {"-inf", v.negativeInfCount}}},
-              {"histogram",
-               {{"bins", h.counts.size()},
-                {"lo", h.lo},
-                {"hi", h.hi},
-                {"counts", h.counts},
-                {"percentiles", p}}},
-              {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}},
-              {"warnings", v.warnings}};
+    Json j = {
+        {"file", path},
+        {"dims", {v.dims.x, v.dims.y, v.dims.z}},
+        {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
+        {"origin", {v.origin.x, v.origin.y, v.origin.z}},
+        {"direction", dir},
+        {"frame", "LPS"},
+        {"anatomical_axes", v.anatomicalAxes()},
+        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
+        {"scalar_type", toString(v.storedType)},
+        {"range", {v.minValue, v.maxValue}},
+        {"components", v.components},
+        {"component_rendered", v.componentShown < 0 ? Json("magnitude") : Json(v.componentShown)},
+        {"frames", v.frames},
+        {"frame_rendered", v.frameShown},
+        {"non_finite",
+         {{"nan", v.nanCount}, {"+inf", v.positiveInfCount}, {"-inf", v.negativeInfCount}}},
+        {"histogram",
+         {{"bins", h.counts.size()},
+          {"lo", h.lo},
+          {"hi", h.hi},
+          {"counts", h.counts},
+          {"percentiles", p}}},
+        {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}},
+        {"warnings", v.warnings}};
     Json list = Json::array();
     for (const auto& s : series)
       list.push_back({{"uid", s.uid},
@@ -113,6 +118,11 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
   std::printf("bounds      [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] mm\n", b.lo.x, b.hi.x, b.lo.y,
               b.hi.y, b.lo.z, b.hi.z);
   std::printf("type        %s\n", toString(v.storedType));
+  if (v.components > 1)
+    std::printf("components  %d per voxel, rendering %s\n", v.components,
+                v.componentShown < 0 ? "their magnitude"
+                                     : ("component " + std::to_string(v.componentShown)).c_str());
+  if (v.frames > 1) std::printf("time points %d, rendering %d\n", v.frames, v.frameShown);
   std::printf("range       %.6g .. %.6g%s\n", v.minValue, v.maxValue,
               v.masked() ? " (finite voxels)" : "");
   if (v.masked())

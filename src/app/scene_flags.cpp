@@ -1,6 +1,7 @@
 #include "app/scene_flags.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -96,7 +97,10 @@ double median(std::vector<double> v) {
 }
 
 void addVolumeFlags(CLI::App* sub, VolumeFlags& f) {
-  sub->add_option("--component", f.component, "Component of a multi-component file (0)")
+  sub->add_option("--component", f.component,
+                  "Component of a multi-component file: an index (0) or magnitude (their length)")
+      ->type_name("N|magnitude");
+  sub->add_option("--frame", f.frame, "Time point of a 4D NIfTI file (0)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--raw-dims", f.rawDims, "Read a raw file: NX,NY,NZ voxels (x fastest)");
   sub->add_option("--raw-type", f.rawType, "Raw voxel type: u8 i8 u16 i16 u32 i32 f32 f64")
@@ -116,7 +120,17 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
 
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   VolumeLoadOptions o;
-  o.component = f.component;
+  if (f.component == "magnitude") {
+    o.component = ComponentChoice::length();
+  } else if (f.component) {
+    int index = -1;
+    auto [end, ec] =
+        std::from_chars(f.component->data(), f.component->data() + f.component->size(), index);
+    if (ec != std::errc() || end != f.component->data() + f.component->size() || index < 0)
+      throw Error("--component", "\"" + *f.component + "\" is not a component index or magnitude");
+    o.component = index;
+  }
+  o.frame = f.frame;
   o.series = f.series;
   if (!f.rawDims && !f.rawType && !f.rawSpacing) return o;
   if (!f.rawDims || !f.rawType)

@@ -16,7 +16,8 @@ namespace volray {
 
 // How the volume file is read: a component of a multi-component file, or a raw layout.
 struct VolumeFlags {
-  int component = 0;
+  std::optional<std::string> component;  // an index, or "magnitude"
+  std::optional<int> frame;              // a 4D NIfTI's time point
   std::optional<std::string> rawDims, rawType, rawSpacing;
   std::string rawEndian = "little";
   std::string series;  // DICOM SeriesInstanceUID

@@ -44,6 +44,10 @@ struct Volume {
   // so that everything that reads `values` sees finite numbers; the renderers treat any
   // sample whose reconstruction weighs such a voxel as empty.
   std::vector<std::uint8_t> finite;
+  // What the file held beyond one scalar field: components per voxel (the one rendered:
+  // its index, or -1 for their magnitude) and time points (the one rendered).
+  int components = 1, componentShown = 0;
+  int frames = 1, frameShown = 0;
   std::size_t nanCount = 0, positiveInfCount = 0, negativeInfCount = 0;
   bool masked() const { return !finite.empty(); }
   bool finiteAt(int i, int j, int k) const {

@@ -50,7 +50,8 @@ Volume readFile(const std::string& path, const VolumeLoadOptions& options) {
   requireRegularFile(path, "a volume");
   if (fs::file_size(path, ec) == 0) throw Error(path, "the file is empty");
   if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
-  if (options.component < 0) throw Error(path, "the component index must not be negative");
+  if (options.component.index < 0) throw Error(path, "the component index must not be negative");
+  if (options.frame && *options.frame < 0) throw Error(path, "the frame must not be negative");
   if (options.raw) return readRaw(path, *options.raw);
   if (endsWith(path, ".dcm") || hasDicomMagic(path)) return readDicom(path, options);
   return formatOf(path).read(path, options);

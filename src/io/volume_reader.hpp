@@ -20,8 +20,24 @@ struct RawLayout {
   std::size_t headerBytes = 0;
 };
 
+// Which component of a multi-component file is the scalar field: an index, or the
+// magnitude (Euclidean length) of all of them. Not `given`: component 0, with a warning.
+struct ComponentChoice {
+  int index = 0;
+  bool magnitude = false;
+  bool given = false;
+  ComponentChoice() = default;
+  ComponentChoice(int i) : index(i), given(true) {}  // NOLINT: an index is a choice
+  static ComponentChoice length() {
+    ComponentChoice c;
+    c.magnitude = c.given = true;
+    return c;
+  }
+};
+
 struct VolumeLoadOptions {
-  int component = 0;             // of a multi-component file
+  ComponentChoice component;     // of a multi-component file
+  std::optional<int> frame;      // of a 4D NIfTI (time point); none: the first, with a warning
   std::optional<RawLayout> raw;  // read the file as raw voxels with this layout
   std::string series;            // DICOM: the SeriesInstanceUID to read from a folder
 };

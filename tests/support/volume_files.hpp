@@ -34,9 +34,9 @@ inline void expectSameVoxels(const Volume& a, const Volume& b) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.spacing[c], b.spacing[c], 1e-6);
 }
 
-inline std::string errorOf(const std::string& path) {
+inline std::string errorOf(const std::string& path, const VolumeLoadOptions& options = {}) {
   try {
-    readVolume(path);
+    readVolume(path, options);
   } catch (const Error& e) {
     return e.what();
   }

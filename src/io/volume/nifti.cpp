@@ -32,7 +32,9 @@ namespace volray {
 // and throws std::bad_alloc for absurd dims.
 namespace {
 
-void checkNiftiHeader(const std::string& path, bool gz) {
+// `frame`: the time point to be read (0-based); the file must hold it. Returns the number
+// of time points (dim[4], 1 for a 3D file).
+std::int64_t checkNiftiHeader(const std::string& path, bool gz, std::int64_t frame) {
   // The bytes of the (decompressed) file: the header, and the total length.
   std::string header;
   std::uint64_t length = 0;
@@ -81,14 +83,15 @@ void checkNiftiHeader(const std::string& path, bool gz) {
   int rank = i16(40);
   if (rank < 1 || rank > 7)
     throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
-  std::int64_t dims[3] = {1, 1, 1}, voxels = 1;
+  std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1;
   for (int a = 1; a <= rank; ++a) {
     std::int64_t d = i16(40 + 2 * a);
     if (d < 1)
       throw Error(path,
                   "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
     if (a <= 3) dims[a - 1] = d;
-    voxels *= (a <= 3 ? d : 1);  // a 4th dimension (time) is read at its first step
+    if (a == 4) frames = d;
+    voxels *= (a <= 3 || a == 5 ? d : 1);  // space and vector components, per time point
     if (a <= 3 && !(std::abs(f32(76 + 4 * a)) > 0))
       throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(f32(76 + 4 * a)) +
                             " is not a positive spacing");
@@ -108,12 +111,19 @@ void checkNiftiHeader(const std::string& path, bool gz) {
   double offset = f32(108);
   if (!(offset >= 348) || !std::isfinite(offset))
     throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
-  std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) * std::uint64_t(bytes);
+  if (frame >= frames)
+    throw Error(path, "has " + std::to_string(frames) + " time point(s); frame " +
+                          std::to_string(frame) + " does not exist");
+  // The first time point alone, or (another is asked for) all of them: VTK reads them all.
+  std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) *
+                                                   std::uint64_t(frame > 0 ? frames : 1) *
+                                                   std::uint64_t(bytes);
   if (length < need) {
     std::ostringstream s;
     s << "truncated: the header promises " << need << " bytes, the file has " << length;
     throw Error(path, s.str());
   }
+  return frames;
 }
 
 }  // namespace
@@ -121,11 +131,15 @@ void checkNiftiHeader(const std::string& path, bool gz) {
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   std::string head = readPrefix(path, 2);
   bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
-  checkNiftiHeader(path, gz);
+  const std::int64_t frame = options.frame.value_or(0);
+  const std::int64_t frames = checkNiftiHeader(path, gz, frame);
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
   VtkErrorTrap trap(reader);
   reader->SetFileName(path.c_str());
+  // A time point after the first: VTK reads them all as components (TimeAsVector), and
+  // the conversion takes the block of that one.
+  if (frame > 0) reader->TimeAsVectorOn();
   reader->UpdateInformation();
   trap.check(path);
   vtkNIFTIImageHeader* h = reader->GetNIFTIHeader();
@@ -141,8 +155,17 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   trap.check(path);
   double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
   if (slope == 0 || !std::isfinite(slope)) slope = 1, intercept = 0;  // NIfTI: 0 means unset
-  Conversion conv{slope, intercept, options.component, std::nullopt};
+  Conversion conv;
+  conv.slope = slope;
+  conv.intercept = intercept;
+  conv.component = options.component;
+  if (frame > 0) conv.frames = int(frames), conv.frame = int(frame);
   Volume v = fromImageData(path, reader->GetOutput(), conv);
+  v.frames = int(frames);
+  v.frameShown = int(frame);
+  if (frames > 1 && !options.frame)
+    v.warnings.push_back(std::to_string(frames) +
+                         " time points: rendering the first (--frame T picks another)");
 
   auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
     for (int c = 0; c < 3; ++c) {

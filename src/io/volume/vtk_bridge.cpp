@@ -48,6 +48,21 @@ void copyValues(const T* src, std::size_t n, int stride, int offset, double slop
     dst[k] = float(double(src[k * stride + offset]) * slope + intercept);
 }
 
+// The Euclidean length of `count` rescaled components from `offset` of every tuple.
+template <class T>
+void copyMagnitudes(const T* src, std::size_t n, int stride, int offset, int count, double slope,
+                    double intercept, std::vector<float>& dst) {
+  dst.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = 0;
+    for (int c = 0; c < count; ++c) {
+      double x = double(src[k * stride + offset + c]) * slope + intercept;
+      sum += x * x;
+    }
+    dst[k] = float(std::sqrt(sum));
+  }
+}
+
 }  // namespace
 
 void quietVtk() {
@@ -95,7 +110,14 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) v.direction[c][r] = m->GetElement(r, c);
   int comps = scalars->GetNumberOfComponents();
-  int stride = comps, offset = conv.component;
+  if (conv.frames < 1 || comps % conv.frames != 0 || conv.frame < 0 || conv.frame >= conv.frames)
+    throw Error(path, "the reader's components do not match the file's time points");
+  const int perFrame = comps / conv.frames;  // components of one time point
+  const ComponentChoice& choice = conv.component;
+  int stride = comps, offset = conv.frame * perFrame + choice.index, count = 1;
+  v.components = perFrame;
+  v.componentShown = choice.magnitude ? -1 : choice.index;
+  if (choice.magnitude) offset = conv.frame * perFrame, count = perFrame;
   if (conv.headerDims && *conv.headerDims != v.dims) {
     glm::ivec3 h = *conv.headerDims;
     if (std::size_t(scalars->GetNumberOfTuples()) * comps != std::size_t(h.x) * h.y * h.z)
@@ -103,9 +125,16 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
     v.dims = h;
     stride = 1;
     offset = 0;
-  } else if (conv.component >= comps) {
-    throw Error(path, "has " + std::to_string(comps) + " component(s); component " +
-                          std::to_string(conv.component) + " does not exist");
+    count = 1;
+    v.components = 1;
+    v.componentShown = 0;
+  } else if (!choice.magnitude && choice.index >= perFrame) {
+    throw Error(path, "has " + std::to_string(perFrame) + " component(s); component " +
+                          std::to_string(choice.index) + " does not exist");
+  } else if (perFrame > 1 && !choice.given) {
+    v.warnings.push_back(std::to_string(perFrame) +
+                         " components per voxel: rendering component 0 (--component N picks "
+                         "another, --component magnitude their length)");
   }
   std::size_t n = v.voxelCount();
   if (std::size_t(scalars->GetNumberOfTuples()) * comps / stride != n) {
@@ -121,10 +150,14 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
     throw Error(path, std::string("unsupported scalar type ") + scalars->GetDataTypeAsString());
   v.storedType = t->type;
   switch (t->type) {
-#define VOLRAY_CASE(STYPE, CTYPE)                                                           \
-  case ScalarType::STYPE:                                                                   \
-    copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, \
-               v.values);                                                                   \
+#define VOLRAY_CASE(STYPE, CTYPE)                                                             \
+  case ScalarType::STYPE:                                                                     \
+    if (count > 1)                                                                            \
+      copyMagnitudes(static_cast<const CTYPE*>(p), n, stride, offset, count, conv.slope,      \
+                     conv.intercept, v.values);                                               \
+    else                                                                                      \
+      copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, \
+                 v.values);                                                                   \
     break;
     VOLRAY_CASE(u8, unsigned char)
     VOLRAY_CASE(i8, signed char)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/volume.hpp"
+#include "io/volume_reader.hpp"
 
 class vtkImageData;
 class vtkObject;
@@ -37,7 +38,10 @@ class VtkErrorTrap {
 // How the reader's image becomes a Volume.
 struct Conversion {
   double slope = 1, intercept = 0;  // data units = stored * slope + intercept
-  int component = 0;                // of a multi-component file
+  ComponentChoice component;        // of a multi-component file
+  // A 4D file read with its time points as components: `frames` blocks of equal size, the
+  // component chosen within block `frame`.
+  int frames = 1, frame = 0;
   // The grid the file's header describes, when a reader may have taken its first axis for
   // vector components (vtkNrrdReader does for a first size up to ~9): the values are the
   // same, x fastest, and are taken as scalars on this grid.

@@ -65,5 +65,40 @@ TEST(VolumeReader, NiftiHeadersAreCheckedBeforeVtkSeesThem) {
   }
 }
 
+// A 4D NIfTI (2 x 2 x 2 voxels, 3 time points, int16 100 t + voxel index): the first time
+// point with a warning naming the count, any other by --frame, and a missing one refused.
+TEST(VolumeReader, FourDimensionalNiftiReadsTheAskedTimePoint) {
+  test::TempDir dir;
+  auto fourD = [](std::string& h) {
+    std::int16_t rank = 4, frames = 3;
+    std::memcpy(&h[40], &rank, 2);
+    std::memcpy(&h[48], &frames, 2);
+  };
+  dir.write("t.nii", nifti(fourD) + shorts({100, 101, 102, 103, 104, 105, 106, 107}) +
+                         shorts({200, 201, 202, 203, 204, 205, 206, 207}));
+  Volume first = readVolume(dir.file("t.nii"));
+  EXPECT_EQ(first.at(1, 1, 1), 7);
+  EXPECT_EQ(first.frames, 3);
+  ASSERT_EQ(first.warnings.size(), 1u);
+  EXPECT_EQ(first.warnings[0], "3 time points: rendering the first (--frame T picks another)");
+  VolumeLoadOptions last;
+  last.frame = 2;
+  Volume third = readVolume(dir.file("t.nii"), last);
+  EXPECT_EQ(third.at(0, 0, 0), 200);
+  EXPECT_EQ(third.at(1, 1, 1), 207);
+  EXPECT_EQ(third.frameShown, 2);
+  EXPECT_TRUE(third.warnings.empty());
+  last.frame = 1;
+  EXPECT_EQ(readVolume(dir.file("t.nii"), last).at(1, 0, 0), 101);
+  last.frame = 3;
+  EXPECT_NE(errorOf(dir.file("t.nii"), last).find("has 3 time point(s); frame 3 does not exist"),
+            std::string::npos);
+  // A file cut after its first time point still reads that one, and refuses the others.
+  dir.write("cut.nii", nifti(fourD));
+  EXPECT_EQ(readVolume(dir.file("cut.nii")).at(1, 1, 1), 7);
+  last.frame = 1;
+  EXPECT_NE(errorOf(dir.file("cut.nii"), last).find("truncated"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace volray
