@@ -29,10 +29,19 @@ struct Format {
 
 // Longer extensions first, so that ".nii.gz" is not taken for something else.
 const Format kFormats[] = {
-    {".vti", readVti, writeVti},      {".vtk", readLegacyVtk, writeLegacyVtk},
-    {".nii", readNifti, writeNifti},  {".nii.gz", readNifti, writeNifti},
-    {".mha", readMetaImage, nullptr}, {".mhd", readMetaImage, nullptr},
-    {".nrrd", readNrrd, nullptr},     {".nhdr", readNrrd, nullptr},
+    {".vti", readVti, writeVti},
+    {".vtk", readLegacyVtk, writeLegacyVtk},
+    {".nii", readNifti, writeNifti},
+    {".nii.gz", readNifti, writeNifti},
+    {".mha", readMetaImage, nullptr},
+    {".mhd", readMetaImage, nullptr},
+    {".nrrd", readNrrd, nullptr},
+    {".nhdr", readNrrd, nullptr},
+    // NIfTI-1 / NIfTI-2 pairs and Analyze 7.5: NAME.hdr with NAME.img (either name).
+    {".hdr", readNifti, nullptr},
+    {".img", readNifti, nullptr},
+    {".hdr.gz", readNifti, nullptr},
+    {".img.gz", readNifti, nullptr},
 };
 
 const Format& formatOf(const std::string& path) {

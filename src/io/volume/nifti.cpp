@@ -32,20 +32,24 @@ namespace volray {
 // and throws std::bad_alloc for absurd dims.
 namespace {
 
-// `frame`: the time point to be read (0-based); the file must hold it. Returns the number
-// of time points (dim[4], 1 for a 3D file).
-std::int64_t checkNiftiHeader(const std::string& path, bool gz, std::int64_t frame) {
-  // The bytes of the (decompressed) file: the header, and the total length.
-  std::string header;
+// The bytes of a (possibly gzip-compressed) file: its first `prefix` bytes and its whole
+// (decompressed) length, decompressing it once.
+struct FileBytes {
+  std::string head;
   std::uint64_t length = 0;
-  if (gz) {
+};
+FileBytes readBytes(const std::string& path, std::size_t prefix) {
+  FileBytes r;
+  std::string first = readPrefix(path, 2);
+  if (first.size() == 2 && std::uint8_t(first[0]) == 0x1f && std::uint8_t(first[1]) == 0x8b) {
     gzFile f = gzopen(path.c_str(), "rb");
     if (!f) throw Error(path, "cannot open the gzip stream");
     char buffer[65536];
     int n;
     while ((n = gzread(f, buffer, sizeof buffer)) > 0) {
-      if (header.size() < 352) header.append(buffer, std::min<std::size_t>(n, 352 - header.size()));
-      length += std::uint64_t(n);
+      if (r.head.size() < prefix)
+        r.head.append(buffer, std::min<std::size_t>(n, prefix - r.head.size()));
+      r.length += std::uint64_t(n);
     }
     int err = 0;
     const char* message = gzerror(f, &err);
@@ -53,47 +57,107 @@ std::int64_t checkNiftiHeader(const std::string& path, bool gz, std::int64_t fra
     if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
       throw Error(path, std::string("corrupt gzip stream: ") + (message ? message : "?"));
   } else {
-    header = readPrefix(path, 352);
-    length = fs::file_size(path);
+    r.head = readPrefix(path, prefix);
+    r.length = fs::file_size(path);
   }
+  return r;
+}
+
+bool endsWithAny(const std::string& s, std::initializer_list<const char*> ends) {
+  for (const char* e : ends) {
+    std::string x(e);
+    if (s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0) return true;
+  }
+  return false;
+}
+
+// Where the header and the voxels are: one .nii file, or a .hdr / .img pair.
+struct NiftiFiles {
+  std::string header, data;
+  bool pair = false;
+};
+
+NiftiFiles niftiFiles(const std::string& path) {
+  // A pair: NAME.hdr (+ .gz) holds the header, NAME.img (+ .gz) the voxels.
+  for (const char* gz : {"", ".gz"}) {
+    std::string g(gz);
+    for (const char* ext : {".hdr", ".img"}) {
+      std::string e = std::string(ext) + g;
+      if (!endsWithAny(path, {e.c_str()})) continue;
+      std::string stem = path.substr(0, path.size() - e.size());
+      NiftiFiles f{stem + ".hdr", stem + ".img", true};
+      for (std::string* file : {&f.header, &f.data})
+        if (!fs::exists(*file) && fs::exists(*file + ".gz")) *file += ".gz";
+      for (const std::string* file : {&f.header, &f.data})
+        if (!fs::exists(*file))
+          throw Error(path, "the pair's " + std::string(file == &f.header ? "header" : "image") +
+                                " file " + *file + " does not exist");
+      return f;
+    }
+  }
+  return {path, path, false};
+}
+
+// `frame`: the time point to be read (0-based); the file must hold it. Returns the number
+// of time points (dim[4], 1 for a 3D file). NIfTI-1 (348-byte header) and NIfTI-2 (540),
+// either byte order; single files (magic n+1 / n+2) and pairs (ni1 / ni2, or none: Analyze
+// 7.5).
+std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
+                              std::int64_t frame) {
+  FileBytes hb = readBytes(files.header, 544);
+  const std::string& header = hb.head;
+  std::uint64_t length = files.pair ? readBytes(files.data, 0).length : hb.length;
   if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
-  auto i32 = [&](std::size_t at) {
-    std::int32_t v;
-    std::memcpy(&v, header.data() + at, 4);
+  std::uint32_t size0;
+  std::memcpy(&size0, header.data(), 4);
+  const bool swap = size0 == __builtin_bswap32(348u) || size0 == __builtin_bswap32(540u);
+  const std::uint32_t size = swap ? __builtin_bswap32(size0) : size0;
+  if (size != 348 && size != 540)
+    throw Error(path,
+                "not a NIfTI file (sizeof_hdr is " + std::to_string(size0) + ", not 348 or 540)");
+  const bool two = size == 540;
+  if (two && header.size() < 540) throw Error(path, "too short for a NIfTI-2 header (540 bytes)");
+  auto field = [&](std::size_t at, auto v) {
+    std::memcpy(&v, header.data() + at, sizeof v);
+    if (swap) {
+      unsigned char* b = reinterpret_cast<unsigned char*>(&v);
+      std::reverse(b, b + sizeof v);
+    }
     return v;
   };
-  auto i16 = [&](std::size_t at) {
-    std::int16_t v;
-    std::memcpy(&v, header.data() + at, 2);
-    return v;
+  auto dimAt = [&](int k) -> std::int64_t {
+    return two ? field(16 + 8 * k, std::int64_t{}) : field(40 + 2 * k, std::int16_t{});
   };
-  auto f32 = [&](std::size_t at) {
-    float v;
-    std::memcpy(&v, header.data() + at, 4);
-    return v;
+  auto pixdimAt = [&](int k) -> double {
+    return two ? field(104 + 8 * k, double{}) : field(76 + 4 * k, float{});
   };
-  if (i32(0) != 348) {
-    std::int32_t swapped = __builtin_bswap32(std::uint32_t(i32(0)));
-    if (swapped == 348) throw Error(path, "big-endian NIfTI files are not supported");
-    if (i32(0) == 540) throw Error(path, "NIfTI-2 files are not supported");
-    throw Error(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(i32(0)) + ", not 348)");
-  }
-  if (header.compare(344, 4, std::string("n+1\0", 4)) != 0)
-    throw Error(path, "not a single-file NIfTI-1 (.nii) file: its magic is not \"n+1\"");
-  int rank = i16(40);
+  const int datatype = field(two ? 12 : 70, std::int16_t{}),
+            bitpix = field(two ? 14 : 72, std::int16_t{});
+  const double voxOffset = two ? double(field(168, std::int64_t{})) : field(108, float{});
+  const std::string magic = header.substr(two ? 4 : 344, 4);
+  const std::string single = two ? std::string("n+2\0", 4) : std::string("n+1\0", 4);
+  const std::string paired = two ? std::string("ni2\0", 4) : std::string("ni1\0", 4);
+  if (!files.pair && magic != single)
+    throw Error(path, std::string("not a single-file NIfTI-") + (two ? "2" : "1") +
+                          " (.nii) file: its magic is not \"" + single.substr(0, 3) + "\"");
+  if (files.pair && two && magic != paired)
+    throw Error(path, "not a NIfTI-2 pair: its magic is not \"ni2\"");
+  int rank = int(dimAt(0));
   if (rank < 1 || rank > 7)
     throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
   std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1;
   for (int a = 1; a <= rank; ++a) {
-    std::int64_t d = i16(40 + 2 * a);
+    std::int64_t d = dimAt(a);
     if (d < 1)
       throw Error(path,
                   "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
+    if (d > (std::int64_t(1) << 31))
+      throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is too large");
     if (a <= 3) dims[a - 1] = d;
     if (a == 4) frames = d;
     voxels *= (a <= 3 || a == 5 ? d : 1);  // space and vector components, per time point
-    if (a <= 3 && !(std::abs(f32(76 + 4 * a)) > 0))
-      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(f32(76 + 4 * a)) +
+    if (a <= 3 && !(std::abs(pixdimAt(a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdimAt(a)) +
                             " is not a positive spacing");
   }
   checkVoxelCount(path, dims[0], dims[1], dims[2]);
@@ -101,26 +165,27 @@ std::int64_t checkNiftiHeader(const std::string& path, bool gz, std::int64_t fra
   static const std::map<int, ScalarType> types = {
       {2, ScalarType::u8},   {4, ScalarType::i16},  {8, ScalarType::i32},   {16, ScalarType::f32},
       {64, ScalarType::f64}, {256, ScalarType::i8}, {512, ScalarType::u16}, {768, ScalarType::u32}};
-  auto type = types.find(i16(70));
+  auto type = types.find(datatype);
   if (type == types.end())
-    throw Error(path, "unsupported NIfTI datatype " + std::to_string(i16(70)));
+    throw Error(path, "unsupported NIfTI datatype " + std::to_string(datatype));
   const std::size_t bytes = bytesPerValue(type->second);
-  if (std::size_t(i16(72)) != bytes * 8)
-    throw Error(path, "bitpix " + std::to_string(i16(72)) + " does not match datatype " +
-                          std::to_string(i16(70)));
-  double offset = f32(108);
-  if (!(offset >= 348) || !std::isfinite(offset))
-    throw Error(path, "vox_offset " + std::to_string(offset) + " is before the header's end");
+  if (std::size_t(bitpix) != bytes * 8)
+    throw Error(path, "bitpix " + std::to_string(bitpix) + " does not match datatype " +
+                          std::to_string(datatype));
+  double minimumOffset = files.pair ? 0 : size;
+  if (!(voxOffset >= minimumOffset) || !std::isfinite(voxOffset))
+    throw Error(path, "vox_offset " + std::to_string(voxOffset) + " is before the header's end");
   if (frame >= frames)
     throw Error(path, "has " + std::to_string(frames) + " time point(s); frame " +
                           std::to_string(frame) + " does not exist");
   // The first time point alone, or (another is asked for) all of them: VTK reads them all.
-  std::uint64_t need = std::uint64_t(offset) + std::uint64_t(voxels) *
-                                                   std::uint64_t(frame > 0 ? frames : 1) *
-                                                   std::uint64_t(bytes);
+  std::uint64_t need = std::uint64_t(voxOffset) + std::uint64_t(voxels) *
+                                                      std::uint64_t(frame > 0 ? frames : 1) *
+                                                      std::uint64_t(bytes);
   if (length < need) {
     std::ostringstream s;
-    s << "truncated: the header promises " << need << " bytes, the file has " << length;
+    s << "truncated: the header promises " << need << " bytes, the "
+      << (files.pair ? "image file" : "file") << " has " << length;
     throw Error(path, s.str());
   }
   return frames;
@@ -129,14 +194,13 @@ std::int64_t checkNiftiHeader(const std::string& path, bool gz, std::int64_t fra
 }  // namespace
 
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
-  std::string head = readPrefix(path, 2);
-  bool gz = head.size() == 2 && std::uint8_t(head[0]) == 0x1f && std::uint8_t(head[1]) == 0x8b;
+  NiftiFiles files = niftiFiles(path);
   const std::int64_t frame = options.frame.value_or(0);
-  const std::int64_t frames = checkNiftiHeader(path, gz, frame);
+  const std::int64_t frames = checkNiftiHeader(path, files, frame);
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
   VtkErrorTrap trap(reader);
-  reader->SetFileName(path.c_str());
+  reader->SetFileName(files.header.c_str());
   // A time point after the first: VTK reads them all as components (TimeAsVector), and
   // the conversion takes the block of that one.
   if (frame > 0) reader->TimeAsVectorOn();

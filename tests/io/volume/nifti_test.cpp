@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+
 #include "support/volume_files.hpp"
 
 namespace volray {
@@ -50,19 +53,83 @@ TEST(VolumeReader, NiftiHeadersAreCheckedBeforeVtkSeesThem) {
       {[](std::string& h) { h[72] = 8; }, "bitpix 8 does not match datatype 4"},
       {[](std::string& h) { h[42] = 100; },
        "truncated: the header promises 1152 bytes, the file has 368"},
-      {[](std::string& h) {
-         h[0] = 0;
-         h[1] = 0;
-         h[2] = 1;
-         h[3] = 0x5c;
-       },
-       "big-endian NIfTI files are not supported"},
+      {[](std::string& h) { h[0] = 1; }, "not a NIfTI file (sizeof_hdr is 257, not 348 or 540)"},
   };
   for (const auto& [patch, message] : cases) {
     dir.write("bad.nii", nifti(patch));
     std::string e = errorOf(dir.file("bad.nii"));
     EXPECT_NE(e.find(message), std::string::npos) << e;
   }
+}
+
+// The same 2 x 2 x 2 int16 volume (voxel index = value, spacing 1, 2, 3 mm) as NIfTI-1
+// big-endian, as NIfTI-2 (540-byte header, 64-bit dims, double pixdims) both byte orders,
+// and as an Analyze 7.5 pair (.hdr without a magic + .img): each header written here by hand.
+std::string bigEndian(std::string h) {  // the 348-byte NIfTI-1 header's fields and the voxels
+  auto flip = [&](std::size_t at, std::size_t n) {
+    std::reverse(h.begin() + at, h.begin() + at + n);
+  };
+  flip(0, 4);
+  for (int k = 0; k < 8; ++k) flip(40 + 2 * k, 2), flip(76 + 4 * k, 4);
+  flip(70, 2), flip(72, 2), flip(108, 4);
+  for (std::size_t at = 352; at + 2 <= h.size(); at += 2) flip(at, 2);
+  return h;
+}
+
+std::string nifti2(bool big) {
+  std::string h(544, '\0');
+  auto put = [&](std::size_t at, auto v) {
+    unsigned char* b = reinterpret_cast<unsigned char*>(&v);
+    if (big) std::reverse(b, b + sizeof v);
+    std::memcpy(&h[at], b, sizeof v);
+  };
+  put(0, std::int32_t(540));
+  h.replace(4, 8, std::string("n+2\0\r\n\032\n", 8));
+  put(12, std::int16_t(4));   // int16
+  put(14, std::int16_t(16));  // bitpix
+  for (int k = 0; k < 8; ++k) put(16 + 8 * k, std::int64_t(k == 0 ? 3 : (k <= 3 ? 2 : 1)));
+  for (int k = 0; k < 8; ++k) put(104 + 8 * k, double(k >= 1 && k <= 3 ? k : 1));
+  put(168, std::int64_t(544));  // vox_offset
+  for (std::int16_t v = 0; v < 8; ++v) {
+    std::string s(2, '\0');
+    std::memcpy(&s[0], &v, 2);
+    if (big) std::reverse(s.begin(), s.end());
+    h += s;
+  }
+  return h;
+}
+
+TEST(VolumeReader, NiftiTwoBigEndianAndAnalyzePairsRead) {
+  test::TempDir dir;
+  auto spacing123 = [](std::string& h) {
+    for (int k = 1; k <= 3; ++k) {
+      float s = float(k);
+      std::memcpy(&h[76 + 4 * k], &s, 4);
+    }
+  };
+  dir.write("big.nii", bigEndian(nifti(spacing123)));
+  dir.write("two.nii", nifti2(false));
+  dir.write("twobig.nii", nifti2(true));
+  std::string analyze = nifti(spacing123);
+  analyze.replace(344, 4, std::string(4, '\0'));  // Analyze 7.5: no magic
+  float zero = 0;
+  std::memcpy(&analyze[108], &zero, 4);  // vox_offset 0: the voxels start the .img
+  dir.write("old.hdr", analyze.substr(0, 348));
+  dir.write("old.img", analyze.substr(352));
+  for (const char* name : {"big.nii", "two.nii", "twobig.nii", "old.hdr", "old.img"}) {
+    Volume v = readVolume(dir.file(name));
+    EXPECT_EQ(v.dims, glm::ivec3(2, 2, 2)) << name;
+    EXPECT_EQ(v.spacing, glm::dvec3(1, 2, 3)) << name;
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(v.values[k], float(k)) << name << " voxel " << k;
+    // No transform in these headers: identity RAS axes, as LPS i: L->R, j: P->A.
+    EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: P->A, k: I->S") << name;
+  }
+  // A pair's image file is checked against the header too.
+  dir.write("short.hdr", analyze.substr(0, 348));
+  dir.write("short.img", analyze.substr(352, 6));
+  EXPECT_NE(errorOf(dir.file("short.hdr")).find("the image file has 6"), std::string::npos);
+  dir.write("alone.hdr", analyze.substr(0, 348));
+  EXPECT_NE(errorOf(dir.file("alone.hdr")).find("alone.img does not exist"), std::string::npos);
 }
 
 // A 4D NIfTI (2 x 2 x 2 voxels, 3 time points, int16 100 t + voxel index): the first time
