@@ -82,6 +82,10 @@ void Volume::finalize(const std::string& source) {
     s << "holds " << values.size() << " values for " << voxelCount() << " voxels";
     throw Error(source, s.str());
   }
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(origin[a]) || !std::isfinite(direction[a].x) ||
+        !std::isfinite(direction[a].y) || !std::isfinite(direction[a].z))
+      throw Error(source, "origin or direction holds a number that is not finite");
   glm::dmat3 gram = glm::transpose(direction) * direction;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
@@ -94,7 +98,8 @@ void Volume::finalize(const std::string& source) {
   std::size_t nonFinite = 0;
   for (std::size_t n = 0; n < values.size(); ++n) {
     float v = values[n];
-    if (!std::isfinite(v)) ++(std::isnan(v) ? nanCount : v > 0 ? positiveInfCount : negativeInfCount);
+    if (!std::isfinite(v))
+      ++(std::isnan(v) ? nanCount : v > 0 ? positiveInfCount : negativeInfCount);
     if (std::isfinite(v) && (before.empty() || before[n])) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
@@ -109,7 +114,8 @@ void Volume::finalize(const std::string& source) {
   if (nonFinite > 0) {
     finite.assign(values.size(), 1);
     for (std::size_t n = 0; n < values.size(); ++n)
-      if (!std::isfinite(values[n]) || (!before.empty() && !before[n])) finite[n] = 0, values[n] = lo;
+      if (!std::isfinite(values[n]) || (!before.empty() && !before[n]))
+        finite[n] = 0, values[n] = lo;
     std::ostringstream s;
     s << nonFinite << " of " << values.size() << " voxels are not finite (" << nanCount << " NaN, "
       << positiveInfCount << " +inf, " << negativeInfCount

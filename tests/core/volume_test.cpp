@@ -34,12 +34,13 @@ TEST(Volume, IndexAndWorldAreInverse) {
 // CONTRACT §11: NaN and infinite voxels are counted, masked and replaced by the smallest
 // finite value; the range and the histogram are over the finite voxels.
 TEST(Volume, FinalizeMasksNonFiniteVoxelsAndCountsThem) {
-  Volume v = test::makeVolume({3, 3, 3}, glm::dvec3(1.0), glm::dvec3(0.0),
-                              [](const glm::dvec3& p) { return p.x + 10 * p.y + 100 * p.z; });  // 0 .. 222
-  v.values[13] = NAN;        // (1, 1, 1)
-  v.values[26] = INFINITY;   // (2, 2, 2): would be the maximum
-  v.values[0] = -INFINITY;   // (0, 0, 0): would be the minimum
-  v.values[1] = NAN;         // (1, 0, 0)
+  Volume v = test::makeVolume({3, 3, 3}, glm::dvec3(1.0), glm::dvec3(0.0), [](const glm::dvec3& p) {
+    return p.x + 10 * p.y + 100 * p.z;
+  });                       // 0 .. 222
+  v.values[13] = NAN;       // (1, 1, 1)
+  v.values[26] = INFINITY;  // (2, 2, 2): would be the maximum
+  v.values[0] = -INFINITY;  // (0, 0, 0): would be the minimum
+  v.values[1] = NAN;        // (1, 0, 0)
   v.finalize("x.vti");
   EXPECT_EQ(v.nanCount, 2u);
   EXPECT_EQ(v.positiveInfCount, 1u);
@@ -48,7 +49,7 @@ TEST(Volume, FinalizeMasksNonFiniteVoxelsAndCountsThem) {
   EXPECT_FALSE(v.finiteAt(1, 1, 1));
   EXPECT_FALSE(v.finiteAt(2, 2, 2));
   EXPECT_TRUE(v.finiteAt(2, 1, 1));
-  EXPECT_EQ(v.minValue, 2.0f);   // (2, 0, 0)
+  EXPECT_EQ(v.minValue, 2.0f);    // (2, 0, 0)
   EXPECT_EQ(v.maxValue, 221.0f);  // (1, 2, 2)
   for (float x : v.values) EXPECT_TRUE(std::isfinite(x));
   EXPECT_EQ(v.values[13], 2.0f);  // the stand-in: the smallest finite value
@@ -76,6 +77,17 @@ TEST(Volume, FinalizeMasksNonFiniteVoxelsAndCountsThem) {
 }
 
 TEST(Volume, FinalizeRejectsBadVolumesByName) {
+  Volume o = test::constantCube(2, 1.0, 0);
+  o.origin.y = NAN;
+  try {
+    o.finalize("o.vti");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "o.vti: origin or direction holds a number that is not finite");
+  }
+  Volume d = test::constantCube(2, 1.0, 0);
+  d.direction[1].z = INFINITY;
+  EXPECT_THROW(d.finalize("d"), Error);
   Volume z;
   z.dims = {0, 3, 3};
   EXPECT_THROW(z.finalize("z"), Error);

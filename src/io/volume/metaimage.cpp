@@ -78,8 +78,11 @@ std::vector<double> metaNumbers(const std::string& path, const MetaHeader& h, co
   }
   std::istringstream s(it->second);
   std::vector<double> out(n);
-  for (auto& x : out)
+  for (auto& x : out) {
     if (!(s >> x)) throw Error(path, std::string(key) + " needs " + std::to_string(n) + " numbers");
+    if (!std::isfinite(x))
+      throw Error(path, std::string(key) + " holds a number that is not finite");
+  }
   return out;
 }
 
@@ -122,6 +125,13 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
   if (ndims != 3)
     throw Error(path, "NDims = " + std::to_string(int(ndims)) + "; only 3D volumes are supported");
   auto dims = metaNumbers(path, h, "DimSize", 3, true);
+  // VTK's MetaIO takes the absolute value of a negative spacing; every other format refuses
+  // it, and so does this one.
+  for (const char* key : {"ElementSpacing", "ElementSize"})
+    for (double s : metaNumbers(path, h, key, 3, false))
+      if (!(s > 0))
+        throw Error(path,
+                    std::string(key) + " " + std::to_string(s) + " is not a positive spacing");
   checkVoxelCount(path, std::int64_t(dims[0]), std::int64_t(dims[1]), std::int64_t(dims[2]));
   static const std::map<std::string, ScalarType> types = {
       {"MET_UCHAR", ScalarType::u8},   {"MET_CHAR", ScalarType::i8},
@@ -164,20 +174,22 @@ Volume readMetaImage(const std::string& path, const VolumeLoadOptions& options) 
     }
   }
 
+  // vtkMetaImageReader ignores TransformMatrix: it is applied below. Its nine numbers are
+  // the directions of the i, j and k axes in turn (as ITK's MetaImageIO reads them). Read
+  // (and checked) before VTK sees the file.
+  auto m = metaNumbers(path, h, "TransformMatrix", 9, false);
+  if (m.empty()) m = metaNumbers(path, h, "Rotation", 9, false);
+  if (m.empty()) m = metaNumbers(path, h, "Orientation", 9, false);
+  auto o = metaNumbers(path, h, "Offset", 3, false);
+  if (o.empty()) o = metaNumbers(path, h, "Origin", 3, false);
+  if (o.empty()) o = metaNumbers(path, h, "Position", 3, false);
+
   vtkNew<vtkMetaImageReader> reader;
   Conversion conv;
   conv.component = options.component;
   Volume v = readWith(path, reader.Get(), conv);
-  // vtkMetaImageReader ignores TransformMatrix: apply it here. Its nine numbers are the
-  // directions of the i, j and k axes in turn (as ITK's MetaImageIO reads them).
-  auto m = metaNumbers(path, h, "TransformMatrix", 9, false);
-  if (m.empty()) m = metaNumbers(path, h, "Rotation", 9, false);
-  if (m.empty()) m = metaNumbers(path, h, "Orientation", 9, false);
   if (!m.empty())
     for (int c = 0; c < 3; ++c) v.direction[c] = glm::dvec3(m[3 * c], m[3 * c + 1], m[3 * c + 2]);
-  auto o = metaNumbers(path, h, "Offset", 3, false);
-  if (o.empty()) o = metaNumbers(path, h, "Origin", 3, false);
-  if (o.empty()) o = metaNumbers(path, h, "Position", 3, false);
   if (!o.empty()) v.origin = {o[0], o[1], o[2]};
   return v;
 }

@@ -232,6 +232,9 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
                          " time points: rendering the first (--frame T picks another)");
 
   auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(m->GetElement(r, c))) return false;  // a NaN sform: the qform
     for (int c = 0; c < 3; ++c) {
       glm::dvec3 col(m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c));
       if (glm::length(col) == 0) return false;

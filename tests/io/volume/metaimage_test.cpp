@@ -65,5 +65,23 @@ TEST(VolumeReader, MetaImageCompressedDataIsCheckedAgainstItsHeader) {
       << errorOf(dir.file("bad.mha"));
 }
 
+// Numbers a header declares are checked as every format's are: a negative spacing (which
+// VTK's MetaIO silently makes positive) and a non-finite offset are refused with the field.
+TEST(VolumeReader, MetaImageNumbersAreValidatedLikeEveryFormats) {
+  test::TempDir dir;
+  auto withField = [&](const std::string& from, const std::string& to) {
+    std::string h = mhaHeader("2 2 2", "LOCAL");
+    h.replace(h.find(from), from.size(), to);
+    return h + shorts({0, 1, 2, 3, 4, 5, 6, 7});
+  };
+  dir.write("neg.mha", withField("ElementSpacing = 0.5 0.5 2", "ElementSpacing = 0.5 -0.5 2"));
+  EXPECT_NE(errorOf(dir.file("neg.mha")).find("ElementSpacing -0.500000 is not a positive spacing"),
+            std::string::npos)
+      << errorOf(dir.file("neg.mha"));
+  dir.write("nan.mha", withField("Offset = 1 2 3", "Offset = 1 nan 3"));
+  EXPECT_NE(errorOf(dir.file("nan.mha")).find("Offset needs 3 numbers"), std::string::npos)
+      << errorOf(dir.file("nan.mha"));
+}
+
 }  // namespace
 }  // namespace volray

@@ -132,6 +132,23 @@ TEST(VolumeReader, NiftiTwoBigEndianAndAnalyzePairsRead) {
   EXPECT_NE(errorOf(dir.file("alone.hdr")).find("alone.img does not exist"), std::string::npos);
 }
 
+// An sform that holds NaN is not used: the qform (here a pure offset) places the volume.
+TEST(VolumeReader, ANonFiniteSformFallsBackToTheQform) {
+  test::TempDir dir;
+  dir.write("s.nii", nifti([](std::string& h) {
+              std::int16_t one = 1;
+              std::memcpy(&h[252], &one, 2);  // qform_code
+              std::memcpy(&h[254], &one, 2);  // sform_code
+              float offset[3] = {5, 6, 7}, nan = NAN;
+              std::memcpy(&h[268], offset, 12);  // qoffset_x, y, z (quaternion b = c = d = 0)
+              for (int k = 0; k < 12; ++k) std::memcpy(&h[280 + 4 * k], &nan, 4);  // srow_x, y, z
+            }));
+  Volume v = readVolume(dir.file("s.nii"));
+  EXPECT_NEAR(v.origin.x, -5, 1e-5);  // RAS (5, 6, 7) is LPS (-5, -6, 7)
+  EXPECT_NEAR(v.origin.y, -6, 1e-5);
+  EXPECT_NEAR(v.origin.z, 7, 1e-5);
+}
+
 // A 4D NIfTI (2 x 2 x 2 voxels, 3 time points, int16 100 t + voxel index): the first time
 // point with a warning naming the count, any other by --frame, and a missing one refused.
 TEST(VolumeReader, FourDimensionalNiftiReadsTheAskedTimePoint) {
