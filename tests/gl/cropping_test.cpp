@@ -90,13 +90,8 @@ TEST(Cropping, TheRayCasterAgreesWithTheReferenceOnACutPhantom) {
   Volume blob = test::blobPhantom();
   Box box = blob.bounds();
   glm::dvec3 c = box.centre(), size = box.size();
-  TransferFunction tf;
-  tf.opacity = {{blob.minValue, 0.0}, {blob.maxValue, 0.6}};
-  tf.color = {{blob.minValue, {0.2, 0.4, 1.0}}, {blob.maxValue, {1.0, 0.8, 0.3}}};
-  CameraSpec spec;
-  spec.azimuth = 30;
-  spec.elevation = 20;
-  Camera camera = spec.resolve(box);
+  TransferFunction tf = test::blueToOrange(blob, 0.6);
+  Camera camera = test::obliqueView(blob);
   RenderSettings s;
   s.width = s.height = 48;
   s.termination = 0;

@@ -72,13 +72,8 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
       }
   blob.finalize("masked blob");
   ASSERT_TRUE(blob.masked());
-  TransferFunction tf;
-  tf.opacity = {{blob.minValue, 0.0}, {blob.maxValue, 0.6}};
-  tf.color = {{blob.minValue, {0.2, 0.4, 1.0}}, {blob.maxValue, {1.0, 0.8, 0.3}}};
-  CameraSpec spec;
-  spec.azimuth = 30;
-  spec.elevation = 20;
-  Camera camera = spec.resolve(blob.bounds());
+  TransferFunction tf = test::blueToOrange(blob, 0.6);
+  Camera camera = test::obliqueView(blob);
   struct Case {
     const char* name;
     Blend blend;

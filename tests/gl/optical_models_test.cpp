@@ -93,12 +93,8 @@ TEST(OpticalModels, SingleScatteringInASlabIsTheAnalyticIntegral) {
 
 TEST(OpticalModels, AlbedoZeroIsEmissionAbsorption) {
   Volume blob = test::blobPhantom();
-  TransferFunction tf;
-  tf.opacity = {{blob.minValue, 0.0}, {blob.maxValue, 0.6}};
-  tf.color = {{blob.minValue, {0.2, 0.4, 1.0}}, {blob.maxValue, {1.0, 0.8, 0.3}}};
-  CameraSpec spec;
-  spec.azimuth = 30;
-  Camera camera = spec.resolve(blob.bounds());
+  TransferFunction tf = test::blueToOrange(blob, 0.6);
+  Camera camera = test::obliqueView(blob);
   RenderSettings ea;
   ea.width = ea.height = 32;
   RenderSettings ss = ea;
@@ -140,13 +136,8 @@ TEST(OpticalModels, AbsorptionOnlyAttenuatesTheBackground) {
 // the same integral (shadow rays with their own step of 2 primary steps).
 TEST(OpticalModels, EachModelAgreesWithTheReferenceOnThePhantom) {
   Volume blob = test::blobPhantom();
-  TransferFunction tf;
-  tf.opacity = {{blob.minValue, 0.0}, {blob.maxValue, 0.5}};
-  tf.color = {{blob.minValue, {0.2, 0.4, 1.0}}, {blob.maxValue, {1.0, 0.8, 0.3}}};
-  CameraSpec spec;
-  spec.azimuth = 30;
-  spec.elevation = 20;
-  Camera camera = spec.resolve(blob.bounds());
+  TransferFunction tf = test::blueToOrange(blob, 0.5);
+  Camera camera = test::obliqueView(blob);
   struct Case {
     const char* name;
     OpticalModel model;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 
+#include "core/scene.hpp"
+#include "core/transfer_function.hpp"
 #include "core/volume.hpp"
 
 namespace volray::test {
@@ -42,6 +44,23 @@ inline Volume blobPhantom() {
         };
         return ball({0, 0, 0}, 20, 100) + ball({8, -6, 6}, 9, 250) + ball({-9, 4, -8}, 7, 400);
       });
+}
+
+// A TF over a volume's value range, opacity 0 to `opacity`, blue to orange: the one the
+// phantom comparisons with the reference use.
+inline TransferFunction blueToOrange(const Volume& v, double opacity) {
+  TransferFunction tf;
+  tf.opacity = {{v.minValue, 0.0}, {v.maxValue, opacity}};
+  tf.color = {{v.minValue, {0.2, 0.4, 1.0}}, {v.maxValue, {1.0, 0.8, 0.3}}};
+  return tf;
+}
+
+// The oblique view of those comparisons: azimuth 30, elevation 20 degrees.
+inline Camera obliqueView(const Volume& v) {
+  CameraSpec spec;
+  spec.azimuth = 30;
+  spec.elevation = 20;
+  return spec.resolve(v.bounds());
 }
 
 }  // namespace volray::test
