@@ -134,6 +134,40 @@ TEST(Dicom, CompressedTransferSyntaxesAreRead) {
   }
 }
 
+// An enhanced multi-frame object (one file: every frame, its position in the per-frame
+// functional groups), made from a written series by GDCM's `gdcmtar --enhance`. gdcmtar
+// places the frames 1 mm apart whatever the series' positions (it reads only
+// SpacingBetweenSlices, which a CT series does not carry), so this series is 1 mm apart.
+TEST(Dicom, EnhancedMultiFrameIsRead) {
+  if (std::system("command -v gdcmtar > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gdcmtar is absent (libgdcm-tools)";
+  test::TempDir dir;
+  fs::create_directories(dir.file("plain"));
+  Volume v = test::makeVolume(
+      {6, 5, 9}, {0.5, 0.75, 1.0}, glm::dvec3(0),
+      [](const glm::dvec3& p) { return std::round(-1000 + 120 * p.x + 40 * p.y + 90 * p.z); },
+      ScalarType::i16);
+  v.direction = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  v.origin = {-20, 35, 100};
+  v.finalize("ct");
+  writeDicomSeries(dir.file("plain"), "IM", v);
+  std::string cmd = "gdcmtar --enhance -i '" + dir.file("plain") + "' -o '" +
+                    dir.file("enhanced") + "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  // gdcmtar writes a folder tree ending in new.dcm (the enhanced object) beside copies of
+  // the old files: the object alone goes into a folder of its own.
+  std::string object;
+  for (const auto& e : fs::recursive_directory_iterator(dir.file("enhanced")))
+    if (e.path().filename() == "new.dcm") object = e.path().string();
+  ASSERT_FALSE(object.empty());
+  fs::create_directories(dir.file("one"));
+  fs::copy_file(object, dir.file("one/ct.dcm"));
+  ASSERT_EQ(files(dir.file("one")).size(), 1u);
+  Volume r = readVolume(dir.file("one/ct.dcm"));
+  expectSameGeometryAndValues(v, r);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
 TEST(Dicom, AFolderWithoutDicomIsAClearError) {
   test::TempDir dir;
   fs::create_directories(dir.file("empty"));
