@@ -16,11 +16,16 @@ namespace volray {
 
 namespace {
 
-double shadowStepMm(const Frame& frame) {
-  return frame.settings().scattering.shadowStep * frame.step();
-}
 
 }  // namespace
+
+// Shadow rays march at shadow_step primary steps; the light volume's at shadow_step default
+// steps (half the smallest spacing): its accuracy is its grid's, and a frame at another
+// step (the viewer's interaction frames take twice the step) then reuses it.
+double Raycaster::shadowStepMm(const Frame& frame) const {
+  double unit = frame.usesLightVolume() ? 0.5 * smallestSpacing_ : frame.step();
+  return frame.settings().scattering.shadowStep * unit;
+}
 
 void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
   const Scattering& s = frame.settings().scattering;
@@ -41,7 +46,7 @@ void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
   glUniform1f(loc("uPhaseG"), float(s.phase.g));
   glUniform1f(loc("uPhaseG2"), float(s.phase.g2));
   glUniform1f(loc("uPhaseWeight"), float(s.phase.weight));
-  double shadowStep = shadowStepMm(frame);
+  double shadowStep = shadowStepMm(frame);  // the compute pass marches at the same step
   double segments = std::ceil(boxDiagonal_ / shadowStep) + 2;
   if (context_.isSoftware() && segments > 65535)
     throw Error("render.scattering.shadow_step",
@@ -87,7 +92,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   const RenderSettings& r = frame.settings();
   // What the light's transmittance depends on (the TF: setTransferFunction drops the volume).
   Json key = {{"lights", scatteringJson({.lights = frame.lights()})["lights"]},
-              {"shadow_step_mm", shadowStepMm(frame)},
+              {"shadow_step_mm", shadowStepMm(frame)},  // not the primary step: see shadowStepMm
               {"scale", r.scattering.lightVolumeScale},
               {"interpolation", toString(r.interpolation)},
               {"termination", r.termination},

@@ -68,6 +68,7 @@ class Raycaster {
   // render/lighting.cpp: single scattering's lights, phase function and shadows.
   void setScatteringUniforms(GLuint program, const Frame& frame);
   void ensureLightVolume(const Frame& frame);
+  double shadowStepMm(const Frame& frame) const;
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;

@@ -209,5 +209,22 @@ TEST(OpticalModels, ShadowRaysBeyondSoftwareGlsLoopBudgetAreRefusedNotShown) {
   EXPECT_GT(im.at(4, 4).a, 0.8f);
 }
 
+// The light volume depends on the lights, the TF and the cropping, not on the primary step:
+// the viewer's interaction frames (twice the step) draw with the one already built.
+TEST(OpticalModels, TheLightVolumeIsKeptAcrossPrimarySteps) {
+  RenderSettings s = slabSettings(OpticalModel::singleScattering);
+  s.scattering.shadows = ShadowMethod::lightVolume;
+  TransferFunction tf = test::constantTf({1, 1, 1}, kOpacity);
+  Raycaster r(test::sharedContext());
+  r.upload(cube(), TextureFormat::r32f);
+  r.render(test::frameOf(cube(), tf, straightOn(), s, 0.25));
+  EXPECT_GT(r.lastLightVolumeMs(), 0.0);  // built
+  r.render(test::frameOf(cube(), tf, straightOn(), s, 0.5));
+  EXPECT_EQ(r.lastLightVolumeMs(), 0.0);  // kept
+  s.scattering.lights = {Light{.direction = glm::dvec3(1, 0, 0)}};
+  r.render(test::frameOf(cube(), tf, straightOn(), s, 0.5));
+  EXPECT_GT(r.lastLightVolumeMs(), 0.0);  // another light: built again
+}
+
 }  // namespace
 }  // namespace volray
