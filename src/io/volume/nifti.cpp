@@ -52,10 +52,11 @@ FileBytes readBytes(const std::string& path, std::size_t prefix) {
       r.length += std::uint64_t(n);
     }
     int err = 0;
-    const char* message = gzerror(f, &err);
+    const char* text = gzerror(f, &err);
+    std::string message = text ? text : "?";  // zlib's text dies with the stream
     gzclose(f);
     if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
-      throw Error(path, std::string("corrupt gzip stream: ") + (message ? message : "?"));
+      throw Error(path, "corrupt gzip stream: " + message);
   } else {
     r.head = readPrefix(path, prefix);
     r.length = fs::file_size(path);

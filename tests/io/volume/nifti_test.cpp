@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
@@ -182,6 +183,22 @@ TEST(VolumeReader, FourDimensionalNiftiReadsTheAskedTimePoint) {
   EXPECT_EQ(readVolume(dir.file("cut.nii")).at(1, 1, 1), 7);
   last.frame = 1;
   EXPECT_NE(errorOf(dir.file("cut.nii"), last).find("truncated"), std::string::npos);
+}
+
+// A .nii.gz cut short: the header check reads the whole stream and says what zlib said
+// (the message was read after the stream was closed, and came out as garbage).
+TEST(VolumeReader, ACutGzipStreamIsNamedAsSuch) {
+  test::TempDir dir;
+  std::string file = dir.file("cut.nii.gz");
+  gzFile f = gzopen(file.c_str(), "wb");
+  ASSERT_TRUE(f);
+  std::string bytes = nifti([](std::string&) {});
+  ASSERT_EQ(gzwrite(f, bytes.data(), unsigned(bytes.size())), int(bytes.size()));
+  gzclose(f);
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) - 12);
+  std::string e = errorOf(file);
+  EXPECT_NE(e.find("corrupt gzip stream: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unexpected end of file"), std::string::npos) << e;
 }
 
 }  // namespace
