@@ -7,22 +7,13 @@
 
 #include <cmath>
 
+#include "core/field.hpp"
 #include "core/frame.hpp"
 #include "core/scene.hpp"
+#include "support/phantoms.hpp"
 
 namespace volray {
 namespace {
-
-template <class F>
-double adaptiveSimpson(const F& f, double a, double b, double fa, double fm, double fb,
-                       double whole, double eps, int depth) {
-  double m = 0.5 * (a + b), lm = f(0.5 * (a + m)), rm = f(0.5 * (m + b));
-  double left = (m - a) * (fa + 4 * lm + fm) / 6, right = (b - m) * (fm + 4 * rm + fb) / 6;
-  if (depth >= 40 || std::abs(left + right - whole) <= 15 * eps)
-    return left + right + (left + right - whole) / 15;
-  return adaptiveSimpson(f, a, m, fa, lm, fm, left, eps / 2, depth + 1) +
-         adaptiveSimpson(f, m, b, fm, rm, fb, right, eps / 2, depth + 1);
-}
 
 // The integral over the sphere of p(cos theta) w(cos theta): azimuth gives 2 pi, adaptive
 // Simpson in cos theta (HG at g = 0.999 peaks 1e-6 wide at cos theta = 1). The interval is
@@ -186,12 +177,7 @@ TEST(ScatteringScene, RefusesWhatIsOutOfRangeWithItsPath) {
 }
 
 Volume grid() {
-  Volume v;
-  v.dims = {4, 4, 4};
-  v.spacing = {1, 1, 1};
-  v.values.assign(64, 0.0f);
-  v.finalize("grid");
-  return v;
+  return test::constantCube(4, 1.0, 0.0);
 }
 
 RenderSettings settingsOf(const std::string& render) {
