@@ -347,8 +347,8 @@ void Raycaster::draw(const Frame& frame) {
   glFinish();
   frameMs_ = millisecondsSince(start);
   gl::checkError("draw");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);  // before a refusal, so a window draws to itself again
   if (countsLoopIterations(frame)) checkLoopIterations();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 // The uniforms of the frame's camera, volume, TF, step, shading, cropping and lights: the
