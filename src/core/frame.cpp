@@ -24,10 +24,9 @@ bool Frame::usesEarlyTermination() const {
 }
 
 Json Frame::toJson() const {
-  auto vec3 = [](const glm::dvec3& v) { return Json{v.x, v.y, v.z}; };
-  Json camera = {{"position", vec3(camera_.position)},
-                 {"focal_point", vec3(camera_.focalPoint)},
-                 {"view_up", vec3(camera_.viewUp)}};
+  Json camera = {{"position", vec3Json(camera_.position)},
+                 {"focal_point", vec3Json(camera_.focalPoint)},
+                 {"view_up", vec3Json(camera_.viewUp)}};
   if (camera_.parallel)
     camera["parallel_scale"] = camera_.parallelScale;
   else

@@ -3,6 +3,7 @@
 // field, e.g. "scene.json: /render/blend: ...".
 #pragma once
 
+#include <glm/glm.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -47,6 +48,12 @@ class JsonFields {
   }
   // An array of exactly `n` numbers.
   std::optional<std::vector<double>> numbers(const char* key, std::size_t n);
+  // An array of three numbers (a point or a direction).
+  std::optional<glm::dvec3> vec3(const char* key) {
+    auto v = numbers(key, 3);
+    if (!v) return std::nullopt;
+    return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+  }
   // A nested object, read with the same rules.
   std::optional<JsonFields> object(const char* key);
 
@@ -65,5 +72,10 @@ class JsonFields {
 };
 
 std::string typeName(const Json& j);
+
+// [x, y, z], as JsonFields::vec3 reads it.
+inline Json vec3Json(const glm::dvec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 }  // namespace volray

@@ -14,16 +14,6 @@ double henyeyGreenstein(double g, double cosTheta) {
   return (1 - g * g) / (kFourPi * d * std::sqrt(d));
 }
 
-std::optional<glm::dvec3> vec3(JsonFields& f, const char* key) {
-  auto v = f.numbers(key, 3);
-  if (!v) return std::nullopt;
-  return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
-}
-
-Json vec3Json(const glm::dvec3& v) {
-  return {v.x, v.y, v.z};
-}
-
 // The mean cosine of an anisotropic lobe: open (-1, 1); +-0.999 renders (tests/extremes).
 double meanCosine(JsonFields& f, const char* key, double fallback) {
   auto g = f.number(key);
@@ -44,8 +34,8 @@ void parsePhase(JsonFields f, Phase& p) {
 
 Light parseLight(JsonFields f) {
   Light l;
-  l.direction = vec3(f, "direction");
-  l.position = vec3(f, "position");
+  l.direction = f.vec3("direction");
+  l.position = f.vec3("position");
   if (l.direction && l.position)
     f.fail("position",
            "give either direction (toward a directional light) or position "
@@ -54,7 +44,7 @@ Light parseLight(JsonFields f) {
     if (!(glm::length(*l.direction) > 0)) f.fail("direction", "must not be zero");
     l.direction = glm::normalize(*l.direction);
   }
-  if (auto c = vec3(f, "color")) {
+  if (auto c = f.vec3("color")) {
     if (glm::any(glm::lessThan(*c, glm::dvec3(0)))) f.fail("color", "must not be negative");
     l.color = *c;
   }

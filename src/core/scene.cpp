@@ -12,16 +12,6 @@ namespace volray {
 
 namespace {
 
-std::optional<glm::dvec3> vec3Field(JsonFields& f, const char* key) {
-  auto v = f.numbers(key, 3);
-  if (!v) return std::nullopt;
-  return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
-}
-
-Json vec3Json(const glm::dvec3& v) {
-  return {v.x, v.y, v.z};
-}
-
 // A number (mm) or a string "0.5v" (voxels of the smallest spacing), positive.
 std::optional<StepLength> stepField(JsonFields& f, const char* key) {
   const Json* j = f.take(key);
@@ -42,9 +32,9 @@ std::optional<StepLength> stepField(JsonFields& f, const char* key) {
 }
 
 void parseCamera(JsonFields f, CameraSpec& c) {
-  c.position = vec3Field(f, "position");
-  c.focalPoint = vec3Field(f, "focal_point");
-  c.viewUp = vec3Field(f, "view_up");
+  c.position = f.vec3("position");
+  c.focalPoint = f.vec3("focal_point");
+  c.viewUp = f.vec3("view_up");
   c.viewAngle = f.number("view_angle");
   c.parallelScale = f.number("parallel_scale");
   c.azimuth = f.number("azimuth").value_or(0);
@@ -73,11 +63,11 @@ void parseShading(JsonFields f, Shading& s) {
     if (*v < 0 || *v > 1) f.fail("fresnel_f0", "must be in [0, 1]");
     s.fresnelF0 = *v;
   }
-  if (auto d = vec3Field(f, "light_direction")) {
+  if (auto d = f.vec3("light_direction")) {
     if (glm::length(*d) == 0) f.fail("light_direction", "must not be zero");
     s.lightDirection = glm::normalize(*d);
   }
-  if (auto c = vec3Field(f, "light_color")) s.lightColor = *c;
+  if (auto c = f.vec3("light_color")) s.lightColor = *c;
   f.finish();
 }
 
@@ -100,7 +90,7 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (*t < 0 || *t >= 1) f.fail("termination", "must be in [0, 1)");
     r.termination = *t;
   }
-  if (auto bg = vec3Field(f, "background")) {
+  if (auto bg = f.vec3("background")) {
     if (glm::any(glm::lessThan(*bg, glm::dvec3(0))) ||
         glm::any(glm::greaterThan(*bg, glm::dvec3(1))))
       f.fail("background", "each component must be in [0, 1]");
@@ -124,8 +114,8 @@ void parseRender(JsonFields f, RenderSettings& r) {
     r.crop = CropBox{{n[0], n[2], n[4]}, {n[1], n[3], n[5]}};
   }
   if (auto p = f.object("clip_plane")) {
-    auto origin = vec3Field(*p, "origin");
-    auto normal = vec3Field(*p, "normal");
+    auto origin = p->vec3("origin");
+    auto normal = p->vec3("normal");
     if (!origin) p->fail("origin", "is required (a point on the plane, world mm)");
     if (!normal) p->fail("normal", "is required (it points to the side that is kept)");
     if (!(glm::length(*normal) > 0)) p->fail("normal", "must not be zero");
