@@ -33,6 +33,9 @@
 #else
 #include "lib/extremum.glsl"
 #endif
+// DEFERRED_BLEND: at most this many segments are classified between two blends, so that
+// a lane in a run of visible segments waits for the others' search a bounded time.
+#define DEFER_RUN 16
 
 uniform float uStep;       // segment length d, mm
 uniform int uMaxSegments;  // bound of the loop: the box diagonal / d, and 2 more
@@ -44,7 +47,55 @@ layout(location = 0) out vec4 fragColor;
 // the walk can get there. 1 where the walk did not end by its own rule: the ray caster
 // refuses such an image (render/lighting.cpp).
 layout(location = 1) out float fragWalkCut;
+#elif COUNT_SAMPLES
+// Benchmarks only (render/sample_cost.cpp): how many segments this pixel's walk classified.
+layout(location = 1) out float fragSamples;
 #endif
+
+// Where the walk stands: segment k is [ta, tb]. The cuts sit at t0 + firstCut + k d;
+// without jitter firstCut = d (CONTRACT §2, Sampling).
+struct Walk {
+  int k;
+  float ta, tb;
+  bool fullLength;   // length d, unless the (jittered) first or a shorter last segment
+  float checkAfter;  // SKIP_EMPTY: the next t at which a brick is asked whether to skip it
+};
+
+const int WALK_SEGMENT = 0;  // segment k is ready to classify
+const int WALK_PASSED = 1;   // nothing to classify at k (an empty cut, or skipped bricks)
+const int WALK_ENDED = 2;    // the ray has left the visible span
+
+int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float firstCut) {
+  int k = w.k;
+  w.ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
+  if (w.ta >= span.y) return WALK_ENDED;
+  w.tb = min(span.x + firstCut + float(k) * uStep, span.y);
+  if (w.tb <= w.ta) return WALK_PASSED;
+#if SKIP_EMPTY
+  // A segment inside a brick the blend may pass: skip every segment up to the brick's
+  // exit (tb(j) = t0 + firstCut + j d <= exit; k becomes the last of them), then resume
+  // on the same cuts. A brick that may not be passed is not asked again until the ray
+  // leaves it.
+  if (w.ta >= w.checkAfter) {
+    Brick brick = brickAt(ray, 0.5 * (w.ta + w.tb));
+    if (!canSkip(state, brick.info)) {
+      w.checkAfter = brick.span.y;
+    } else if (w.ta >= brick.span.x && w.tb <= brick.span.y) {
+      int last = int(floor((brick.span.y - span.x - firstCut) / uStep));
+      if (last > k) {
+        w.k = last;
+        float resume = span.x + firstCut + float(last) * uStep;
+        if (resume >= span.y) return WALK_ENDED;
+        resumeAfterSkip(state, ray, resume);
+        return WALK_PASSED;
+      }
+    }
+  }
+#endif
+  // A last segment within 0.1% of d (float rounding of the cuts) counts as full.
+  w.fullLength = (k > 0 || JITTER == 0) && (w.tb < span.y || w.tb - w.ta >= 0.999 * uStep);
+  return WALK_SEGMENT;
+}
 
 void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
@@ -53,58 +104,66 @@ void main() {
     fragColor = vec4(uBackground, 0.0);
 #if LOOP_BUDGET
     fragWalkCut = 0.0;
+#elif COUNT_SAMPLES
+    fragSamples = 0.0;
 #endif
     return;
   }
   BlendState state = beginBlend(ray, span.x);
-  // The cuts sit at t0 + firstCut + k d; without jitter firstCut = d (CONTRACT §2, Sampling).
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
-#if SKIP_EMPTY
-  float checkAfter = -1.0;  // the next t at which a brick is asked whether it may be skipped
-#endif
+  Walk w = Walk(0, 0.0, 0.0, false, -1.0);
   bool finished = false;  // the walk ended by its own rule (LOOP_BUDGET)
-  int k = 0;
-  for (; k <= uMaxSegments; ++k) {
-    float ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
-    if (ta >= span.y) {
+  int samples = 0;        // segments classified (COUNT_SAMPLES)
+#if !DEFERRED_BLEND
+  for (; w.k <= uMaxSegments; ++w.k) {
+    int next = segmentAt(w, state, ray, span, firstCut);
+    if (next == WALK_ENDED) {
       finished = true;
       break;
     }
-    float tb = min(span.x + firstCut + float(k) * uStep, span.y);
-    if (tb <= ta) continue;
-#if SKIP_EMPTY
-    // A segment inside a brick the blend may pass: skip every segment up to the brick's
-    // exit (tb(j) = t0 + firstCut + j d <= exit), then resume on the same cuts. A brick
-    // that may not be passed is not asked again until the ray leaves it.
-    if (ta >= checkAfter) {
-      Brick brick = brickAt(ray, ray.origin + 0.5 * (ta + tb) * ray.direction);
-      if (!canSkip(state, brick.info)) {
-        checkAfter = brick.span.y;
-      } else if (ta >= brick.span.x && tb <= brick.span.y) {
-        int last = int(floor((brick.span.y - span.x - firstCut) / uStep));
-        if (last > k) {
-          k = last;
-          float resume = span.x + firstCut + float(k) * uStep;
-          if (resume >= span.y) {
-            finished = true;
-            break;
-          }
-          resumeAfterSkip(state, ray, resume);
-          continue;
-        }
-      }
-    }
-#endif
-    // Full length d unless it is the (jittered) first or a shorter last segment; a last
-    // segment within 0.1% of d (float rounding of the cuts) counts as full.
-    bool fullLength = (k > 0 || JITTER == 0) && (tb < span.y || tb - ta >= 0.999 * uStep);
-    if (blendSegment(state, ray, ta, tb, fullLength)) {
+    if (next == WALK_PASSED) continue;
+    ++samples;
+    if (blendSegment(state, ray, w.ta, w.tb, w.fullLength)) {
       finished = true;
       break;
     }
   }
+#else
+  // Software GL runs an if's body for every lane of its SIMD group, needed or not; it
+  // leaves a loop only when every lane has. So segments are classified in an inner loop
+  // that each lane leaves at its next segment that is not zero, and the group pays the
+  // costly blend once per such segment instead of once per segment (the segments it
+  // passes over are zero: blending them changes nothing).
+  for (int outer = 0; outer <= uMaxSegments && w.k <= uMaxSegments; ++outer) {
+    vec4 segment = vec4(0.0);
+    int next = WALK_PASSED;
+    for (int i = 0; i < DEFER_RUN && w.k <= uMaxSegments; ++i) {
+      next = segmentAt(w, state, ray, span, firstCut);
+      if (next == WALK_ENDED) break;
+      if (next == WALK_SEGMENT) {
+        ++samples;
+        segment = classifySegment(ray, w.ta, w.tb, w.fullLength);
+        if (segment != vec4(0.0)) break;
+      }
+      ++w.k;
+    }
+    if (next == WALK_ENDED) {
+      finished = true;
+      break;
+    }
+    if (segment != vec4(0.0)) {
+      if (blendClassified(state, ray, segment, w.ta, w.tb)) {
+        finished = true;
+        break;
+      }
+      ++w.k;
+    }
+  }
+#endif
   fragColor = endBlend(state, ray);
 #if LOOP_BUDGET
-  fragWalkCut = finished || k > uMaxSegments ? 0.0 : 1.0;
+  fragWalkCut = finished || w.k > uMaxSegments ? 0.0 : 1.0;
+#elif COUNT_SAMPLES
+  fragSamples = float(samples);
 #endif
 }

@@ -55,7 +55,7 @@ set_tests_properties(viewer.x11_session PROPERTIES LABELS viewer SKIP_RETURN_COD
 find_package(benchmark REQUIRED)
 add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp
   bench/bricks_bench.cpp
-  bench/feature_bench.cpp bench/load_bench.cpp)
+  bench/feature_bench.cpp bench/load_bench.cpp bench/sample_cost_bench.cpp)
 target_include_directories(volray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volray_bench PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(volray_bench PRIVATE benchmark::benchmark volray_render volray_io

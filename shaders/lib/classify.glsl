@@ -12,8 +12,7 @@
 #if CLASSIFY == CLASSIFY_PRE
 layout(binding = TEXTURE_UNIT_CLASSIFIED_VOLUME) uniform sampler3D uClassifiedVolume;  // (c, a) per voxel
 
-vec4 classifiedAt(vec3 world) {
-  vec3 index = indexOf(world);
+vec4 classifiedAt(vec3 index) {
 #if INTERP == INTERP_NEAREST
   return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(uDims) - 1), 0);
 #else
@@ -41,28 +40,28 @@ vec4 preintegratedSegment(float front, float back) {
 // Called once per ray, before the first segment.
 void beginSegments(Ray ray, float t0) {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
-  gFrontValue = sampleVolume(ray.origin + t0 * ray.direction);
-  gFrontValid = validAt(ray.origin + t0 * ray.direction);
+  gFrontValue = sampleAt(ray, t0);
+  gFrontValid = validAlong(ray, t0);
 #endif
 }
 
 // After skipped segments, the next segment's front cut is at t.
 void resumeSegments(Ray ray, float t) {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
-  gFrontValue = sampleVolume(ray.origin + t * ray.direction);
-  gFrontValid = validAt(ray.origin + t * ray.direction);
+  gFrontValue = sampleAt(ray, t);
+  gFrontValid = validAlong(ray, t);
 #endif
 }
 
 // The colour and opacity (c, a) at the segment's midpoint, not corrected for its length:
 // what the models other than emission-absorption classify (post or pre-interpolative).
 vec4 classifyPoint(Ray ray, float ta, float tb) {
-  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
-  if (!validAt(midpoint)) return vec4(0.0);  // CONTRACT §11: empty
+  vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));
+  if (!validIndex(midpoint)) return vec4(0.0);  // CONTRACT §11: empty
 #if CLASSIFY == CLASSIFY_PRE
   return classifiedAt(midpoint);
 #else
-  return transferFunction(sampleVolume(midpoint));
+  return transferFunction(sampleIndex(midpoint));
 #endif
 }
 
@@ -70,25 +69,25 @@ vec4 classifyPoint(Ray ray, float ta, float tb) {
 // validity of the midpoint, pre-integrated by that of both cuts.
 vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   float segmentLength = tb - ta;
-  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+  vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));  // voxel index space
 #if CLASSIFY == CLASSIFY_POST
-  if (!validAt(midpoint)) return vec4(0.0);
-  return segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
+  if (!validIndex(midpoint)) return vec4(0.0);
+  return segmentFromPoint(transferFunction(sampleIndex(midpoint)), segmentLength);
 #elif CLASSIFY == CLASSIFY_PRE
-  if (!validAt(midpoint)) return vec4(0.0);
+  if (!validIndex(midpoint)) return vec4(0.0);
   return segmentFromPoint(classifiedAt(midpoint), segmentLength);
 #else
-  vec3 backPoint = ray.origin + tb * ray.direction;
-  float back = sampleVolume(backPoint);
-  bool backValid = validAt(backPoint);
+  vec3 backPoint = indexAt(ray, tb);
+  float back = sampleIndex(backPoint);
+  bool backValid = validIndex(backPoint);
   vec4 segment;
   // if/else, not ?: -- llvmpipe evaluates both arms of a ?: for every segment.
   if (fullLength) {
     segment = preintegratedSegment(gFrontValue, back);
     if (!gFrontValid || !backValid) segment = vec4(0.0);
   } else {
-    segment = segmentFromPoint(transferFunction(sampleVolume(midpoint)), segmentLength);
-    if (!validAt(midpoint)) segment = vec4(0.0);
+    segment = segmentFromPoint(transferFunction(sampleIndex(midpoint)), segmentLength);
+    if (!validIndex(midpoint)) segment = vec4(0.0);
   }
   gFrontValue = back;
   gFrontValid = backValid;

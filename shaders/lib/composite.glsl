@@ -27,14 +27,15 @@ BlendState beginBlend(Ray ray, float t0) {
   return BlendState(vec3(0.0), 1.0);
 }
 
-// Returns true when the ray may stop.
-bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
-  vec4 segment = classifySegment(ray, ta, tb, fullLength);  // premultiplied (C, alpha)
-  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
+// The classified segment (premultiplied C, alpha) of [ta, tb] blended; true when the ray
+// may stop. A zero segment blends to nothing (C += T 0, T *= 1), so a walk that defers the
+// costly part (shading, the scattered source; raycast.frag, DEFERRED_BLEND) may pass it.
+bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float tb) {
+  float tMid = 0.5 * (ta + tb);
   vec3 gradient = vec3(0.0);
 #if NEEDS_GRADIENT
   if (segment.a > 0.0) {
-    gradient = gradientAt(midpoint);
+    gradient = gradientAtIndex(indexAt(ray, tMid));
 #if GRADIENT_OPACITY
     // Surface enhancement: scales the segment's (corrected) opacity.
     segment *= clamp((length(gradient) - uGradientOpacityLow) /
@@ -44,7 +45,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 #endif
 #if MODEL == MODEL_SINGLE_SCATTERING
   if (segment.a > 0.0)
-    segment.rgb = scatteredColor(segment.rgb / segment.a, midpoint, ray.direction, gradient) * segment.a;
+    segment.rgb = scatteredColor(segment.rgb / segment.a, pointAt(ray, tMid), ray.direction, gradient) * segment.a;
 #elif SHADING != SHADING_NONE
   if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, gradient, -ray.direction) * segment.a;
 #endif
@@ -55,6 +56,11 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 #else
   return false;
 #endif
+}
+
+// Returns true when the ray may stop.
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  return blendClassified(s, ray, classifySegment(ray, ta, tb, fullLength), ta, tb);
 }
 
 #if SKIP_EMPTY

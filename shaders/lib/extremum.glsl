@@ -24,9 +24,9 @@ BlendState beginBlend(Ray ray, float t0) {
 
 // A midpoint that is not valid (CONTRACT §11) is no extremum and no part of the average.
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
-  vec3 midpoint = ray.origin + 0.5 * (ta + tb) * ray.direction;
-  if (!validAt(midpoint)) return false;
-  float v = sampleVolume(midpoint);
+  vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));
+  if (!validIndex(midpoint)) return false;
+  float v = sampleIndex(midpoint);
 #if BLEND == BLEND_MIP
   s.value = max(s.value, v);
 #elif BLEND == BLEND_MINIP

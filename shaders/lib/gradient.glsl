@@ -15,8 +15,7 @@ uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
 layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f per voxel
 #endif
 
-vec3 gradientAt(vec3 world) {
-  vec3 index = indexOf(world);
+vec3 gradientAtIndex(vec3 index) {
 #if !GRADIENT_VOLUME
 #if MASKED
   // No normal where an offset sample is not valid (CONTRACT §11).
@@ -34,4 +33,6 @@ vec3 gradientAt(vec3 world) {
   return texture(uGradientVolume, (index + 0.5) / uDims).xyz;
 #endif
 }
+
+vec3 gradientAt(vec3 world) { return gradientAtIndex(indexOf(world)); }
 #endif

@@ -21,18 +21,16 @@ struct BlendState {
 };
 
 BlendState beginBlend(Ray ray, float t0) {
-  vec3 x = ray.origin + t0 * ray.direction;
-  float d = sampleVolume(x) - uIsoValue;
-  bool valid = validAt(x);
+  float d = sampleAt(ray, t0) - uIsoValue;
+  bool valid = validAlong(ray, t0);
   return BlendState(d, t0, d == 0.0 && valid ? t0 : -1.0, valid);
 }
 
 // A crossing counts between two valid cuts only.
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   if (s.tBracket >= 0.0) return true;
-  vec3 x = ray.origin + tb * ray.direction;
-  float d = sampleVolume(x) - uIsoValue;
-  bool valid = validAt(x);
+  float d = sampleAt(ray, tb) - uIsoValue;
+  bool valid = validAlong(ray, tb);
   if (valid && s.previousValid && ((s.previous < 0.0) != (d < 0.0) || d == 0.0)) {
     s.tBracket = tb;
     return true;
@@ -49,9 +47,9 @@ bool canSkip(BlendState s, vec4 brick) {
   return s.tBracket < 0.0 && (brick.g > uIsoValue || brick.b < uIsoValue);
 }
 void resumeAfterSkip(inout BlendState s, Ray ray, float t) {
-  s.previous = sampleVolume(ray.origin + t * ray.direction) - uIsoValue;
+  s.previous = sampleAt(ray, t) - uIsoValue;
   s.tPrevious = t;
-  s.previousValid = validAt(ray.origin + t * ray.direction);
+  s.previousValid = validAlong(ray, t);
 }
 #endif
 
@@ -60,7 +58,7 @@ vec4 endBlend(BlendState s, Ray ray) {
   float lo = s.tPrevious, hi = s.tBracket, dLo = s.previous;
   for (int i = 0; i < 12 && hi > lo; ++i) {  // to 2^-12 of a step
     float mid = 0.5 * (lo + hi);
-    float dMid = sampleVolume(ray.origin + mid * ray.direction) - uIsoValue;
+    float dMid = sampleAt(ray, mid) - uIsoValue;
     if ((dLo < 0.0) == (dMid < 0.0)) {
       lo = mid;
       dLo = dMid;
@@ -70,7 +68,7 @@ vec4 endBlend(BlendState s, Ray ray) {
   }
   vec3 color = transferFunction(uIsoValue).rgb;
 #if SHADING != SHADING_NONE
-  color = shade(color, gradientAt(ray.origin + 0.5 * (lo + hi) * ray.direction), -ray.direction);
+  color = shade(color, gradientAtIndex(indexAt(ray, 0.5 * (lo + hi))), -ray.direction);
 #endif
   return vec4(color, 1.0);
 }

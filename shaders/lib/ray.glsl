@@ -10,9 +10,18 @@ uniform float uTanHalfAngle;   // tan(view angle / 2), perspective
 uniform float uParallelScale;  // half the view height, orthographic
 
 struct Ray {
-  vec3 origin;     // world mm
-  vec3 direction;  // unit
+  vec3 origin;          // world mm
+  vec3 direction;       // unit
+  vec3 indexOrigin;     // the same ray in voxel index space (indexOf), so that the point at
+  vec3 indexDirection;  // t costs three multiply-adds in the walk, not a matrix product
 };
+
+Ray makeRay(vec3 origin, vec3 direction) {
+  return Ray(origin, direction, indexOf(origin), mat3(uIndexFromWorld) * direction);
+}
+
+vec3 pointAt(Ray ray, float t) { return ray.origin + t * ray.direction; }
+vec3 indexAt(Ray ray, float t) { return ray.indexOrigin + t * ray.indexDirection; }
 
 // gl_FragCoord is the pixel centre, y up from the bottom row: the same centre that CONTRACT §5
 // names ((i + 0.5) / W, (j + 0.5) / H) with j down from the top.
@@ -20,19 +29,18 @@ Ray cameraRay(vec2 fragCoord) {
   vec2 ndc = 2.0 * fragCoord / uImageSize - 1.0;
   float aspect = uImageSize.x / uImageSize.y;
 #if PARALLEL_PROJECTION
-  return Ray(uEye + uRight * (ndc.x * uParallelScale * aspect) + uUp * (ndc.y * uParallelScale),
-             uForward);
+  return makeRay(uEye + uRight * (ndc.x * uParallelScale * aspect) + uUp * (ndc.y * uParallelScale),
+                 uForward);
 #else
-  return Ray(uEye, normalize(uForward + uRight * (ndc.x * uTanHalfAngle * aspect) +
-                             uUp * (ndc.y * uTanHalfAngle)));
+  return makeRay(uEye, normalize(uForward + uRight * (ndc.x * uTanHalfAngle * aspect) +
+                                 uUp * (ndc.y * uTanHalfAngle)));
 #endif
 }
 
 // The ray's span inside the box of voxel centres, [0, dims - 1] in index space (slab test),
 // with t >= 0 so that rays start at the eye. Empty when x >= y.
 vec2 boxSpan(Ray ray) {
-  vec3 o = indexOf(ray.origin);
-  vec3 d = mat3(uIndexFromWorld) * ray.direction;
+  vec3 o = ray.indexOrigin, d = ray.indexDirection;
   float t0 = 0.0, t1 = 3.0e38;
   for (int a = 0; a < 3; ++a) {
     float hi = uDims[a] - 1.0;

@@ -2,6 +2,7 @@
 // B-spline of the voxel values, clamp-to-edge at the faces; and, for a volume with NaN or
 // infinite voxels (MASKED), whether a sample is valid (CONTRACT §11).
 #include "lib/constants.glsl"
+#include "lib/ray.glsl"
 #include "lib/volume.glsl"
 
 #if INTERP == INTERP_CUBIC
@@ -41,6 +42,7 @@ float sampleIndex(vec3 index) {
 }
 
 float sampleVolume(vec3 world) { return sampleIndex(indexOf(world)); }
+float sampleAt(Ray ray, float t) { return sampleIndex(indexAt(ray, t)); }
 
 #if MASKED
 // 1 where the voxel is finite, 0 where it was NaN or infinite (its texel in uVolume holds
@@ -63,3 +65,4 @@ bool validIndex(vec3 index) {
 }
 
 bool validAt(vec3 world) { return validIndex(indexOf(world)); }
+bool validAlong(Ray ray, float t) { return validIndex(indexAt(ray, t)); }

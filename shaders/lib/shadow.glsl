@@ -20,7 +20,7 @@ uniform float uShadowTermination;  // a shadow ray stops once T_l is below this 
 // empty-space skipping the segments inside a transparent brick are passed over and the
 // march resumes on the same cuts (as lib/skip.glsl's primary rays do), so T_l is unchanged.
 float shadowRayTransmittance(vec3 x, LightPath light) {
-  Ray ray = Ray(x, light.toward);
+  Ray ray = makeRay(x, light.toward);
   vec2 span = visibleSpan(ray);
   float t0 = max(span.x, 0.0), end = min(span.y, light.distance);
   float transmittance = 1.0;
@@ -33,7 +33,7 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
     float tb = min(t + uShadowStep, end);
 #if SKIP_EMPTY
     if (t >= checkAfter) {
-      Brick brick = brickAt(ray, x + 0.5 * (t + tb) * light.toward);
+      Brick brick = brickAt(ray, 0.5 * (t + tb));
       if (brick.info.r < 0.5) {
         checkAfter = brick.span.y;
       } else if (t >= brick.span.x && tb <= brick.span.y) {
@@ -45,8 +45,8 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
       }
     }
 #endif
-    vec3 midpoint = x + 0.5 * (t + tb) * light.toward;
-    float a = validAt(midpoint) ? transferFunction(sampleVolume(midpoint)).a : 0.0;
+    vec3 midpoint = indexAt(ray, 0.5 * (t + tb));
+    float a = validIndex(midpoint) ? transferFunction(sampleIndex(midpoint)).a : 0.0;
     transmittance *= 1.0 - correctedOpacity(a, tb - t);
     if (transmittance < uShadowTermination) break;
   }

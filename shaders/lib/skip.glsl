@@ -18,22 +18,20 @@ struct Brick {
   vec2 span;  // [t enter, t exit] of the ray in the brick's box
 };
 
-// The brick holding world point x, and where the ray crosses it.
-Brick brickAt(Ray ray, vec3 x) {
-  vec3 cell = clamp(floor(indexOf(x) / uBrickSize), vec3(0.0), uBrickCount - 1.0);
+// The brick holding the ray's point at t, and where the ray crosses it.
+Brick brickAt(Ray ray, float t) {
+  vec3 cell = clamp(floor(indexAt(ray, t) / uBrickSize), vec3(0.0), uBrickCount - 1.0);
   Brick b;
   b.info = texelFetch(uBricks, ivec3(cell), 0);
   vec3 lo = cell * uBrickSize, hi = min(lo + uBrickSize, uDims - 1.0);
-  vec3 o = indexOf(ray.origin);
-  vec3 d = mat3(uIndexFromWorld) * ray.direction;
-  float t0 = -3.0e38, t1 = 3.0e38;
-  for (int a = 0; a < 3; ++a) {
-    if (abs(d[a]) < 1e-30) continue;  // parallel: inside on this axis (x is in the brick)
-    float ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  }
-  b.span = vec2(t0, t1);
+  // Slab test without branches (software GL runs every branch for every lane anyway): an
+  // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
+  // unless the ray lies on one, where the span only shrinks (and a skip is declined).
+  vec3 d = ray.indexDirection;
+  vec3 slope = 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30)));
+  vec3 ta = (lo - ray.indexOrigin) * slope, tb = (hi - ray.indexOrigin) * slope;
+  vec3 near = min(ta, tb), far = max(ta, tb);
+  b.span = vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
   return b;
 }
 #endif

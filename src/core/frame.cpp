@@ -19,6 +19,12 @@ bool Frame::usesClassifiedVolume() const {
 bool Frame::usesPreintegrationTable() const {
   return settings_.classification == Classification::preintegrated;
 }
+bool Frame::defersBlend() const {
+  bool model = settings_.model == OpticalModel::emissionAbsorption ||
+               settings_.model == OpticalModel::singleScattering;
+  return settings_.blend == Blend::composite && model &&
+         (usesGradient() || settings_.model == OpticalModel::singleScattering);
+}
 bool Frame::usesEarlyTermination() const {
   return settings_.blend == Blend::composite && settings_.termination > 0;
 }

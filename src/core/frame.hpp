@@ -32,6 +32,10 @@ class Frame {
   bool usesClassifiedVolume() const;
   bool usesPreintegrationTable() const;
   bool usesEarlyTermination() const;
+  // Compositing whose segments have a costly part after classification (a normal, shading,
+  // the scattered source): the walk classifies first and blends only the segments that are
+  // not zero, in a second loop (shaders/raycast.frag, DEFERRED_BLEND).
+  bool defersBlend() const;
   // The brick grid of empty-space skipping (compositing and the isosurface).
   bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
   // The texture of which voxels are finite (CONTRACT §11): the volume has NaN or inf voxels.

@@ -18,7 +18,7 @@ inline Frame frameForMaxError(Raycaster& raycaster, const Frame& frame, const Vo
         Image image = raycaster.render(probe);
         return ProbeImage{std::move(image), raycaster.lastFrameMs()};
       },
-      raycaster.minimumStep());
+      raycaster.minimumStep(frame));
   Frame chosen = resolveFrame(c.settings, frame.tf(), frame.camera(), volume);
   if (choice) *choice = std::move(c);
   return chosen;

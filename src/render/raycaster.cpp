@@ -138,6 +138,9 @@ GLuint Raycaster::program(const Frame& frame) {
   std::string budget = countsLoopIterations(frame) ? "1" : "0";
   variant.defines.push_back({"LOOP_BUDGET", budget});
   variant.key += "LOOP_BUDGET=" + budget + ";";
+  std::string counting = countingSamples_ ? "1" : "0";
+  variant.defines.push_back({"COUNT_SAMPLES", counting});
+  variant.key += "COUNT_SAMPLES=" + counting + ";";
   auto it = programs_.find(variant.key);
   if (it == programs_.end()) {
     ShaderSource vs = assembleShader("raycast.vert", {}, embeddedShaderFile);
@@ -281,14 +284,17 @@ void Raycaster::draw(const Frame& frame) {
                               " pixels exceed the supported " + std::to_string(1 << 27) +
                               " (4 GiB of float image)");
   // Every ray's loop is bounded by the segments the longest ray through the box can have;
-  // llvmpipe also caps a loop at 65535 iterations, which would cut rays short silently.
+  // llvmpipe also caps a pixel's loop iterations at 65535, which would cut rays short
+  // silently.
   double segments = std::ceil(boxDiagonal_ / step) + 2;
-  if (context_.isSoftware() && segments > 65535)
+  if (context_.isSoftware() && step < minimumStep(frame))
     throw Error("--step", "a step of " + std::to_string(step) + " mm needs " +
                               std::to_string(std::int64_t(segments)) +
-                              " segments along the box's diagonal; software GL runs at most "
-                              "65535: use a step of at least " +
-                              std::to_string(boxDiagonal_ / 65533) + " mm");
+                              " segments along the box's diagonal" +
+                              (frame.defersBlend() ? ", two loop iterations each" : "") +
+                              "; software GL runs at most 65535 iterations: use a step of at "
+                              "least " +
+                              std::to_string(minimumStep(frame)) + " mm");
   if (!tfTexture_ || tableSize_ != settings.tfTableSize || !(tf_ == frame.tf()))
     setTransferFunction(frame.tf(), settings.tfTableSize);
   GLuint prog = program(frame);
@@ -301,7 +307,7 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
   if (frame.usesLightVolume()) ensureLightVolume(frame);
 
-  ensureTarget(settings.width, settings.height, countsLoopIterations(frame));
+  ensureTarget(settings.width, settings.height, countsLoopIterations(frame) || countingSamples_);
 
   glUseProgram(prog);
   setUniforms(prog, frame);
@@ -349,6 +355,14 @@ void Raycaster::draw(const Frame& frame) {
   gl::checkError("draw");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);  // before a refusal, so a window draws to itself again
   if (countsLoopIterations(frame)) checkLoopIterations();
+}
+
+// The deferred walk (Frame::defersBlend) can take two loop iterations per segment, one in
+// each of its loops; the segments are the box diagonal / step and 2 more.
+double Raycaster::minimumStep(const Frame& frame) const {
+  if (!context_.isSoftware()) return 0.0;
+  double iterationsPerSegment = frame.defersBlend() ? 2.0 : 1.0;
+  return boxDiagonal_ / (65535.0 / iterationsPerSegment - 3.0);
 }
 
 // The uniforms of the frame's camera, volume, TF, step, shading, cropping and lights: the
@@ -418,8 +432,8 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
   if (settings.model == OpticalModel::singleScattering) setScatteringUniforms(prog, frame);
 }
 
-// The float colour target, and with `loopCount` a second one for each pixel's loop
-// iterations (shaders/lib/loop_budget.glsl).
+// The float colour target, and with `loopCount` a second one for each pixel's walk record
+// (shaders/raycast.frag: LOOP_BUDGET's cut-short flag, or COUNT_SAMPLES' count).
 void Raycaster::ensureTarget(int width, int height, bool loopCount) {
   if (target_ && targetSize_ == glm::ivec2(width, height) && bool(targetLoopCount_) == loopCount)
     return;

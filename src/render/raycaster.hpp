@@ -37,9 +37,9 @@ class Raycaster {
   // The framebuffer the last draw() filled (RGBA32F, the frame's size, bottom row first).
   GLuint targetFramebuffer() const { return target_.id(); }
   glm::ivec2 targetSize() const { return targetSize_; }
-  // The smallest step this context can render the uploaded volume at (software GL caps a
-  // loop at 65535 iterations; 0 on a GPU).
-  double minimumStep() const { return context_.isSoftware() ? boxDiagonal_ / 65533 : 0.0; }
+  // The smallest step this context can render the uploaded volume at in `frame`'s walk
+  // (software GL runs at most 65535 loop iterations a pixel; 0 on a GPU).
+  double minimumStep(const Frame& frame) const;
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
   // The last light-volume build (compute pass until glFinish), 0 when none was built.
@@ -52,6 +52,16 @@ class Raycaster {
   // Which derived textures exist now: uClassifiedVolume, uPreintegrationTable,
   // uGradientVolume (by the sampler that reads each), sorted.
   std::vector<std::string> derivedTextures() const;
+
+  // Benchmark instruments (render/sample_cost.cpp). The frame drawn once more with each
+  // pixel's count of blended segments (samples) written beside it; the counts, row by row
+  // from the bottom. Not available where the frame counts loop iterations (ray shadows on
+  // software GL).
+  std::vector<float> countSamples(const Frame& frame);
+  // The ceiling (shaders/sample_ceiling.frag): as many samples of the volume texture per
+  // pixel as `samples` gives, one per step along the frame's rays, and nothing else. The
+  // draw's milliseconds, timed as lastFrameMs().
+  double drawSampleCeiling(const Frame& frame, const std::vector<float>& samples);
 
  private:
   GLuint program(const Frame& frame);
@@ -106,7 +116,8 @@ class Raycaster {
   double boxDiagonal_ = 0;  // mm: the longest ray through the box
   gl::Framebuffer target_;  // kept while the frame size stays
   gl::Texture targetColor_;
-  gl::Texture targetLoopCount_;  // R32F, only while the frame counts loop iterations
+  gl::Texture targetLoopCount_;   // R32F, while the frame counts loop iterations or samples
+  bool countingSamples_ = false;  // the draw in progress is countSamples'
   glm::ivec2 targetSize_{0};
   double frameMs_ = 0;
   std::vector<std::string> boundSamplers_;

@@ -25,6 +25,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"CROP", s.crop ? "1" : "0"},
       {"CLIP_PLANE", s.clipPlane ? "1" : "0"},
       {"MASKED", frame.usesValidityMask() ? "1" : "0"},
+      {"DEFERRED_BLEND", frame.defersBlend() ? "1" : "0"},
   };
   if (s.model == OpticalModel::singleScattering) {
     v.defines.push_back({"PHASE", std::to_string(int(s.scattering.phase.function))});

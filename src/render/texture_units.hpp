@@ -15,6 +15,7 @@ enum TextureUnit : int {
   kBricksUnit = 5,               // uBricks: empty-space skipping's brick grid
   kLightVolumeUnit = 6,          // uLightVolume: single scattering's light transmittance
   kValidityUnit = 7,             // uValidity: 1 where a voxel is finite (masked volumes)
+  kSampleCountsUnit = 8,         // uSampleCounts: benchmarks' samples per pixel
 };
 
 inline Defines textureUnitDefines() {
@@ -25,7 +26,8 @@ inline Defines textureUnitDefines() {
           {"TEXTURE_UNIT_GRADIENT_VOLUME", std::to_string(kGradientVolumeUnit)},
           {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)},
           {"TEXTURE_UNIT_LIGHT_VOLUME", std::to_string(kLightVolumeUnit)},
-          {"TEXTURE_UNIT_VALIDITY", std::to_string(kValidityUnit)}};
+          {"TEXTURE_UNIT_VALIDITY", std::to_string(kValidityUnit)},
+          {"TEXTURE_UNIT_SAMPLE_COUNTS", std::to_string(kSampleCountsUnit)}};
 }
 
 }  // namespace volray

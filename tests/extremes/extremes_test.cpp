@@ -60,6 +60,41 @@ TEST(Extremes, StepLengthsFromAThousandthToTenVoxels) {
   }
 }
 
+// A shaded walk classifies in one loop and shades in another (Frame::defersBlend), and
+// software GL counts both loops' iterations against one budget of 65535 a pixel: its
+// smallest step is twice the unshaded one's (at 40000 segments a shaded walk through this
+// cube was cut short: alpha 0.579 for 0.651). Just above it the walk still reaches the far
+// face; below it the step is refused, naming the reason, where the unshaded walk renders.
+TEST(Extremes, ShadedWalksAtTheSmallestStepSoftwareGlAllows) {
+  Cube c;
+  const double a = 0.1;
+  TransferFunction tf = test::constantTf({1, 1, 1}, a);
+  c.settings.shading.model = ShadingModel::blinnPhong;
+  Raycaster raycaster(test::sharedContext());
+  raycaster.upload(c.volume, TextureFormat::r32f);
+  Frame shaded = test::frameOf(c.volume, tf, c.camera, c.settings, 1.0);
+  ASSERT_TRUE(shaded.defersBlend());
+  double smallest = raycaster.minimumStep(shaded);
+  RenderSettings flat = c.settings;
+  flat.shading.model = ShadingModel::none;
+  Frame unshaded = test::frameOf(c.volume, tf, c.camera, flat, 1.0);
+  ASSERT_FALSE(unshaded.defersBlend());
+  EXPECT_NEAR(smallest / raycaster.minimumStep(unshaded), 2.0, 1e-3);
+  Image im = raycaster.render(test::frameOf(c.volume, tf, c.camera, c.settings, smallest * 1.01));
+  expectFinite(im);
+  EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3);  // some 18700 segments, all taken
+  double below = smallest * 0.75;
+  try {
+    raycaster.render(test::frameOf(c.volume, tf, c.camera, c.settings, below));
+    ADD_FAILURE() << "a step below the smallest was rendered";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("two loop iterations each"), std::string::npos)
+        << e.what();
+  }
+  im = raycaster.render(test::frameOf(c.volume, tf, c.camera, flat, below));
+  EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3);
+}
+
 TEST(Extremes, OpacitiesZeroTinyNearOneAndOne) {
   Cube c;
   for (double a : {0.0, 1e-7, 1 - 1e-7, 1.0}) {
@@ -123,7 +158,8 @@ TEST(Extremes, NanAndInfiniteVoxelsLoadMaskedAndRenderFinite) {
   EXPECT_NE(read.warnings.back().find("voxels are not finite"), std::string::npos);
   TransferFunction tf = test::constantTf({1, 0.5, 0.2}, 0.3);
   Camera camera = CameraSpec{}.resolve(read.bounds());
-  for (Blend blend : {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface})
+  for (Blend blend :
+       {Blend::composite, Blend::mip, Blend::minip, Blend::average, Blend::isosurface})
     for (TextureFormat format : {TextureFormat::r32f, TextureFormat::r16}) {
       RenderSettings s;
       s.width = s.height = 16;
