@@ -2,7 +2,7 @@
 // brick's texel holds r: 1 when the transfer function makes every sample in it transparent
 // (render/raycaster.cpp computes it from the TF as the shader samples it, so skipping does
 // not change the image), g, b: the min and max of f over the voxels its samples can touch
-// (a two-voxel margin: trilinear and cubic reconstruction). A blend file decides from the
+// (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is widened). A blend file decides from the
 // texel whether a run of segments may be skipped (canSkip) and resynchronises after one
 // (resumeAfterSkip); the stepping stays on the same cuts, so the image is unchanged.
 #include "lib/ray.glsl"
@@ -23,7 +23,9 @@ Brick brickAt(Ray ray, float t) {
   vec3 cell = clamp(floor(indexAt(ray, t) / uBrickSize), vec3(0.0), uBrickCount - 1.0);
   Brick b;
   b.info = texelFetch(uBricks, ivec3(cell), 0);
-  vec3 lo = cell * uBrickSize, hi = min(lo + uBrickSize, uDims - 1.0);
+  // The box is taken 1/1000 voxel inside the brick's, so that a sample the walk skips lies
+  // in it despite float rounding: its cell's voxels are the ones the brick's range covers.
+  vec3 lo = cell * uBrickSize + 1e-3, hi = min(cell * uBrickSize + uBrickSize, uDims - 1.0) - 1e-3;
   // Slab test without branches (software GL runs every branch for every lane anyway): an
   // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
   // unless the ray lies on one, where the span only shrinks (and a skip is declined).

@@ -6,16 +6,16 @@
 namespace volray {
 
 BrickGrid buildBrickGrid(const Volume& v) {
-  // Brick b covers index points [B b, B b + B]; samples there touch voxels B b - 1 ..
-  // B b + B + 2 (cubic reconstruction's reach). The ranges are separable: min / max along x
-  // per row, then along y over those, then along z, each voxel read once.
+  // Brick b covers index points [B b, B b + B]; samples there touch voxels B b ..
+  // B b + B + 1. The ranges are separable: min / max along x per row, then along y over
+  // those, then along z, each voxel read once.
   constexpr int B = kBrickVoxels;
   BrickGrid g;
   g.count = glm::max((v.dims + B - 1) / B, glm::ivec3(1));
   const glm::ivec3 n = v.dims, c = g.count;
   auto reach = [](int b, int size, int& lo, int& hi) {
-    lo = std::max(0, B * b - 1);
-    hi = std::min(size - 1, B * b + B + 2);
+    lo = std::min(size - 1, B * b);
+    hi = std::min(size - 1, B * b + B + 1);
   };
   using Range = glm::vec2;
   const Range empty(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
@@ -58,6 +58,28 @@ BrickGrid buildBrickGrid(const Volume& v) {
                 ry[(std::size_t(k) * c.y + by) * c.x + bx]);
   }
   return g;
+}
+
+BrickGrid widenedForCubic(const BrickGrid& grid) {
+  BrickGrid wide = grid;
+  const glm::ivec3 c = grid.count;
+  auto at = [&](glm::ivec3 b) { return (std::size_t(b.z) * c.y + b.y) * c.x + b.x; };
+  for (int z = 0; z < c.z; ++z)
+    for (int y = 0; y < c.y; ++y)
+      for (int x = 0; x < c.x; ++x) {
+        glm::vec2& r = wide.range[at({x, y, z})];
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              glm::ivec3 n(x + dx, y + dy, z + dz);
+              if (glm::any(glm::lessThan(n, glm::ivec3(0))) ||
+                  glm::any(glm::greaterThanEqual(n, c)))
+                continue;
+              glm::vec2 o = grid.range[at(n)];
+              r = glm::vec2(std::min(r.x, o.x), std::max(r.y, o.y));
+            }
+      }
+  return wide;
 }
 
 double maxOpacity(const TransferFunction& tf, double lo, double hi) {

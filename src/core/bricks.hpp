@@ -1,7 +1,6 @@
 // The coarse grid of bricks that empty-space skipping walks (shaders/lib/skip.glsl): per
 // brick of kBrickVoxels^3 voxels, the range of f over every voxel a sample inside it can
-// touch (a two-voxel margin covers trilinear and cubic reconstruction), and, for a
-// transfer function, whether every sample in it is transparent. Plain C++.
+// touch, and, for a transfer function, whether every sample in it is transparent. Plain C++.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +19,14 @@ struct BrickGrid {
   std::vector<glm::vec2> range;  // (min, max) of f per brick, x fastest
 };
 
-// One pass over the voxels (each read once per brick that covers it).
+// Brick b covers index points [B b, B b + B] per axis (B = kBrickVoxels). Nearest and
+// trilinear samples there read voxels B b .. B b + B + 1, the voxels of their cells: the
+// ranges cover those. One pass over the voxels (each read once per brick that covers it).
 BrickGrid buildBrickGrid(const Volume& volume);
+
+// For cubic B-splines, which read one voxel more on each side: each brick's range merged
+// with its 26 neighbours' (which hold those voxels). Wider than needed, never too narrow.
+BrickGrid widenedForCubic(const BrickGrid& grid);
 
 // Brick k is empty (1) when the opacity the shader can see for any value in its range
 // (widened by `margin`: a TF table texel and a pre-integration node, so that filtering

@@ -47,6 +47,7 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   brickTexture_ = {};
   brickKey_.clear();
   bricks_ = buildBrickGrid(volume);
+  cubicBricks_ = {};
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),
@@ -216,12 +217,15 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
     preintegrationRange(tf_, volumeMin_, volumeMax_, lo, hi);
     margin += (hi - lo) / std::max(s.preintegrationTableSize - 1, 1);
   }
-  std::string key = std::to_string(margin);
+  bool cubic = s.interpolation == Interpolation::cubic;
+  std::string key = std::to_string(margin) + (cubic ? " cubic" : "");
   if (brickTexture_ && key == brickKey_) return;
-  std::vector<std::uint8_t> empty = emptyBricks(bricks_, tf_, margin);
+  if (cubic && cubicBricks_.range.empty()) cubicBricks_ = widenedForCubic(bricks_);
+  const BrickGrid& grid = cubic ? cubicBricks_ : bricks_;
+  std::vector<std::uint8_t> empty = emptyBricks(grid, tf_, margin);
   std::vector<glm::vec4> texels(empty.size());
   for (std::size_t b = 0; b < texels.size(); ++b)
-    texels[b] = glm::vec4(float(empty[b]), bricks_.range[b].x, bricks_.range[b].y, 0.0f);
+    texels[b] = glm::vec4(float(empty[b]), grid.range[b].x, grid.range[b].y, 0.0f);
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = bricks_.count;

@@ -103,7 +103,8 @@ class Raycaster {
   std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
-  BrickGrid bricks_;          // of the uploaded volume
+  BrickGrid bricks_;          // of the uploaded volume, nearest and trilinear samples
+  BrickGrid cubicBricks_;     // widened for cubic samples when a frame first needs it
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
   gl::Texture lightVolume_;  // for lightVolumeKey_, else empty

@@ -22,6 +22,7 @@ struct Case {
   Blend blend;
   Classification classification;
   ShadingModel shading;
+  Interpolation interpolation = Interpolation::linear;
 };
 
 const Case kCases[] = {
@@ -30,6 +31,12 @@ const Case kCases[] = {
     {"composite preintegrated", Blend::composite, Classification::preintegrated,
      ShadingModel::none},
     {"composite shaded", Blend::composite, Classification::post, ShadingModel::blinnPhong},
+    {"composite shaded preintegrated", Blend::composite, Classification::preintegrated,
+     ShadingModel::blinnPhong},
+    {"composite nearest", Blend::composite, Classification::post, ShadingModel::none,
+     Interpolation::nearest},
+    {"composite cubic", Blend::composite, Classification::post, ShadingModel::none,
+     Interpolation::cubic},
     {"mip", Blend::mip, Classification::post, ShadingModel::none},
     {"minip", Blend::minip, Classification::post, ShadingModel::none},
     {"isosurface", Blend::isosurface, Classification::post, ShadingModel::blinnPhong},
@@ -50,6 +57,7 @@ void expectSkippingChangesNothing(const Volume& v, const TransferFunction& tf, d
     s.blend = c.blend;
     s.classification = c.classification;
     s.shading.model = c.shading;
+    s.interpolation = c.interpolation;
     s.iso = iso;
     double step = 0.5 * std::min({v.spacing.x, v.spacing.y, v.spacing.z});
     s.skipEmpty = true;
@@ -93,17 +101,26 @@ TEST(EmptySpaceSkipping, ChangesNothingOnTheRealCtAndMri) {
 
 TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
   // A single hot voxel is inside the range of every brick whose samples can touch it.
-  Volume v = test::constantCube(33, 1.0, 0.0);
-  v.values[(std::size_t(16) * 33 + 16) * 33 + 16] = 5;  // voxel (16, 16, 16)
-  v.finalize("cube");
-  BrickGrid g = buildBrickGrid(v);
-  ASSERT_EQ(g.count, glm::ivec3(5));
-  for (int b = 0; b < 5; ++b) {
-    // Brick b covers index points [8b, 8b + 8]; voxel 16 is touched by bricks 1 and 2
-    // (its cell neighbours, and cubic's margin) along each axis.
-    bool touches = b == 1 || b == 2;
-    glm::vec2 r = g.range[(std::size_t(b) * 5 + b) * 5 + b];
-    EXPECT_EQ(r.y, touches ? 5.0f : 0.0f) << b;
+  for (int hot : {15, 16}) {
+    Volume v = test::constantCube(33, 1.0, 0.0);
+    v.values[(std::size_t(hot) * 33 + hot) * 33 + hot] = 5;  // voxel (hot, hot, hot)
+    v.finalize("cube");
+    BrickGrid g = buildBrickGrid(v), cubic = widenedForCubic(g);
+    ASSERT_EQ(g.count, glm::ivec3(5));
+    for (int b = 0; b < 5; ++b) {
+      // Brick b covers index points [8b, 8b + 8]. Trilinear samples there read voxels
+      // 8b .. 8b + 9: voxel 15 only brick 1's, voxel 16 bricks 1 and 2 (at 16 exactly
+      // brick 2's, and brick 1's cells up to 17). Cubic reads one more voxel on each side:
+      // 15 is then brick 2's too (from 15.0), 16 brick 1's and 2's; widened grids hold at
+      // least those.
+      bool trilinear = b == 1 || (b == 2 && hot == 16);
+      bool bicubic = b == 1 || b == 2;
+      glm::vec2 r = g.range[(std::size_t(b) * 5 + b) * 5 + b];
+      EXPECT_EQ(r.y, trilinear ? 5.0f : 0.0f) << hot << " " << b;
+      if (bicubic) {
+        EXPECT_EQ(cubic.range[(std::size_t(b) * 5 + b) * 5 + b].y, 5.0f) << hot << " " << b;
+      }
+    }
   }
   TransferFunction tf;
   tf.color = {{0, {1, 1, 1}}};
