@@ -72,16 +72,18 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
   w.tb = min(span.x + firstCut + float(k) * uStep, span.y);
   if (w.tb <= w.ta) return WALK_PASSED;
 #if SKIP_EMPTY
-  // A segment inside a brick the blend may pass: skip every segment up to the brick's
-  // exit (tb(j) = t0 + firstCut + j d <= exit; k becomes the last of them), then resume
-  // on the same cuts. A brick that may not be passed is not asked again until the ray
-  // leaves it.
+  // A segment inside a box of bricks the blend may pass: skip every segment up to the
+  // box's exit (tb(j) = t0 + firstCut + j d <= exit; k becomes the last of them), then
+  // resume on the same cuts. A brick that may not be passed is not asked again until the
+  // ray leaves it.
   if (w.ta >= w.checkAfter) {
     Brick brick = brickAt(ray, 0.5 * (w.ta + w.tb));
-    if (!canSkip(state, brick.info)) {
-      w.checkAfter = brick.span.y;
-    } else if (w.ta >= brick.span.x && w.tb <= brick.span.y) {
-      int last = int(floor((brick.span.y - span.x - firstCut) / uStep));
+    float reach = skipReach(state, brick.info);
+    vec2 box = brickSpan(ray, brick.cell, max(reach, 1.0));
+    if (reach == 0.0) {
+      w.checkAfter = box.y;
+    } else if (w.ta >= box.x && w.tb <= box.y) {
+      int last = int(floor((box.y - span.x - firstCut) / uStep));
       if (last > k) {
         w.k = last;
         float resume = span.x + firstCut + float(last) * uStep;

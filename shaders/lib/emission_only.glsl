@@ -31,7 +31,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 }
 
 #if SKIP_EMPTY
-bool canSkip(BlendState s, vec4 brick) { return brick.r > 0.5; }
+float skipReach(BlendState s, vec4 brick) { return brick.r > 0.5 ? brick.a : 0.0; }
 void resumeAfterSkip(inout BlendState s, Ray ray, float t) { resumeSegments(ray, t); }
 #endif
 

@@ -34,10 +34,12 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
 #if SKIP_EMPTY
     if (t >= checkAfter) {
       Brick brick = brickAt(ray, 0.5 * (t + tb));
-      if (brick.info.r < 0.5) {
-        checkAfter = brick.span.y;
-      } else if (t >= brick.span.x && tb <= brick.span.y) {
-        int last = int(floor((brick.span.y - t0) / uShadowStep));  // segments k .. last - 1 lie inside
+      float reach = brick.info.r > 0.5 ? brick.info.a : 0.0;  // transparent: leap its box
+      vec2 box = brickSpan(ray, brick.cell, max(reach, 1.0));
+      if (reach == 0.0) {
+        checkAfter = box.y;
+      } else if (t >= box.x && tb <= box.y) {
+        int last = int(floor((box.y - t0) / uShadowStep));  // segments k .. last - 1 lie inside
         if (last > k) {
           k = last - 1;
           continue;

@@ -35,6 +35,13 @@ BrickGrid widenedForCubic(const BrickGrid& grid);
 std::vector<std::uint8_t> emptyBricks(const BrickGrid& grid, const TransferFunction& tf,
                                       double margin);
 
+// The chessboard distance, in bricks, from each brick to the nearest brick that is not
+// empty (0 for those; bricks beyond the grid count as empty). Every brick within D - 1 of
+// a brick at distance D is empty, so a ray there may leap the whole box of them at once.
+// Two chamfer passes over the 26-neighbourhood with unit weights, exact for this metric
+// (Rosenfeld & Pfaltz 1966); where no brick is occupied, the grid's largest count.
+std::vector<float> leapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 count);
+
 // The largest opacity of the piecewise-linear TF over [lo, hi] (exact: the ends and the
 // control points inside).
 double maxOpacity(const TransferFunction& tf, double lo, double hi);

@@ -223,9 +223,10 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   if (cubic && cubicBricks_.range.empty()) cubicBricks_ = widenedForCubic(bricks_);
   const BrickGrid& grid = cubic ? cubicBricks_ : bricks_;
   std::vector<std::uint8_t> empty = emptyBricks(grid, tf_, margin);
+  std::vector<float> leap = leapDistances(empty, grid.count);
   std::vector<glm::vec4> texels(empty.size());
   for (std::size_t b = 0; b < texels.size(); ++b)
-    texels[b] = glm::vec4(float(empty[b]), grid.range[b].x, grid.range[b].y, 0.0f);
+    texels[b] = glm::vec4(float(empty[b]), grid.range[b].x, grid.range[b].y, leap[b]);
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = bricks_.count;

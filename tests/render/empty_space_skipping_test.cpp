@@ -130,5 +130,26 @@ TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
   EXPECT_DOUBLE_EQ(maxOpacity(tf, 1.5, 9), 0.5);
 }
 
+TEST(EmptySpaceSkipping, LeapDistancesAreChessboardDistancesToOccupiedBricks) {
+  // Against brute force on a 7 x 5 x 4 grid with a few occupied bricks, and with none.
+  const glm::ivec3 c(7, 5, 4);
+  const std::vector<glm::ivec3> occupied = {{1, 1, 0}, {6, 4, 3}, {3, 0, 2}};
+  std::vector<std::uint8_t> empty(std::size_t(c.x) * c.y * c.z, 1);
+  auto at = [&](glm::ivec3 b) { return (std::size_t(b.z) * c.y + b.y) * c.x + b.x; };
+  for (glm::ivec3 b : occupied) empty[at(b)] = 0;
+  std::vector<float> d = leapDistances(empty, c);
+  for (int z = 0; z < c.z; ++z)
+    for (int y = 0; y < c.y; ++y)
+      for (int x = 0; x < c.x; ++x) {
+        int nearest = 1 << 20;
+        for (glm::ivec3 b : occupied)
+          nearest = std::min(nearest,
+                             std::max({std::abs(x - b.x), std::abs(y - b.y), std::abs(z - b.z)}));
+        EXPECT_EQ(d[at({x, y, z})], float(nearest)) << x << " " << y << " " << z;
+      }
+  std::vector<float> none = leapDistances(std::vector<std::uint8_t>(empty.size(), 1), c);
+  EXPECT_EQ(*std::min_element(none.begin(), none.end()), 7.0f);  // the largest count
+}
+
 }  // namespace
 }  // namespace volray
