@@ -41,7 +41,8 @@ void BrickOccupancyOnTfEdit(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "CT, ct-bone" : "512^3, ct-bone");
   BrickGrid g = buildBrickGrid(*v);
   TransferFunction tf = preset("ct-bone", v->minValue, v->maxValue);
-  for (auto _ : state) benchmark::DoNotOptimize(emptyBricks(g, tf, 1.0));
+  // What a TF edit recomputes: which bricks are empty, and their leap distances.
+  for (auto _ : state) benchmark::DoNotOptimize(leapDistances(emptyBricks(g, tf, 1.0), g.count));
   state.counters["bricks"] = double(g.range.size());
 }
 BENCHMARK(BrickOccupancyOnTfEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
