@@ -63,6 +63,14 @@ Volume readVolume(const std::string& path, const VolumeLoadOptions& options = {}
 // .vti, .vtk, .nii / .nii.gz, .mha / .mhd; values are written in the volume's storedType.
 void writeVolume(const std::string& path, const Volume& volume);
 
+// A .vti whose appended data is laid out as asked (writeVolume takes VTK's defaults):
+// base64 or raw, zlib-compressed or not. For the reader's tests of each layout.
+struct VtiLayout {
+  bool base64 = true;
+  bool compressed = true;
+};
+void writeVtiWithLayout(const std::string& path, const Volume& volume, VtiLayout layout);
+
 std::vector<std::string> supportedVolumeExtensions();
 
 }  // namespace volray

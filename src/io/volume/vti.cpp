@@ -20,6 +20,135 @@ namespace fs = std::filesystem;
 
 namespace volray {
 
+namespace {
+
+// The value of attribute `name` in the element text `element`, or "" when absent.
+std::string attribute(const std::string& element, const std::string& name) {
+  std::string key = " " + name + "=\"";
+  auto at = element.find(key);
+  if (at == std::string::npos) return "";
+  auto end = element.find('"', at + key.size());
+  return end == std::string::npos ? "" : element.substr(at + key.size(), end - at - key.size());
+}
+
+std::uint64_t scalarBytes(const std::string& path, const std::string& type) {
+  static const std::map<std::string, std::uint64_t> sizes = {
+      {"Int8", 1},   {"UInt8", 1}, {"Int16", 2},  {"UInt16", 2},  {"Int32", 4},
+      {"UInt32", 4}, {"Int64", 8}, {"UInt64", 8}, {"Float32", 4}, {"Float64", 8}};
+  auto it = sizes.find(type);
+  if (it == sizes.end()) throw Error(path, "a DataArray has the unknown type \"" + type + "\"");
+  return it->second;
+}
+
+std::string decodeBase64(const std::string& text) {
+  static const std::string digits =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (char c : text) {
+    auto d = digits.find(c);
+    if (d == std::string::npos) break;  // '=' padding or the end
+    bits = (bits << 6) | std::uint32_t(d);
+    if ((count += 6) >= 8) out.push_back(char((bits >> (count -= 8)) & 0xFF));
+  }
+  return out;
+}
+
+// What the appended data's headers declare, checked against the file before VTK reads it:
+// VTK reads an appended block cut short as zeros, with no error. Per DataArray with
+// format="appended": the block header (header_type, UInt32 by default) gives the bytes of
+// an uncompressed array, or a compressed one's blocks; those must be the extent's voxels x
+// components x type size, and the file must hold every byte of the block (base64: every
+// character).
+void checkAppendedData(const std::string& path, const std::string& head, std::uint64_t voxels) {
+  auto appended = head.find("<AppendedData");
+  if (appended == std::string::npos) return;  // inline arrays: VTK checks their length
+  std::string element = head.substr(appended, head.find('>', appended) - appended);
+  bool base64 = attribute(element, "encoding") != "raw";
+  auto marker = head.find('_', appended + element.size());
+  if (marker == std::string::npos) throw Error(path, "AppendedData has no '_' before its data");
+  std::string headerType =
+      attribute(head.substr(0, head.find('>', head.find("<VTKFile"))), "header_type");
+  const std::uint64_t hs = headerType == "UInt64" ? 8 : 4;
+  if (!headerType.empty() && headerType != "UInt64" && headerType != "UInt32")
+    throw Error(path, "header_type \"" + headerType + "\" is not UInt32 or UInt64");
+  bool compressed =
+      !attribute(head.substr(0, head.find('>', head.find("<VTKFile"))), "compressor").empty();
+  const std::uint64_t start = marker + 1;
+  // The data ends before the closing tag: its last occurrence, in the file's last 4 KiB
+  // (after the data, only whitespace and the closing tags follow).
+  std::uint64_t fileSize = fs::file_size(path);
+  {
+    std::uint64_t tailStart = fileSize > 4096 ? fileSize - 4096 : 0;
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(tailStart));
+    std::string tail((std::istreambuf_iterator<char>(in)), {});
+    auto close = tail.rfind("</AppendedData>");
+    if (close == std::string::npos) throw Error(path, "no </AppendedData> after the appended data");
+    fileSize = tailStart + close;
+  }
+  auto cutShort = [&](const std::string& name, std::uint64_t end) {
+    throw Error(path, "truncated: DataArray \"" + name + "\"'s appended block ends at byte " +
+                          std::to_string(end) + ", the data at " + std::to_string(fileSize));
+  };
+
+  // n header integers of the block at `offset` (base64: decoded from its own group).
+  auto readHeader = [&](const std::string& name, std::uint64_t offset, std::uint64_t n) {
+    std::uint64_t bytes = n * hs, chars = base64 ? 4 * ((bytes + 2) / 3) : bytes;
+    if (start + offset + chars > fileSize) cutShort(name, start + offset + chars);
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(start + offset));
+    std::string raw(chars, '\0');
+    in.read(raw.data(), std::streamsize(chars));
+    if (base64) raw = decodeBase64(raw);
+    if (raw.size() < bytes) cutShort(name, start + offset + chars);
+    std::vector<std::uint64_t> values(n);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      std::uint64_t v = 0;
+      for (std::uint64_t b = 0; b < hs; ++b)
+        v |= std::uint64_t(std::uint8_t(raw[i * hs + b])) << (8 * b);
+      values[i] = v;  // little-endian: VTK writes the header in the file's byte order, and
+    }                 // readVti refuses big-endian files before this
+    return std::make_pair(values, chars);
+  };
+  for (auto at = head.find("<DataArray"); at != std::string::npos && at < appended;
+       at = head.find("<DataArray", at + 1)) {
+    std::string array = head.substr(at, head.find('>', at) - at);
+    if (attribute(array, "format") != "appended") continue;
+    std::string name = attribute(array, "Name");
+    std::uint64_t components = 1;
+    if (std::string n = attribute(array, "NumberOfComponents"); !n.empty())
+      components = std::stoull(n);
+    const std::uint64_t need = voxels * components * scalarBytes(path, attribute(array, "type"));
+    std::uint64_t offset =
+        std::stoull(attribute(array, "offset").empty() ? "0" : attribute(array, "offset"));
+    std::uint64_t declared = 0, payload = 0, headerChars = 0;
+    if (!compressed) {
+      auto [h, chars] = readHeader(name, offset, 1);
+      declared = payload = h[0];
+      headerChars = chars;
+    } else {
+      auto [first, chars0] = readHeader(name, offset, 3);  // blocks, block size, last block's size
+      if (first[0] > need + 1)
+        throw Error(path, "DataArray \"" + name + "\": its header declares " +
+                              std::to_string(first[0]) + " compressed blocks");
+      auto [h, chars] = readHeader(name, offset, 3 + first[0]);
+      declared = first[0] == 0 ? 0 : (first[0] - 1) * first[1] + (first[2] ? first[2] : first[1]);
+      for (std::uint64_t b = 0; b < first[0]; ++b) payload += h[3 + b];
+      headerChars = chars;
+    }
+    if (declared != need)
+      throw Error(path, "DataArray \"" + name + "\" declares " + std::to_string(declared) +
+                            " bytes; its extent needs " + std::to_string(need));
+    std::uint64_t payloadChars = base64 ? 4 * ((payload + 2) / 3) : payload;
+    std::uint64_t end = start + offset + headerChars + payloadChars;
+    if (end > fileSize) cutShort(name, end);
+  }
+}
+
+}  // namespace
+
 Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   std::string head = readPrefix(path, 4096);
   if (head.find("<VTKFile") == std::string::npos)
@@ -48,6 +177,11 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
     }
   }
 
+  if (head.find("byte_order=\"BigEndian\"") == std::string::npos)
+    checkAppendedData(path, head,
+                      std::uint64_t(e[1] - e[0] + 1) * std::uint64_t(e[3] - e[2] + 1) *
+                          std::uint64_t(e[5] - e[4] + 1));
+
   vtkNew<vtkXMLImageDataReader> reader;
   Conversion conv;
   conv.component = options.component;
@@ -59,6 +193,19 @@ bool writeVti(const std::string& file, const Volume& v) {
   w->SetInputData(toImageData(v, true));
   w->SetFileName(file.c_str());
   return w->Write() == 1;
+}
+
+void writeVtiWithLayout(const std::string& path, const Volume& v, VtiLayout layout) {
+  vtkNew<vtkXMLImageDataWriter> w;
+  w->SetInputData(toImageData(v, true));
+  w->SetFileName(path.c_str());
+  w->SetDataModeToAppended();
+  w->SetEncodeAppendedData(layout.base64 ? 1 : 0);
+  if (layout.compressed)
+    w->SetCompressorTypeToZLib();
+  else
+    w->SetCompressorTypeToNone();
+  if (w->Write() != 1) throw Error(path, "VTK's writer failed");
 }
 
 }  // namespace volray

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "support/volume_files.hpp"
 
 namespace volray {
@@ -30,6 +32,34 @@ TEST(VolumeReader, TruncatedVtiIsAnErrorNotGarbage) {
   dir.write("cut.vti", bytes.substr(0, bytes.size() / 2));
   std::string e = errorOf(dir.file("cut.vti"));
   EXPECT_EQ(e.rfind(dir.file("cut.vti") + ": ", 0), 0u) << e;
+}
+
+// VTK reads an appended block cut short as zeros without a word: the block headers are
+// checked against the file first. Every layout VTK writes reads back whole; each one with
+// its data cut by 10 bytes, or in half, before the closing tags is refused naming the array.
+TEST(VolumeReader, VtiAppendedBlocksMustHoldWhatTheirHeadersDeclare) {
+  test::TempDir dir;
+  Volume v = ctLike();
+  for (bool base64 : {false, true})
+    for (bool compressed : {false, true}) {
+      std::string label = std::string(base64 ? "base64" : "raw") + (compressed ? " zlib" : "");
+      std::string full = dir.file("full.vti");
+      writeVtiWithLayout(full, v, {base64, compressed});
+      expectSameVoxels(v, readVolume(full));
+      std::ifstream in(full, std::ios::binary);
+      std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      auto tail = bytes.rfind("</AppendedData>");
+      ASSERT_NE(tail, std::string::npos) << label;
+      // The data ends before the newline and spaces that precede the closing tag.
+      auto dataEnd = bytes.find_last_not_of(" \n\r\t", tail - 1) + 1;
+      auto dataStart = bytes.find('_', bytes.find("<AppendedData")) + 1;
+      for (std::size_t keep : {dataEnd - 10, (dataStart + dataEnd) / 2}) {
+        std::string cut = bytes.substr(0, keep) + bytes.substr(tail);
+        dir.write("cut.vti", cut);
+        std::string e = errorOf(dir.file("cut.vti"));
+        EXPECT_NE(e.find("truncated: DataArray \""), std::string::npos) << label << ": " << e;
+      }
+    }
 }
 
 }  // namespace
