@@ -18,7 +18,8 @@ for line in open(sys.argv[1]):
     cells = [c.strip() for c in line.strip().strip("|").split("|")]
     if len(cells) < 4 or not cells[0].startswith("ct_"):
         continue
-    name = cells[0].replace("ct_", "").replace("_sd", ", ").replace("_", " ") + " mm"
+    kind, size, step = cells[0].replace("ct_", "").split("_")  # e.g. shaded, 512, sd0.5
+    name = f"{kind}\n{size}², {step[2:]} mm"
     values = []
     for c in cells[1:4]:
         try:
