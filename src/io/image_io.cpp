@@ -62,7 +62,12 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
   }
   std::string err = out->geterror();
   ok = out->close() && ok;
-  err += out->geterror();
+  // The write's and the close's messages, one line: "A; B" (OpenImageIO ran them together).
+  std::string closing = out->geterror();
+  if (!err.empty() && !closing.empty()) err += "; ";
+  err += closing;
+  for (char& c : err)
+    if (c == '\n') c = ' ';
   // OpenImageIO names the file it was given, the temporary: the user knows only `path`.
   for (std::size_t at = err.find(tmp); !tmp.empty() && at != std::string::npos;
        at = err.find(tmp, at + path.size()))
