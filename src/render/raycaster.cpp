@@ -344,8 +344,17 @@ void Raycaster::draw(const Frame& frame) {
   }
   std::sort(boundSamplers_.begin(), boundSamplers_.end());
 
+  frameMs_ = drawIntoTarget(settings.width, settings.height);
+  gl::checkError("draw");
+  if (countsLoopIterations(frame)) checkLoopIterations();
+}
+
+// The bound program's full-screen triangle into the target, timed from glFinish to
+// glFinish; the window's framebuffer is bound again after (before any refusal, so that a
+// window draws to itself again).
+double Raycaster::drawIntoTarget(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
-  glViewport(0, 0, settings.width, settings.height);
+  glViewport(0, 0, width, height);
   // State a user interface in the same context may have left on.
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
@@ -356,10 +365,9 @@ void Raycaster::draw(const Frame& frame) {
   auto start = std::chrono::steady_clock::now();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glFinish();
-  frameMs_ = millisecondsSince(start);
-  gl::checkError("draw");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);  // before a refusal, so a window draws to itself again
-  if (countsLoopIterations(frame)) checkLoopIterations();
+  double ms = millisecondsSince(start);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ms;
 }
 
 // The deferred walk (Frame::defersBlend) can take two loop iterations per segment, one in

@@ -71,6 +71,7 @@ class Raycaster {
   void ensureGradientVolume(GradientSource source);
   void ensureBrickTexture(const Frame& frame);
   void ensureTarget(int width, int height, bool loopCount);
+  double drawIntoTarget(int width, int height);  // ms
   // Software GL with shadow rays: the shader counts each pixel's loop iterations.
   bool countsLoopIterations(const Frame& frame) const;
   void checkLoopIterations() const;

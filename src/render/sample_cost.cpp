@@ -2,7 +2,6 @@
 // those samples can cost here (tests/bench/sample_cost_bench.cpp reports ns per sample of
 // both). A sample is one blended segment: the walk's unit of work, whatever the segment
 // then reads (one value for post-interpolative, six more for a central-difference normal).
-#include <chrono>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
@@ -56,16 +55,7 @@ double Raycaster::drawSampleCeiling(const Frame& frame, const std::vector<float>
   setUniforms(prog, frame);
   glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
   glBindTextureUnit(kSampleCountsUnit, counts.id());
-  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
-  glViewport(0, 0, settings.width, settings.height);
-  glBindVertexArray(vertexArray_.id());
-  glFinish();
-  auto start = std::chrono::steady_clock::now();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glFinish();
-  double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  double ms = drawIntoTarget(settings.width, settings.height);
   gl::checkError("sample ceiling");
   return ms;
 }

@@ -68,13 +68,12 @@ void checkAppendedData(const std::string& path, const std::string& head, std::ui
   bool base64 = attribute(element, "encoding") != "raw";
   auto marker = head.find('_', appended + element.size());
   if (marker == std::string::npos) throw Error(path, "AppendedData has no '_' before its data");
-  std::string headerType =
-      attribute(head.substr(0, head.find('>', head.find("<VTKFile"))), "header_type");
+  const std::string vtkFile = head.substr(0, head.find('>', head.find("<VTKFile")));
+  std::string headerType = attribute(vtkFile, "header_type");
   const std::uint64_t hs = headerType == "UInt64" ? 8 : 4;
   if (!headerType.empty() && headerType != "UInt64" && headerType != "UInt32")
     throw Error(path, "header_type \"" + headerType + "\" is not UInt32 or UInt64");
-  bool compressed =
-      !attribute(head.substr(0, head.find('>', head.find("<VTKFile"))), "compressor").empty();
+  bool compressed = !attribute(vtkFile, "compressor").empty();
   const std::uint64_t start = marker + 1;
   // The data ends before the closing tag: its last occurrence, in the file's last 4 KiB
   // (after the data, only whitespace and the closing tags follow).
