@@ -229,7 +229,7 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
     texels[b] = glm::vec4(float(empty[b]), grid.range[b].x, grid.range[b].y, leap[b]);
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
-  const glm::ivec3& n = bricks_.count;
+  const glm::ivec3& n = grid.count;
   glTextureStorage3D(t, 1, GL_RGBA32F, n.x, n.y, n.z);
   glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RGBA, GL_FLOAT, texels.data());
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

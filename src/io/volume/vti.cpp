@@ -31,6 +31,24 @@ std::string attribute(const std::string& element, const std::string& name) {
   return end == std::string::npos ? "" : element.substr(at + key.size(), end - at - key.size());
 }
 
+// A DataArray's integer attribute `key` (`fallback` when absent): digits only, at most `limit`.
+std::uint64_t countAttribute(const std::string& path, const std::string& array,
+                             const std::string& key, std::uint64_t fallback, std::uint64_t limit) {
+  std::string text = attribute(array, key);
+  if (text.empty()) return fallback;
+  auto refuse = [&] {
+    throw Error(path, "a DataArray's " + key + " \"" + printable(text) +
+                          "\" is not a whole number up to " + std::to_string(limit));
+  };
+  std::uint64_t v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') refuse();
+    v = v * 10 + std::uint64_t(c - '0');  // v <= limit before: no overflow for limit < 2^60
+    if (v > limit) refuse();
+  }
+  return v;
+}
+
 std::uint64_t scalarBytes(const std::string& path, const std::string& type) {
   static const std::map<std::string, std::uint64_t> sizes = {
       {"Int8", 1},   {"UInt8", 1}, {"Int16", 2},  {"UInt16", 2},  {"Int32", 4},
@@ -116,12 +134,10 @@ void checkAppendedData(const std::string& path, const std::string& head, std::ui
     std::string array = head.substr(at, head.find('>', at) - at);
     if (attribute(array, "format") != "appended") continue;
     std::string name = attribute(array, "Name");
-    std::uint64_t components = 1;
-    if (std::string n = attribute(array, "NumberOfComponents"); !n.empty())
-      components = std::stoull(n);
+    // 2^20 components of 8 bytes over at most 2^32 voxels still fit 64 bits.
+    std::uint64_t components = countAttribute(path, array, "NumberOfComponents", 1, 1 << 20);
     const std::uint64_t need = voxels * components * scalarBytes(path, attribute(array, "type"));
-    std::uint64_t offset =
-        std::stoull(attribute(array, "offset").empty() ? "0" : attribute(array, "offset"));
+    std::uint64_t offset = countAttribute(path, array, "offset", 0, fileSize);
     std::uint64_t declared = 0, payload = 0, headerChars = 0;
     if (!compressed) {
       auto [h, chars] = readHeader(name, offset, 1);

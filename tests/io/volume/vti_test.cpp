@@ -59,6 +59,15 @@ TEST(VolumeReader, VtiAppendedBlocksMustHoldWhatTheirHeadersDeclare) {
         std::string e = errorOf(dir.file("cut.vti"));
         EXPECT_NE(e.find("truncated: DataArray \""), std::string::npos) << label << ": " << e;
       }
+      // A block header's numbers that are not numbers are refused, naming the file.
+      std::string garbled = bytes;
+      garbled.replace(garbled.find("offset=\"0\""), 10, "offset=\"x\"");
+      dir.write("garbled.vti", garbled);
+      std::string e = errorOf(dir.file("garbled.vti"));
+      EXPECT_NE(
+          e.find(dir.file("garbled.vti") + ": a DataArray's offset \"x\" is not a whole number"),
+          std::string::npos)
+          << label << ": " << e;
     }
 }
 
