@@ -97,8 +97,9 @@ void writeView(const BatchView& view, const std::string& sceneText, const Image&
                const std::string& description) {
   fs::path out(view.output);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  writeTextFile(view.output + ".json", sceneText);
-  writeImage(view.output, image, description);
+  // Both or neither: the scene takes its place only once the image is whole.
+  writeImage(view.output, image, description,
+             [&] { writeTextFile(view.output + ".json", sceneText); });
 }
 
 // Renders the views `items` (indices into plan.views) in order, reporting each.
@@ -345,7 +346,10 @@ void runBatch(const BatchFlags& f) {
                       plan.views[item].output + " (" + rest.substr(1) + " ms)");
     } else {
       ++failed;
-      progress.failure(plan.views[item].output + ": " + rest.substr(rest.empty() ? 0 : 1));
+      // Most messages name the image already (they come from its write).
+      std::string why = rest.substr(rest.empty() ? 0 : 1);
+      const std::string& output = plan.views[item].output;
+      progress.failure(why.rfind(output + ": ", 0) == 0 ? why : output + ": " + why);
       progress.update(done + failed, failed, "");
     }
   };

@@ -121,6 +121,13 @@ void runBench(const BenchFlags& f) {
     p.scene = sceneFromFlags(f, patch);
   }
   const Scene& scene = points.front().scene;
+  // The outputs are checked before the work: none is an input, none is named twice.
+  refuseRepeatedOutputs({f.csv, f.markdown, f.plot});
+  if (!f.plot.empty()) checkOutputPath(f.plot);
+  for (const std::string* out : {&f.csv, &f.markdown, &f.plot}) {
+    refuseOutputOverInput(*out, scene.volume);
+    refuseOutputOverInput(*out, f.sceneFile.empty() ? f.input : f.sceneFile);
+  }
   Volume volume = loadVolume(scene.volume, f.volume);
   for (Point& p : points) p.frame = resolve(p.scene, volume);
 
@@ -174,6 +181,7 @@ void runBench(const BenchFlags& f) {
              (q.medianMs < p.medianMs || q.error.rmse < p.error.rmse);
     });
   }
+  std::string csvText;
   if (!f.csv.empty()) {
     std::ostringstream out;
     out << "step_mm";
@@ -186,7 +194,7 @@ void runBench(const BenchFlags& f) {
           << p.error.psnr << "," << p.error.maxError << "," << p.error.shareAbove1 << ","
           << (p.front ? 1 : 0) << "\n";
     }
-    writeTextFile(f.csv, out.str());
+    csvText = out.str();
   }
   std::vector<const Point*> sorted;
   for (const Point& p : points) sorted.push_back(&p);
@@ -205,9 +213,6 @@ void runBench(const BenchFlags& f) {
     std::snprintf(buf, sizeof buf, " %.1f | %.5f | %.4f | %s |\n", p->medianMs, p->error.rmse,
                   p->error.maxError, p->front ? "yes" : "");
     md << buf;
-  }
-  if (!f.markdown.empty()) {
-    writeTextFile(f.markdown, md.str());
   }
   if (f.json) {
     Json out = {{"renderer", context->renderer()}, {"volume", scene.volume}};
@@ -230,16 +235,22 @@ void runBench(const BenchFlags& f) {
   } else {
     std::printf("\n%s", md.str().c_str());
   }
+  // The files, as one write (writeAll): a failure of any leaves all as they were.
+  std::vector<Writer> writers;
+  if (!f.csv.empty())
+    writers.push_back([&](const Alongside& next) { writeTextFile(f.csv, csvText, next); });
+  if (!f.markdown.empty())
+    writers.push_back([&](const Alongside& next) { writeTextFile(f.markdown, md.str(), next); });
+  PlotSpec spec;
+  std::vector<PlotPoint> plotted;
   if (!f.plot.empty()) {
     // Colour by the first axis that is not the step; label points with the step.
     int seriesAxis = -1;
     for (std::size_t k = 0; k < axes.size() && seriesAxis < 0; ++k)
       if (std::string(axes[k].key->name) != "step") seriesAxis = int(k);
-    PlotSpec spec;
     spec.title = f.title.empty() ? "speed against accuracy: " + scene.volume : f.title;
     spec.xLabel = "frame time, ms (median)";
     spec.yLabel = "RMSE against the reference";
-    std::vector<PlotPoint> plotted;
     for (const Point& p : points) {
       std::string label;
       for (std::size_t k = 0; k < axes.size(); ++k) {
@@ -257,9 +268,11 @@ void runBench(const BenchFlags& f) {
         plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), 0, label, p.front});
       }
     }
-    writeScatterPlot(f.plot, spec, plotted);
-    std::fprintf(log, "wrote %s\n", f.plot.c_str());
+    writers.push_back(
+        [&](const Alongside& next) { writeScatterPlot(f.plot, spec, plotted, next); });
   }
+  writeAll(writers);
+  if (!f.plot.empty()) std::fprintf(log, "wrote %s\n", f.plot.c_str());
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/scene_flags.hpp"
+#include "core/file_write.hpp"
 #include "core/json_fields.hpp"
 #include "io/image_compare.hpp"
 #include "io/image_io.hpp"
@@ -18,6 +20,11 @@ struct CompareFlags {
 };
 
 void runCompare(const CompareFlags& f) {
+  if (!f.errorImagePath.empty()) {
+    checkOutputPath(f.errorImagePath);
+    refuseOutputOverInput(f.errorImagePath, f.a);
+    refuseOutputOverInput(f.errorImagePath, f.b);
+  }
   Image a = readImage(f.a), b = readImage(f.b);
   ImageDifference d = compareImages(a, b);
   if (!f.errorImagePath.empty()) writeImage(f.errorImagePath, errorImage(a, b, f.scale));

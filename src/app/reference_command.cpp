@@ -25,6 +25,7 @@ struct ReferenceFlags : SceneFlags {
 void runReference(const ReferenceFlags& f) {
   checkOutputPath(f.output);
   if (!f.errorImage.empty()) checkOutputPath(f.errorImage);
+  refuseRepeatedOutputs({f.output, f.errorImage});
   ReferenceOptions options;
   options.tolerance = f.tolerance;
   options.threads = f.threads;
@@ -43,8 +44,10 @@ void runReference(const ReferenceFlags& f) {
   auto start = std::chrono::steady_clock::now();
   ReferenceResult r = renderReference(volume, frame, options);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  writeImage(f.output, r.image);
-  if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);
+  // Both images or neither.
+  writeImage(f.output, r.image, "", [&] {
+    if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);
+  });
   std::printf(
       "%s: %d x %d, tolerance %.3g: error estimate max %.3g, mean %.3g (bound %s), %.1f s\n",
       f.output.c_str(), r.image.width, r.image.height, f.tolerance, r.maxErrorEstimate,

@@ -180,16 +180,46 @@ void writeThroughTemporary(const std::string& path,
   }
 }
 
-void writeTextFile(const std::string& path, const std::string& text) {
-  writeThroughTemporary(path, [&](const std::string& temporary) {
-    std::FILE* f = std::fopen(temporary.c_str(), "wb");
-    if (!f) throw Error(path, "cannot be written: " + errnoText());
-    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    int why = ok ? 0 : errno;
-    if (std::fflush(f) != 0 && ok) ok = false, why = errno;
-    if (std::fclose(f) != 0 && ok) ok = false, why = errno;
-    if (!ok) throw Error(path, std::string("could not write: ") + std::strerror(why));
-  });
+void writeTextFile(const std::string& path, const std::string& text, const Alongside& alongside) {
+  writeThroughTemporary(
+      path,
+      [&](const std::string& temporary) {
+        std::FILE* f = std::fopen(temporary.c_str(), "wb");
+        if (!f) throw Error(path, "cannot be written: " + errnoText());
+        bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        int why = ok ? 0 : errno;
+        if (std::fflush(f) != 0 && ok) ok = false, why = errno;
+        if (std::fclose(f) != 0 && ok) ok = false, why = errno;
+        if (!ok) throw Error(path, std::string("could not write: ") + std::strerror(why));
+      },
+      [&](const std::string&) {
+        if (alongside) alongside();
+      });
+}
+
+namespace {
+void writeFrom(const std::vector<Writer>& writers, std::size_t first) {
+  if (first < writers.size()) writers[first]([&] { writeFrom(writers, first + 1); });
+}
+}  // namespace
+
+void writeAll(const std::vector<Writer>& writers) {
+  writeFrom(writers, 0);
+}
+
+void refuseRepeatedOutputs(const std::vector<std::string>& outputs) {
+  std::vector<std::pair<fs::path, std::string>> seen;
+  for (const std::string& output : outputs) {
+    if (output.empty() || output == "-") continue;
+    std::error_code ec;
+    fs::path where = fs::weakly_canonical(fs::absolute(output, ec), ec);
+    if (ec) where = fs::absolute(output, ec).lexically_normal();
+    for (const auto& [path, name] : seen)
+      if (path == where)
+        throw Error(output, "is named twice as an output (also as " + name +
+                                "): the second would replace the first");
+    seen.push_back({where, output});
+  }
 }
 
 void requireRegularFile(const std::string& path, const std::string& what) {

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace volray {
 
@@ -18,8 +19,24 @@ void writeThroughTemporary(const std::string& path,
                            const std::function<void(const std::string& temporary)>& write,
                            const std::function<void(const std::string& temporary)>& verify = {});
 
+// What runs once a file is whole and before it is renamed into place: a command's other
+// outputs, written there, take their places only if this one will.
+using Alongside = std::function<void()>;
+
 // `text` to `path` through writeThroughTemporary, every write, flush and close checked.
-void writeTextFile(const std::string& path, const std::string& text);
+void writeTextFile(const std::string& path, const std::string& text,
+                   const Alongside& alongside = {});
+
+// Several outputs of one command as one write: each writer writes its file and calls the
+// Alongside it is given before its rename, so every file is renamed only after the later
+// ones are; a failure of any leaves every target as it was (only a rename failing after
+// the later renames could split them).
+using Writer = std::function<void(const Alongside& alongside)>;
+void writeAll(const std::vector<Writer>& writers);
+
+// Throws when two of a command's outputs are one file (the second would replace the
+// first); "" and "-" are skipped.
+void refuseRepeatedOutputs(const std::vector<std::string>& outputs);
 
 // Throws unless `path` is a regular file (after links): opening a pipe or a device to read
 // would wait for a writer that may never come.

@@ -77,7 +77,8 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
 
 }  // namespace
 
-void writeImage(const std::string& path, const Image& image, const std::string& description) {
+void writeImage(const std::string& path, const Image& image, const std::string& description,
+                const Alongside& alongside) {
   // Read back before it replaces anything: some writers (libpng on a full disk) report no
   // error for a file they cut short.
   writeThroughTemporary(
@@ -96,16 +97,17 @@ void writeImage(const std::string& path, const Image& image, const std::string& 
           }
           if (size < 12 || !in || std::memcmp(tail, iend, 12) != 0)
             throw Error(path, "the written image is cut short (a full disk?)");
-          return;
+        } else {
+          Image back;
+          try {
+            back = readImage(tmp);
+          } catch (const Error&) {
+            throw Error(path, "the written image does not read back whole (a full disk?)");
+          }
+          if (back.width != image.width || back.height != image.height)
+            throw Error(path, "the written image does not read back at its size");
         }
-        Image back;
-        try {
-          back = readImage(tmp);
-        } catch (const Error&) {
-          throw Error(path, "the written image does not read back whole (a full disk?)");
-        }
-        if (back.width != image.width || back.height != image.height)
-          throw Error(path, "the written image does not read back at its size");
+        if (alongside) alongside();
       });
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/file_write.hpp"
 #include "core/image.hpp"
 
 namespace volray {
@@ -11,7 +12,9 @@ namespace volray {
 // Writes to a temporary file beside `path` and renames it, so a failure leaves nothing.
 // `description` (the frame's JSON: what the image means, and what --max-error achieved)
 // goes into the file's ImageDescription (PNG text chunk, TIFF tag, EXR attribute).
-void writeImage(const std::string& path, const Image& image, const std::string& description = "");
+// `alongside` (core/file_write.hpp) runs once the image is whole, before its rename.
+void writeImage(const std::string& path, const Image& image, const std::string& description = "",
+                const Alongside& alongside = {});
 // Any format OpenImageIO reads; RGB(A) as floats in [0, 1] for integer formats.
 Image readImage(const std::string& path);
 // The file's ImageDescription ("" when it has none).

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
+#include "io/image_io.hpp"
 
 namespace volray {
 
@@ -47,7 +48,7 @@ std::string decadeLabel(int e) {
 }  // namespace
 
 void writeScatterPlot(const std::string& path, const PlotSpec& spec,
-                      const std::vector<PlotPoint>& points) {
+                      const std::vector<PlotPoint>& points, const Alongside& alongside) {
   if (points.empty()) throw Error(path, "nothing to plot");
   for (const auto& p : points)
     if (!(p.x > 0) || !(p.y > 0)) throw Error(path, "log axes need positive values");
@@ -110,9 +111,13 @@ void writeScatterPlot(const std::string& path, const PlotSpec& spec,
   A::render_box(img, W - right - 197, ly - 9, W - right - 183, ly + 5, black);
   A::render_text(img, W - right - 172, ly + 2, "Pareto front", 14, "DejaVuSans", black);
 
-  writeThroughTemporary(path, [&](const std::string& tmp) {
-    if (!img.write(tmp)) throw Error(path, "could not write the plot: " + img.geterror());
-  });
+  Image image(W, H);
+  std::vector<float> rgb(std::size_t(W) * H * 3);
+  if (!img.get_pixels(img.roi(), OIIO::TypeDesc::FLOAT, rgb.data()))
+    throw Error(path, "could not draw the plot: " + img.geterror());
+  for (std::size_t p = 0; p < image.pixels.size(); ++p)
+    image.pixels[p] = glm::vec4(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2], 1.0f);
+  writeImage(path, image, "", alongside);
 }
 
 }  // namespace volray

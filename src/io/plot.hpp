@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/file_write.hpp"
+
 namespace volray {
 
 struct PlotPoint {
@@ -20,7 +22,8 @@ struct PlotSpec {
   int width = 900, height = 600;
 };
 
+// Written as writeImage writes (read back before it takes its place; `alongside` there).
 void writeScatterPlot(const std::string& path, const PlotSpec& spec,
-                      const std::vector<PlotPoint>& points);
+                      const std::vector<PlotPoint>& points, const Alongside& alongside = {});
 
 }  // namespace volray

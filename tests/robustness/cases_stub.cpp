@@ -1,0 +1,8 @@
+#include "robustness/robustness.hpp"
+namespace volray::robustness {
+std::vector<Case> declaredSizeCases() { return {}; }
+std::vector<Case> numberCases() { return {}; }
+std::vector<Case> boundedWorkCases() { return {}; }
+std::vector<Case> memorySafetyCases() { return {}; }
+std::vector<Case> messageCases() { return {}; }
+}
