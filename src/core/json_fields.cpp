@@ -4,6 +4,18 @@
 
 namespace volray {
 
+std::string jsonSyntaxError(const Json::parse_error& e) {
+  std::string what = e.what();
+  if (auto tag = what.find("] "); what.rfind("[json.exception", 0) == 0 && tag != what.npos)
+    what.erase(0, tag + 2);
+  if (what.rfind("parse error ", 0) == 0) what.erase(0, 12);
+  // "at line 1, column 41: syntax error while parsing value - unexpected end of input"
+  if (auto dash = what.find(" - "); dash != what.npos)
+    if (auto colon = what.find(": "); colon != what.npos && colon < dash)
+      what.erase(colon + 2, dash + 3 - (colon + 2));
+  return "not valid JSON " + what;
+}
+
 std::string typeName(const Json& j) {
   if (j.is_number()) return "a number";
   if (j.is_string()) return "a string";

@@ -18,6 +18,10 @@ namespace volray {
 
 using Json = nlohmann::json;
 
+// "not valid JSON at line 3, column 7: unexpected end of input; expected '}'": the
+// parser's message without its "[json.exception.parse_error.101]" tag.
+std::string jsonSyntaxError(const Json::parse_error& e);
+
 // Who set a field, by its JSON pointer, when it was not the file: "--step", "--sweep step".
 // Errors in such a field name that origin instead of the file.
 using FieldOrigins = std::map<std::string, std::string>;

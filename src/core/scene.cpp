@@ -185,7 +185,7 @@ Json Scene::readJson(const std::string& path) {
   try {
     return Json::parse(text.str());
   } catch (const Json::parse_error& e) {
-    throw Error(path, std::string("not valid JSON: ") + e.what());
+    throw Error(path, jsonSyntaxError(e));
   }
 }
 

@@ -159,7 +159,7 @@ TransferFunction readTransferFunctionFile(const std::string& path, bool* normali
   try {
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
-    throw Error(path, std::string("not valid JSON: ") + e.what());
+    throw Error(path, jsonSyntaxError(e));
   }
   if (j.is_array() || (j.is_object() && j.contains("RGBPoints")))
     return readParaViewPreset(j, path);

@@ -214,7 +214,7 @@ TransferFunction parseTf(const std::string& text, const std::string& source, dou
   try {
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
-    throw Error(source, std::string("not valid JSON: ") + e.what());
+    throw Error(source, jsonSyntaxError(e));
   }
   bool normalized = false;
   TransferFunction tf = TransferFunction::fromJson(JsonFields(j, source, ""), &normalized);

@@ -1,6 +1,8 @@
 #include "io/image_io.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -75,7 +78,62 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
   if (!ok) throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
 }
 
+// libpng and OpenImageIO's PNG reader print what they find wrong to stderr as well as
+// returning it: while an image is read, stderr goes to /dev/null (the text comes back in
+// the error). One at a time; a line another thread prints meanwhile is lost.
+class QuietStderr {
+ public:
+  QuietStderr() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    int null = open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) dup2(null, STDERR_FILENO);
+    if (null >= 0) close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
+
+// OpenImageIO's error text, first line only (the next ones repeat it in the reader's words).
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.front() == '\n' || text.front() == ' ')) text.erase(0, 1);
+  text = text.substr(0, text.find_first_of("\r\n"));
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 }  // namespace
+
+bool isWholePng(const std::string& path) {
+  // A whole PNG starts with its signature and ends with its IEND chunk (checked without
+  // libpng, which prints what it finds wrong to stderr).
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  std::streamoff size = in ? std::streamoff(in.tellg()) : 0;
+  unsigned char head[8] = {}, tail[12] = {};
+  if (size < 20) return false;
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(head), 8);
+  in.seekg(size - 12);
+  in.read(reinterpret_cast<char*>(tail), 12);
+  return in && std::memcmp(head, signature, 8) == 0 && std::memcmp(tail, iend, 12) == 0;
+}
 
 void writeImage(const std::string& path, const Image& image, const std::string& description,
                 const Alongside& alongside) {
@@ -85,18 +143,7 @@ void writeImage(const std::string& path, const Image& image, const std::string& 
       path, [&](const std::string& tmp) { writeImageFile(path, tmp, image, description); },
       [&](const std::string& tmp) {
         if (path == "-" || lowerExtension(path) == ".png") {
-          // A whole PNG ends with its IEND chunk (checked without libpng, which would print).
-          static const unsigned char iend[12] = {0,   0,   0,    0,    'I',  'E',
-                                                 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-          std::ifstream in(tmp, std::ios::binary | std::ios::ate);
-          std::streamoff size = in ? std::streamoff(in.tellg()) : 0;
-          unsigned char tail[12] = {};
-          if (size >= 12) {
-            in.seekg(size - 12);
-            in.read(reinterpret_cast<char*>(tail), 12);
-          }
-          if (size < 12 || !in || std::memcmp(tail, iend, 12) != 0)
-            throw Error(path, "the written image is cut short (a full disk?)");
+          if (!isWholePng(tmp)) throw Error(path, "the written image is cut short (a full disk?)");
         } else {
           Image back;
           try {
@@ -112,13 +159,20 @@ void writeImage(const std::string& path, const Image& image, const std::string& 
 }
 
 Image readImage(const std::string& path) {
+  if (lowerExtension(path) == ".png" && std::filesystem::is_regular_file(path) && !isWholePng(path))
+    throw Error(path, "cannot read the image: not a whole PNG (cut short, or not a PNG)");
+  QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error(path, "cannot read the image: " + OIIO::geterror());
+  if (!in) throw Error(path, "cannot read the image: " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   int channels = spec.nchannels;
   std::vector<float> data(std::size_t(spec.width) * spec.height * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw Error(path, "cannot read the image: " + in->geterror());
+  // A reader may fill what it could not read and say so only in its error text (libtiff
+  // on a cut strip): any error text is a failed read.
+  bool read = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data());
+  std::string error = in->geterror();
+  if (!read || !error.empty())
+    throw Error(path, "cannot read the image: " + oneLine(error.empty() ? "unknown error" : error));
   Image image(spec.width, spec.height);
   for (std::size_t p = 0; p < image.pixels.size(); ++p) {
     const float* s = &data[p * channels];
@@ -131,8 +185,9 @@ Image readImage(const std::string& path) {
 }
 
 std::string readImageDescription(const std::string& path) {
+  QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error(path, "cannot read the image: " + OIIO::geterror());
+  if (!in) throw Error(path, "cannot read the image: " + oneLine(OIIO::geterror()));
   std::string description = in->spec().get_string_attribute("ImageDescription");
   in->close();
   return description;

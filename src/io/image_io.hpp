@@ -15,6 +15,8 @@ namespace volray {
 // `alongside` (core/file_write.hpp) runs once the image is whole, before its rename.
 void writeImage(const std::string& path, const Image& image, const std::string& description = "",
                 const Alongside& alongside = {});
+// Whether `path` starts with the PNG signature and ends with an IEND chunk.
+bool isWholePng(const std::string& path);
 // Any format OpenImageIO reads; RGB(A) as floats in [0, 1] for integer formats.
 Image readImage(const std::string& path);
 // The file's ImageDescription ("" when it has none).

@@ -1,8 +1,16 @@
 #include "robustness/robustness.hpp"
 namespace volray::robustness {
-std::vector<Case> declaredSizeCases() { return {}; }
-std::vector<Case> numberCases() { return {}; }
-std::vector<Case> boundedWorkCases() { return {}; }
-std::vector<Case> memorySafetyCases() { return {}; }
-std::vector<Case> messageCases() { return {}; }
+
+std::vector<Case> numberCases() {
+  return {};
 }
+std::vector<Case> boundedWorkCases() {
+  return {};
+}
+std::vector<Case> memorySafetyCases() {
+  return {};
+}
+std::vector<Case> messageCases() {
+  return {};
+}
+}  // namespace volray::robustness

@@ -11,7 +11,14 @@
 #include <string>
 #include <vector>
 
+namespace volray {
+struct Volume;
+}
+
 namespace volray::robustness {
+
+// The kit's volume: 12 x 10 x 8 int16, spacing 0.8 x 0.8 x 1.5 mm.
+Volume kitVolume();
 
 // The six classes of defects the hostile-user pass found (issue 13's list).
 enum class Defect { writes, declaredSizes, numbers, boundedWork, memorySafety, messages };

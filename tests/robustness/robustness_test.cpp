@@ -1,4 +1,6 @@
 // Runs every case of the adversarial suite (robustness.hpp) and checks it the one way.
+#include "robustness/robustness.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -13,7 +15,6 @@
 #include "core/image.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
-#include "robustness/robustness.hpp"
 #include "support/phantoms.hpp"
 
 #ifndef VOLRAY_EXE
@@ -58,8 +59,6 @@ void Kit::patch(const std::string& name, std::size_t offset, const std::string& 
   write(name, all.replace(offset, bytes.size(), bytes));
 }
 
-namespace {
-
 // int16 values over the CT range, different in every voxel (as a scanner writes them).
 Volume kitVolume() {
   return test::makeVolume(
@@ -68,14 +67,14 @@ Volume kitVolume() {
       ScalarType::i16);
 }
 
+namespace {
+
 void makeKit(const Kit& kit) {
   static const Volume volume = kitVolume();
-  for (const char* name : {"p.vti", "p.nii", "p.mha", "p.vtk"})
-    writeVolume(kit.file(name), volume);
-  kit.write("scene.json",
-            R"({"volume": "p.vti", "transfer_function": "ct-bone",)"
-            R"( "render": {"width": 64, "height": 64}})"
-            "\n");
+  for (const char* name : {"p.vti", "p.nii", "p.mha", "p.vtk"}) writeVolume(kit.file(name), volume);
+  kit.write("scene.json", R"({"volume": "p.vti", "transfer_function": "ct-bone",)"
+                          R"( "render": {"width": 64, "height": 64}})"
+                          "\n");
   std::ifstream preset(std::string(VOLRAY_SOURCE_DIR) + "/data/presets/ct-bone.json");
   kit.write("tf.json", std::string((std::istreambuf_iterator<char>(preset)), {}));
   Image image(8, 8);
@@ -130,7 +129,7 @@ std::string withProgram(std::string cmd) {
 void expectNoNoise(const std::string& text, const std::string& where) {
   static const std::regex noise(
       R"(\[json\.exception|filesystem error|ERROR: In |Warning: In |vtkOutputWindow|MetaImage:)"
-      R"(|MET_[A-Z]|libpng|terminate called|what\(\)|Segmentation|Aborted|AddressSanitizer)"
+      R"(|MetaObject:|M_Read|libpng|PNG read error|terminate called|what\(\)|Segmentation|Aborted|AddressSanitizer)"
       R"(|LeakSanitizer|runtime error:|std::|basic_string|\bsto(i|l|ul|ull|f|d)\b)"
       R"(|volray: volray:|[0-9]{21,})");
   std::smatch m;
@@ -159,7 +158,9 @@ std::vector<Case> allCases() {
 
 }  // namespace
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 namespace {
 
@@ -184,8 +185,9 @@ TEST_P(Robustness, FailsCleanly) {
   std::ofstream(root / "case.sh") << "set -m\ncd " << dir << " || exit 99\n"
                                   << withProgram(c.command) << "\n";
   std::ofstream(root / "run.sh") << "set -o pipefail\n{ timeout -k 5 60 bash " << root / "case.sh"
-                                 << " 2>&3 | cat >" << root / "stdout" << "; } 3>&1 | cat >"
-                                 << root / "stderr" << "\n";
+                                 << " 2>&3 | cat >" << root / "stdout"
+                                 << "; } 3>&1 | cat >" << root / "stderr"
+                                 << "\n";
   int raw = std::system(("bash " + (root / "run.sh").string()).c_str());
   int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   const std::string out = fileText(root / "stdout"), err = fileText(root / "stderr");
@@ -250,11 +252,11 @@ TEST(RobustnessSuite, CoversEveryClass) {
     total += count[Defect(d)];
   }
   EXPECT_GE(total, 150);
-  std::printf("cases: writes %d, declared sizes %d, numbers %d, bounded work %d, memory %d, "
-              "messages %d; %d in all\n",
-              count[Defect::writes], count[Defect::declaredSizes], count[Defect::numbers],
-              count[Defect::boundedWork], count[Defect::memorySafety], count[Defect::messages],
-              total);
+  std::printf(
+      "cases: writes %d, declared sizes %d, numbers %d, bounded work %d, memory %d, "
+      "messages %d; %d in all\n",
+      count[Defect::writes], count[Defect::declaredSizes], count[Defect::numbers],
+      count[Defect::boundedWork], count[Defect::memorySafety], count[Defect::messages], total);
 }
 
 }  // namespace

@@ -41,11 +41,16 @@ namespace {
 
 struct ScannedFolder {
   vtkNew<vtkDICOMDirectory> directory;
+  // A file the scan cannot parse (cut short, a bad item length) is an error naming it: the
+  // directory would leave it out and the series would load with a gap.
   explicit ScannedFolder(const std::string& folder) {
+    quietVtk();
+    VtkErrorTrap trap(directory);
     directory->SetDirectoryName(folder.c_str());
     directory->SetScanDepth(1);
     directory->RequirePixelDataOn();
     directory->Update();
+    trap.check(folder);
   }
   std::string uid(int s) {
     return directory->GetMetaDataForSeries(s)->Get(DC::SeriesInstanceUID).AsString();

@@ -45,6 +45,26 @@ std::string printable(std::string s) {
   return s;
 }
 
+std::vector<double> headerNumbers(const std::string& path, const std::string& field,
+                                  const std::string& text, std::size_t count, bool whole) {
+  std::istringstream in(text);
+  std::vector<double> out(count);
+  std::string what =
+      std::to_string(count) + (whole ? " whole" : "") + " number" + (count == 1 ? "" : "s");
+  for (double& x : out) {
+    std::string word;
+    char* end = nullptr;
+    if (!(in >> word) || (x = std::strtod(word.c_str(), &end), *end != '\0') || !std::isfinite(x) ||
+        (whole && (x != std::floor(x) || std::fabs(x) > 9.2e18)))
+      throw Error(path, "\"" + field + "\" needs " + what + ", not \"" +
+                            printable(text.substr(0, 60)) + "\"");
+  }
+  if (std::string more; in >> more)
+    throw Error(path, "\"" + field + "\" holds more than " + what + ": \"" +
+                          printable(text.substr(0, 60)) + "\"");
+  return out;
+}
+
 std::string readPrefix(const std::string& path, std::size_t n) {
   std::ifstream in(path, std::ios::binary);
   std::string s(n, '\0');

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
+#include <vector>
 
 namespace volray {
 
@@ -18,6 +19,11 @@ std::uint64_t dataBytes(const std::string& path, std::size_t headerBytes,
                         const std::string& dataFile);
 // "truncated: the header promises NEED bytes of voxels, the data has HAVE".
 [[noreturn]] void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have);
+
+// A header field's text read as exactly `count` finite numbers, whole ones if `whole`,
+// with nothing after them; else throws naming the file and the field.
+std::vector<double> headerNumbers(const std::string& path, const std::string& field,
+                                  const std::string& text, std::size_t count, bool whole = false);
 
 // The first n bytes of a file (fewer if it is shorter).
 std::string readPrefix(const std::string& path, std::size_t n);

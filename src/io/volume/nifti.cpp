@@ -179,10 +179,10 @@ std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
   if (frame >= frames)
     throw Error(path, "has " + std::to_string(frames) + " time point(s); frame " +
                           std::to_string(frame) + " does not exist");
-  // The first time point alone, or (another is asked for) all of them: VTK reads them all.
-  std::uint64_t need = std::uint64_t(voxOffset) + std::uint64_t(voxels) *
-                                                      std::uint64_t(frame > 0 ? frames : 1) *
-                                                      std::uint64_t(bytes);
+  // Every time point the header declares, whichever is read: a file cut after the first
+  // is cut, not a shorter series.
+  std::uint64_t need = std::uint64_t(voxOffset) +
+                       std::uint64_t(voxels) * std::uint64_t(frames) * std::uint64_t(bytes);
   if (length < need) {
     std::ostringstream s;
     s << "truncated: the header promises " << need << " bytes, the "

@@ -72,13 +72,11 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     auto it = h.fields.find(key);
     return it == h.fields.end() ? "" : it->second;
   };
-  int dimension = std::atoi(field("dimension").c_str());
+  double dimension = headerNumbers(path, "dimension", field("dimension"), 1, true)[0];
   if (dimension != 3)
     throw Error(path, "dimension " + field("dimension") + "; only 3D volumes are supported");
-  std::istringstream sz(field("sizes"));
-  std::int64_t sizes[3] = {0, 0, 0};
-  if (!(sz >> sizes[0] >> sizes[1] >> sizes[2]))
-    throw Error(path, "\"sizes\" needs three integers");
+  std::vector<double> size = headerNumbers(path, "sizes", field("sizes"), 3, true);
+  std::int64_t sizes[3] = {std::int64_t(size[0]), std::int64_t(size[1]), std::int64_t(size[2])};
   checkVoxelCount(path, sizes[0], sizes[1], sizes[2]);
   using T = ScalarType;
   static const std::map<std::string, ScalarType> types = {
@@ -119,14 +117,18 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
       direction[a] = v / spacing[a];
     }
   } else if (!field("spacings").empty()) {
-    std::istringstream s(field("spacings"));
-    s >> spacing.x >> spacing.y >> spacing.z;
+    std::vector<double> s = headerNumbers(path, "spacings", field("spacings"), 3);
+    spacing = glm::dvec3(s[0], s[1], s[2]);
+    if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0))
+      throw Error(path, "\"spacings\" must be positive");
   }
   std::string so = field("space origin");
   if (!so.empty()) {
-    char open = 0, c1 = 0, c2 = 0;
+    char open = 0, c1 = 0, c2 = 0, close = 0;
     std::istringstream s(so);
-    s >> open >> origin.x >> c1 >> origin.y >> c2 >> origin.z;
+    if (!(s >> open >> origin.x >> c1 >> origin.y >> c2 >> origin.z >> close) || open != '(' ||
+        close != ')' || !std::isfinite(origin.x + origin.y + origin.z))
+      throw Error(path, "\"space origin\" needs one vector (x,y,z) of finite numbers");
   }
   std::string space = field("space");
   if (space == "right-anterior-superior" || space == "RAS") {

@@ -87,8 +87,13 @@ VtkErrorTrap::VtkErrorTrap(vtkObject* object) {
 void VtkErrorTrap::check(const std::string& path) const {
   if (message_.empty()) return;
   std::string m = message_;
-  // VTK's messages start with "ERROR: In file.cxx, line N\nvtkReader (0x..): text".
-  if (auto p = m.find("): "); p != std::string::npos) m = m.substr(p + 3);
+  // VTK's messages start with "ERROR: In file.cxx, line N\nvtkReader (0x..): text", and
+  // a message passed on by another object holds one of those in turn.
+  for (int depth = 0;
+       depth < 4 && (m.rfind("ERROR: In ", 0) == 0 || m.rfind("Warning: In ", 0) == 0); ++depth)
+    if (auto p = m.find("): "); p != std::string::npos) m = m.substr(p + 3);
+  for (char& c : m)
+    if (c == '\n' || c == '\r') c = ' ';
   while (!m.empty() && std::isspace(static_cast<unsigned char>(m.back()))) m.pop_back();
   throw Error(path, "the VTK reader reported: " + m);
 }

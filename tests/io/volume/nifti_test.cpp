@@ -178,9 +178,9 @@ TEST(VolumeReader, FourDimensionalNiftiReadsTheAskedTimePoint) {
   last.frame = 3;
   EXPECT_NE(errorOf(dir.file("t.nii"), last).find("has 3 time point(s); frame 3 does not exist"),
             std::string::npos);
-  // A file cut after its first time point still reads that one, and refuses the others.
+  // A file cut after its first time point is cut: refused whichever time point is asked.
   dir.write("cut.nii", nifti(fourD));
-  EXPECT_EQ(readVolume(dir.file("cut.nii")).at(1, 1, 1), 7);
+  EXPECT_NE(errorOf(dir.file("cut.nii")).find("truncated"), std::string::npos);
   last.frame = 1;
   EXPECT_NE(errorOf(dir.file("cut.nii"), last).find("truncated"), std::string::npos);
 }
