@@ -286,7 +286,8 @@ Command addBenchCommand(CLI::App& app) {
                   "KEY=V1,V2,... (repeatable), KEY any scene setting: " + settingKeyNames() +
                       " (step in mm, or 0.5v for voxels)")
       ->required();
-  sub->add_option("--repeat", f->repeat, "Frames timed per point (5)")->check(CLI::PositiveNumber);
+  sub->add_option("--repeat", f->repeat, "Frames timed per point (5)")
+      ->check(CLI::Range(1, 100000));
   sub->add_option("--csv", f->csv, "Write the points as CSV");
   sub->add_option("--markdown", f->markdown, "Write the table as Markdown");
   sub->add_option("--plot", f->plot, "Write the error-against-time plot (.png)");

@@ -1,4 +1,5 @@
 // volray compare A B [--json] [--error-image OUT]: how far apart two renders are.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -20,6 +21,8 @@ struct CompareFlags {
 };
 
 void runCompare(const CompareFlags& f) {
+  if (!(f.scale > 0) || !std::isfinite(f.scale))
+    throw Error("--error-scale", "must be a positive number (the error shown as white; 16/255)");
   if (!f.errorImagePath.empty()) {
     checkOutputPath(f.errorImagePath);
     refuseOutputOverInput(f.errorImagePath, f.a);

@@ -1,5 +1,5 @@
 // volray: a volume ray caster for CT and MRI. Errors from every layer arrive here as
-// exceptions and become one line on stderr and exit status 1.
+// exceptions and become one line on stderr and exit status 1; so do command-line errors.
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -18,7 +18,16 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // One line, as every other error: what CLI11 says, and where the options are listed.
+    std::string where = "volray";
+    for (CLI::App* sub : app.get_subcommands({}))
+      if (argc > 1 && sub->get_name() == argv[1]) where += " " + sub->get_name();
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n') c = ' ';
+    std::cerr << "volray: " << what << " (" << where << " --help lists the options)\n";
+    return 1;
   }
   try {
     for (auto& [subcommand, run] : commands)

@@ -114,7 +114,7 @@ Command addRenderCommand(CLI::App& app) {
   sub->add_option("--backend", flags->backend, "Offscreen OpenGL: osmesa (default) or egl")
       ->check(CLI::IsMember(enumNameList<Backend>()));
   sub->add_option("--repeat", flags->repeat, "Render N frames and report the median frame time")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   sub->add_flag("--json", flags->json,
                 "Print a JSON summary (frame times, resolved settings, renderer) instead of "
                 "the line");

@@ -101,7 +101,7 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f) {
                   "Component of a multi-component file: an index (0) or magnitude (their length)")
       ->type_name("N|magnitude");
   sub->add_option("--frame", f.frame, "Time point of a 4D NIfTI file (0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   sub->add_option("--raw-dims", f.rawDims, "Read a raw file: NX,NY,NZ voxels (x fastest)");
   sub->add_option("--raw-type", f.rawType, "Raw voxel type: u8 i8 u16 i16 u32 i32 f32 f64")
       ->check(CLI::IsMember({"u8", "i8", "u16", "i16", "u32", "i32", "f32", "f64"}));
@@ -138,9 +138,14 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   RawLayout raw;
   char c1 = 0, c2 = 0;
   std::istringstream d(*f.rawDims);
-  if (!(d >> raw.dims.x >> c1 >> raw.dims.y >> c2 >> raw.dims.z) || c1 != ',' || c2 != ',')
+  if (!(d >> raw.dims.x >> c1 >> raw.dims.y >> c2 >> raw.dims.z) || c1 != ',' || c2 != ',' ||
+      !(d >> std::ws).eof())
     throw Error("--raw-dims", "\"" + *f.rawDims + "\" is not NX,NY,NZ");
+  if (!(raw.dims.x > 0 && raw.dims.y > 0 && raw.dims.z > 0))
+    throw Error("--raw-dims", "\"" + *f.rawDims + "\": the voxel counts must be positive");
   if (f.rawSpacing) raw.spacing = parseTriple("--raw-spacing", *f.rawSpacing);
+  if (!(raw.spacing.x > 0 && raw.spacing.y > 0 && raw.spacing.z > 0))
+    throw Error("--raw-spacing", "\"" + *f.rawSpacing + "\": the spacings must be positive");
   const std::pair<const char*, ScalarType> types[] = {
       {"u8", ScalarType::u8},   {"i8", ScalarType::i8},   {"u16", ScalarType::u16},
       {"i16", ScalarType::i16}, {"u32", ScalarType::u32}, {"i32", ScalarType::i32},

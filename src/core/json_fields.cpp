@@ -1,10 +1,12 @@
 #include "core/json_fields.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 
 namespace volray {
 
-std::string jsonSyntaxError(const Json::parse_error& e) {
+std::string jsonSyntaxError(const Json::exception& e) {
   std::string what = e.what();
   if (auto tag = what.find("] "); what.rfind("[json.exception", 0) == 0 && tag != what.npos)
     what.erase(0, tag + 2);
@@ -13,7 +15,7 @@ std::string jsonSyntaxError(const Json::parse_error& e) {
   if (auto dash = what.find(" - "); dash != what.npos)
     if (auto colon = what.find(": "); colon != what.npos && colon < dash)
       what.erase(colon + 2, dash + 3 - (colon + 2));
-  return "not valid JSON " + what;
+  return "not valid JSON" + std::string(what.rfind("at ", 0) == 0 ? " " : ": ") + what;
 }
 
 std::string typeName(const Json& j) {
@@ -65,6 +67,10 @@ std::optional<int> JsonFields::integer(const char* key) {
   const Json* j = take(key);
   if (!j) return std::nullopt;
   if (!j->is_number_integer()) fail(key, "expected an integer, found " + typeName(*j));
+  // get<int> would wrap 10000000000 to 1410065408.
+  if (j->is_number_unsigned() ? j->get<std::uint64_t>() > std::uint64_t(INT_MAX)
+                              : (j->get<std::int64_t>() > INT_MAX || j->get<std::int64_t>() < INT_MIN))
+    fail(key, j->dump() + " is out of range (at most " + std::to_string(INT_MAX) + ")");
   return j->get<int>();
 }
 

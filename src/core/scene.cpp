@@ -184,7 +184,7 @@ Json Scene::readJson(const std::string& path) {
   if (in.bad()) throw Error(path, "could not read the scene file");
   try {
     return Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     throw Error(path, jsonSyntaxError(e));
   }
 }

@@ -158,7 +158,7 @@ TransferFunction readTransferFunctionFile(const std::string& path, bool* normali
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     throw Error(path, jsonSyntaxError(e));
   }
   if (j.is_array() || (j.is_object() && j.contains("RGBPoints")))

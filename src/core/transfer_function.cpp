@@ -213,7 +213,7 @@ TransferFunction parseTf(const std::string& text, const std::string& source, dou
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     throw Error(source, jsonSyntaxError(e));
   }
   bool normalized = false;

@@ -78,6 +78,10 @@ Volume readVolume(const std::string& path, const VolumeLoadOptions& options) {
   quietVtk();
   try {
     Volume v = readFile(path, options);
+    // Only 4D NIfTI has time points; --frame on any other file is no silent frame 0.
+    if (options.frame && *options.frame >= v.frames)
+      throw Error(path, "has " + std::to_string(v.frames) + " time point(s); frame " +
+                            std::to_string(*options.frame) + " does not exist");
     v.finalize(path);  // once, after the reader has set the geometry the file states
     return v;
   } catch (const std::bad_alloc&) {

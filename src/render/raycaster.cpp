@@ -280,14 +280,17 @@ void Raycaster::draw(const Frame& frame) {
   const double step = frame.step();
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  const std::string size = std::to_string(settings.width) + " x " + std::to_string(settings.height);
   if (settings.width > maxSize || settings.height > maxSize)
-    throw Error("render", "image size exceeds the context's limit of " + std::to_string(maxSize));
+    throw Error(
+        "/render/width, /render/height (--size)",
+        size + " exceeds this GL context's limit of " + std::to_string(maxSize) + " pixels a side");
   // The float framebuffer and its read-back hold 16 bytes a pixel twice over.
   constexpr double kMaxPixels = double(1 << 27);
   if (double(settings.width) * settings.height > kMaxPixels)
-    throw Error("render", std::to_string(settings.width) + " x " + std::to_string(settings.height) +
-                              " pixels exceed the supported " + std::to_string(1 << 27) +
-                              " (4 GiB of float image)");
+    throw Error("/render/width, /render/height (--size)", size + " pixels exceed the supported " +
+                                                              std::to_string(1 << 27) +
+                                                              " (4 GiB of float image)");
   // Every ray's loop is bounded by the segments the longest ray through the box can have;
   // llvmpipe also caps a pixel's loop iterations at 65535, which would cut rays short
   // silently.

@@ -1,9 +1,5 @@
 #include "robustness/robustness.hpp"
 namespace volray::robustness {
-
-std::vector<Case> numberCases() {
-  return {};
-}
 std::vector<Case> boundedWorkCases() {
   return {};
 }

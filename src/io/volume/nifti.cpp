@@ -219,7 +219,12 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   reader->Update();
   trap.check(path);
   double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
-  if (slope == 0 || !std::isfinite(slope)) slope = 1, intercept = 0;  // NIfTI: 0 means unset
+  // NIfTI: 0 means unset, and so does NaN (nifti1_io's rule: written by some tools); an
+  // infinite slope or intercept can mean nothing.
+  if (std::isinf(slope) || (slope != 0 && std::isinf(intercept)))
+    throw Error(path, std::string(std::isinf(slope) ? "scl_slope" : "scl_inter") + " is infinite");
+  if (slope == 0 || std::isnan(slope)) slope = 1, intercept = 0;
+  if (std::isnan(intercept)) intercept = 0;
   Conversion conv;
   conv.slope = slope;
   conv.intercept = intercept;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -177,6 +178,18 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   for (auto& x : e)
     if (!(ext >> x)) throw Error(path, "WholeExtent is not six integers");
   checkVoxelCount(path, e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+  // The geometry as written: VTK's reader replaces a number it cannot read (NaN, text) by
+  // its default (spacing 1, origin 0, identity) without a word.
+  std::string image = head.substr(head.find("<ImageData"));
+  image = image.substr(0, image.find('>'));
+  for (auto [name, count] : {std::pair{"Spacing", 3}, {"Origin", 3}, {"Direction", 9}}) {
+    auto a = image.find(std::string(" ") + name + "=\"");
+    if (a == std::string::npos) continue;
+    a += std::strlen(name) + 3;
+    auto close = image.find('"', a);
+    if (close == std::string::npos) throw Error(path, std::string(name) + " is not closed");
+    headerNumbers(path, name, image.substr(a, close - a), std::size_t(count));
+  }
   // One piece covering the whole extent: VTK leaves the voxels outside a smaller piece
   // uninitialised.
   auto piece = head.find("<Piece", at);
