@@ -67,7 +67,8 @@ target_link_libraries(volray_extremes_tests PRIVATE volray_render volray_io)
 # The adversarial suite: volray run as a hostile user runs it (tests/robustness/robustness.hpp).
 volray_test(volray_robustness_tests robustness robustness/robustness_test.cpp
   robustness/cases_writes.cpp robustness/cases_declared_sizes.cpp
-  robustness/cases_numbers.cpp robustness/cases_stub.cpp)
-target_link_libraries(volray_robustness_tests PRIVATE volray_io)
+  robustness/cases_numbers.cpp robustness/cases_bounded_work.cpp
+  robustness/cases_memory_safety.cpp robustness/cases_messages.cpp)
+target_link_libraries(volray_robustness_tests PRIVATE volray_io ZLIB::ZLIB)
 target_compile_definitions(volray_robustness_tests PRIVATE VOLRAY_EXE="$<TARGET_FILE:volray>")
 add_dependencies(volray_robustness_tests volray)

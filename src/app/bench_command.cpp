@@ -4,6 +4,7 @@
 // CPU reference of the same scene (docs/CONTRACT.md's truth: linear reconstruction, the integral of
 // §2). Writes a CSV, a Markdown table and a log-log plot with the Pareto front.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -102,6 +103,13 @@ void runBench(const BenchFlags& f) {
   checkReferenceOptions(check);
   std::vector<Axis> axes = parseSweeps(f.sweeps);
   if (axes.empty()) throw Error("bench", "give at least one --sweep KEY=V1,V2,...");
+  // A bound on the work asked for: every point is a render and perhaps a reference.
+  constexpr double kMaxPoints = 10000;
+  double count = 1;
+  for (const Axis& a : axes) count *= double(a.values.size());
+  if (count > kMaxPoints)
+    throw Error("--sweep", "asks for " + std::to_string(std::int64_t(count)) +
+                               " points; a bench runs at most 10000 (split the sweep)");
   std::vector<Point> points(1);
   for (const Axis& a : axes) {
     std::vector<Point> next;

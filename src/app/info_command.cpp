@@ -55,7 +55,8 @@ void runImageInfo(const std::string& path, bool json) {
 void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
   if (isImageFile(path)) return runImageInfo(path, json);
   std::vector<DicomSeries> series;
-  if (std::filesystem::is_directory(path)) series = listDicomSeries(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) series = listDicomSeries(path);
   if (!json)
     for (const auto& s : series)
       std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,

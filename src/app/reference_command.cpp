@@ -31,6 +31,12 @@ void runReference(const ReferenceFlags& f) {
   options.threads = f.threads;
   checkReferenceOptions(options);
   Scene scene = sceneFromFlags(f);
+  // The CPU reference takes ~1 ms a pixel on a core: 4096 x 4096 is already hours.
+  constexpr double kMaxReferencePixels = 4096.0 * 4096.0;
+  if (double(scene.render.width) * scene.render.height > kMaxReferencePixels)
+    throw Error("--size (/render/width, /render/height)",
+                std::to_string(scene.render.width) + " x " + std::to_string(scene.render.height) +
+                    " pixels: the reference integrates at most 4096 x 4096");
   Volume volume = loadVolume(scene.volume, f.volume);
   Frame frame = resolve(scene, volume);
   bool tty = isatty(STDERR_FILENO);

@@ -86,7 +86,8 @@ void checkOutputPath(const std::string& path) {
   if (e != ".png" && e != ".tif" && e != ".tiff" && e != ".exr")
     throw Error(path, "unsupported image extension (use .png, .tif or .exr)");
   auto dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
     throw Error(path, "the folder " + dir.string() + " does not exist");
 }
 

@@ -224,7 +224,11 @@ void refuseRepeatedOutputs(const std::vector<std::string>& outputs) {
 
 void requireRegularFile(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path, "no such file");
+  if (path.empty()) throw Error("\"\"", "no such file (the name is empty)");
+  if (!fs::exists(path, ec))
+    throw Error(path, ec && ec != std::errc::no_such_file_or_directory
+                          ? "cannot be read: " + ec.message()
+                          : "no such file");
   if (!fs::is_regular_file(path, ec))
     throw Error(
         path, "is not a regular file (a folder, pipe or device); " + what + " is read from a file");

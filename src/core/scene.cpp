@@ -148,6 +148,7 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
   JsonFields f(json, source, "", origins);
   auto volume = f.string("volume");
   if (!volume) f.fail("volume", "is required");
+  if (volume->empty()) f.fail("volume", "is empty: name the volume file");
   std::filesystem::path p(*volume);
   scene.volume = (p.is_relative() && !baseDir.empty())
                      ? (std::filesystem::path(baseDir) / p).string()

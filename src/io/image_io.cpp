@@ -159,13 +159,22 @@ void writeImage(const std::string& path, const Image& image, const std::string& 
 }
 
 Image readImage(const std::string& path) {
-  if (lowerExtension(path) == ".png" && std::filesystem::is_regular_file(path) && !isWholePng(path))
+  requireRegularFile(path, "an image");  // a pipe would block the reader until a writer came
+  if (lowerExtension(path) == ".png" && !isWholePng(path))
     throw Error(path, "cannot read the image: not a whole PNG (cut short, or not a PNG)");
   QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw Error(path, "cannot read the image: " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   int channels = spec.nchannels;
+  // What a header declares is checked before it is allocated (a 100000 x 100000 PNG header
+  // is 60 bytes): volray's own images are at most 2^27 pixels.
+  constexpr double kMaxPixels = double(1 << 27);
+  if (spec.width < 1 || spec.height < 1 || channels < 1 || channels > 64 ||
+      double(spec.width) * spec.height > kMaxPixels)
+    throw Error(path, "declares " + std::to_string(spec.width) + " x " +
+                          std::to_string(spec.height) + " pixels of " + std::to_string(channels) +
+                          " channels: not an image volray reads (at most 2^27 pixels)");
   std::vector<float> data(std::size_t(spec.width) * spec.height * channels);
   // A reader may fill what it could not read and say so only in its error text (libtiff
   // on a cut strip): any error text is a failed read.
@@ -185,6 +194,7 @@ Image readImage(const std::string& path) {
 }
 
 std::string readImageDescription(const std::string& path) {
+  requireRegularFile(path, "an image");
   QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw Error(path, "cannot read the image: " + oneLine(OIIO::geterror()));

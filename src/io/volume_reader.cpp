@@ -54,15 +54,16 @@ const Format& formatOf(const std::string& path) {
 
 Volume readFile(const std::string& path, const VolumeLoadOptions& options) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path, "no such file");
   if (fs::is_directory(path, ec)) return readDicom(path, options);
-  requireRegularFile(path, "a volume");
+  requireRegularFile(path, "a volume");  // also: no such file, a link loop, a name too long
   if (fs::file_size(path, ec) == 0) throw Error(path, "the file is empty");
   if (!std::ifstream(path).good()) throw Error(path, "cannot be opened for reading");
   if (options.component.index < 0) throw Error(path, "the component index must not be negative");
   if (options.frame && *options.frame < 0) throw Error(path, "the frame must not be negative");
   if (options.raw) return readRaw(path, *options.raw);
   if (endsWith(path, ".dcm") || hasDicomMagic(path)) return readDicom(path, options);
+  if (!options.series.empty())
+    throw Error("--series", "picks a DICOM series; " + path + " is not DICOM");
   return formatOf(path).read(path, options);
 }
 

@@ -151,7 +151,8 @@ std::vector<Case> writeCases() {
        143},
       {"SigintWhileWriting",
        W,
-       "volray render p.vti --size 4096x4096 -o good.png & for i in $(seq 600); do "
+       // Job control: a background job of a script ignores SIGINT otherwise.
+       "set -m; volray render p.vti --size 4096x4096 -o good.png & for i in $(seq 600); do "
        "ls .good*part* >/dev/null 2>&1 && break; sleep 0.05; done; kill -INT $!; wait $!",
        {},
        {},

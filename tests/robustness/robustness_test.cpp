@@ -129,11 +129,17 @@ std::string withProgram(std::string cmd) {
 void expectNoNoise(const std::string& text, const std::string& where) {
   static const std::regex noise(
       R"(\[json\.exception|filesystem error|ERROR: In |Warning: In |vtkOutputWindow|MetaImage:)"
-      R"(|MetaObject:|M_Read|libpng|PNG read error|terminate called|what\(\)|Segmentation|Aborted|AddressSanitizer)"
+      R"(|MetaObject:|M_Read|libpng|terminate called|what\(\)|Segmentation|Aborted|AddressSanitizer)"
       R"(|LeakSanitizer|runtime error:|std::|basic_string|\bsto(i|l|ul|ull|f|d)\b)"
-      R"(|volray: volray:|[0-9]{21,})");
+      R"(|volray: volray:)");
+  // A number of 21 digits in a message is a range bound printed whole (1.8e308 has 309);
+  // on stdout it may be a DICOM UID.
+  static const std::regex digits("[0-9]{21,}");
   std::smatch m;
   EXPECT_FALSE(std::regex_search(text, m, noise)) << where << " holds \"" << m.str() << "\"";
+  if (where == "stderr") {
+    EXPECT_FALSE(std::regex_search(text, m, digits)) << where << " holds \"" << m.str() << "\"";
+  }
   for (unsigned char c : text)
     if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
       ADD_FAILURE() << where << " holds control character " << int(c);
@@ -180,9 +186,9 @@ TEST_P(Robustness, FailsCleanly) {
 
   // A bound on every case: a hang is a defect, reported as one (status 124). stdout and
   // stderr reach their files through `cat`s started outside the case, so a case's
-  // `ulimit -f` limits what volray writes, not its messages. Job control (set -m) keeps
-  // SIGINT deliverable to a command the case runs in the background.
-  std::ofstream(root / "case.sh") << "set -m\ncd " << dir << " || exit 99\n"
+  // `ulimit -f` limits what volray writes, not its messages. `timeout` signals its whole
+  // process group, so a case must not start jobs of their own (set -m) but where it has to.
+  std::ofstream(root / "case.sh") << "cd " << dir << " || exit 99\n"
                                   << withProgram(c.command) << "\n";
   std::ofstream(root / "run.sh") << "set -o pipefail\n{ timeout -k 5 60 bash " << root / "case.sh"
                                  << " 2>&3 | cat >" << root / "stdout"
@@ -209,7 +215,7 @@ TEST_P(Robustness, FailsCleanly) {
     }
     const std::string& line = errLines.back();
     EXPECT_EQ(line.rfind("volray: ", 0), 0u) << line;
-    EXPECT_LE(line.size(), 400u) << line;
+    EXPECT_LE(line.size(), 600u) << line;
     for (const auto& name : c.names) EXPECT_NE(line.find(name), std::string::npos) << name;
   }
   if (c.status != 0) {

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -51,6 +52,23 @@ struct ScannedFolder {
     directory->RequirePixelDataOn();
     directory->Update();
     trap.check(folder);
+    // A file with the DICOM magic that is in no series was not understood: refused, not
+    // left out of the series with a gap where its slice was.
+    std::set<std::string> seen;
+    for (int s = 0; s < directory->GetNumberOfSeries(); ++s) {
+      vtkStringArray* names = directory->GetFileNamesForSeries(s);
+      for (vtkIdType n = 0; n < names->GetNumberOfValues(); ++n)
+        seen.insert(fs::path(std::string(names->GetValue(n))).lexically_normal().string());
+    }
+    std::error_code ec;
+    int listed = 0;
+    for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec)) {
+      if (++listed > 100000) break;  // a bound on the listing
+      std::string name = it->path().lexically_normal().string();
+      if (it->is_regular_file(ec) && !seen.count(name) && hasDicomMagic(name))
+        throw Error(name, "a DICOM file of this folder that could not be read (corrupt?)");
+    }
   }
   std::string uid(int s) {
     return directory->GetMetaDataForSeries(s)->Get(DC::SeriesInstanceUID).AsString();

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
 #include "io/volume/vtk_bridge.hpp"
@@ -89,10 +90,12 @@ NiftiFiles niftiFiles(const std::string& path) {
       NiftiFiles f{stem + ".hdr", stem + ".img", true};
       for (std::string* file : {&f.header, &f.data})
         if (!fs::exists(*file) && fs::exists(*file + ".gz")) *file += ".gz";
-      for (const std::string* file : {&f.header, &f.data})
+      for (const std::string* file : {&f.header, &f.data}) {
+        std::string what = file == &f.header ? "header" : "image";
         if (!fs::exists(*file))
-          throw Error(path, "the pair's " + std::string(file == &f.header ? "header" : "image") +
-                                " file " + *file + " does not exist");
+          throw Error(path, "the pair's " + what + " file " + *file + " does not exist");
+        requireRegularFile(*file, "the pair's " + what);  // a pipe would never end
+      }
       return f;
     }
   }
