@@ -110,9 +110,11 @@ std::string fileText(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
-// "volray " where a command word starts becomes the program's path.
+// "volray " where a command word starts becomes the program's path, run under
+// VOLRAY_WRAPPER when it is set (tools/valgrind_reads.sh: "valgrind -q --error-exitcode=99").
 std::string withProgram(std::string cmd) {
-  const std::string exe = VOLRAY_EXE;
+  const char* wrapper = std::getenv("VOLRAY_WRAPPER");
+  const std::string exe = (wrapper && *wrapper ? std::string(wrapper) + " " : "") + VOLRAY_EXE;
   for (std::size_t at = 0; (at = cmd.find("volray ", at)) != std::string::npos;) {
     char before = at ? cmd[at - 1] : ' ';
     if (std::isalnum(static_cast<unsigned char>(before)) || std::strchr("/._-", before)) {
@@ -245,8 +247,17 @@ TEST_P(Robustness, FailsCleanly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, Robustness, ::testing::ValuesIn(allCases()),
-                         [](const auto& test) { return test.param.name; });
+// One instantiation per class: ctest -R Writes, DeclaredSizes, ... picks a class.
+const auto caseName = [](const auto& test) { return test.param.name; };
+INSTANTIATE_TEST_SUITE_P(Writes, Robustness, ::testing::ValuesIn(writeCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(DeclaredSizes, Robustness, ::testing::ValuesIn(declaredSizeCases()),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(Numbers, Robustness, ::testing::ValuesIn(numberCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(BoundedWork, Robustness, ::testing::ValuesIn(boundedWorkCases()),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(MemorySafety, Robustness, ::testing::ValuesIn(memorySafetyCases()),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(Messages, Robustness, ::testing::ValuesIn(messageCases()), caseName);
 
 // The suite's size per class, as the issue asks: at least 150 cases over the six classes.
 TEST(RobustnessSuite, CoversEveryClass) {
