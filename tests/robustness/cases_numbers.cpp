@@ -246,6 +246,23 @@ std::vector<Case> numberCases() {
          k.write("h.nii", k.read("p.nii"));
          k.patch("h.nii", 112, lef(std::numeric_limits<float>::infinity()));
        }},
+      // What must read: an sform of the other handedness than the qform (Debian's JHU
+      // atlases) is NIfTI's own rule, sform first; VTK's warning about it is no error.
+      {"NiftiSformFlippedAgainstItsQform",
+       N,
+       "volray info h.nii",
+       {},
+       [](const Kit& k) {
+         k.write("h.nii", k.read("p.nii"));
+         std::string one("\x01\x00", 2);
+         k.patch("h.nii", 252, one);     // qform_code 1
+         k.patch("h.nii", 254, one);     // sform_code 1
+         k.patch("h.nii", 76, lef(-1));  // qfac -1: the qform is left-handed
+         for (int r = 0; r < 3; ++r)
+           for (int c = 0; c < 4; ++c)
+             k.patch("h.nii", 280 + 16 * r + 4 * c, lef(r == c ? (r == 2 ? 1.5f : 0.8f) : 0.0f));
+       },
+       0},
       {"NrrdSpacingsNan",
        N,
        "volray info h.nrrd",

@@ -203,7 +203,10 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   const std::int64_t frames = checkNiftiHeader(path, files, frame);
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
-  VtkErrorTrap trap(reader);
+  // Errors only: vtkNIFTIImageReader's warnings are about the orientation ("SFormMatrix is
+  // flipped compared to QFormMatrix", Debian's JHU atlases), which is taken from the header
+  // here (sform, else qform), and the header check has made sure of the sizes.
+  VtkErrorTrap trap(reader, false);
   reader->SetFileName(files.header.c_str());
   // A time point after the first: VTK reads them all as components (TimeAsVector), and
   // the conversion takes the block of that one.

@@ -74,14 +74,14 @@ void quietVtk() {
   });
 }
 
-VtkErrorTrap::VtkErrorTrap(vtkObject* object) {
+VtkErrorTrap::VtkErrorTrap(vtkObject* object, bool warningsToo) {
   callback_->SetClientData(this);
   callback_->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
     auto* trap = static_cast<VtkErrorTrap*>(self);
     if (trap->message_.empty() && text) trap->message_ = static_cast<const char*>(text);
   });
   object->AddObserver(vtkCommand::ErrorEvent, callback_);
-  object->AddObserver(vtkCommand::WarningEvent, callback_);
+  if (warningsToo) object->AddObserver(vtkCommand::WarningEvent, callback_);
 }
 
 void VtkErrorTrap::check(const std::string& path) const {

@@ -26,7 +26,8 @@ void quietVtk();
 // or corrupt file through its output window and then return garbage.
 class VtkErrorTrap {
  public:
-  explicit VtkErrorTrap(vtkObject* object);
+  // `warningsToo`: a warning is an error as well (what most readers say of a cut file).
+  explicit VtkErrorTrap(vtkObject* object, bool warningsToo = true);
   // Throws Error(path, "the VTK reader reported: ...") if an event came.
   void check(const std::string& path) const;
 
