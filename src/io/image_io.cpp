@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -117,6 +119,54 @@ std::string oneLine(std::string text) {
   return text;
 }
 
+// Whether every strip (or tile) of a classic TIFF's first image lies inside the file.
+// OpenImageIO 2.4's TIFF reader inflates a strip cut by the file's end from a buffer whose
+// tail it never filled (valgrind: uninitialised reads in zlib), so a cut TIFF is refused
+// before it is opened. A file this does not understand (BigTIFF) is left to the reader.
+bool tiffStripsInside(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::uint64_t size = in ? std::uint64_t(in.tellg()) : 0;
+  std::string bytes(std::size_t(std::min<std::uint64_t>(size, 1u << 26)), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), std::streamsize(bytes.size()));
+  if (!in || bytes.size() < 8) return false;
+  const bool big = bytes[0] == 'M';
+  auto u = [&](std::uint64_t at, int n) -> std::uint64_t {
+    if (at + n > bytes.size()) return ~std::uint64_t(0);
+    std::uint64_t v = 0;
+    for (int k = 0; k < n; ++k)
+      v |= std::uint64_t(std::uint8_t(bytes[at + (big ? n - 1 - k : k)])) << (8 * k);
+    return v;
+  };
+  if (u(2, 2) != 42) return u(2, 2) == 43;  // BigTIFF: not checked here
+  const std::uint64_t ifd = u(4, 4), entries = u(ifd, 2);
+  if (entries == ~std::uint64_t(0) || entries > 4096) return false;
+  // Tag -> its values (SHORT or LONG), for the four tags that place the image data.
+  std::map<int, std::vector<std::uint64_t>> values;
+  for (std::uint64_t e = 0; e < entries; ++e) {
+    const std::uint64_t at = ifd + 2 + 12 * e;
+    const int tag = int(u(at, 2)), type = int(u(at + 2, 2));
+    const std::uint64_t count = u(at + 4, 4);
+    if (tag != 273 && tag != 279 && tag != 324 && tag != 325) continue;
+    const int width = type == 3 ? 2 : type == 4 ? 4 : 0;
+    if (!width || count > (1u << 24)) return false;
+    const std::uint64_t from = count * width <= 4 ? at + 8 : u(at + 8, 4);
+    for (std::uint64_t k = 0; k < count; ++k) {
+      std::uint64_t v = u(from + k * width, width);
+      if (v == ~std::uint64_t(0)) return false;
+      values[tag].push_back(v);
+    }
+  }
+  for (auto [offsets, counts] : {std::pair{273, 279}, {324, 325}}) {
+    const auto& o = values[offsets];
+    const auto& c = values[counts];
+    if (o.size() != c.size()) return false;
+    for (std::size_t k = 0; k < o.size(); ++k)
+      if (o[k] + c[k] > size) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool isWholePng(const std::string& path) {
@@ -160,8 +210,11 @@ void writeImage(const std::string& path, const Image& image, const std::string& 
 
 Image readImage(const std::string& path) {
   requireRegularFile(path, "an image");  // a pipe would block the reader until a writer came
-  if (lowerExtension(path) == ".png" && !isWholePng(path))
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png" && !isWholePng(path))
     throw Error(path, "cannot read the image: not a whole PNG (cut short, or not a PNG)");
+  if ((ext == ".tif" || ext == ".tiff") && !tiffStripsInside(path))
+    throw Error(path, "cannot read the image: its strips reach past the file's end (cut short?)");
   QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw Error(path, "cannot read the image: " + oneLine(OIIO::geterror()));
