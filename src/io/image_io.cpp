@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
+#include "io/quiet_stderr.hpp"
 
 namespace fs = std::filesystem;
 
@@ -79,37 +80,6 @@ void writeImageFile(const std::string& path, const std::string& tmp, const Image
     err.replace(at, tmp.size(), path);
   if (!ok) throw Error(path, "could not write the image" + (err.empty() ? "" : ": " + err));
 }
-
-// libpng and OpenImageIO's PNG reader print what they find wrong to stderr as well as
-// returning it: while an image is read, stderr goes to /dev/null (the text comes back in
-// the error). One at a time; a line another thread prints meanwhile is lost.
-class QuietStderr {
- public:
-  QuietStderr() : lock_(mutex()) {
-    std::fflush(stderr);
-    saved_ = dup(STDERR_FILENO);
-    int null = open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) dup2(null, STDERR_FILENO);
-    if (null >= 0) close(null);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      dup2(saved_, STDERR_FILENO);
-      close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  int saved_ = -1;
-};
 
 // OpenImageIO's error text, first line only (the next ones repeat it in the reader's words).
 std::string oneLine(std::string text) {

@@ -414,6 +414,21 @@ std::vector<Case> declaredSizeCases() {
          writeDicomSeries(k.file("dcm"), "s", kitVolume(), 1, -2048);
          k.truncate("dcm/s0003.dcm", k.read("dcm/s0003.dcm").size() / 2);
        }},
+      // What must read, without a library's line on stderr: a JPEG 2000 series (GDCM's
+      // codec warns on stderr about streams it decodes fine).
+      // The kit's range, -1827 .. -174 HU, is read back through the JPEG 2000 codec.
+      {"DicomJpeg2000SeriesReadsQuietly",
+       D,
+       info + "j2k > o.txt && grep -q 'range       -1827 .. -174' o.txt && rm o.txt",
+       {},
+       [](auto& k) {
+         sh(k, "mkdir plain j2k");
+         writeDicomSeries(k.file("plain"), "s", kitVolume(), 1, -2048);
+         sh(k,
+            "for f in plain/*.dcm; do gdcmconv --j2k $f j2k/$(basename $f) || exit 1; done"
+            " >/dev/null 2>&1 && rm -r plain");
+       },
+       0},
       // Images and text files
       {"ComparePngCut",
        D,

@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/quiet_stderr.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
 #include "io/volume/vtk_bridge.hpp"
@@ -162,7 +163,12 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   reader->SetFileNames(scan.directory->GetFileNamesForSeries(chosen));
   reader->SetMemoryRowOrderToFileNative();  // rows as stored; the patient matrix places them
   reader->AutoRescaleOn();                  // RescaleSlope / RescaleIntercept applied (CT in HU)
-  reader->Update();
+  {
+    // GDCM's JPEG 2000 codec prints "Warning: In .../gdcmBitmap.cxx ..." to stderr on
+    // streams it decodes fine (gdcmconv --j2k output); errors still reach the trap.
+    QuietStderr quiet;
+    reader->Update();
+  }
   trap.check(path);
   Conversion conv;
   conv.component = options.component;
