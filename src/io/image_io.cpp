@@ -95,37 +95,46 @@ std::string oneLine(std::string text) {
 // before it is opened. A file this does not understand (BigTIFF) is left to the reader.
 bool tiffStripsInside(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
-  const std::uint64_t size = in ? std::uint64_t(in.tellg()) : 0;
-  std::string bytes(std::size_t(std::min<std::uint64_t>(size, 1u << 26)), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), std::streamsize(bytes.size()));
-  if (!in || bytes.size() < 8) return false;
-  const bool big = bytes[0] == 'M';
-  auto u = [&](std::uint64_t at, int n) -> std::uint64_t {
-    if (at + n > bytes.size()) return ~std::uint64_t(0);
+  if (!in) return false;
+  const std::uint64_t size = std::uint64_t(in.tellg());
+  // The `n` bytes at `at` (only those: the image data is OpenImageIO's to read), or "".
+  auto bytesAt = [&](std::uint64_t at, std::uint64_t n) {
+    std::string b;
+    if (at > size || n > size - at) return b;
+    b.resize(std::size_t(n));
+    in.clear();
+    in.seekg(std::streamoff(at));
+    if (!in.read(b.data(), std::streamsize(n))) b.clear();
+    return b;
+  };
+  const std::string head = bytesAt(0, 8);
+  if (head.size() < 8) return false;
+  const bool big = head[0] == 'M';
+  // An unsigned integer of `n` bytes at `at` of `b`, in the file's byte order.
+  auto u = [big](const std::string& b, std::size_t at, int n) {
     std::uint64_t v = 0;
     for (int k = 0; k < n; ++k)
-      v |= std::uint64_t(std::uint8_t(bytes[at + (big ? n - 1 - k : k)])) << (8 * k);
+      v |= std::uint64_t(std::uint8_t(b[at + (big ? n - 1 - k : k)])) << (8 * k);
     return v;
   };
-  if (u(2, 2) != 42) return u(2, 2) == 43;  // BigTIFF: not checked here
-  const std::uint64_t ifd = u(4, 4), entries = u(ifd, 2);
-  if (entries == ~std::uint64_t(0) || entries > 4096) return false;
+  if (u(head, 2, 2) != 42) return u(head, 2, 2) == 43;  // BigTIFF: not checked here
+  const std::uint64_t ifd = u(head, 4, 4);
+  const std::string count = bytesAt(ifd, 2);
+  if (count.size() < 2 || u(count, 0, 2) > 4096) return false;
+  const std::string dir = bytesAt(ifd + 2, 12 * u(count, 0, 2));
+  if (dir.empty()) return false;
   // Tag -> its values (SHORT or LONG), for the four tags that place the image data.
   std::map<int, std::vector<std::uint64_t>> values;
-  for (std::uint64_t e = 0; e < entries; ++e) {
-    const std::uint64_t at = ifd + 2 + 12 * e;
-    const int tag = int(u(at, 2)), type = int(u(at + 2, 2));
-    const std::uint64_t count = u(at + 4, 4);
+  for (std::size_t at = 0; at + 12 <= dir.size(); at += 12) {
+    const int tag = int(u(dir, at, 2)), type = int(u(dir, at + 2, 2));
+    const std::uint64_t n = u(dir, at + 4, 4);
     if (tag != 273 && tag != 279 && tag != 324 && tag != 325) continue;
     const int width = type == 3 ? 2 : type == 4 ? 4 : 0;
-    if (!width || count > (1u << 24)) return false;
-    const std::uint64_t from = count * width <= 4 ? at + 8 : u(at + 8, 4);
-    for (std::uint64_t k = 0; k < count; ++k) {
-      std::uint64_t v = u(from + k * width, width);
-      if (v == ~std::uint64_t(0)) return false;
-      values[tag].push_back(v);
-    }
+    if (!width || n > (1u << 24)) return false;
+    const std::string array =
+        n * width <= 4 ? dir.substr(at + 8, 4) : bytesAt(u(dir, at + 8, 4), n * width);
+    if (array.size() < n * width) return false;
+    for (std::uint64_t k = 0; k < n; ++k) values[tag].push_back(u(array, k * width, width));
   }
   for (auto [offsets, counts] : {std::pair{273, 279}, {324, 325}}) {
     const auto& o = values[offsets];

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "support/temp_dir.hpp"
@@ -37,6 +39,36 @@ TEST(ImageIo, TiffIsSixteenBit) {
   writeImage(dir.file("a.tif"), gradient());
   Image r = readImage(dir.file("a.tif"));
   EXPECT_FLOAT_EQ(r.at(1, 0).r, 21845.0f / 65535.0f);
+}
+
+// An uncompressed TIFF's directory may lie anywhere in the file (libtiff writes it after
+// the data): one 70 MB in (a sparse file) is read, and a strip past the end is refused.
+TEST(ImageIo, TiffStripsAreCheckedWhereverTheDirectoryLies) {
+  test::TempDir dir;
+  auto tiff = [&](const std::string& name, std::uint32_t stripOffset) {
+    const std::uint32_t ifd = 70u << 20;
+    std::string bytes =
+        std::string("II*\0", 4) + std::string(reinterpret_cast<const char*>(&ifd), 4);
+    for (int p = 0; p < 4; ++p) bytes += std::string("\x10\x20\x30", 3);  // 2 x 2 RGB8
+    std::ofstream out(dir.file(name), std::ios::binary);
+    out << bytes;
+    out.seekp(ifd);
+    auto put16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
+    auto put32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
+    const std::uint16_t shorts[][2] = {{256, 2}, {257, 2}, {259, 1}, {262, 2}, {277, 3}, {278, 2}};
+    put16(9);
+    for (auto [tag, value] : shorts) put16(tag), put16(3), put32(1), put16(value), put16(0);
+    put16(258), put16(3), put32(1), put16(8), put16(0);  // 8 bits (all samples)
+    put16(273), put16(4), put32(1), put32(stripOffset);
+    put16(279), put16(4), put32(1), put32(12);
+    put32(0);
+  };
+  tiff("far.tif", 8);
+  Image im = readImage(dir.file("far.tif"));
+  ASSERT_EQ(im.width, 2);
+  EXPECT_NEAR(im.at(1, 1).g, 0x20 / 255.0f, 1e-6);
+  tiff("past.tif", (70u << 20) + 1000);  // the strip lies past the directory, past the end
+  EXPECT_THROW(readImage(dir.file("past.tif")), Error);
 }
 
 TEST(ImageIo, ExrKeepsFloatsAndAlpha) {
