@@ -132,10 +132,8 @@ void runBench(const BenchFlags& f) {
   // The outputs are checked before the work: none is an input, none is named twice.
   refuseRepeatedOutputs({f.csv, f.markdown, f.plot});
   if (!f.plot.empty()) checkOutputPath(f.plot);
-  for (const std::string* out : {&f.csv, &f.markdown, &f.plot}) {
-    refuseOutputOverInput(*out, scene.volume);
-    refuseOutputOverInput(*out, f.sceneFile.empty() ? f.input : f.sceneFile);
-  }
+  for (const std::string* out : {&f.csv, &f.markdown, &f.plot})
+    refuseOutputOverInputs(*out, f, scene);
   Volume volume = loadVolume(scene.volume, f.volume);
   for (Point& p : points) p.frame = resolve(p.scene, volume);
 

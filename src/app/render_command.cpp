@@ -7,7 +7,6 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/error.hpp"
-#include "core/file_write.hpp"
 #include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
@@ -31,8 +30,7 @@ void runRender(const RenderFlags& flags) {
   checkOutputPath(flags.output);  // fail before any work, and before anything is written
   Scene scene = sceneFromFlags(flags);
   Backend backend = backendFromString(*flags.backend);
-  refuseOutputOverInput(flags.output, scene.volume);
-  refuseOutputOverInput(flags.output, flags.sceneFile.empty() ? flags.input : flags.sceneFile);
+  refuseOutputOverInputs(flags.output, flags, scene);
   // With the image on stdout, the summary goes to stderr.
   std::FILE* log = flags.output == "-" ? stderr : stdout;
 

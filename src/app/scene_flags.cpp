@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_write.hpp"
 
 namespace volray {
 
@@ -77,6 +78,11 @@ Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra) {
   Json j = {{"volume", f.input}};
   patch.applyTo(j);
   return Scene::parse(j, "command line", "", &patch.origins());
+}
+
+void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, const Scene& scene) {
+  refuseOutputOverInput(output, scene.volume);
+  refuseOutputOverInput(output, f.sceneFile.empty() ? f.input : f.sceneFile);
 }
 
 void checkOutputPath(const std::string& path) {

@@ -49,6 +49,9 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f);
 // parsed once.
 Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra = {});
 
+// Throws when `output` names the command's volume or its scene file (refuseOutputOverInput).
+void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, const Scene& scene);
+
 // Throws unless `path` is "-" (PNG on stdout) or ends in .png, .tif, .tiff or .exr and its
 // folder exists.
 void checkOutputPath(const std::string& path);

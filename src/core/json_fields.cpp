@@ -6,8 +6,13 @@
 
 namespace volray {
 
-std::string jsonSyntaxError(const Json::exception& e) {
-  std::string what = e.what();
+Json parseJson(const std::string& text, const std::string& source) {
+  std::string what;
+  try {
+    return Json::parse(text);
+  } catch (const Json::exception& e) {
+    what = e.what();
+  }
   if (auto tag = what.find("] "); what.rfind("[json.exception", 0) == 0 && tag != what.npos)
     what.erase(0, tag + 2);
   if (what.rfind("parse error ", 0) == 0) what.erase(0, 12);
@@ -15,7 +20,8 @@ std::string jsonSyntaxError(const Json::exception& e) {
   if (auto dash = what.find(" - "); dash != what.npos)
     if (auto colon = what.find(": "); colon != what.npos && colon < dash)
       what.erase(colon + 2, dash + 3 - (colon + 2));
-  return "not valid JSON" + std::string(what.rfind("at ", 0) == 0 ? " " : ": ") + what;
+  throw Error(source,
+              "not valid JSON" + std::string(what.rfind("at ", 0) == 0 ? " " : ": ") + what);
 }
 
 std::string typeName(const Json& j) {
@@ -68,8 +74,9 @@ std::optional<int> JsonFields::integer(const char* key) {
   if (!j) return std::nullopt;
   if (!j->is_number_integer()) fail(key, "expected an integer, found " + typeName(*j));
   // get<int> would wrap 10000000000 to 1410065408.
-  if (j->is_number_unsigned() ? j->get<std::uint64_t>() > std::uint64_t(INT_MAX)
-                              : (j->get<std::int64_t>() > INT_MAX || j->get<std::int64_t>() < INT_MIN))
+  if (j->is_number_unsigned()
+          ? j->get<std::uint64_t>() > std::uint64_t(INT_MAX)
+          : (j->get<std::int64_t>() > INT_MAX || j->get<std::int64_t>() < INT_MIN))
     fail(key, j->dump() + " is out of range (at most " + std::to_string(INT_MAX) + ")");
   return j->get<int>();
 }

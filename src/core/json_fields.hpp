@@ -18,10 +18,10 @@ namespace volray {
 
 using Json = nlohmann::json;
 
-// "not valid JSON at line 3, column 7: unexpected end of input; expected '}'": the
-// parser's message without its "[json.exception.parse_error.101]" tag (or a number it
-// cannot hold: "not valid JSON: number overflow parsing '1e400'").
-std::string jsonSyntaxError(const Json::exception& e);
+// `text` parsed, or Error(source, "not valid JSON at line 3, column 7: unexpected end of
+// input; expected '}'"): the parser's message without its "[json.exception.parse_error.101]"
+// tag (or a number it cannot hold: "not valid JSON: number overflow parsing '1e400'").
+Json parseJson(const std::string& text, const std::string& source);
 
 // Who set a field, by its JSON pointer, when it was not the file: "--step", "--sweep step".
 // Errors in such a field name that origin instead of the file.

@@ -183,11 +183,7 @@ Json Scene::readJson(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path, "could not read the scene file");
-  try {
-    return Json::parse(text.str());
-  } catch (const Json::exception& e) {
-    throw Error(path, jsonSyntaxError(e));
-  }
+  return parseJson(text.str(), path);
 }
 
 Scene Scene::load(const std::string& path, const ScenePatch& patch) {

@@ -155,12 +155,7 @@ TransferFunction readTransferFunctionFile(const std::string& path, bool* normali
   std::string text = readWhole(path);
   if (std::filesystem::path(path).extension() == ".vp")
     return readSlicerVolumeProperty(text, path, technique);
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {
-    throw Error(path, jsonSyntaxError(e));
-  }
+  Json j = parseJson(text, path);
   if (j.is_array() || (j.is_object() && j.contains("RGBPoints")))
     return readParaViewPreset(j, path);
   return TransferFunction::fromJson(JsonFields(j, path, ""), normalized);

@@ -210,12 +210,7 @@ double correctedOpacity(double a, double length, double unitDistance) {
 namespace {
 
 TransferFunction parseTf(const std::string& text, const std::string& source, double lo, double hi) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {
-    throw Error(source, jsonSyntaxError(e));
-  }
+  Json j = parseJson(text, source);
   bool normalized = false;
   TransferFunction tf = TransferFunction::fromJson(JsonFields(j, source, ""), &normalized);
   return normalized ? tf.rescaled(lo, hi) : tf;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -182,14 +181,9 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
   // its default (spacing 1, origin 0, identity) without a word.
   std::string image = head.substr(head.find("<ImageData"));
   image = image.substr(0, image.find('>'));
-  for (auto [name, count] : {std::pair{"Spacing", 3}, {"Origin", 3}, {"Direction", 9}}) {
-    auto a = image.find(std::string(" ") + name + "=\"");
-    if (a == std::string::npos) continue;
-    a += std::strlen(name) + 3;
-    auto close = image.find('"', a);
-    if (close == std::string::npos) throw Error(path, std::string(name) + " is not closed");
-    headerNumbers(path, name, image.substr(a, close - a), std::size_t(count));
-  }
+  for (auto [name, count] : {std::pair{"Spacing", 3}, {"Origin", 3}, {"Direction", 9}})
+    if (image.find(std::string(" ") + name + "=\"") != std::string::npos)
+      headerNumbers(path, name, attribute(image, name), std::size_t(count));
   // One piece covering the whole extent: VTK leaves the voxels outside a smaller piece
   // uninitialised.
   auto piece = head.find("<Piece", at);
