@@ -5,6 +5,17 @@
 
 namespace volray {
 
+namespace {
+
+// The range of row[lo .. hi] in data units (value = origin + stored).
+template <class T>
+glm::vec2 rangeOf(const T* row, int lo, int hi, double origin) {
+  auto [mn, mx] = std::minmax_element(row + lo, row + hi + 1);
+  return {float(origin + *mn), float(origin + *mx)};
+}
+
+}  // namespace
+
 BrickGrid buildBrickGrid(const Volume& v) {
   // Brick b covers index points [B b, B b + B]; samples there touch voxels B b ..
   // B b + B + 1. The ranges are separable: min / max along x per row, then along y over
@@ -27,12 +38,13 @@ BrickGrid buildBrickGrid(const Volume& v) {
   std::vector<Range> rx(std::size_t(c.x) * n.y * n.z, empty);
   for (int k = 0; k < n.z; ++k)
     for (int j = 0; j < n.y; ++j) {
-      const float* row = &v.values[(std::size_t(k) * n.y + j) * n.x];
+      const std::size_t row = (std::size_t(k) * n.y + j) * n.x;
       for (int bx = 0; bx < c.x; ++bx) {
         int lo, hi;
         reach(bx, n.x, lo, hi);
-        auto [mn, mx] = std::minmax_element(row + lo, row + hi + 1);
-        rx[(std::size_t(k) * n.y + j) * c.x + bx] = Range(*mn, *mx);
+        rx[(std::size_t(k) * n.y + j) * c.x + bx] =
+            v.compact() ? rangeOf(&v.codes[row], lo, hi, v.codeOrigin)
+                        : rangeOf(&v.values[row], lo, hi, 0.0);
       }
     }
   // y: per (bx, by, k)

@@ -60,7 +60,17 @@ Box Volume::bounds() const {
 }
 
 bool Volume::integerValued() const {
-  return std::all_of(values.begin(), values.end(), [](float v) { return v == std::floor(v); });
+  return compact() ||
+         std::all_of(values.begin(), values.end(), [](float v) { return v == std::floor(v); });
+}
+
+std::vector<float>& Volume::editValues() {
+  if (compact()) {
+    values.resize(codes.size());
+    for (std::size_t n = 0; n < codes.size(); ++n) values[n] = value(n);
+    codes = {};  // frees them
+  }
+  return values;
 }
 
 void Volume::finalize(const std::string& source) {
@@ -77,9 +87,9 @@ void Volume::finalize(const std::string& source) {
       throw Error(source, s.str());
     }
   }
-  if (values.size() != voxelCount()) {
+  if (storedCount() != voxelCount()) {
     std::ostringstream s;
-    s << "holds " << values.size() << " values for " << voxelCount() << " voxels";
+    s << "holds " << storedCount() << " values for " << voxelCount() << " voxels";
     throw Error(source, s.str());
   }
   for (int a = 0; a < 3; ++a)
@@ -93,9 +103,26 @@ void Volume::finalize(const std::string& source) {
         throw Error(source, "direction matrix is not orthonormal");
   // A second finalize (after an edit of the values) keeps the voxels masked before.
   std::vector<std::uint8_t> before = std::move(finite);
+  finite.clear();
+  if (compact()) {
+    // Codes are finite integers: the range is all there is to find.
+    std::uint16_t lo = 65535, hi = 0;
+    if (before.empty()) {
+      for (std::uint16_t c : codes) lo = std::min(lo, c), hi = std::max(hi, c);  // vectorised
+    } else {
+      for (std::size_t n = 0; n < codes.size(); ++n)
+        if (before[n]) lo = std::min(lo, codes[n]), hi = std::max(hi, codes[n]);
+    }
+    if (lo > hi) throw Error(source, "no voxel is finite");
+    minValue = float(codeOrigin + lo);
+    maxValue = float(codeOrigin + hi);
+    finite = std::move(before);
+    return;
+  }
   if (before.empty()) nanCount = positiveInfCount = negativeInfCount = 0;
   float lo = INFINITY, hi = -INFINITY;
   std::size_t nonFinite = 0;
+  bool integers = true;
   for (std::size_t n = 0; n < values.size(); ++n) {
     float v = values[n];
     if (!std::isfinite(v))
@@ -103,6 +130,7 @@ void Volume::finalize(const std::string& source) {
     if (std::isfinite(v) && (before.empty() || before[n])) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
+      integers = integers && v == std::floor(v);
     } else {
       ++nonFinite;
     }
@@ -124,6 +152,14 @@ void Volume::finalize(const std::string& source) {
   }
   minValue = lo;
   maxValue = hi;
+  // Integers within 65536 steps, each exact as a float (|v| <= 2^24), are held as codes.
+  constexpr double kExactFloat = 16777216;
+  if (integers && double(hi) - lo <= kCodeSpan && std::max(-lo, hi) <= kExactFloat) {
+    codeOrigin = lo;
+    codes.resize(values.size());
+    for (std::size_t n = 0; n < values.size(); ++n) codes[n] = std::uint16_t(values[n] - lo);
+    values = {};  // frees them
+  }
 }
 
 Histogram Volume::histogram(int bins) const {
@@ -132,11 +168,20 @@ Histogram Volume::histogram(int bins) const {
   h.hi = maxValue;
   h.counts.assign(std::max(bins, 1), 0);
   double width = (h.hi - h.lo) / h.counts.size();
-  for (std::size_t n = 0; n < values.size(); ++n) {
-    if (!finite.empty() && !finite[n]) continue;
-    std::size_t b = width > 0 ? std::size_t((values[n] - h.lo) / width) : 0;
-    ++h.counts[std::min(b, h.counts.size() - 1)];
+  auto bin = [&](float v) {
+    std::size_t b = width > 0 ? std::size_t((v - h.lo) / width) : 0;
+    return std::min(b, h.counts.size() - 1);
+  };
+  if (compact()) {  // count each code once, then bin the 65536 codes: one cheap pass
+    std::vector<std::uint64_t> perCode(65536, 0);
+    for (std::size_t n = 0; n < codes.size(); ++n)
+      if (finite.empty() || finite[n]) ++perCode[codes[n]];
+    for (std::size_t c = 0; c < perCode.size(); ++c)
+      if (perCode[c]) h.counts[bin(float(codeOrigin + c))] += perCode[c];
+    return h;
   }
+  for (std::size_t n = 0; n < values.size(); ++n)
+    if (finite.empty() || finite[n]) ++h.counts[bin(values[n])];
   return h;
 }
 

@@ -34,9 +34,19 @@ struct Volume {
   glm::dvec3 spacing{1.0};
   glm::dvec3 origin{0.0};
   glm::dmat3 direction{1.0};                // columns: world directions of the i, j, k axes
-  ScalarType storedType = ScalarType::f32;  // the file's type, before conversion to float
-  std::vector<float> values;                // data units, i fastest, then j, then k
-  float minValue = 0, maxValue = 0;         // set by finalize()
+  ScalarType storedType = ScalarType::f32;  // the file's type
+  // The voxel values in data units, i fastest, then j, then k, held one of two ways:
+  // - `codes`, value = codeOrigin + code, where that is exact: integer data spanning fewer
+  //   than 65536 steps (CT in HU, most MRI). Two bytes a voxel, half the floats', and what
+  //   an R16 texture holds as it is, so a large volume is held once and uploaded without
+  //   a staging copy (the memory bound at scale: about twice the voxel bytes).
+  // - `values`, floats, otherwise.
+  // A reader fills either; finalize() moves integer-valued floats into codes. Read them
+  // through value() / at(); edit them through editValues() and finalize() again.
+  std::vector<float> values;
+  std::vector<std::uint16_t> codes;
+  double codeOrigin = 0;
+  float minValue = 0, maxValue = 0;  // set by finalize()
   // What the reader noticed but did not refuse (a DICOM gap, uneven slice spacing, ...).
   std::vector<std::string> warnings;
   // NaN and infinite voxels (CONTRACT §11): finalize() counts them, sets `finite` (1 per
@@ -57,7 +67,12 @@ struct Volume {
   std::size_t voxelCount() const {
     return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
   }
-  float at(int i, int j, int k) const { return values[(std::size_t(k) * dims.y + j) * dims.x + i]; }
+  bool compact() const { return !codes.empty(); }
+  std::size_t storedCount() const { return compact() ? codes.size() : values.size(); }
+  float value(std::size_t n) const { return compact() ? float(codeOrigin + codes[n]) : values[n]; }
+  float at(int i, int j, int k) const { return value((std::size_t(k) * dims.y + j) * dims.x + i); }
+  // The values as floats to change (codes expanded into `values`); finalize() after.
+  std::vector<float>& editValues();
   glm::dvec3 worldFromIndex(const glm::dvec3& ijk) const {
     return origin + direction * (ijk * spacing);
   }
@@ -69,10 +84,13 @@ struct Volume {
   // True when every value is an integer (as CT in HU is): a 16-bit texture then holds
   // value - minValue exactly when the range spans fewer than 65536 steps.
   bool integerValued() const;
+  // The largest value span codes hold: 65536 steps of one data unit.
+  static constexpr double kCodeSpan = 65535;
 
   // Checks the invariants (positive dims, spacing, one value per voxel, orthonormal
   // direction, at least one finite value), computes the value range over the finite
-  // voxels and masks the others (a warning with their counts); `source` names the file.
+  // voxels and masks the others (a warning with their counts), and holds integer-valued
+  // floats as codes; `source` names the file.
   void finalize(const std::string& source);
   Histogram histogram(int bins) const;
   // Where each index axis runs in the LPS patient frame, e.g. "i: R->L, j: A->P, k: I->S"

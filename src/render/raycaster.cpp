@@ -29,13 +29,22 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+TextureFormat automaticFormat(const Volume& volume, bool softwareGl) {
+  // R16 on a GPU: half the bandwidth. llvmpipe samples R32F faster (README: Speed), but a
+  // volume held as codes above 2^25 voxels (a 64 MiB int16 one) takes R16 there too: the
+  // codes as they are, exact, and the process holds the voxels twice, not three times.
+  constexpr std::size_t kLargeVolume = std::size_t(1) << 25;
+  if (!softwareGl) return TextureFormat::r16;
+  return volume.compact() && volume.voxelCount() > kLargeVolume ? TextureFormat::r16
+                                                                : TextureFormat::r32f;
+}
+
 Raycaster::Raycaster(GlContext& context) : context_(context) {
   vertexArray_ = gl::createVertexArray();
 }
 
 void Raycaster::upload(const Volume& volume, TextureFormat format) {
-  if (format == TextureFormat::automatic)
-    format = context_.isSoftware() ? TextureFormat::r32f : TextureFormat::r16;
+  if (format == TextureFormat::automatic) format = automaticFormat(volume, context_.isSoftware());
   format_ = format;
   dims_ = volume.dims;
   boxDiagonal_ = glm::length(glm::dvec3(volume.dims - 1) * volume.spacing);
@@ -76,28 +85,49 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   GLuint t = volumeTexture_.id();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   quantisationError_ = 0;
+  // What the volume holds as it is goes up in one call; a conversion goes slab by slab of
+  // z-slices (about 4 M voxels each), so that no second whole copy is ever held.
+  const std::size_t slice = std::size_t(dims_.x) * dims_.y;
+  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 22) / slice, 1, dims_.z));
+  auto uploadSlabs = [&](GLenum type, auto texel) {
+    using Texel = decltype(texel(std::size_t(0)));
+    std::vector<Texel> slab(slice * slabSlices);
+    for (int z0 = 0; z0 < dims_.z; z0 += slabSlices) {
+      int depth = std::min(slabSlices, dims_.z - z0);
+      for (std::size_t n = 0; n < slice * depth; ++n) slab[n] = texel(slice * z0 + n);
+      glTextureSubImage3D(t, 0, 0, 0, z0, dims_.x, dims_.y, depth, GL_RED, type, slab.data());
+    }
+  };
   if (format == TextureFormat::r32f) {
-    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_FLOAT,
-                        volume.values.data());
+    if (volume.compact())
+      uploadSlabs(GL_FLOAT, [&](std::size_t n) { return volume.value(n); });
+    else
+      glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_FLOAT,
+                          volume.values.data());
     valueScale_ = 1;
     valueOffset_ = 0;
+  } else if (volume.compact()) {
+    // 16-bit normalised texels u / 65535 map back by value = texel * scale + offset: the
+    // codes themselves, exact.
+    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,
+                        volume.codes.data());
+    valueScale_ = 65535.0;
+    valueOffset_ = volume.codeOrigin;
   } else {
-    // 16-bit normalised texels u / 65535 map back by value = texel * scale + offset.
-    // Integer data spanning < 65536 steps (CT in HU) is stored as value - min: exact.
+    // Floats quantised to 65536 levels over the range (integers past 2^24 stay exact when
+    // they span fewer than 65536 steps).
     double lo = volume.minValue, span = double(volume.maxValue) - lo;
     bool exact = span < 65536 && volume.integerValued();
     double scale = exact ? 65535.0 : std::max(span, 1e-30);
-    std::vector<std::uint16_t> texels(volume.values.size());
-    for (std::size_t k = 0; k < texels.size(); ++k) {
-      double u =
-          exact ? volume.values[k] - lo : std::round((volume.values[k] - lo) / span * 65535.0);
-      texels[k] = std::uint16_t(std::clamp(u, 0.0, 65535.0));
+    uploadSlabs(GL_UNSIGNED_SHORT, [&](std::size_t n) {
+      double v = volume.values[n];
+      double u = exact ? v - lo : std::round((v - lo) / span * 65535.0);
+      auto texel = std::uint16_t(std::clamp(u, 0.0, 65535.0));
       if (!exact)
-        quantisationError_ = std::max(
-            quantisationError_, std::abs(texels[k] / 65535.0 * scale + lo - volume.values[k]));
-    }
-    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,
-                        texels.data());
+        quantisationError_ =
+            std::max(quantisationError_, std::abs(texel / 65535.0 * scale + lo - v));
+      return texel;
+    });
     valueScale_ = scale;
     valueOffset_ = lo;
   }

@@ -16,11 +16,15 @@
 
 namespace volray {
 
+// What `auto` picks: R16 on a GPU; on software GL R32F, or R16 for a large volume held as
+// 16-bit codes (CONTRACT §6, texture_format).
+TextureFormat automaticFormat(const Volume& volume, bool softwareGl);
+
 class Raycaster {
  public:
   explicit Raycaster(GlContext& context);
 
-  // `automatic` picks R32F on a software rasteriser, R16 on a GPU (see core/scene.hpp).
+  // `automatic`: automaticFormat(volume, this context is software).
   void upload(const Volume& volume, TextureFormat format);
   TextureFormat textureFormat() const { return format_; }
   // Largest |value - original| over the voxels the texture format introduces (0 when exact).

@@ -56,7 +56,7 @@ void LoadVolume(benchmark::State& state) {
   state.SetLabel(label);
   for (auto _ : state) {
     Volume v = readVolume(path);
-    benchmark::DoNotOptimize(v.values.data());
+    benchmark::DoNotOptimize(v.minValue);
   }
 }
 BENCHMARK(LoadVolume)->DenseRange(0, 4)->Iterations(3)->Unit(benchmark::kMillisecond);

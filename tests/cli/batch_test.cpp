@@ -33,7 +33,7 @@ struct BatchDir {
   explicit BatchDir(int frames = 4, int size = 40) {
     writeVolume(dir.file("a.vti"), test::blobPhantom());
     Volume b = test::blobPhantom();
-    for (float& v : b.values) v *= 0.7f;
+    for (float& v : b.editValues()) v *= 0.7f;
     writeVolume(dir.file("b.vti"), b);
     dir.write("broken.vti", "<VTKFile type=\"ImageData\"> this is not a volume");
     dir.write("scene.json",

@@ -1,12 +1,11 @@
 // The volray program as a user runs it: exit codes, the one-line errors, and that a
 // failure leaves no output file.
 #include <gtest/gtest.h>
-
-#include <cmath>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -105,8 +104,9 @@ TEST(Cli, OpticalModelFlagsReachTheFrame) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("single-scattering (light-volume shadows, built in"), std::string::npos)
       << r.output;
-  Result j = run(base + "--model single-scattering --phase henyey-greenstein --phase-g 0.5 "
-                        "--light-position 1,2,3 --light-intensity 50 --json");
+  Result j = run(base +
+                 "--model single-scattering --phase henyey-greenstein --phase-g 0.5 "
+                 "--light-position 1,2,3 --light-intensity 50 --json");
   ASSERT_EQ(j.status, 0) << j.output;
   auto sc = nlohmann::json::parse(j.output)["frame"]["render"]["scattering"];
   EXPECT_EQ(sc["phase"]["function"], "henyey-greenstein");
@@ -128,12 +128,13 @@ TEST(Cli, OpticalModelFlagsReachTheFrame) {
 TEST(Cli, NanMaskedVolumesRenderWithAWarning) {
   test::TempDir dir;
   Volume v = test::blobPhantom();
-  for (std::size_t n = 0; n < v.values.size(); n += 10) v.values[n] = NAN;
-  v.values[1] = INFINITY;
+  std::vector<float>& values = v.editValues();
+  for (std::size_t n = 0; n < values.size(); n += 10) values[n] = NAN;
+  values[1] = INFINITY;
   writeVolume(dir.file("m.vti"), v);
   Result r = run("render " + dir.file("m.vti") + " -o " + dir.file("m.png") + " --size 16x16");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("voxels are not finite (" + std::to_string((v.values.size() + 9) / 10) +
+  EXPECT_NE(r.output.find("voxels are not finite (" + std::to_string((values.size() + 9) / 10) +
                           " NaN, 1 +inf, 0 -inf): rendered as empty"),
             std::string::npos)
       << r.output;

@@ -94,7 +94,7 @@ TEST(Frame, ResolvesTheScenesTransferFunctionAndCamera) {
                       "render": {"step": "2v"}})"),
       "scene.json", "");
   Volume v = grid();
-  v.values[5] = 100;
+  v.editValues()[5] = 100;
   v.finalize("grid");
   Frame f = resolve(scene, v);
   EXPECT_DOUBLE_EQ(f.step(), 1.0);

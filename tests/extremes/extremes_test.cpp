@@ -149,8 +149,9 @@ TEST(Extremes, ConstantVolumeHasNoGradientAndPreintegrationOnTheDiagonal) {
 TEST(Extremes, NanAndInfiniteVoxelsLoadMaskedAndRenderFinite) {
   test::TempDir dir;
   Volume v = test::blobPhantom();
-  for (std::size_t n = 0; n < v.values.size(); n += 7)
-    v.values[n] = n % 3 == 0 ? NAN : (n % 3 == 1 ? INFINITY : -INFINITY);
+  std::vector<float>& values = v.editValues();
+  for (std::size_t n = 0; n < values.size(); n += 7)
+    values[n] = n % 3 == 0 ? NAN : (n % 3 == 1 ? INFINITY : -INFINITY);
   writeVolume(dir.file("bad.vti"), v);  // the writer does not validate
   Volume read = readVolume(dir.file("bad.vti"));
   ASSERT_TRUE(read.masked());

@@ -21,6 +21,7 @@
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
+#include "support/volume_files.hpp"
 
 #ifndef VOLRAY_SOURCE_DIR
 #error "VOLRAY_SOURCE_DIR must be defined by the build"
@@ -97,7 +98,7 @@ TEST(GoldenPhantom, TheCommittedFileIsTheBlobPhantom) {
   if (std::getenv("VOLRAY_UPDATE_GOLDEN")) writeVolume(file.string(), test::blobPhantom());
   Volume committed = readVolume(file.string()), built = test::blobPhantom();
   ASSERT_EQ(committed.dims, built.dims);
-  EXPECT_EQ(committed.values, built.values);
+  test::expectSameVoxels(committed, built);
   EXPECT_EQ(committed.spacing, built.spacing);
   EXPECT_EQ(committed.origin, built.origin);
 }

@@ -19,7 +19,7 @@ Volume halfMasked() {
   Volume v = test::constantCube(11, 1.0, 1.0);
   for (int k = 0; k < 11; ++k)
     for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 11; ++i) v.values[(std::size_t(k) * 11 + j) * 11 + i] = NAN;
+      for (int i = 0; i < 11; ++i) v.editValues()[(std::size_t(k) * 11 + j) * 11 + i] = NAN;
   v.finalize("half-masked");
   return v;
 }
@@ -39,7 +39,8 @@ TEST(MaskedVolume, OnlyTheValidDepthAttenuates) {
   s.termination = 0;
   for (Interpolation interp : {Interpolation::linear, Interpolation::nearest}) {
     double depth = interp == Interpolation::linear ? 5.0 : 5.5;
-    for (Classification c : {Classification::post, Classification::pre, Classification::preintegrated}) {
+    for (Classification c :
+         {Classification::post, Classification::pre, Classification::preintegrated}) {
       s.interpolation = interp;
       s.classification = c;
       Frame frame = test::frameOf(v, tf, alongY(v), s, 0.25);
@@ -66,8 +67,8 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
   for (int k = 0; k < blob.dims.z; ++k)
     for (int j = 0; j < blob.dims.y; ++j)
       for (int i = 0; i < blob.dims.x; ++i) {
-        float& x = blob.values[(std::size_t(k) * blob.dims.y + j) * blob.dims.x + i];
-        if (i >= 20 && i < 26) x = NAN;                              // a slab through the balls
+        float& x = blob.editValues()[(std::size_t(k) * blob.dims.y + j) * blob.dims.x + i];
+        if (i >= 20 && i < 26) x = NAN;  // a slab through the balls
         if ((i * 7 + j * 13 + k * 3) % 97 == 0) x = (i % 2) ? INFINITY : -INFINITY;  // specks
       }
   blob.finalize("masked blob");
@@ -131,7 +132,7 @@ TEST(MaskedVolume, EveryBlendModeAgreesWithTheReference) {
 // voxel are empty, so the central ray's maximum is what lies outside them).
 TEST(MaskedVolume, AnInfiniteVoxelIsNoMaximum) {
   Volume plain = test::blobPhantom(), speck = plain;
-  speck.values[(std::size_t(20) * speck.dims.y + 24) * speck.dims.x + 24] = INFINITY;
+  speck.editValues()[(std::size_t(20) * speck.dims.y + 24) * speck.dims.x + 24] = INFINITY;
   speck.finalize("inf at the centre");
   EXPECT_EQ(speck.maxValue, plain.maxValue);
   TransferFunction grey;

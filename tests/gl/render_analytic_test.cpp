@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "render/raycaster.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
@@ -136,6 +137,51 @@ TEST(RenderAnalytic, SixteenBitTextureMapsBackToDataUnitsExactly) {
   // texel filtering precision differs slightly between formats
   EXPECT_LT(test::maxDifference(a, b, 4), 2e-3);
   EXPECT_GT(a.at(16, 16).a, 0.1f);  // and the image is not empty
+}
+
+// An int16 volume is held as 16-bit codes; R32F takes them converted slab by slab (this
+// one needs two slabs of z-slices), R16 as they are. Both images equal those of the same
+// values held as floats and uploaded in one piece.
+TEST(RenderAnalytic, CodesUploadSlabBySlabAsTheFloatsWould) {
+  Volume codes = test::makeVolume(
+      {300, 300, 60}, glm::dvec3(0.5), glm::dvec3(0),
+      [](const glm::dvec3& p) { return std::round(-1000 + 80 * p.z + 4 * p.x); }, ScalarType::i16);
+  ASSERT_TRUE(codes.compact());
+  Volume floats = codes;
+  floats.editValues();  // the same values, as floats, not finalized again
+  ASSERT_FALSE(floats.compact());
+  TransferFunction tf;
+  tf.color = {{-1000, {0, 0, 0}}, {2000, {1, 0.8, 0.6}}};
+  tf.opacity = {{-1000, 0}, {2000, 1}};
+  Camera cam = CameraSpec{}.resolve(codes.bounds());
+  RenderSettings s = small();
+  s.blend = Blend::mip;
+  Image fromFloats = test::renderVolume(floats, tf, cam, s, 0.5, TextureFormat::r32f);
+  Image slabs = test::renderVolume(codes, tf, cam, s, 0.5, TextureFormat::r32f);
+  Image r16 = test::renderVolume(codes, tf, cam, s, 0.5, TextureFormat::r16);
+  EXPECT_EQ(test::maxDifference(fromFloats, slabs, 4), 0.0);
+  EXPECT_LT(test::maxDifference(fromFloats, r16, 4), 2e-3);
+  // Red above 0.8 needs a value above 1683, z > 26 mm: only the second slab holds them.
+  float brightest = 0;
+  for (int j = 0; j < fromFloats.height; ++j)
+    for (int i = 0; i < fromFloats.width; ++i) brightest = std::max(brightest, slabs.at(i, j).r);
+  EXPECT_GT(brightest, 0.8f);
+}
+
+// `auto`: R16 on a GPU; on llvmpipe R32F, except for a large volume held as codes.
+TEST(RenderAnalytic, AutomaticTextureFormatFollowsTheVolume) {
+  Volume large;
+  large.dims = {512, 512, 512};
+  large.codes = {0};  // automaticFormat reads only how the values are held and the grid
+  Volume small = large, floats = large;
+  small.dims = {256, 256, 108};
+  floats.codes = {};
+  floats.values = {0.5f};
+  EXPECT_EQ(automaticFormat(large, true), TextureFormat::r16);
+  EXPECT_EQ(automaticFormat(small, true), TextureFormat::r32f);
+  EXPECT_EQ(automaticFormat(floats, true), TextureFormat::r32f);
+  for (const Volume* v : {&large, &small, &floats})
+    EXPECT_EQ(automaticFormat(*v, false), TextureFormat::r16);
 }
 
 TEST(RenderAnalytic, IsosurfaceWithoutAnIsoValueIsAClearError) {

@@ -103,7 +103,7 @@ TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
   // A single hot voxel is inside the range of every brick whose samples can touch it.
   for (int hot : {15, 16}) {
     Volume v = test::constantCube(33, 1.0, 0.0);
-    v.values[(std::size_t(hot) * 33 + hot) * 33 + hot] = 5;  // voxel (hot, hot, hot)
+    v.editValues()[(std::size_t(hot) * 33 + hot) * 33 + hot] = 5;  // voxel (hot, hot, hot)
     v.finalize("cube");
     BrickGrid g = buildBrickGrid(v), cubic = widenedForCubic(g);
     ASSERT_EQ(g.count, glm::ivec3(5));

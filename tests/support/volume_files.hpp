@@ -29,8 +29,8 @@ inline Volume ctLike() {
 
 inline void expectSameVoxels(const Volume& a, const Volume& b) {
   ASSERT_EQ(a.dims, b.dims);
-  ASSERT_EQ(a.values.size(), b.values.size());
-  for (std::size_t k = 0; k < a.values.size(); ++k) ASSERT_EQ(a.values[k], b.values[k]) << k;
+  ASSERT_EQ(a.storedCount(), b.storedCount());
+  for (std::size_t k = 0; k < a.storedCount(); ++k) ASSERT_EQ(a.value(k), b.value(k)) << k;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.spacing[c], b.spacing[c], 1e-6);
 }
 

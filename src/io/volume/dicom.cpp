@@ -203,7 +203,7 @@ std::string writeDicomSeries(const std::string& folder, const std::string& prefi
   // Stored integers, as a scanner writes them: stored = (value - intercept) / slope.
   Volume stored = v;
   stored.storedType = ScalarType::u16;
-  for (float& x : stored.values) {
+  for (float& x : stored.editValues()) {
     double s = std::round((x - rescaleIntercept) / rescaleSlope);
     if (s < 0 || s > 65535) throw Error(folder, "a value does not fit 16 bits with this rescale");
     x = float(s);

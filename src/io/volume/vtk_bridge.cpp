@@ -11,9 +11,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <iterator>
 #include <mutex>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.hpp"
 
@@ -40,12 +42,41 @@ constexpr VtkType kVtkTypes[] = {
     {VTK_UNSIGNED_INT, ScalarType::u32},   {VTK_INT, ScalarType::i32},
     {VTK_FLOAT, ScalarType::f32},          {VTK_DOUBLE, ScalarType::f64}};
 
+// Integer voxels whose rescaled values are integers within Volume::kCodeSpan steps go to
+// codes directly, so that a 16-bit file is never held as floats (the memory bound at scale);
+// anything else to floats.
 template <class T>
 void copyValues(const T* src, std::size_t n, int stride, int offset, double slope, double intercept,
-                std::vector<float>& dst) {
-  dst.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    dst[k] = float(double(src[k * stride + offset]) * slope + intercept);
+                Volume& dst) {
+  auto at = [&](std::size_t k) { return double(src[k * stride + offset]) * slope + intercept; };
+  if constexpr (std::is_integral_v<T>) {
+    if (slope == std::floor(slope) && intercept == std::floor(intercept) && n > 0) {
+      T lo = src[offset], hi = lo;
+      if (stride == 1) {
+        for (const T* x = src + offset; x != src + offset + n; ++x)  // vectorised
+          lo = std::min(lo, *x), hi = std::max(hi, *x);
+      } else {
+        for (std::size_t k = 0; k < n; ++k) {
+          lo = std::min(lo, src[k * stride + offset]);
+          hi = std::max(hi, src[k * stride + offset]);
+        }
+      }
+      double a = double(lo) * slope + intercept, b = double(hi) * slope + intercept;
+      double origin = std::min(a, b);
+      if (std::abs(b - a) <= Volume::kCodeSpan && std::max(std::abs(a), std::abs(b)) <= 16777216) {
+        dst.codeOrigin = origin;
+        dst.codes.resize(n);
+        if (slope == 1)  // the usual case, in integers: code = stored - smallest stored
+          for (std::size_t k = 0; k < n; ++k)
+            dst.codes[k] = std::uint16_t(std::int64_t(src[k * stride + offset]) - lo);
+        else
+          for (std::size_t k = 0; k < n; ++k) dst.codes[k] = std::uint16_t(at(k) - origin);
+        return;
+      }
+    }
+  }
+  dst.values.resize(n);
+  for (std::size_t k = 0; k < n; ++k) dst.values[k] = float(at(k));
 }
 
 // The Euclidean length of `count` rescaled components from `offset` of every tuple.
@@ -155,14 +186,13 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
     throw Error(path, std::string("unsupported scalar type ") + scalars->GetDataTypeAsString());
   v.storedType = t->type;
   switch (t->type) {
-#define VOLRAY_CASE(STYPE, CTYPE)                                                             \
-  case ScalarType::STYPE:                                                                     \
-    if (count > 1)                                                                            \
-      copyMagnitudes(static_cast<const CTYPE*>(p), n, stride, offset, count, conv.slope,      \
-                     conv.intercept, v.values);                                               \
-    else                                                                                      \
-      copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, \
-                 v.values);                                                                   \
+#define VOLRAY_CASE(STYPE, CTYPE)                                                                 \
+  case ScalarType::STYPE:                                                                         \
+    if (count > 1)                                                                                \
+      copyMagnitudes(static_cast<const CTYPE*>(p), n, stride, offset, count, conv.slope,          \
+                     conv.intercept, v.values);                                                   \
+    else                                                                                          \
+      copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, v); \
     break;
     VOLRAY_CASE(u8, unsigned char)
     VOLRAY_CASE(i8, signed char)
@@ -196,7 +226,7 @@ vtkSmartPointer<vtkImageData> toImageData(const Volume& v, bool withGeometry) {
   }
   image->AllocateScalars(vtkTypeOf(v.storedType), 1);
   vtkDataArray* a = image->GetPointData()->GetScalars();
-  for (std::size_t k = 0; k < v.values.size(); ++k) a->SetComponent(vtkIdType(k), 0, v.values[k]);
+  for (std::size_t k = 0; k < v.storedCount(); ++k) a->SetComponent(vtkIdType(k), 0, v.value(k));
   return image;
 }
 

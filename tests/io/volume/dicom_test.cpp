@@ -34,7 +34,8 @@ void expectSameGeometryAndValues(const Volume& a, const Volume& b) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.origin[k], b.origin[k], 1e-3) << k;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) EXPECT_NEAR(a.direction[c][r], b.direction[c][r], 1e-6);
-  for (std::size_t k = 0; k < a.values.size(); ++k) ASSERT_EQ(a.values[k], b.values[k]) << k;
+  ASSERT_EQ(a.storedCount(), b.storedCount());
+  for (std::size_t k = 0; k < a.storedCount(); ++k) ASSERT_EQ(a.value(k), b.value(k)) << k;
 }
 
 std::vector<fs::path> files(const std::string& folder) {
@@ -92,7 +93,7 @@ TEST(Dicom, TwoSeriesInOneFolderAreChosenByUid) {
   test::TempDir dir;
   fs::create_directories(dir.file("s"));
   Volume a = ct(), b = ct();
-  for (auto& x : b.values) x += 500;
+  for (auto& x : b.editValues()) x += 500;
   b.finalize("b");
   std::string uidA = writeDicomSeries(dir.file("s"), "A", a);
   std::string uidB = writeDicomSeries(dir.file("s"), "B", b);
@@ -151,8 +152,8 @@ TEST(Dicom, EnhancedMultiFrameIsRead) {
   v.origin = {-20, 35, 100};
   v.finalize("ct");
   writeDicomSeries(dir.file("plain"), "IM", v);
-  std::string cmd = "gdcmtar --enhance -i '" + dir.file("plain") + "' -o '" +
-                    dir.file("enhanced") + "' > /dev/null 2>&1";
+  std::string cmd = "gdcmtar --enhance -i '" + dir.file("plain") + "' -o '" + dir.file("enhanced") +
+                    "' > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   // gdcmtar writes a folder tree ending in new.dcm (the enhanced object) beside copies of
   // the old files: the object alone goes into a folder of its own.

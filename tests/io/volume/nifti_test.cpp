@@ -121,7 +121,7 @@ TEST(VolumeReader, NiftiTwoBigEndianAndAnalyzePairsRead) {
     Volume v = readVolume(dir.file(name));
     EXPECT_EQ(v.dims, glm::ivec3(2, 2, 2)) << name;
     EXPECT_EQ(v.spacing, glm::dvec3(1, 2, 3)) << name;
-    for (int k = 0; k < 8; ++k) EXPECT_EQ(v.values[k], float(k)) << name << " voxel " << k;
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(v.value(k), float(k)) << name << " voxel " << k;
     // No transform in these headers: identity RAS axes, as LPS i: L->R, j: P->A.
     EXPECT_EQ(v.anatomicalAxes(), "i: L->R, j: P->A, k: I->S") << name;
   }
@@ -202,4 +202,33 @@ TEST(VolumeReader, ACutGzipStreamIsNamedAsSuch) {
 }
 
 }  // namespace
+// The reader holds integer voxels whose rescaled values are integers as 16-bit codes,
+// exactly (the memory bound at scale), and anything else as floats.
+TEST(VolumeReader, IntegerVoxelsAreReadAsCodesAndTheRestAsFloats) {
+  test::TempDir dir;
+  auto rescale = [](float slope, float intercept) {
+    return [=](std::string& h) {
+      std::memcpy(&h[112], &slope, 4);
+      std::memcpy(&h[116], &intercept, 4);
+    };
+  };
+  dir.write("hu.nii", nifti(rescale(1, -1024)));
+  dir.write("twice.nii", nifti(rescale(-2, 3)));
+  dir.write("half.nii", nifti(rescale(0.5f, 0)));
+  Volume hu = readVolume(dir.file("hu.nii")), twice = readVolume(dir.file("twice.nii")),
+         half = readVolume(dir.file("half.nii"));
+  EXPECT_TRUE(hu.compact());
+  EXPECT_TRUE(hu.values.empty());
+  EXPECT_TRUE(twice.compact());
+  EXPECT_FALSE(half.compact());
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(hu.value(k), float(k - 1024)) << k;
+    EXPECT_EQ(twice.value(k), float(3 - 2 * k)) << k;
+    EXPECT_EQ(half.value(k), 0.5f * float(k)) << k;
+  }
+  EXPECT_EQ(hu.minValue, -1024.0f);
+  EXPECT_EQ(twice.minValue, -11.0f);
+  EXPECT_EQ(twice.maxValue, 3.0f);
+}
+
 }  // namespace volray
