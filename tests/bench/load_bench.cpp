@@ -1,13 +1,17 @@
 // Load time per format of one 512^3 int16 CT-like volume (256 MiB of voxels): the same
 // voxels written once as .vti (VTK's default: zlib, base64 appended), .nii, .nii.gz, .mha and
 // a DICOM series of 512 files, then read back through readVolume (header checks, VTK reader,
-// conversion to float, finalize), as `volray render` loads them.
+// conversion to codes, finalize), as `volray render` loads them.
 //   ./build/tests/volray_bench --benchmark_filter=LoadVolume
-// Writes ~1.3 GB under the system's temporary folder and removes it at exit.
+// Writes ~1.6 GB under the system's temporary folder and removes it at exit; with
+// VOLRAY_LOAD_FILES=DIR it writes them there once and keeps them (tools/measure_load.sh
+// reads them with whole processes).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -20,9 +24,19 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BigFiles {
-  fs::path folder = fs::temp_directory_path() / ("volray-load-bench-" + std::to_string(::getpid()));
+  const char* kept = std::getenv("VOLRAY_LOAD_FILES");
+  fs::path folder = kept ? fs::path(kept)
+                         : fs::temp_directory_path() /
+                               ("volray-load-bench-" + std::to_string(::getpid()));
   std::vector<std::pair<std::string, std::string>> files;  // label, path
   BigFiles() {
+    const char* exts[] = {".vti", ".nii", ".nii.gz", ".mha"};
+    if (kept && fs::exists(folder / "complete")) {  // written before
+      files.emplace_back(".vti (raw)", (folder / "ct_raw.vti").string());
+      for (const char* ext : exts) files.emplace_back(ext, (folder / (std::string("ct") + ext)).string());
+      files.emplace_back("DICOM (512 files)", (folder / "dicom").string());
+      return;
+    }
     fs::create_directories(folder / "dicom");
     // Air, a soft-tissue cylinder and a bone shell (as tools/make_big_volume.py).
     Volume v = test::makeVolume(
@@ -32,17 +46,20 @@ struct BigFiles {
           return r < 95 ? 40.0 : (r < 103 ? 1200.0 : -1000.0);
         },
         ScalarType::i16);
-    for (const char* ext : {".vti", ".nii", ".nii.gz", ".mha"}) {
+    writeVtiWithLayout((folder / "ct_raw.vti").string(), v, {false, false});
+    files.emplace_back(".vti (raw)", (folder / "ct_raw.vti").string());
+    for (const char* ext : exts) {
       std::string path = (folder / (std::string("ct") + ext)).string();
       writeVolume(path, v);
       files.emplace_back(ext, path);
     }
     writeDicomSeries((folder / "dicom").string(), "IM", v);
     files.emplace_back("DICOM (512 files)", (folder / "dicom").string());
+    if (kept) std::ofstream(folder / "complete") << "written by volray_bench\n";
   }
   ~BigFiles() {
     std::error_code e;
-    fs::remove_all(folder, e);
+    if (!kept) fs::remove_all(folder, e);
   }
 };
 
@@ -59,7 +76,7 @@ void LoadVolume(benchmark::State& state) {
     benchmark::DoNotOptimize(v.minValue);
   }
 }
-BENCHMARK(LoadVolume)->DenseRange(0, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(LoadVolume)->DenseRange(0, 5)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace volray
