@@ -114,6 +114,11 @@ void Volume::finalize(const std::string& source) {
         if (before[n]) lo = std::min(lo, codes[n]), hi = std::max(hi, codes[n]);
     }
     if (lo > hi) throw Error(source, "no voxel is finite");
+    if (before.empty() && lo > 0) {  // codes from 0: codeOrigin is the least value
+      for (std::uint16_t& c : codes) c = std::uint16_t(c - lo);
+      codeOrigin += lo;
+      hi = std::uint16_t(hi - lo), lo = 0;
+    }
     minValue = float(codeOrigin + lo);
     maxValue = float(codeOrigin + hi);
     finite = std::move(before);

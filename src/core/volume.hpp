@@ -37,9 +37,10 @@ struct Volume {
   ScalarType storedType = ScalarType::f32;  // the file's type
   // The voxel values in data units, i fastest, then j, then k, held one of two ways:
   // - `codes`, value = codeOrigin + code, where that is exact: integer data spanning fewer
-  //   than 65536 steps (CT in HU, most MRI). Two bytes a voxel, half the floats', and what
-  //   an R16 texture holds as it is, so a large volume is held once and uploaded without
-  //   a staging copy (the memory bound at scale: about twice the voxel bytes).
+  //   than 65536 steps (CT in HU, most MRI); after finalize() the least code is 0. Two bytes a
+  //   voxel, half the floats', and what an R16 texture holds as it is, so a large volume is held
+  //   once and uploaded without a staging copy (the memory bound at scale: about twice the voxel
+  //   bytes).
   // - `values`, floats, otherwise.
   // A reader fills either; finalize() moves integer-valued floats into codes. Read them
   // through value() / at(); edit them through editValues() and finalize() again.

@@ -116,4 +116,17 @@ void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t h
   throw Error(path, s.str());
 }
 
+void chooseComponent(const std::string& path, int perVoxel, const ComponentChoice& choice,
+                     Volume& v) {
+  v.components = perVoxel;
+  v.componentShown = choice.magnitude ? -1 : choice.index;
+  if (!choice.magnitude && choice.index >= perVoxel)
+    throw Error(path, "has " + std::to_string(perVoxel) + " component(s); component " +
+                          std::to_string(choice.index) + " does not exist");
+  if (perVoxel > 1 && !choice.given)
+    v.warnings.push_back(std::to_string(perVoxel) +
+                         " components per voxel: rendering component 0 (--component N picks "
+                         "another, --component magnitude their length)");
+}
+
 }  // namespace volray

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/volume.hpp"
+#include "io/volume_reader.hpp"
+
 namespace volray {
 
 // Throws unless nx x ny x nz is positive, at most 2^32 voxels, and fits the memory limit:
@@ -19,6 +22,12 @@ std::uint64_t dataBytes(const std::string& path, std::size_t headerBytes,
                         const std::string& dataFile);
 // "truncated: the header promises NEED bytes of voxels, the data has HAVE".
 [[noreturn]] void throwTruncated(const std::string& path, std::uint64_t need, std::uint64_t have);
+
+// The component a load shows of `perVoxel` values per voxel: sets v.components and
+// v.componentShown, warns when there are several and none was asked for, and throws for
+// one that does not exist.
+void chooseComponent(const std::string& path, int perVoxel, const ComponentChoice& choice,
+                     Volume& v);
 
 // A header field's text read as exactly `count` finite numbers, whole ones if `whole`,
 // with nothing after them; else throws naming the file and the field.

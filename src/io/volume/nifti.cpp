@@ -21,6 +21,7 @@
 #include "core/file_write.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
+#include "io/volume/nifti_voxels.hpp"
 #include "io/volume/vtk_bridge.hpp"
 
 namespace fs = std::filesystem;
@@ -33,36 +34,26 @@ namespace volray {
 // and throws std::bad_alloc for absurd dims.
 namespace {
 
-// The bytes of a (possibly gzip-compressed) file: its first `prefix` bytes and its whole
-// (decompressed) length, decompressing it once.
-struct FileBytes {
-  std::string head;
-  std::uint64_t length = 0;
-};
-FileBytes readBytes(const std::string& path, std::size_t prefix) {
-  FileBytes r;
+// The first `prefix` bytes of a file, inflated if it is a gzip stream (the rest is read,
+// once, with the voxels).
+bool isGzip(const std::string& path) {
   std::string first = readPrefix(path, 2);
-  if (first.size() == 2 && std::uint8_t(first[0]) == 0x1f && std::uint8_t(first[1]) == 0x8b) {
-    gzFile f = gzopen(path.c_str(), "rb");
-    if (!f) throw Error(path, "cannot open the gzip stream");
-    char buffer[65536];
-    int n;
-    while ((n = gzread(f, buffer, sizeof buffer)) > 0) {
-      if (r.head.size() < prefix)
-        r.head.append(buffer, std::min<std::size_t>(n, prefix - r.head.size()));
-      r.length += std::uint64_t(n);
-    }
-    int err = 0;
-    const char* text = gzerror(f, &err);
-    std::string message = text ? text : "?";  // zlib's text dies with the stream
-    gzclose(f);
-    if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
-      throw Error(path, "corrupt gzip stream: " + message);
-  } else {
-    r.head = readPrefix(path, prefix);
-    r.length = fs::file_size(path);
-  }
-  return r;
+  return first.size() == 2 && std::uint8_t(first[0]) == 0x1f && std::uint8_t(first[1]) == 0x8b;
+}
+std::string readHead(const std::string& path, std::size_t prefix) {
+  if (!isGzip(path)) return readPrefix(path, prefix);
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) throw Error(path, "cannot open the gzip stream");
+  std::string head(prefix, '\0');
+  int n = gzread(f, head.data(), unsigned(prefix));
+  int err = 0;
+  const char* text = gzerror(f, &err);
+  std::string message = gzipErrorText(text, path);  // zlib's text dies with the stream
+  gzclose(f);
+  if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
+    throw Error(path, "corrupt gzip stream: " + message);
+  head.resize(std::size_t(n));
+  return head;
 }
 
 bool endsWithAny(const std::string& s, std::initializer_list<const char*> ends) {
@@ -106,11 +97,8 @@ NiftiFiles niftiFiles(const std::string& path) {
 // of time points (dim[4], 1 for a 3D file). NIfTI-1 (348-byte header) and NIfTI-2 (540),
 // either byte order; single files (magic n+1 / n+2) and pairs (ni1 / ni2, or none: Analyze
 // 7.5).
-std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
-                              std::int64_t frame) {
-  FileBytes hb = readBytes(files.header, 544);
-  const std::string& header = hb.head;
-  std::uint64_t length = files.pair ? readBytes(files.data, 0).length : hb.length;
+NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, std::int64_t frame) {
+  const std::string header = readHead(files.header, 544);
   if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
   std::uint32_t size0;
   std::memcpy(&size0, header.data(), 4);
@@ -149,7 +137,7 @@ std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
   int rank = int(dimAt(0));
   if (rank < 1 || rank > 7)
     throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
-  std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1;
+  std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1, components = 1;
   for (int a = 1; a <= rank; ++a) {
     std::int64_t d = dimAt(a);
     if (d < 1)
@@ -159,6 +147,7 @@ std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
       throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is too large");
     if (a <= 3) dims[a - 1] = d;
     if (a == 4) frames = d;
+    if (a == 5) components = d;
     voxels *= (a <= 3 || a == 5 ? d : 1);  // space and vector components, per time point
     if (a <= 3 && !(std::abs(pixdimAt(a)) > 0))
       throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdimAt(a)) +
@@ -184,15 +173,25 @@ std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
                           std::to_string(frame) + " does not exist");
   // Every time point the header declares, whichever is read: a file cut after the first
   // is cut, not a shorter series.
-  std::uint64_t need = std::uint64_t(voxOffset) +
-                       std::uint64_t(voxels) * std::uint64_t(frames) * std::uint64_t(bytes);
-  if (length < need) {
+  NiftiVoxels layout;
+  layout.file = files.data;
+  layout.offset = std::uint64_t(voxOffset);
+  layout.need =
+      layout.offset + std::uint64_t(voxels) * std::uint64_t(frames) * std::uint64_t(bytes);
+  layout.gzip = isGzip(files.data);
+  layout.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+  layout.frames = frames;
+  layout.components = components;
+  layout.type = type->second;
+  layout.swap = swap;
+  // A gzip stream's length is known at its end, when the voxels are read.
+  if (std::uint64_t length = fs::file_size(files.data); !layout.gzip && length < layout.need) {
     std::ostringstream s;
-    s << "truncated: the header promises " << need << " bytes, the "
+    s << "truncated: the header promises " << layout.need << " bytes, the "
       << (files.pair ? "image file" : "file") << " has " << length;
     throw Error(path, s.str());
   }
-  return frames;
+  return layout;
 }
 
 }  // namespace
@@ -200,7 +199,8 @@ std::int64_t checkNiftiHeader(const std::string& path, const NiftiFiles& files,
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   NiftiFiles files = niftiFiles(path);
   const std::int64_t frame = options.frame.value_or(0);
-  const std::int64_t frames = checkNiftiHeader(path, files, frame);
+  NiftiVoxels layout = checkNiftiHeader(path, files, frame);
+  const std::int64_t frames = layout.frames;
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
   // Errors only: vtkNIFTIImageReader's warnings are about the orientation ("SFormMatrix is
@@ -208,9 +208,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   // here (sform, else qform), and the header check has made sure of the sizes.
   VtkErrorTrap trap(reader, false);
   reader->SetFileName(files.header.c_str());
-  // A time point after the first: VTK reads them all as components (TimeAsVector), and
-  // the conversion takes the block of that one.
-  if (frame > 0) reader->TimeAsVectorOn();
+  // VTK reads the header and the geometry; the voxels are streamed here (nifti_voxels).
   reader->UpdateInformation();
   trap.check(path);
   vtkNIFTIImageHeader* h = reader->GetNIFTIHeader();
@@ -222,8 +220,6 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
     if (!(std::abs(h->GetPixDim(a)) > 0))
       throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(h->GetPixDim(a)) +
                             " is not a positive spacing");
-  reader->Update();
-  trap.check(path);
   double slope = reader->GetRescaleSlope(), intercept = reader->GetRescaleIntercept();
   // NIfTI: 0 means unset, and so does NaN (nifti1_io's rule: written by some tools); an
   // infinite slope or intercept can mean nothing.
@@ -231,14 +227,12 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
     throw Error(path, std::string(std::isinf(slope) ? "scl_slope" : "scl_inter") + " is infinite");
   if (slope == 0 || std::isnan(slope)) slope = 1, intercept = 0;
   if (std::isnan(intercept)) intercept = 0;
-  Conversion conv;
-  conv.slope = slope;
-  conv.intercept = intercept;
-  conv.component = options.component;
-  if (frame > 0) conv.frames = int(frames), conv.frame = int(frame);
-  Volume v = fromImageData(path, reader->GetOutput(), conv);
-  v.frames = int(frames);
-  v.frameShown = int(frame);
+  // qfac = -1: VTK's slice k is the file's nz - 1 - k, and its matrices say so.
+  layout.reverseSlices = reader->GetQFac() < 0;
+  Volume v;
+  readNiftiVoxels(path, layout, frame, options.component, slope, intercept, v);
+  const double* spacing = reader->GetDataSpacing();
+  v.spacing = {spacing[0], spacing[1], spacing[2]};
   if (frames > 1 && !options.frame)
     v.warnings.push_back(std::to_string(frames) +
                          " time points: rendering the first (--frame T picks another)");

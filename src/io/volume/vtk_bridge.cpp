@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "io/volume/guards.hpp"
 
 namespace volray {
 
@@ -151,8 +152,6 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
   const int perFrame = comps / conv.frames;  // components of one time point
   const ComponentChoice& choice = conv.component;
   int stride = comps, offset = conv.frame * perFrame + choice.index, count = 1;
-  v.components = perFrame;
-  v.componentShown = choice.magnitude ? -1 : choice.index;
   if (choice.magnitude) offset = conv.frame * perFrame, count = perFrame;
   if (conv.headerDims && *conv.headerDims != v.dims) {
     glm::ivec3 h = *conv.headerDims;
@@ -164,13 +163,8 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
     count = 1;
     v.components = 1;
     v.componentShown = 0;
-  } else if (!choice.magnitude && choice.index >= perFrame) {
-    throw Error(path, "has " + std::to_string(perFrame) + " component(s); component " +
-                          std::to_string(choice.index) + " does not exist");
-  } else if (perFrame > 1 && !choice.given) {
-    v.warnings.push_back(std::to_string(perFrame) +
-                         " components per voxel: rendering component 0 (--component N picks "
-                         "another, --component magnitude their length)");
+  } else {
+    chooseComponent(path, perFrame, choice, v);
   }
   std::size_t n = v.voxelCount();
   if (std::size_t(scalars->GetNumberOfTuples()) * comps / stride != n) {

@@ -227,8 +227,75 @@ TEST(VolumeReader, IntegerVoxelsAreReadAsCodesAndTheRestAsFloats) {
     EXPECT_EQ(half.value(k), 0.5f * float(k)) << k;
   }
   EXPECT_EQ(hu.minValue, -1024.0f);
+  EXPECT_EQ(hu.codeOrigin, -1024.0);  // the least code is 0 (finalize)
+  EXPECT_EQ(hu.codes[0], 0);
   EXPECT_EQ(twice.minValue, -11.0f);
   EXPECT_EQ(twice.maxValue, 3.0f);
+}
+
+// qfac = -1 (pixdim[0]): NIfTI's k runs against a right-handed grid; volray's k is the
+// file's nz - 1 - k (VTK's rule), and the qform places voxel (0, 0, 0) at the file's last
+// slice. Values k * 100 + i in a 2 x 2 x 3 grid, the qform an offset (3, -2, 5) mm.
+TEST(VolumeReader, ALeftHandedQformReversesTheSlices) {
+  test::TempDir dir;
+  std::string h = nifti([](std::string& header) {
+    auto put16 = [&](std::size_t at, std::int16_t v) { std::memcpy(&header[at], &v, 2); };
+    auto putf = [&](std::size_t at, float v) { std::memcpy(&header[at], &v, 4); };
+    put16(46, 3);    // dim[3] = 3
+    putf(76, -1);    // qfac
+    putf(84, 1.5f);  // pixdim[2]
+    putf(88, 2);     // pixdim[3]
+    put16(252, 1);   // qform_code
+    putf(268, 3), putf(272, -2), putf(276, 5);
+  });
+  h.resize(352);
+  for (std::int16_t k = 0; k < 3; ++k)
+    for (std::int16_t i = 0; i < 4; ++i) h += shorts({std::int16_t(k * 100 + i % 2)});
+  for (const char* name : {"q.nii", "q.nii.gz"}) {
+    if (std::string(name) == "q.nii") {
+      dir.write(name, h);
+    } else {
+      gzFile f = gzopen(dir.file(name).c_str(), "wb");
+      ASSERT_TRUE(f);
+      ASSERT_EQ(gzwrite(f, h.data(), unsigned(h.size())), int(h.size()));
+      gzclose(f);
+    }
+    Volume v = readVolume(dir.file(name));
+    ASSERT_EQ(v.dims, glm::ivec3(2, 2, 3)) << name;
+    EXPECT_EQ(v.at(0, 0, 0), 200.0f) << name;
+    EXPECT_EQ(v.at(1, 1, 0), 201.0f) << name;
+    EXPECT_EQ(v.at(1, 0, 2), 1.0f) << name;
+    // RAS (3, -2, 5 - 2 * 2) of the file's last slice, in LPS.
+    glm::dvec3 first = v.worldFromIndex({0, 0, 0}), last = v.worldFromIndex({0, 0, 2});
+    EXPECT_NEAR(first.x, -3, 1e-5);
+    EXPECT_NEAR(first.y, 2, 1e-5);
+    EXPECT_NEAR(first.z, 1, 1e-5);
+    EXPECT_NEAR(last.z, 5, 1e-5);
+  }
+}
+
+// A gzip stream is read to its end with the voxels, once: its CRC and its length are
+// checked there (a stream cut within or past the voxels is named elsewhere).
+TEST(VolumeReader, AGzipStreamsCheckSumsAreChecked) {
+  test::TempDir dir;
+  std::string file = dir.file("v.nii.gz");
+  std::string bytes = nifti([](std::string&) {});
+  gzFile f = gzopen(file.c_str(), "wb");
+  ASSERT_TRUE(f);
+  ASSERT_EQ(gzwrite(f, bytes.data(), unsigned(bytes.size())), int(bytes.size()));
+  gzclose(f);
+  ASSERT_EQ(readVolume(file).at(1, 1, 1), 7.0f);
+  std::string gz = dir.read("v.nii.gz");
+  for (auto [at, what] :
+       {std::pair<std::size_t, const char*>{gz.size() - 8, "incorrect data check"},
+        {gz.size() - 4, "incorrect length check"}}) {
+    std::string bad = gz;
+    bad[at] = char(bad[at] ^ 0x5a);
+    dir.write("bad.nii.gz", bad);
+    std::string e = errorOf(dir.file("bad.nii.gz"));
+    EXPECT_NE(e.find(std::string("corrupt gzip stream: ") + what), std::string::npos) << e;
+    EXPECT_EQ(e.find("bad.nii.gz"), e.rfind("bad.nii.gz")) << "the file named once: " << e;
+  }
 }
 
 }  // namespace volray
