@@ -85,7 +85,7 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
       << " voxels";
     throw Error(path, s.str());
   }
-  // The reader's array plus volray's float copy: up to 8 + 4 bytes a voxel.
+  // The reader's array plus volray's copy: up to 8 + 4 bytes a voxel (a float64 file).
   double need = double(nx) * double(ny) * double(nz) * 12.0, limit = memoryLimitBytes();
   if (need > limit) {
     std::ostringstream s;

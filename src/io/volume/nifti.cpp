@@ -1,6 +1,7 @@
-// NIfTI-1 (.nii, .nii.gz): the header is checked here before vtkNIFTIImageReader sees it,
-// and the orientation (sform, else qform) applied and converted from RAS to LPS, since the
-// reader returns origin 0 and an identity direction.
+// NIfTI-1 and -2 (.nii, .nii.gz, .hdr/.img pairs, Analyze 7.5): the header is checked here
+// before vtkNIFTIImageReader reads it and its geometry; the orientation (sform, else qform)
+// is applied and converted from RAS to LPS, since the reader returns origin 0 and an
+// identity direction; the voxels are streamed by nifti_voxels, not by VTK.
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNIFTIImageHeader.h>
