@@ -51,7 +51,7 @@ endfunction()
 
 # --- core: plain C++ (glm, nlohmann-json); no GL, no VTK -------------------------------
 add_library(volray_core STATIC
-  src/core/volume.cpp src/core/transfer_function.cpp src/core/camera.cpp
+  src/core/volume.cpp src/core/resample.cpp src/core/transfer_function.cpp src/core/camera.cpp
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp

@@ -13,7 +13,8 @@ endfunction()
 
 volray_test(volray_unit_tests unit
   core/transfer_function_test.cpp core/scene_test.cpp core/scene_patch_test.cpp
-  core/frame_test.cpp core/camera_test.cpp core/volume_test.cpp core/preintegration_test.cpp
+  core/frame_test.cpp core/camera_test.cpp core/volume_test.cpp core/resample_test.cpp
+  core/preintegration_test.cpp
   core/tf_formats_test.cpp core/reference_test.cpp core/accuracy_test.cpp core/lighting_test.cpp
   gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)

@@ -151,6 +151,8 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         raycaster = std::make_unique<Raycaster>(*context);
         raycaster->upload(volume, frame.settings().textureFormat);
         uploadedFormat = frame.settings().textureFormat;
+        for (const std::string& w : raycaster->uploadWarnings())
+          std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
       }
       AccuracyChoice accuracy;
       frame = frameForMaxError(*raycaster, frame, volume, &accuracy);

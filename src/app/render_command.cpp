@@ -40,11 +40,8 @@ void runRender(const RenderFlags& flags) {
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
   raycaster.upload(volume, frame.settings().textureFormat);
-  if (raycaster.textureQuantisationError() > 0)
-    std::fprintf(stderr,
-                 "volray: warning: %s: the R16 texture quantises values by up to %.4g (data"
-                 " units): they are not integers spanning < 65536 steps; R32F keeps them\n",
-                 scene.volume.c_str(), raycaster.textureQuantisationError());
+  for (const std::string& w : raycaster.uploadWarnings())
+    std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
   AccuracyChoice accuracy;
   frame = frameForMaxError(raycaster, frame, volume, &accuracy);
   Image image;

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdint>
 #include <glm/gtc/type_ptr.hpp>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "core/resample.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/shader_variant.hpp"
 #include "render/texture_units.hpp"
@@ -44,6 +46,32 @@ Raycaster::Raycaster(GlContext& context) : context_(context) {
 }
 
 void Raycaster::upload(const Volume& volume, TextureFormat format) {
+  uploadWarnings_.clear();
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  if (glm::any(glm::greaterThan(volume.dims, glm::ivec3(maxSize)))) {
+    // Shown resampled onto the largest grid the GPU takes, over the same box.
+    Volume shown = resampled(volume, dimsWithin(volume, maxSize));
+    uploadGrid(shown, format);
+    std::ostringstream s;
+    s << "the volume's " << volume.dims.x << " x " << volume.dims.y << " x " << volume.dims.z
+      << " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " << maxSize << ": shown resampled to "
+      << shown.dims.x << " x " << shown.dims.y << " x " << shown.dims.z
+      << " (box-filtered, the same box; the CPU reference integrates the full grid)";
+    uploadWarnings_.push_back(s.str());
+  } else {
+    uploadGrid(volume, format);
+  }
+  if (quantisationError_ > 0) {
+    std::ostringstream s;
+    s.precision(4);
+    s << "the R16 texture quantises values by up to " << quantisationError_
+      << " (data units): they are not integers spanning < 65536 steps; R32F keeps them";
+    uploadWarnings_.push_back(s.str());
+  }
+}
+
+void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
   if (format == TextureFormat::automatic) format = automaticFormat(volume, context_.isSoftware());
   format_ = format;
   dims_ = volume.dims;
@@ -74,12 +102,6 @@ void Raycaster::upload(const Volume& volume, TextureFormat format) {
   smallestSpacing_ = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
   lightVolume_ = {};
   lightVolumeKey_.clear();
-
-  GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-  if (dims_.x > maxSize || dims_.y > maxSize || dims_.z > maxSize)
-    throw Error("upload", "the volume's dimensions exceed GL_MAX_3D_TEXTURE_SIZE = " +
-                              std::to_string(maxSize));
 
   volumeTexture_ = gl::create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims_);
   GLuint t = volumeTexture_.id();

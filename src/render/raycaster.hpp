@@ -29,6 +29,10 @@ class Raycaster {
   TextureFormat textureFormat() const { return format_; }
   // Largest |value - original| over the voxels the texture format introduces (0 when exact).
   double textureQuantisationError() const { return quantisationError_; }
+  // What the last upload shows differently from the volume it was given, one line each:
+  // a grid above GL_MAX_3D_TEXTURE_SIZE resampled onto one it takes (core/resample), an
+  // R16 texture that quantises. Empty when it shows the volume as it is.
+  const std::vector<std::string>& uploadWarnings() const { return uploadWarnings_; }
 
   // Renders a resolved frame. The TF table is uploaded when the frame's TF or table size
   // differs from the last frame's; the tables derived from it (pre-integration for a step
@@ -92,7 +96,9 @@ class Raycaster {
   gl::Texture validityTexture_;  // R8: 1 where the voxel is finite; only for a masked volume
   glm::ivec3 dims_{0};
   glm::dmat4 indexFromWorld_{1.0};
+  void uploadGrid(const Volume& volume, TextureFormat format);
   TextureFormat format_ = TextureFormat::r32f;
+  std::vector<std::string> uploadWarnings_;
   double valueScale_ = 1, valueOffset_ = 0, quantisationError_ = 0;
   double tableLo_ = 0, tableHi_ = 1, unitDistance_ = 1;
   int tableSize_ = 0;

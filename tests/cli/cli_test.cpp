@@ -34,6 +34,16 @@ TEST(Cli, RendersAPhantomAndDescribesIt) {
   EXPECT_EQ(r16.status, 0) << r16.output;
   EXPECT_NE(r16.output.find("the R16 texture quantises values by up to"), std::string::npos)
       << r16.output;
+  // A grid longer than llvmpipe's GL_MAX_3D_TEXTURE_SIZE (2048) renders, resampled, and says so.
+  dir.write("tall.raw", std::string(std::size_t(4) * 4 * 2100 * 2, '\x01'));
+  Result tall =
+      run("render " + dir.file("tall.raw") +
+          " --raw-dims 4,4,2100 --raw-type i16 --step 4 --size 16x16 -o " + dir.file("tall.png"));
+  EXPECT_EQ(tall.status, 0) << tall.output;
+  EXPECT_NE(tall.output.find("tall.raw: the volume's 4 x 4 x 2100 voxels exceed "
+                             "GL_MAX_3D_TEXTURE_SIZE = 2048: shown resampled to 4 x 4 x 2048"),
+            std::string::npos)
+      << tall.output;
   Result info = run("info " + dir.file("p.vti") + " --json");
   EXPECT_EQ(info.status, 0) << info.output;
   auto j = nlohmann::json::parse(info.output);

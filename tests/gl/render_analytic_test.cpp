@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/reference.hpp"
 #include "render/raycaster.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
@@ -166,6 +167,42 @@ TEST(RenderAnalytic, CodesUploadSlabBySlabAsTheFloatsWould) {
   for (int j = 0; j < fromFloats.height; ++j)
     for (int i = 0; i < fromFloats.width; ++i) brightest = std::max(brightest, slabs.at(i, j).r);
   EXPECT_GT(brightest, 0.8f);
+}
+
+// A grid longer than GL_MAX_3D_TEXTURE_SIZE along k is shown resampled onto the largest
+// grid the GPU takes, with a warning that says so; the image agrees with the CPU
+// reference of the full grid (a smooth field, so the resampling loses next to nothing).
+TEST(RenderAnalytic, AGridBeyondTheTextureLimitIsShownResampled) {
+  test::sharedContext();
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  const int n = maxSize + 150;
+  Volume tall = test::makeVolume(
+      {20, 4, n}, glm::dvec3(1.0), glm::dvec3(0),
+      [&](const glm::dvec3& p) { return 500 + 400 * std::sin(6.28 * p.z / 400) + 10 * p.x; });
+  TransferFunction tf;
+  tf.color = {{100, {0.1, 0.2, 1}}, {900, {1, 0.6, 0.2}}};
+  tf.opacity = {{100, 0}, {900, 0.5}};
+  CameraSpec spec;
+  spec.parallelScale = 40;  // seen from -y: 80 mm of k around the middle, the whole width
+  Camera cam = spec.resolve(tall.bounds());
+  RenderSettings s;
+  s.width = 8;
+  s.height = 40;
+  s.termination = 0;
+  Frame frame = test::frameOf(tall, tf, cam, s, 0.5);
+  Raycaster raycaster(test::sharedContext());
+  raycaster.upload(tall, TextureFormat::r32f);
+  ASSERT_EQ(raycaster.uploadWarnings().size(), 1u);
+  const std::string& w = raycaster.uploadWarnings()[0];
+  EXPECT_NE(w.find("20 x 4 x " + std::to_string(n) + " voxels exceed GL_MAX_3D_TEXTURE_SIZE"),
+            std::string::npos)
+      << w;
+  EXPECT_NE(w.find("resampled to 20 x 4 x " + std::to_string(maxSize)), std::string::npos) << w;
+  Image gpu = raycaster.render(frame);
+  ReferenceResult ref = renderReference(tall, frame, {});
+  EXPECT_LT(test::maxDifference(gpu, ref.image, 4), 4e-3);
+  EXPECT_GT(gpu.at(4, 20).a, 0.05f);  // not empty
 }
 
 // `auto`: R16 on a GPU; on llvmpipe R32F, except for a large volume held as codes.
