@@ -23,6 +23,7 @@ struct RenderFlags : SceneFlags {
   std::optional<std::string> backend = "osmesa";
   int repeat = 1;
   bool json = false;
+  bool interaction = false;
 };
 
 void runRender(const RenderFlags& flags) {
@@ -44,6 +45,8 @@ void runRender(const RenderFlags& flags) {
     std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
   AccuracyChoice accuracy;
   frame = frameForMaxError(raycaster, frame, volume, &accuracy);
+  if (flags.interaction)  // what the viewer draws while the camera moves
+    frame = interactionFrame(frame, frame.settings().interaction.scale, volume);
   Image image;
   std::vector<double> frames;
   double lightVolumeMs = 0;  // the light volume is built by the first frame that needs it
@@ -110,6 +113,9 @@ Command addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember(enumNameList<Backend>()));
   sub->add_option("--repeat", flags->repeat, "Render N frames and report the median frame time")
       ->check(CLI::Range(1, 100000));
+  sub->add_flag("--interaction", flags->interaction,
+                "Render the viewer's interaction frame: render.interaction's scale of the size "
+                "and its step factor (a quick preview)");
   sub->add_flag("--json", flags->json,
                 "Print a JSON summary (frame times, resolved settings, renderer) instead of "
                 "the line");

@@ -14,7 +14,6 @@ namespace {
 
 struct ViewFlags : SceneFlags {
   std::string window = "1280x800";
-  double idleDelay = 0.2;
   bool fullQuality = false, logFrames = false;
   std::string sceneOut = "volray_scene.json", screenshot = "volray_screenshot.png";
 };
@@ -26,12 +25,9 @@ void runView(const ViewFlags& f) {
       x != 'x' || options.width < 320 || options.height < 240 || options.width > 16384 ||
       options.height > 16384)
     throw Error("--window", "\"" + f.window + "\" is not WIDTHxHEIGHT within 320x240..16384x16384");
-  if (!(f.idleDelay >= 0 && f.idleDelay <= 60))
-    throw Error("--idle-delay", "must be between 0 and 60 seconds");
   options.scene = sceneFromFlags(f);
   options.inputPath = f.sceneFile.empty() ? f.input : f.sceneFile;
   options.volumeFlags = f.volume;
-  options.idleSeconds = f.idleDelay;
   options.alwaysFull = f.fullQuality;
   options.logFrames = f.logFrames;
   options.scenePath = f.sceneOut;
@@ -47,8 +43,6 @@ Command addViewCommand(CLI::App& app) {
       "view", "Open the interactive viewer (a window; press h in it for the controls)");
   addSceneFlags(sub, *f);
   sub->add_option("--window", f->window, "Window size WIDTHxHEIGHT (1280x800)");
-  sub->add_option("--idle-delay", f->idleDelay,
-                  "Seconds without input before the full-quality frame (0.2)");
   sub->add_flag("--full-quality", f->fullQuality,
                 "Always render full quality, also while dragging");
   sub->add_flag("--log-frames", f->logFrames,

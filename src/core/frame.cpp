@@ -133,4 +133,12 @@ Frame resolve(const Scene& scene, const Volume& volume) {
                       volume);
 }
 
+Frame interactionFrame(const Frame& full, double scale, const Volume& volume) {
+  RenderSettings s = full.settings();
+  s.width = std::max(int(std::lround(s.width * scale)), 1);
+  s.height = std::max(int(std::lround(s.height * scale)), 1);
+  s.step = StepLength(full.step() * s.interaction.stepFactor);
+  return resolveFrame(s, full.tf(), full.camera(), volume);
+}
+
 }  // namespace volray

@@ -70,6 +70,10 @@ Frame resolve(const Scene& scene, const Volume& volume);
 // from settings.step against the volume's spacing; unused features are turned off.
 Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
                    const Volume& volume);
+// The frame a viewer draws while the camera or the TF moves (CONTRACT §6, interaction):
+// `scale` of the full frame's width and height, its step times the interaction step
+// factor, everything else as the full frame.
+Frame interactionFrame(const Frame& full, double scale, const Volume& volume);
 // The settings with what `blend` does not use turned off (their defaults).
 RenderSettings normalised(RenderSettings settings);
 // mm: the given length, voxels times the smallest spacing, or half the smallest spacing.

@@ -137,6 +137,20 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (auto m = p->enumeration<PreintegrationMethod>("method")) r.preintegrationMethod = *m;
     p->finish();
   }
+  if (auto p = f.object("interaction")) {
+    InteractionSettings& i = r.interaction;
+    auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
+      if (auto x = p->number(key)) {
+        if (!(*x >= lo && *x <= hi)) p->fail(key, std::string("must be in ") + range);
+        out = *x;
+      }
+    };
+    within("scale", 0.125, 1, "[0.125, 1]", i.scale);
+    within("step_factor", 1, 16, "[1, 16]", i.stepFactor);
+    within("target_ms", 0, 10000, "[0, 10000] (0: the scale stays)", i.targetMs);
+    within("idle_seconds", 0, 60, "[0, 60]", i.idleSeconds);
+    p->finish();
+  }
   f.finish();
 }
 
@@ -223,6 +237,11 @@ Json renderSettingsJson(const RenderSettings& r) {
   if (r.model == OpticalModel::singleScattering || !(r.scattering == Scattering{}))
     rj["scattering"] = scatteringJson(r.scattering);
   if (r.gradientOpacity) rj["gradient_opacity"] = {r.gradientOpacity->x, r.gradientOpacity->y};
+  if (!(r.interaction == InteractionSettings{}))
+    rj["interaction"] = {{"scale", r.interaction.scale},
+                         {"step_factor", r.interaction.stepFactor},
+                         {"target_ms", r.interaction.targetMs},
+                         {"idle_seconds", r.interaction.idleSeconds}};
   if (r.maxError) rj["max_error"] = *r.maxError;
   if (r.crop)
     rj["crop"] = {r.crop->lo.x, r.crop->hi.x, r.crop->lo.y,

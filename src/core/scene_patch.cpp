@@ -73,6 +73,13 @@ const std::vector<SettingKey>& settingKeys() {
       {"termination", nullptr, "/render/termination", Kind::number,
        "Early-termination transmittance in [0, 1) (1e-3; 0 = off)"},
       {"jitter", nullptr, "/render/jitter", Kind::boolean, "Jitter the sampling cuts per pixel"},
+      {"idle-delay", nullptr, "/render/interaction/idle_seconds", Kind::number,
+       "Viewer: seconds without input before the full-quality frame, in [0, 60] (0.2)"},
+      {"interaction-scale", nullptr, "/render/interaction/scale", Kind::number,
+       "Interaction frames: share of the width and height, in [0.125, 1] (0.5; the viewer "
+       "adapts it to the target time)"},
+      {"interaction-step-factor", nullptr, "/render/interaction/step_factor", Kind::number,
+       "Interaction frames: the step times this, in [1, 16] (2)"},
       {"skip-empty", nullptr, "/render/skip_empty", Kind::boolean,
        "Skip bricks the TF makes empty (true; exact: the image does not change)"},
       {"interpolation", nullptr, "/render/interpolation", Kind::text,

@@ -103,6 +103,19 @@ struct ClipPlane {
   bool operator==(const ClipPlane&) const = default;
 };
 
+// What a viewer draws while the camera or the TF moves (CONTRACT §6, interaction): the
+// image at `scale` of the view's width and height, adapted so that a frame is on screen
+// about `targetMs` after the input (0: the scale stays), with the step `stepFactor` times
+// the frame's; then the full frame once input has been idle `idleSeconds`. Inert for
+// `volray render` unless --interaction asks for that frame.
+struct InteractionSettings {
+  double scale = 0.5;        // [1/8, 1]
+  double stepFactor = 2;     // [1, 16]
+  double targetMs = 45;      // [0, 10000]
+  double idleSeconds = 0.2;  // [0, 60]
+  bool operator==(const InteractionSettings&) const = default;
+};
+
 struct RenderSettings {
   int width = 512, height = 512;
   std::optional<StepLength> step;  // default: half the smallest spacing
@@ -134,6 +147,7 @@ struct RenderSettings {
   // Pre-integration: nodes per axis of the (s_f, s_b) table (256, 512, 1024, ...).
   int preintegrationTableSize = 256;
   PreintegrationMethod preintegrationMethod = PreintegrationMethod::full;
+  InteractionSettings interaction;
 };
 
 }  // namespace volray

@@ -44,6 +44,14 @@ TEST(Cli, RendersAPhantomAndDescribesIt) {
                              "GL_MAX_3D_TEXTURE_SIZE = 2048: shown resampled to 4 x 4 x 2048"),
             std::string::npos)
       << tall.output;
+  // --interaction: the viewer's interaction frame, render.interaction's scale and step factor.
+  Result quick = run("render " + dir.file("p.vti") + " -o " + dir.file("i.png") +
+                     " --size 64x48 --step 1 --interaction --interaction-step-factor 3 --json");
+  ASSERT_EQ(quick.status, 0) << quick.output;
+  auto qj = nlohmann::json::parse(quick.output);
+  EXPECT_EQ(qj["frame"]["render"]["width"], 32) << quick.output;
+  EXPECT_EQ(qj["frame"]["render"]["height"], 24);
+  EXPECT_DOUBLE_EQ(qj["frame"]["step_mm"].get<double>(), 3.0);
   Result info = run("info " + dir.file("p.vti") + " --json");
   EXPECT_EQ(info.status, 0) << info.output;
   auto j = nlohmann::json::parse(info.output);

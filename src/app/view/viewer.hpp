@@ -13,7 +13,6 @@ struct ViewOptions {
   std::string inputPath;           // what was opened (a volume or a scene file): the recent list
   VolumeFlags volumeFlags;         // how the first volume is read
   int width = 1280, height = 800;  // the window
-  double idleSeconds = 0.2;
   bool alwaysFull = false;
   bool logFrames = false;  // one line per rendered frame on stdout (tools/measure_viewer.py)
   std::string scenePath = "volray_scene.json";  // where "save scene" (Ctrl+S) writes

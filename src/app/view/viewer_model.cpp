@@ -51,7 +51,7 @@ bool EditHistory::redo(EditState& current) {
 }
 
 void QualityPolicy::adapt(double drawMs, double otherMs) {
-  if (!(drawMs > 0)) return;
+  if (!(drawMs > 0) || !(targetMs > 0)) return;  // target 0: the scale stays
   // Ray casting time goes with the pixel count, the square of the scale; what the rest
   // takes is left to it, but at least a quarter of the target. Damped by halves.
   double budget = std::max(targetMs - std::max(otherMs, 0.0), 0.25 * targetMs);
@@ -64,6 +64,9 @@ ViewerModel::ViewerModel(Scene scene, const Volume& volume)
   std::optional<Shading> technique;
   state.tf = scene_.resolveTransferFunction(volume.minValue, volume.maxValue, &technique);
   state.render = scene_.renderWith(technique);
+  quality.scale = state.render.interaction.scale;
+  quality.targetMs = state.render.interaction.targetMs;
+  quality.idleSeconds = state.render.interaction.idleSeconds;
   camera = resetCamera();
 }
 
@@ -75,12 +78,8 @@ Frame ViewerModel::frame(int width, int height, bool fullQuality) const {
   RenderSettings settings = state.render;
   settings.width = std::max(width, 1);
   settings.height = std::max(height, 1);
-  if (!fullQuality) {
-    settings.width = std::max(int(std::lround(settings.width * quality.scale)), 1);
-    settings.height = std::max(int(std::lround(settings.height * quality.scale)), 1);
-    settings.step = StepLength(2.0 * resolveStep(settings.step, *volume_));
-  }
-  return resolveFrame(settings, state.tf, camera, *volume_);
+  Frame full = resolveFrame(settings, state.tf, camera, *volume_);
+  return fullQuality ? full : interactionFrame(full, quality.scale, *volume_);
 }
 
 Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneFolder) const {

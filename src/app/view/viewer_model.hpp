@@ -47,11 +47,12 @@ class EditHistory {
   std::vector<EditState> undo_, redo_;
 };
 
-// Interaction frames while the user drags, full quality after an idle delay. The
-// interaction frame has the step doubled and its pixel count scaled so that the frame is
-// on screen about `targetMs` after the input (the scale adapts to the last interaction
-// frames' times: the ray casting goes with the pixel count, the rest, drawing the panels
-// and presenting, does not).
+// Interaction frames while the user drags, full quality after an idle delay (the scene's
+// render.interaction, CONTRACT §6, sets all four at the start). The interaction frame
+// (core interactionFrame) has the step times its factor and its pixel count scaled so
+// that the frame is on screen about `targetMs` after the input (the scale adapts to the
+// last interaction frames' times: the ray casting goes with the pixel count, the rest,
+// drawing the panels and presenting, does not; targetMs 0 keeps the scale).
 struct QualityPolicy {
   double idleSeconds = 0.2;
   bool alwaysFull = false;

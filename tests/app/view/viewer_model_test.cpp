@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "support/phantoms.hpp"
 
 namespace volray::view {
@@ -125,6 +126,46 @@ TEST(ViewerModel, InteractionFramesHaveFewerPixelsAndALongerStep) {
   EXPECT_EQ(quick.height(), 150);
   EXPECT_DOUBLE_EQ(quick.step(), 2 * full.step());
   EXPECT_EQ(quick.tf(), full.tf());
+}
+
+// The scene's render.interaction sets the policy and the interaction frame; its JSON
+// goes through a saved scene, and out-of-range values are refused naming the field.
+TEST(ViewerModel, TheScenesInteractionSettingsDriveTheInteractionFrames) {
+  Volume volume = test::blobPhantom();
+  Json j = {{"volume", "blob.vti"},
+            {"render",
+             {{"interaction",
+               {{"scale", 0.25}, {"step_factor", 3}, {"target_ms", 0}, {"idle_seconds", 1.5}}}}}};
+  Scene scene = Scene::parse(j, "s.json", "");
+  ViewerModel model(scene, volume);
+  EXPECT_EQ(model.quality.scale, 0.25);
+  EXPECT_EQ(model.quality.targetMs, 0);
+  EXPECT_EQ(model.quality.idleSeconds, 1.5);
+  EXPECT_FALSE(model.quality.full(1.4));
+  model.quality.adapt(1000);  // target 0: the scale stays
+  EXPECT_EQ(model.quality.scale, 0.25);
+  Frame full = model.frame(400, 300, true);
+  Frame quick = model.frame(400, 300, false);
+  EXPECT_EQ(quick.width(), 100);
+  EXPECT_EQ(quick.height(), 75);
+  EXPECT_DOUBLE_EQ(quick.step(), 3 * full.step());
+  Scene saved = Scene::parse(model.sceneForView(400, 300, "").toJson(), "saved.json", "");
+  EXPECT_EQ(saved.render.interaction, scene.render.interaction);
+  EXPECT_FALSE(Scene{}.toJson()["render"].contains("interaction"));  // the defaults: not written
+  for (auto [key, bad] : {std::pair<const char*, double>{"scale", 0.1},
+                          {"step_factor", 0.5},
+                          {"target_ms", -1},
+                          {"idle_seconds", 61}}) {
+    Json b = {{"volume", "v.vti"}, {"render", {{"interaction", {{key, bad}}}}}};
+    try {
+      Scene::parse(b, "b.json", "");
+      ADD_FAILURE() << key << " = " << bad << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("/render/interaction/") + key),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace
