@@ -89,6 +89,9 @@ Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneF
   s.transferFunction = state.tf;
   s.transferFunctionNormalized = false;
   s.render = state.render;
+  // The panel's idle delay and target are the policy's; its adapted scale is not a setting.
+  s.render.interaction.idleSeconds = quality.idleSeconds;
+  s.render.interaction.targetMs = quality.targetMs;
   s.render.width = width;
   s.render.height = height;
   s.camera = CameraSpec{};

@@ -151,6 +151,9 @@ TEST(ViewerModel, TheScenesInteractionSettingsDriveTheInteractionFrames) {
   EXPECT_DOUBLE_EQ(quick.step(), 3 * full.step());
   Scene saved = Scene::parse(model.sceneForView(400, 300, "").toJson(), "saved.json", "");
   EXPECT_EQ(saved.render.interaction, scene.render.interaction);
+  model.quality.idleSeconds = 0.7;  // as the settings panel's slider sets it
+  saved = Scene::parse(model.sceneForView(400, 300, "").toJson(), "saved.json", "");
+  EXPECT_EQ(saved.render.interaction.idleSeconds, 0.7);
   EXPECT_FALSE(Scene{}.toJson()["render"].contains("interaction"));  // the defaults: not written
   for (auto [key, bad] : {std::pair<const char*, double>{"scale", 0.1},
                           {"step_factor", 0.5},
