@@ -185,13 +185,10 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
   layout.components = components;
   layout.type = type->second;
   layout.swap = swap;
+  layout.pair = files.pair;
   // A gzip stream's length is known at its end, when the voxels are read.
-  if (std::uint64_t length = fs::file_size(files.data); !layout.gzip && length < layout.need) {
-    std::ostringstream s;
-    s << "truncated: the header promises " << layout.need << " bytes, the "
-      << (files.pair ? "image file" : "file") << " has " << length;
-    throw Error(path, s.str());
-  }
+  if (std::uint64_t length = fs::file_size(files.data); !layout.gzip && length < layout.need)
+    throwTruncatedNifti(path, layout, length);
   return layout;
 }
 

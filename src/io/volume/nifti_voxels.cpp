@@ -74,12 +74,7 @@ class Stream {
     const char* text = gzerror(f_, &err);
     throw Error(path_, "corrupt gzip stream: " + gzipErrorText(text, layout_.file));
   }
-  [[noreturn]] void truncated(std::uint64_t have) {
-    std::ostringstream s;
-    s << "truncated: the header promises " << layout_.need << " bytes, the "
-      << (layout_.file == path_ ? "file" : "image file") << " has " << have;
-    throw Error(path_, s.str());
-  }
+  [[noreturn]] void truncated(std::uint64_t have) { throwTruncatedNifti(path_, layout_, have); }
 
   const std::string& path_;
   const NiftiVoxels& layout_;
@@ -144,6 +139,13 @@ void readAs(Stream& in, const NiftiVoxels& layout, std::int64_t frame,
 }
 
 }  // namespace
+
+void throwTruncatedNifti(const std::string& path, const NiftiVoxels& layout, std::uint64_t have) {
+  std::ostringstream s;
+  s << "truncated: the header promises " << layout.need << " bytes, the "
+    << (layout.pair ? "image file" : "file") << " has " << have;
+  throw Error(path, s.str());
+}
 
 std::string gzipErrorText(const char* text, const std::string& file) {
   std::string t = text && *text ? text : "?";

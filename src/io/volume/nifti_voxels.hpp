@@ -19,6 +19,7 @@ struct NiftiVoxels {
   std::uint64_t offset = 0;     // vox_offset: where the voxels start in `file`
   std::uint64_t need = 0;       // offset + every time point's bytes: what `file` must hold
   bool gzip = false;            // `file` is a gzip stream (its length is known only at its end)
+  bool pair = false;            // `file` is a pair's image file, not the header's
   glm::ivec3 dims{1};           // dim[1..3]
   std::int64_t frames = 1;      // dim[4], time points
   std::int64_t components = 1;  // dim[5], values per voxel (vectors)
@@ -26,6 +27,10 @@ struct NiftiVoxels {
   bool swap = false;           // the file's byte order is not this machine's
   bool reverseSlices = false;  // qfac = -1: volray's k (as VTK's) runs against the file's
 };
+
+// "truncated: the header promises NEED bytes, the file (image file) has HAVE".
+[[noreturn]] void throwTruncatedNifti(const std::string& path, const NiftiVoxels& layout,
+                                      std::uint64_t have);
 
 // zlib's gzerror text without the file name it starts with ("FILE: incorrect data check").
 std::string gzipErrorText(const char* text, const std::string& file);
