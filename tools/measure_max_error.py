@@ -23,7 +23,8 @@ VOLRAY = sys.argv[1] if len(sys.argv) > 1 else "build/volray"
 SIZE = int(sys.argv[2]) if len(sys.argv) > 2 else 256
 ONLY = sys.argv[3] if len(sys.argv) > 3 else ""  # rows whose data label contains this
 DATA = [("CT", "data/cranium_ct.vti", []), ("MRI", "data/mri/ch2better.nii.gz", []),
-        ("CT, 40-HU peak", "data/scenes/cranium_ct_narrow.json", [])]
+        ("CT, 40-HU peak", "data/scenes/cranium_ct_narrow.json", []),
+        ("MRI, 8-unit peak", "data/scenes/mri_ch2better_narrow.json", [])]
 SHADING = ["none", "blinn-phong"]
 TARGETS = [1, 4, 16]
 FIXED_STEPS = ["4v", "2v", "1v", "0.5v", "0.25v", "0.125v", "0.0625v"]

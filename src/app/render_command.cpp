@@ -74,15 +74,21 @@ void runRender(const RenderFlags& flags) {
     std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
-  if (frame.settings().maxError)
+  if (frame.settings().maxError) {
+    // Sparse probes that were refined say so: the probe time grows fourfold a round.
+    std::string rounds =
+        accuracy.probeRounds > 1
+            ? " (round " + std::to_string(accuracy.probeRounds) + ": the errors sat on few pixels)"
+            : "";
     std::fprintf(log,
                  "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (order %.2f)%s; %zu "
-                 "probes at %d x %d, %.0f ms\n",
+                 "probes at %d x %d%s, %.0f ms\n",
                  *frame.settings().maxError, toString(frame.settings().classification),
                  frame.step(), accuracy.estimate, accuracy.order,
                  accuracy.met ? "" : " - NOT met: the finest probed setting",
-                 accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight,
+                 accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight, rounds.c_str(),
                  accuracy.probeMs);
+  }
   const RenderSettings& r = frame.settings();
   std::string model;  // what is not emission-absorption is named
   if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);

@@ -7,8 +7,11 @@ namespace volray {
 
 // An upper bound of the RMSE of the whole image from the probe's pixels: the mean squared
 // difference plus twice its standard error (the probe is a sample of the image's rays).
-double rmseUpperBound(const Image& a, const Image& b) {
+// `effectivePixels`: how many pixels the squared differences are spread over,
+// (sum e)^2 / sum e^2 (n when all are equal, 1 when one pixel holds them all).
+double rmseUpperBound(const Image& a, const Image& b, double* effectivePixels = nullptr) {
   std::size_t n = std::min(a.pixels.size(), b.pixels.size());
+  if (effectivePixels) *effectivePixels = double(n);
   if (n < 2) return rmseRgb(a, b);
   double sum = 0, sumSquares = 0;
   for (std::size_t p = 0; p < n; ++p) {
@@ -20,6 +23,7 @@ double rmseUpperBound(const Image& a, const Image& b) {
     sum += e;
     sumSquares += e * e;
   }
+  if (effectivePixels && sumSquares > 0) *effectivePixels = sum * sum / sumSquares;
   double mean = sum / n;
   double variance = std::max(sumSquares / n - mean * mean, 0.0) * n / (n - 1);
   return std::sqrt(mean + 2 * std::sqrt(variance / n));
@@ -44,6 +48,7 @@ Json AccuracyChoice::toJson() const {
               {"probe_ms", trial.ms}};
     if (trial.estimate >= 0) j["estimated_rmse"] = trial.estimate;
     if (trial.order > 0) j["order"] = trial.order;
+    if (trial.effectivePixels > 0) j["effective_pixels"] = trial.effectivePixels;
     t.push_back(j);
   }
   return {{"met", met},
@@ -54,13 +59,24 @@ Json AccuracyChoice::toJson() const {
           {"probe_ms", probeMs},
           {"preintegration_cost", preintegrationCost},
           {"probe_size", {probeWidth, probeHeight}},
+          {"probe_rounds", probeRounds},
+          {"effective_pixels", effectivePixels},
           {"trials", t}};
 }
 
 namespace {
 
 constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
-constexpr double kPreintegrationCost = 1.5;
+// Pre-integrated over post-interpolative time per segment on llvmpipe (CT and MRI, default
+// and 40-HU / 8-unit peak TFs, 256^2, 1/8 to 2 voxels; measured 2026-12-18): unshaded 1.3
+// to 2.2, median 1.8; Blinn-Phong 1.5 to 3.6, median 2.0 (more of its segments are not
+// zero, and each of those is shaded).
+constexpr double kPreintegrationCost = 1.8;
+constexpr double kPreintegrationCostShaded = 2.0;
+// The probe's squared differences must be spread over at least this many pixels for its
+// standard error to mean something (about where the mean of a sample is near normal).
+constexpr double kMinEffectivePixels = 32;
+constexpr int kMaxProbeRounds = 4;  // 1/8, 1/4, 1/2 of the frame per axis, then the frame
 
 struct Ladder {
   std::vector<AccuracyTrial> trials;
@@ -140,9 +156,13 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     tail = d * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
     ladder.trials[finest].order = order;
   }
+  // The finest probe's estimate is its tail alone: spread as the difference it comes from.
+  if (finest > 0)
+    rmseUpperBound(images[finest - 1], images[finest], &ladder.trials[finest].effectivePixels);
   for (int k = finest; k >= 0; --k) {
     AccuracyTrial& t = ladder.trials[k];
-    t.estimate = (k == finest ? 0.0 : rmseUpperBound(images[k], images[finest])) + tail;
+    t.estimate =
+        (k == finest ? 0.0 : rmseUpperBound(images[k], images[finest], &t.effectivePixels)) + tail;
     if (t.order == 0) t.order = order;
     if (finest > 0 && t.estimate <= maxError) ladder.accepted = k;  // the coarsest wins
   }
@@ -162,7 +182,8 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
       between.step = step;
       between.ms = probed.ms;
       between.order = order;
-      between.estimate = rmseUpperBound(probed.image, images[finest]) + tail;
+      between.estimate =
+          rmseUpperBound(probed.image, images[finest], &between.effectivePixels) + tail;
       ladder.trials.push_back(between);
       if (between.estimate <= maxError) ladder.accepted = int(ladder.trials.size()) - 1;
     }
@@ -170,26 +191,26 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
   return ladder;
 }
 
-}  // namespace
-
-AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
-                                 const RenderProbe& probe, double minStep) {
+// One search at one probe size: both ladders, and the cheapest setting whose estimate
+// meets E (or, none meeting it, the one with the smallest estimate).
+AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, double maxError,
+                                 const RenderProbe& probe, double minStep, int width, int height) {
   AccuracyChoice choice;
-  choice.probeWidth = std::max(frame.width() / 8, std::min(frame.width(), 32));
-  choice.probeHeight = std::max(frame.height() / 8, std::min(frame.height(), 32));
+  choice.probeWidth = width;
+  choice.probeHeight = height;
   std::vector<Ladder> ladders;
-  ladders.push_back(climb(frame, volume, Classification::post, maxError, choice.probeWidth,
-                          choice.probeHeight, probe, minStep));
+  ladders.push_back(
+      climb(frame, volume, Classification::post, maxError, width, height, probe, minStep));
   // Pre-integration costs at least as much per segment: it can win only at a longer step.
   const Ladder& post = ladders[0];
   double postStep = post.accepted >= 0 ? post.trials[post.accepted].step : 0.0;
-  ladders.push_back(climb(frame, volume, Classification::preintegrated, maxError, choice.probeWidth,
-                          choice.probeHeight, probe, minStep, postStep));
+  ladders.push_back(climb(frame, volume, Classification::preintegrated, maxError, width, height,
+                          probe, minStep, postStep));
   // The cost of a setting: segments per ray (1 / step) times the mode's cost per segment.
   // A constant, so that a scene's choice does not depend on how busy the machine was (the
-  // viewer's saved scene renders its image): pre-integration took 1.2 to 1.7 times post-
-  // interpolative's time per segment on llvmpipe (CT and MRI, 256^2, shaded and not).
-  choice.preintegrationCost = kPreintegrationCost;
+  // viewer's saved scene renders its image).
+  choice.preintegrationCost =
+      frame.usesGradient() ? kPreintegrationCostShaded : kPreintegrationCost;
   auto cost = [&](const AccuracyTrial& t) {
     return (t.classification == Classification::preintegrated ? choice.preintegrationCost : 1.0) /
            t.step;
@@ -214,8 +235,35 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
     choice.settings.step = StepLength(chosen->step);
     choice.estimate = chosen->estimate;
     choice.order = chosen->order;
+    choice.effectivePixels = chosen->effectivePixels;
   }
   return choice;
+}
+
+}  // namespace
+
+AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
+                                 const RenderProbe& probe, double minStep) {
+  int width = std::max(frame.width() / 8, std::min(frame.width(), 32));
+  int height = std::max(frame.height() / 8, std::min(frame.height(), 32));
+  double probeMs = 0;
+  for (int round = 1;; ++round) {
+    AccuracyChoice choice =
+        searchAtProbeSize(frame, volume, maxError, probe, minStep, width, height);
+    probeMs += choice.probeMs;
+    // The standard error trusts the probe's pixels to sample the image's errors; where a few
+    // pixels hold them (a narrow TF peak's thin shells) a sparse probe can miss most of them
+    // (the MRI's 8-unit peak at 32 x 32 saw 0.0075 where the image had 0.0170). Then the
+    // search is repeated on a probe of twice the resolution per axis, up to the frame's.
+    bool full = width >= frame.width() && height >= frame.height();
+    if (choice.effectivePixels >= kMinEffectivePixels || full || round >= kMaxProbeRounds) {
+      choice.probeMs = probeMs;
+      choice.probeRounds = round;
+      return choice;
+    }
+    width = std::min(2 * width, frame.width());
+    height = std::min(2 * height, frame.height());
+  }
 }
 
 }  // namespace volray

@@ -17,6 +17,9 @@
 // and classification whose estimate meets E wins: cost = segments (1 / step) times the
 // mode's time per segment relative to post-interpolative (a constant measured once, so
 // that the choice is the same on every run).
+// The standard error assumes the probe's pixels sample the image's errors; when the chosen
+// estimate's squared differences sit on fewer than 32 effective pixels ((sum e)^2 / sum e^2)
+// the search is repeated at twice the probe resolution per axis, up to the frame's size.
 #pragma once
 
 #include <functional>
@@ -35,6 +38,8 @@ struct AccuracyTrial {
   double difference = -1;  // RMSE to the next finer probe (-1: not yet known)
   double order = 0;        // measured convergence order at this step (0: not yet known)
   double estimate = -1;    // estimated RMSE against the exact image (-1: not yet known)
+  // Over how many of the probe's pixels the estimate's differences are spread (0: none).
+  double effectivePixels = 0;
 };
 
 struct AccuracyChoice {
@@ -46,7 +51,9 @@ struct AccuracyChoice {
   // Pre-integrated over post-interpolative time per segment (the cost model: segments,
   // 1 / step, times this for pre-integration).
   double preintegrationCost = 1;
-  int probeWidth = 0, probeHeight = 0;
+  int probeWidth = 0, probeHeight = 0;  // of the last round
+  int probeRounds = 1;         // searches run: each round doubles the probe's resolution per axis
+  double effectivePixels = 0;  // of the chosen setting's estimate (AccuracyTrial)
   std::vector<AccuracyTrial> trials;
   Json toJson() const;
 };

@@ -69,7 +69,7 @@ TEST(Accuracy, TheChoiceMeetsTheTargetAndTheEstimateBoundsTheTruth) {
 TEST(Accuracy, TheCheaperModeThatMeetsTheTargetWins) {
   Volume v = test::constantCube(9, 1.0, 1.0);
   // Pre-integration: ten times less error; it meets 4/255 at a step about three times as
-  // long, more than its 1.5 times the cost per segment, so it is cheaper.
+  // long, more than its 1.8 times the cost per segment, so it is cheaper.
   Model post{0.01, 2.0, 1.0}, preint{0.001, 2.0, 1.5};
   AccuracyChoice c = chooseForMaxError(frameOf(v), v, 4.0 / 255, syntheticProbe(post, preint));
   ASSERT_TRUE(c.met);
@@ -78,6 +78,47 @@ TEST(Accuracy, TheCheaperModeThatMeetsTheTargetWins) {
   Json j = c.toJson();
   EXPECT_EQ(j["classification"], "preintegrated");
   EXPECT_TRUE(j["met"].get<bool>());
+}
+
+// Probes whose error C h^p sits only on a thin ring of the image (radius 0.3 of the
+// height, 1/100 wide, in the frame's normalised coordinates: about 2 % of the pixels, as a
+// narrow TF peak's shells): a 32 x 32 probe has about 19 pixels on it.
+RenderProbe ringProbe(Model post) {
+  return [=](const Frame& f) {
+    double error = post.c * std::pow(f.step(), post.p);
+    Image im(f.width(), f.height());
+    for (int j = 0; j < im.height; ++j)
+      for (int i = 0; i < im.width; ++i) {
+        double x = (i + 0.5) / im.width - 0.5, y = (j + 0.5) / im.height - 0.5;
+        double r = std::sqrt(x * x + y * y);
+        bool onRing = r >= 0.3 && r < 0.31;
+        im.at(i, j) = glm::vec4(glm::vec3(float(0.5 + (onRing ? error : 0.0))), 1.0f);
+      }
+    return ProbeImage{im, post.msPerSample / f.step()};
+  };
+}
+
+TEST(Accuracy, ErrorsOnAFewPixelsAreProbedAtAHigherResolution) {
+  Volume v = test::constantCube(9, 1.0, 1.0);
+  Model post{0.1, 2.0, 1.0};
+  RenderProbe probe = ringProbe(post);
+  Frame frame = frameOf(v);  // 128 x 128
+  for (double target : {1.0 / 255, 4.0 / 255}) {
+    AccuracyChoice c = chooseForMaxError(frame, v, target, probe);
+    ASSERT_TRUE(c.met);
+    // 32 x 32 saw the ring on too few pixels to trust; the search was repeated larger.
+    EXPECT_GE(c.probeRounds, 2) << target;
+    EXPECT_GE(c.probeWidth, 64) << target;
+    EXPECT_GE(c.effectivePixels, 32.0) << target;
+    // The truth: the same images at the frame's own size.
+    RenderSettings exact = c.settings;
+    exact.step = StepLength(1e-6);
+    double truth = rmseRgb(probe(resolveFrame(c.settings, frame.tf(), frame.camera(), v)).image,
+                           probe(resolveFrame(exact, frame.tf(), frame.camera(), v)).image);
+    EXPECT_LE(truth, target) << target;
+    EXPECT_GE(c.estimate, truth) << target;
+    EXPECT_LE(c.estimate, 3 * truth) << target;
+  }
 }
 
 TEST(Accuracy, AnUnreachableTargetSaysSoAndTakesTheFinestSetting) {

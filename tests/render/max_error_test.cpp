@@ -9,6 +9,7 @@
 
 #include "core/accuracy.hpp"
 #include "core/reference.hpp"
+#include "core/scene.hpp"
 #include "io/volume_reader.hpp"
 #include "render/accuracy_search.hpp"
 #include "support/gl_fixture.hpp"
@@ -82,6 +83,23 @@ TEST(MaxError, TheEstimateBoundsTheTrueErrorOnTheRealCt) {
                   std::string(toString(shading)) + " E=" + std::to_string(target * 255) + "/255");
     }
   }
+}
+
+// A narrow TF peak on the real MRI puts the error on thin shells, a few per cent of the
+// pixels: the 32 x 32 probe of a 256 x 256 frame saw 0.0119 where the image had 0.0170
+// (E = 4/255 missed) until sparse probes were refined (core/accuracy.cpp).
+TEST(MaxError, TheEstimateBoundsTheTrueErrorOnANarrowPeakOfTheRealMri) {
+  fs::path path = fs::path(VOLRAY_SOURCE_DIR) / "data/scenes/mri_ch2better_narrow.json";
+  Scene scene = Scene::load(path.string());
+  if (!fs::exists(scene.volume)) GTEST_SKIP() << "the real MRI is absent: run tools/fetch_data.sh";
+  Volume mri = readVolume(scene.volume);
+  Frame frame = resolve(scene, mri);
+  RenderSettings s = frame.settings();
+  s.width = s.height = 256;
+  double target = 4.0 / 255;
+  Outcome o = run(mri, frame.tf(), frame.camera(), s, target);
+  expectBound(o, target, "MRI, 8-unit peak, E=4/255");
+  EXPECT_GT(o.choice.probeRounds, 1);
 }
 
 }  // namespace
