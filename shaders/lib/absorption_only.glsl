@@ -41,7 +41,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 }
 
 #if SKIP_EMPTY
-float skipReach(BlendState s, vec4 brick) { return brick.r > 0.5 ? brick.a : 0.0; }
+float skipReach(BlendState s, vec4 brick) { return brick.r; }
 void resumeAfterSkip(inout BlendState s, Ray ray, float t) { resumeSegments(ray, t); }
 #endif
 

@@ -45,7 +45,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 // A brick whose value range excludes the iso value holds no crossing (the leap distance
 // is the TF's, so only the brick itself).
 float skipReach(BlendState s, vec4 brick) {
-  return s.tBracket < 0.0 && (brick.g > uIsoValue || brick.b < uIsoValue) ? 1.0 : 0.0;
+  return s.tBracket < 0.0 && (brick.r > uIsoValue || brick.g < uIsoValue) ? 1.0 : 0.0;
 }
 void resumeAfterSkip(inout BlendState s, Ray ray, float t) {
   s.previous = sampleAt(ray, t) - uIsoValue;

@@ -34,7 +34,7 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
 #if SKIP_EMPTY
     if (t >= checkAfter) {
       Brick brick = brickAt(ray, 0.5 * (t + tb));
-      float reach = brick.info.r > 0.5 ? brick.info.a : 0.0;  // transparent: leap its box
+      float reach = brick.info.r;  // transparent: leap its box
       vec2 box = brickSpan(ray, brick.cell, max(reach, 1.0));
       if (reach == 0.0) {
         checkAfter = box.y;

@@ -1,13 +1,15 @@
 // Empty-space skipping over a coarse grid of bricks (uBrickSize voxels an edge). Each
-// brick's texel holds r: 1 when the transfer function makes every sample in it transparent
-// (render/raycaster.cpp computes it from the TF as the shader samples it, so skipping does
-// not change the image), g, b: the min and max of f over the voxels its samples can touch
-// (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is widened),
-// a: for an empty brick its chessboard distance D to the nearest brick that is not, so
-// that the box of bricks within D - 1 around it may be leapt at once. A blend file says
-// how far a run of segments may be skipped from the texel (skipReach: 0, not at all; R, the
-// box of bricks within R - 1) and resynchronises after one (resumeAfterSkip); the stepping
-// stays on the same cuts, so the image is unchanged.
+// brick's texel holds what the blend asks of it, and no more (one channel fetched per
+// segment costs less than four on software GL, which fetches for every lane every segment):
+// compositing (and its shadow rays): r = the chessboard distance D of a brick the transfer
+// function makes transparent to the nearest brick that is not (0: not transparent), so that
+// the box of bricks within D - 1 around it may be leapt at once; render/raycaster.cpp
+// computes emptiness from the TF as the shader samples it, so skipping does not change the
+// image. The isosurface: (r, g) = the min and max of f over the voxels its samples can
+// touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
+// widened). A blend file says how far a run of segments may be skipped from the texel
+// (skipReach: 0, not at all; R, the box of bricks within R - 1) and resynchronises after
+// one (resumeAfterSkip); the stepping stays on the same cuts, so the image is unchanged.
 #include "lib/ray.glsl"
 #include "lib/volume.glsl"
 
@@ -17,7 +19,7 @@ uniform vec3 uBrickSize;   // voxels per brick edge
 uniform vec3 uBrickCount;  // bricks per axis
 
 struct Brick {
-  vec4 info;  // (empty, min, max, leap distance)
+  vec4 info;  // compositing: (leap distance, 0, 0, 1); the isosurface: (min, max, 0, 1)
   vec3 cell;  // the brick's index in the grid
 };
 

@@ -139,20 +139,26 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
     margin += (hi - lo) / std::max(s.preintegrationTableSize - 1, 1);
   }
   bool cubic = s.interpolation == Interpolation::cubic;
-  std::string key = std::to_string(margin) + (cubic ? " cubic" : "");
+  // What the blend reads (shaders/lib/skip.glsl): the isosurface the ranges, compositing
+  // the leap distances (0: not empty).
+  bool iso = s.blend == Blend::isosurface;
+  std::string key = iso ? std::string("iso") : std::to_string(margin);
+  key += cubic ? " cubic" : "";
   if (brickTexture_ && key == brickKey_) return;
   if (cubic && cubicBricks_.range.empty()) cubicBricks_ = widenedForCubic(bricks_);
   const BrickGrid& grid = cubic ? cubicBricks_ : bricks_;
-  std::vector<std::uint8_t> empty = emptyBricks(grid, tf_, margin);
-  std::vector<float> leap = leapDistances(empty, grid.count);
-  std::vector<glm::vec4> texels(empty.size());
-  for (std::size_t b = 0; b < texels.size(); ++b)
-    texels[b] = glm::vec4(float(empty[b]), grid.range[b].x, grid.range[b].y, leap[b]);
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = grid.count;
-  glTextureStorage3D(t, 1, GL_RGBA32F, n.x, n.y, n.z);
-  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RGBA, GL_FLOAT, texels.data());
+  if (iso) {
+    glTextureStorage3D(t, 1, GL_RG32F, n.x, n.y, n.z);
+    glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RG, GL_FLOAT, grid.range.data());
+  } else {
+    std::vector<std::uint8_t> empty = emptyBricks(grid, tf_, margin);
+    std::vector<float> leap = leapDistances(empty, grid.count);
+    glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, n.z);
+    glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RED, GL_FLOAT, leap.data());
+  }
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   brickKey_ = key;
