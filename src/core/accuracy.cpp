@@ -76,7 +76,9 @@ constexpr double kPreintegrationCostShaded = 2.0;
 // The probe's squared differences must be spread over at least this many pixels for its
 // standard error to mean something (about where the mean of a sample is near normal).
 constexpr double kMinEffectivePixels = 32;
-constexpr int kMaxProbeRounds = 4;  // 1/8, 1/4, 1/2 of the frame per axis, then the frame
+// 1/8, 1/4, 1/2 of the frame per axis: each round costs four times the one before, and a
+// probe of the frame's own size would cost as much as the ladder of full frames.
+constexpr int kMaxProbeRounds = 3;
 
 struct Ladder {
   std::vector<AccuracyTrial> trials;
@@ -255,8 +257,11 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
     // pixels hold them (a narrow TF peak's thin shells) a sparse probe can miss most of them
     // (the MRI's 8-unit peak at 32 x 32 saw 0.0075 where the image had 0.0170). Then the
     // search is repeated on a probe of twice the resolution per axis, up to the frame's.
+    // Only a choice that met E is in doubt: a target no probe met is not met by a finer probe
+    // of the same images, and would only cost four times as much again.
     bool full = width >= frame.width() && height >= frame.height();
-    if (choice.effectivePixels >= kMinEffectivePixels || full || round >= kMaxProbeRounds) {
+    if (!choice.met || choice.effectivePixels >= kMinEffectivePixels || full ||
+        round >= kMaxProbeRounds) {
       choice.probeMs = probeMs;
       choice.probeRounds = round;
       return choice;

@@ -19,7 +19,7 @@
 // that the choice is the same on every run).
 // The standard error assumes the probe's pixels sample the image's errors; when the chosen
 // estimate's squared differences sit on fewer than 32 effective pixels ((sum e)^2 / sum e^2)
-// the search is repeated at twice the probe resolution per axis, up to the frame's size.
+// the search is repeated at twice the probe resolution per axis (at most three rounds).
 #pragma once
 
 #include <functional>
