@@ -60,8 +60,10 @@ constexpr std::span<const EnumName<GradientSource>> enumNames(GradientSource) {
   return kGradientSourceNames;
 }
 
-// How the volume is stored on the GPU. `automatic`: R32F on llvmpipe (software samples
-// it ~1.5x faster than R16), R16 on a hardware GPU (half the memory and bandwidth).
+// How the volume is stored on the GPU. `automatic` (render/volume_upload.cpp,
+// automaticFormat): R16 on a hardware GPU (half the memory and bandwidth); on llvmpipe R32F
+// (sampled faster than R16 at the CT's size), or R16 for integer data above 2^25 voxels,
+// where an R32F copy would double the memory.
 enum class TextureFormat { automatic, r16, r32f };
 inline constexpr EnumName<TextureFormat> kTextureFormatNames[] = {
     {TextureFormat::automatic, "auto"}, {TextureFormat::r16, "r16"}, {TextureFormat::r32f, "r32f"}};
