@@ -100,5 +100,26 @@ TEST(VolumeReader, TheMemoryLimitVariableIsValidated) {
   EXPECT_EQ(e, "VOLRAY_MAX_VOLUME_MB: \"lots\" is not a positive number");
 }
 
+// The memory guard charges what a load holds at its peak: a NIfTI file, which volray
+// streams, 7 bytes a voxel (floats, codes, mask); a file VTK reads whose type the header
+// check does not know, 12 (a float64 array beside volray's copy).
+TEST(VolumeReader, TheMemoryGuardChargesWhatTheLoadHolds) {
+  test::TempDir dir;
+  Volume cube = test::constantCube(40, 1.0, 1.0);  // 64000 voxels
+  writeVolume(dir.file("v.nii"), cube);
+  writeVolume(dir.file("v.vti"), cube);
+  setenv("VOLRAY_MAX_VOLUME_MB", "0.6", 1);  // 64000 x 7 B = 0.43 MiB; x 12 B = 0.73 MiB
+  Volume nifti = readVolume(dir.file("v.nii"));
+  std::string vti = errorOf(dir.file("v.vti"));
+  setenv("VOLRAY_MAX_VOLUME_MB", "0.3", 1);
+  std::string small = errorOf(dir.file("v.nii"));
+  unsetenv("VOLRAY_MAX_VOLUME_MB");
+  EXPECT_EQ(nifti.dims, glm::ivec3(40));
+  EXPECT_NE(vti.find("need about 0.7324 MiB to load; the limit is 0.6 MiB"), std::string::npos)
+      << vti;
+  EXPECT_NE(small.find("need about 0.4272 MiB to load; the limit is 0.3 MiB"), std::string::npos)
+      << small;
+}
+
 }  // namespace
 }  // namespace volray

@@ -73,7 +73,8 @@ std::string readPrefix(const std::string& path, std::size_t n) {
   return s;
 }
 
-void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz) {
+void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                     double bytesPerVoxel) {
   if (nx <= 0 || ny <= 0 || nz <= 0) {
     std::ostringstream s;
     s << "dimensions " << nx << " x " << ny << " x " << nz << " are not positive";
@@ -85,8 +86,7 @@ void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, 
       << " voxels";
     throw Error(path, s.str());
   }
-  // The reader's array plus volray's copy: up to 8 + 4 bytes a voxel (a float64 file).
-  double need = double(nx) * double(ny) * double(nz) * 12.0, limit = memoryLimitBytes();
+  double need = double(nx) * double(ny) * double(nz) * bytesPerVoxel, limit = memoryLimitBytes();
   if (need > limit) {
     std::ostringstream s;
     s.precision(4);

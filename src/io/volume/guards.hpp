@@ -14,7 +14,20 @@ namespace volray {
 
 // Throws unless nx x ny x nz is positive, at most 2^32 voxels, and fits the memory limit:
 // half the machine's memory, or VOLRAY_MAX_VOLUME_MB (validated: a positive number).
-void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz);
+// `bytesPerVoxel`: what loading holds at its peak per voxel. The default is the worst case
+// of a file VTK reads whose type is not known yet: a float64 array beside volray's copy.
+inline constexpr double kWorstLoadBytesPerVoxel = 8 + 4;
+void checkVoxelCount(const std::string& path, std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                     double bytesPerVoxel = kWorstLoadBytesPerVoxel);
+// The peak of a load through a VTK reader of `bytesPerValue`-byte values: VTK's array
+// beside volray's copy (16-bit codes or floats; 4 bytes at most).
+inline double vtkLoadBytesPerVoxel(std::size_t bytesPerValue) {
+  return double(bytesPerValue) + 4;
+}
+// The peak of a NIfTI load, whose voxels volray streams itself (a slice at a time): floats,
+// the codes that finalize packs integer-valued floats into beside them (core/volume.hpp),
+// and a byte of validity mask where voxels are not finite.
+inline constexpr double kNiftiLoadBytesPerVoxel = 4 + 2 + 1;
 // The bytes a header's voxels can come from: the rest of the file after `headerBytes` when
 // `dataFile` is empty, else the size of `dataFile` (relative to the header's folder), which
 // must exist.

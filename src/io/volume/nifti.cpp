@@ -154,7 +154,7 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
       throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdimAt(a)) +
                             " is not a positive spacing");
   }
-  checkVoxelCount(path, dims[0], dims[1], dims[2]);
+  checkVoxelCount(path, dims[0], dims[1], dims[2], kNiftiLoadBytesPerVoxel);
   // NIfTI's datatype codes of scalar voxels.
   static const std::map<int, ScalarType> types = {
       {2, ScalarType::u8},   {4, ScalarType::i16},  {8, ScalarType::i32},   {16, ScalarType::f32},
@@ -213,7 +213,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   if (h->GetDim(0) < 1 || h->GetDim(0) > 7)
     throw Error(path, "dim[0] = " + std::to_string(h->GetDim(0)) + " is not in 1..7");
   checkVoxelCount(path, h->GetDim(1), h->GetDim(0) >= 2 ? h->GetDim(2) : 1,
-                  h->GetDim(0) >= 3 ? h->GetDim(3) : 1);
+                  h->GetDim(0) >= 3 ? h->GetDim(3) : 1, kNiftiLoadBytesPerVoxel);
   for (int a = 1; a <= std::min<int>(3, int(h->GetDim(0))); ++a)
     if (!(std::abs(h->GetPixDim(a)) > 0))
       throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(h->GetPixDim(a)) +

@@ -21,9 +21,9 @@ namespace fs = std::filesystem;
 namespace volray {
 
 Volume readRaw(const std::string& path, const RawLayout& raw) {
-  checkVoxelCount(path, raw.dims.x, raw.dims.y, raw.dims.z);
-  int vtkType = vtkTypeOf(raw.type);
   std::size_t bytes = bytesPerValue(raw.type);
+  checkVoxelCount(path, raw.dims.x, raw.dims.y, raw.dims.z, vtkLoadBytesPerVoxel(bytes));
+  int vtkType = vtkTypeOf(raw.type);
   std::uint64_t need =
       std::uint64_t(raw.dims.x) * raw.dims.y * raw.dims.z * bytes + raw.headerBytes;
   std::uint64_t have = fs::file_size(path);
