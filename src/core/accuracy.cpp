@@ -158,9 +158,6 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     tail = d * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
     ladder.trials[finest].order = order;
   }
-  // The finest probe's estimate is its tail alone: spread as the difference it comes from.
-  if (finest > 0)
-    rmseUpperBound(images[finest - 1], images[finest], &ladder.trials[finest].effectivePixels);
   for (int k = finest; k >= 0; --k) {
     AccuracyTrial& t = ladder.trials[k];
     t.estimate =
@@ -168,6 +165,9 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     if (t.order == 0) t.order = order;
     if (finest > 0 && t.estimate <= maxError) ladder.accepted = k;  // the coarsest wins
   }
+  // The finest probe's estimate is its tail alone: spread as the difference it comes from,
+  // the pair (finest - 1, finest) just measured.
+  if (finest > 0) ladder.trials[finest].effectivePixels = ladder.trials[finest - 1].effectivePixels;
   // Between the accepted step and the next coarser one (which failed), the step where the
   // estimate crosses E by log-log interpolation of the two; probed and estimated against
   // the same finest probe, and taken when its own estimate meets E. Halving steps alone
