@@ -53,17 +53,21 @@ layout(location = 1) out float fragSamples;
 #endif
 
 // Where the walk stands: segment k is [ta, tb]. The cuts sit at t0 + firstCut + k d;
-// without jitter firstCut = d (CONTRACT §2, Sampling).
+// without jitter firstCut = d (CONTRACT §2, Sampling). Every segment the loop classifies
+// has length d; the two that may be shorter, a jittered first and the span's last, are
+// classified outside it (main), so that the loop holds one rule per segment: software GL
+// runs both arms of a branch for every lane, and a short segment's opacity correction
+// costs a log2 and an exp2 that a segment of length d takes from the segment table.
 struct Walk {
   int k;
   float ta, tb;
-  bool fullLength;   // length d, unless the (jittered) first or a shorter last segment
   float checkAfter;  // SKIP_EMPTY: the next t at which a brick is asked whether to skip it
 };
 
-const int WALK_SEGMENT = 0;  // segment k is ready to classify
+const int WALK_SEGMENT = 0;  // segment k, of length d, is ready to classify
 const int WALK_PASSED = 1;   // nothing to classify at k (an empty cut, or skipped bricks)
 const int WALK_ENDED = 2;    // the ray has left the visible span
+const int WALK_LAST = 3;     // segment k is the span's last, shorter than d
 
 int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float firstCut) {
   int k = w.k;
@@ -95,7 +99,7 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
   }
 #endif
   // A last segment within 0.1% of d (float rounding of the cuts) counts as full.
-  w.fullLength = (k > 0 || JITTER == 0) && (w.tb < span.y || w.tb - w.ta >= 0.999 * uStep);
+  if (w.tb >= span.y && w.tb - w.ta < 0.999 * uStep) return WALK_LAST;
   return WALK_SEGMENT;
 }
 
@@ -113,20 +117,26 @@ void main() {
   }
   BlendState state = beginBlend(ray, span.x);
   float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
-  Walk w = Walk(0, 0.0, 0.0, false, -1.0);
-  bool finished = false;  // the walk ended by its own rule (LOOP_BUDGET)
-  int samples = 0;        // segments classified (COUNT_SAMPLES)
+  Walk w = Walk(0, 0.0, 0.0, -1.0);
+  bool finished = false;    // the walk ended by its own rule (LOOP_BUDGET)
+  bool terminated = false;  // the blend said the ray may stop
+  int samples = 0;          // segments classified (COUNT_SAMPLES)
+  int next = WALK_PASSED;
+#if JITTER
+  // The jittered first segment [t0, t0 + firstCut], shorter than d.
+  w.tb = min(span.x + firstCut, span.y);
+  ++samples;
+  terminated = blendSegment(state, ray, span.x, w.tb, false);
+  w.k = terminated ? uMaxSegments + 1 : 1;
+#endif
 #if !DEFERRED_BLEND
   for (; w.k <= uMaxSegments; ++w.k) {
-    int next = segmentAt(w, state, ray, span, firstCut);
-    if (next == WALK_ENDED) {
-      finished = true;
-      break;
-    }
+    next = segmentAt(w, state, ray, span, firstCut);
+    if (next == WALK_ENDED || next == WALK_LAST) break;
     if (next == WALK_PASSED) continue;
     ++samples;
-    if (blendSegment(state, ray, w.ta, w.tb, w.fullLength)) {
-      finished = true;
+    if (blendSegment(state, ray, w.ta, w.tb, true)) {
+      terminated = true;
       break;
     }
   }
@@ -138,30 +148,33 @@ void main() {
   // passes over are zero: blending them changes nothing).
   for (int outer = 0; outer <= uMaxSegments && w.k <= uMaxSegments; ++outer) {
     vec4 segment = vec4(0.0);
-    int next = WALK_PASSED;
+    next = WALK_PASSED;
     for (int i = 0; i < DEFER_RUN && w.k <= uMaxSegments; ++i) {
       next = segmentAt(w, state, ray, span, firstCut);
-      if (next == WALK_ENDED) break;
+      if (next == WALK_ENDED || next == WALK_LAST) break;
       if (next == WALK_SEGMENT) {
         ++samples;
-        segment = classifySegment(ray, w.ta, w.tb, w.fullLength);
+        segment = classifySegment(ray, w.ta, w.tb, true);
         if (segment != vec4(0.0)) break;
       }
       ++w.k;
     }
-    if (next == WALK_ENDED) {
-      finished = true;
-      break;
-    }
+    if (next == WALK_ENDED || next == WALK_LAST) break;
     if (segment != vec4(0.0)) {
       if (blendClassified(state, ray, segment, w.ta, w.tb)) {
-        finished = true;
+        terminated = true;
         break;
       }
       ++w.k;
     }
   }
 #endif
+  // The span's last segment, shorter than d: its own length's rule, once per ray.
+  if (next == WALK_LAST) {
+    ++samples;
+    terminated = blendSegment(state, ray, w.ta, w.tb, false);
+  }
+  finished = terminated || next == WALK_ENDED || next == WALK_LAST;
   fragColor = endBlend(state, ray);
 #if LOOP_BUDGET
   fragWalkCut = finished || w.k > uMaxSegments ? 0.0 : 1.0;

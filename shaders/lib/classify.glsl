@@ -1,5 +1,6 @@
 // Classification of one segment [ta, tb] of the ray (CONTRACT §2), one mode per variant:
-//   post-interpolative: sample f at the midpoint, then look the TF up;
+//   post-interpolative: sample f at the midpoint, then look the TF up (a segment of
+//                       length d: the segment table, the TF with its opacity corrected);
 //   pre-interpolative:  interpolate the classified voxels (c, a) to the midpoint;
 //   pre-integrated:     look (f(ta), f(tb)) up in the segment table for length d
 //                       (Engel et al. 2001); a shorter first or last segment takes the
@@ -72,6 +73,8 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));  // voxel index space
 #if CLASSIFY == CLASSIFY_POST
   if (!validIndex(midpoint)) return vec4(0.0);
+  // fullLength is a constant at every call (raycast.frag), so only one arm is compiled.
+  if (fullLength) return fullSegment(sampleIndex(midpoint));
   return segmentFromPoint(transferFunction(sampleIndex(midpoint)), segmentLength);
 #elif CLASSIFY == CLASSIFY_PRE
   if (!validIndex(midpoint)) return vec4(0.0);

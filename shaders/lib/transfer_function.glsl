@@ -1,14 +1,27 @@
 // The 1D transfer function as a lookup table, and the opacity correction (CONTRACT §2).
 layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable;  // rgb = c, a = opacity
+// The segment table: the same texels with the opacity corrected for a segment of the step's
+// length d, (c, 1 - (1 - a)^(d / u)) (render/raycaster.cpp, per TF and step), so that a
+// segment of length d costs one lookup and no log2 / exp2. Filtering it differs from
+// correcting the filtered a at second order in the texel spacing (CONTRACT §2).
+layout(binding = TEXTURE_UNIT_SEGMENT_TABLE) uniform sampler1D uSegmentTable;
 uniform float uTableLo;            // data value at the first texel's centre
 uniform float uTableHi;            // data value at the last texel's centre
 uniform float uTableSize;          // texels
 uniform float uUnitDistance;       // u, mm
 
-vec4 transferFunction(float value) {
-  // Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
+// Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
+float tableCoordinate(float value) {
   float x = clamp((value - uTableLo) / (uTableHi - uTableLo), 0.0, 1.0);
-  return texture(uTransferTable, (x * (uTableSize - 1.0) + 0.5) / uTableSize);
+  return (x * (uTableSize - 1.0) + 0.5) / uTableSize;
+}
+
+vec4 transferFunction(float value) { return texture(uTransferTable, tableCoordinate(value)); }
+
+// Premultiplied (C, alpha) of a segment of length d whose classified value is `value`.
+vec4 fullSegment(float value) {
+  vec4 c = texture(uSegmentTable, tableCoordinate(value));
+  return vec4(c.rgb * c.a, c.a);
 }
 
 // alpha = 1 - (1 - a)^(l / u); a = 1 stays opaque.

@@ -19,6 +19,12 @@ bool Frame::usesClassifiedVolume() const {
 bool Frame::usesPreintegrationTable() const {
   return settings_.classification == Classification::preintegrated;
 }
+bool Frame::usesSegmentTable() const {
+  bool model = settings_.model == OpticalModel::emissionAbsorption ||
+               settings_.model == OpticalModel::singleScattering;
+  return settings_.classification == Classification::post && settings_.blend == Blend::composite &&
+         model;
+}
 bool Frame::defersBlend() const {
   bool model = settings_.model == OpticalModel::emissionAbsorption ||
                settings_.model == OpticalModel::singleScattering;

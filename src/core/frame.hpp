@@ -31,6 +31,8 @@ class Frame {
   // The volume classified per voxel (pre-interpolative classification).
   bool usesClassifiedVolume() const;
   bool usesPreintegrationTable() const;
+  // The TF corrected for a segment of the step's length: post-interpolative compositing.
+  bool usesSegmentTable() const;
   bool usesEarlyTermination() const;
   // Compositing whose segments have a costly part after classification (a normal, shading,
   // the scattered source): the walk classifies first and blends only the segments that are

@@ -201,6 +201,13 @@ TransferFunction TransferFunction::rescaled(double lo, double hi) const {
   return tf;
 }
 
+std::vector<glm::vec4> TransferFunction::segmentTable(int n, double lo, double hi,
+                                                      double length) const {
+  std::vector<glm::vec4> texels = table(n, lo, hi);
+  for (glm::vec4& t : texels) t.a = float(correctedOpacity(t.a, length, unitDistance));
+  return texels;
+}
+
 double correctedOpacity(double a, double length, double unitDistance) {
   if (a >= 1.0) return 1.0;
   // 1 - (1 - a)^(l/u), written with expm1/log1p so tiny a keeps its precision.

@@ -56,6 +56,9 @@ struct TransferFunction {
   // n samples (r, g, b, a) at x_k = lo + k (hi - lo) / (n - 1), for a texture whose texel
   // centres sit on those x_k (so linear filtering reproduces the function between them).
   std::vector<glm::vec4> table(int n, double lo, double hi) const;
+  // The same texels with each opacity corrected for a segment of length l (CONTRACT §2,
+  // the segment table): (c, 1 - (1 - a)^(l / u)).
+  std::vector<glm::vec4> segmentTable(int n, double lo, double hi, double length) const;
 
   // Checks every point (sorted by x, finite, colour and opacity in [0, 1], non-empty);
   // errors read "SOURCE: POINTER/opacity/3: ...".

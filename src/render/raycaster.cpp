@@ -44,6 +44,7 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   brickTexture_ = {};  // its emptiness follows the TF
   lightVolume_ = {};   // and so does the light's transmittance
   preintegrationTexture_ = {};
+  segmentTexture_ = {};
   std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
   tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
   GLuint t = tfTexture_.id();
@@ -191,12 +192,28 @@ void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double
   gl::checkError("pre-integration table upload");
 }
 
+// Rebuilt for every new step (the viewer alternates two): 4096 texels, well under a ms.
+void Raycaster::ensureSegmentTable(double step) {
+  if (segmentTexture_ && segmentLength_ == step) return;
+  std::vector<glm::vec4> table = tf_.segmentTable(tableSize_, tableLo_, tableHi_, step);
+  segmentTexture_ = gl::createTexture(GL_TEXTURE_1D);
+  GLuint t = segmentTexture_.id();
+  glTextureStorage1D(t, 1, GL_RGBA32F, tableSize_);
+  glTextureSubImage1D(t, 0, 0, tableSize_, GL_RGBA, GL_FLOAT, table.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  segmentLength_ = step;
+  gl::checkError("segment table upload");
+}
+
 std::vector<std::string> Raycaster::derivedTextures() const {
   std::vector<std::string> names;
   if (classifiedVolume_) names.emplace_back("uClassifiedVolume");
   if (gradientVolume_) names.emplace_back("uGradientVolume");
   if (brickTexture_) names.emplace_back("uBricks");
   if (preintegrationTexture_) names.emplace_back("uPreintegrationTable");
+  if (segmentTexture_) names.emplace_back("uSegmentTable");
   if (lightVolume_) names.emplace_back("uLightVolume");
   return names;
 }
@@ -238,6 +255,7 @@ void Raycaster::draw(const Frame& frame) {
     throw Error("render", "the frame was resolved against another volume (masked or not)");
   if (frame.usesClassifiedVolume()) ensureClassifiedVolume();
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
+  if (frame.usesSegmentTable()) ensureSegmentTable(step);
   if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
   if (frame.usesLightVolume()) ensureLightVolume(frame);
@@ -262,6 +280,7 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesEmptySpaceSkipping()) {
     bind("uBricks", kBricksUnit, brickTexture_);
   }
+  if (frame.usesSegmentTable()) bind("uSegmentTable", kSegmentTableUnit, segmentTexture_);
   if (frame.usesPreintegrationTable()) {
     bind("uPreintegrationTable", kPreintegrationTableUnit, preintegrationTexture_);
     glUniform1f(loc("uPreLo"), float(preintegration_.lo));

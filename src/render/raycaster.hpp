@@ -76,6 +76,7 @@ class Raycaster {
   void setTransferFunction(const TransferFunction& tf, int tableSize);
   void ensureClassifiedVolume();
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
+  void ensureSegmentTable(double step);
   void ensureGradientVolume(GradientSource source);
   void ensureBrickTexture(const Frame& frame);
   void ensureTarget(int width, int height, bool loopCount);
@@ -106,6 +107,8 @@ class Raycaster {
   TransferFunction tf_;
   gl::Texture classifiedVolume_;  // valid for the current volume and TF, else empty
   gl::Texture preintegrationTexture_;
+  gl::Texture segmentTexture_;  // the TF corrected for segmentLength_ (Frame::usesSegmentTable)
+  double segmentLength_ = 0;
   PreintegrationTable preintegration_;  // entries emptied after upload; its key stays
   PreintegrationMethod preintegrationMethod_ = PreintegrationMethod::full;
   gl::Program classifyProgram_;

@@ -16,6 +16,7 @@ enum TextureUnit : int {
   kLightVolumeUnit = 6,          // uLightVolume: single scattering's light transmittance
   kValidityUnit = 7,             // uValidity: 1 where a voxel is finite (masked volumes)
   kSampleCountsUnit = 8,         // uSampleCounts: benchmarks' samples per pixel
+  kSegmentTableUnit = 9,         // uSegmentTable: the TF corrected for a segment of length d
 };
 
 inline Defines textureUnitDefines() {
@@ -27,7 +28,8 @@ inline Defines textureUnitDefines() {
           {"TEXTURE_UNIT_BRICKS", std::to_string(kBricksUnit)},
           {"TEXTURE_UNIT_LIGHT_VOLUME", std::to_string(kLightVolumeUnit)},
           {"TEXTURE_UNIT_VALIDITY", std::to_string(kValidityUnit)},
-          {"TEXTURE_UNIT_SAMPLE_COUNTS", std::to_string(kSampleCountsUnit)}};
+          {"TEXTURE_UNIT_SAMPLE_COUNTS", std::to_string(kSampleCountsUnit)},
+          {"TEXTURE_UNIT_SEGMENT_TABLE", std::to_string(kSegmentTableUnit)}};
 }
 
 }  // namespace volray

@@ -56,6 +56,7 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
   volumeMax_ = volume.maxValue;
   classifiedVolume_ = {};
   preintegrationTexture_ = {};
+  segmentTexture_ = {};
   gradientVolume_ = {};
   brickTexture_ = {};
   brickKey_.clear();

@@ -49,6 +49,22 @@ TEST(TransferFunction, TableTexelsSitOnEvenlySpacedValues) {
   EXPECT_FLOAT_EQ(table[4].r, 0.8f);
 }
 
+// The segment table holds the same colours, and each texel's opacity corrected for the
+// segment length: 1 - (1 - a)^(l / u), here l / u = 0.5 / 2.
+TEST(TransferFunction, SegmentTableCorrectsEachTexelForTheSegmentLength) {
+  TransferFunction tf = twoPoint();
+  tf.unitDistance = 2.0;
+  auto table = tf.segmentTable(5, 0, 8, 0.5);  // x = 0, 2, 4, 6, 8: a = 0, 0, 0.4, 0.8, 0.8
+  ASSERT_EQ(table.size(), 5u);
+  EXPECT_FLOAT_EQ(table[0].a, 0.0f);
+  EXPECT_FLOAT_EQ(table[2].a, float(1 - std::pow(0.6, 0.25)));
+  EXPECT_FLOAT_EQ(table[3].a, float(1 - std::pow(0.2, 0.25)));
+  EXPECT_FLOAT_EQ(table[4].r, 0.8f);
+  EXPECT_FLOAT_EQ(table[4].b, 0.2f);
+  tf.opacity = {{0, 1.0}};
+  EXPECT_EQ(tf.segmentTable(3, 0, 8, 1e-6)[1].a, 1.0f);  // opaque stays opaque
+}
+
 TEST(OpacityCorrection, MatchesTheSlabLaw) {
   EXPECT_NEAR(correctedOpacity(0.3, 1.0, 1.0), 0.3, 1e-15);
   EXPECT_NEAR(correctedOpacity(0.3, 2.0, 1.0), 1 - 0.7 * 0.7, 1e-15);

@@ -23,8 +23,9 @@ std::set<std::string> activeSamplers(GLuint program) {
 // The derived textures the last render built are exactly those its program samples, and
 // every sampler it reads was bound.
 void expectBuiltEqualsSampled(const Raycaster& r, const std::string& name) {
-  const std::set<std::string> derived = {"uBricks", "uClassifiedVolume", "uGradientVolume",
-                                         "uPreintegrationTable", "uLightVolume"};
+  const std::set<std::string> derived = {"uBricks",         "uClassifiedVolume",
+                                         "uGradientVolume", "uPreintegrationTable",
+                                         "uLightVolume",    "uSegmentTable"};
   std::set<std::string> sampled = activeSamplers(r.lastProgram()), sampledDerived;
   for (const auto& n : sampled)
     if (derived.count(n)) sampledDerived.insert(n);
