@@ -78,8 +78,9 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
 #if SKIP_EMPTY
   // A segment inside a box of bricks the blend may pass: skip every segment up to the
   // box's exit (tb(j) = t0 + firstCut + j d <= exit; k becomes the last of them), then
-  // resume on the same cuts. A brick that may not be passed is not asked again until the
-  // ray leaves it.
+  // resume on the same cuts; a blend that carries the last cut's sample (SKIP_PRIMING 1)
+  // resumes with the last skipped segment, which samples that cut (resumeAfterSkip). A
+  // brick that may not be passed is not asked again until the ray leaves it.
   if (w.ta >= w.checkAfter) {
     Brick brick = brickAt(ray, 0.5 * (w.ta + w.tb));
     float reach = skipReach(state, brick.info);
@@ -88,11 +89,11 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
       w.checkAfter = box.y;
     } else if (w.ta >= box.x && w.tb <= box.y) {
       int last = int(floor((box.y - span.x - firstCut) / uStep));
-      if (last > k) {
-        w.k = last;
+      if (last - SKIP_PRIMING > k) {
+        w.k = last - SKIP_PRIMING;
         float resume = span.x + firstCut + float(last) * uStep;
         if (resume >= span.y) return WALK_ENDED;
-        resumeAfterSkip(state, ray, resume);
+        resumeAfterSkip(state);
         return WALK_PASSED;
       }
     }

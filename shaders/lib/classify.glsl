@@ -46,11 +46,20 @@ void beginSegments(Ray ray, float t0) {
 #endif
 }
 
-// After skipped segments, the next segment's front cut is at t.
-void resumeSegments(Ray ray, float t) {
+// Pre-integration carries f from one cut to the next. After skipped segments the walk
+// resumes with the last skipped one (SEGMENTS_CARRY_FRONT: the blend's SKIP_PRIMING), whose
+// front was not sampled: marked
+// not valid, that segment is empty, as every skipped one is, and samples its back cut for
+// the next. Sampling the resume cut here instead would put a volume fetch into every
+// segment: software GL runs the skip's code for every lane whenever one lane skips.
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
-  gFrontValue = sampleAt(ray, t);
-  gFrontValid = validAlong(ray, t);
+#define SEGMENTS_CARRY_FRONT 1
+#else
+#define SEGMENTS_CARRY_FRONT 0
+#endif
+void resumeSegments() {
+#if CLASSIFY == CLASSIFY_PREINTEGRATED
+  gFrontValid = false;
 #endif
 }
 

@@ -32,7 +32,8 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 
 #if SKIP_EMPTY
 float skipReach(BlendState s, vec4 brick) { return brick.r; }
-void resumeAfterSkip(inout BlendState s, Ray ray, float t) { resumeSegments(ray, t); }
+#define SKIP_PRIMING SEGMENTS_CARRY_FRONT
+void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
 #endif
 
 vec4 endBlend(BlendState s, Ray ray) {

@@ -47,11 +47,10 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 float skipReach(BlendState s, vec4 brick) {
   return s.tBracket < 0.0 && (brick.r > uIsoValue || brick.g < uIsoValue) ? 1.0 : 0.0;
 }
-void resumeAfterSkip(inout BlendState s, Ray ray, float t) {
-  s.previous = sampleAt(ray, t) - uIsoValue;
-  s.tPrevious = t;
-  s.previousValid = validAlong(ray, t);
-}
+// The walk resumes with the last skipped segment (SKIP_PRIMING): its front cut was not
+// sampled, so it brackets nothing (it lies in the skipped brick) and samples its back cut.
+#define SKIP_PRIMING 1
+void resumeAfterSkip(inout BlendState s) { s.previousValid = false; }
 #endif
 
 vec4 endBlend(BlendState s, Ray ray) {

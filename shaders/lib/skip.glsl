@@ -9,7 +9,8 @@
 // touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
 // widened). A blend file says how far a run of segments may be skipped from the texel
 // (skipReach: 0, not at all; R, the box of bricks within R - 1) and resynchronises after
-// one (resumeAfterSkip); the stepping stays on the same cuts, so the image is unchanged.
+// one (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples
+// the resume cut); the stepping stays on the same cuts, so the image is unchanged.
 #include "lib/ray.glsl"
 #include "lib/volume.glsl"
 
