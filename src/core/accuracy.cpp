@@ -68,11 +68,12 @@ namespace {
 
 constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
 // Pre-integrated over post-interpolative time per segment on llvmpipe (CT and MRI, default
-// and 40-HU / 8-unit peak TFs, 256^2, 1/8 to 2 voxels; measured 2026-12-18): unshaded 1.3
-// to 2.2, median 1.8; Blinn-Phong 1.5 to 3.6, median 2.0 (more of its segments are not
-// zero, and each of those is shaded).
-constexpr double kPreintegrationCost = 1.8;
-constexpr double kPreintegrationCostShaded = 2.0;
+// and 40-HU / 8-unit peak TFs, 256^2, 1/4 to 1 voxel; measured 2026-12-20, after the loop
+// held one rule per segment, on a noisy machine): unshaded 0.8 to 1.8, median 1.16;
+// Blinn-Phong 0.9 to 2.5, median 1.6 (more of its segments are not zero, and each of those
+// is shaded). Before that change: 1.8 and 2.0.
+constexpr double kPreintegrationCost = 1.2;
+constexpr double kPreintegrationCostShaded = 1.6;
 // The probe's squared differences must be spread over at least this many pixels for its
 // standard error to mean something (about where the mean of a sample is near normal).
 constexpr double kMinEffectivePixels = 32;
