@@ -22,6 +22,20 @@ ShaderSource assemble(const std::string& entry, Defines defines) {
   return assembleShader(entry, defines, embeddedShaderFile);
 }
 
+// A 1D RGBA32F table, filtered linearly between texel centres, clamped at the ends: the TF
+// table and the segment table.
+gl::Texture createTableTexture(const std::vector<glm::vec4>& texels) {
+  gl::Texture texture = gl::createTexture(GL_TEXTURE_1D);
+  GLuint t = texture.id();
+  GLsizei n = GLsizei(texels.size());
+  glTextureStorage1D(t, 1, GL_RGBA32F, n);
+  glTextureSubImage1D(t, 0, 0, n, GL_RGBA, GL_FLOAT, texels.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -45,14 +59,7 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   lightVolume_ = {};   // and so does the light's transmittance
   preintegrationTexture_ = {};
   segmentTexture_ = {};
-  std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
-  tfTexture_ = gl::createTexture(GL_TEXTURE_1D);
-  GLuint t = tfTexture_.id();
-  glTextureStorage1D(t, 1, GL_RGBA32F, tableSize);
-  glTextureSubImage1D(t, 0, 0, tableSize, GL_RGBA, GL_FLOAT, table.data());
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  tfTexture_ = createTableTexture(tf.table(tableSize, tableLo_, tableHi_));
   gl::checkError("transfer function upload");
 }
 
@@ -195,14 +202,7 @@ void Raycaster::ensurePreintegrationTable(const RenderSettings& settings, double
 // Rebuilt for every new step (the viewer alternates two): 4096 texels, well under a ms.
 void Raycaster::ensureSegmentTable(double step) {
   if (segmentTexture_ && segmentLength_ == step) return;
-  std::vector<glm::vec4> table = tf_.segmentTable(tableSize_, tableLo_, tableHi_, step);
-  segmentTexture_ = gl::createTexture(GL_TEXTURE_1D);
-  GLuint t = segmentTexture_.id();
-  glTextureStorage1D(t, 1, GL_RGBA32F, tableSize_);
-  glTextureSubImage1D(t, 0, 0, tableSize_, GL_RGBA, GL_FLOAT, table.data());
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  segmentTexture_ = createTableTexture(tf_.segmentTable(tableSize_, tableLo_, tableHi_, step));
   segmentLength_ = step;
   gl::checkError("segment table upload");
 }
