@@ -19,16 +19,17 @@ bool Frame::usesClassifiedVolume() const {
 bool Frame::usesPreintegrationTable() const {
   return settings_.classification == Classification::preintegrated;
 }
+// The frames shaders/lib/composite.glsl draws: segments classified, then blended front to
+// back (emission-only and absorption-only have blend files of their own).
+static bool compositesSegments(const RenderSettings& s) {
+  return s.blend == Blend::composite &&
+         (s.model == OpticalModel::emissionAbsorption || s.model == OpticalModel::singleScattering);
+}
 bool Frame::usesSegmentTable() const {
-  bool model = settings_.model == OpticalModel::emissionAbsorption ||
-               settings_.model == OpticalModel::singleScattering;
-  return settings_.classification == Classification::post && settings_.blend == Blend::composite &&
-         model;
+  return compositesSegments(settings_) && settings_.classification == Classification::post;
 }
 bool Frame::defersBlend() const {
-  bool model = settings_.model == OpticalModel::emissionAbsorption ||
-               settings_.model == OpticalModel::singleScattering;
-  return settings_.blend == Blend::composite && model &&
+  return compositesSegments(settings_) &&
          (usesGradient() || settings_.model == OpticalModel::singleScattering);
 }
 bool Frame::usesEarlyTermination() const {
