@@ -2,7 +2,7 @@
 //   post-interpolative: sample f at the midpoint, then look the TF up (a segment of
 //                       length d: the segment table, the TF with its opacity corrected);
 //   pre-interpolative:  interpolate the classified voxels (c, a) to the midpoint;
-//   pre-integrated:     look (f(ta), f(tb)) up in the segment table for length d
+//   pre-integrated:     look (f(ta), f(tb)) up in the pre-integration table for length d
 //                       (Engel et al. 2001); a shorter first or last segment takes the
 //                       post-interpolative rule at its midpoint.
 #include "lib/constants.glsl"
@@ -48,10 +48,10 @@ void beginSegments(Ray ray, float t0) {
 
 // Pre-integration carries f from one cut to the next. After skipped segments the walk
 // resumes with the last skipped one (SEGMENTS_CARRY_FRONT: the blend's SKIP_PRIMING), whose
-// front was not sampled: marked
-// not valid, that segment is empty, as every skipped one is, and samples its back cut for
-// the next. Sampling the resume cut here instead would put a volume fetch into every
-// segment: software GL runs the skip's code for every lane whenever one lane skips.
+// front was not sampled: marked not valid, that segment is empty, as every skipped one is,
+// and samples its back cut for the next. Sampling the resume cut here instead would put a
+// volume fetch into every segment: software GL runs the skip's code for every lane
+// whenever one lane skips.
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
 #define SEGMENTS_CARRY_FRONT 1
 #else
