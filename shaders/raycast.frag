@@ -33,6 +33,9 @@
 #else
 #include "lib/extremum.glsl"
 #endif
+#ifndef BLEND_WALKS_MIDPOINTS
+#define BLEND_WALKS_MIDPOINTS 0
+#endif
 // DEFERRED_BLEND: at most this many segments are classified between two blends, so that
 // a lane in a run of visible segments waits for the others' search a bounded time.
 #define DEFER_RUN 16
@@ -69,6 +72,7 @@ const int WALK_PASSED = 1;   // nothing to classify at k (an empty cut, or skipp
 const int WALK_ENDED = 2;    // the ray has left the visible span
 const int WALK_LAST = 3;     // segment k is the span's last, shorter than d
 
+#if !BLEND_WALKS_MIDPOINTS
 int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float firstCut) {
   int k = w.k;
   w.ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
@@ -103,6 +107,7 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
   if (w.tb >= span.y && w.tb - w.ta < 0.999 * uStep) return WALK_LAST;
   return WALK_SEGMENT;
 }
+#endif
 
 void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
@@ -130,7 +135,20 @@ void main() {
   terminated = blendSegment(state, ray, span.x, w.tb, false);
   w.k = terminated ? uMaxSegments + 1 : 1;
 #endif
-#if !DEFERRED_BLEND
+#if BLEND_WALKS_MIDPOINTS
+  {
+    // The full segments from k on, [ta(k), ta(k) + d] within the span (the last within
+    // 0.1% of d, as segmentAt counts it), to the blend; then the span's last, if any.
+    float ta = span.x + firstCut + float(w.k - 1) * uStep;
+    float full = clamp(floor((span.y - ta) / uStep + 0.001), 0.0, float(uMaxSegments + 1 - w.k));
+    int n = int(full);
+    samples += blendMidpoints(state, ray, ta + 0.5 * uStep, uStep, n);
+    w.k += n;
+    w.ta = span.x + firstCut + float(w.k - 1) * uStep;
+    w.tb = span.y;
+    next = w.ta < span.y ? WALK_LAST : WALK_ENDED;
+  }
+#elif !DEFERRED_BLEND
   for (; w.k <= uMaxSegments; ++w.k) {
     next = segmentAt(w, state, ray, span, firstCut);
     if (next == WALK_ENDED || next == WALK_LAST) break;

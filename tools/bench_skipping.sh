@@ -23,5 +23,6 @@ for scene in data/scenes/cranium_ct.json data/scenes/mri_ch2better.json; do
   run "composite preintegrated" "$scene" --classification preintegrated
   run "composite shaded" "$scene" --shading blinn-phong
   run "mip" "$scene" --blend mip --tf grey
+  run "minip" "$scene" --blend minip --tf grey
   run "isosurface" "$scene" --blend isosurface --iso 400 --shading blinn-phong
 done

@@ -6,6 +6,23 @@
 #include "lib/ray.glsl"
 #include "lib/sample.glsl"
 #include "lib/transfer_function.glsl"
+#include "lib/skip.glsl"
+
+// These blends need of a segment only its midpoint's sample, so they walk the span's full
+// segments themselves (blendMidpoints) with one sample and one compare each; the walk in
+// raycast.frag keeps the two segments that may be shorter than d.
+#define BLEND_WALKS_MIDPOINTS 1
+
+#if SKIP_EMPTY && (BLEND == BLEND_AVERAGE || MASKED)
+#error "the average needs every sample, a masked MIP every sample's validity: no skipping"
+#endif
+#if SKIP_EMPTY
+// MIP and MinIP start from the TF's flat end, the value beyond which the TF table is
+// constant (render/raycaster.cpp): a max below it maps to the same colour as the end
+// itself, so the blend may take it as already reached (CONTRACT §4).
+uniform float uExtremumStart;
+uniform float uSkipMargin;  // what the texture's quantisation may add to a brick's range
+#endif
 
 struct BlendState {
   float value;   // running max / min, or the length-weighted sum
@@ -13,7 +30,9 @@ struct BlendState {
 };
 
 BlendState beginBlend(Ray ray, float t0) {
-#if BLEND == BLEND_MIP
+#if SKIP_EMPTY
+  return BlendState(uExtremumStart, 0.0);
+#elif BLEND == BLEND_MIP
   return BlendState(-3.0e38, 0.0);
 #elif BLEND == BLEND_MINIP
   return BlendState(3.0e38, 0.0);
@@ -36,6 +55,57 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 #endif
   s.length += tb - ta;
   return false;
+}
+
+// The n full segments whose midpoints are tMid + i d, i = 0 .. n - 1. With skipping, they
+// are taken in runs of at most `run` segments, each asked once of the brick grid: the
+// texel of the brick holding the run's middle point holds the range of f over that brick
+// and its 26 neighbours, which covers every sample of a run that stays within one brick
+// edge of its middle (Chebyshev distance, voxel index space). A run whose range cannot
+// beat the running extremum is passed without sampling. Returns the samples taken.
+int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
+  vec3 first = indexAt(ray, tMid), delta = ray.indexDirection * d;
+#if SKIP_EMPTY
+  vec3 reach = abs(delta) / uBrickSize;  // brick edges per segment, per axis
+  float perSegment = max(max(reach.x, reach.y), max(reach.z, 1e-30));
+  int run = 1 + int(min(2.0 * 0.999 / perSegment, 4096.0));
+  int taken = 0;
+  for (int i = 0; i < n; i += run) {
+    int count = min(run, n - i);
+    vec2 range = brickInfoAt(first + (float(i) + 0.5 * float(count - 1)) * delta).rg;
+#if BLEND == BLEND_MIP
+    if (range.y + uSkipMargin <= s.value) continue;
+#else
+    if (range.x - uSkipMargin >= s.value) continue;
+#endif
+    taken += count;
+    for (int j = i; j < i + count; ++j) {
+      float v = sampleIndex(first + float(j) * delta);
+#if BLEND == BLEND_MIP
+      s.value = max(s.value, v);
+#else
+      s.value = min(s.value, v);
+#endif
+    }
+  }
+  s.length += float(n) * d;
+  return taken;
+#else
+  for (int i = 0; i < n; ++i) {
+    vec3 index = first + float(i) * delta;
+    if (!validIndex(index)) continue;
+    float v = sampleIndex(index);
+#if BLEND == BLEND_MIP
+    s.value = max(s.value, v);
+#elif BLEND == BLEND_MINIP
+    s.value = min(s.value, v);
+#else
+    s.value += v * d;
+#endif
+    s.length += d;
+  }
+  return n;
+#endif
 }
 
 vec4 endBlend(BlendState s, Ray ray) {

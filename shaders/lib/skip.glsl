@@ -7,7 +7,8 @@
 // computes emptiness from the TF as the shader samples it, so skipping does not change the
 // image. The isosurface: (r, g) = the min and max of f over the voxels its samples can
 // touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
-// widened). A blend file says how far a run of segments may be skipped from the texel
+// widened). MIP and MinIP: (r, g) = that range merged over the brick and its 26
+// neighbours (extremum.glsl asks it once per run of segments). A blend file says how far a run of segments may be skipped from the texel
 // (skipReach: 0, not at all; R, the box of bricks within R - 1) and resynchronises after
 // one (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples
 // the resume cut); the stepping stays on the same cuts, so the image is unchanged.
@@ -24,9 +25,11 @@ struct Brick {
   vec3 cell;  // the brick's index in the grid
 };
 
-// The brick holding the ray's point at t.
+// The brick holding the voxel index point p, and the one holding the ray's point at t.
+vec3 brickCell(vec3 p) { return clamp(floor(p / uBrickSize), vec3(0.0), uBrickCount - 1.0); }
+vec4 brickInfoAt(vec3 p) { return texelFetch(uBricks, ivec3(brickCell(p)), 0); }
 Brick brickAt(Ray ray, float t) {
-  vec3 cell = clamp(floor(indexAt(ray, t) / uBrickSize), vec3(0.0), uBrickCount - 1.0);
+  vec3 cell = brickCell(indexAt(ray, t));
   return Brick(texelFetch(uBricks, ivec3(cell), 0), cell);
 }
 

@@ -72,7 +72,7 @@ BrickGrid buildBrickGrid(const Volume& v) {
   return g;
 }
 
-BrickGrid widenedForCubic(const BrickGrid& grid) {
+BrickGrid mergedWithNeighbours(const BrickGrid& grid) {
   BrickGrid wide = grid;
   const glm::ivec3 c = grid.count;
   auto at = [&](glm::ivec3 b) { return (std::size_t(b.z) * c.y + b.y) * c.x + b.x; };

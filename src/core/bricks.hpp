@@ -24,9 +24,11 @@ struct BrickGrid {
 // ranges cover those. One pass over the voxels (each read once per brick that covers it).
 BrickGrid buildBrickGrid(const Volume& volume);
 
-// For cubic B-splines, which read one voxel more on each side: each brick's range merged
-// with its 26 neighbours' (which hold those voxels). Wider than needed, never too narrow.
-BrickGrid widenedForCubic(const BrickGrid& grid);
+// Each brick's range merged with its 26 neighbours'. For cubic B-splines, which read one
+// voxel more on each side (the neighbours hold those voxels; wider than needed, never too
+// narrow); and for MIP / MinIP, whose runs of segments ask the brick holding their middle
+// for every sample within one brick edge of it (shaders/lib/extremum.glsl).
+BrickGrid mergedWithNeighbours(const BrickGrid& grid);
 
 // Brick k is empty (1) when the opacity the shader can see for any value in its range
 // (widened by `margin`: a TF table texel and a pre-integration node, so that filtering

@@ -91,10 +91,9 @@ RenderSettings normalised(RenderSettings s) {
     }
     s.scattering.phase = kept;
   }
-  // Skipping pays for compositing and the isosurface. MIP / MinIP could skip bricks that
-  // cannot beat the running extremum, but the per-brick test cost more than it saved on
-  // llvmpipe (the CT's MIP ran at 0.58x), and the average needs every sample.
-  if (!composite && !iso) s.skipEmpty = false;
+  // Skipping serves compositing, the isosurface, and MIP / MinIP (runs of segments whose
+  // bricks cannot beat the running extremum); the average needs every sample.
+  if (s.blend == Blend::average) s.skipEmpty = false;
   if (!composite && !iso) s.shading.model = ShadingModel::none;
   if (s.shading.model == ShadingModel::none) s.shading = defaults.shading;
   if (s.shading.model == ShadingModel::none && !s.gradientOpacity)
@@ -128,6 +127,10 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   // stand-in values.
   f.masked_ = volume.masked();
   if (f.masked_) f.settings_.gradient = GradientSource::central;
+  // A masked MIP / MinIP needs each sample's validity (one that sees none shows the
+  // background), which a skipped run of segments does not ask.
+  if (f.masked_ && f.settings_.blend != Blend::composite && f.settings_.blend != Blend::isosurface)
+    f.settings_.skipEmpty = false;
   f.tf_ = std::move(tf);
   f.camera_ = camera;
   return f;

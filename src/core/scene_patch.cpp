@@ -81,7 +81,7 @@ const std::vector<SettingKey>& settingKeys() {
       {"interaction-step-factor", nullptr, "/render/interaction/step_factor", Kind::number,
        "Interaction frames: the step times this, in [1, 16] (2)"},
       {"skip-empty", nullptr, "/render/skip_empty", Kind::boolean,
-       "Skip bricks the TF makes empty (true; exact: the image does not change)"},
+       "Skip bricks that cannot change the pixel (true; exact: the image does not change)"},
       {"interpolation", nullptr, "/render/interpolation", Kind::text,
        enumChoices<Interpolation>() + " (linear; cubic = B-spline)"},
       {"blend", nullptr, "/render/blend", Kind::text, enumChoices<Blend>() + " (composite)"},

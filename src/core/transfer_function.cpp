@@ -208,6 +208,16 @@ std::vector<glm::vec4> TransferFunction::segmentTable(int n, double lo, double h
   return texels;
 }
 
+TableFlatEnds flatEnds(const std::vector<glm::vec4>& table, double lo, double hi) {
+  const int n = int(table.size());
+  if (n < 2) return {std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()};
+  int first = 0, last = n - 1;  // the last texel equal to texel 0, the first equal to the last
+  while (first + 1 < n && table[first + 1] == table[0]) ++first;
+  while (last > 0 && table[last - 1] == table[n - 1]) --last;
+  const double h = (hi - lo) / (n - 1);
+  return {lo + h * (first - 0.5), lo + h * (last + 0.5)};
+}
+
 double correctedOpacity(double a, double length, double unitDistance) {
   if (a >= 1.0) return 1.0;
   // 1 - (1 - a)^(l/u), written with expm1/log1p so tiny a keeps its precision.

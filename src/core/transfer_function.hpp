@@ -72,6 +72,16 @@ struct TransferFunction {
   TransferFunction rescaled(double lo, double hi) const;
 };
 
+// Where a table of texels at x_k = lo + k (hi - lo) / (n - 1) is flat at its ends: every
+// texel at or below `low` + half a texel holds texel 0's entry, every one at or above
+// `high` - half a texel the last's, so a filtered lookup of any value <= low (>= high)
+// returns exactly that entry. MIP / MinIP take their extremum as starting there (CONTRACT
+// §4): an extremum beyond it maps to the same pixel.
+struct TableFlatEnds {
+  double low, high;
+};
+TableFlatEnds flatEnds(const std::vector<glm::vec4>& table, double lo, double hi);
+
 // Opacity correction for a segment of length l (CONTRACT §2): 1 - (1 - a)^(l / u).
 double correctedOpacity(double a, double length, double unitDistance);
 

@@ -59,7 +59,9 @@ void Raycaster::setTransferFunction(const TransferFunction& tf, int tableSize) {
   lightVolume_ = {};   // and so does the light's transmittance
   preintegrationTexture_ = {};
   segmentTexture_ = {};
-  tfTexture_ = createTableTexture(tf.table(tableSize, tableLo_, tableHi_));
+  std::vector<glm::vec4> table = tf.table(tableSize, tableLo_, tableHi_);
+  tableFlatEnds_ = flatEnds(table, tableLo_, tableHi_);
+  tfTexture_ = createTableTexture(table);
   gl::checkError("transfer function upload");
 }
 
@@ -147,18 +149,24 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
     margin += (hi - lo) / std::max(s.preintegrationTableSize - 1, 1);
   }
   bool cubic = s.interpolation == Interpolation::cubic;
-  // What the blend reads (shaders/lib/skip.glsl): the isosurface the ranges, compositing
-  // the leap distances (0: not empty).
+  // What the blend reads (shaders/lib/skip.glsl): the isosurface the ranges, MIP / MinIP
+  // the ranges merged with the neighbours', compositing the leap distances (0: not empty).
   bool iso = s.blend == Blend::isosurface;
-  std::string key = iso ? std::string("iso") : std::to_string(margin);
+  bool extremum = s.blend == Blend::mip || s.blend == Blend::minip;
+  std::string key = iso ? std::string("iso") : extremum ? "extremum" : std::to_string(margin);
   key += cubic ? " cubic" : "";
   if (brickTexture_ && key == brickKey_) return;
-  if (cubic && cubicBricks_.range.empty()) cubicBricks_ = widenedForCubic(bricks_);
-  const BrickGrid& grid = cubic ? cubicBricks_ : bricks_;
+  if (cubic && cubicBricks_.range.empty()) cubicBricks_ = mergedWithNeighbours(bricks_);
+  const BrickGrid& sampled = cubic ? cubicBricks_ : bricks_;
+  if (extremum && (neighbourBricks_.range.empty() || neighbourBricksCubic_ != cubic)) {
+    neighbourBricks_ = mergedWithNeighbours(sampled);
+    neighbourBricksCubic_ = cubic;
+  }
+  const BrickGrid& grid = extremum ? neighbourBricks_ : sampled;
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = grid.count;
-  if (iso) {
+  if (iso || extremum) {
     glTextureStorage3D(t, 1, GL_RG32F, n.x, n.y, n.z);
     glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RG, GL_FLOAT, grid.range.data());
   } else {
@@ -388,6 +396,13 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
     glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
     glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
                 float(bricks_.count.z));
+    // MIP / MinIP (shaders/lib/extremum.glsl): the extremum starts at the TF's flat end,
+    // and a brick's range is widened by what the texture's quantisation can add.
+    if (settings.blend == Blend::mip || settings.blend == Blend::minip) {
+      double start = settings.blend == Blend::mip ? tableFlatEnds_.low : tableFlatEnds_.high;
+      glUniform1f(loc("uExtremumStart"), float(start));
+      glUniform1f(loc("uSkipMargin"), float(quantisationError_ + 1e-6 * (volumeMax_ - volumeMin_)));
+    }
   }
   if (settings.model == OpticalModel::absorptionOnly)
     glUniform1i(loc("uTinted"), frame.tf().isGrey() ? 0 : 1);

@@ -103,6 +103,7 @@ class Raycaster {
   double valueScale_ = 1, valueOffset_ = 0, quantisationError_ = 0;
   double tableLo_ = 0, tableHi_ = 1, unitDistance_ = 1;
   int tableSize_ = 0;
+  TableFlatEnds tableFlatEnds_{0, 0};  // of the TF table (MIP / MinIP's start)
   double volumeMin_ = 0, volumeMax_ = 1;
   TransferFunction tf_;
   gl::Texture classifiedVolume_;  // valid for the current volume and TF, else empty
@@ -117,8 +118,10 @@ class Raycaster {
   std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
-  BrickGrid bricks_;          // of the uploaded volume, nearest and trilinear samples
-  BrickGrid cubicBricks_;     // widened for cubic samples when a frame first needs it
+  BrickGrid bricks_;           // of the uploaded volume, nearest and trilinear samples
+  BrickGrid cubicBricks_;      // widened for cubic samples when a frame first needs it
+  BrickGrid neighbourBricks_;  // MIP / MinIP: the sampled grid merged with neighbours
+  bool neighbourBricksCubic_ = false;
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
   gl::Texture lightVolume_;  // for lightVolumeKey_, else empty

@@ -62,6 +62,7 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
   brickKey_.clear();
   bricks_ = buildBrickGrid(volume);
   cubicBricks_ = {};
+  neighbourBricks_ = {};
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),

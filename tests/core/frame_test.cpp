@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace volray {
 namespace {
 
@@ -47,8 +49,21 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
   EXPECT_FALSE(mip.settings().gradientOpacity);
   EXPECT_FALSE(mip.settings().iso);
   EXPECT_FALSE(mip.usesGradient() || mip.usesGradientVolume() || mip.usesClassifiedVolume() ||
-               mip.usesPreintegrationTable() || mip.usesEarlyTermination() ||
-               mip.usesEmptySpaceSkipping());
+               mip.usesPreintegrationTable() || mip.usesEarlyTermination());
+  EXPECT_TRUE(mip.usesEmptySpaceSkipping());  // runs that cannot beat the running max
+  s.blend = Blend::average;                   // needs every sample
+  EXPECT_FALSE(frameWith(s).usesEmptySpaceSkipping());
+
+  Volume masked;  // a NaN voxel: a MIP must ask each sample whether it is valid
+  masked.dims = {4, 4, 4};
+  masked.values.assign(64, 0.5f);
+  masked.values[5] = std::nanf("");
+  masked.finalize("masked grid");
+  ASSERT_TRUE(masked.masked());
+  s.blend = Blend::mip;
+  EXPECT_FALSE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).usesEmptySpaceSkipping());
+  s.blend = Blend::composite;
+  EXPECT_TRUE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).usesEmptySpaceSkipping());
 
   s.blend = Blend::isosurface;  // shaded, with the iso; no classification, no opacity ramp
   Frame iso = frameWith(s);

@@ -49,6 +49,25 @@ TEST(TransferFunction, TableTexelsSitOnEvenlySpacedValues) {
   EXPECT_FLOAT_EQ(table[4].r, 0.8f);
 }
 
+// twoPoint over [0, 10] in 11 texels (x = 0, 1, ..., 10): its colour changes all the way
+// from 0 to 10, so only texel 0 holds texel 0's entry and only texel 10 the last's. A TF
+// that is black and clear up to 4 and white and opaque from 7 is flat over texels 0..4
+// and 7..10.
+TEST(TransferFunction, FlatEndsAreWhereTheTableHoldsItsEndEntries) {
+  TransferFunction tf = twoPoint();
+  TableFlatEnds ends = flatEnds(tf.table(11, 0, 10), 0, 10);
+  EXPECT_DOUBLE_EQ(ends.low, -0.5);   // half a texel below x_0
+  EXPECT_DOUBLE_EQ(ends.high, 10.5);  // half a texel above x_10
+  tf.color = {{4, {0, 0, 0}}, {7, {1, 1, 1}}};
+  tf.opacity = {{4, 0.0}, {7, 1.0}};
+  ends = flatEnds(tf.table(11, 0, 10), 0, 10);
+  EXPECT_DOUBLE_EQ(ends.low, 3.5);
+  EXPECT_DOUBLE_EQ(ends.high, 7.5);
+  // A filtered lookup at or below `low` mixes only texels equal to texel 0 (x <= 4).
+  EXPECT_EQ(tf.table(11, 0, 10)[4], tf.table(11, 0, 10)[0]);
+  EXPECT_NE(tf.table(11, 0, 10)[5], tf.table(11, 0, 10)[0]);
+}
+
 // The segment table holds the same colours, and each texel's opacity corrected for the
 // segment length: 1 - (1 - a)^(l / u), here l / u = 0.5 / 2.
 TEST(TransferFunction, SegmentTableCorrectsEachTexelForTheSegmentLength) {

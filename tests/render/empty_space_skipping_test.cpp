@@ -1,10 +1,12 @@
 // Empty-space skipping does not change the image: skipping on against off within 1/255 on
-// every channel, per blend mode and classification (MIP / MinIP never skip: they check
-// that the setting is inert there), on the blob phantom and (when fetched)
-// the real CT and MRI; and it does skip: most of the CT's bricks are empty under ct-bone.
+// every channel, per blend mode and classification, on the blob phantom and (when
+// fetched) the real CT and MRI; MIP and MinIP through a ramp that is nowhere flat and
+// through one flat at both ends (their extremum starts at the flat end); and it does
+// skip: most of the CT's bricks are empty under ct-bone, and its MIP takes fewer samples.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numeric>
 
 #include "core/bricks.hpp"
 #include "io/volume_reader.hpp"
@@ -38,35 +40,61 @@ const Case kCases[] = {
     {"composite cubic", Blend::composite, Classification::post, ShadingModel::none,
      Interpolation::cubic},
     {"mip", Blend::mip, Classification::post, ShadingModel::none},
+    {"mip cubic", Blend::mip, Classification::post, ShadingModel::none, Interpolation::cubic},
+    {"mip nearest", Blend::mip, Classification::post, ShadingModel::none, Interpolation::nearest},
     {"minip", Blend::minip, Classification::post, ShadingModel::none},
     {"isosurface", Blend::isosurface, Classification::post, ShadingModel::blinnPhong},
 };
 
 // `tf` for compositing and the isosurface; MIP and MinIP see every value through a grey
-// ramp that is nowhere transparent, so their images are not empty either.
+// ramp that is nowhere transparent, so their images are not empty either, and through a
+// ramp flat below 30 % and above 70 % of the range (MIP: black and clear to white and
+// opaque; MinIP the reverse, so that the minima it finds are not clear).
 void expectSkippingChangesNothing(const Volume& v, const TransferFunction& tf, double iso,
                                   int size) {
   Camera cam = CameraSpec{}.resolve(v.bounds());
-  TransferFunction ramp;
+  TransferFunction ramp, flatEnded, flatEndedReversed;
   ramp.color = {{v.minValue, {0, 0, 0}}, {v.maxValue, {1, 1, 1}}};
   ramp.opacity = {{v.minValue, 0.2}, {v.maxValue, 1}};
-  for (const Case& c : kCases) {
-    bool extremum = c.blend == Blend::mip || c.blend == Blend::minip;
-    RenderSettings s;
-    s.width = s.height = size;
-    s.blend = c.blend;
-    s.classification = c.classification;
-    s.shading.model = c.shading;
-    s.interpolation = c.interpolation;
-    s.iso = iso;
-    double step = 0.5 * std::min({v.spacing.x, v.spacing.y, v.spacing.z});
-    s.skipEmpty = true;
-    Image on = test::renderVolume(v, extremum ? ramp : tf, cam, s, step);
-    s.skipEmpty = false;
-    Image off = test::renderVolume(v, extremum ? ramp : tf, cam, s, step);
-    EXPECT_LE(test::maxDifference(on, off, 4), 1.0 / 255) << c.name;
-    EXPECT_GT(test::maxDifference(off, Image(size, size), 4), 0.05) << c.name << ": empty image";
-  }
+  double lo = v.minValue + 0.3 * (v.maxValue - v.minValue);
+  double hi = v.minValue + 0.7 * (v.maxValue - v.minValue);
+  flatEnded.color = {{lo, {0, 0, 0}}, {hi, {1, 1, 1}}};
+  flatEnded.opacity = {{lo, 0}, {hi, 1}};
+  flatEndedReversed.color = {{lo, {1, 1, 1}}, {hi, {0, 0, 0}}};
+  flatEndedReversed.opacity = {{lo, 1}, {hi, 0}};
+  for (const Case& c : kCases)
+    for (const TransferFunction* extremumTf : {&ramp, &flatEnded}) {
+      bool extremum = c.blend == Blend::mip || c.blend == Blend::minip;
+      if (!extremum && extremumTf != &ramp) continue;
+      RenderSettings s;
+      s.width = s.height = size;
+      s.blend = c.blend;
+      s.classification = c.classification;
+      s.shading.model = c.shading;
+      s.interpolation = c.interpolation;
+      s.iso = iso;
+      double step = 0.5 * std::min({v.spacing.x, v.spacing.y, v.spacing.z});
+      s.skipEmpty = true;
+      const TransferFunction& used = !extremum                 ? tf
+                                     : extremumTf == &ramp     ? ramp
+                                     : c.blend == Blend::minip ? flatEndedReversed
+                                                               : flatEnded;
+      const char* which = extremumTf == &ramp ? "" : " (flat-ended TF)";
+      Image on = test::renderVolume(v, used, cam, s, step);
+      s.skipEmpty = false;
+      Image off = test::renderVolume(v, used, cam, s, step);
+      EXPECT_LE(test::maxDifference(on, off, 4), 1.0 / 255) << c.name << which;
+      EXPECT_GT(test::maxDifference(off, Image(size, size), 4), 0.05)
+          << c.name << which << ": empty image";
+    }
+}
+
+// Samples the walk took for the whole frame (the shader's own count, COUNT_SAMPLES).
+double samplesTaken(const Volume& v, const Frame& frame) {
+  Raycaster raycaster(test::sharedContext());
+  raycaster.upload(v, TextureFormat::r32f);
+  std::vector<float> counts = raycaster.countSamples(frame);
+  return std::accumulate(counts.begin(), counts.end(), 0.0);
 }
 
 TEST(EmptySpaceSkipping, ChangesNothingOnThePhantom) {
@@ -97,6 +125,20 @@ TEST(EmptySpaceSkipping, ChangesNothingOnTheRealCtAndMri) {
       emptyBricks(g, preset("ct-bone", ct->minValue, ct->maxValue), 1.0);
   double share = double(std::count(empty.begin(), empty.end(), 1)) / double(empty.size());
   EXPECT_GT(share, 0.4);
+  // The CT's MIP through a TF flat below -200 HU (VTK's MIP scene) takes far fewer samples
+  // than without skipping (0.52 of them here; fewer at 512² through VTK's orbit).
+  TransferFunction mipTf;
+  mipTf.color = {{-200, {0, 0, 0}}, {2000, {1, 1, 1}}};
+  mipTf.opacity = {{-1024, 1}};
+  RenderSettings s;
+  s.width = s.height = 96;
+  s.blend = Blend::mip;
+  Camera cam = CameraSpec{}.resolve(ct->bounds());
+  double skipped = samplesTaken(*ct, test::frameOf(*ct, mipTf, cam, s, 0.5));
+  s.skipEmpty = false;
+  double all = samplesTaken(*ct, test::frameOf(*ct, mipTf, cam, s, 0.5));
+  EXPECT_GT(all, 0);
+  EXPECT_LT(skipped, 0.7 * all) << skipped << " of " << all;
 }
 
 TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
@@ -105,7 +147,7 @@ TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
     Volume v = test::constantCube(33, 1.0, 0.0);
     v.editValues()[(std::size_t(hot) * 33 + hot) * 33 + hot] = 5;  // voxel (hot, hot, hot)
     v.finalize("cube");
-    BrickGrid g = buildBrickGrid(v), cubic = widenedForCubic(g);
+    BrickGrid g = buildBrickGrid(v), cubic = mergedWithNeighbours(g);
     ASSERT_EQ(g.count, glm::ivec3(5));
     for (int b = 0; b < 5; ++b) {
       // Brick b covers index points [8b, 8b + 8]. Trilinear samples there read voxels
