@@ -58,21 +58,22 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 }
 
 // The n full segments whose midpoints are tMid + i d, i = 0 .. n - 1. With skipping, they
-// are taken in runs of at most `run` segments, each asked once of the brick grid: the
-// texel of the brick holding the run's middle point holds the range of f over that brick
-// and its 26 neighbours, which covers every sample of a run that stays within one brick
-// edge of its middle (Chebyshev distance, voxel index space). A run whose range cannot
-// beat the running extremum is passed without sampling. Returns the samples taken.
+// are taken in runs of at most `run` segments, each asked once of the brick grid: a run's
+// samples span less than one brick edge per axis, so they lie in the 2 x 2 x 2 block of
+// bricks whose low corner holds the run's lowest corner, and that brick's texel holds the
+// range of f over the block (render/raycaster.cpp). A run whose range cannot beat the
+// running extremum is passed without sampling. Returns the samples taken.
 int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
   vec3 first = indexAt(ray, tMid), delta = ray.indexDirection * d;
 #if SKIP_EMPTY
   vec3 reach = abs(delta) / uBrickSize;  // brick edges per segment, per axis
   float perSegment = max(max(reach.x, reach.y), max(reach.z, 1e-30));
-  int run = 1 + int(min(2.0 * 0.999 / perSegment, 4096.0));
+  int run = 1 + int(min(0.999 / perSegment, 4096.0));
   int taken = 0;
   for (int i = 0; i < n; i += run) {
     int count = min(run, n - i);
-    vec2 range = brickInfoAt(first + (float(i) + 0.5 * float(count - 1)) * delta).rg;
+    vec3 a = first + float(i) * delta, b = first + float(i + count - 1) * delta;
+    vec2 range = brickInfoAt(min(a, b)).rg;
 #if BLEND == BLEND_MIP
     if (range.y + uSkipMargin <= s.value) continue;
 #else

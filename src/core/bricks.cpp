@@ -16,15 +16,16 @@ glm::vec2 rangeOf(const T* row, int lo, int hi, double origin) {
 
 }  // namespace
 
-BrickGrid buildBrickGrid(const Volume& v) {
+BrickGrid buildBrickGrid(const Volume& v, int edge) {
   // Brick b covers index points [B b, B b + B]; samples there touch voxels B b ..
   // B b + B + 1. The ranges are separable: min / max along x per row, then along y over
   // those, then along z, each voxel read once.
-  constexpr int B = kBrickVoxels;
+  const int B = std::max(edge, 1);
   BrickGrid g;
+  g.edge = B;
   g.count = glm::max((v.dims + B - 1) / B, glm::ivec3(1));
   const glm::ivec3 n = v.dims, c = g.count;
-  auto reach = [](int b, int size, int& lo, int& hi) {
+  auto reach = [B](int b, int size, int& lo, int& hi) {
     lo = std::min(size - 1, B * b);
     hi = std::min(size - 1, B * b + B + 1);
   };
@@ -92,6 +93,38 @@ BrickGrid mergedWithNeighbours(const BrickGrid& grid) {
             }
       }
   return wide;
+}
+
+BrickGrid mergedWithUpperNeighbours(const BrickGrid& grid) {
+  BrickGrid block = grid;
+  const glm::ivec3 c = grid.count;
+  auto at = [&](int x, int y, int z) { return (std::size_t(z) * c.y + y) * c.x + x; };
+  for (int z = 0; z < c.z; ++z)
+    for (int y = 0; y < c.y; ++y)
+      for (int x = 0; x < c.x; ++x) {
+        glm::vec2& r = block.range[at(x, y, z)];
+        for (int dz = 0; dz <= std::min(1, c.z - 1 - z); ++dz)
+          for (int dy = 0; dy <= std::min(1, c.y - 1 - y); ++dy)
+            for (int dx = 0; dx <= std::min(1, c.x - 1 - x); ++dx) {
+              glm::vec2 o = grid.range[at(x + dx, y + dy, z + dz)];
+              r = glm::vec2(std::min(r.x, o.x), std::max(r.y, o.y));
+            }
+      }
+  return block;
+}
+
+BrickGrid coarsenedByTwo(const BrickGrid& fine) {
+  BrickGrid block = mergedWithUpperNeighbours(fine), coarse;
+  coarse.edge = 2 * fine.edge;
+  coarse.count = (fine.count + 1) / 2;
+  const glm::ivec3 c = coarse.count, f = fine.count;
+  coarse.range.resize(std::size_t(c.x) * c.y * c.z);
+  for (int z = 0; z < c.z; ++z)
+    for (int y = 0; y < c.y; ++y)
+      for (int x = 0; x < c.x; ++x)
+        coarse.range[(std::size_t(z) * c.y + y) * c.x + x] =
+            block.range[(std::size_t(2 * z) * f.y + 2 * y) * f.x + 2 * x];
+  return coarse;
 }
 
 std::vector<float> leapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 c) {

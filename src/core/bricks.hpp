@@ -13,22 +13,36 @@
 namespace volray {
 
 inline constexpr int kBrickVoxels = 8;
+// MIP / MinIP's finer grid: their runs of segments ask a 2 x 2 x 2 block of these, so a
+// run's range is bounded over 8^3 voxels (shaders/lib/extremum.glsl).
+inline constexpr int kExtremumBrickVoxels = 4;
 
 struct BrickGrid {
+  int edge = kBrickVoxels;       // voxels per brick edge, B
   glm::ivec3 count{0};           // bricks per axis
   std::vector<glm::vec2> range;  // (min, max) of f per brick, x fastest
 };
 
-// Brick b covers index points [B b, B b + B] per axis (B = kBrickVoxels). Nearest and
-// trilinear samples there read voxels B b .. B b + B + 1, the voxels of their cells: the
-// ranges cover those. One pass over the voxels (each read once per brick that covers it).
-BrickGrid buildBrickGrid(const Volume& volume);
+// Brick b covers index points [B b, B b + B] per axis. Nearest and trilinear samples there
+// read voxels B b .. B b + B + 1, the voxels of their cells: the ranges cover those. One
+// pass over the voxels (each read once per brick that covers it).
+BrickGrid buildBrickGrid(const Volume& volume, int edge = kBrickVoxels);
 
 // Each brick's range merged with its 26 neighbours'. For cubic B-splines, which read one
 // voxel more on each side (the neighbours hold those voxels; wider than needed, never too
 // narrow); and for MIP / MinIP, whose runs of segments ask the brick holding their middle
 // for every sample within one brick edge of it (shaders/lib/extremum.glsl).
 BrickGrid mergedWithNeighbours(const BrickGrid& grid);
+
+// Each brick's range merged with those of the bricks one step up in x, y and z (the
+// 2 x 2 x 2 block it is the low corner of): a run of segments whose samples span less than
+// one brick edge per axis lies in the block of the brick holding its lowest corner.
+BrickGrid mergedWithUpperNeighbours(const BrickGrid& grid);
+
+// The grid of bricks twice the edge: brick b's range is that of the fine bricks 2b and
+// 2b + 1 per axis, which read the same voxels (2B b .. 2B b + 2B + 1). Equal to
+// buildBrickGrid(volume, 2B) without a second pass over the voxels.
+BrickGrid coarsenedByTwo(const BrickGrid& fine);
 
 // Brick k is empty (1) when the opacity the shader can see for any value in its range
 // (widened by `margin`: a TF table texel and a pre-integration node, so that filtering

@@ -157,12 +157,12 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   key += cubic ? " cubic" : "";
   if (brickTexture_ && key == brickKey_) return;
   if (cubic && cubicBricks_.range.empty()) cubicBricks_ = mergedWithNeighbours(bricks_);
-  const BrickGrid& sampled = cubic ? cubicBricks_ : bricks_;
-  if (extremum && (neighbourBricks_.range.empty() || neighbourBricksCubic_ != cubic)) {
-    neighbourBricks_ = mergedWithNeighbours(sampled);
-    neighbourBricksCubic_ = cubic;
+  if (extremum && (extremumBricks_.range.empty() || extremumBricksCubic_ != cubic)) {
+    extremumBricks_ =
+        mergedWithUpperNeighbours(cubic ? mergedWithNeighbours(fineBricks_) : fineBricks_);
+    extremumBricksCubic_ = cubic;
   }
-  const BrickGrid& grid = extremum ? neighbourBricks_ : sampled;
+  const BrickGrid& grid = extremum ? extremumBricks_ : cubic ? cubicBricks_ : bricks_;
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = grid.count;
@@ -393,12 +393,13 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
     glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
   }
   if (frame.usesEmptySpaceSkipping()) {
-    glUniform3f(loc("uBrickSize"), float(kBrickVoxels), float(kBrickVoxels), float(kBrickVoxels));
-    glUniform3f(loc("uBrickCount"), float(bricks_.count.x), float(bricks_.count.y),
-                float(bricks_.count.z));
+    bool extremum = settings.blend == Blend::mip || settings.blend == Blend::minip;
+    const BrickGrid& grid = extremum ? fineBricks_ : bricks_;
+    glUniform3f(loc("uBrickSize"), float(grid.edge), float(grid.edge), float(grid.edge));
+    glUniform3f(loc("uBrickCount"), float(grid.count.x), float(grid.count.y), float(grid.count.z));
     // MIP / MinIP (shaders/lib/extremum.glsl): the extremum starts at the TF's flat end,
     // and a brick's range is widened by what the texture's quantisation can add.
-    if (settings.blend == Blend::mip || settings.blend == Blend::minip) {
+    if (extremum) {
       double start = settings.blend == Blend::mip ? tableFlatEnds_.low : tableFlatEnds_.high;
       glUniform1f(loc("uExtremumStart"), float(start));
       glUniform1f(loc("uSkipMargin"), float(quantisationError_ + 1e-6 * (volumeMax_ - volumeMin_)));

@@ -118,10 +118,11 @@ class Raycaster {
   std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
-  BrickGrid bricks_;           // of the uploaded volume, nearest and trilinear samples
-  BrickGrid cubicBricks_;      // widened for cubic samples when a frame first needs it
-  BrickGrid neighbourBricks_;  // MIP / MinIP: the sampled grid merged with neighbours
-  bool neighbourBricksCubic_ = false;
+  BrickGrid bricks_;          // of the uploaded volume, nearest and trilinear samples
+  BrickGrid cubicBricks_;     // widened for cubic samples when a frame first needs it
+  BrickGrid fineBricks_;      // kExtremumBrickVoxels a brick (bricks_ is made from it)
+  BrickGrid extremumBricks_;  // MIP / MinIP: fineBricks_ (cubic: widened) in 2^3 blocks
+  bool extremumBricksCubic_ = false;
   gl::Texture brickTexture_;  // for brickKey_, else empty
   std::string brickKey_;
   gl::Texture lightVolume_;  // for lightVolumeKey_, else empty

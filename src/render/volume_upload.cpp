@@ -60,9 +60,10 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
   gradientVolume_ = {};
   brickTexture_ = {};
   brickKey_.clear();
-  bricks_ = buildBrickGrid(volume);
+  fineBricks_ = buildBrickGrid(volume, kExtremumBrickVoxels);
+  bricks_ = coarsenedByTwo(fineBricks_);  // kBrickVoxels = 2 kExtremumBrickVoxels
   cubicBricks_ = {};
-  neighbourBricks_ = {};
+  extremumBricks_ = {};
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),

@@ -126,7 +126,7 @@ TEST(EmptySpaceSkipping, ChangesNothingOnTheRealCtAndMri) {
   double share = double(std::count(empty.begin(), empty.end(), 1)) / double(empty.size());
   EXPECT_GT(share, 0.4);
   // The CT's MIP through a TF flat below -200 HU (VTK's MIP scene) takes far fewer samples
-  // than without skipping (0.52 of them here; fewer at 512² through VTK's orbit).
+  // than without skipping (0.21 of them at 96² from the default view).
   TransferFunction mipTf;
   mipTf.color = {{-200, {0, 0, 0}}, {2000, {1, 1, 1}}};
   mipTf.opacity = {{-1024, 1}};
@@ -138,7 +138,7 @@ TEST(EmptySpaceSkipping, ChangesNothingOnTheRealCtAndMri) {
   s.skipEmpty = false;
   double all = samplesTaken(*ct, test::frameOf(*ct, mipTf, cam, s, 0.5));
   EXPECT_GT(all, 0);
-  EXPECT_LT(skipped, 0.7 * all) << skipped << " of " << all;
+  EXPECT_LT(skipped, 0.35 * all) << skipped << " of " << all;
 }
 
 TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
@@ -170,6 +170,39 @@ TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
   EXPECT_DOUBLE_EQ(maxOpacity(tf, -1, 0.5), 0);
   EXPECT_DOUBLE_EQ(maxOpacity(tf, 0.5, 1.5), 0.25);
   EXPECT_DOUBLE_EQ(maxOpacity(tf, 1.5, 9), 0.5);
+}
+
+// The 8-voxel grid is made from the 4-voxel one (the voxels each reads are the same), and
+// a 2 x 2 x 2 block's range is the merge of its bricks', clipped at the grid's edge.
+TEST(EmptySpaceSkipping, CoarseAndBlockGridsMatchTheirFineBricks) {
+  Volume v = test::constantCube(37, 1.0, 0.0);
+  std::uint32_t state = 12345;
+  for (float& x : v.editValues()) {
+    state = state * 1664525u + 1013904223u;
+    x = float(state >> 20);
+  }
+  v.finalize("noise");
+  BrickGrid fine = buildBrickGrid(v, 4), coarse = coarsenedByTwo(fine);
+  BrickGrid direct = buildBrickGrid(v, 8), block = mergedWithUpperNeighbours(fine);
+  ASSERT_EQ(fine.count, glm::ivec3(10));
+  ASSERT_EQ(coarse.count, direct.count);
+  EXPECT_EQ(coarse.edge, 8);
+  for (std::size_t b = 0; b < direct.range.size(); ++b)
+    ASSERT_EQ(coarse.range[b], direct.range[b]) << b;
+  auto at = [](int x, int y, int z) { return (std::size_t(z) * 10 + y) * 10 + x; };
+  for (int z : {0, 4, 9})
+    for (int y : {0, 9})
+      for (int x : {3, 9}) {
+        glm::vec2 want = fine.range[at(x, y, z)];
+        for (int dz = 0; dz <= 1; ++dz)
+          for (int dy = 0; dy <= 1; ++dy)
+            for (int dx = 0; dx <= 1; ++dx)
+              if (x + dx < 10 && y + dy < 10 && z + dz < 10) {
+                glm::vec2 o = fine.range[at(x + dx, y + dy, z + dz)];
+                want = glm::vec2(std::min(want.x, o.x), std::max(want.y, o.y));
+              }
+        EXPECT_EQ(block.range[at(x, y, z)], want) << x << " " << y << " " << z;
+      }
 }
 
 TEST(EmptySpaceSkipping, LeapDistancesAreChessboardDistancesToOccupiedBricks) {
