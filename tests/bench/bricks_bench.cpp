@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
 
 #include "core/bricks.hpp"
 #include "io/volume_reader.hpp"
@@ -27,13 +28,25 @@ const Volume* volumeFor(int which) {
   return &*big;
 }
 
+// What an upload builds (render/volume_upload.cpp): the 4-voxel grid from the voxels and
+// the 8-voxel one from it (arg 1 = 1); arg 1 = 0: the 8-voxel grid from the voxels alone.
 void BrickGridBuild(benchmark::State& state) {
   const Volume* v = volumeFor(int(state.range(0)));
   if (!v) return state.SkipWithError("data/cranium_ct.vti is absent: run tools/fetch_data.sh");
-  state.SetLabel(state.range(0) == 0 ? "CT" : "512^3");
-  for (auto _ : state) benchmark::DoNotOptimize(buildBrickGrid(*v));
+  bool both = state.range(1) != 0;
+  state.SetLabel(std::string(state.range(0) == 0 ? "CT" : "512^3") +
+                 (both ? ", 4- and 8-voxel grids" : ", 8-voxel grid"));
+  for (auto _ : state) {
+    if (both)
+      benchmark::DoNotOptimize(coarsenedByTwo(buildBrickGrid(*v, kExtremumBrickVoxels)));
+    else
+      benchmark::DoNotOptimize(buildBrickGrid(*v));
+  }
 }
-BENCHMARK(BrickGridBuild)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BrickGridBuild)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 void BrickOccupancyOnTfEdit(benchmark::State& state) {
   const Volume* v = volumeFor(int(state.range(0)));
