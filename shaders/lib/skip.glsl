@@ -8,10 +8,11 @@
 // image. The isosurface: (r, g) = the min and max of f over the voxels its samples can
 // touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
 // widened). MIP and MinIP: (r, g) = that range over the 2 x 2 x 2 block of finer
-// bricks the brick is the low corner of (extremum.glsl asks it once per run of segments). A blend file says how far a run of segments may be skipped from the texel
-// (skipReach: 0, not at all; R, the box of bricks within R - 1) and resynchronises after
-// one (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples
-// the resume cut); the stepping stays on the same cuts, so the image is unchanged.
+// bricks the brick is the low corner of (extremum.glsl asks it once per run of segments).
+// A blend file says how far a run of segments may be skipped from the texel (skipReach:
+// 0, not at all; R, the box of bricks within R - 1) and resynchronises after one
+// (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples the
+// resume cut); the stepping stays on the same cuts, so the image is unchanged.
 #include "lib/ray.glsl"
 #include "lib/volume.glsl"
 

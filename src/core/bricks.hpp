@@ -28,10 +28,8 @@ struct BrickGrid {
 // pass over the voxels (each read once per brick that covers it).
 BrickGrid buildBrickGrid(const Volume& volume, int edge = kBrickVoxels);
 
-// Each brick's range merged with its 26 neighbours'. For cubic B-splines, which read one
-// voxel more on each side (the neighbours hold those voxels; wider than needed, never too
-// narrow); and for MIP / MinIP, whose runs of segments ask the brick holding their middle
-// for every sample within one brick edge of it (shaders/lib/extremum.glsl).
+// For cubic B-splines, which read one voxel more on each side: each brick's range merged
+// with its 26 neighbours' (which hold those voxels). Wider than needed, never too narrow.
 BrickGrid mergedWithNeighbours(const BrickGrid& grid);
 
 // Each brick's range merged with those of the bricks one step up in x, y and z (the

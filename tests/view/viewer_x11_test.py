@@ -51,15 +51,15 @@ def main():
 
         scene_path = os.path.join(WORK, "saved_scene.json")
         start = time.time()
+        log = os.path.join(WORK, "viewer.log")
         viewer, view, window, first_ms = x11.start_viewer(
             VOLRAY, [VOLUME, "--window", "%dx%d" % WINDOW, "--save-scene", scene_path,
-                     "--screenshot", os.path.join(WORK, "f12.png")],
-            os.path.join(WORK, "viewer.log"))
+                     "--screenshot", os.path.join(WORK, "f12.png"), "--log-frames"], log)
         print("first frame after %d ms (the viewer's clock), %.1f s seen from here"
               % (first_ms, time.time() - start))
         w, h = view
 
-        shot0 = x11.settle(VOLRAY, WORK, window, view, "0_opened")
+        shot0 = x11.settle(VOLRAY, WORK, window, view, "0_opened", log)
         blank = os.path.join(WORK, "black.png")
         with open(blank, "wb") as f:
             f.write(subprocess.run(["pnmtopng"], input=b"P6 %d %d 255\n" % (w, h) + bytes(3 * w * h),
@@ -70,27 +70,31 @@ def main():
               % (100 * drawn["share_above_8_255"]))
 
         # A left-drag across the view: real pointer motion with the button held.
+        drawn_before = len(x11.frames(log))
         x11.drag(window, [(w // 2 - 100 + 20 * i, h // 2 + 3 * i) for i in range(11)])
-        shot1 = x11.settle(VOLRAY, WORK, window, view, "1_turned")
+        shot1 = x11.settle(VOLRAY, WORK, window, view, "1_turned", log, drawn_before)
         turned = x11.compare(VOLRAY, shot0, shot1)
         check(turned["share_above_8_255"] > 0.01, "a drag turned it (%.0f%% of the view changed)"
               % (100 * turned["share_above_8_255"]))
 
         # A click high on the TF curve, at a quarter of the value axis: an opaque point.
         tf_top = h + 60
+        drawn_before = len(x11.frames(log))
         x11.xdotool("mousemove", "--window", window, w // 4, tf_top)
         x11.xdotool("click", "1")
         x11.xdotool("mousemove", "--window", window, w // 2, h // 2)  # away, so no tooltip
-        shot2 = x11.settle(VOLRAY, WORK, window, view, "2_tf_edited")
+        shot2 = x11.settle(VOLRAY, WORK, window, view, "2_tf_edited", log, drawn_before)
         edited = x11.compare(VOLRAY, shot1, shot2)
         check(edited["share_above_8_255"] > 0.02, "a TF edit changed it (%.0f%% of the view)"
               % (100 * edited["share_above_8_255"]))
 
+        drawn_before = len(x11.frames(log))
         x11.xdotool("key", "ctrl+z")
-        shot3 = x11.settle(VOLRAY, WORK, window, view, "3_undone")
+        shot3 = x11.settle(VOLRAY, WORK, window, view, "3_undone", log, drawn_before)
         check(x11.compare(VOLRAY, shot1, shot3)["max_error"] == 0, "Ctrl+Z brought the image before the edit back")
+        drawn_before = len(x11.frames(log))
         x11.xdotool("key", "ctrl+shift+z")
-        shot4 = x11.settle(VOLRAY, WORK, window, view, "4_redone")
+        shot4 = x11.settle(VOLRAY, WORK, window, view, "4_redone", log, drawn_before)
         check(x11.compare(VOLRAY, shot2, shot4)["max_error"] == 0, "Ctrl+Shift+Z redid the edit")
 
         # A file that cannot be read, typed into the open field: its error shows, the view
@@ -108,12 +112,12 @@ def main():
         x11.xdotool("keyup", "Return")
         x11.xdotool("mousemove", "--window", window, w // 2, h // 2)
         x11.xdotool("click", "1")  # a click in the view takes the keyboard back from the field
-        shot5 = x11.settle(VOLRAY, WORK, window, view, "5_bad_file")
-        with open(os.path.join(WORK, "viewer.log")) as f:
-            log = f.read()
-        check("not_a_volume.vti" in log and "volray view: " in log,
+        shot5 = x11.settle(VOLRAY, WORK, window, view, "5_bad_file", log)  # may not redraw
+        with open(log) as f:
+            text = f.read()
+        check("not_a_volume.vti" in text and "volray view: " in text,
               "a bad file typed into the open field reports the reader's error: " +
-              next((l for l in log.splitlines() if "not_a_volume" in l), "(none)"))
+              next((l for l in text.splitlines() if "not_a_volume" in l), "(none)"))
         check(x11.compare(VOLRAY, shot4, shot5)["max_error"] == 0,
               "after the bad file the view shows the volume it had")
         with open(os.path.join(WORK, "config", "volray", "recent.json")) as f:

@@ -88,20 +88,35 @@ def compare(volray, a, b):
     return json.loads(out)
 
 
-def settle(volray, work, window, view, name, timeout=30):
-    """Screenshots until two in a row agree: the full-quality frame has arrived."""
+def frames(log_path):
+    """The frames a viewer started with --log-frames has drawn so far: "full" or
+    "interaction", in order."""
+    with open(log_path) as f:
+        return re.findall(r"^volray view: frame (full|interaction) ", f.read(), re.M)
+
+
+def settle(volray, work, window, view, name, log_path, since=None, timeout=30):
+    """Screenshots until the full-quality frame is on screen: the viewer's last logged frame
+    is full quality (with `since`, one drawn after the first `since` frames: the action's),
+    no frame came between two screenshots, and the two agree. Two agreeing screenshots alone
+    are not enough on a loaded machine: an interaction frame can stay up longer than the
+    gap between them while the full-quality one renders."""
     deadline = time.time() + timeout
     previous = capture(window, view, os.path.join(work, name + "_a.png"))
+    before = frames(log_path)
     n = 0
     while time.time() < deadline:
         time.sleep(0.4)
         n += 1
         current = capture(window, view, os.path.join(work, "%s_%d.png" % (name, n % 2)))
-        if compare(volray, previous, current)["max_error"] == 0:
+        now = frames(log_path)
+        done = (now and now[-1] == "full" and len(now) == len(before) and
+                (since is None or len(now) > since))
+        if done and compare(volray, previous, current)["max_error"] == 0:
             final = os.path.join(work, name + ".png")
             shutil.copyfile(current, final)
             return final
-        previous = current
+        previous, before = current, now
     sys.exit("the view did not settle within %d s (%s)" % (timeout, name))
 
 
