@@ -18,8 +18,10 @@ glm::vec2 rangeOf(const T* row, int lo, int hi, double origin) {
 
 BrickGrid buildBrickGrid(const Volume& v, int edge) {
   // Brick b covers index points [B b, B b + B]; samples there touch voxels B b ..
-  // B b + B + 1. The ranges are separable: min / max along x per row, then along y over
-  // those, then along z, each voxel read once.
+  // B b + B + 1. The ranges are separable: per z-slice, min / max along x per row, then
+  // along y over those, merged into the (one or two) brick layers whose voxels hold that
+  // slice; each voxel is read once per brick row that covers it, and what is kept beside
+  // the grid is one slice's ranges.
   const int B = std::max(edge, 1);
   BrickGrid g;
   g.edge = B;
@@ -35,40 +37,37 @@ BrickGrid buildBrickGrid(const Volume& v, int edge) {
     r.x = std::min(r.x, o.x);
     r.y = std::max(r.y, o.y);
   };
-  // x: per (bx, j, k)
-  std::vector<Range> rx(std::size_t(c.x) * n.y * n.z, empty);
-  for (int k = 0; k < n.z; ++k)
+  g.range.assign(std::size_t(c.x) * c.y * c.z, empty);
+  std::vector<Range> rx(std::size_t(c.x) * n.y), ry(std::size_t(c.x) * c.y);
+  for (int k = 0; k < n.z; ++k) {
+    // x: per (bx, j) of this slice
     for (int j = 0; j < n.y; ++j) {
       const std::size_t row = (std::size_t(k) * n.y + j) * n.x;
       for (int bx = 0; bx < c.x; ++bx) {
         int lo, hi;
         reach(bx, n.x, lo, hi);
-        rx[(std::size_t(k) * n.y + j) * c.x + bx] =
-            v.compact() ? rangeOf(&v.codes[row], lo, hi, v.codeOrigin)
-                        : rangeOf(&v.values[row], lo, hi, 0.0);
+        rx[std::size_t(j) * c.x + bx] = v.compact() ? rangeOf(&v.codes[row], lo, hi, v.codeOrigin)
+                                                    : rangeOf(&v.values[row], lo, hi, 0.0);
       }
     }
-  // y: per (bx, by, k)
-  std::vector<Range> ry(std::size_t(c.x) * c.y * n.z, empty);
-  for (int k = 0; k < n.z; ++k)
+    // y: per (bx, by) of this slice
+    std::fill(ry.begin(), ry.end(), empty);
     for (int by = 0; by < c.y; ++by) {
       int lo, hi;
       reach(by, n.y, lo, hi);
       for (int j = lo; j <= hi; ++j)
         for (int bx = 0; bx < c.x; ++bx)
-          merge(ry[(std::size_t(k) * c.y + by) * c.x + bx],
-                rx[(std::size_t(k) * n.y + j) * c.x + bx]);
+          merge(ry[std::size_t(by) * c.x + bx], rx[std::size_t(j) * c.x + bx]);
     }
-  // z: per brick
-  g.range.assign(std::size_t(c.x) * c.y * c.z, empty);
-  for (int bz = 0; bz < c.z; ++bz) {
-    int lo, hi;
-    reach(bz, n.z, lo, hi);
-    for (int k = lo; k <= hi; ++k)
-      for (int by = 0; by < c.y; ++by)
-        for (int bx = 0; bx < c.x; ++bx)
-          merge(g.range[(std::size_t(bz) * c.y + by) * c.x + bx],
-                ry[(std::size_t(k) * c.y + by) * c.x + bx]);
+    // z: into every brick layer whose voxels hold slice k (B bz <= k <= B bz + B + 1; the
+    // last layer also holds the slices its reach is clamped to)
+    for (int bz = std::max(0, (k - B - 1 + B - 1) / B); bz <= std::min(c.z - 1, k / B); ++bz) {
+      int lo, hi;
+      reach(bz, n.z, lo, hi);
+      if (k < lo || k > hi) continue;
+      Range* layer = &g.range[std::size_t(bz) * c.y * c.x];
+      for (std::size_t b = 0; b < ry.size(); ++b) merge(layer[b], ry[b]);
+    }
   }
   return g;
 }
