@@ -59,9 +59,9 @@ BrickGrid buildBrickGrid(const Volume& v, int edge) {
         for (int bx = 0; bx < c.x; ++bx)
           merge(ry[std::size_t(by) * c.x + bx], rx[std::size_t(j) * c.x + bx]);
     }
-    // z: into every brick layer whose voxels hold slice k (B bz <= k <= B bz + B + 1; the
-    // last layer also holds the slices its reach is clamped to)
-    for (int bz = std::max(0, (k - B - 1 + B - 1) / B); bz <= std::min(c.z - 1, k / B); ++bz) {
+    // z: into every brick layer whose voxels hold slice k, B bz <= k <= B bz + B + 1: from
+    // the first with B bz + B + 1 >= k, i.e. bz >= ceil((k - B - 1) / B) = floor((k - 2) / B)
+    for (int bz = std::max(0, (k - 2) / B); bz <= std::min(c.z - 1, k / B); ++bz) {
       int lo, hi;
       reach(bz, n.z, lo, hi);
       if (k < lo || k > hi) continue;
