@@ -41,19 +41,22 @@ BlendState beginBlend(Ray ray, float t0) {
 #endif
 }
 
-// A midpoint that is not valid (CONTRACT §11) is no extremum and no part of the average.
-bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
-  vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));
-  if (!validIndex(midpoint)) return false;
-  float v = sampleIndex(midpoint);
+// The sample v of a segment of length l, taken into the max, the min or the weighted sum.
+void takeSample(inout BlendState s, float v, float l) {
 #if BLEND == BLEND_MIP
   s.value = max(s.value, v);
 #elif BLEND == BLEND_MINIP
   s.value = min(s.value, v);
 #else
-  s.value += v * (tb - ta);
+  s.value += v * l;
 #endif
-  s.length += tb - ta;
+  s.length += l;
+}
+
+// A midpoint that is not valid (CONTRACT §11) is no extremum and no part of the average.
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));
+  if (validIndex(midpoint)) takeSample(s, sampleIndex(midpoint), tb - ta);
   return false;
 }
 
@@ -75,35 +78,22 @@ int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
     vec3 a = first + float(i) * delta, b = first + float(i + count - 1) * delta;
     vec2 range = brickInfoAt(min(a, b)).rg;
 #if BLEND == BLEND_MIP
-    if (range.y + uSkipMargin <= s.value) continue;
+    bool passed = range.y + uSkipMargin <= s.value;
 #else
-    if (range.x - uSkipMargin >= s.value) continue;
+    bool passed = range.x - uSkipMargin >= s.value;
 #endif
-    taken += count;
-    for (int j = i; j < i + count; ++j) {
-      float v = sampleIndex(first + float(j) * delta);
-#if BLEND == BLEND_MIP
-      s.value = max(s.value, v);
-#else
-      s.value = min(s.value, v);
-#endif
+    if (passed) {
+      s.length += float(count) * d;  // covered, though its samples cannot change the extremum
+      continue;
     }
+    taken += count;
+    for (int j = i; j < i + count; ++j) takeSample(s, sampleIndex(first + float(j) * delta), d);
   }
-  s.length += float(n) * d;
   return taken;
 #else
   for (int i = 0; i < n; ++i) {
     vec3 index = first + float(i) * delta;
-    if (!validIndex(index)) continue;
-    float v = sampleIndex(index);
-#if BLEND == BLEND_MIP
-    s.value = max(s.value, v);
-#elif BLEND == BLEND_MINIP
-    s.value = min(s.value, v);
-#else
-    s.value += v * d;
-#endif
-    s.length += d;
+    if (validIndex(index)) takeSample(s, sampleIndex(index), d);
   }
   return n;
 #endif

@@ -129,8 +129,7 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   if (f.masked_) f.settings_.gradient = GradientSource::central;
   // A masked MIP / MinIP needs each sample's validity (one that sees none shows the
   // background), which a skipped run of segments does not ask.
-  if (f.masked_ && f.settings_.blend != Blend::composite && f.settings_.blend != Blend::isosurface)
-    f.settings_.skipEmpty = false;
+  if (f.masked_ && isExtremum(f.settings_.blend)) f.settings_.skipEmpty = false;
   f.tf_ = std::move(tf);
   f.camera_ = camera;
   return f;

@@ -38,8 +38,10 @@ class Frame {
   // the scattered source): the walk classifies first and blends only the segments that are
   // not zero, in a second loop (shaders/raycast.frag, DEFERRED_BLEND).
   bool defersBlend() const;
-  // The brick grid of empty-space skipping (compositing and the isosurface).
+  // The brick grid of empty-space skipping (compositing, the isosurface, MIP and MinIP).
   bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
+  // MIP / MinIP's skipping, which asks the ranges of blocks of the fine brick grid.
+  bool skipsByExtremum() const { return settings_.skipEmpty && isExtremum(settings_.blend); }
   // The texture of which voxels are finite (CONTRACT §11): the volume has NaN or inf voxels.
   bool usesValidityMask() const { return masked_; }
   // The light volume of single scattering's shadows (CONTRACT §10).

@@ -39,6 +39,10 @@ inline constexpr EnumName<Blend> kBlendNames[] = {{Blend::composite, "composite"
 constexpr std::span<const EnumName<Blend>> enumNames(Blend) {
   return kBlendNames;
 }
+// MIP and MinIP: the pixel is the TF of one extremum of f along the ray (CONTRACT §4).
+inline bool isExtremum(Blend b) {
+  return b == Blend::mip || b == Blend::minip;
+}
 
 enum class ShadingModel { none, blinnPhong, cookTorrance };
 inline constexpr EnumName<ShadingModel> kShadingModelNames[] = {

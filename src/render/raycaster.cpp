@@ -150,9 +150,10 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   }
   bool cubic = s.interpolation == Interpolation::cubic;
   // What the blend reads (shaders/lib/skip.glsl): the isosurface the ranges, MIP / MinIP
-  // the ranges merged with the neighbours', compositing the leap distances (0: not empty).
+  // the fine grid's ranges over 2 x 2 x 2 blocks, compositing the leap distances (0: not
+  // empty).
   bool iso = s.blend == Blend::isosurface;
-  bool extremum = s.blend == Blend::mip || s.blend == Blend::minip;
+  bool extremum = frame.skipsByExtremum();
   std::string key = iso ? std::string("iso") : extremum ? "extremum" : std::to_string(margin);
   key += cubic ? " cubic" : "";
   if (brickTexture_ && key == brickKey_) return;
@@ -393,7 +394,7 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
     glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
   }
   if (frame.usesEmptySpaceSkipping()) {
-    bool extremum = settings.blend == Blend::mip || settings.blend == Blend::minip;
+    bool extremum = frame.skipsByExtremum();
     const BrickGrid& grid = extremum ? fineBricks_ : bricks_;
     glUniform3f(loc("uBrickSize"), float(grid.edge), float(grid.edge), float(grid.edge));
     glUniform3f(loc("uBrickCount"), float(grid.count.x), float(grid.count.y), float(grid.count.z));
