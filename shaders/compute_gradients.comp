@@ -1,14 +1,21 @@
 #version 450 core
 // Precomputed gradients at the voxels, in world units (CONTRACT §3's central differences, or
-// the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for gradient sources precomputed / sobel.
+// the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for gradient sources precomputed / sobel,
+// divided by the power of two the ray caster scales them back with (render/raycaster.hpp).
+// FIELD 1: f itself in alpha, for shaded frames that take both in one fetch
+// (Frame::usesFieldWithGradient).
 #include "lib/volume.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+#if FIELD
+layout(rgba32f, binding = 0) uniform writeonly image3D uGradients;
+#else
 layout(rgba16f, binding = 0) uniform writeonly image3D uGradients;
-uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
+#endif
+uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing) / scale
 
-// Differences only: the offset of the texel map cancels.
-float voxel(ivec3 p) { return voxelValue(p); }
+// Differences only: the offset of the texel map cancels, and adding it would cost digits.
+float voxel(ivec3 p) { return texelFetch(uVolume, clamp(p, ivec3(0), ivec3(uDims) - 1), 0).r * uValueScale; }
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID);
@@ -30,5 +37,9 @@ void main() {
                  voxel(p + ivec3(0, 1, 0)) - voxel(p - ivec3(0, 1, 0)),
                  voxel(p + ivec3(0, 0, 1)) - voxel(p - ivec3(0, 0, 1)));
 #endif
+#if FIELD
+  imageStore(uGradients, p, vec4(uWorldFromIndexGradient * g, voxelValue(p)));
+#else
   imageStore(uGradients, p, vec4(uWorldFromIndexGradient * g, 0.0));
+#endif
 }

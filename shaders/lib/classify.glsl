@@ -75,6 +75,13 @@ vec4 classifyPoint(Ray ray, float ta, float tb) {
 #endif
 }
 
+// Post-interpolative: the segment whose midpoint's value is `value`. fullLength is a
+// constant at every call (raycast.frag), so only one arm is compiled.
+vec4 segmentOfValue(float value, float segmentLength, bool fullLength) {
+  if (fullLength) return fullSegment(value);
+  return segmentFromPoint(transferFunction(value), segmentLength);
+}
+
 // A segment touching a non-finite voxel is empty (CONTRACT §11): post and pre by the
 // validity of the midpoint, pre-integrated by that of both cuts.
 vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
@@ -82,9 +89,7 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   vec3 midpoint = indexAt(ray, 0.5 * (ta + tb));  // voxel index space
 #if CLASSIFY == CLASSIFY_POST
   if (!validIndex(midpoint)) return vec4(0.0);
-  // fullLength is a constant at every call (raycast.frag), so only one arm is compiled.
-  if (fullLength) return fullSegment(sampleIndex(midpoint));
-  return segmentFromPoint(transferFunction(sampleIndex(midpoint)), segmentLength);
+  return segmentOfValue(sampleIndex(midpoint), segmentLength, fullLength);
 #elif CLASSIFY == CLASSIFY_PRE
   if (!validIndex(midpoint)) return vec4(0.0);
   return segmentFromPoint(classifiedAt(midpoint), segmentLength);

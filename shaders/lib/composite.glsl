@@ -27,21 +27,13 @@ BlendState beginBlend(Ray ray, float t0) {
   return BlendState(vec3(0.0), 1.0);
 }
 
-// The classified segment (premultiplied C, alpha) of [ta, tb] blended; true when the ray
-// may stop. A zero segment blends to nothing (C += T 0, T *= 1), so a walk that defers the
-// costly part (shading, the scattered source; raycast.frag, DEFERRED_BLEND) may pass it.
-bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float tb) {
-  float tMid = 0.5 * (ta + tb);
-  vec3 gradient = vec3(0.0);
-#if NEEDS_GRADIENT
-  if (segment.a > 0.0) {
-    gradient = gradientAtIndex(indexAt(ray, tMid));
+// The classified segment (premultiplied C, alpha) with the gradient at its midpoint
+// blended; true when the ray may stop.
+bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid) {
 #if GRADIENT_OPACITY
-    // Surface enhancement: scales the segment's (corrected) opacity.
-    segment *= clamp((length(gradient) - uGradientOpacityLow) /
-                         max(uGradientOpacityHigh - uGradientOpacityLow, 1e-30), 0.0, 1.0);
-#endif
-  }
+  // Surface enhancement: scales the segment's (corrected) opacity.
+  segment *= clamp((length(gradient) - uGradientOpacityLow) /
+                       max(uGradientOpacityHigh - uGradientOpacityLow, 1e-30), 0.0, 1.0);
 #endif
 #if MODEL == MODEL_SINGLE_SCATTERING
   if (segment.a > 0.0)
@@ -58,10 +50,32 @@ bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float 
 #endif
 }
 
+// The classified segment of [ta, tb] blended; true when the ray may stop. A zero segment
+// blends to nothing (C += T 0, T *= 1), so a walk that defers the costly part (the normal,
+// shading, the scattered source; raycast.frag, DEFERRED_BLEND) may pass it.
+bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float tb) {
+  float tMid = 0.5 * (ta + tb);
+  vec3 gradient = vec3(0.0);
+#if NEEDS_GRADIENT
+  if (segment.a > 0.0) gradient = gradientAtIndex(indexAt(ray, tMid));
+#endif
+  return blendWithGradient(s, ray, segment, gradient, tMid);
+}
+
 // Returns true when the ray may stop.
+#if FIELD_WITH_GRADIENT
+// f and its gradient at the midpoint in one fetch (core/frame.cpp: a trilinear field that
+// is not masked, classified post-interpolatively).
+bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
+  float tMid = 0.5 * (ta + tb);
+  vec4 field = fieldWithGradientAt(indexAt(ray, tMid));
+  return blendWithGradient(s, ray, segmentOfValue(field.w, tb - ta, fullLength), field.xyz, tMid);
+}
+#else
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   return blendClassified(s, ray, classifySegment(ray, ta, tb, fullLength), ta, tb);
 }
+#endif
 
 #if SKIP_EMPTY
 // Transparent bricks: their segments add nothing and leave T as it is.

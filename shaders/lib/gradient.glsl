@@ -6,13 +6,24 @@
 //                (6 extra samples; at the faces the offset sample clamps to the face and the
 //                difference is still divided by 2 spacings);
 //   precomputed: central differences at the voxels (compute_gradients.comp), interpolated;
+//                for a trilinear field these equal `central` (core/frame.cpp), so a shaded
+//                post-interpolative composite takes both from one texture that holds f too
+//                (FIELD_WITH_GRADIENT, fieldWithGradientAt);
 //   sobel:       the 3x3x3 Sobel-smoothed gradient at the voxels, interpolated.
 #include "lib/sample.glsl"
 
 #if NEEDS_GRADIENT
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
 #if GRADIENT_VOLUME
-layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f per voxel
+layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f / scale per voxel
+uniform float uGradientVolumeScale;  // a power of two: half floats keep their digits
+#endif
+#if FIELD_WITH_GRADIENT
+// (world grad f, f) at a voxel index point: one fetch of the texture (CONTRACT §3).
+vec4 fieldWithGradientAt(vec3 index) {
+  vec4 texel = texture(uGradientVolume, (index + 0.5) / uDims);
+  return vec4(uGradientVolumeScale * texel.xyz, texel.w);
+}
 #endif
 
 vec3 gradientAtIndex(vec3 index) {
@@ -30,7 +41,7 @@ vec3 gradientAtIndex(vec3 index) {
                           sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));
   return uWorldFromIndexGradient * (0.5 * differences);
 #else
-  return texture(uGradientVolume, (index + 0.5) / uDims).xyz;
+  return uGradientVolumeScale * texture(uGradientVolume, (index + 0.5) / uDims).xyz;
 #endif
 }
 

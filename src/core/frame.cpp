@@ -11,7 +11,11 @@ bool Frame::usesGradient() const {
   return settings_.shading.model != ShadingModel::none || settings_.gradientOpacity.has_value();
 }
 bool Frame::usesGradientVolume() const {
-  return usesGradient() && settings_.gradient != GradientSource::central;
+  return usesGradient() && (settings_.gradient != GradientSource::central || fieldWithGradient_);
+}
+GradientSource Frame::gradientVolumeSource() const {
+  return settings_.gradient == GradientSource::sobel ? GradientSource::sobel
+                                                     : GradientSource::precomputed;
 }
 bool Frame::usesClassifiedVolume() const {
   return settings_.classification == Classification::pre;
@@ -29,7 +33,8 @@ bool Frame::usesSegmentTable() const {
   return compositesSegments(settings_) && settings_.classification == Classification::post;
 }
 bool Frame::defersBlend() const {
-  return compositesSegments(settings_) &&
+  // The field with its gradient makes a segment's normal free: nothing costly to defer.
+  return compositesSegments(settings_) && !fieldWithGradient_ &&
          (usesGradient() || settings_.model == OpticalModel::singleScattering);
 }
 bool Frame::usesEarlyTermination() const {
@@ -127,6 +132,21 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   // stand-in values.
   f.masked_ = volume.masked();
   if (f.masked_) f.settings_.gradient = GradientSource::central;
+  // Central differences of the trilinear field, one voxel apart, are the trilinear
+  // interpolation of the voxels' central differences: along x, with x = i + a,
+  //   f(x + 1) - f(x - 1) = (1 - a) (v[i+1] - v[i-1]) + a (v[i+2] - v[i]),
+  // and the other axes' weights are common to both samples (at a face, clamp-to-edge gives
+  // v[-1] = v[0] in both). So one texel fetch gives f and the gradient that six samples
+  // would (CONTRACT §3), where the walk takes both at the same point: a post-interpolative
+  // segment's midpoint (pre-interpolative and pre-integrated classify elsewhere; the
+  // isosurface shades at its refined crossing; single scattering samples the light too).
+  const RenderSettings& r = f.settings_;
+  f.fieldWithGradient_ =
+      r.blend == Blend::composite && r.model == OpticalModel::emissionAbsorption &&
+      r.classification == Classification::post &&
+      (r.shading.model != ShadingModel::none || r.gradientOpacity) &&
+      r.gradient != GradientSource::sobel && r.interpolation == Interpolation::linear &&
+      !f.masked_ && volume.voxelCount() <= kFieldWithGradientVoxels;
   // A masked MIP / MinIP needs each sample's validity (one that sees none shows the
   // background), which a skipped run of segments does not ask.
   if (f.masked_ && isExtremum(f.settings_.blend)) f.settings_.skipEmpty = false;

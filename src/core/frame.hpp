@@ -26,8 +26,17 @@ class Frame {
 
   // The gradient of the field at a sample: shading, or gradient-modulated opacity.
   bool usesGradient() const;
-  // A texture of per-voxel gradients (precomputed or Sobel) instead of central differences.
+  // A texture of per-voxel gradients (precomputed or Sobel) instead of central differences,
+  // or the same texture holding f too (usesFieldWithGradient).
   bool usesGradientVolume() const;
+  // The per-voxel gradient that texture holds: precomputed (central differences) or Sobel.
+  GradientSource gradientVolumeSource() const;
+  // A shaded post-interpolative composite of a trilinear field that is not masked takes f
+  // and its gradient in one fetch of an RGBA32F texture (world grad f, f) and shades each
+  // segment as it goes: central differences of a trilinear field, one voxel apart, are the
+  // trilinear interpolation of the voxels' central differences (CONTRACT §3), so the
+  // texture gives `central` and `precomputed` alike. Up to kFieldWithGradientVoxels.
+  bool usesFieldWithGradient() const { return fieldWithGradient_; }
   // The volume classified per voxel (pre-interpolative classification).
   bool usesClassifiedVolume() const;
   bool usesPreintegrationTable() const;
@@ -66,7 +75,13 @@ class Frame {
   Camera camera_;
   double step_ = 0;
   bool masked_ = false;
+  bool fieldWithGradient_ = false;
 };
+
+// The most voxels for which a shaded frame holds f with its gradient (16 bytes a voxel:
+// 256 MiB); a larger volume takes six samples per gradient, as memory matters more there
+// (README, Formats at scale).
+inline constexpr std::size_t kFieldWithGradientVoxels = std::size_t(1) << 24;
 
 // The scene's TF, camera and step against this volume.
 Frame resolve(const Scene& scene, const Volume& volume);

@@ -108,26 +108,31 @@ void Raycaster::ensureClassifiedVolume() {
   gl::checkError("voxel classification");
 }
 
-void Raycaster::ensureGradientVolume(GradientSource source) {
-  if (gradientVolume_ && gradientSource_ == source) return;
-  int sobel = source == GradientSource::sobel ? 1 : 0;
-  auto it = gradientPrograms_.find(sobel);
+void Raycaster::ensureGradientVolume(GradientSource source, bool withField) {
+  if (gradientVolume_ && gradientSource_ == source && gradientVolumeHoldsField_ == withField)
+    return;
+  int sobel = source == GradientSource::sobel ? 1 : 0, field = withField ? 1 : 0;
+  auto it = gradientPrograms_.find(2 * field + sobel);
   if (it == gradientPrograms_.end()) {
-    ShaderSource cs = assemble("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)}});
-    it = gradientPrograms_.emplace(sobel, compileComputeProgram(cs)).first;
+    ShaderSource cs = assemble("compute_gradients.comp", {{"SOBEL", std::to_string(sobel)},
+                                                          {"FIELD", std::to_string(field)}});
+    it = gradientPrograms_.emplace(2 * field + sobel, compileComputeProgram(cs)).first;
   }
-  // RGBA16F: gradients of CT reach ~2000 HU/mm; half floats keep 3 digits of direction,
-  // and the texture is 8 bytes a voxel.
-  gradientVolume_ = gl::create3dTexture(GL_RGBA16F, dims_);
+  // The gradient alone: RGBA16F, scaled by gradientVolumeScale_ (half floats keep 3 digits
+  // of direction; 8 bytes a voxel). With f: RGBA32F, so that f keeps every digit the volume
+  // texture has (16 bytes a voxel).
+  GLenum format = withField ? GL_RGBA32F : GL_RGBA16F;
+  gradientVolume_ = gl::create3dTexture(format, dims_);
   gradientSource_ = source;
+  gradientVolumeHoldsField_ = withField;
   GLuint t = gradientVolume_.id();
   GLuint prog = it->second.id();
   glUseProgram(prog);
-  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
   glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
-  // uValueOffset stays 0: differences do not need it, and adding it would cost precision.
   glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(valueScale_));
-  glm::mat3 m(worldFromIndexGradient_);
+  glUniform1f(glGetUniformLocation(prog, "uValueOffset"), float(valueOffset_));
+  glm::mat3 m(worldFromIndexGradient_ / gradientVolumeScale_);  // stores g / scale
   glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE,
                      glm::value_ptr(m));
   glUniform3f(glGetUniformLocation(prog, "uDims"), float(dims_.x), float(dims_.y), float(dims_.z));
@@ -265,7 +270,8 @@ void Raycaster::draw(const Frame& frame) {
   if (frame.usesClassifiedVolume()) ensureClassifiedVolume();
   if (frame.usesPreintegrationTable()) ensurePreintegrationTable(settings, step);
   if (frame.usesSegmentTable()) ensureSegmentTable(step);
-  if (frame.usesGradientVolume()) ensureGradientVolume(settings.gradient);
+  if (frame.usesGradientVolume())
+    ensureGradientVolume(frame.gradientVolumeSource(), frame.usesFieldWithGradient());
   if (frame.usesEmptySpaceSkipping()) ensureBrickTexture(frame);
   if (frame.usesLightVolume()) ensureLightVolume(frame);
 
@@ -378,6 +384,8 @@ void Raycaster::setUniforms(GLuint prog, const Frame& frame) {
   glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(vec3(glm::normalize(light))));
   glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(vec3(sh.lightColor)));
   glUniform1f(loc("uGradientThreshold"), float(gradientThreshold_));
+  if (frame.usesGradientVolume())
+    glUniform1f(loc("uGradientVolumeScale"), float(gradientVolumeScale_));
   glm::mat3 gradientMatrix(worldFromIndexGradient_);
   glUniformMatrix3fv(loc("uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(gradientMatrix));
   if (settings.gradientOpacity) {

@@ -77,7 +77,7 @@ class Raycaster {
   void ensureClassifiedVolume();
   void ensurePreintegrationTable(const RenderSettings& settings, double step);
   void ensureSegmentTable(double step);
-  void ensureGradientVolume(GradientSource source);
+  void ensureGradientVolume(GradientSource source, bool withField);
   void ensureBrickTexture(const Frame& frame);
   void ensureTarget(int width, int height, bool loopCount);
   double drawIntoTarget(int width, int height);  // ms
@@ -115,9 +115,14 @@ class Raycaster {
   gl::Program classifyProgram_;
   gl::Texture gradientVolume_;  // for gradientSource_, else empty
   GradientSource gradientSource_ = GradientSource::central;
-  std::map<int, gl::Program> gradientPrograms_;  // by SOBEL 0 / 1
+  bool gradientVolumeHoldsField_ = false;        // f in its alpha (Frame::usesFieldWithGradient)
+  std::map<int, gl::Program> gradientPrograms_;  // by 2 FIELD + SOBEL
   glm::dmat3 worldFromIndexGradient_{1.0};
   double gradientThreshold_ = 0;
+  // The gradient texture holds g / this (a power of two at or above the largest |g_i| the
+  // volume's range allows), so that half floats neither overflow on data of large values
+  // nor lose digits to the scale of small ones.
+  double gradientVolumeScale_ = 1;
   BrickGrid bricks_;          // of the uploaded volume, nearest and trilinear samples
   BrickGrid cubicBricks_;     // widened for cubic samples when a frame first needs it
   BrickGrid fineBricks_;      // kExtremumBrickVoxels a brick (bricks_ is made from it)

@@ -70,6 +70,16 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
                                                           glm::dvec3(0, 0, 1 / volume.spacing.z));
   gradientThreshold_ = 1e-6 * (double(volume.maxValue) - volume.minValue) /
                        std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  // |g_i| = |sum_j M_ij (v+ - v-)_j / 2| <= (max - min) / 2 sum_j |M_ij|, for central
+  // differences and Sobel's alike (its weights on either side sum to 1/2).
+  double largest = 0;
+  for (int i = 0; i < 3; ++i)
+    largest = std::max(largest, std::abs(worldFromIndexGradient_[0][i]) +
+                                    std::abs(worldFromIndexGradient_[1][i]) +
+                                    std::abs(worldFromIndexGradient_[2][i]));
+  largest *= 0.5 * (double(volume.maxValue) - volume.minValue);
+  gradientVolumeScale_ =
+      largest > 0 && std::isfinite(largest) ? std::exp2(std::ceil(std::log2(largest))) : 1.0;
   // world -> index: inverse of origin + R * diag(spacing) * ijk.
   glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
                             glm::dmat3(glm::dvec3(volume.spacing.x, 0, 0),

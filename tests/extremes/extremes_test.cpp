@@ -65,11 +65,15 @@ TEST(Extremes, StepLengthsFromAThousandthToTenVoxels) {
 // smallest step is twice the unshaded one's (at 40000 segments a shaded walk through this
 // cube was cut short: alpha 0.579 for 0.651). Just above it the walk still reaches the far
 // face; below it the step is refused, naming the reason, where the unshaded walk renders.
+// (A shaded trilinear walk that takes f with its gradient does not defer: one loop, the
+// unshaded walk's smallest step.)
 TEST(Extremes, ShadedWalksAtTheSmallestStepSoftwareGlAllows) {
   Cube c;
   const double a = 0.1;
   TransferFunction tf = test::constantTf({1, 1, 1}, a);
   c.settings.shading.model = ShadingModel::blinnPhong;
+  RenderSettings oneLoop = c.settings;
+  c.settings.gradient = GradientSource::sobel;  // a texture of the gradient alone: deferred
   Raycaster raycaster(test::sharedContext());
   raycaster.upload(c.volume, TextureFormat::r32f);
   Frame shaded = test::frameOf(c.volume, tf, c.camera, c.settings, 1.0);
@@ -80,6 +84,10 @@ TEST(Extremes, ShadedWalksAtTheSmallestStepSoftwareGlAllows) {
   Frame unshaded = test::frameOf(c.volume, tf, c.camera, flat, 1.0);
   ASSERT_FALSE(unshaded.defersBlend());
   EXPECT_NEAR(smallest / raycaster.minimumStep(unshaded), 2.0, 1e-3);
+  Frame withField = test::frameOf(c.volume, tf, c.camera, oneLoop, 1.0);
+  ASSERT_TRUE(withField.usesFieldWithGradient());
+  ASSERT_FALSE(withField.defersBlend());
+  EXPECT_EQ(raycaster.minimumStep(withField), raycaster.minimumStep(unshaded));
   Image im = raycaster.render(test::frameOf(c.volume, tf, c.camera, c.settings, smallest * 1.01));
   expectFinite(im);
   EXPECT_NEAR(im.at(4, 4).a, 1 - std::pow(1 - a, 10.0), 1e-3);  // some 18700 segments, all taken

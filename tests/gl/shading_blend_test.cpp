@@ -4,7 +4,9 @@
 #include <cmath>
 #include <set>
 
+#include "core/reference.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
 
 namespace volray {
@@ -51,6 +53,72 @@ TEST(Shading, HeadlightOnASphereGivesAmbientPlusDiffusePlusSpecular) {
       EXPECT_NEAR(p.r, 1.0 * 0.7 + 0.25, 1e-3) << toString(blend) << " " << toString(g);
       EXPECT_NEAR(p.g, 0.8 * 0.7 + 0.25, 1e-3) << toString(blend) << " " << toString(g);
       EXPECT_NEAR(p.b, 0.6 * 0.7 + 0.25, 1e-3) << toString(blend) << " " << toString(g);
+    }
+  }
+}
+
+// A shaded trilinear composite takes f and its gradient from one texture of the voxels'
+// values and central differences (Frame::usesFieldWithGradient): the same gradient as
+// central differences of the field at the sample (CONTRACT §3), which the CPU reference
+// takes, on a rotated, anisotropic grid, from float and 16-bit textures, with surface
+// enhancement too. (Cubic takes six samples and is compared the same way.)
+TEST(Shading, FieldWithGradientShadesAsCentralDifferencesOfTheField) {
+  Volume blob = test::blobPhantom();
+  double c = std::cos(0.5), sn = std::sin(0.5);
+  blob.direction = glm::dmat3(glm::dvec3(c, sn, 0), glm::dvec3(-sn, c, 0), glm::dvec3(0, 0, 1));
+  TransferFunction tf = test::blueToOrange(blob, 0.6);
+  Camera camera = test::obliqueView(blob);
+  for (int variant = 0; variant < 4; ++variant) {
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.shading.model = ShadingModel::blinnPhong;
+    s.termination = 0;
+    if (variant == 1) s.gradient = GradientSource::precomputed;
+    if (variant == 2) s.gradientOpacity = glm::dvec2(0, 20);
+    if (variant == 3) s.interpolation = Interpolation::cubic;
+    Frame frame = test::frameOf(blob, tf, camera, s, 0.25);
+    ASSERT_EQ(frame.usesFieldWithGradient(), variant != 3) << variant;
+    ReferenceResult ref = renderReference(blob, frame, {});
+    for (TextureFormat format : {TextureFormat::r32f, TextureFormat::r16}) {
+      Image gpu = test::renderFrame(blob, frame, format);
+      // Measured: 4.8e-4, surface enhancement 2.3e-3 (its ramp of |grad f| cuts the opacity
+      // where float rounding of |grad f| decides), cubic 8.6e-5; the six-sample walk gave
+      // the same figures to 1e-7.
+      double tolerance = variant == 2 ? 3e-3 : 1e-3;
+      EXPECT_LT(test::maxDifference(gpu, ref.image), tolerance) << variant << " " << int(format);
+    }
+    EXPECT_GT(test::maxDifference(ref.image, Image(32, 32)), 0.1) << variant << ": not empty";
+  }
+}
+
+// The gradient textures hold g divided by a power of two fitted to the volume's range:
+// half floats would overflow on data of large values (65504) and lose digits on small ones.
+// The same field at 10^-6, 1 and 10^6 times its values (its TF with it) shades the same:
+// N = -grad f / |grad f| does not see the scale.
+TEST(Shading, GradientTexturesKeepTheirDigitsAtAnyScale) {
+  Volume blob = test::blobPhantom();
+  Camera camera = test::obliqueView(blob);
+  for (GradientSource g :
+       {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
+    RenderSettings s;
+    s.width = s.height = 24;
+    s.shading.model = ShadingModel::blinnPhong;
+    s.gradient = g;
+    s.classification = Classification::pre;  // the gradient alone in the texture: RGBA16F
+    if (g == GradientSource::central) s.classification = Classification::post;  // with f: RGBA32F
+    Image first;
+    for (double scale : {1.0, 1e-6, 1e6}) {
+      Volume v = blob;
+      for (float& x : v.editValues()) x = float(x * scale);
+      v.finalize("scaled");
+      TransferFunction tf = test::blueToOrange(v, 0.6);
+      Image im = test::renderVolume(v, tf, camera, s, 0.5);
+      for (const auto& p : im.pixels)
+        for (int k = 0; k < 4; ++k) ASSERT_TRUE(std::isfinite(p[k])) << toString(g) << " " << scale;
+      if (scale == 1.0)
+        first = im;
+      else
+        EXPECT_LT(test::maxDifference(im, first), 2e-3) << toString(g) << " at " << scale;
     }
   }
 }
@@ -191,14 +259,20 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
     ShaderSource src = assembleShader("raycast.frag", v.defines, files);
     return std::pair{names, src.text};
   };
-  RenderSettings off, on;
-  on.shading.model = ShadingModel::blinnPhong;
+  RenderSettings off, on, onCubic;
+  on.shading.model = onCubic.shading.model = ShadingModel::blinnPhong;
+  onCubic.interpolation = Interpolation::cubic;  // six samples a gradient, not the texture
   auto [offUniforms, offText] = activeUniforms(off);
   auto [onUniforms, onText] = activeUniforms(on);
-  for (const char* u : {"uShininess", "uLightDirection", "uWorldFromIndexGradient"}) {
+  auto [cubicUniforms, cubicText] = activeUniforms(onCubic);
+  for (const char* u : {"uShininess", "uLightDirection", "uWorldFromIndexGradient",
+                        "uGradientVolume", "uGradientVolumeScale"})
     EXPECT_FALSE(offUniforms.count(u)) << u;
+  for (const char* u : {"uShininess", "uLightDirection", "uGradientVolume", "uGradientVolumeScale"})
     EXPECT_TRUE(onUniforms.count(u)) << u;
-  }
+  EXPECT_FALSE(onUniforms.count("uVolume"));  // f comes with the gradient
+  for (const char* u : {"uShininess", "uLightDirection", "uWorldFromIndexGradient", "uVolume"})
+    EXPECT_TRUE(cubicUniforms.count(u)) << u;
   EXPECT_TRUE(offUniforms.count("uTransferTable"));
   EXPECT_NE(offText.find("#define SHADING 0\n"), std::string::npos);
   EXPECT_NE(onText.find("#define SHADING 1\n"), std::string::npos);

@@ -43,7 +43,12 @@ TEST(ShaderVariant, KeyFollowsTheFeaturesInUseOnly) {
   shadedPrecomputed.gradient = GradientSource::precomputed;
   EXPECT_NE(keyOf(shaded), keyOf(shadedSobel));
   EXPECT_NE(keyOf(a), keyOf(shaded));
-  // Sobel and precomputed gradients differ in the texture, not in the fragment code.
+  // A trilinear field's precomputed gradient is its central differences: one variant, the
+  // field and gradient in one texture (Frame::usesFieldWithGradient).
+  EXPECT_EQ(keyOf(shaded), keyOf(shadedPrecomputed));
+  // Where the texture holds the gradient alone, Sobel and precomputed differ in the
+  // texture, not in the fragment code.
+  shadedSobel.classification = shadedPrecomputed.classification = Classification::pre;
   EXPECT_EQ(keyOf(shadedSobel), keyOf(shadedPrecomputed));
 }
 
