@@ -1,8 +1,8 @@
-// Where a frame's time goes: for the CT and the MRI at 512^2 and 1024^2, unshaded and
-// Blinn-Phong, empty-space skipping off and on, over a 12-view orbit (azimuth +30 degrees
-// per view from the scene's camera): the median frame, the samples taken per frame (blended
-// segments, counted by the shader), ns per sample, and the ceiling -- the ns per sample of a
-// shader that only takes as many trilinear samples of the volume texture along the same
+// Where a frame's time goes: for the CT and the MRI at 512^2 and 1024^2, unshaded,
+// Blinn-Phong and MIP (the scene's TF), empty-space skipping off and on, over a 12-view orbit
+// (azimuth +30 degrees per view from the scene's camera): the median frame, the samples taken per
+// frame (blended segments, counted by the shader), ns per sample, and the ceiling -- the ns per
+// sample of a shader that only takes as many trilinear samples of the volume texture along the same
 // rays (shaders/sample_ceiling.frag). The ray caster's own per-sample work is the excess.
 //   ./build/tests/volray_bench --benchmark_filter=SampleCost
 #include <benchmark/benchmark.h>
@@ -38,12 +38,15 @@ void SampleCost(benchmark::State& state) {
   if (!volumes.count(scene.volume)) volumes.emplace(scene.volume, readVolume(scene.volume));
   const Volume& volume = volumes.at(scene.volume);
   const int size = int(state.range(1));
-  const bool shaded = state.range(2) != 0, skip = state.range(3) != 0;
+  const int mode = int(state.range(2));  // 0 unshaded, 1 Blinn-Phong, 2 MIP
+  const bool skip = state.range(3) != 0;
   scene.render.width = scene.render.height = size;
-  if (shaded) scene.render.shading.model = ShadingModel::blinnPhong;
+  if (mode == 1) scene.render.shading.model = ShadingModel::blinnPhong;
+  if (mode == 2) scene.render.blend = Blend::mip;
   scene.render.skipEmpty = skip;
-  state.SetLabel(std::string(state.range(0) == 0 ? "CT" : "MRI") +
-                 (shaded ? " blinn-phong" : " unshaded") + (skip ? " skip" : " no-skip"));
+  const char* modeName[] = {" unshaded", " blinn-phong", " mip"};
+  state.SetLabel(std::string(state.range(0) == 0 ? "CT" : "MRI") + modeName[mode] +
+                 (skip ? " skip" : " no-skip"));
 
   Raycaster raycaster(test::sharedContext());
   raycaster.upload(volume, TextureFormat::r32f);
@@ -74,8 +77,8 @@ void SampleCost(benchmark::State& state) {
       median(ceilingNs) > 0 ? median(nsPerSample) / median(ceilingNs) : 0;
 }
 BENCHMARK(SampleCost)
-    ->ArgsProduct({{0, 1}, {512, 1024}, {0, 1}, {0, 1}})
-    ->ArgNames({"data", "size", "shaded", "skip"})
+    ->ArgsProduct({{0, 1}, {512, 1024}, {0, 1, 2}, {0, 1}})
+    ->ArgNames({"data", "size", "mode", "skip"})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
