@@ -71,9 +71,11 @@ constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
 // and 40-HU / 8-unit peak TFs, 256^2, 1/4 to 1 voxel; measured 2026-12-20, after the loop
 // held one rule per segment, on a noisy machine): unshaded 0.8 to 1.8, median 1.16;
 // Blinn-Phong 0.9 to 2.5, median 1.6 (more of its segments are not zero, and each of those
-// is shaded). Before that change: 1.8 and 2.0.
+// is shaded). Before that change: 1.8 and 2.0. Blinn-Phong re-measured the same day once
+// post-interpolative shaded frames took f with its gradient in one fetch (pre-integration
+// still takes six samples a gradient): 1.03 to 2.68, median 1.82.
 constexpr double kPreintegrationCost = 1.2;
-constexpr double kPreintegrationCostShaded = 1.6;
+constexpr double kPreintegrationCostShaded = 1.8;
 // The probe's squared differences must be spread over at least this many pixels for its
 // standard error to mean something (about where the mean of a sample is near normal).
 constexpr double kMinEffectivePixels = 32;
