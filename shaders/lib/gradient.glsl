@@ -6,8 +6,9 @@
 //                (6 extra samples; at the faces the offset sample clamps to the face and the
 //                difference is still divided by 2 spacings);
 //   precomputed: central differences at the voxels (compute_gradients.comp), interpolated;
-//                for a trilinear field these equal `central` (core/frame.cpp), so a shaded
-//                post-interpolative composite takes both from one texture that holds f too
+//                for a trilinear field these equal `central` (core/frame.cpp), so such a
+//                frame's central differences read the texture too, which then holds f as
+//                well: a post-interpolative composite takes both in one fetch
 //                (FIELD_WITH_GRADIENT, fieldWithGradientAt);
 //   sobel:       the 3x3x3 Sobel-smoothed gradient at the voxels, interpolated.
 #include "lib/sample.glsl"

@@ -89,8 +89,8 @@ class Field {
     if (interpolation_ == Interpolation::nearest) return;  // constant within the piece
     crossingsOf([&](const glm::dvec3& x) { return value(x); }, o, d, a, b, values, out);
     if (v_.masked())
-      crossingsOf([&](const glm::dvec3& x) { return invalidWeight(x); }, o, d, a, b,
-                  {1.0 / 512}, out);
+      crossingsOf([&](const glm::dvec3& x) { return invalidWeight(x); }, o, d, a, b, {1.0 / 512},
+                  out);
   }
 
   // The reconstruction's weight on non-finite voxels at x.

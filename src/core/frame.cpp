@@ -34,7 +34,7 @@ bool Frame::usesSegmentTable() const {
 }
 bool Frame::defersBlend() const {
   // The field with its gradient makes a segment's normal free: nothing costly to defer.
-  return compositesSegments(settings_) && !fieldWithGradient_ &&
+  return compositesSegments(settings_) && !samplesFieldWithGradient_ &&
          (usesGradient() || settings_.model == OpticalModel::singleScattering);
 }
 bool Frame::usesEarlyTermination() const {
@@ -136,17 +136,17 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   // interpolation of the voxels' central differences: along x, with x = i + a,
   //   f(x + 1) - f(x - 1) = (1 - a) (v[i+1] - v[i-1]) + a (v[i+2] - v[i]),
   // and the other axes' weights are common to both samples (at a face, clamp-to-edge gives
-  // v[-1] = v[0] in both). So one texel fetch gives f and the gradient that six samples
-  // would (CONTRACT §3), where the walk takes both at the same point: a post-interpolative
-  // segment's midpoint (pre-interpolative and pre-integrated classify elsewhere; the
-  // isosurface shades at its refined crossing; single scattering samples the light too).
+  // v[-1] = v[0] in both). So one texel fetch gives the gradient that six samples would
+  // (CONTRACT §3), and f with it where the walk samples f at the point it shades: a
+  // post-interpolative segment's midpoint (pre-interpolative and pre-integrated classify
+  // elsewhere, the isosurface shades at its refined crossing).
   const RenderSettings& r = f.settings_;
-  f.fieldWithGradient_ =
-      r.blend == Blend::composite && r.model == OpticalModel::emissionAbsorption &&
-      r.classification == Classification::post &&
-      (r.shading.model != ShadingModel::none || r.gradientOpacity) &&
-      r.gradient != GradientSource::sobel && r.interpolation == Interpolation::linear &&
-      !f.masked_ && volume.voxelCount() <= kFieldWithGradientVoxels;
+  f.fieldWithGradient_ = f.usesGradient() && r.gradient != GradientSource::sobel &&
+                         r.interpolation == Interpolation::linear && !f.masked_ &&
+                         volume.voxelCount() <= kFieldWithGradientVoxels;
+  f.samplesFieldWithGradient_ = f.fieldWithGradient_ && r.blend == Blend::composite &&
+                                r.model == OpticalModel::emissionAbsorption &&
+                                r.classification == Classification::post;
   // A masked MIP / MinIP needs each sample's validity (one that sees none shows the
   // background), which a skipped run of segments does not ask.
   if (f.masked_ && isExtremum(f.settings_.blend)) f.settings_.skipEmpty = false;

@@ -31,12 +31,16 @@ class Frame {
   bool usesGradientVolume() const;
   // The per-voxel gradient that texture holds: precomputed (central differences) or Sobel.
   GradientSource gradientVolumeSource() const;
-  // A shaded post-interpolative composite of a trilinear field that is not masked takes f
-  // and its gradient in one fetch of an RGBA32F texture (world grad f, f) and shades each
-  // segment as it goes: central differences of a trilinear field, one voxel apart, are the
-  // trilinear interpolation of the voxels' central differences (CONTRACT §3), so the
-  // texture gives `central` and `precomputed` alike. Up to kFieldWithGradientVoxels.
+  // The gradient texture holds f too, RGBA32F (world grad f, f): a frame that takes the
+  // gradient (central or precomputed) of a trilinear field that is not masked, up to
+  // kFieldWithGradientVoxels. Central differences of a trilinear field, one voxel apart, are
+  // the trilinear interpolation of the voxels' central differences (CONTRACT §3), so one
+  // fetch gives the gradient that six samples would.
   bool usesFieldWithGradient() const { return fieldWithGradient_; }
+  // And the walk takes f from that fetch too, shading each segment as it goes instead of
+  // deferring: post-interpolative emission-absorption compositing, which classifies at the
+  // midpoint it shades at.
+  bool samplesFieldWithGradient() const { return samplesFieldWithGradient_; }
   // The volume classified per voxel (pre-interpolative classification).
   bool usesClassifiedVolume() const;
   bool usesPreintegrationTable() const;
@@ -76,6 +80,7 @@ class Frame {
   double step_ = 0;
   bool masked_ = false;
   bool fieldWithGradient_ = false;
+  bool samplesFieldWithGradient_ = false;
 };
 
 // The most voxels for which a shaded frame holds f with its gradient (16 bytes a voxel:

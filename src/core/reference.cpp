@@ -244,14 +244,13 @@ class RayIntegrator {
         double a = pieces[q], b = pieces[q + 1];
         if (!(b > a)) continue;
         double fa = kappa(a), fm = kappa(0.5 * (a + b)), fb = kappa(b);
-        depth += adaptiveSimpson(kappa, a, b, fa, fm, fb, (b - a) * (fa + 4 * fm + fb) / 6, 1e-9, 0);
+        depth +=
+            adaptiveSimpson(kappa, a, b, fa, fm, fb, (b - a) * (fa + 4 * fm + fb) / 6, 1e-9, 0);
         if (!(depth < 60)) return 0;  // exp(-60) ~ 1e-26; also an opaque (infinite) sample
       }
     }
     return std::exp(-depth);
   }
-
-
 
   struct Accumulator {
     Slab slab;  // of everything in front
@@ -390,7 +389,8 @@ class RayIntegrator {
       integral += simpson(8);  // a cubic per cell: Simpson is exact for it
     }
     if (!(length > 0)) return miss();
-    glm::dvec4 pixel = mapThroughTf(integral / length), rough = mapThroughTf(coarseIntegral / length);
+    glm::dvec4 pixel = mapThroughTf(integral / length),
+               rough = mapThroughTf(coarseIntegral / length);
     double error = 0;
     for (int c = 0; c < 4; ++c) error = std::max(error, std::abs(pixel[c] - rough[c]));
     return {pixel, error};

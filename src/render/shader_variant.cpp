@@ -18,7 +18,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"GRADIENT_OPACITY", s.gradientOpacity ? "1" : "0"},
       {"NEEDS_GRADIENT", frame.usesGradient() ? "1" : "0"},
       {"GRADIENT_VOLUME", frame.usesGradientVolume() ? "1" : "0"},
-      {"FIELD_WITH_GRADIENT", frame.usesFieldWithGradient() ? "1" : "0"},
+      {"FIELD_WITH_GRADIENT", frame.samplesFieldWithGradient() ? "1" : "0"},
       {"EARLY_TERMINATION", frame.usesEarlyTermination() ? "1" : "0"},
       {"JITTER", s.jitter ? "1" : "0"},
       {"SKIP_EMPTY", frame.usesEmptySpaceSkipping() ? "1" : "0"},

@@ -85,7 +85,7 @@ TEST(Extremes, ShadedWalksAtTheSmallestStepSoftwareGlAllows) {
   ASSERT_FALSE(unshaded.defersBlend());
   EXPECT_NEAR(smallest / raycaster.minimumStep(unshaded), 2.0, 1e-3);
   Frame withField = test::frameOf(c.volume, tf, c.camera, oneLoop, 1.0);
-  ASSERT_TRUE(withField.usesFieldWithGradient());
+  ASSERT_TRUE(withField.samplesFieldWithGradient());
   ASSERT_FALSE(withField.defersBlend());
   EXPECT_EQ(raycaster.minimumStep(withField), raycaster.minimumStep(unshaded));
   Image im = raycaster.render(test::frameOf(c.volume, tf, c.camera, c.settings, smallest * 1.01));

@@ -57,18 +57,19 @@ TEST(Shading, HeadlightOnASphereGivesAmbientPlusDiffusePlusSpecular) {
   }
 }
 
-// A shaded trilinear composite takes f and its gradient from one texture of the voxels'
-// values and central differences (Frame::usesFieldWithGradient): the same gradient as
-// central differences of the field at the sample (CONTRACT §3), which the CPU reference
-// takes, on a rotated, anisotropic grid, from float and 16-bit textures, with surface
-// enhancement too. (Cubic takes six samples and is compared the same way.)
+// A shaded trilinear frame takes its gradient from one texture of the voxels' values and
+// central differences (Frame::usesFieldWithGradient; a post-interpolative composite f too):
+// the same gradient as central differences of the field at the sample (CONTRACT §3), which
+// the CPU reference takes, on a rotated, anisotropic grid, from float and 16-bit textures,
+// with surface enhancement, pre-integration and the isosurface too. (Cubic takes six
+// samples and is compared the same way.)
 TEST(Shading, FieldWithGradientShadesAsCentralDifferencesOfTheField) {
   Volume blob = test::blobPhantom();
   double c = std::cos(0.5), sn = std::sin(0.5);
   blob.direction = glm::dmat3(glm::dvec3(c, sn, 0), glm::dvec3(-sn, c, 0), glm::dvec3(0, 0, 1));
   TransferFunction tf = test::blueToOrange(blob, 0.6);
   Camera camera = test::obliqueView(blob);
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 6; ++variant) {
     RenderSettings s;
     s.width = s.height = 32;
     s.shading.model = ShadingModel::blinnPhong;
@@ -76,14 +77,20 @@ TEST(Shading, FieldWithGradientShadesAsCentralDifferencesOfTheField) {
     if (variant == 1) s.gradient = GradientSource::precomputed;
     if (variant == 2) s.gradientOpacity = glm::dvec2(0, 20);
     if (variant == 3) s.interpolation = Interpolation::cubic;
+    if (variant == 4) s.classification = Classification::preintegrated;  // the gradient alone
+    if (variant == 5) {
+      s.blend = Blend::isosurface;
+      s.iso = 120;
+    }
     Frame frame = test::frameOf(blob, tf, camera, s, 0.25);
     ASSERT_EQ(frame.usesFieldWithGradient(), variant != 3) << variant;
+    ASSERT_EQ(frame.samplesFieldWithGradient(), variant <= 2) << variant;
     ReferenceResult ref = renderReference(blob, frame, {});
     for (TextureFormat format : {TextureFormat::r32f, TextureFormat::r16}) {
       Image gpu = test::renderFrame(blob, frame, format);
       // Measured: 4.8e-4, surface enhancement 2.3e-3 (its ramp of |grad f| cuts the opacity
-      // where float rounding of |grad f| decides), cubic 8.6e-5; the six-sample walk gave
-      // the same figures to 1e-7.
+      // where float rounding of |grad f| decides), cubic 8.6e-5, pre-integrated 4.2e-4, the
+      // isosurface 1.3e-5; six samples a gradient gave the same figures to 1e-7.
       double tolerance = variant == 2 ? 3e-3 : 1e-3;
       EXPECT_LT(test::maxDifference(gpu, ref.image), tolerance) << variant << " " << int(format);
     }
@@ -98,14 +105,19 @@ TEST(Shading, FieldWithGradientShadesAsCentralDifferencesOfTheField) {
 TEST(Shading, GradientTexturesKeepTheirDigitsAtAnyScale) {
   Volume blob = test::blobPhantom();
   Camera camera = test::obliqueView(blob);
-  for (GradientSource g :
-       {GradientSource::central, GradientSource::precomputed, GradientSource::sobel}) {
+  struct Case {
+    GradientSource gradient;
+    Interpolation interpolation;
+    const char* texture;
+  };
+  for (Case k : {Case{GradientSource::central, Interpolation::linear, "RGBA32F with f"},
+                 Case{GradientSource::sobel, Interpolation::linear, "RGBA16F"},
+                 Case{GradientSource::precomputed, Interpolation::cubic, "RGBA16F"}}) {
     RenderSettings s;
     s.width = s.height = 24;
     s.shading.model = ShadingModel::blinnPhong;
-    s.gradient = g;
-    s.classification = Classification::pre;  // the gradient alone in the texture: RGBA16F
-    if (g == GradientSource::central) s.classification = Classification::post;  // with f: RGBA32F
+    s.gradient = k.gradient;
+    s.interpolation = k.interpolation;
     Image first;
     for (double scale : {1.0, 1e-6, 1e6}) {
       Volume v = blob;
@@ -114,11 +126,11 @@ TEST(Shading, GradientTexturesKeepTheirDigitsAtAnyScale) {
       TransferFunction tf = test::blueToOrange(v, 0.6);
       Image im = test::renderVolume(v, tf, camera, s, 0.5);
       for (const auto& p : im.pixels)
-        for (int k = 0; k < 4; ++k) ASSERT_TRUE(std::isfinite(p[k])) << toString(g) << " " << scale;
+        for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(p[c])) << k.texture << " " << scale;
       if (scale == 1.0)
         first = im;
       else
-        EXPECT_LT(test::maxDifference(im, first), 2e-3) << toString(g) << " at " << scale;
+        EXPECT_LT(test::maxDifference(im, first), 2e-3) << k.texture << " at " << scale;
     }
   }
 }

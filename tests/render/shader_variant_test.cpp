@@ -63,8 +63,9 @@ TEST(ShaderVariant, EveryDefineIsZeroOrAnEnumValue) {
   EXPECT_EQ(d.at("BLEND"), std::to_string(int(Blend::isosurface)));
   EXPECT_EQ(d.at("SHADING"), std::to_string(int(ShadingModel::cookTorrance)));
   EXPECT_EQ(d.at("NEEDS_GRADIENT"), "1");
-  EXPECT_EQ(d.at("GRADIENT_VOLUME"), "0");
-  EXPECT_EQ(d.at("EARLY_TERMINATION"), "0");  // only compositing terminates early
+  EXPECT_EQ(d.at("GRADIENT_VOLUME"), "1");      // central differences, from the texture (linear)
+  EXPECT_EQ(d.at("FIELD_WITH_GRADIENT"), "0");  // the isosurface samples f itself
+  EXPECT_EQ(d.at("EARLY_TERMINATION"), "0");    // only compositing terminates early
   EXPECT_EQ(d.at("CLASSIFY"), std::to_string(int(Classification::post)));
 }
 
