@@ -72,10 +72,10 @@ constexpr int kLevels = 9;  // 4 voxels down to 1/64 voxel
 // held one rule per segment, on a noisy machine): unshaded 0.8 to 1.8, median 1.16;
 // Blinn-Phong 0.9 to 2.5, median 1.6 (more of its segments are not zero, and each of those
 // is shaded). Before that change: 1.8 and 2.0. Blinn-Phong re-measured the same day once
-// post-interpolative shaded frames took f with its gradient in one fetch (pre-integration
-// still takes six samples a gradient): 1.03 to 2.68, median 1.82.
+// post-interpolative shaded frames took f with its gradient in one fetch and
+// pre-integration its gradient alone from the same texture: 0.96 to 2.29, median 1.71.
 constexpr double kPreintegrationCost = 1.2;
-constexpr double kPreintegrationCostShaded = 1.8;
+constexpr double kPreintegrationCostShaded = 1.7;
 // The probe's squared differences must be spread over at least this many pixels for its
 // standard error to mean something (about where the mean of a sample is near normal).
 constexpr double kMinEffectivePixels = 32;
