@@ -83,10 +83,11 @@ class Frame {
   bool samplesFieldWithGradient_ = false;
 };
 
-// The most voxels for which a shaded frame holds f with its gradient (16 bytes a voxel:
-// 256 MiB); a larger volume takes six samples per gradient, as memory matters more there
-// (README, Formats at scale).
-inline constexpr std::size_t kFieldWithGradientVoxels = std::size_t(1) << 24;
+// The most voxels for which a shaded frame holds f with its gradient (16 bytes a voxel: at
+// most 128 MiB more, the CT's 113 MB); a larger volume takes six samples per gradient, as
+// memory matters more there (README, Formats at scale: a 512^3 render holds 2x its voxel
+// bytes).
+inline constexpr std::size_t kFieldWithGradientVoxels = std::size_t(1) << 23;
 
 // The scene's TF, camera and step against this volume.
 Frame resolve(const Scene& scene, const Volume& volume);

@@ -95,6 +95,43 @@ TEST(Frame, UnshadedFramesTakeNoGradient) {
   EXPECT_TRUE(frameWith(s).usesGradientVolume());
 }
 
+// Which shaded frames take their gradient (and f) from the texture of (grad f, f): the
+// trilinear ones, central or precomputed, not masked, up to kFieldWithGradientVoxels.
+TEST(Frame, ShadedTrilinearFramesTakeTheGradientFromOneTexture) {
+  RenderSettings s;
+  s.shading.model = ShadingModel::blinnPhong;
+  Frame post = frameWith(s);
+  EXPECT_TRUE(post.usesFieldWithGradient() && post.samplesFieldWithGradient());
+  EXPECT_TRUE(post.usesGradientVolume());
+  EXPECT_FALSE(post.defersBlend());  // the normal comes with f
+  EXPECT_EQ(post.gradientVolumeSource(), GradientSource::precomputed);
+  s.classification = Classification::preintegrated;
+  Frame pre = frameWith(s);
+  EXPECT_TRUE(pre.usesFieldWithGradient());
+  EXPECT_FALSE(pre.samplesFieldWithGradient());  // it classifies at the cuts, not the midpoint
+  EXPECT_TRUE(pre.defersBlend());
+  s.classification = Classification::post;
+  s.gradient = GradientSource::sobel;
+  EXPECT_FALSE(frameWith(s).usesFieldWithGradient());
+  EXPECT_EQ(frameWith(s).gradientVolumeSource(), GradientSource::sobel);
+  s.gradient = GradientSource::central;
+  s.interpolation = Interpolation::cubic;  // six B-spline samples: another gradient
+  EXPECT_FALSE(frameWith(s).usesFieldWithGradient() || frameWith(s).usesGradientVolume());
+  s.interpolation = Interpolation::linear;
+  Volume masked = grid();
+  masked.editValues()[5] = std::nanf("");
+  masked.finalize("masked grid");
+  EXPECT_FALSE(resolveFrame(s, post.tf(), Camera{}, masked).usesFieldWithGradient());
+  // Past the size, six samples: the volume's memory matters more there. (Dims alone: the
+  // decision reads the voxel count, not the voxels.)
+  Volume large = grid(), larger = grid();
+  large.dims = {256, 256, 128};  // 2^23 voxels
+  larger.dims = {256, 256, 129};
+  EXPECT_TRUE(resolveFrame(s, post.tf(), Camera{}, large).usesFieldWithGradient());
+  EXPECT_FALSE(resolveFrame(s, post.tf(), Camera{}, larger).usesFieldWithGradient());
+  EXPECT_TRUE(resolveFrame(s, post.tf(), Camera{}, larger).defersBlend());
+}
+
 TEST(Frame, PreintegrationSettingsLiveOnlyWithPreintegration) {
   RenderSettings s;
   s.preintegrationTableSize = 1024;
