@@ -15,7 +15,7 @@ layout(rgba16f, binding = 0) uniform writeonly image3D uGradients;
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing) / scale
 
 // Differences only: the offset of the texel map cancels, and adding it would cost digits.
-float voxel(ivec3 p) { return texelFetch(uVolume, clamp(p, ivec3(0), ivec3(uDims) - 1), 0).r * uValueScale; }
+float voxel(ivec3 p) { return voxelTexel(p) * uValueScale; }
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID);

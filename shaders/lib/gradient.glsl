@@ -18,9 +18,9 @@ uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
 #if GRADIENT_VOLUME
 layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f / scale per voxel
 uniform float uGradientVolumeScale;  // a power of two: half floats keep their digits
-#endif
-#if FIELD_WITH_GRADIENT
-// (world grad f, f) at a voxel index point: one fetch of the texture (CONTRACT §3).
+
+// (world grad f, f) at a voxel index point: one fetch of the texture (CONTRACT §3); w is f
+// where the texture holds it (FIELD_WITH_GRADIENT), else 0.
 vec4 fieldWithGradientAt(vec3 index) {
   vec4 texel = texture(uGradientVolume, (index + 0.5) / uDims);
   return vec4(uGradientVolumeScale * texel.xyz, texel.w);
@@ -42,7 +42,7 @@ vec3 gradientAtIndex(vec3 index) {
                           sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));
   return uWorldFromIndexGradient * (0.5 * differences);
 #else
-  return uGradientVolumeScale * texture(uGradientVolume, (index + 0.5) / uDims).xyz;
+  return fieldWithGradientAt(index).xyz;
 #endif
 }
 

@@ -10,8 +10,7 @@ uniform float uValueOffset;
 
 vec3 indexOf(vec3 world) { return (uIndexFromWorld * vec4(world, 1.0)).xyz; }
 
-// Voxel p's value in data units, p clamped to the grid (as the sampler's clamp-to-edge).
-float voxelValue(ivec3 p) {
-  ivec3 voxel = clamp(p, ivec3(0), ivec3(uDims) - 1);
-  return texelFetch(uVolume, voxel, 0).r * uValueScale + uValueOffset;
-}
+// Voxel p's texel, p clamped to the grid (as the sampler's clamp-to-edge), and its value in
+// data units.
+float voxelTexel(ivec3 p) { return texelFetch(uVolume, clamp(p, ivec3(0), ivec3(uDims) - 1), 0).r; }
+float voxelValue(ivec3 p) { return voxelTexel(p) * uValueScale + uValueOffset; }

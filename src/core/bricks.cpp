@@ -72,44 +72,36 @@ BrickGrid buildBrickGrid(const Volume& v, int edge) {
   return g;
 }
 
-BrickGrid mergedWithNeighbours(const BrickGrid& grid) {
-  BrickGrid wide = grid;
-  const glm::ivec3 c = grid.count;
-  auto at = [&](glm::ivec3 b) { return (std::size_t(b.z) * c.y + b.y) * c.x + b.x; };
-  for (int z = 0; z < c.z; ++z)
-    for (int y = 0; y < c.y; ++y)
-      for (int x = 0; x < c.x; ++x) {
-        glm::vec2& r = wide.range[at({x, y, z})];
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              glm::ivec3 n(x + dx, y + dy, z + dz);
-              if (glm::any(glm::lessThan(n, glm::ivec3(0))) ||
-                  glm::any(glm::greaterThanEqual(n, c)))
-                continue;
-              glm::vec2 o = grid.range[at(n)];
-              r = glm::vec2(std::min(r.x, o.x), std::max(r.y, o.y));
-            }
-      }
-  return wide;
-}
+namespace {
 
-BrickGrid mergedWithUpperNeighbours(const BrickGrid& grid) {
-  BrickGrid block = grid;
+// Each brick's range merged with those of the bricks at offsets lo .. hi per axis that lie
+// in the grid.
+BrickGrid mergedOver(const BrickGrid& grid, int lo, int hi) {
+  BrickGrid merged = grid;
   const glm::ivec3 c = grid.count;
   auto at = [&](int x, int y, int z) { return (std::size_t(z) * c.y + y) * c.x + x; };
   for (int z = 0; z < c.z; ++z)
     for (int y = 0; y < c.y; ++y)
       for (int x = 0; x < c.x; ++x) {
-        glm::vec2& r = block.range[at(x, y, z)];
-        for (int dz = 0; dz <= std::min(1, c.z - 1 - z); ++dz)
-          for (int dy = 0; dy <= std::min(1, c.y - 1 - y); ++dy)
-            for (int dx = 0; dx <= std::min(1, c.x - 1 - x); ++dx) {
-              glm::vec2 o = grid.range[at(x + dx, y + dy, z + dz)];
+        glm::vec2& r = merged.range[at(x, y, z)];
+        for (int nz = std::max(0, z + lo); nz <= std::min(c.z - 1, z + hi); ++nz)
+          for (int ny = std::max(0, y + lo); ny <= std::min(c.y - 1, y + hi); ++ny)
+            for (int nx = std::max(0, x + lo); nx <= std::min(c.x - 1, x + hi); ++nx) {
+              glm::vec2 o = grid.range[at(nx, ny, nz)];
               r = glm::vec2(std::min(r.x, o.x), std::max(r.y, o.y));
             }
       }
-  return block;
+  return merged;
+}
+
+}  // namespace
+
+BrickGrid mergedWithNeighbours(const BrickGrid& grid) {
+  return mergedOver(grid, -1, 1);
+}
+
+BrickGrid mergedWithUpperNeighbours(const BrickGrid& grid) {
+  return mergedOver(grid, 0, 1);
 }
 
 BrickGrid coarsenedByTwo(const BrickGrid& fine) {
