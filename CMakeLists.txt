@@ -98,7 +98,7 @@ target_link_libraries(volray_window PUBLIC volray_gl PRIVATE PkgConfig::GLFW vol
 
 # --- app/view: the viewer's model (plain C++, unit-tested) and its window and panels ---
 add_library(volray_view_model STATIC src/app/view/tf_edit.cpp src/app/view/camera_control.cpp
-  src/app/view/viewer_model.cpp src/app/view/recent_files.cpp)
+  src/app/view/viewer_model.cpp src/app/view/recent_files.cpp src/app/view/input_replay.cpp)
 target_link_libraries(volray_view_model PUBLIC volray_core PRIVATE volray_warnings)
 
 # --- app: the volray command -----------------------------------------------------------

@@ -20,7 +20,8 @@ volray_test(volray_unit_tests unit
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_view_model_tests unit app/view/tf_edit_test.cpp
-  app/view/camera_control_test.cpp app/view/viewer_model_test.cpp app/view/recent_files_test.cpp)
+  app/view/camera_control_test.cpp app/view/viewer_model_test.cpp app/view/recent_files_test.cpp
+  app/view/input_replay_test.cpp)
 target_link_libraries(volray_view_model_tests PRIVATE volray_view_model)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/volume/vti_test.cpp

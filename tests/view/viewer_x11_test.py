@@ -80,9 +80,10 @@ def main():
         # A click high on the TF curve, at a quarter of the value axis: an opaque point.
         tf_top = h + 60
         drawn_before = len(x11.frames(log))
-        x11.xdotool("mousemove", "--window", window, w // 4, tf_top)
-        x11.xdotool("click", "1")
-        x11.xdotool("mousemove", "--window", window, w // 2, h // 2)  # away, so no tooltip
+        # The press, the release and the move away (no tooltip on the view) all between two
+        # of the viewer's frames: the click still lands where it was made.
+        x11.between_frames(viewer, "mousemove", "--window", window, w // 4, tf_top, "click",
+                           "1", "mousemove", "--window", window, w // 2, h // 2)
         shot2 = x11.settle(VOLRAY, WORK, window, view, "2_tf_edited", log, drawn_before)
         edited = x11.compare(VOLRAY, shot1, shot2)
         check(edited["share_above_8_255"] > 0.02, "a TF edit changed it (%.0f%% of the view)"
@@ -105,13 +106,10 @@ def main():
         x11.xdotool("mousemove", "--window", window, w + 130, 76)
         x11.xdotool("click", "1")
         x11.xdotool("type", "--delay", "5", bad)
-        # Held for a moment, as a hand would: Dear ImGui 1.86 misses a key pressed and
-        # released between two of its frames.
-        x11.xdotool("keydown", "Return")
-        time.sleep(0.15)
-        x11.xdotool("keyup", "Return")
-        x11.xdotool("mousemove", "--window", window, w // 2, h // 2)
-        x11.xdotool("click", "1")  # a click in the view takes the keyboard back from the field
+        # Enter pressed and released between two frames is still seen; a click in the view
+        # then takes the keyboard back from the field.
+        x11.between_frames(viewer, "key", "Return", "mousemove", "--window", window, w // 2,
+                           h // 2, "click", "1")
         shot5 = x11.settle(VOLRAY, WORK, window, view, "5_bad_file", log)  # may not redraw
         with open(log) as f:
             text = f.read()

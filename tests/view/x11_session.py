@@ -7,6 +7,7 @@ import os
 import re
 import select
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -66,6 +67,18 @@ def xdotool(*args):
     return run(["xdotool", *map(str, args)]).stdout.strip()
 
 
+def between_frames(viewer, *args):
+    """Runs `xdotool ARGS` with the viewer stopped (SIGSTOP), so that all its events reach
+    the viewer between two of its frames, as they do on a loaded machine or behind a slow
+    frame."""
+    viewer.send_signal(signal.SIGSTOP)
+    try:
+        xdotool(*args)
+        xdotool("sleep", "0.1")  # the server has delivered them
+    finally:
+        viewer.send_signal(signal.SIGCONT)
+
+
 def capture(window, view, path):
     """The window (view None) or the view's rectangle at its top left, from the X server."""
     xwd = subprocess.run(["xwd", "-silent", "-id", window], capture_output=True, timeout=30,
@@ -117,7 +130,11 @@ def settle(volray, work, window, view, name, log_path, since=None, timeout=30):
             shutil.copyfile(current, final)
             return final
         previous, before = current, now
-    sys.exit("the view did not settle within %d s (%s)" % (timeout, name))
+    with open(log_path) as f:
+        tail = f.read().splitlines()[-8:]
+    sys.exit("the view did not settle within %d s (%s): %d frames drawn (more than %s expected); "
+             "the viewer's log ends:\n  %s" % (timeout, name, len(frames(log_path)), since,
+                                              "\n  ".join(tail)))
 
 
 def close_window(display, window):

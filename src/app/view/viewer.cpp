@@ -27,6 +27,18 @@ Viewer::Viewer(const ViewOptions& options, std::unique_ptr<Volume> volume,
     self(w)->onKey(key, action, mods);
   });
   glfwSetCharCallback(window_.handle(), [](GLFWwindow* w, unsigned c) { self(w)->onChar(c); });
+  // The pointer's transitions go through input_ (input_replay.hpp: ImGui 1.86 samples them
+  // once per frame); ImGui's backend chains its button callback to this one.
+  glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) {
+    self(w)->input_.moved(float(x), float(y));
+  });
+  glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int) {
+    self(w)->noteEvent();
+    self(w)->input_.changed(InputReplay::Kind::button, button, action == GLFW_PRESS);
+  });
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_.handle(), &x, &y);
+  input_.moved(float(x), float(y));
   glfwSetDropCallback(window_.handle(), [](GLFWwindow* w, int n, const char** paths) {
     for (int i = 0; i < n; ++i) self(w)->pendingOpens_.emplace_back(paths[i]);
   });
@@ -60,6 +72,7 @@ void Viewer::run() {
     openPending();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    replayInput();
     ImGui::NewFrame();
     int fbWidth = 0, fbHeight = 0;
     glfwGetFramebufferSize(window_.handle(), &fbWidth, &fbHeight);
@@ -133,7 +146,8 @@ void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
 }
 
 double Viewer::waitSeconds() const {
-  if (!pendingOpens_.empty() || !thumbnailQueue_.empty() || ImGui::GetCurrentContext() == nullptr)
+  if (!pendingOpens_.empty() || !thumbnailQueue_.empty() || input_.pending() ||
+      ImGui::GetCurrentContext() == nullptr)
     return 0;
   double sinceInput = glfwGetTime() - lastInput_;
   if (!info_.fullQuality) return std::max(model_->quality.idleSeconds - sinceInput, 0.0) + 1e-3;
@@ -142,8 +156,27 @@ double Viewer::waitSeconds() const {
   return glfwGetTime() - lastEvent_ < 0.5 ? 1.0 / 60 : 0.5;
 }
 
+void Viewer::replayInput() {
+  auto frame = input_.nextFrame();
+  if (!frame) return;
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(frame->x, frame->y);
+  for (auto [button, down] : frame->buttons)
+    if (button >= 0 && button < IM_ARRAYSIZE(io.MouseDown)) io.MouseDown[button] = down;
+  for (auto [key, down] : frame->keys)
+    if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = down;
+  if (frame->keys.empty()) return;
+  // The modifiers as ImGui's GLFW backend derives them, from the replayed keys.
+  auto either = [&](int a, int b) { return io.KeysDown[a] || io.KeysDown[b]; };
+  io.KeyCtrl = either(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
+  io.KeyShift = either(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+  io.KeyAlt = either(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
+  io.KeySuper = either(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+}
+
 void Viewer::onKey(int key, int action, int mods) {
   noteEvent();
+  if (action != GLFW_REPEAT) input_.changed(InputReplay::Kind::key, key, action == GLFW_PRESS);
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   if (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput) return;
   bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;

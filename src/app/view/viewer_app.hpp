@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/view/input_replay.hpp"
 #include "app/view/panels.hpp"
 #include "app/view/recent_files.hpp"
 #include "app/view/viewer.hpp"
@@ -51,6 +52,8 @@ class Viewer {
   void onKey(int key, int action, int mods);
   void onChar(unsigned c);
   void handleViewMouse();
+  // This frame's pointer and keys from input_, over what ImGui's backend sampled.
+  void replayInput();
 
   // --- panels ------------------------------------------------------------------------
   void drawPanels(int fbWidth, int fbHeight);
@@ -113,6 +116,7 @@ class Viewer {
   Drag drag_ = Drag::none;
   TransferFunction windowBase_;
   ImVec2 dragTotal_{0, 0};
+  InputReplay input_;
   ImVec2 lastMouse_{-1, -1};
   double lastInput_ = -1e9, lastEvent_ = 0;
   bool showHelp_ = false;
