@@ -18,6 +18,7 @@ uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing) / scale
 float voxel(ivec3 p) { return voxelTexel(p) * uValueScale; }
 
 void main() {
+  latchVolume();
   ivec3 p = ivec3(gl_GlobalInvocationID);
   if (any(greaterThanEqual(p, ivec3(uDims)))) return;
   vec3 g = vec3(0.0);

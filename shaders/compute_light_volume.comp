@@ -15,6 +15,11 @@ uniform vec3 uLightVolumeTexels;  // texels per axis
 uniform mat4 uWorldFromIndex;
 
 void main() {
+  latchVolume();
+  latchTransferFunction();
+  latchSkip();
+  latchLights();
+  latchShadow();
   ivec3 texel = ivec3(gl_GlobalInvocationID);
   if (any(greaterThanEqual(texel, ivec3(uLightVolumeTexels)))) return;
   vec3 index = vec3(texel) * (uDims - 1.0) / max(uLightVolumeTexels - 1.0, vec3(1.0));

@@ -5,7 +5,9 @@
 // what happens at each segment.
 // Every lib file a blend file uses is included here, before the #if: the assembler includes
 // each file once, so a file first met inside a disabled branch would be missing elsewhere.
+#define LATCH_BY_FRAG_COORD
 #include "lib/constants.glsl"
+#include "lib/latch.glsl"
 #include "lib/image.glsl"
 #include "lib/volume.glsl"
 #include "lib/ray.glsl"
@@ -42,6 +44,25 @@
 
 uniform float uStep;       // segment length d, mm
 uniform int uMaxSegments;  // bound of the loop: the box diagonal / d, and 2 more
+float gStep;
+int gMaxSegments;
+
+// Every uniform the walk reads, into its register copy (lib/latch.glsl).
+void latchUniforms() {
+  latchVolume();
+  latchTransferFunction();
+  latchSkip();
+  latchClassify();
+  latchGradient();
+  latchShade();
+  latchLights();
+  latchPhase();
+  latchShadow();
+  latchScattering();
+  latchBlend();
+  gStep = latched(uStep);
+  gMaxSegments = latched(uMaxSegments);
+}
 
 layout(location = 0) out vec4 fragColor;
 #if LOOP_BUDGET
@@ -75,9 +96,9 @@ const int WALK_LAST = 3;     // segment k is the span's last, shorter than d
 #if !BLEND_WALKS_MIDPOINTS
 int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float firstCut) {
   int k = w.k;
-  w.ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * uStep;
+  w.ta = (k == 0) ? span.x : span.x + firstCut + float(k - 1) * gStep;
   if (w.ta >= span.y) return WALK_ENDED;
-  w.tb = min(span.x + firstCut + float(k) * uStep, span.y);
+  w.tb = min(span.x + firstCut + float(k) * gStep, span.y);
   if (w.tb <= w.ta) return WALK_PASSED;
 #if SKIP_EMPTY
   // A segment inside a box of bricks the blend may pass: skip every segment up to the
@@ -92,10 +113,10 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
     if (reach == 0.0) {
       w.checkAfter = box.y;
     } else if (w.ta >= box.x && w.tb <= box.y) {
-      int last = int(floor((box.y - span.x - firstCut) / uStep));
+      int last = int(floor((box.y - span.x - firstCut) / gStep));
       if (last - SKIP_PRIMING > k) {
         w.k = last - SKIP_PRIMING;
-        float resume = span.x + firstCut + float(last) * uStep;
+        float resume = span.x + firstCut + float(last) * gStep;
         if (resume >= span.y) return WALK_ENDED;
         resumeAfterSkip(state);
         return WALK_PASSED;
@@ -104,12 +125,13 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
   }
 #endif
   // A last segment within 0.1% of d (float rounding of the cuts) counts as full.
-  if (w.tb >= span.y && w.tb - w.ta < 0.999 * uStep) return WALK_LAST;
+  if (w.tb >= span.y && w.tb - w.ta < 0.999 * gStep) return WALK_LAST;
   return WALK_SEGMENT;
 }
 #endif
 
 void main() {
+  latchUniforms();
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
   if (span.x >= span.y) {
@@ -122,7 +144,7 @@ void main() {
     return;
   }
   BlendState state = beginBlend(ray, span.x);
-  float firstCut = uStep * firstCutFraction(gl_FragCoord.xy);
+  float firstCut = gStep * firstCutFraction(gl_FragCoord.xy);
   Walk w = Walk(0, 0.0, 0.0, -1.0);
   bool finished = false;    // the walk ended by its own rule (LOOP_BUDGET)
   bool terminated = false;  // the blend said the ray may stop
@@ -133,23 +155,23 @@ void main() {
   w.tb = min(span.x + firstCut, span.y);
   ++samples;
   terminated = blendSegment(state, ray, span.x, w.tb, false);
-  w.k = terminated ? uMaxSegments + 1 : 1;
+  w.k = terminated ? gMaxSegments + 1 : 1;
 #endif
 #if BLEND_WALKS_MIDPOINTS
   {
     // The full segments from k on, [ta(k), ta(k) + d] within the span (the last within
     // 0.1% of d, as segmentAt counts it), to the blend; then the span's last, if any.
-    float ta = span.x + firstCut + float(w.k - 1) * uStep;
-    float full = clamp(floor((span.y - ta) / uStep + 0.001), 0.0, float(uMaxSegments + 1 - w.k));
+    float ta = span.x + firstCut + float(w.k - 1) * gStep;
+    float full = clamp(floor((span.y - ta) / gStep + 0.001), 0.0, float(gMaxSegments + 1 - w.k));
     int n = int(full);
-    samples += blendMidpoints(state, ray, ta + 0.5 * uStep, uStep, n);
+    samples += blendMidpoints(state, ray, ta + 0.5 * gStep, gStep, n);
     w.k += n;
-    w.ta = span.x + firstCut + float(w.k - 1) * uStep;
+    w.ta = span.x + firstCut + float(w.k - 1) * gStep;
     w.tb = span.y;
     next = w.ta < span.y ? WALK_LAST : WALK_ENDED;
   }
 #elif !DEFERRED_BLEND
-  for (; w.k <= uMaxSegments; ++w.k) {
+  for (; w.k <= gMaxSegments; ++w.k) {
     next = segmentAt(w, state, ray, span, firstCut);
     if (next == WALK_ENDED || next == WALK_LAST) break;
     if (next == WALK_PASSED) continue;
@@ -165,10 +187,10 @@ void main() {
   // that each lane leaves at its next segment that is not zero, and the group pays the
   // costly blend once per such segment instead of once per segment (the segments it
   // passes over are zero: blending them changes nothing).
-  for (int outer = 0; outer <= uMaxSegments && w.k <= uMaxSegments; ++outer) {
+  for (int outer = 0; outer <= gMaxSegments && w.k <= gMaxSegments; ++outer) {
     vec4 segment = vec4(0.0);
     next = WALK_PASSED;
-    for (int i = 0; i < DEFER_RUN && w.k <= uMaxSegments; ++i) {
+    for (int i = 0; i < DEFER_RUN && w.k <= gMaxSegments; ++i) {
       next = segmentAt(w, state, ray, span, firstCut);
       if (next == WALK_ENDED || next == WALK_LAST) break;
       if (next == WALK_SEGMENT) {
@@ -196,7 +218,7 @@ void main() {
   finished = terminated || next == WALK_ENDED || next == WALK_LAST;
   fragColor = endBlend(state, ray);
 #if LOOP_BUDGET
-  fragWalkCut = finished || w.k > uMaxSegments ? 0.0 : 1.0;
+  fragWalkCut = finished || w.k > gMaxSegments ? 0.0 : 1.0;
 #elif COUNT_SAMPLES
   fragSamples = float(samples);
 #endif

@@ -5,6 +5,7 @@
 // the same ray from the same entry, and nothing else: no transfer function, no blending,
 // no skipping, no branches inside the loop. What the ray caster spends above this is its
 // own per-sample work.
+#define LATCH_BY_FRAG_COORD
 #include "lib/constants.glsl"
 #include "lib/image.glsl"
 #include "lib/volume.glsl"
@@ -17,6 +18,7 @@ uniform float uStep;  // mm
 layout(location = 0) out vec4 fragColor;
 
 void main() {
+  latchVolume();
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);
   int n = int(texelFetch(uSampleCounts, ivec2(gl_FragCoord.xy), 0).r);

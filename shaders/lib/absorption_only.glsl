@@ -3,12 +3,15 @@
 //   L_ch = background_ch exp(-sum_i kappa_ch,i l_i),  alpha = 1 - exp(-sum_i kappa_i l_i),
 // kappa_ch = kappa (1 - c_ch) when the TF's colour is not grey (uTinted), else kappa.
 // a = 1 is opaque: T_ch = 0 wherever kappa_ch's factor is positive.
+#include "lib/latch.glsl"
 #include "lib/classify.glsl"
 #include "lib/image.glsl"
 #include "lib/transfer_function.glsl"
 
 uniform float uTermination;  // epsilon: stop once every channel's T is below it
+float gTermination;
 uniform bool uTinted;
+bool gTinted;
 
 struct BlendState {
   vec3 transmittance;  // T per channel
@@ -23,18 +26,18 @@ BlendState beginBlend(Ray ray, float t0) {
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   vec4 ca = classifyPoint(ray, ta, tb);
   if (ca.a > 0.0) {
-    vec3 share = uTinted ? 1.0 - clamp(ca.rgb, 0.0, 1.0) : vec3(1.0);
+    vec3 share = gTinted ? 1.0 - clamp(ca.rgb, 0.0, 1.0) : vec3(1.0);
     if (ca.a >= 1.0) {
       s.transmittance *= vec3(lessThanEqual(share, vec3(0.0)));
       s.alphaTransmittance = 0.0;
     } else {
-      float depth = -log2(1.0 - ca.a) * (tb - ta) / uUnitDistance;  // in units of ln 2
+      float depth = -log2(1.0 - ca.a) * (tb - ta) / gUnitDistance;  // in units of ln 2
       s.transmittance *= exp2(-depth * share);
       s.alphaTransmittance *= exp2(-depth);
     }
   }
 #if EARLY_TERMINATION
-  return max(s.transmittance.r, max(s.transmittance.g, s.transmittance.b)) < uTermination;
+  return max(s.transmittance.r, max(s.transmittance.g, s.transmittance.b)) < gTermination;
 #else
   return false;
 #endif
@@ -48,4 +51,10 @@ void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
 
 vec4 endBlend(BlendState s, Ray ray) {
   return vec4(s.transmittance * uBackground, 1.0 - s.alphaTransmittance);
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchBlend() {
+  gTermination = latched(uTermination);
+  gTinted = latched(uTinted);
 }

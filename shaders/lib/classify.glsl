@@ -5,6 +5,7 @@
 //   pre-integrated:     look (f(ta), f(tb)) up in the pre-integration table for length d
 //                       (Engel et al. 2001); a shorter first or last segment takes the
 //                       post-interpolative rule at its midpoint.
+#include "lib/latch.glsl"
 #include "lib/constants.glsl"
 #include "lib/ray.glsl"
 #include "lib/sample.glsl"
@@ -15,9 +16,9 @@ layout(binding = TEXTURE_UNIT_CLASSIFIED_VOLUME) uniform sampler3D uClassifiedVo
 
 vec4 classifiedAt(vec3 index) {
 #if INTERP == INTERP_NEAREST
-  return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(uDims) - 1), 0);
+  return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gDims) - 1), 0);
 #else
-  return texture(uClassifiedVolume, (index + 0.5) / uDims);
+  return texture(uClassifiedVolume, (index + 0.5) / gDims);
 #endif
 }
 #endif
@@ -26,15 +27,18 @@ vec4 classifiedAt(vec3 index) {
 // x: s_front, y: s_back; (C, alpha) for a segment of length d
 layout(binding = TEXTURE_UNIT_PREINTEGRATION_TABLE) uniform sampler2D uPreintegrationTable;
 uniform float uPreLo;                    // data value of the first node
+float gPreLo;
 uniform float uPreHi;                    // data value of the last node
+float gPreHi;
 uniform float uPreSize;                  // nodes per axis
+float gPreSize;
 
 float gFrontValue;  // f at the current segment's front cut
 bool gFrontValid;   // and whether that sample is valid (CONTRACT §11)
 
 vec4 preintegratedSegment(float front, float back) {
-  vec2 x = clamp((vec2(front, back) - uPreLo) / (uPreHi - uPreLo), 0.0, 1.0);
-  return texture(uPreintegrationTable, (x * (uPreSize - 1.0) + 0.5) / uPreSize);
+  vec2 x = clamp((vec2(front, back) - gPreLo) / (gPreHi - gPreLo), 0.0, 1.0);
+  return texture(uPreintegrationTable, (x * (gPreSize - 1.0) + 0.5) / gPreSize);
 }
 #endif
 
@@ -109,5 +113,14 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   gFrontValue = back;
   gFrontValid = backValid;
   return segment;
+#endif
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchClassify() {
+#if CLASSIFY == CLASSIFY_PREINTEGRATED
+  gPreLo = latched(uPreLo);
+  gPreHi = latched(uPreHi);
+  gPreSize = latched(uPreSize);
 #endif
 }

@@ -6,6 +6,7 @@
 // (MODEL_SINGLE_SCATTERING) composites the same way; its segments' colour is the source
 // term of lib/scattering.glsl at the midpoint (for a constant segment, the integral of
 // S T over it is (S / kappa) alpha_i).
+#include "lib/latch.glsl"
 #include "lib/classify.glsl"
 #include "lib/gradient.glsl"
 #include "lib/image.glsl"
@@ -13,8 +14,10 @@
 #include "lib/scattering.glsl"
 
 uniform float uTermination;  // epsilon
+float gTermination;
 #if GRADIENT_OPACITY
 uniform float uGradientOpacityLow, uGradientOpacityHigh;  // |grad f| ramp: opacity x 0 .. 1
+float gGradientOpacityLow, gGradientOpacityHigh;
 #endif
 
 struct BlendState {
@@ -32,8 +35,8 @@ BlendState beginBlend(Ray ray, float t0) {
 bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid) {
 #if GRADIENT_OPACITY
   // Surface enhancement: scales the segment's (corrected) opacity.
-  segment *= clamp((length(gradient) - uGradientOpacityLow) /
-                       max(uGradientOpacityHigh - uGradientOpacityLow, 1e-30), 0.0, 1.0);
+  segment *= clamp((length(gradient) - gGradientOpacityLow) /
+                       max(gGradientOpacityHigh - gGradientOpacityLow, 1e-30), 0.0, 1.0);
 #endif
 #if MODEL == MODEL_SINGLE_SCATTERING
   if (segment.a > 0.0)
@@ -44,7 +47,7 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
   s.radiance += s.transmittance * segment.rgb;
   s.transmittance *= 1.0 - segment.a;
 #if EARLY_TERMINATION
-  return s.transmittance < uTermination;
+  return s.transmittance < gTermination;
 #else
   return false;
 #endif
@@ -86,4 +89,13 @@ void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
 
 vec4 endBlend(BlendState s, Ray ray) {
   return vec4(s.radiance + s.transmittance * uBackground, 1.0 - s.transmittance);
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchBlend() {
+  gTermination = latched(uTermination);
+#if GRADIENT_OPACITY
+  gGradientOpacityLow = latched(uGradientOpacityLow);
+  gGradientOpacityHigh = latched(uGradientOpacityHigh);
+#endif
 }

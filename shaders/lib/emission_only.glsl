@@ -4,6 +4,7 @@
 // kappa u capped at -ln(1e-6) = 13.8155, the opacity 1 - 1e-6 (an opaque TF value would
 // emit without bound).
 // No early termination: nothing in front hides what lies behind.
+#include "lib/latch.glsl"
 #include "lib/classify.glsl"
 #include "lib/image.glsl"
 #include "lib/transfer_function.glsl"
@@ -23,7 +24,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
   if (ca.a > 0.0) {
     // kappa l = -ln(1 - a) l / u, as log2 for the table's opacity.
     float perUnit = ca.a >= 1.0 ? 13.8155106 : min(-0.693147181 * log2(1.0 - ca.a), 13.8155106);
-    float opticalDepth = perUnit * (tb - ta) / uUnitDistance;
+    float opticalDepth = perUnit * (tb - ta) / gUnitDistance;
     s.radiance += ca.rgb * opticalDepth;
     s.transmittance *= exp(-opticalDepth);
   }
@@ -38,4 +39,8 @@ void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
 
 vec4 endBlend(BlendState s, Ray ray) {
   return vec4(s.radiance + uBackground, 1.0 - s.transmittance);
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchBlend() {
 }

@@ -3,6 +3,7 @@
 // refines it by bisection (outside the walk: llvmpipe runs masked inner loops for every
 // lane). The pixel is opaque with colour c(iso), shaded as CONTRACT §3 with the gradient at
 // the hit when the scene shades.
+#include "lib/latch.glsl"
 #include "lib/constants.glsl"
 #include "lib/gradient.glsl"
 #include "lib/image.glsl"
@@ -12,6 +13,7 @@
 #include "lib/transfer_function.glsl"
 
 uniform float uIsoValue;
+float gIsoValue;
 
 struct BlendState {
   float previous;      // f - iso at the last cut
@@ -21,7 +23,7 @@ struct BlendState {
 };
 
 BlendState beginBlend(Ray ray, float t0) {
-  float d = sampleAt(ray, t0) - uIsoValue;
+  float d = sampleAt(ray, t0) - gIsoValue;
   bool valid = validAlong(ray, t0);
   return BlendState(d, t0, d == 0.0 && valid ? t0 : -1.0, valid);
 }
@@ -29,7 +31,7 @@ BlendState beginBlend(Ray ray, float t0) {
 // A crossing counts between two valid cuts only.
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   if (s.tBracket >= 0.0) return true;
-  float d = sampleAt(ray, tb) - uIsoValue;
+  float d = sampleAt(ray, tb) - gIsoValue;
   bool valid = validAlong(ray, tb);
   if (valid && s.previousValid && ((s.previous < 0.0) != (d < 0.0) || d == 0.0)) {
     s.tBracket = tb;
@@ -45,7 +47,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 // A brick whose value range excludes the iso value holds no crossing (the leap distance
 // is the TF's, so only the brick itself).
 float skipReach(BlendState s, vec4 brick) {
-  return s.tBracket < 0.0 && (brick.r > uIsoValue || brick.g < uIsoValue) ? 1.0 : 0.0;
+  return s.tBracket < 0.0 && (brick.r > gIsoValue || brick.g < gIsoValue) ? 1.0 : 0.0;
 }
 // The walk resumes with the last skipped segment (SKIP_PRIMING): its front cut was not
 // sampled, so it brackets nothing (it lies in the skipped brick) and samples its back cut.
@@ -58,7 +60,7 @@ vec4 endBlend(BlendState s, Ray ray) {
   float lo = s.tPrevious, hi = s.tBracket, dLo = s.previous;
   for (int i = 0; i < 12 && hi > lo; ++i) {  // to 2^-12 of a step
     float mid = 0.5 * (lo + hi);
-    float dMid = sampleAt(ray, mid) - uIsoValue;
+    float dMid = sampleAt(ray, mid) - gIsoValue;
     if ((dLo < 0.0) == (dMid < 0.0)) {
       lo = mid;
       dLo = dMid;
@@ -66,9 +68,14 @@ vec4 endBlend(BlendState s, Ray ray) {
       hi = mid;
     }
   }
-  vec3 color = transferFunction(uIsoValue).rgb;
+  vec3 color = transferFunction(gIsoValue).rgb;
 #if SHADING != SHADING_NONE
   color = shade(color, gradientAtIndex(indexAt(ray, 0.5 * (lo + hi))), -ray.direction);
 #endif
   return vec4(color, 1.0);
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchBlend() {
+  gIsoValue = latched(uIsoValue);
 }

@@ -17,7 +17,7 @@ struct Ray {
 };
 
 Ray makeRay(vec3 origin, vec3 direction) {
-  return Ray(origin, direction, indexOf(origin), mat3(uIndexFromWorld) * direction);
+  return Ray(origin, direction, indexOf(origin), mat3(gIndexFromWorld) * direction);
 }
 
 vec3 pointAt(Ray ray, float t) { return ray.origin + t * ray.direction; }
@@ -43,7 +43,7 @@ vec2 boxSpan(Ray ray) {
   vec3 o = ray.indexOrigin, d = ray.indexDirection;
   float t0 = 0.0, t1 = 3.0e38;
   for (int a = 0; a < 3; ++a) {
-    float hi = uDims[a] - 1.0;
+    float hi = gDims[a] - 1.0;
     if (abs(d[a]) < 1e-30) {
       if (o[a] < 0.0 || o[a] > hi) return vec2(1.0, 0.0);
     } else {

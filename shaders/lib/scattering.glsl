@@ -3,6 +3,7 @@
 //   S / kappa = c ((1 - albedo) + albedo sum_l T_l(x) E_l p(cos theta_l)),
 // with the shadowed surface shading of §3 blended in with weight w when a shading model is
 // on: w (c ka + T_1 (shade(c) - c ka)) + (1 - w) S / kappa.
+#include "lib/latch.glsl"
 #include "lib/lights.glsl"
 #include "lib/phase.glsl"
 #include "lib/shade.glsl"
@@ -10,7 +11,9 @@
 
 #if MODEL == MODEL_SINGLE_SCATTERING
 uniform float uAlbedo;
+float gAlbedo;
 uniform float uSurfaceWeight;
+float gSurfaceWeight;
 
 vec3 scatteredColor(vec3 c, vec3 x, vec3 rayDirection, vec3 gradient) {
   vec3 inscattered = vec3(0.0);
@@ -22,13 +25,21 @@ vec3 scatteredColor(vec3 c, vec3 x, vec3 rayDirection, vec3 gradient) {
     // The light travels along -toward and is scattered toward the eye, along -rayDirection.
     inscattered += T * light.irradiance * phase(light.toward, rayDirection);
   }
-  vec3 scattered = c * ((1.0 - uAlbedo) + uAlbedo * inscattered);
+  vec3 scattered = c * ((1.0 - gAlbedo) + gAlbedo * inscattered);
 #if SHADING != SHADING_NONE
-  vec3 ambient = c * uAmbient;
+  vec3 ambient = c * gAmbient;
   vec3 surface = ambient + firstTransmittance * (shade(c, gradient, -rayDirection) - ambient);
-  return mix(scattered, surface, uSurfaceWeight);
+  return mix(scattered, surface, gSurfaceWeight);
 #else
   return scattered;
 #endif
 }
 #endif
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchScattering() {
+#if MODEL == MODEL_SINGLE_SCATTERING
+  gAlbedo = latched(uAlbedo);
+  gSurfaceWeight = latched(uSurfaceWeight);
+#endif
+}

@@ -13,13 +13,16 @@
 // 0, not at all; R, the box of bricks within R - 1) and resynchronises after one
 // (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples the
 // resume cut); the stepping stays on the same cuts, so the image is unchanged.
+#include "lib/latch.glsl"
 #include "lib/ray.glsl"
 #include "lib/volume.glsl"
 
 #if SKIP_EMPTY
 layout(binding = TEXTURE_UNIT_BRICKS) uniform sampler3D uBricks;
 uniform vec3 uBrickSize;   // voxels per brick edge
+vec3 gBrickSize;
 uniform vec3 uBrickCount;  // bricks per axis
+vec3 gBrickCount;
 
 struct Brick {
   vec4 info;  // compositing: (leap distance, 0, 0, 1); the isosurface: (min, max, 0, 1)
@@ -27,7 +30,7 @@ struct Brick {
 };
 
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
-vec3 brickCell(vec3 p) { return clamp(floor(p / uBrickSize), vec3(0.0), uBrickCount - 1.0); }
+vec3 brickCell(vec3 p) { return clamp(floor(p / gBrickSize), vec3(0.0), gBrickCount - 1.0); }
 vec4 brickInfoAt(vec3 p) { return texelFetch(uBricks, ivec3(brickCell(p)), 0); }
 Brick brickAt(Ray ray, float t) {
   vec3 cell = brickCell(indexAt(ray, t));
@@ -38,8 +41,8 @@ Brick brickAt(Ray ray, float t) {
 // 1: the brick itself). The box is taken 1/1000 voxel inside, so that a sample the walk
 // skips lies in it despite float rounding: its cell's voxels are ones the ranges cover.
 vec2 brickSpan(Ray ray, vec3 cell, float reach) {
-  vec3 lo = (cell - (reach - 1.0)) * uBrickSize + 1e-3;
-  vec3 hi = min((cell + reach) * uBrickSize, uDims - 1.0) - 1e-3;
+  vec3 lo = (cell - (reach - 1.0)) * gBrickSize + 1e-3;
+  vec3 hi = min((cell + reach) * gBrickSize, gDims - 1.0) - 1e-3;
   // Slab test without branches (software GL runs every branch for every lane anyway): an
   // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
   // unless the ray lies on one, where the span only shrinks (and a skip is declined).
@@ -50,3 +53,11 @@ vec2 brickSpan(Ray ray, vec3 cell, float reach) {
   return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 #endif
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchSkip() {
+#if SKIP_EMPTY
+  gBrickSize = latched(uBrickSize);
+  gBrickCount = latched(uBrickCount);
+#endif
+}

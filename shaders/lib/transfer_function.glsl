@@ -1,4 +1,5 @@
 // The 1D transfer function as a lookup table, and the opacity correction (CONTRACT §2).
+#include "lib/latch.glsl"
 layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable;  // rgb = c, a = opacity
 // The segment table: the same texels with the opacity corrected for a segment of the step's
 // length d, (c, 1 - (1 - a)^(d / u)) (render/raycaster.cpp, per TF and step), so that a
@@ -6,14 +7,18 @@ layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable; 
 // correcting the filtered a at second order in the texel spacing (CONTRACT §2).
 layout(binding = TEXTURE_UNIT_SEGMENT_TABLE) uniform sampler1D uSegmentTable;
 uniform float uTableLo;            // data value at the first texel's centre
+float gTableLo;
 uniform float uTableHi;            // data value at the last texel's centre
+float gTableHi;
 uniform float uTableSize;          // texels
+float gTableSize;
 uniform float uUnitDistance;       // u, mm
+float gUnitDistance;
 
 // Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
 float tableCoordinate(float value) {
-  float x = clamp((value - uTableLo) / (uTableHi - uTableLo), 0.0, 1.0);
-  return (x * (uTableSize - 1.0) + 0.5) / uTableSize;
+  float x = clamp((value - gTableLo) / (gTableHi - gTableLo), 0.0, 1.0);
+  return (x * (gTableSize - 1.0) + 0.5) / gTableSize;
 }
 
 vec4 transferFunction(float value) { return texture(uTransferTable, tableCoordinate(value)); }
@@ -27,11 +32,19 @@ vec4 fullSegment(float value) {
 // alpha = 1 - (1 - a)^(l / u); a = 1 stays opaque.
 float correctedOpacity(float a, float segmentLength) {
   if (a >= 1.0) return 1.0;
-  return 1.0 - exp2(segmentLength / uUnitDistance * log2(1.0 - a));
+  return 1.0 - exp2(segmentLength / gUnitDistance * log2(1.0 - a));
 }
 
 // Colour and opacity (c, a) -> premultiplied (C, alpha) of a segment of length l.
 vec4 segmentFromPoint(vec4 colorOpacity, float segmentLength) {
   float alpha = correctedOpacity(colorOpacity.a, segmentLength);
   return vec4(colorOpacity.rgb * alpha, alpha);
+}
+
+// The uniforms above, latched into their copies (lib/latch.glsl).
+void latchTransferFunction() {
+  gTableLo = latched(uTableLo);
+  gTableHi = latched(uTableHi);
+  gTableSize = latched(uTableSize);
+  gUnitDistance = latched(uUnitDistance);
 }
