@@ -18,7 +18,7 @@ vec4 classifiedAt(vec3 index) {
 #if INTERP == INTERP_NEAREST
   return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gDims) - 1), 0);
 #else
-  return texture(uClassifiedVolume, (index + 0.5) / gDims);
+  return texture(uClassifiedVolume, (index + 0.5) * gInverseDims);
 #endif
 }
 #endif

@@ -25,7 +25,7 @@ float gGradientVolumeScale;
 // (world grad f, f) at a voxel index point: one fetch of the texture (CONTRACT §3); w is f
 // where the texture holds it (FIELD_WITH_GRADIENT), else 0.
 vec4 fieldWithGradientAt(vec3 index) {
-  vec4 texel = texture(uGradientVolume, (index + 0.5) / gDims);
+  vec4 texel = texture(uGradientVolume, (index + 0.5) * gInverseDims);
   return vec4(gGradientVolumeScale * texel.xyz, texel.w);
 }
 #endif

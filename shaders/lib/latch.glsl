@@ -6,7 +6,8 @@
 // latch...() takes once per pixel and every main() calls first. latched() keeps the compiler
 // from propagating a copy back into its uniform, and so into the loop: in a fragment shader
 // it selects on gl_FragCoord.x >= 0, which the compiler cannot know to be true (the
-// .frag files define LATCH_BY_FRAG_COORD); compute shaders read uniforms once anyway.
+// .frag files define LATCH_BY_FRAG_COORD). Compute shaders (run once per volume, TF or
+// light, not per frame) keep reading the uniforms.
 #ifdef LATCH_BY_FRAG_COORD
 #define LATCH_KEEPS (gl_FragCoord.x >= 0.0)
 #else

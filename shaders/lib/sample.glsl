@@ -17,7 +17,7 @@ float cubicTexel(sampler3D field, vec3 index) {
   vec3 w3 = f3 / 6.0;
   vec3 g0 = w0 + w1, g1 = w2 + w3;
   // Sample positions (voxel index space) where one linear fetch gives two weighted taps.
-  vec3 p0 = (i - 1.0 + w1 / g0 + 0.5) / gDims, p1 = (i + 1.0 + w3 / g1 + 0.5) / gDims;
+  vec3 p0 = (i - 1.0 + w1 / g0 + 0.5) * gInverseDims, p1 = (i + 1.0 + w3 / g1 + 0.5) * gInverseDims;
   float v000 = texture(field, vec3(p0.x, p0.y, p0.z)).r, v100 = texture(field, vec3(p1.x, p0.y, p0.z)).r;
   float v010 = texture(field, vec3(p0.x, p1.y, p0.z)).r, v110 = texture(field, vec3(p1.x, p1.y, p0.z)).r;
   float v001 = texture(field, vec3(p0.x, p0.y, p1.z)).r, v101 = texture(field, vec3(p1.x, p0.y, p1.z)).r;
@@ -34,7 +34,7 @@ float sampleIndex(vec3 index) {
   float texel = cubicTexel(uVolume, index);
 #else
   // Voxel i's centre is at texture coordinate (i + 0.5) / dims: trilinear between centres.
-  float texel = texture(uVolume, (index + 0.5) / gDims).r;
+  float texel = texture(uVolume, (index + 0.5) * gInverseDims).r;
 #endif
 #if INTERP != INTERP_NEAREST
   return texel * gValueScale + gValueOffset;
@@ -60,7 +60,7 @@ bool validIndex(vec3 index) {
 #elif INTERP == INTERP_CUBIC
   return cubicTexel(uValidity, index) > 1.0 - 1.0 / 512.0;
 #else
-  return texture(uValidity, (index + 0.5) / gDims).r > 1.0 - 1.0 / 512.0;
+  return texture(uValidity, (index + 0.5) * gInverseDims).r > 1.0 - 1.0 / 512.0;
 #endif
 }
 

@@ -21,6 +21,7 @@
 layout(binding = TEXTURE_UNIT_BRICKS) uniform sampler3D uBricks;
 uniform vec3 uBrickSize;   // voxels per brick edge
 vec3 gBrickSize;
+vec3 gInverseBrickSize;  // exact: brick edges are powers of two (core/bricks.hpp)
 uniform vec3 uBrickCount;  // bricks per axis
 vec3 gBrickCount;
 
@@ -30,7 +31,7 @@ struct Brick {
 };
 
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
-vec3 brickCell(vec3 p) { return clamp(floor(p / gBrickSize), vec3(0.0), gBrickCount - 1.0); }
+vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gBrickCount - 1.0); }
 vec4 brickInfoAt(vec3 p) { return texelFetch(uBricks, ivec3(brickCell(p)), 0); }
 Brick brickAt(Ray ray, float t) {
   vec3 cell = brickCell(indexAt(ray, t));
@@ -46,9 +47,7 @@ vec2 brickSpan(Ray ray, vec3 cell, float reach) {
   // Slab test without branches (software GL runs every branch for every lane anyway): an
   // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
   // unless the ray lies on one, where the span only shrinks (and a skip is declined).
-  vec3 d = ray.indexDirection;
-  vec3 slope = 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30)));
-  vec3 ta = (lo - ray.indexOrigin) * slope, tb = (hi - ray.indexOrigin) * slope;
+  vec3 ta = (lo - ray.indexOrigin) * ray.indexSlope, tb = (hi - ray.indexOrigin) * ray.indexSlope;
   vec3 near = min(ta, tb), far = max(ta, tb);
   return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
@@ -58,6 +57,7 @@ vec2 brickSpan(Ray ray, vec3 cell, float reach) {
 void latchSkip() {
 #if SKIP_EMPTY
   gBrickSize = latched(uBrickSize);
+  gInverseBrickSize = 1.0 / gBrickSize;
   gBrickCount = latched(uBrickCount);
 #endif
 }

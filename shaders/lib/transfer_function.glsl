@@ -10,15 +10,17 @@ uniform float uTableLo;            // data value at the first texel's centre
 float gTableLo;
 uniform float uTableHi;            // data value at the last texel's centre
 float gTableHi;
+float gInverseTableRange;  // 1 / (hi - lo)
 uniform float uTableSize;          // texels
 float gTableSize;
+float gTableScale, gTableOffset;  // (n - 1) / n and 0.5 / n
 uniform float uUnitDistance;       // u, mm
 float gUnitDistance;
 
 // Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
 float tableCoordinate(float value) {
-  float x = clamp((value - gTableLo) / (gTableHi - gTableLo), 0.0, 1.0);
-  return (x * (gTableSize - 1.0) + 0.5) / gTableSize;
+  float x = clamp((value - gTableLo) * gInverseTableRange, 0.0, 1.0);
+  return x * gTableScale + gTableOffset;
 }
 
 vec4 transferFunction(float value) { return texture(uTransferTable, tableCoordinate(value)); }
@@ -45,6 +47,9 @@ vec4 segmentFromPoint(vec4 colorOpacity, float segmentLength) {
 void latchTransferFunction() {
   gTableLo = latched(uTableLo);
   gTableHi = latched(uTableHi);
+  gInverseTableRange = 1.0 / (gTableHi - gTableLo);
   gTableSize = latched(uTableSize);
+  gTableScale = (gTableSize - 1.0) / gTableSize;
+  gTableOffset = 0.5 / gTableSize;
   gUnitDistance = latched(uUnitDistance);
 }

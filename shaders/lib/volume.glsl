@@ -8,6 +8,7 @@ uniform mat4 uIndexFromWorld;  // world mm -> voxel index (i, j, k)
 mat4 gIndexFromWorld;
 uniform vec3 uDims;            // voxels per axis
 vec3 gDims;
+vec3 gInverseDims;  // 1 / dims: index -> texture coordinate by a multiply
 uniform float uValueScale;
 float gValueScale;
 uniform float uValueOffset;
@@ -24,6 +25,7 @@ float voxelValue(ivec3 p) { return voxelTexel(p) * gValueScale + gValueOffset; }
 void latchVolume() {
   gIndexFromWorld = latched(uIndexFromWorld);
   gDims = latched(uDims);
+  gInverseDims = 1.0 / gDims;
   gValueScale = latched(uValueScale);
   gValueOffset = latched(uValueOffset);
 }
