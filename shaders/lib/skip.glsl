@@ -24,6 +24,7 @@ vec3 gBrickSize;
 vec3 gInverseBrickSize;  // exact: brick edges are powers of two (core/bricks.hpp)
 uniform vec3 uBrickCount;  // bricks per axis
 vec3 gBrickCount;
+vec3 gInverseBrickCount;
 
 struct Brick {
   vec4 info;  // compositing: (leap distance, 0, 0, 1); the isosurface: (min, max, 0, 1)
@@ -32,10 +33,14 @@ struct Brick {
 
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
 vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gBrickCount - 1.0); }
-vec4 brickInfoAt(vec3 p) { return texelFetch(uBricks, ivec3(brickCell(p)), 0); }
+// Fetched by textureLod at the cell's centre (the grid samples nearest), not texelFetch:
+// llvmpipe's texelFetch works out each lane's level and bounds, 179 instructions against
+// 59 (tools/jit_loops.sh), and software GL runs the brick test at every segment.
+vec4 brickTexel(vec3 cell) { return textureLod(uBricks, (cell + 0.5) * gInverseBrickCount, 0.0); }
+vec4 brickInfoAt(vec3 p) { return brickTexel(brickCell(p)); }
 Brick brickAt(Ray ray, float t) {
   vec3 cell = brickCell(indexAt(ray, t));
-  return Brick(texelFetch(uBricks, ivec3(cell), 0), cell);
+  return Brick(brickTexel(cell), cell);
 }
 
 // [t enter, t exit] of the ray in the box of the bricks within reach - 1 of `cell` (reach
@@ -59,5 +64,6 @@ void latchSkip() {
   gBrickSize = latched(uBrickSize);
   gInverseBrickSize = 1.0 / gBrickSize;
   gBrickCount = latched(uBrickCount);
+  gInverseBrickCount = 1.0 / gBrickCount;
 #endif
 }

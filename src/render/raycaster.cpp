@@ -183,6 +183,8 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   }
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);  // read at cell centres (lib/skip.glsl)
   brickKey_ = key;
   gl::checkError("brick grid upload");
 }
