@@ -74,7 +74,7 @@ def between_frames(viewer, *args):
     viewer.send_signal(signal.SIGSTOP)
     try:
         xdotool(*args)
-        xdotool("sleep", "0.1")  # the server has delivered them
+        time.sleep(0.1)  # the server has delivered them
     finally:
         viewer.send_signal(signal.SIGCONT)
 

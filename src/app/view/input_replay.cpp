@@ -1,5 +1,7 @@
 #include "app/view/input_replay.hpp"
 
+#include <set>
+
 namespace volray::view {
 
 void InputReplay::changed(Kind kind, int code, bool down) {
@@ -18,13 +20,13 @@ std::optional<InputReplay::FrameInput> InputReplay::nextFrame() {
   }
   FrameInput frame;
   frame.x = queue_.front().x, frame.y = queue_.front().y;
-  std::map<std::pair<Kind, int>, bool> changedHere;
+  std::set<std::pair<Kind, int>> changedHere;
   while (!queue_.empty()) {  // bounded: each turn pops one
     const Transition& t = queue_.front();
     auto input = std::make_pair(t.kind, t.code);
     bool movedSince = t.x != frame.x || t.y != frame.y;
     if (changedHere.count(input) || (t.kind == Kind::button && movedSince)) break;
-    changedHere[input] = true;
+    changedHere.insert(input);
     replayed_[input] = t.down;
     queue_.pop_front();
   }
