@@ -27,18 +27,15 @@ vec4 classifiedAt(vec3 index) {
 // x: s_front, y: s_back; (C, alpha) for a segment of length d
 layout(binding = TEXTURE_UNIT_PREINTEGRATION_TABLE) uniform sampler2D uPreintegrationTable;
 uniform float uPreLo;                    // data value of the first node
-float gPreLo;
 uniform float uPreHi;                    // data value of the last node
-float gPreHi;
 uniform float uPreSize;                  // nodes per axis
-float gPreSize;
+TableAxis gPreAxis;                      // both axes' (lib/transfer_function.glsl)
 
 float gFrontValue;  // f at the current segment's front cut
 bool gFrontValid;   // and whether that sample is valid (CONTRACT §11)
 
 vec4 preintegratedSegment(float front, float back) {
-  vec2 x = clamp((vec2(front, back) - gPreLo) / (gPreHi - gPreLo), 0.0, 1.0);
-  return texture(uPreintegrationTable, (x * (gPreSize - 1.0) + 0.5) / gPreSize);
+  return texture(uPreintegrationTable, tableCoordinate(gPreAxis, vec2(front, back)));
 }
 #endif
 
@@ -119,8 +116,6 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
 // The uniforms above, latched into their copies (lib/latch.glsl).
 void latchClassify() {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
-  gPreLo = latched(uPreLo);
-  gPreHi = latched(uPreHi);
-  gPreSize = latched(uPreSize);
+  gPreAxis = tableAxis(latched(uPreLo), latched(uPreHi), latched(uPreSize));
 #endif
 }

@@ -33,8 +33,10 @@ LightPath lightPath(int l, vec3 x) {
 // The uniforms above, latched into their copies (lib/latch.glsl).
 void latchLights() {
 #if MODEL == MODEL_SINGLE_SCATTERING
-  for (int i = 0; i < LIGHTS; ++i) gLightPlacement[i] = latched(uLightPlacement[i]);
-  for (int i = 0; i < LIGHTS; ++i) gLightRadiance[i] = latched(uLightRadiance[i]);
+  for (int i = 0; i < LIGHTS; ++i) {
+    gLightPlacement[i] = latched(uLightPlacement[i]);
+    gLightRadiance[i] = latched(uLightRadiance[i]);
+  }
   gLightMinDistance2 = latched(uLightMinDistance2);
 #endif
 }

@@ -7,21 +7,32 @@ layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable; 
 // correcting the filtered a at second order in the texel spacing (CONTRACT §2).
 layout(binding = TEXTURE_UNIT_SEGMENT_TABLE) uniform sampler1D uSegmentTable;
 uniform float uTableLo;            // data value at the first texel's centre
-float gTableLo;
 uniform float uTableHi;            // data value at the last texel's centre
-float gTableHi;
-float gInverseTableRange;  // 1 / (hi - lo)
 uniform float uTableSize;          // texels
-float gTableSize;
-float gTableScale, gTableOffset;  // (n - 1) / n and 0.5 / n
 uniform float uUnitDistance;       // u, mm
 float gUnitDistance;
 
-// Texel k's centre, (k + 0.5) / n, holds the TF at lo + k (hi - lo) / (n - 1).
-float tableCoordinate(float value) {
-  float x = clamp((value - gTableLo) * gInverseTableRange, 0.0, 1.0);
-  return x * gTableScale + gTableOffset;
+// The axis of a lookup table whose n texels hold the data values lo .. hi at their centres
+// (texel k's centre, (k + 0.5) / n, holds lo + k (hi - lo) / (n - 1)), as the multiplies
+// that map a value to its texture coordinate (made once per pixel: lib/latch.glsl).
+struct TableAxis {
+  float lo;
+  float inverseRange;  // 1 / (hi - lo)
+  float scale;         // (n - 1) / n
+  float offset;        // 0.5 / n
+};
+TableAxis tableAxis(float lo, float hi, float n) {
+  return TableAxis(lo, 1.0 / (hi - lo), (n - 1.0) / n, 0.5 / n);
 }
+float tableCoordinate(TableAxis a, float value) {
+  return clamp((value - a.lo) * a.inverseRange, 0.0, 1.0) * a.scale + a.offset;
+}
+vec2 tableCoordinate(TableAxis a, vec2 values) {
+  return clamp((values - a.lo) * a.inverseRange, 0.0, 1.0) * a.scale + a.offset;
+}
+
+TableAxis gTableAxis;  // the TF table's and the segment table's (uTableLo, uTableHi, uTableSize)
+float tableCoordinate(float value) { return tableCoordinate(gTableAxis, value); }
 
 vec4 transferFunction(float value) { return texture(uTransferTable, tableCoordinate(value)); }
 
@@ -45,11 +56,6 @@ vec4 segmentFromPoint(vec4 colorOpacity, float segmentLength) {
 
 // The uniforms above, latched into their copies (lib/latch.glsl).
 void latchTransferFunction() {
-  gTableLo = latched(uTableLo);
-  gTableHi = latched(uTableHi);
-  gInverseTableRange = 1.0 / (gTableHi - gTableLo);
-  gTableSize = latched(uTableSize);
-  gTableScale = (gTableSize - 1.0) / gTableSize;
-  gTableOffset = 0.5 / gTableSize;
+  gTableAxis = tableAxis(latched(uTableLo), latched(uTableHi), latched(uTableSize));
   gUnitDistance = latched(uUnitDistance);
 }
