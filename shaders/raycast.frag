@@ -134,15 +134,12 @@ void main() {
   latchUniforms();
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
-  if (span.x >= span.y) {
-    fragColor = vec4(uBackground, 0.0);
-#if LOOP_BUDGET
-    fragWalkCut = 0.0;
-#elif COUNT_SAMPLES
-    fragSamples = 0.0;
-#endif
-    return;
-  }
+  // A ray that misses keeps the target's clear value, (background, 0) and no walk record
+  // (Raycaster::drawIntoTarget). Discarded, not returned from: software GL runs the code
+  // after a return for every lane of the group, masked, but leaves a group whose lanes
+  // are all discarded (the whole walk, every segment outside the loop: half the frame
+  // where the volume covers half the image).
+  if (span.x >= span.y) discard;
   BlendState state = beginBlend(ray, span.x);
   float firstCut = gStep * firstCutFraction(gl_FragCoord.xy);
   Walk w = Walk(0, 0.0, 0.0, -1.0);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <span>
 
 #include "core/volume.hpp"
 
@@ -11,6 +12,13 @@ namespace volray {
 struct Ray {
   glm::dvec3 origin;
   glm::dvec3 direction;  // unit length
+};
+
+// Pixels [i0, i1) x [j0, j1) of an image, i to the right, j down from the top row.
+struct PixelRect {
+  int i0 = 0, j0 = 0, i1 = 0, j1 = 0;
+  bool empty() const { return i1 <= i0 || j1 <= j0; }
+  bool operator==(const PixelRect&) const = default;
 };
 
 struct Camera {
@@ -41,6 +49,13 @@ struct Camera {
   // row (CONTRACT §5). Perspective rays start at the eye; orthographic ones on the plane
   // through the position.
   Ray rayThroughPixel(double i, double j, int width, int height) const;
+
+  // A rectangle holding every pixel whose ray (rayThroughPixel) meets the convex hull of
+  // `points`, with a pixel's margin for rounding: the projection of a point of the hull
+  // lies in the hull of the points' projections, when they all lie in front of the eye.
+  // The whole image when one does not (perspective), or when one is not finite; none when
+  // all lie behind the eye plane.
+  PixelRect pixelsMeeting(std::span<const glm::dvec3> points, int width, int height) const;
 };
 
 }  // namespace volray

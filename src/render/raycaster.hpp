@@ -80,7 +80,8 @@ class Raycaster {
   void ensureGradientVolume(GradientSource source, bool withField);
   void ensureBrickTexture(const Frame& frame);
   void ensureTarget(int width, int height, bool loopCount);
-  double drawIntoTarget(int width, int height);  // ms
+  PixelRect pixelsMeetingVolume(const Frame& frame) const;
+  double drawIntoTarget(const Frame& frame);  // ms
   // Software GL with shadow rays: the shader counts each pixel's loop iterations.
   bool countsLoopIterations(const Frame& frame) const;
   void checkLoopIterations() const;

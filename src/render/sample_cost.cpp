@@ -55,7 +55,7 @@ double Raycaster::drawSampleCeiling(const Frame& frame, const std::vector<float>
   setUniforms(prog, frame);
   glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
   glBindTextureUnit(kSampleCountsUnit, counts.id());
-  double ms = drawIntoTarget(settings.width, settings.height);
+  double ms = drawIntoTarget(frame);
   gl::checkError("sample ceiling");
   return ms;
 }

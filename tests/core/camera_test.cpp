@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/scene.hpp"
 
@@ -77,6 +81,82 @@ TEST(Camera, ParallelRaysAreParallelAndSpanTheScale) {
   Ray a = c.rayThroughPixel(-0.5, -0.5, 10, 10), b = c.rayThroughPixel(9.5, 9.5, 10, 10);
   expectNear(a.direction, b.direction);
   expectNear(a.origin - b.origin, {-10, 0, 10});
+}
+
+// The pixels whose rays meet kBox, by casting every pixel's ray (slab test in double).
+struct HitPixels {
+  PixelRect bounds{1 << 30, 1 << 30, -1, -1};  // of the pixels that hit; empty if none
+  std::vector<std::pair<int, int>> hits;
+};
+HitPixels castEveryPixel(const Camera& c, int width, int height) {
+  HitPixels h;
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      Ray r = c.rayThroughPixel(i, j, width, height);
+      double t0 = 0, t1 = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        double ta = (kBox.lo[a] - r.origin[a]) / r.direction[a];
+        double tb = (kBox.hi[a] - r.origin[a]) / r.direction[a];
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+      }
+      if (t0 >= t1) continue;
+      h.hits.push_back({i, j});
+      h.bounds = {std::min(h.bounds.i0, i), std::min(h.bounds.j0, j), std::max(h.bounds.i1, i + 1),
+                  std::max(h.bounds.j1, j + 1)};
+    }
+  return h;
+}
+std::array<glm::dvec3, 8> corners(const Box& b) {
+  std::array<glm::dvec3, 8> p;
+  for (int n = 0; n < 8; ++n)
+    p[n] = {(n & 1) ? b.hi.x : b.lo.x, (n & 2) ? b.hi.y : b.lo.y, (n & 4) ? b.hi.z : b.lo.z};
+  return p;
+}
+
+// Every pixel whose ray meets the box lies in the rectangle, and the rectangle is the
+// hits' bounds within its margin (a pixel and the rounding up: at most 3 more a side).
+void expectCoversTightly(const Camera& c, int width, int height) {
+  PixelRect rect = c.pixelsMeeting(corners(kBox), width, height);
+  HitPixels h = castEveryPixel(c, width, height);
+  ASSERT_FALSE(h.hits.empty());
+  for (auto [i, j] : h.hits) {
+    EXPECT_TRUE(i >= rect.i0 && i < rect.i1 && j >= rect.j0 && j < rect.j1) << i << ", " << j;
+  }
+  EXPECT_LE(h.bounds.i0 - rect.i0, 3);
+  EXPECT_LE(h.bounds.j0 - rect.j0, 3);
+  EXPECT_LE(rect.i1 - h.bounds.i1, 3);
+  EXPECT_LE(rect.j1 - h.bounds.j1, 3);
+}
+
+TEST(Camera, PixelsMeetingABoxHoldEveryPixelWhoseRayHitsIt) {
+  Camera c = Camera::lookingAt(kBox, 30);
+  c.position += glm::dvec3(40, -60, 30);  // off-centre and oblique
+  expectCoversTightly(c, 96, 64);
+  c.azimuth(37);
+  c.elevation(-20);
+  expectCoversTightly(c, 64, 96);
+  Camera parallel = Camera::lookingAt(kBox, 30);
+  parallel.parallel = true;
+  parallel.parallelScale = 18;
+  parallel.azimuth(25);
+  expectCoversTightly(parallel, 80, 60);
+}
+
+TEST(Camera, PixelsMeetingABoxAroundOrBehindTheEye) {
+  Camera inside = Camera::lookingAt(kBox, 30);
+  inside.position = kBox.centre() - glm::dvec3(0, 5, 0);
+  EXPECT_EQ(inside.pixelsMeeting(corners(kBox), 40, 30), (PixelRect{0, 0, 40, 30}));
+  Camera away = Camera::lookingAt(kBox, 30);
+  away.focalPoint = away.position - (away.focalPoint - away.position);  // looks away
+  EXPECT_TRUE(away.pixelsMeeting(corners(kBox), 40, 30).empty());
+  EXPECT_TRUE(castEveryPixel(away, 40, 30).hits.empty());
+  Camera beside = Camera::lookingAt(kBox, 30);
+  beside.position = {10, -50, 5};
+  beside.focalPoint = {10, -50, 100};  // up along the box's side: part of it behind
+  beside.viewUp = {0, 1, 0};
+  EXPECT_EQ(beside.pixelsMeeting(corners(kBox), 40, 30), (PixelRect{0, 0, 40, 30}));
+  EXPECT_TRUE(inside.pixelsMeeting({}, 40, 30).empty());
 }
 
 }  // namespace
