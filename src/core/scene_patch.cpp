@@ -118,8 +118,8 @@ const std::vector<SettingKey>& settingKeys() {
       {"preintegration-method", "preint-method", "/render/preintegration/method", Kind::text,
        enumChoices<PreintegrationMethod>() + " (full)"},
       {"texture-format", nullptr, "/render/texture_format", Kind::text,
-       enumChoices<TextureFormat>() +
-           " (auto: R16 on a GPU; on software GL R32F, or R16 for integer data above 2^25 voxels)"},
+       enumChoices<TextureFormat>() + " (auto: R16 on a GPU; on software GL R16 for integer data "
+                                      "within 65536 steps, else R32F)"},
       {"tf-table-size", nullptr, "/render/tf_table_size", Kind::integer,
        "Texels of the transfer-function table (4096)"},
   };

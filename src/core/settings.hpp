@@ -65,9 +65,9 @@ constexpr std::span<const EnumName<GradientSource>> enumNames(GradientSource) {
 }
 
 // How the volume is stored on the GPU. `automatic` (render/volume_upload.cpp,
-// automaticFormat): R16 on a hardware GPU (half the memory and bandwidth); on llvmpipe R32F
-// (sampled faster than R16 at the CT's size), or R16 for integer data above 2^25 voxels,
-// where an R32F copy would double the memory.
+// automaticFormat): R16 on a hardware GPU (half the memory and bandwidth); on llvmpipe R16
+// where it is exact (integer data spanning fewer than 65536 steps: half the bytes, sampled
+// faster too), else R32F.
 enum class TextureFormat { automatic, r16, r32f };
 inline constexpr EnumName<TextureFormat> kTextureFormatNames[] = {
     {TextureFormat::automatic, "auto"}, {TextureFormat::r16, "r16"}, {TextureFormat::r32f, "r32f"}};

@@ -16,8 +16,8 @@
 
 namespace volray {
 
-// What `auto` picks: R16 on a GPU; on software GL R32F, or R16 for a large volume held as
-// 16-bit codes (CONTRACT §6, texture_format).
+// What `auto` picks: R16 on a GPU; on software GL R16 for a volume held as 16-bit codes
+// (exact), else R32F (CONTRACT §6, texture_format).
 TextureFormat automaticFormat(const Volume& volume, bool softwareGl);
 
 class Raycaster {

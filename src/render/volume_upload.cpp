@@ -12,13 +12,13 @@
 namespace volray {
 
 TextureFormat automaticFormat(const Volume& volume, bool softwareGl) {
-  // R16 on a GPU: half the bandwidth. llvmpipe samples R32F faster (README: Speed), but a
-  // volume held as codes above 2^25 voxels (a 64 MiB int16 one) takes R16 there too: the
-  // codes as they are, exact, and the process holds the voxels twice, not three times.
-  constexpr std::size_t kLargeVolume = std::size_t(1) << 25;
+  // R16 where it holds the values exactly (codes: integer data spanning fewer than 65536
+  // steps, CT in HU, most MRI): half the bytes of R32F, so more of the volume stays in the
+  // caches, and the codes upload as they are (the process holds the voxels twice, not
+  // three times). llvmpipe too samples it faster since the walk lost its other costs
+  // (README: Formats). Other data: R32F on software GL, exact; R16 on a GPU.
   if (!softwareGl) return TextureFormat::r16;
-  return volume.compact() && volume.voxelCount() > kLargeVolume ? TextureFormat::r16
-                                                                : TextureFormat::r32f;
+  return volume.compact() ? TextureFormat::r16 : TextureFormat::r32f;
 }
 
 void Raycaster::upload(const Volume& volume, TextureFormat format) {

@@ -22,7 +22,7 @@ const Feature kFeatures[] = {
     {"baseline", [](RenderSettings&) {}},
     {"early_termination_off", [](RenderSettings& s) { s.termination = 0; }},
     {"jitter", [](RenderSettings& s) { s.jitter = true; }},
-    {"texture_r16", [](RenderSettings& s) { s.textureFormat = TextureFormat::r16; }},
+    {"texture_r32f", [](RenderSettings& s) { s.textureFormat = TextureFormat::r32f; }},
     {"interpolation_nearest", [](RenderSettings& s) { s.interpolation = Interpolation::nearest; }},
     {"interpolation_cubic", [](RenderSettings& s) { s.interpolation = Interpolation::cubic; }},
     {"classification_pre", [](RenderSettings& s) { s.classification = Classification::pre; }},

@@ -205,7 +205,7 @@ TEST(RenderAnalytic, AGridBeyondTheTextureLimitIsShownResampled) {
   EXPECT_GT(gpu.at(4, 20).a, 0.05f);  // not empty
 }
 
-// `auto`: R16 on a GPU; on llvmpipe R32F, except for a large volume held as codes.
+// `auto`: R16 on a GPU; on llvmpipe R16 for a volume held as codes, else R32F.
 TEST(RenderAnalytic, AutomaticTextureFormatFollowsTheVolume) {
   Volume large;
   large.dims = {512, 512, 512};
@@ -215,7 +215,7 @@ TEST(RenderAnalytic, AutomaticTextureFormatFollowsTheVolume) {
   floats.codes = {};
   floats.values = {0.5f};
   EXPECT_EQ(automaticFormat(large, true), TextureFormat::r16);
-  EXPECT_EQ(automaticFormat(small, true), TextureFormat::r32f);
+  EXPECT_EQ(automaticFormat(small, true), TextureFormat::r16);
   EXPECT_EQ(automaticFormat(floats, true), TextureFormat::r32f);
   for (const Volume* v : {&large, &small, &floats})
     EXPECT_EQ(automaticFormat(*v, false), TextureFormat::r16);
