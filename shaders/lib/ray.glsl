@@ -15,12 +15,13 @@ struct Ray {
   vec3 indexOrigin;     // the same ray in voxel index space (indexOf), so that the point at
   vec3 indexDirection;  // t costs three multiply-adds in the walk, not a matrix product
   vec3 indexSlope;      // 1 / indexDirection, huge and finite on an axis the ray runs along
+  vec3 backward;        // 1 on an axis where the index direction is negative, else 0
 };
 
 Ray makeRay(vec3 origin, vec3 direction) {
   vec3 d = mat3(gIndexFromWorld) * direction;
   vec3 slope = 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30)));
-  return Ray(origin, direction, indexOf(origin), d, slope);
+  return Ray(origin, direction, indexOf(origin), d, slope, vec3(lessThan(d, vec3(0.0))));
 }
 
 vec3 pointAt(Ray ray, float t) { return ray.origin + t * ray.direction; }

@@ -1,16 +1,17 @@
 // Empty-space skipping over a coarse grid of bricks (uBrickSize voxels an edge). Each
 // brick's texel holds what the blend asks of it, and no more (one channel fetched per
 // segment costs less than four on software GL, which fetches for every lane every segment):
-// compositing (and its shadow rays): r = the chessboard distance D of a brick the transfer
-// function makes transparent to the nearest brick that is not (0: not transparent), so that
-// the box of bricks within D - 1 around it may be leapt at once; render/raycaster.cpp
+// compositing (and its shadow rays): r = the leap distance D of a brick the transfer
+// function makes transparent (0: not transparent) for the ray's octant, so that the box of
+// bricks up to D - 1 ahead of it on every axis may be leapt at once (core/bricks.hpp,
+// octantLeapDistances: the eight octants' grids are stacked along z); render/raycaster.cpp
 // computes emptiness from the TF as the shader samples it, so skipping does not change the
 // image. The isosurface: (r, g) = the min and max of f over the voxels its samples can
 // touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
 // widened). MIP and MinIP: (r, g) = that range over the 2 x 2 x 2 block of finer
 // bricks the brick is the low corner of (extremum.glsl asks it once per run of segments).
 // A blend file says how far a run of segments may be skipped from the texel (skipReach:
-// 0, not at all; R, the box of bricks within R - 1) and resynchronises after one
+// 0, not at all; R, the box of bricks up to R - 1 ahead) and resynchronises after one
 // (resumeAfterSkip; SKIP_PRIMING 1: by walking the last skipped segment, which samples the
 // resume cut); the stepping stays on the same cuts, so the image is unchanged.
 #include "lib/latch.glsl"
@@ -31,6 +32,7 @@ struct Brick {
   vec3 cell;  // the brick's index in the grid
 };
 
+
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
 vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gBrickCount - 1.0); }
 // Fetched by textureLod at the cell's centre (the grid samples nearest), not texelFetch:
@@ -40,15 +42,24 @@ vec4 brickTexel(vec3 cell) { return textureLod(uBricks, (cell + 0.5) * gInverseB
 vec4 brickInfoAt(vec3 p) { return brickTexel(brickCell(p)); }
 Brick brickAt(Ray ray, float t) {
   vec3 cell = brickCell(indexAt(ray, t));
+#if SKIP_BY_LEAP_DISTANCE
+  // Octant o = backward . (1, 2, 4) is slice o of eight along z: exact, as 1/8 is.
+  vec3 coordinate = (cell + 0.5) * gInverseBrickCount;
+  coordinate.z = (coordinate.z + dot(ray.backward, vec3(1.0, 2.0, 4.0))) * 0.125;
+  return Brick(textureLod(uBricks, coordinate, 0.0), cell);
+#else
   return Brick(brickTexel(cell), cell);
+#endif
 }
 
-// [t enter, t exit] of the ray in the box of the bricks within reach - 1 of `cell` (reach
-// 1: the brick itself). The box is taken 1/1000 voxel inside, so that a sample the walk
-// skips lies in it despite float rounding: its cell's voxels are ones the ranges cover.
+// [t enter, t exit] of the ray in the box of the bricks up to reach - 1 ahead of `cell` on
+// each axis, in the ray's direction (reach 1: the brick itself). The box is taken 1/1000
+// voxel inside, so that a sample the walk skips lies in it despite float rounding: its
+// cell's voxels are ones the ranges cover.
 vec2 brickSpan(Ray ray, vec3 cell, float reach) {
-  vec3 lo = (cell - (reach - 1.0)) * gBrickSize + 1e-3;
-  vec3 hi = min((cell + reach) * gBrickSize, gDims - 1.0) - 1e-3;
+  vec3 behind = (reach - 1.0) * ray.backward, ahead = (reach - 1.0) - behind;
+  vec3 lo = (cell - behind) * gBrickSize + 1e-3;
+  vec3 hi = min((cell + 1.0 + ahead) * gBrickSize, gDims - 1.0) - 1e-3;
   // Slab test without branches (software GL runs every branch for every lane anyway): an
   // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
   // unless the ray lies on one, where the span only shrinks (and a skip is declined).

@@ -118,34 +118,35 @@ BrickGrid coarsenedByTwo(const BrickGrid& fine) {
   return coarse;
 }
 
-std::vector<float> leapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 c) {
+std::vector<float> octantLeapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 c) {
   const float far = float(std::max({c.x, c.y, c.z}));
-  std::vector<float> d(empty.size());
-  for (std::size_t b = 0; b < d.size(); ++b) d[b] = empty[b] ? far : 0.0f;
+  const std::size_t n = empty.size();
+  std::vector<float> d(8 * n);
   auto at = [&](int x, int y, int z) { return (std::size_t(z) * c.y + y) * c.x + x; };
-  // sign +1: the 13 neighbours before a brick in raster order, visited forwards; -1: the
-  // 13 after it, backwards.
-  auto pass = [&](int sign) {
+  for (int o = 0; o < 8; ++o) {
+    const glm::ivec3 s((o & 1) ? -1 : 1, (o & 2) ? -1 : 1, (o & 4) ? -1 : 1);
+    float* slice = d.data() + o * n;
+    // Against s, so that the neighbours ahead (p + s e) come first.
     for (int i = 0; i < c.z; ++i)
       for (int j = 0; j < c.y; ++j)
         for (int k = 0; k < c.x; ++k) {
-          int z = sign > 0 ? i : c.z - 1 - i, y = sign > 0 ? j : c.y - 1 - j,
-              x = sign > 0 ? k : c.x - 1 - k;
-          float& here = d[at(x, y, z)];
-          if (here == 0) continue;
-          for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                int order = dz * 9 + dy * 3 + dx;  // < 0: before in raster order
-                if (order * sign >= 0) continue;
-                int nx = x + dx, ny = y + dy, nz = z + dz;
-                if (nx < 0 || ny < 0 || nz < 0 || nx >= c.x || ny >= c.y || nz >= c.z) continue;
-                here = std::min(here, d[at(nx, ny, nz)] + 1.0f);
-              }
+          int x = s.x > 0 ? c.x - 1 - k : k, y = s.y > 0 ? c.y - 1 - j : j,
+              z = s.z > 0 ? c.z - 1 - i : i;
+          float& here = slice[at(x, y, z)];
+          if (!empty[at(x, y, z)]) {
+            here = 0;
+            continue;
+          }
+          float least = far;  // no neighbour ahead inside the grid: open space
+          for (int e = 1; e < 8; ++e) {
+            int nx = x + ((e & 1) ? s.x : 0), ny = y + ((e & 2) ? s.y : 0),
+                nz = z + ((e & 4) ? s.z : 0);
+            if (nx < 0 || ny < 0 || nz < 0 || nx >= c.x || ny >= c.y || nz >= c.z) continue;
+            least = std::min(least, slice[at(nx, ny, nz)]);
+          }
+          here = std::min(far, least + 1.0f);
         }
-  };
-  pass(+1);
-  pass(-1);
+  }
   return d;
 }
 

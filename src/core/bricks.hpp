@@ -49,12 +49,18 @@ BrickGrid coarsenedByTwo(const BrickGrid& fine);
 std::vector<std::uint8_t> emptyBricks(const BrickGrid& grid, const TransferFunction& tf,
                                       double margin);
 
-// The chessboard distance, in bricks, from each brick to the nearest brick that is not
-// empty (0 for those; bricks beyond the grid count as empty). Every brick within D - 1 of
-// a brick at distance D is empty, so a ray there may leap the whole box of them at once.
-// Two chamfer passes over the 26-neighbourhood with unit weights, exact for this metric
-// (Rosenfeld & Pfaltz 1966); where no brick is occupied, the grid's largest count.
-std::vector<float> leapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 count);
+// Leap distances by octant (the anisotropic Chebyshev distance of Deakin & Knackstedt
+// 2020, "Efficient ray casting of volumetric images using distance maps for empty space
+// skipping"): a ray whose index direction has the signs s (octant o: bit a set where
+// component a is negative) only meets bricks ahead of it, so for each octant and brick p,
+// D_o(p) = 0 where p is not empty, else the largest D such that every brick p + s v,
+// v in [0, D - 1]^3, is empty (bricks beyond the grid count as empty). The box a ray
+// leaps reaches D - 1 bricks ahead on every axis and none behind: for a ray heading into
+// open space much further than the symmetric box of the chessboard distance, which must
+// also hold the bricks behind. One sweep per octant, against s (D_o(p) = 1 + the least
+// D_o of the 7 neighbours p + s e, e in {0, 1}^3 \ 0: exact for this metric); capped at
+// the grid's largest count. Octant o's distances are slice o: index o * bricks + brick.
+std::vector<float> octantLeapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 count);
 
 // The largest opacity of the piecewise-linear TF over [lo, hi] (exact: the ends and the
 // control points inside).

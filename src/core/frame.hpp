@@ -55,6 +55,12 @@ class Frame {
   bool usesEmptySpaceSkipping() const { return settings_.skipEmpty; }
   // MIP / MinIP's skipping, which asks the ranges of blocks of the fine brick grid.
   bool skipsByExtremum() const { return settings_.skipEmpty && isExtremum(settings_.blend); }
+  // Skipping by leap distances per octant (core/bricks.hpp): compositing and its shadow
+  // rays; the isosurface skips by value ranges, MIP / MinIP by their blocks' ranges.
+  bool skipsByLeapDistance() const {
+    return settings_.skipEmpty && !isExtremum(settings_.blend) &&
+           settings_.blend != Blend::isosurface;
+  }
   // The texture of which voxels are finite (CONTRACT §11): the volume has NaN or inf voxels.
   bool usesValidityMask() const { return masked_; }
   // The light volume of single scattering's shadows (CONTRACT §10).

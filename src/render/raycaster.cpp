@@ -156,8 +156,8 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   }
   bool cubic = s.interpolation == Interpolation::cubic;
   // What the blend reads (shaders/lib/skip.glsl): the isosurface the ranges, MIP / MinIP
-  // the fine grid's ranges over 2 x 2 x 2 blocks, compositing the leap distances (0: not
-  // empty).
+  // the fine grid's ranges over 2 x 2 x 2 blocks, compositing the leap distances of each
+  // octant (0: not empty).
   bool iso = s.blend == Blend::isosurface;
   bool extremum = frame.skipsByExtremum();
   std::string key = iso ? std::string("iso") : extremum ? "extremum" : std::to_string(margin);
@@ -173,14 +173,15 @@ void Raycaster::ensureBrickTexture(const Frame& frame) {
   brickTexture_ = gl::createTexture(GL_TEXTURE_3D);
   GLuint t = brickTexture_.id();
   const glm::ivec3& n = grid.count;
-  if (iso || extremum) {
+  if (!frame.skipsByLeapDistance()) {
     glTextureStorage3D(t, 1, GL_RG32F, n.x, n.y, n.z);
     glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RG, GL_FLOAT, grid.range.data());
   } else {
     std::vector<std::uint8_t> empty = emptyBricks(grid, tf_, margin);
-    std::vector<float> leap = leapDistances(empty, grid.count);
-    glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, n.z);
-    glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RED, GL_FLOAT, leap.data());
+    // The eight octants' distances stacked along z (lib/skip.glsl: brickAt).
+    std::vector<float> leap = octantLeapDistances(empty, grid.count);
+    glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, 8 * n.z);
+    glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, 8 * n.z, GL_RED, GL_FLOAT, leap.data());
   }
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

@@ -22,6 +22,7 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"EARLY_TERMINATION", frame.usesEarlyTermination() ? "1" : "0"},
       {"JITTER", s.jitter ? "1" : "0"},
       {"SKIP_EMPTY", frame.usesEmptySpaceSkipping() ? "1" : "0"},
+      {"SKIP_BY_LEAP_DISTANCE", frame.skipsByLeapDistance() ? "1" : "0"},
       {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
       {"CROP", s.crop ? "1" : "0"},
       {"CLIP_PLANE", s.clipPlane ? "1" : "0"},

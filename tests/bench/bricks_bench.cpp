@@ -55,7 +55,7 @@ void BrickOccupancyOnTfEdit(benchmark::State& state) {
   BrickGrid g = buildBrickGrid(*v);
   TransferFunction tf = preset("ct-bone", v->minValue, v->maxValue);
   // What a TF edit recomputes: which bricks are empty, and their leap distances.
-  for (auto _ : state) benchmark::DoNotOptimize(leapDistances(emptyBricks(g, tf, 1.0), g.count));
+  for (auto _ : state) benchmark::DoNotOptimize(octantLeapDistances(emptyBricks(g, tf, 1.0), g.count));
   state.counters["bricks"] = double(g.range.size());
 }
 BENCHMARK(BrickOccupancyOnTfEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -205,24 +205,50 @@ TEST(EmptySpaceSkipping, CoarseAndBlockGridsMatchTheirFineBricks) {
       }
 }
 
-TEST(EmptySpaceSkipping, LeapDistancesAreChessboardDistancesToOccupiedBricks) {
+TEST(EmptySpaceSkipping, OctantLeapDistancesAreTheLargestEmptyBoxesAhead) {
   // Against brute force on a 7 x 5 x 4 grid with a few occupied bricks, and with none.
   const glm::ivec3 c(7, 5, 4);
   const std::vector<glm::ivec3> occupied = {{1, 1, 0}, {6, 4, 3}, {3, 0, 2}};
   std::vector<std::uint8_t> empty(std::size_t(c.x) * c.y * c.z, 1);
   auto at = [&](glm::ivec3 b) { return (std::size_t(b.z) * c.y + b.y) * c.x + b.x; };
+  auto inside = [&](glm::ivec3 b) {
+    return glm::all(glm::greaterThanEqual(b, glm::ivec3(0))) && glm::all(glm::lessThan(b, c));
+  };
   for (glm::ivec3 b : occupied) empty[at(b)] = 0;
-  std::vector<float> d = leapDistances(empty, c);
-  for (int z = 0; z < c.z; ++z)
-    for (int y = 0; y < c.y; ++y)
-      for (int x = 0; x < c.x; ++x) {
-        int nearest = 1 << 20;
-        for (glm::ivec3 b : occupied)
-          nearest = std::min(nearest,
-                             std::max({std::abs(x - b.x), std::abs(y - b.y), std::abs(z - b.z)}));
-        EXPECT_EQ(d[at({x, y, z})], float(nearest)) << x << " " << y << " " << z;
-      }
-  std::vector<float> none = leapDistances(std::vector<std::uint8_t>(empty.size(), 1), c);
+  std::vector<float> d = octantLeapDistances(empty, c);
+  ASSERT_EQ(d.size(), 8 * empty.size());
+  int leapsFurther = 0;  // bricks where an octant's box reaches past the chessboard distance
+  for (int o = 0; o < 8; ++o) {
+    const glm::ivec3 s((o & 1) ? -1 : 1, (o & 2) ? -1 : 1, (o & 4) ? -1 : 1);
+    for (int z = 0; z < c.z; ++z)
+      for (int y = 0; y < c.y; ++y)
+        for (int x = 0; x < c.x; ++x) {
+          glm::ivec3 p(x, y, z);
+          // The largest D <= 7 whose box p + s v, v in [0, D - 1]^3, holds no occupied brick.
+          int want = 0;
+          for (int D = 1; D <= 7; ++D) {
+            bool clear = true;
+            for (int i = 0; i < D && clear; ++i)
+              for (int j = 0; j < D && clear; ++j)
+                for (int k = 0; k < D && clear; ++k) {
+                  glm::ivec3 q = p + s * glm::ivec3(k, j, i);
+                  if (inside(q) && !empty[at(q)]) clear = false;
+                }
+            if (!clear) break;
+            want = D;
+          }
+          EXPECT_EQ(d[o * empty.size() + at(p)], float(want))
+              << o << ": " << x << " " << y << " " << z;
+          int chessboard = 1 << 20;
+          for (glm::ivec3 b : occupied)
+            chessboard = std::min(
+                chessboard, std::max({std::abs(x - b.x), std::abs(y - b.y), std::abs(z - b.z)}));
+          EXPECT_GE(want, std::min(chessboard, 7));  // never shorter than the symmetric box
+          leapsFurther += want > chessboard;
+        }
+  }
+  EXPECT_GT(leapsFurther, 0);
+  std::vector<float> none = octantLeapDistances(std::vector<std::uint8_t>(empty.size(), 1), c);
   EXPECT_EQ(*std::min_element(none.begin(), none.end()), 7.0f);  // the largest count
 }
 
