@@ -1,0 +1,107 @@
+// The ray caster's render target: the float colour target (and the walk record), cleared
+// to what a missing ray gives, and the draw scissored to the pixels whose rays can meet
+// the volume.
+#include <algorithm>
+#include <array>
+#include <chrono>
+
+#include "core/error.hpp"
+#include "render/raycaster.hpp"
+
+namespace volray {
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+// The float colour target, and with `loopCount` a second one for each pixel's walk record
+// (shaders/raycast.frag: LOOP_BUDGET's cut-short flag, or COUNT_SAMPLES' count).
+void Raycaster::ensureTarget(int width, int height, bool loopCount) {
+  if (target_ && targetSize_ == glm::ivec2(width, height) && bool(targetLoopCount_) == loopCount)
+    return;
+  target_ = {};
+  targetColor_ = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(targetColor_.id(), 1, GL_RGBA32F, width, height);
+  gl::Framebuffer fbo = gl::createFramebuffer();
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, targetColor_.id(), 0);
+  targetLoopCount_ = {};
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  if (loopCount) {
+    targetLoopCount_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(targetLoopCount_.id(), 1, GL_R32F, width, height);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, targetLoopCount_.id(), 0);
+  }
+  glNamedFramebufferDrawBuffers(fbo.id(), loopCount ? 2 : 1, buffers);
+  if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("render", "the float framebuffer is incomplete");
+  gl::checkError("framebuffer");
+  target_ = std::move(fbo);
+  targetSize_ = {width, height};
+}
+
+// The pixels whose rays can meet what is rendered: the box of voxel centres, and the crop
+// box within it (the clip plane is not used: the rectangle need only be conservative).
+PixelRect Raycaster::pixelsMeetingVolume(const Frame& frame) const {
+  const RenderSettings& settings = frame.settings();
+  std::array<glm::dvec3, 8> corners;
+  glm::dvec3 last(dims_ - 1);
+  for (int n = 0; n < 8; ++n) {
+    glm::dvec3 ijk((n & 1) ? last.x : 0.0, (n & 2) ? last.y : 0.0, (n & 4) ? last.z : 0.0);
+    corners[n] = glm::dvec3(worldFromIndex_ * glm::dvec4(ijk, 1.0));
+  }
+  PixelRect rect = frame.camera().pixelsMeeting(corners, settings.width, settings.height);
+  if (settings.crop) {
+    const CropBox& c = *settings.crop;
+    for (int n = 0; n < 8; ++n)
+      corners[n] = {(n & 1) ? c.hi.x : c.lo.x, (n & 2) ? c.hi.y : c.lo.y,
+                    (n & 4) ? c.hi.z : c.lo.z};
+    PixelRect cropRect = frame.camera().pixelsMeeting(corners, settings.width, settings.height);
+    rect = {std::max(rect.i0, cropRect.i0), std::max(rect.j0, cropRect.j0),
+            std::min(rect.i1, cropRect.i1), std::min(rect.j1, cropRect.j1)};
+  }
+  return rect.empty() ? PixelRect{} : rect;
+}
+
+// The bound program's full-screen triangle into the target, timed from glFinish to
+// glFinish; the window's framebuffer is bound again after (before any refusal, so that a
+// window draws to itself again). The target is cleared first, within the time, to what a
+// ray that misses the volume gives, (background, 0) and no walk record; the draw is
+// scissored to the pixels whose rays can meet the volume (software GL runs no fragment
+// outside), and the ray caster discards the rest of those that miss it (raycast.frag).
+double Raycaster::drawIntoTarget(const Frame& frame) {
+  const RenderSettings& settings = frame.settings();
+  const int width = settings.width, height = settings.height;
+  PixelRect rect = pixelsMeetingVolume(frame);
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
+  glViewport(0, 0, width, height);
+  // State a user interface in the same context may have left on.
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(vertexArray_.id());
+  glFinish();
+  auto start = std::chrono::steady_clock::now();
+  const glm::vec3 background(settings.background);
+  const GLfloat missed[4] = {background.r, background.g, background.b, 0.0f};
+  const GLfloat noRecord[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  glClearBufferfv(GL_COLOR, 0, missed);
+  if (targetLoopCount_) glClearBufferfv(GL_COLOR, 1, noRecord);
+  if (!rect.empty()) {
+    // GL's window rows run up from the bottom; the rectangle's down from the top.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.i0, height - rect.j1, rect.i1 - rect.i0, rect.j1 - rect.j0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  glFinish();
+  double ms = millisecondsSince(start);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ms;
+}
+
+}  // namespace volray
