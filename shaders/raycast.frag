@@ -135,10 +135,10 @@ void main() {
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
   // A ray that misses keeps the target's clear value, (background, 0) and no walk record
-  // (Raycaster::drawIntoTarget). Discarded, not returned from: software GL runs the code
-  // after a return for every lane of the group, masked, but leaves a group whose lanes
-  // are all discarded (the whole walk, every segment outside the loop: half the frame
-  // where the volume covers half the image).
+  // (render/render_target.cpp). Software GL runs the code after this for every lane of the
+  // group, masked, even when all have missed (Mesa 22.3 ends no group at a discard), so
+  // the draw is scissored to the pixels whose rays can meet the volume; this discard is
+  // for those in that rectangle that do not.
   if (span.x >= span.y) discard;
   BlendState state = beginBlend(ray, span.x);
   float firstCut = gStep * firstCutFraction(gl_FragCoord.xy);

@@ -32,7 +32,6 @@ struct Brick {
   vec3 cell;  // the brick's index in the grid
 };
 
-
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
 vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gBrickCount - 1.0); }
 // Fetched by textureLod at the cell's centre (the grid samples nearest), not texelFetch:
