@@ -50,8 +50,7 @@ std::size_t bytesPerValue(ScalarType t) {
 
 Box Volume::bounds() const {
   Box box{glm::dvec3(INFINITY), glm::dvec3(-INFINITY)};
-  for (int c = 0; c < 8; ++c) {
-    glm::dvec3 ijk((c & 1) ? dims.x - 1 : 0, (c & 2) ? dims.y - 1 : 0, (c & 4) ? dims.z - 1 : 0);
+  for (const glm::dvec3& ijk : boxCorners(glm::dvec3(0.0), glm::dvec3(dims - 1))) {
     glm::dvec3 p = worldFromIndex(ijk);
     box.lo = glm::min(box.lo, p);
     box.hi = glm::max(box.hi, p);

@@ -23,6 +23,15 @@ struct Box {
   glm::dvec3 size() const { return hi - lo; }
 };
 
+// The eight corners of the axis-aligned box [lo, hi]: corner n takes hi on axis a where
+// bit a of n is set.
+inline std::array<glm::dvec3, 8> boxCorners(const glm::dvec3& lo, const glm::dvec3& hi) {
+  std::array<glm::dvec3, 8> corners;
+  for (int n = 0; n < 8; ++n)
+    corners[n] = {(n & 1) ? hi.x : lo.x, (n & 2) ? hi.y : lo.y, (n & 4) ? hi.z : lo.z};
+  return corners;
+}
+
 struct Histogram {
   double lo = 0, hi = 0;  // the value range the bins span
   std::vector<std::uint64_t> counts;

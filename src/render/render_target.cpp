@@ -47,19 +47,12 @@ void Raycaster::ensureTarget(int width, int height, bool loopCount) {
 // box within it (the clip plane is not used: the rectangle need only be conservative).
 PixelRect Raycaster::pixelsMeetingVolume(const Frame& frame) const {
   const RenderSettings& settings = frame.settings();
-  std::array<glm::dvec3, 8> corners;
-  glm::dvec3 last(dims_ - 1);
-  for (int n = 0; n < 8; ++n) {
-    glm::dvec3 ijk((n & 1) ? last.x : 0.0, (n & 2) ? last.y : 0.0, (n & 4) ? last.z : 0.0);
-    corners[n] = glm::dvec3(worldFromIndex_ * glm::dvec4(ijk, 1.0));
-  }
+  std::array<glm::dvec3, 8> corners = boxCorners(glm::dvec3(0.0), glm::dvec3(dims_ - 1));
+  for (glm::dvec3& p : corners) p = glm::dvec3(worldFromIndex_ * glm::dvec4(p, 1.0));
   PixelRect rect = frame.camera().pixelsMeeting(corners, settings.width, settings.height);
   if (settings.crop) {
-    const CropBox& c = *settings.crop;
-    for (int n = 0; n < 8; ++n)
-      corners[n] = {(n & 1) ? c.hi.x : c.lo.x, (n & 2) ? c.hi.y : c.lo.y,
-                    (n & 4) ? c.hi.z : c.lo.z};
-    PixelRect cropRect = frame.camera().pixelsMeeting(corners, settings.width, settings.height);
+    PixelRect cropRect = frame.camera().pixelsMeeting(
+        boxCorners(settings.crop->lo, settings.crop->hi), settings.width, settings.height);
     rect = {std::max(rect.i0, cropRect.i0), std::max(rect.j0, cropRect.j0),
             std::min(rect.i1, cropRect.i1), std::min(rect.j1, cropRect.j1)};
   }

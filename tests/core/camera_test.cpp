@@ -108,10 +108,7 @@ HitPixels castEveryPixel(const Camera& c, int width, int height) {
   return h;
 }
 std::array<glm::dvec3, 8> corners(const Box& b) {
-  std::array<glm::dvec3, 8> p;
-  for (int n = 0; n < 8; ++n)
-    p[n] = {(n & 1) ? b.hi.x : b.lo.x, (n & 2) ? b.hi.y : b.lo.y, (n & 4) ? b.hi.z : b.lo.z};
-  return p;
+  return boxCorners(b.lo, b.hi);
 }
 
 // Every pixel whose ray meets the box lies in the rectangle, and the rectangle is the
