@@ -3,7 +3,7 @@
 // the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for gradient sources precomputed / sobel,
 // divided by the power of two the ray caster scales them back with (render/raycaster.hpp).
 // FIELD 1: f itself in alpha, for shaded frames that take both in one fetch
-// (Frame::usesFieldWithGradient).
+// (GpuPlan::fieldWithGradient).
 #include "lib/volume.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;

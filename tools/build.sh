@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing (tools/setup.sh), then configures and builds with the release
 # preset (Ninja, ./build).
+#   tools/build.sh [TARGET ...]   (default: everything, tests included)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 [ -f build/build.ninja ] || cmake --preset release >/dev/null
-cmake --build --preset release
+if [ $# -gt 0 ]; then
+  cmake --build --preset release --target "$@"
+else
+  cmake --build --preset release
+fi

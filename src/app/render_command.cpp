@@ -70,7 +70,7 @@ void runRender(const RenderFlags& flags) {
         {"backend", *flags.backend},  {"texture_format", toString(raycaster.textureFormat())},
         {"frame", frame.toJson()}};
     if (frame.settings().maxError) summary["max_error"] = accuracy.toJson();
-    if (frame.usesLightVolume()) summary["light_volume_ms"] = lightVolumeMs;
+    if (raycaster.planOf(frame).lightVolume) summary["light_volume_ms"] = lightVolumeMs;
     std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
@@ -93,7 +93,7 @@ void runRender(const RenderFlags& flags) {
   std::string model;  // what is not emission-absorption is named
   if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);
   if (r.model == OpticalModel::singleScattering)
-    model += frame.usesLightVolume() ? " (light-volume shadows, built in " +
+    model += raycaster.planOf(frame).lightVolume ? " (light-volume shadows, built in " +
                                            std::to_string(int(lightVolumeMs + 0.5)) + " ms)"
                                      : std::string(" (shadow rays)");
   std::fprintf(

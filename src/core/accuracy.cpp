@@ -100,7 +100,7 @@ struct Ladder {
 Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
              int width, int height, const RenderProbe& probe, double minStep,
              double winningStep = 0) {
-  double spacing = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  double spacing = volume.smallestSpacing();
   Ladder ladder;
   std::vector<Image> images;
   std::vector<double> orders;

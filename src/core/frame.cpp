@@ -10,36 +10,6 @@ namespace volray {
 bool Frame::usesGradient() const {
   return settings_.shading.model != ShadingModel::none || settings_.gradientOpacity.has_value();
 }
-bool Frame::usesGradientVolume() const {
-  return usesGradient() && (settings_.gradient != GradientSource::central || fieldWithGradient_);
-}
-GradientSource Frame::gradientVolumeSource() const {
-  return settings_.gradient == GradientSource::sobel ? GradientSource::sobel
-                                                     : GradientSource::precomputed;
-}
-bool Frame::usesClassifiedVolume() const {
-  return settings_.classification == Classification::pre;
-}
-bool Frame::usesPreintegrationTable() const {
-  return settings_.classification == Classification::preintegrated;
-}
-// The frames shaders/lib/composite.glsl draws: segments classified, then blended front to
-// back (emission-only and absorption-only have blend files of their own).
-static bool compositesSegments(const RenderSettings& s) {
-  return s.blend == Blend::composite &&
-         (s.model == OpticalModel::emissionAbsorption || s.model == OpticalModel::singleScattering);
-}
-bool Frame::usesSegmentTable() const {
-  return compositesSegments(settings_) && settings_.classification == Classification::post;
-}
-bool Frame::defersBlend() const {
-  // The field with its gradient makes a segment's normal free: nothing costly to defer.
-  return compositesSegments(settings_) && !samplesFieldWithGradient_ &&
-         (usesGradient() || settings_.model == OpticalModel::singleScattering);
-}
-bool Frame::usesEarlyTermination() const {
-  return settings_.blend == Blend::composite && settings_.termination > 0;
-}
 
 Json Frame::toJson() const {
   Json camera = {{"position", vec3Json(camera_.position)},
@@ -111,7 +81,7 @@ RenderSettings normalised(RenderSettings s) {
 }
 
 double resolveStep(const std::optional<StepLength>& step, const Volume& volume) {
-  double smallest = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  double smallest = volume.smallestSpacing();
   if (!step) return 0.5 * smallest;
   return step->voxels ? step->value * smallest : step->value;
 }
@@ -132,21 +102,6 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   // stand-in values.
   f.masked_ = volume.masked();
   if (f.masked_) f.settings_.gradient = GradientSource::central;
-  // Central differences of the trilinear field, one voxel apart, are the trilinear
-  // interpolation of the voxels' central differences: along x, with x = i + a,
-  //   f(x + 1) - f(x - 1) = (1 - a) (v[i+1] - v[i-1]) + a (v[i+2] - v[i]),
-  // and the other axes' weights are common to both samples (at a face, clamp-to-edge gives
-  // v[-1] = v[0] in both). So one texel fetch gives the gradient that six samples would
-  // (CONTRACT §3), and f with it where the walk samples f at the point it shades: a
-  // post-interpolative segment's midpoint (pre-interpolative and pre-integrated classify
-  // elsewhere, the isosurface shades at its refined crossing).
-  const RenderSettings& r = f.settings_;
-  f.fieldWithGradient_ = f.usesGradient() && r.gradient != GradientSource::sobel &&
-                         r.interpolation == Interpolation::linear && !f.masked_ &&
-                         volume.voxelCount() <= kFieldWithGradientVoxels;
-  f.samplesFieldWithGradient_ = f.fieldWithGradient_ && r.blend == Blend::composite &&
-                                r.model == OpticalModel::emissionAbsorption &&
-                                r.classification == Classification::post;
   // A masked MIP / MinIP needs each sample's validity (one that sees none shows the
   // background), which a skipped run of segments does not ask.
   if (f.masked_ && isExtremum(f.settings_.blend)) f.settings_.skipEmpty = false;

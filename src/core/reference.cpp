@@ -60,10 +60,10 @@ class RayIntegrator {
         field_(v, s.interpolation),
         shader_{s, surfaceLight(v, frame),
                 1e-6 * (double(v.maxValue) - v.minValue) /
-                    std::min({v.spacing.x, v.spacing.y, v.spacing.z})},
+                    v.smallestSpacing()},
         lights_(frame.lights()),
         tinted_(s.model == OpticalModel::absorptionOnly && !tf.isGrey()) {
-    double smallest = std::min({v.spacing.x, v.spacing.y, v.spacing.z});
+    double smallest = v.smallestSpacing();
     minDistance2_ = smallest * smallest;
     for (const auto& c : tf.color) controlValues_.push_back(c.x);
     for (const auto& point : tf.opacity) controlValues_.push_back(point.x);

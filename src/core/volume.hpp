@@ -3,6 +3,7 @@
 // last voxel centre. Values are stored in data units (after the file's rescale).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -74,6 +75,8 @@ struct Volume {
     return finite.empty() || finite[(std::size_t(k) * dims.y + j) * dims.x + i];
   }
 
+  // mm: the smallest of the three spacings (the unit of a step given in voxels).
+  double smallestSpacing() const { return std::min({spacing.x, spacing.y, spacing.z}); }
   std::size_t voxelCount() const {
     return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
   }

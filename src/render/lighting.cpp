@@ -14,20 +14,16 @@
 
 namespace volray {
 
-namespace {
-
-
-}  // namespace
-
 // Shadow rays march at shadow_step primary steps; the light volume's at shadow_step default
 // steps (half the smallest spacing): its accuracy is its grid's, and a frame at another
 // step (the viewer's interaction frames take twice the step) then reuses it.
-double Raycaster::shadowStepMm(const Frame& frame) const {
-  double unit = frame.usesLightVolume() ? 0.5 * smallestSpacing_ : frame.step();
+double Raycaster::shadowStepMm(const Frame& frame, const GpuPlan& plan) const {
+  double unit = plan.lightVolume ? 0.5 * volume_.geometry.smallestSpacing : frame.step();
   return frame.settings().scattering.shadowStep * unit;
 }
 
-void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
+void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame, const GpuPlan& plan) {
+  const VolumeGeometry& g = volume_.geometry;
   const Scattering& s = frame.settings().scattering;
   auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
   std::vector<Light> lights = frame.lights();
@@ -40,14 +36,14 @@ void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
   }
   glUniform4fv(loc("uLightPlacement"), GLsizei(lights.size()), glm::value_ptr(placement[0]));
   glUniform3fv(loc("uLightRadiance"), GLsizei(lights.size()), glm::value_ptr(radiance[0]));
-  glUniform1f(loc("uLightMinDistance2"), float(smallestSpacing_ * smallestSpacing_));
+  glUniform1f(loc("uLightMinDistance2"), float(g.smallestSpacing * g.smallestSpacing));
   glUniform1f(loc("uAlbedo"), float(s.albedo));
   glUniform1f(loc("uSurfaceWeight"), float(s.surfaceWeight));
   glUniform1f(loc("uPhaseG"), float(s.phase.g));
   glUniform1f(loc("uPhaseG2"), float(s.phase.g2));
   glUniform1f(loc("uPhaseWeight"), float(s.phase.weight));
-  double shadowStep = shadowStepMm(frame);  // the compute pass marches at the same step
-  double segments = std::ceil(boxDiagonal_ / shadowStep) + 2;
+  double shadowStep = shadowStepMm(frame, plan);  // the compute pass marches at the same step
+  double segments = std::ceil(g.boxDiagonal / shadowStep) + 2;
   if (context_.isSoftware() && segments > 65535)
     throw Error("render.scattering.shadow_step",
                 "shadow rays of " + std::to_string(shadowStep) +
@@ -59,7 +55,7 @@ void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame) {
   // The surface shading's light (scattering.glsl blends it in): the first light, a point
   // light's direction taken from the box's centre.
   const Light& first = lights.front();
-  glm::dvec3 centre = glm::dvec3(worldFromIndex_ * glm::dvec4(glm::dvec3(dims_ - 1) * 0.5, 1.0));
+  glm::dvec3 centre = glm::dvec3(g.worldFromIndex * glm::dvec4(glm::dvec3(g.dims - 1) * 0.5, 1.0));
   glm::dvec3 toward = first.direction ? *first.direction : *first.position - centre;
   if (glm::length(toward) > 0) toward = glm::normalize(toward);
   glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(glm::vec3(toward)));
@@ -75,24 +71,25 @@ bool Raycaster::countsLoopIterations(const Frame& frame) const {
 // (shaders/raycast.frag, LOOP_BUDGET): a pixel whose walk did not end by its own rule was
 // cut short.
 void Raycaster::checkLoopIterations() const {
-  glm::ivec2 n = targetSize_;
+  glm::ivec2 n = target_.size;
   std::vector<float> cut(std::size_t(n.x) * n.y);
-  glGetTextureImage(targetLoopCount_.id(), 0, GL_RED, GL_FLOAT, GLsizei(cut.size() * sizeof(float)),
-                    cut.data());
+  glGetTextureImage(target_.walkRecord.id(), 0, GL_RED, GL_FLOAT,
+                    GLsizei(cut.size() * sizeof(float)), cut.data());
   gl::checkError("walk read-back");
   std::size_t over = std::count_if(cut.begin(), cut.end(), [](float c) { return c > 0.5f; });
   if (over > 0)
-    throw Error("render", std::to_string(over) + " pixels' shadow rays need more than the 65535 "
-                          "loop iterations software GL runs per pixel, so their image would be "
-                          "cut short: use --shadows light-volume, a longer --shadow-step or "
-                          "--step, or a GPU");
+    throw Error("render", std::to_string(over) +
+                              " pixels' shadow rays need more than the 65535 "
+                              "loop iterations software GL runs per pixel, so their image would be "
+                              "cut short: use --shadows light-volume, a longer --shadow-step or "
+                              "--step, or a GPU");
 }
 
-void Raycaster::ensureLightVolume(const Frame& frame) {
+// What the light's transmittance depends on (the TF too: a new TF drops the light volume).
+std::string Raycaster::lightVolumeKey(const Frame& frame, const GpuPlan& plan) const {
   const RenderSettings& r = frame.settings();
-  // What the light's transmittance depends on (the TF: setTransferFunction drops the volume).
   Json key = {{"lights", scatteringJson({.lights = frame.lights()})["lights"]},
-              {"shadow_step_mm", shadowStepMm(frame)},  // not the primary step: see shadowStepMm
+              {"shadow_step_mm", shadowStepMm(frame, plan)},  // not the primary step
               {"scale", r.scattering.lightVolumeScale},
               {"interpolation", toString(r.interpolation)},
               {"termination", r.termination},
@@ -100,38 +97,36 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   Json render = renderSettingsJson(r);
   for (const char* k : {"crop", "clip_plane"})
     if (render.contains(k)) key[k] = render[k];
-  std::string keyText = key.dump();
-  lightVolumeMs_ = 0;
-  if (lightVolume_ && keyText == lightVolumeKey_) return;
+  return key.dump();
+}
 
-  ShaderVariant variant = shaderVariant(frame);
-  auto it = lightVolumePrograms_.find(variant.key);
-  if (it == lightVolumePrograms_.end()) {
-    ShaderSource cs =
-        assembleShader("compute_light_volume.comp", variant.defines, embeddedShaderFile);
-    it = lightVolumePrograms_.emplace(variant.key, compileComputeProgram(cs)).first;
-  }
+gl::Texture Raycaster::buildLightVolume(const Frame& frame, const GpuPlan& plan) {
+  const VolumeGeometry& g = volume_.geometry;
+  ShaderVariant variant = shaderVariant(frame, plan);
+  GLuint prog = cachedProgram("compute light volume " + variant.key, [&] {
+    return compileComputeProgram(
+        assembleShader("compute_light_volume.comp", variant.defines, embeddedShaderFile));
+  });
   glm::ivec3 n;
   for (int a = 0; a < 3; ++a)
-    n[a] = std::max(2, int(std::ceil(dims_[a] * r.scattering.lightVolumeScale)));
-  n = glm::min(n, dims_);
+    n[a] = std::max(2, int(std::ceil(g.dims[a] * frame.settings().scattering.lightVolumeScale)));
+  n = glm::min(n, g.dims);
   n = glm::max(n, glm::ivec3(1));
-  lightVolumeTexels_ = n;
+  volume_.derivedShape.lightVolumeTexels = n;
   // RGBA16F: a transmittance in [0, 1] to ~3 digits, one channel per light.
-  lightVolume_ = gl::create3dTexture(GL_RGBA16F, n);
-  GLuint t = lightVolume_.id();
-  GLuint prog = it->second.id();
+  gl::Texture texture = gl::create3dTexture(GL_RGBA16F, n);
   glUseProgram(prog);
-  setUniforms(prog, frame);
+  setUniforms(prog, frame, plan);
   glUniform3fv(glGetUniformLocation(prog, "uLightVolumeTexels"), 1, glm::value_ptr(glm::vec3(n)));
-  glm::mat4 worldFromIndex(worldFromIndex_);
+  glm::mat4 worldFromIndex(g.worldFromIndex);
   glUniformMatrix4fv(glGetUniformLocation(prog, "uWorldFromIndex"), 1, GL_FALSE,
                      glm::value_ptr(worldFromIndex));
-  glBindImageTexture(0, t, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
-  glBindTextureUnit(kTransferTableUnit, tfTexture_.id());
-  if (frame.usesEmptySpaceSkipping()) glBindTextureUnit(kBricksUnit, brickTexture_.id());
-  if (frame.usesValidityMask()) glBindTextureUnit(kValidityUnit, validityTexture_.id());
+  glBindImageTexture(0, texture.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindTextureUnit(kVolumeUnit, volume_.texture.id());
+  glBindTextureUnit(kTransferTableUnit, volume_.table.texture.id());
+  if (plan.emptySpaceSkipping)
+    glBindTextureUnit(kBricksUnit, volume_[Derived::bricks].texture.id());
+  if (plan.validityMask) glBindTextureUnit(kValidityUnit, volume_.validity.id());
   glFinish();
   auto start = std::chrono::steady_clock::now();
   glDispatchCompute((n.x + 3) / 4, (n.y + 3) / 4, (n.z + 3) / 4);
@@ -140,7 +135,7 @@ void Raycaster::ensureLightVolume(const Frame& frame) {
   lightVolumeMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   gl::checkError("light volume");
-  lightVolumeKey_ = keyText;
+  return texture;
 }
 
 }  // namespace volray

@@ -20,35 +20,37 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 // The float colour target, and with `loopCount` a second one for each pixel's walk record
 // (shaders/raycast.frag: LOOP_BUDGET's cut-short flag, or COUNT_SAMPLES' count).
-void Raycaster::ensureTarget(int width, int height, bool loopCount) {
-  if (target_ && targetSize_ == glm::ivec2(width, height) && bool(targetLoopCount_) == loopCount)
+void Raycaster::ensureTarget(int width, int height, bool walkRecord) {
+  Target& t = target_;
+  if (t.framebuffer && t.size == glm::ivec2(width, height) && bool(t.walkRecord) == walkRecord)
     return;
-  target_ = {};
-  targetColor_ = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(targetColor_.id(), 1, GL_RGBA32F, width, height);
+  t = {};
+  t.color = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(t.color.id(), 1, GL_RGBA32F, width, height);
   gl::Framebuffer fbo = gl::createFramebuffer();
-  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, targetColor_.id(), 0);
-  targetLoopCount_ = {};
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, t.color.id(), 0);
   const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  if (loopCount) {
-    targetLoopCount_ = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(targetLoopCount_.id(), 1, GL_R32F, width, height);
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, targetLoopCount_.id(), 0);
+  if (walkRecord) {
+    t.walkRecord = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(t.walkRecord.id(), 1, GL_R32F, width, height);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, t.walkRecord.id(), 0);
   }
-  glNamedFramebufferDrawBuffers(fbo.id(), loopCount ? 2 : 1, buffers);
+  glNamedFramebufferDrawBuffers(fbo.id(), walkRecord ? 2 : 1, buffers);
   if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("render", "the float framebuffer is incomplete");
   gl::checkError("framebuffer");
-  target_ = std::move(fbo);
-  targetSize_ = {width, height};
+  t.framebuffer = std::move(fbo);
+  t.size = {width, height};
 }
 
 // The pixels whose rays can meet what is rendered: the box of voxel centres, and the crop
 // box within it (the clip plane is not used: the rectangle need only be conservative).
 PixelRect Raycaster::pixelsMeetingVolume(const Frame& frame) const {
   const RenderSettings& settings = frame.settings();
-  std::array<glm::dvec3, 8> corners = boxCorners(glm::dvec3(0.0), glm::dvec3(dims_ - 1));
-  for (glm::dvec3& p : corners) p = glm::dvec3(worldFromIndex_ * glm::dvec4(p, 1.0));
+  std::array<glm::dvec3, 8> corners =
+      boxCorners(glm::dvec3(0.0), glm::dvec3(volume_.geometry.dims - 1));
+  for (glm::dvec3& p : corners)
+    p = glm::dvec3(volume_.geometry.worldFromIndex * glm::dvec4(p, 1.0));
   PixelRect rect = frame.camera().pixelsMeeting(corners, settings.width, settings.height);
   if (settings.crop) {
     PixelRect cropRect = frame.camera().pixelsMeeting(
@@ -69,7 +71,7 @@ double Raycaster::drawIntoTarget(const Frame& frame) {
   const RenderSettings& settings = frame.settings();
   const int width = settings.width, height = settings.height;
   PixelRect rect = pixelsMeetingVolume(frame);
-  glBindFramebuffer(GL_FRAMEBUFFER, target_.id());
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer.id());
   glViewport(0, 0, width, height);
   // State a user interface in the same context may have left on.
   glDisable(GL_BLEND);
@@ -83,7 +85,7 @@ double Raycaster::drawIntoTarget(const Frame& frame) {
   const GLfloat missed[4] = {background.r, background.g, background.b, 0.0f};
   const GLfloat noRecord[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferfv(GL_COLOR, 0, missed);
-  if (targetLoopCount_) glClearBufferfv(GL_COLOR, 1, noRecord);
+  if (target_.walkRecord) glClearBufferfv(GL_COLOR, 1, noRecord);
   if (!rect.empty()) {
     // GL's window rows run up from the bottom; the rectangle's down from the top.
     glEnable(GL_SCISSOR_TEST);

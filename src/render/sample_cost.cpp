@@ -25,9 +25,9 @@ std::vector<float> Raycaster::countSamples(const Frame& frame) {
     throw;
   }
   countingSamples_ = false;
-  glm::ivec2 n = targetSize_;
+  glm::ivec2 n = target_.size;
   std::vector<float> samples(std::size_t(n.x) * n.y);
-  glGetTextureImage(targetLoopCount_.id(), 0, GL_RED, GL_FLOAT,
+  glGetTextureImage(target_.walkRecord.id(), 0, GL_RED, GL_FLOAT,
                     GLsizei(samples.size() * sizeof(float)), samples.data());
   gl::checkError("sample-count read-back");
   return samples;
@@ -38,22 +38,20 @@ double Raycaster::drawSampleCeiling(const Frame& frame, const std::vector<float>
   if (samples.size() != std::size_t(settings.width) * settings.height)
     throw Error("render", "the sample counts are not of the frame's size");
   ensureTarget(settings.width, settings.height, false);
-  ShaderVariant variant = shaderVariant(frame);
-  std::string key = "sample_ceiling;" + variant.key;
-  auto it = programs_.find(key);
-  if (it == programs_.end()) {
+  const GpuPlan plan = planOf(frame);
+  ShaderVariant variant = shaderVariant(frame, plan);
+  GLuint prog = cachedProgram("sample_ceiling;" + variant.key, [&] {
     ShaderSource vs = assembleShader("raycast.vert", {}, embeddedShaderFile);
     ShaderSource fs = assembleShader("sample_ceiling.frag", variant.defines, embeddedShaderFile);
-    it = programs_.emplace(key, compileProgram(vs, fs)).first;
-  }
-  GLuint prog = it->second.id();
+    return compileProgram(vs, fs);
+  });
   gl::Texture counts = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(counts.id(), 1, GL_R32F, settings.width, settings.height);
   glTextureSubImage2D(counts.id(), 0, 0, 0, settings.width, settings.height, GL_RED, GL_FLOAT,
                       samples.data());
   glUseProgram(prog);
-  setUniforms(prog, frame);
-  glBindTextureUnit(kVolumeUnit, volumeTexture_.id());
+  setUniforms(prog, frame, plan);
+  glBindTextureUnit(kVolumeUnit, volume_.texture.id());
   glBindTextureUnit(kSampleCountsUnit, counts.id());
   double ms = drawIntoTarget(frame);
   gl::checkError("sample ceiling");

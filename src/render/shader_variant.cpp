@@ -5,7 +5,7 @@
 
 namespace volray {
 
-ShaderVariant shaderVariant(const Frame& frame) {
+ShaderVariant shaderVariant(const Frame& frame, const GpuPlan& plan) {
   const RenderSettings& s = frame.settings();
   ShaderVariant v;
   // The values are the enums' (shaders/lib/constants.glsl holds the same numbers).
@@ -17,22 +17,22 @@ ShaderVariant shaderVariant(const Frame& frame) {
       {"MODEL", std::to_string(int(s.model))},
       {"GRADIENT_OPACITY", s.gradientOpacity ? "1" : "0"},
       {"NEEDS_GRADIENT", frame.usesGradient() ? "1" : "0"},
-      {"GRADIENT_VOLUME", frame.usesGradientVolume() ? "1" : "0"},
-      {"FIELD_WITH_GRADIENT", frame.samplesFieldWithGradient() ? "1" : "0"},
-      {"EARLY_TERMINATION", frame.usesEarlyTermination() ? "1" : "0"},
+      {"GRADIENT_VOLUME", plan.gradientVolume ? "1" : "0"},
+      {"FIELD_WITH_GRADIENT", plan.samplesFieldWithGradient ? "1" : "0"},
+      {"EARLY_TERMINATION", plan.earlyTermination ? "1" : "0"},
       {"JITTER", s.jitter ? "1" : "0"},
-      {"SKIP_EMPTY", frame.usesEmptySpaceSkipping() ? "1" : "0"},
-      {"SKIP_BY_LEAP_DISTANCE", frame.skipsByLeapDistance() ? "1" : "0"},
+      {"SKIP_EMPTY", plan.emptySpaceSkipping ? "1" : "0"},
+      {"SKIP_BY_LEAP_DISTANCE", plan.skipsByLeapDistance ? "1" : "0"},
       {"PARALLEL_PROJECTION", frame.camera().parallel ? "1" : "0"},
       {"CROP", s.crop ? "1" : "0"},
       {"CLIP_PLANE", s.clipPlane ? "1" : "0"},
-      {"MASKED", frame.usesValidityMask() ? "1" : "0"},
-      {"DEFERRED_BLEND", frame.defersBlend() ? "1" : "0"},
+      {"MASKED", plan.validityMask ? "1" : "0"},
+      {"DEFERRED_BLEND", plan.defersBlend ? "1" : "0"},
   };
   if (s.model == OpticalModel::singleScattering) {
     v.defines.push_back({"PHASE", std::to_string(int(s.scattering.phase.function))});
     v.defines.push_back({"LIGHTS", std::to_string(frame.lights().size())});
-    v.defines.push_back({"LIGHT_VOLUME", frame.usesLightVolume() ? "1" : "0"});
+    v.defines.push_back({"LIGHT_VOLUME", plan.lightVolume ? "1" : "0"});
   }
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
   for (const auto& d : textureUnitDefines()) v.defines.push_back(d);  // the same for all

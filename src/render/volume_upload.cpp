@@ -1,15 +1,30 @@
-// The ray caster's volume upload: the grid the GPU takes (a larger one resampled), the
+// A volume's upload (VolumeGpu): the grid the GPU takes (a larger one resampled), the
 // texture format `auto` picks, and the texels from codes or floats without a second whole
-// copy; the brick grid of the uploaded grid. Raycaster's other members: raycaster.cpp.
+// copy; the brick grid of the uploaded grid; the TF table.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 
 #include "core/resample.hpp"
-#include "render/raycaster.hpp"
+#include "gl/objects.hpp"
+#include "render/volume_gpu.hpp"
 
 namespace volray {
+
+// A 1D RGBA32F table, filtered linearly between texel centres, clamped at the ends: the TF
+// table and the segment table.
+gl::Texture createTableTexture(const std::vector<glm::vec4>& texels) {
+  gl::Texture texture = gl::createTexture(GL_TEXTURE_1D);
+  GLuint t = texture.id();
+  GLsizei n = GLsizei(texels.size());
+  glTextureStorage1D(t, 1, GL_RGBA32F, n);
+  glTextureSubImage1D(t, 0, 0, n, GL_RGBA, GL_FLOAT, texels.data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  return texture;
+}
 
 TextureFormat automaticFormat(const Volume& volume, bool softwareGl) {
   // R16 where it holds the values exactly (codes: integer data spanning fewer than 65536
@@ -21,64 +36,62 @@ TextureFormat automaticFormat(const Volume& volume, bool softwareGl) {
   return volume.compact() ? TextureFormat::r16 : TextureFormat::r32f;
 }
 
-void Raycaster::upload(const Volume& volume, TextureFormat format) {
-  uploadWarnings_.clear();
+void VolumeGpu::upload(const Volume& volume, TextureFormat requested, bool softwareGl) {
+  uploadWarnings.clear();
+  derived = {};
+  derivedShape = {};
+  table = {};
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
   if (glm::any(glm::greaterThan(volume.dims, glm::ivec3(maxSize)))) {
     // Shown resampled onto the largest grid the GPU takes, over the same box.
     Volume shown = resampled(volume, dimsWithin(volume, maxSize));
-    uploadGrid(shown, format);
+    uploadGrid(shown, requested, softwareGl);
     std::ostringstream s;
     s << "the volume's " << volume.dims.x << " x " << volume.dims.y << " x " << volume.dims.z
       << " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " << maxSize << ": shown resampled to "
       << shown.dims.x << " x " << shown.dims.y << " x " << shown.dims.z
       << " (box-filtered, the same box; the CPU reference integrates the full grid)";
-    uploadWarnings_.push_back(s.str());
+    uploadWarnings.push_back(s.str());
   } else {
-    uploadGrid(volume, format);
+    uploadGrid(volume, requested, softwareGl);
   }
-  if (quantisationError_ > 0) {
+  geometry.sourceVoxels = volume.voxelCount();
+  if (geometry.quantisationError > 0) {
     std::ostringstream s;
     s.precision(4);
-    s << "the R16 texture quantises values by up to " << quantisationError_
+    s << "the R16 texture quantises values by up to " << geometry.quantisationError
       << " (data units): they are not integers spanning < 65536 steps; R32F keeps them";
-    uploadWarnings_.push_back(s.str());
+    uploadWarnings.push_back(s.str());
   }
 }
 
-void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
-  if (format == TextureFormat::automatic) format = automaticFormat(volume, context_.isSoftware());
-  format_ = format;
-  dims_ = volume.dims;
-  boxDiagonal_ = glm::length(glm::dvec3(volume.dims - 1) * volume.spacing);
-  volumeMin_ = volume.minValue;
-  volumeMax_ = volume.maxValue;
-  classifiedVolume_ = {};
-  preintegrationTexture_ = {};
-  segmentTexture_ = {};
-  gradientVolume_ = {};
-  brickTexture_ = {};
-  brickKey_.clear();
-  fineBricks_ = buildBrickGrid(volume, kExtremumBrickVoxels);
-  bricks_ = coarsenedByTwo(fineBricks_);  // kBrickVoxels = 2 kExtremumBrickVoxels
-  cubicBricks_ = {};
-  extremumBricks_ = {};
+void VolumeGpu::uploadGrid(const Volume& volume, TextureFormat requested, bool softwareGl) {
+  format = requested == TextureFormat::automatic ? automaticFormat(volume, softwareGl) : requested;
+  VolumeGeometry& g = geometry;
+  g = {};
+  g.dims = volume.dims;
+  g.boxDiagonal = glm::length(glm::dvec3(volume.dims - 1) * volume.spacing);
+  g.minValue = volume.minValue;
+  g.maxValue = volume.maxValue;
+  bricks = {};
+  bricks.fine = buildBrickGrid(volume, kExtremumBrickVoxels);
+  bricks.coarse = coarsenedByTwo(bricks.fine);  // kBrickVoxels = 2 kExtremumBrickVoxels
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
-  worldFromIndexGradient_ = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
-                                                          glm::dvec3(0, 1 / volume.spacing.y, 0),
-                                                          glm::dvec3(0, 0, 1 / volume.spacing.z));
-  gradientThreshold_ = 1e-6 * (double(volume.maxValue) - volume.minValue) /
-                       std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+  g.worldFromIndexGradient = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
+                                                           glm::dvec3(0, 1 / volume.spacing.y, 0),
+                                                           glm::dvec3(0, 0, 1 / volume.spacing.z));
+  g.smallestSpacing = volume.smallestSpacing();
+  g.gradientThreshold = 1e-6 * (double(volume.maxValue) - volume.minValue) / g.smallestSpacing;
   // |g_i| = |sum_j M_ij (v+ - v-)_j / 2| <= (max - min) / 2 sum_j |M_ij|, for central
   // differences and Sobel's alike (its weights on either side sum to 1/2).
   double largest = 0;
   for (int i = 0; i < 3; ++i)
-    largest = std::max(largest, std::abs(worldFromIndexGradient_[0][i]) +
-                                    std::abs(worldFromIndexGradient_[1][i]) +
-                                    std::abs(worldFromIndexGradient_[2][i]));
+    largest = std::max(largest, std::abs(g.worldFromIndexGradient[0][i]) +
+                                    std::abs(g.worldFromIndexGradient[1][i]) +
+                                    std::abs(g.worldFromIndexGradient[2][i]));
   largest *= 0.5 * (double(volume.maxValue) - volume.minValue);
-  gradientVolumeScale_ =
+  g.gradientVolumeScale =
       largest > 0 && std::isfinite(largest) ? std::exp2(std::ceil(std::log2(largest))) : 1.0;
   // world -> index: inverse of origin + R * diag(spacing) * ijk.
   glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
@@ -86,44 +99,59 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
                                        glm::dvec3(0, volume.spacing.y, 0),
                                        glm::dvec3(0, 0, volume.spacing.z)));
   worldFromIndex[3] = glm::dvec4(volume.origin, 1.0);
-  indexFromWorld_ = glm::inverse(worldFromIndex);
-  worldFromIndex_ = worldFromIndex;
-  smallestSpacing_ = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
-  lightVolume_ = {};
-  lightVolumeKey_.clear();
+  g.indexFromWorld = glm::inverse(worldFromIndex);
+  g.worldFromIndex = worldFromIndex;
+  uploadTexels(volume);
+}
 
-  volumeTexture_ = gl::create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims_);
-  GLuint t = volumeTexture_.id();
+void VolumeGpu::setTransferTable(const TransferFunction& tf, int tableSize) {
+  TransferTable& t = table;
+  t.lo = tf.lowest();
+  t.hi = tf.highest();
+  if (t.hi <= t.lo) t.hi = t.lo + 1;  // one x: a constant function
+  t.size = tableSize;
+  t.unitDistance = tf.unitDistance;
+  t.tf = tf;
+  std::vector<glm::vec4> texels = tf.table(tableSize, t.lo, t.hi);
+  t.flatEnds = flatEnds(texels, t.lo, t.hi);
+  t.texture = createTableTexture(texels);
+  gl::checkError("transfer function upload");
+}
+
+void VolumeGpu::uploadTexels(const Volume& volume) {
+  VolumeGeometry& g = geometry;
+  const glm::ivec3 dims = g.dims;
+  texture = gl::create3dTexture(format == TextureFormat::r32f ? GL_R32F : GL_R16, dims);
+  GLuint t = texture.id();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  quantisationError_ = 0;
   // What the volume holds as it is goes up in one call; a conversion goes slab by slab of
   // z-slices (about 4 M voxels each), so that no second whole copy is ever held.
-  const std::size_t slice = std::size_t(dims_.x) * dims_.y;
-  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 22) / slice, 1, dims_.z));
+  const std::size_t slice = std::size_t(dims.x) * dims.y;
+  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 22) / slice, 1, dims.z));
   auto uploadSlabs = [&](GLenum type, auto texel) {
     using Texel = decltype(texel(std::size_t(0)));
     std::vector<Texel> slab(slice * slabSlices);
-    for (int z0 = 0; z0 < dims_.z; z0 += slabSlices) {
-      int depth = std::min(slabSlices, dims_.z - z0);
+    for (int z0 = 0; z0 < dims.z; z0 += slabSlices) {
+      int depth = std::min(slabSlices, dims.z - z0);
       for (std::size_t n = 0; n < slice * depth; ++n) slab[n] = texel(slice * z0 + n);
-      glTextureSubImage3D(t, 0, 0, 0, z0, dims_.x, dims_.y, depth, GL_RED, type, slab.data());
+      glTextureSubImage3D(t, 0, 0, 0, z0, dims.x, dims.y, depth, GL_RED, type, slab.data());
     }
   };
   if (format == TextureFormat::r32f) {
     if (volume.compact())
       uploadSlabs(GL_FLOAT, [&](std::size_t n) { return volume.value(n); });
     else
-      glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_FLOAT,
+      glTextureSubImage3D(t, 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_FLOAT,
                           volume.values.data());
-    valueScale_ = 1;
-    valueOffset_ = 0;
+    g.valueScale = 1;
+    g.valueOffset = 0;
   } else if (volume.compact()) {
     // 16-bit normalised texels u / 65535 map back by value = texel * scale + offset: the
     // codes themselves, exact.
-    glTextureSubImage3D(t, 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED, GL_UNSIGNED_SHORT,
+    glTextureSubImage3D(t, 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_UNSIGNED_SHORT,
                         volume.codes.data());
-    valueScale_ = 65535.0;
-    valueOffset_ = volume.codeOrigin;
+    g.valueScale = 65535.0;
+    g.valueOffset = volume.codeOrigin;
   } else {
     // Floats quantised to 65536 levels over the range (integers past 2^24 stay exact when
     // they span fewer than 65536 steps).
@@ -135,20 +163,20 @@ void Raycaster::uploadGrid(const Volume& volume, TextureFormat format) {
       double u = exact ? v - lo : std::round((v - lo) / span * 65535.0);
       auto texel = std::uint16_t(std::clamp(u, 0.0, 65535.0));
       if (!exact)
-        quantisationError_ =
-            std::max(quantisationError_, std::abs(texel / 65535.0 * scale + lo - v));
+        g.quantisationError =
+            std::max(g.quantisationError, std::abs(texel / 65535.0 * scale + lo - v));
       return texel;
     });
-    valueScale_ = scale;
-    valueOffset_ = lo;
+    g.valueScale = scale;
+    g.valueOffset = lo;
   }
-  validityTexture_ = {};
+  validity = {};
   if (volume.masked()) {
     std::vector<std::uint8_t> texels(volume.finite.size());
     for (std::size_t k = 0; k < texels.size(); ++k) texels[k] = volume.finite[k] ? 255 : 0;
-    validityTexture_ = gl::create3dTexture(GL_R8, dims_);
-    glTextureSubImage3D(validityTexture_.id(), 0, 0, 0, 0, dims_.x, dims_.y, dims_.z, GL_RED,
-                        GL_UNSIGNED_BYTE, texels.data());
+    validity = gl::create3dTexture(GL_R8, dims);
+    glTextureSubImage3D(validity.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_UNSIGNED_BYTE,
+                        texels.data());
   }
   gl::checkError("volume upload");
 }

@@ -48,11 +48,11 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
   EXPECT_EQ(mip.settings().gradient, GradientSource::central);
   EXPECT_FALSE(mip.settings().gradientOpacity);
   EXPECT_FALSE(mip.settings().iso);
-  EXPECT_FALSE(mip.usesGradient() || mip.usesGradientVolume() || mip.usesClassifiedVolume() ||
-               mip.usesPreintegrationTable() || mip.usesEarlyTermination());
-  EXPECT_TRUE(mip.usesEmptySpaceSkipping());  // runs that cannot beat the running max
-  s.blend = Blend::average;                   // needs every sample
-  EXPECT_FALSE(frameWith(s).usesEmptySpaceSkipping());
+  EXPECT_FALSE(mip.usesGradient());
+  EXPECT_EQ(mip.settings().termination, 0);
+  EXPECT_TRUE(mip.settings().skipEmpty);  // runs that cannot beat the running max
+  s.blend = Blend::average;               // needs every sample
+  EXPECT_FALSE(frameWith(s).settings().skipEmpty);
 
   Volume masked;  // a NaN voxel: a MIP must ask each sample whether it is valid
   masked.dims = {4, 4, 4};
@@ -61,25 +61,26 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
   masked.finalize("masked grid");
   ASSERT_TRUE(masked.masked());
   s.blend = Blend::mip;
-  EXPECT_FALSE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).usesEmptySpaceSkipping());
+  EXPECT_FALSE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).settings().skipEmpty);
+  EXPECT_TRUE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).masked());
   s.blend = Blend::composite;
-  EXPECT_TRUE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).usesEmptySpaceSkipping());
+  EXPECT_TRUE(resolveFrame(s, frameWith(s).tf(), Camera{}, masked).settings().skipEmpty);
 
   s.blend = Blend::isosurface;  // shaded, with the iso; no classification, no opacity ramp
   Frame iso = frameWith(s);
   EXPECT_EQ(iso.settings().shading.model, ShadingModel::blinnPhong);
   EXPECT_DOUBLE_EQ(*iso.settings().iso, 5);
-  EXPECT_TRUE(iso.usesGradientVolume());
-  EXPECT_FALSE(iso.usesPreintegrationTable());
+  EXPECT_TRUE(iso.usesGradient());
+  EXPECT_EQ(iso.settings().classification, Classification::post);
   EXPECT_FALSE(iso.settings().gradientOpacity);
 
   s.blend = Blend::composite;
   Frame composite = frameWith(s);
-  EXPECT_TRUE(composite.usesPreintegrationTable());
-  EXPECT_TRUE(composite.usesGradientVolume());
-  EXPECT_TRUE(composite.usesEarlyTermination());
-  EXPECT_TRUE(composite.usesEmptySpaceSkipping());
-  EXPECT_TRUE(iso.usesEmptySpaceSkipping());
+  EXPECT_EQ(composite.settings().classification, Classification::preintegrated);
+  EXPECT_EQ(composite.settings().gradient, GradientSource::sobel);
+  EXPECT_GT(composite.settings().termination, 0);
+  EXPECT_TRUE(composite.settings().skipEmpty);
+  EXPECT_TRUE(iso.settings().skipEmpty);
   EXPECT_FALSE(composite.settings().iso);
 }
 
@@ -92,44 +93,21 @@ TEST(Frame, UnshadedFramesTakeNoGradient) {
   EXPECT_EQ(f.settings().gradient, GradientSource::central);
   EXPECT_DOUBLE_EQ(f.settings().shading.shininess, Shading{}.shininess);
   s.gradientOpacity = glm::dvec2(10, 20);  // the opacity ramp alone needs the gradient
-  EXPECT_TRUE(frameWith(s).usesGradientVolume());
+  EXPECT_TRUE(frameWith(s).usesGradient());
+  EXPECT_EQ(frameWith(s).settings().gradient, GradientSource::precomputed);
 }
 
-// Which shaded frames take their gradient (and f) from the texture of (grad f, f): the
-// trilinear ones, central or precomputed, not masked, up to kFieldWithGradientVoxels.
-TEST(Frame, ShadedTrilinearFramesTakeTheGradientFromOneTexture) {
+// A masked volume's gradient is central differences (CONTRACT §11).
+TEST(Frame, MaskedVolumesTakeCentralDifferences) {
   RenderSettings s;
   s.shading.model = ShadingModel::blinnPhong;
-  Frame post = frameWith(s);
-  EXPECT_TRUE(post.usesFieldWithGradient() && post.samplesFieldWithGradient());
-  EXPECT_TRUE(post.usesGradientVolume());
-  EXPECT_FALSE(post.defersBlend());  // the normal comes with f
-  EXPECT_EQ(post.gradientVolumeSource(), GradientSource::precomputed);
-  s.classification = Classification::preintegrated;
-  Frame pre = frameWith(s);
-  EXPECT_TRUE(pre.usesFieldWithGradient());
-  EXPECT_FALSE(pre.samplesFieldWithGradient());  // it classifies at the cuts, not the midpoint
-  EXPECT_TRUE(pre.defersBlend());
-  s.classification = Classification::post;
   s.gradient = GradientSource::sobel;
-  EXPECT_FALSE(frameWith(s).usesFieldWithGradient());
-  EXPECT_EQ(frameWith(s).gradientVolumeSource(), GradientSource::sobel);
-  s.gradient = GradientSource::central;
-  s.interpolation = Interpolation::cubic;  // six B-spline samples: another gradient
-  EXPECT_FALSE(frameWith(s).usesFieldWithGradient() || frameWith(s).usesGradientVolume());
-  s.interpolation = Interpolation::linear;
   Volume masked = grid();
   masked.editValues()[5] = std::nanf("");
   masked.finalize("masked grid");
-  EXPECT_FALSE(resolveFrame(s, post.tf(), Camera{}, masked).usesFieldWithGradient());
-  // Past the size, six samples: the volume's memory matters more there. (Dims alone: the
-  // decision reads the voxel count, not the voxels.)
-  Volume large = grid(), larger = grid();
-  large.dims = {256, 256, 128};  // 2^23 voxels
-  larger.dims = {256, 256, 129};
-  EXPECT_TRUE(resolveFrame(s, post.tf(), Camera{}, large).usesFieldWithGradient());
-  EXPECT_FALSE(resolveFrame(s, post.tf(), Camera{}, larger).usesFieldWithGradient());
-  EXPECT_TRUE(resolveFrame(s, post.tf(), Camera{}, larger).defersBlend());
+  Frame f = resolveFrame(s, frameWith(s).tf(), Camera{}, masked);
+  EXPECT_EQ(f.settings().gradient, GradientSource::central);
+  EXPECT_EQ(frameWith(s).settings().gradient, GradientSource::sobel);
 }
 
 TEST(Frame, PreintegrationSettingsLiveOnlyWithPreintegration) {

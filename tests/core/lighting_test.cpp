@@ -201,11 +201,10 @@ TEST(ScatteringFrame, KeepsOnlyWhatTheModelUses) {
                                     "shading": {"model": "blinn-phong"}})"));
   EXPECT_EQ(eo.settings().classification, Classification::post);
   EXPECT_EQ(eo.settings().shading.model, ShadingModel::none);
-  EXPECT_FALSE(eo.usesEarlyTermination());
-  EXPECT_FALSE(eo.usesPreintegrationTable());
+  EXPECT_EQ(eo.settings().termination, 0);
   Frame ao = frameOf(settingsOf(R"({"model": "absorption-only", "classification": "pre"})"));
   EXPECT_EQ(ao.settings().classification, Classification::pre);  // pre-interpolative stays
-  EXPECT_TRUE(ao.usesEarlyTermination());
+  EXPECT_GT(ao.settings().termination, 0);
   // Single scattering keeps its own; the phase keeps only what its function reads.
   Frame ss = frameOf(settingsOf(R"({"model": "single-scattering",
       "scattering": {"phase": {"function": "schlick", "g": 0.4, "g2": 0.3, "weight": 0.2},
@@ -213,14 +212,16 @@ TEST(ScatteringFrame, KeepsOnlyWhatTheModelUses) {
   EXPECT_EQ(ss.settings().scattering.phase, phaseOf(PhaseFunction::schlick, 0.4));
   EXPECT_EQ(ss.settings().scattering.lightVolumeScale, 0.5);  // shadow rays: no light volume
   EXPECT_EQ(ss.settings().scattering.surfaceWeight, 0.5);     // unshaded: no surface term
-  EXPECT_FALSE(ss.usesLightVolume());
-  EXPECT_TRUE(frameOf(settingsOf(R"({"model": "single-scattering",
+  EXPECT_EQ(ss.settings().scattering.shadows, ShadowMethod::ray);
+  EXPECT_EQ(frameOf(settingsOf(R"({"model": "single-scattering",
       "scattering": {"shadows": "light-volume"}})"))
-                  .usesLightVolume());
+                .settings()
+                .scattering.shadows,
+            ShadowMethod::lightVolume);
   // Only compositing has an optical model.
   Frame mip = frameOf(settingsOf(R"({"model": "single-scattering", "blend": "mip"})"));
   EXPECT_EQ(mip.settings().model, OpticalModel::emissionAbsorption);
-  EXPECT_FALSE(mip.usesLightVolume());
+  EXPECT_EQ(mip.settings().scattering, Scattering{});
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(Extremes, StepLengthsFromAThousandthToTenVoxels) {
   }
 }
 
-// A shaded walk classifies in one loop and shades in another (Frame::defersBlend), and
+// A shaded walk classifies in one loop and shades in another (GpuPlan::defersBlend), and
 // software GL counts both loops' iterations against one budget of 65535 a pixel: its
 // smallest step is twice the unshaded one's (at 40000 segments a shaded walk through this
 // cube was cut short: alpha 0.579 for 0.651). Just above it the walk still reaches the far
@@ -77,16 +77,16 @@ TEST(Extremes, ShadedWalksAtTheSmallestStepSoftwareGlAllows) {
   Raycaster raycaster(test::sharedContext());
   raycaster.upload(c.volume, TextureFormat::r32f);
   Frame shaded = test::frameOf(c.volume, tf, c.camera, c.settings, 1.0);
-  ASSERT_TRUE(shaded.defersBlend());
+  ASSERT_TRUE(raycaster.planOf(shaded).defersBlend);
   double smallest = raycaster.minimumStep(shaded);
   RenderSettings flat = c.settings;
   flat.shading.model = ShadingModel::none;
   Frame unshaded = test::frameOf(c.volume, tf, c.camera, flat, 1.0);
-  ASSERT_FALSE(unshaded.defersBlend());
+  ASSERT_FALSE(raycaster.planOf(unshaded).defersBlend);
   EXPECT_NEAR(smallest / raycaster.minimumStep(unshaded), 2.0, 1e-3);
   Frame withField = test::frameOf(c.volume, tf, c.camera, oneLoop, 1.0);
-  ASSERT_TRUE(withField.samplesFieldWithGradient());
-  ASSERT_FALSE(withField.defersBlend());
+  ASSERT_TRUE(raycaster.planOf(withField).samplesFieldWithGradient);
+  ASSERT_FALSE(raycaster.planOf(withField).defersBlend);
   EXPECT_EQ(raycaster.minimumStep(withField), raycaster.minimumStep(unshaded));
   Image im = raycaster.render(test::frameOf(c.volume, tf, c.camera, c.settings, smallest * 1.01));
   expectFinite(im);

@@ -14,6 +14,7 @@
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
+#include "support/variants.hpp"
 
 namespace volray {
 namespace {
@@ -114,7 +115,7 @@ TEST(Cropping, VariantsWithoutCroppingHoldNoneOfItsUniforms) {
   test::sharedContext();
   auto uniformsOf = [](const RenderSettings& s) {
     ShaderVariant v =
-        shaderVariant(test::frameOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1));
+        test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1);
     gl::Program p = compileProgram(assembleShader("raycast.vert", {}, embeddedShaderFile),
                                    assembleShader("raycast.frag", v.defines, embeddedShaderFile));
     std::set<std::string> names;

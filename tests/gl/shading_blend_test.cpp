@@ -8,6 +8,7 @@
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
+#include "support/variants.hpp"
 
 namespace volray {
 namespace {
@@ -58,7 +59,7 @@ TEST(Shading, HeadlightOnASphereGivesAmbientPlusDiffusePlusSpecular) {
 }
 
 // A shaded trilinear frame takes its gradient from one texture of the voxels' values and
-// central differences (Frame::usesFieldWithGradient; a post-interpolative composite f too):
+// central differences (GpuPlan::fieldWithGradient; a post-interpolative composite f too):
 // the same gradient as central differences of the field at the sample (CONTRACT §3), which
 // the CPU reference takes, on a rotated, anisotropic grid, from float and 16-bit textures,
 // with surface enhancement, pre-integration and the isosurface too. (Cubic takes six
@@ -83,8 +84,8 @@ TEST(Shading, FieldWithGradientShadesAsCentralDifferencesOfTheField) {
       s.iso = 120;
     }
     Frame frame = test::frameOf(blob, tf, camera, s, 0.25);
-    ASSERT_EQ(frame.usesFieldWithGradient(), variant != 3) << variant;
-    ASSERT_EQ(frame.samplesFieldWithGradient(), variant <= 2) << variant;
+    ASSERT_EQ(plan(frame, blob).fieldWithGradient, variant != 3) << variant;
+    ASSERT_EQ(plan(frame, blob).samplesFieldWithGradient, variant <= 2) << variant;
     ReferenceResult ref = renderReference(blob, frame, {});
     for (TextureFormat format : {TextureFormat::r32f, TextureFormat::r16}) {
       Image gpu = test::renderFrame(blob, frame, format);
@@ -260,7 +261,7 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   test::sharedContext();
   const auto& files = embeddedShaderFile;
   auto variantOf = [](const RenderSettings& s) {
-    return shaderVariant(test::frameOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1));
+    return test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1);
   };
   auto activeUniforms = [&](const RenderSettings& s) {
     ShaderVariant v = variantOf(s);

@@ -8,6 +8,7 @@
 #include "render/texture_units.hpp"
 #include "support/frames.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/variants.hpp"
 
 namespace volray {
 namespace {
@@ -31,7 +32,7 @@ std::vector<Defines> variantDefines() {
   for (std::size_t k = 0; k < settings.size(); ++k) {
     Camera camera;
     camera.parallel = k % 2 == 1;
-    out.push_back(shaderVariant(test::frameOf(Volume{}, tf, camera, settings[k], 1.0)).defines);
+    out.push_back(test::variantOf(Volume{}, tf, camera, settings[k], 1.0).defines);
   }
   return out;
 }

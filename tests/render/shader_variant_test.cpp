@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/frames.hpp"
+#include "support/variants.hpp"
 
 namespace volray {
 namespace {
@@ -15,7 +16,7 @@ std::string keyOf(const RenderSettings& s, bool parallel = false) {
   TransferFunction tf;
   tf.color = {{0, {1, 1, 1}}};
   tf.opacity = {{0, 0.5}};
-  return shaderVariant(test::frameOf(Volume{}, tf, camera, s, 1.0)).key;
+  return test::variantOf(Volume{}, tf, camera, s, 1.0).key;
 }
 
 TEST(ShaderVariant, KeyFollowsTheFeaturesInUseOnly) {
@@ -44,7 +45,7 @@ TEST(ShaderVariant, KeyFollowsTheFeaturesInUseOnly) {
   EXPECT_NE(keyOf(shaded), keyOf(shadedSobel));
   EXPECT_NE(keyOf(a), keyOf(shaded));
   // A trilinear field's precomputed gradient is its central differences: one variant, the
-  // field and gradient in one texture (Frame::usesFieldWithGradient).
+  // field and gradient in one texture (GpuPlan::fieldWithGradient).
   EXPECT_EQ(keyOf(shaded), keyOf(shadedPrecomputed));
   // Where the texture holds the gradient alone, Sobel and precomputed differ in the
   // texture, not in the fragment code.
@@ -58,7 +59,7 @@ TEST(ShaderVariant, EveryDefineIsZeroOrAnEnumValue) {
   s.iso = 1;
   s.shading.model = ShadingModel::cookTorrance;
   Camera camera;
-  ShaderVariant v = shaderVariant(test::frameOf(Volume{}, TransferFunction{}, camera, s, 1.0));
+  ShaderVariant v = test::variantOf(Volume{}, TransferFunction{}, camera, s, 1.0);
   std::map<std::string, std::string> d(v.defines.begin(), v.defines.end());
   EXPECT_EQ(d.at("BLEND"), std::to_string(int(Blend::isosurface)));
   EXPECT_EQ(d.at("SHADING"), std::to_string(int(ShadingModel::cookTorrance)));

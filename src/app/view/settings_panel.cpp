@@ -299,7 +299,7 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     edit([&] { return enumCombo("classification", r.classification); });
     edit([&] { return enumCombo("interpolation", r.interpolation); });
     double spacing =
-        std::min({model.volume().spacing.x, model.volume().spacing.y, model.volume().spacing.z});
+        model.volume().smallestSpacing();
     double step = resolveStep(r.step, model.volume());
     edit([&] {
       bool c = sliderDouble("step (mm)", step, 0.05 * spacing, 4.0 * spacing, "%.3f", true);
