@@ -86,7 +86,7 @@ target_link_libraries(volray_gl PUBLIC volray_core volray_glad
 # --- render: shader variants and the ray caster ----------------------------------------
 add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycaster.cpp
   src/render/volume_upload.cpp
-  src/render/gpu_plan.cpp src/render/derived_textures.cpp
+  src/render/gpu_plan.cpp src/render/derived_textures.cpp src/render/uniforms.cpp
   src/render/lighting.cpp src/render/sample_cost.cpp src/render/render_target.cpp)
 target_link_libraries(volray_render PUBLIC volray_gl PRIVATE volray_warnings)
 volray_embed(volray_render embeddedShaders "${PROJECT_SOURCE_DIR}/shaders"

@@ -8,9 +8,7 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(rgba16f, binding = 0) uniform writeonly image3D uClassified;
 
 void main() {
-  latchTransferFunction();
-  latchVolume();
   ivec3 voxel = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(voxel, ivec3(uDims)))) return;
+  if (any(greaterThanEqual(voxel, ivec3(gVolume.dims)))) return;
   imageStore(uClassified, voxel, transferFunction(voxelValue(voxel)));
 }

@@ -15,12 +15,11 @@ layout(rgba16f, binding = 0) uniform writeonly image3D uGradients;
 uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing) / scale
 
 // Differences only: the offset of the texel map cancels, and adding it would cost digits.
-float voxel(ivec3 p) { return voxelTexel(p) * uValueScale; }
+float voxel(ivec3 p) { return voxelTexel(p) * gVolume.valueScale; }
 
 void main() {
-  latchVolume();
   ivec3 p = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(p, ivec3(uDims)))) return;
+  if (any(greaterThanEqual(p, ivec3(gVolume.dims)))) return;
   vec3 g = vec3(0.0);
 #if SOBEL
   // d/dx = [-1 0 1] x [1 2 1] x [1 2 1] / 32: equals the central difference on linear fields.

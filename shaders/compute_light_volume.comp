@@ -15,14 +15,9 @@ uniform vec3 uLightVolumeTexels;  // texels per axis
 uniform mat4 uWorldFromIndex;
 
 void main() {
-  latchVolume();
-  latchTransferFunction();
-  latchSkip();
-  latchLights();
-  latchShadow();
   ivec3 texel = ivec3(gl_GlobalInvocationID);
   if (any(greaterThanEqual(texel, ivec3(uLightVolumeTexels)))) return;
-  vec3 index = vec3(texel) * (uDims - 1.0) / max(uLightVolumeTexels - 1.0, vec3(1.0));
+  vec3 index = vec3(texel) * (gVolume.dims - 1.0) / max(uLightVolumeTexels - 1.0, vec3(1.0));
   vec3 x = (uWorldFromIndex * vec4(index, 1.0)).xyz;
   vec4 transmittance = vec4(1.0);
   for (int l = 0; l < LIGHTS; ++l) transmittance[l] = shadowRayTransmittance(x, lightPath(l, x));

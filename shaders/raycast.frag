@@ -3,26 +3,17 @@
 // segments of the step length, and hand each segment to the blend mode (CONTRACT §2, §4).
 // Features arrive as defines (render/shader_variant.cpp); the stepping is kept apart from
 // what happens at each segment.
-// Every lib file a blend file uses is included here, before the #if: the assembler includes
-// each file once, so a file first met inside a disabled branch would be missing elsewhere.
+// The blend interface: lib/blend.glsl. Each lib file includes what it uses; the assembler
+// includes a file once wherever that is certain, whatever #if it was first met in
+// (gl/shader_source.cpp). Uniforms are read from blocks latched once per pixel
+// (lib/latch.glsl).
 #define LATCH_BY_FRAG_COORD
 #include "lib/constants.glsl"
-#include "lib/latch.glsl"
-#include "lib/image.glsl"
-#include "lib/volume.glsl"
+#include "lib/blend.glsl"
 #include "lib/ray.glsl"
 #include "lib/crop.glsl"
 #include "lib/jitter.glsl"
-#include "lib/sample.glsl"
-#include "lib/transfer_function.glsl"
-#include "lib/gradient.glsl"
-#include "lib/shade.glsl"
 #include "lib/skip.glsl"
-#include "lib/lights.glsl"
-#include "lib/phase.glsl"
-#include "lib/shadow.glsl"
-#include "lib/scattering.glsl"
-#include "lib/classify.glsl"
 
 #if BLEND == BLEND_COMPOSITE && MODEL == MODEL_EMISSION_ONLY
 #include "lib/emission_only.glsl"
@@ -38,31 +29,23 @@
 #ifndef BLEND_WALKS_MIDPOINTS
 #define BLEND_WALKS_MIDPOINTS 0
 #endif
+#ifndef BLEND_SKIPS_BY_ITSELF
+#define BLEND_SKIPS_BY_ITSELF 0
+#endif
+#if SKIP_EMPTY && !BLEND_SKIPS_BY_ITSELF && !BLEND_WALKS_MIDPOINTS
+// The skipping of compositing, emission-only and absorption-only (lib/blend.glsl): a brick
+// the TF makes transparent adds nothing and leaves T as it is, so the box of bricks its
+// leap distance reaches may be passed.
+float skipReach(BlendState s, vec4 brick) { return brick.r; }
+#define SKIP_PRIMING SEGMENTS_CARRY_FRONT
+void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
+#endif
 // DEFERRED_BLEND: at most this many segments are classified between two blends, so that
 // a lane in a run of visible segments waits for the others' search a bounded time.
 #define DEFER_RUN 16
 
-uniform float uStep;       // segment length d, mm
-uniform int uMaxSegments;  // bound of the loop: the box diagonal / d, and 2 more
-float gStep;
-int gMaxSegments;
-
-// Every uniform the walk reads, into its register copy (lib/latch.glsl).
-void latchUniforms() {
-  latchVolume();
-  latchTransferFunction();
-  latchSkip();
-  latchClassify();
-  latchGradient();
-  latchShade();
-  latchLights();
-  latchPhase();
-  latchShadow();
-  latchScattering();
-  latchBlend();
-  gStep = latched(uStep);
-  gMaxSegments = latched(uMaxSegments);
-}
+float gStep = gBlend.step;                // segment length d, mm
+int gMaxSegments = gBlend.maxSegments;    // bound of the loop: the box diagonal / d, and 2 more
 
 layout(location = 0) out vec4 fragColor;
 #if LOOP_BUDGET
@@ -131,7 +114,6 @@ int segmentAt(inout Walk w, inout BlendState state, Ray ray, vec2 span, float fi
 #endif
 
 void main() {
-  latchUniforms();
   Ray ray = cameraRay(gl_FragCoord.xy);
   vec2 span = visibleSpan(ray);  // [t0, t1], mm along the ray: box, crop, clip, t >= 0
   // A ray that misses keeps the target's clear value, (background, 0) and no walk record

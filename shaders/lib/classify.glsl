@@ -16,7 +16,7 @@ layout(binding = TEXTURE_UNIT_CLASSIFIED_VOLUME) uniform sampler3D uClassifiedVo
 
 vec4 classifiedAt(vec3 index) {
 #if INTERP == INTERP_NEAREST
-  return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gDims) - 1), 0);
+  return texelFetch(uClassifiedVolume, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gVolume.dims) - 1), 0);
 #else
   return texture(uClassifiedVolume, (index + 0.5) * gInverseDims);
 #endif
@@ -26,10 +26,9 @@ vec4 classifiedAt(vec3 index) {
 #if CLASSIFY == CLASSIFY_PREINTEGRATED
 // x: s_front, y: s_back; (C, alpha) for a segment of length d
 layout(binding = TEXTURE_UNIT_PREINTEGRATION_TABLE) uniform sampler2D uPreintegrationTable;
-uniform float uPreLo;                    // data value of the first node
-uniform float uPreHi;                    // data value of the last node
-uniform float uPreSize;                  // nodes per axis
-TableAxis gPreAxis;                      // both axes' (lib/transfer_function.glsl)
+// Both axes' (lib/transfer_function.glsl).
+TableAxis gPreAxis = tableAxis(gTransfer.preintegrationLo, gTransfer.preintegrationHi,
+                               gTransfer.preintegrationSize);
 
 float gFrontValue;  // f at the current segment's front cut
 bool gFrontValid;   // and whether that sample is valid (CONTRACT §11)
@@ -110,12 +109,5 @@ vec4 classifySegment(Ray ray, float ta, float tb, bool fullLength) {
   gFrontValue = back;
   gFrontValid = backValid;
   return segment;
-#endif
-}
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchClassify() {
-#if CLASSIFY == CLASSIFY_PREINTEGRATED
-  gPreAxis = tableAxis(latched(uPreLo), latched(uPreHi), latched(uPreSize));
 #endif
 }

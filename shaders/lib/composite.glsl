@@ -7,18 +7,13 @@
 // term of lib/scattering.glsl at the midpoint (for a constant segment, the integral of
 // S T over it is (S / kappa) alpha_i).
 #include "lib/latch.glsl"
+#include "lib/blend.glsl"
 #include "lib/classify.glsl"
 #include "lib/gradient.glsl"
 #include "lib/image.glsl"
 #include "lib/shade.glsl"
 #include "lib/scattering.glsl"
 
-uniform float uTermination;  // epsilon
-float gTermination;
-#if GRADIENT_OPACITY
-uniform float uGradientOpacityLow, uGradientOpacityHigh;  // |grad f| ramp: opacity x 0 .. 1
-float gGradientOpacityLow, gGradientOpacityHigh;
-#endif
 
 struct BlendState {
   vec3 radiance;        // C
@@ -35,8 +30,8 @@ BlendState beginBlend(Ray ray, float t0) {
 bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid) {
 #if GRADIENT_OPACITY
   // Surface enhancement: scales the segment's (corrected) opacity.
-  segment *= clamp((length(gradient) - gGradientOpacityLow) /
-                       max(gGradientOpacityHigh - gGradientOpacityLow, 1e-30), 0.0, 1.0);
+  segment *= clamp((length(gradient) - gBlend.gradientOpacityLow) /
+                       max(gBlend.gradientOpacityHigh - gBlend.gradientOpacityLow, 1e-30), 0.0, 1.0);
 #endif
 #if MODEL == MODEL_SINGLE_SCATTERING
   if (segment.a > 0.0)
@@ -47,7 +42,7 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
   s.radiance += s.transmittance * segment.rgb;
   s.transmittance *= 1.0 - segment.a;
 #if EARLY_TERMINATION
-  return s.transmittance < gTermination;
+  return s.transmittance < gBlend.termination;
 #else
   return false;
 #endif
@@ -80,22 +75,6 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 }
 #endif
 
-#if SKIP_EMPTY
-// Transparent bricks: their segments add nothing and leave T as it is.
-float skipReach(BlendState s, vec4 brick) { return brick.r; }
-#define SKIP_PRIMING SEGMENTS_CARRY_FRONT
-void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
-#endif
-
 vec4 endBlend(BlendState s, Ray ray) {
-  return vec4(s.radiance + s.transmittance * uBackground, 1.0 - s.transmittance);
-}
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchBlend() {
-  gTermination = latched(uTermination);
-#if GRADIENT_OPACITY
-  gGradientOpacityLow = latched(uGradientOpacityLow);
-  gGradientOpacityHigh = latched(uGradientOpacityHigh);
-#endif
+  return vec4(s.radiance + s.transmittance * gCamera.background, 1.0 - s.transmittance);
 }

@@ -5,6 +5,7 @@
 // emit without bound).
 // No early termination: nothing in front hides what lies behind.
 #include "lib/latch.glsl"
+#include "lib/blend.glsl"
 #include "lib/classify.glsl"
 #include "lib/image.glsl"
 #include "lib/transfer_function.glsl"
@@ -24,23 +25,13 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
   if (ca.a > 0.0) {
     // kappa l = -ln(1 - a) l / u, as log2 for the table's opacity.
     float perUnit = ca.a >= 1.0 ? 13.8155106 : min(-0.693147181 * log2(1.0 - ca.a), 13.8155106);
-    float opticalDepth = perUnit * (tb - ta) / gUnitDistance;
+    float opticalDepth = perUnit * (tb - ta) / gTransfer.unitDistance;
     s.radiance += ca.rgb * opticalDepth;
     s.transmittance *= exp(-opticalDepth);
   }
   return false;
 }
 
-#if SKIP_EMPTY
-float skipReach(BlendState s, vec4 brick) { return brick.r; }
-#define SKIP_PRIMING SEGMENTS_CARRY_FRONT
-void resumeAfterSkip(inout BlendState s) { resumeSegments(); }
-#endif
-
 vec4 endBlend(BlendState s, Ray ray) {
-  return vec4(s.radiance + uBackground, 1.0 - s.transmittance);
-}
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchBlend() {
+  return vec4(s.radiance + gCamera.background, 1.0 - s.transmittance);
 }

@@ -2,6 +2,7 @@
 // mean m of f over the segments' midpoints; the pixel is c(m) a(m) + (1 - a(m)) background
 // with alpha a(m), a not corrected for the step. No shading.
 #include "lib/latch.glsl"
+#include "lib/blend.glsl"
 #include "lib/constants.glsl"
 #include "lib/image.glsl"
 #include "lib/ray.glsl"
@@ -17,15 +18,10 @@
 #if SKIP_EMPTY && (BLEND == BLEND_AVERAGE || MASKED)
 #error "the average needs every sample, a masked MIP every sample's validity: no skipping"
 #endif
-#if SKIP_EMPTY
-// MIP and MinIP start from the TF's flat end, the value beyond which the TF table is
-// constant (render/raycaster.cpp): a max below it maps to the same colour as the end
-// itself, so the blend may take it as already reached (CONTRACT §4).
-uniform float uExtremumStart;
-float gExtremumStart;
-uniform float uSkipMargin;  // what the texture's quantisation may add to a brick's range
-float gSkipMargin;
-#endif
+// With SKIP_EMPTY, MIP and MinIP start from the TF's flat end (gSkip.extremumStart), the
+// value beyond which the TF table is constant (render/uniforms.cpp): a max below it maps to
+// the same colour as the end itself, so the blend may take it as already reached
+// (CONTRACT §4).
 
 struct BlendState {
   float value;   // running max / min, or the length-weighted sum
@@ -34,7 +30,7 @@ struct BlendState {
 
 BlendState beginBlend(Ray ray, float t0) {
 #if SKIP_EMPTY
-  return BlendState(gExtremumStart, 0.0);
+  return BlendState(gSkip.extremumStart, 0.0);
 #elif BLEND == BLEND_MIP
   return BlendState(-3.0e38, 0.0);
 #elif BLEND == BLEND_MINIP
@@ -72,7 +68,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
   vec3 first = indexAt(ray, tMid), delta = ray.indexDirection * d;
 #if SKIP_EMPTY
-  vec3 reach = abs(delta) / gBrickSize;  // brick edges per segment, per axis
+  vec3 reach = abs(delta) * gInverseBrickSize;  // brick edges per segment, per axis
   float perSegment = max(max(reach.x, reach.y), max(reach.z, 1e-30));
   int run = 1 + int(min(0.999 / perSegment, 4096.0));
   int taken = 0;
@@ -81,9 +77,9 @@ int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
     vec3 a = first + float(i) * delta, b = first + float(i + count - 1) * delta;
     vec2 range = brickInfoAt(min(a, b)).rg;
 #if BLEND == BLEND_MIP
-    bool passed = range.y + gSkipMargin <= s.value;
+    bool passed = range.y + gSkip.skipMargin <= s.value;
 #else
-    bool passed = range.x - gSkipMargin >= s.value;
+    bool passed = range.x - gSkip.skipMargin >= s.value;
 #endif
     if (passed) {
       s.length += float(count) * d;  // covered, though its samples cannot change the extremum
@@ -103,20 +99,12 @@ int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
 }
 
 vec4 endBlend(BlendState s, Ray ray) {
-  if (s.length <= 0.0) return vec4(uBackground, 0.0);
+  if (s.length <= 0.0) return vec4(gCamera.background, 0.0);
 #if BLEND == BLEND_AVERAGE
   float m = s.value / s.length;
 #else
   float m = s.value;
 #endif
   vec4 tf = transferFunction(m);
-  return vec4(tf.rgb * tf.a + (1.0 - tf.a) * uBackground, tf.a);
-}
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchBlend() {
-#if SKIP_EMPTY
-  gExtremumStart = latched(uExtremumStart);
-  gSkipMargin = latched(uSkipMargin);
-#endif
+  return vec4(tf.rgb * tf.a + (1.0 - tf.a) * gCamera.background, tf.a);
 }

@@ -15,18 +15,14 @@
 #include "lib/sample.glsl"
 
 #if NEEDS_GRADIENT
-uniform mat3 uWorldFromIndexGradient;  // R * diag(1 / spacing)
-mat3 gWorldFromIndexGradient;
 #if GRADIENT_VOLUME
 layout(binding = TEXTURE_UNIT_GRADIENT_VOLUME) uniform sampler3D uGradientVolume;  // world ∇f / scale per voxel
-uniform float uGradientVolumeScale;  // a power of two: half floats keep their digits
-float gGradientVolumeScale;
 
 // (world grad f, f) at a voxel index point: one fetch of the texture (CONTRACT §3); w is f
 // where the texture holds it (FIELD_WITH_GRADIENT), else 0.
 vec4 fieldWithGradientAt(vec3 index) {
   vec4 texel = texture(uGradientVolume, (index + 0.5) * gInverseDims);
-  return vec4(gGradientVolumeScale * texel.xyz, texel.w);
+  return vec4(gVolume.gradientVolumeScale * texel.xyz, texel.w);
 }
 #endif
 
@@ -43,7 +39,7 @@ vec3 gradientAtIndex(vec3 index) {
   vec3 differences = vec3(sampleIndex(index + vec3(1, 0, 0)) - sampleIndex(index - vec3(1, 0, 0)),
                           sampleIndex(index + vec3(0, 1, 0)) - sampleIndex(index - vec3(0, 1, 0)),
                           sampleIndex(index + vec3(0, 0, 1)) - sampleIndex(index - vec3(0, 0, 1)));
-  return gWorldFromIndexGradient * (0.5 * differences);
+  return gVolume.worldFromIndexGradient * (0.5 * differences);
 #else
   return fieldWithGradientAt(index).xyz;
 #endif
@@ -51,13 +47,3 @@ vec3 gradientAtIndex(vec3 index) {
 
 vec3 gradientAt(vec3 world) { return gradientAtIndex(indexOf(world)); }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchGradient() {
-#if NEEDS_GRADIENT
-  gWorldFromIndexGradient = latched(uWorldFromIndexGradient);
-#if GRADIENT_VOLUME
-  gGradientVolumeScale = latched(uGradientVolumeScale);
-#endif
-#endif
-}

@@ -3,14 +3,9 @@
 // sphere. The same formulas as core/lighting.cpp (phaseValue).
 #include "lib/latch.glsl"
 #include "lib/constants.glsl"
+#include "lib/lights.glsl"
 
 #if MODEL == MODEL_SINGLE_SCATTERING
-uniform float uPhaseG;       // mean cosine: Henyey-Greenstein, Schlick, the mixture's first lobe
-float gPhaseG;
-uniform float uPhaseG2;      // the mixture's second lobe
-float gPhaseG2;
-uniform float uPhaseWeight;  // the mixture's weight of the first lobe
-float gPhaseWeight;
 
 const float kInverseFourPi = 0.0795774715;
 
@@ -30,27 +25,18 @@ float phase(vec3 toward, vec3 rayDirection) {
 #if PHASE == PHASE_ISOTROPIC
   return kInverseFourPi;
 #elif PHASE == PHASE_HENYEY_GREENSTEIN
-  return henyeyGreenstein(gPhaseG, oneMinusCos);
+  return henyeyGreenstein(gScattering.phaseG, oneMinusCos);
 #elif PHASE == PHASE_SCHLICK
   // Blasi, Le Saec & Schlick 1993: HG's shape without the power 3/2; |k| <= 0.9999 (the
   // cubic exceeds 1 for |g| > 0.938).
-  float k = clamp(1.55 * gPhaseG - 0.55 * gPhaseG * gPhaseG * gPhaseG, -0.9999, 0.9999);
+  float k = clamp(1.55 * gScattering.phaseG - 0.55 * gScattering.phaseG * gScattering.phaseG * gScattering.phaseG, -0.9999, 0.9999);
   float d = (1.0 - k) + k * oneMinusCos;
   return kInverseFourPi * (1.0 - k * k) / (d * d);
 #elif PHASE == PHASE_RAYLEIGH
   return 0.0596831037 * (1.0 + cosTheta * cosTheta);  // 3 / (16 pi)
 #else
-  return gPhaseWeight * henyeyGreenstein(gPhaseG, oneMinusCos) +
-         (1.0 - gPhaseWeight) * henyeyGreenstein(gPhaseG2, oneMinusCos);
+  return gScattering.phaseWeight * henyeyGreenstein(gScattering.phaseG, oneMinusCos) +
+         (1.0 - gScattering.phaseWeight) * henyeyGreenstein(gScattering.phaseG2, oneMinusCos);
 #endif
 }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchPhase() {
-#if MODEL == MODEL_SINGLE_SCATTERING
-  gPhaseG = latched(uPhaseG);
-  gPhaseG2 = latched(uPhaseG2);
-  gPhaseWeight = latched(uPhaseWeight);
-#endif
-}

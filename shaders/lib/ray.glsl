@@ -2,13 +2,6 @@
 #include "lib/image.glsl"
 #include "lib/volume.glsl"
 
-uniform vec3 uEye;          // camera position, world mm
-uniform vec3 uForward;      // unit view direction
-uniform vec3 uRight;        // unit, image +x
-uniform vec3 uUp;           // unit, image +y (up)
-uniform float uTanHalfAngle;   // tan(view angle / 2), perspective
-uniform float uParallelScale;  // half the view height, orthographic
-
 struct Ray {
   vec3 origin;          // world mm
   vec3 direction;       // unit
@@ -19,7 +12,7 @@ struct Ray {
 };
 
 Ray makeRay(vec3 origin, vec3 direction) {
-  vec3 d = mat3(gIndexFromWorld) * direction;
+  vec3 d = mat3(gVolume.indexFromWorld) * direction;
   vec3 slope = 1.0 / mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30)));
   return Ray(origin, direction, indexOf(origin), d, slope, vec3(lessThan(d, vec3(0.0))));
 }
@@ -30,14 +23,15 @@ vec3 indexAt(Ray ray, float t) { return ray.indexOrigin + t * ray.indexDirection
 // gl_FragCoord is the pixel centre, y up from the bottom row: the same centre that CONTRACT §5
 // names ((i + 0.5) / W, (j + 0.5) / H) with j down from the top.
 Ray cameraRay(vec2 fragCoord) {
-  vec2 ndc = 2.0 * fragCoord / uImageSize - 1.0;
-  float aspect = uImageSize.x / uImageSize.y;
+  const CameraUniforms c = gCamera;
+  vec2 ndc = 2.0 * fragCoord / c.imageSize - 1.0;
+  float aspect = c.imageSize.x / c.imageSize.y;
 #if PARALLEL_PROJECTION
-  return makeRay(uEye + uRight * (ndc.x * uParallelScale * aspect) + uUp * (ndc.y * uParallelScale),
-                 uForward);
+  return makeRay(c.eye + c.right * (ndc.x * c.parallelScale * aspect) + c.up * (ndc.y * c.parallelScale),
+                 c.forward);
 #else
-  return makeRay(uEye, normalize(uForward + uRight * (ndc.x * uTanHalfAngle * aspect) +
-                                 uUp * (ndc.y * uTanHalfAngle)));
+  return makeRay(c.eye, normalize(c.forward + c.right * (ndc.x * c.tanHalfAngle * aspect) +
+                                  c.up * (ndc.y * c.tanHalfAngle)));
 #endif
 }
 
@@ -47,7 +41,7 @@ vec2 boxSpan(Ray ray) {
   vec3 o = ray.indexOrigin, d = ray.indexDirection;
   float t0 = 0.0, t1 = 3.0e38;
   for (int a = 0; a < 3; ++a) {
-    float hi = gDims[a] - 1.0;
+    float hi = gVolume.dims[a] - 1.0;
     if (abs(d[a]) < 1e-30) {
       if (o[a] < 0.0 || o[a] > hi) return vec2(1.0, 0.0);
     } else {

@@ -37,7 +37,7 @@ float sampleIndex(vec3 index) {
   float texel = texture(uVolume, (index + 0.5) * gInverseDims).r;
 #endif
 #if INTERP != INTERP_NEAREST
-  return texel * gValueScale + gValueOffset;
+  return texel * gVolume.valueScale + gVolume.valueOffset;
 #endif
 }
 
@@ -56,7 +56,7 @@ bool validIndex(vec3 index) {
 #if !MASKED
   return true;
 #elif INTERP == INTERP_NEAREST
-  return texelFetch(uValidity, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gDims) - 1), 0).r > 0.5;
+  return texelFetch(uValidity, clamp(ivec3(floor(index + 0.5)), ivec3(0), ivec3(gVolume.dims) - 1), 0).r > 0.5;
 #elif INTERP == INTERP_CUBIC
   return cubicTexel(uValidity, index) > 1.0 - 1.0 / 512.0;
 #else

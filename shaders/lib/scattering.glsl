@@ -10,10 +10,6 @@
 #include "lib/shadow.glsl"
 
 #if MODEL == MODEL_SINGLE_SCATTERING
-uniform float uAlbedo;
-float gAlbedo;
-uniform float uSurfaceWeight;
-float gSurfaceWeight;
 
 vec3 scatteredColor(vec3 c, vec3 x, vec3 rayDirection, vec3 gradient) {
   vec3 inscattered = vec3(0.0);
@@ -25,21 +21,13 @@ vec3 scatteredColor(vec3 c, vec3 x, vec3 rayDirection, vec3 gradient) {
     // The light travels along -toward and is scattered toward the eye, along -rayDirection.
     inscattered += T * light.irradiance * phase(light.toward, rayDirection);
   }
-  vec3 scattered = c * ((1.0 - gAlbedo) + gAlbedo * inscattered);
+  vec3 scattered = c * ((1.0 - gScattering.albedo) + gScattering.albedo * inscattered);
 #if SHADING != SHADING_NONE
-  vec3 ambient = c * gAmbient;
+  vec3 ambient = c * gShading.ambient;
   vec3 surface = ambient + firstTransmittance * (shade(c, gradient, -rayDirection) - ambient);
-  return mix(scattered, surface, gSurfaceWeight);
+  return mix(scattered, surface, gScattering.surfaceWeight);
 #else
   return scattered;
 #endif
 }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchScattering() {
-#if MODEL == MODEL_SINGLE_SCATTERING
-  gAlbedo = latched(uAlbedo);
-  gSurfaceWeight = latched(uSurfaceWeight);
-#endif
-}

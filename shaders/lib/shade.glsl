@@ -2,55 +2,42 @@
 //   Blinn-Phong:   c' = c (ka + kd |N.L|) + ks |N.H|^p  light
 //   Cook-Torrance: c' = c (ka + kd |N.L|) + ks D F G / (4 |N.V|)  light
 //                  (GGX D, Schlick F, Smith-Schlick G; Cook & Torrance 1982, Walter 2007)
-// N = -grad f / |grad f|; where |grad f| <= uGradientThreshold there is no normal and
+// N = -grad f / |grad f|; where |grad f| <= gVolume.gradientThreshold there is no normal and
 // c' = c (ka + kd). L is the unit vector toward the light (the headlight: toward the camera).
 #include "lib/latch.glsl"
 #include "lib/constants.glsl"
+#include "lib/volume.glsl"
 
 #if SHADING != SHADING_NONE
-uniform float uAmbient, uDiffuse, uSpecular, uShininess;
-float gAmbient, gDiffuse, gSpecular, gShininess;
-uniform float uRoughness, uFresnelF0;
-float gRoughness, gFresnelF0;
-uniform vec3 uLightDirection;  // unit, toward the light
-vec3 gLightDirection;
-uniform vec3 uLightColor;
-vec3 gLightColor;
-uniform float uGradientThreshold;
-float gGradientThreshold;
+struct ShadingUniforms {  // render/uniforms.hpp
+  float ambient, diffuse, specular, shininess;
+  float roughness, fresnelF0;
+  vec3 lightDirection;   // unit, toward the light
+  vec3 lightColor;
+};
+layout(std140, binding = UNIFORM_BLOCK_SHADING) uniform ShadingBlock { ShadingUniforms uShading; };
+ShadingUniforms latched(ShadingUniforms u) {
+  return LATCH_KEEPS ? u : ShadingUniforms(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0));
+}
+ShadingUniforms gShading = latched(uShading);
 
 vec3 shade(vec3 color, vec3 gradient, vec3 towardEye) {
   float magnitude = length(gradient);
-  if (!(magnitude > gGradientThreshold)) return color * (gAmbient + gDiffuse);
-  vec3 N = -gradient / magnitude, L = gLightDirection, V = towardEye, H = normalize(L + V);
+  if (!(magnitude > gVolume.gradientThreshold)) return color * (gShading.ambient + gShading.diffuse);
+  vec3 N = -gradient / magnitude, L = gShading.lightDirection, V = towardEye, H = normalize(L + V);
   float NL = abs(dot(N, L)), NH = abs(dot(N, H));
 #if SHADING == SHADING_BLINN_PHONG
-  float specular = pow(NH, gShininess);
+  float specular = pow(NH, gShading.shininess);
 #else
   float NV = max(abs(dot(N, V)), 1e-4), VH = abs(dot(V, H));
-  float alpha2 = pow(gRoughness, 4.0);  // alpha = roughness^2
+  float alpha2 = pow(gShading.roughness, 4.0);  // alpha = roughness^2
   float d = NH * NH * (alpha2 - 1.0) + 1.0;
   float D = alpha2 / (3.14159265 * d * d);
-  float F = gFresnelF0 + (1.0 - gFresnelF0) * pow(1.0 - VH, 5.0);
-  float k = gRoughness * gRoughness / 2.0;
+  float F = gShading.fresnelF0 + (1.0 - gShading.fresnelF0) * pow(1.0 - VH, 5.0);
+  float k = gShading.roughness * gShading.roughness / 2.0;
   float G = (NL / (NL * (1.0 - k) + k)) * (NV / (NV * (1.0 - k) + k));
   float specular = D * F * G / (4.0 * NV);
 #endif
-  return color * (gAmbient + gDiffuse * NL) + gSpecular * specular * gLightColor;
+  return color * (gShading.ambient + gShading.diffuse * NL) + gShading.specular * specular * gShading.lightColor;
 }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchShade() {
-#if SHADING != SHADING_NONE
-  gAmbient = latched(uAmbient);
-  gDiffuse = latched(uDiffuse);
-  gSpecular = latched(uSpecular);
-  gShininess = latched(uShininess);
-  gRoughness = latched(uRoughness);
-  gFresnelF0 = latched(uFresnelF0);
-  gLightDirection = latched(uLightDirection);
-  gLightColor = latched(uLightColor);
-  gGradientThreshold = latched(uGradientThreshold);
-#endif
-}

@@ -1,6 +1,6 @@
 // A light's transmittance T_l(x) from a sample to the light (CONTRACT §10): through the
 // visible part of the volume only (box, crop, clip plane), as the primary ray sees it.
-//   shadow ray:   post-interpolative midpoint samples every uShadowStep mm, each segment's
+//   shadow ray:   post-interpolative midpoint samples every shadowStep mm, each segment's
 //                 opacity corrected for its length: T_l = prod (1 - alpha_k);
 //   light volume: the same shadow rays from the texels of a coarser grid
 //                 (compute_light_volume.comp), channel l per light, sampled trilinearly.
@@ -13,12 +13,6 @@
 #include "lib/transfer_function.glsl"
 
 #if MODEL == MODEL_SINGLE_SCATTERING
-uniform float uShadowStep;         // mm
-float gShadowStep;
-uniform int uMaxShadowSegments;    // the box diagonal / uShadowStep, and 2 more
-int gMaxShadowSegments;
-uniform float uShadowTermination;  // a shadow ray stops once T_l is below this (0: never)
-float gShadowTermination;
 
 // Segment k is [t0 + k d, t0 + (k + 1) d], the last one cut at the span's end. With
 // empty-space skipping the segments inside a transparent brick are passed over and the
@@ -31,10 +25,10 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
 #if SKIP_EMPTY
   float checkAfter = -1.0;
 #endif
-  for (int k = 0; k < gMaxShadowSegments; ++k) {
-    float t = t0 + float(k) * gShadowStep;
+  for (int k = 0; k < gScattering.maxShadowSegments; ++k) {
+    float t = t0 + float(k) * gScattering.shadowStep;
     if (t >= end) break;
-    float tb = min(t + gShadowStep, end);
+    float tb = min(t + gScattering.shadowStep, end);
 #if SKIP_EMPTY
     if (t >= checkAfter) {
       Brick brick = brickAt(ray, 0.5 * (t + tb));
@@ -43,7 +37,7 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
       if (reach == 0.0) {
         checkAfter = box.y;
       } else if (t >= box.x && tb <= box.y) {
-        int last = int(floor((box.y - t0) / gShadowStep));  // segments k .. last - 1 lie inside
+        int last = int(floor((box.y - t0) / gScattering.shadowStep));  // segments k .. last - 1 lie inside
         if (last > k) {
           k = last - 1;
           continue;
@@ -54,35 +48,22 @@ float shadowRayTransmittance(vec3 x, LightPath light) {
     vec3 midpoint = indexAt(ray, 0.5 * (t + tb));
     float a = validIndex(midpoint) ? transferFunction(sampleIndex(midpoint)).a : 0.0;
     transmittance *= 1.0 - correctedOpacity(a, tb - t);
-    if (transmittance < gShadowTermination) break;
+    if (transmittance < gScattering.shadowTermination) break;
   }
   return transmittance;
 }
 
 #if LIGHT_VOLUME
 layout(binding = TEXTURE_UNIT_LIGHT_VOLUME) uniform sampler3D uLightVolume;
-uniform vec3 uLightVolumeSize;  // texels per axis; texel k's centre sits at voxel index k (dims - 1) / (size - 1)
-vec3 gLightVolumeSize;
+// Texel k's centre sits at voxel index k (dims - 1) / (size - 1).
 #endif
 
 float lightTransmittance(int l, vec3 x, LightPath light) {
 #if LIGHT_VOLUME
-  vec3 u = indexOf(x) / max(gDims - 1.0, vec3(1.0));
-  return texture(uLightVolume, (u * (gLightVolumeSize - 1.0) + 0.5) / gLightVolumeSize)[l];
+  vec3 u = indexOf(x) / max(gVolume.dims - 1.0, vec3(1.0));
+  return texture(uLightVolume, (u * (gScattering.lightVolumeSize - 1.0) + 0.5) / gScattering.lightVolumeSize)[l];
 #else
   return shadowRayTransmittance(x, light);
 #endif
 }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchShadow() {
-#if MODEL == MODEL_SINGLE_SCATTERING
-  gShadowStep = latched(uShadowStep);
-  gMaxShadowSegments = latched(uMaxShadowSegments);
-  gShadowTermination = latched(uShadowTermination);
-#if LIGHT_VOLUME
-  gLightVolumeSize = latched(uLightVolumeSize);
-#endif
-#endif
-}

@@ -1,4 +1,4 @@
-// Empty-space skipping over a coarse grid of bricks (uBrickSize voxels an edge). Each
+// Empty-space skipping over a coarse grid of bricks (brickSize voxels an edge). Each
 // brick's texel holds what the blend asks of it, and no more (one channel fetched per
 // segment costs less than four on software GL, which fetches for every lane every segment):
 // compositing (and its shadow rays): r = the leap distance D of a brick the transfer
@@ -20,12 +20,19 @@
 
 #if SKIP_EMPTY
 layout(binding = TEXTURE_UNIT_BRICKS) uniform sampler3D uBricks;
-uniform vec3 uBrickSize;   // voxels per brick edge
-vec3 gBrickSize;
-vec3 gInverseBrickSize;  // exact: brick edges are powers of two (core/bricks.hpp)
-uniform vec3 uBrickCount;  // bricks per axis
-vec3 gBrickCount;
-vec3 gInverseBrickCount;
+struct SkipUniforms {    // render/uniforms.hpp
+  vec3 brickSize;        // voxels per brick edge
+  vec3 brickCount;       // bricks per axis
+  float extremumStart;   // MIP / MinIP: the TF's flat end (lib/extremum.glsl)
+  float skipMargin;      // what the texture's quantisation may add to a brick's range
+};
+layout(std140, binding = UNIFORM_BLOCK_SKIP) uniform SkipBlock { SkipUniforms uSkip; };
+SkipUniforms latched(SkipUniforms u) {
+  return LATCH_KEEPS ? u : SkipUniforms(vec3(0.0), vec3(0.0), 0.0, 0.0);
+}
+SkipUniforms gSkip = latched(uSkip);
+vec3 gInverseBrickSize = 1.0 / gSkip.brickSize;  // exact: edges are powers of two (core/bricks.hpp)
+vec3 gInverseBrickCount = 1.0 / gSkip.brickCount;
 
 struct Brick {
   vec4 info;  // compositing: (leap distance, 0, 0, 1); the isosurface: (min, max, 0, 1)
@@ -33,7 +40,7 @@ struct Brick {
 };
 
 // The brick holding the voxel index point p, and the one holding the ray's point at t.
-vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gBrickCount - 1.0); }
+vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gSkip.brickCount - 1.0); }
 // Fetched by textureLod at the cell's centre (the grid samples nearest), not texelFetch:
 // llvmpipe's texelFetch works out each lane's level and bounds, 179 instructions against
 // 59 (tools/jit_loops.sh), and software GL runs the brick test at every segment.
@@ -57,8 +64,8 @@ Brick brickAt(Ray ray, float t) {
 // cell's voxels are ones the ranges cover.
 vec2 brickSpan(Ray ray, vec3 cell, float reach) {
   vec3 behind = (reach - 1.0) * ray.backward, ahead = (reach - 1.0) - behind;
-  vec3 lo = (cell - behind) * gBrickSize + 1e-3;
-  vec3 hi = min((cell + 1.0 + ahead) * gBrickSize, gDims - 1.0) - 1e-3;
+  vec3 lo = (cell - behind) * gSkip.brickSize + 1e-3;
+  vec3 hi = min((cell + 1.0 + ahead) * gSkip.brickSize, gVolume.dims - 1.0) - 1e-3;
   // Slab test without branches (software GL runs every branch for every lane anyway): an
   // axis the ray runs parallel to gets a huge finite slope, so its planes bound nothing
   // unless the ray lies on one, where the span only shrinks (and a skip is declined).
@@ -67,13 +74,3 @@ vec2 brickSpan(Ray ray, vec3 cell, float reach) {
   return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 #endif
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchSkip() {
-#if SKIP_EMPTY
-  gBrickSize = latched(uBrickSize);
-  gInverseBrickSize = 1.0 / gBrickSize;
-  gBrickCount = latched(uBrickCount);
-  gInverseBrickCount = 1.0 / gBrickCount;
-#endif
-}

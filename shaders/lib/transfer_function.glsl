@@ -6,11 +6,22 @@ layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable; 
 // segment of length d costs one lookup and no log2 / exp2. Filtering it differs from
 // correcting the filtered a at second order in the texel spacing (CONTRACT §2).
 layout(binding = TEXTURE_UNIT_SEGMENT_TABLE) uniform sampler1D uSegmentTable;
-uniform float uTableLo;            // data value at the first texel's centre
-uniform float uTableHi;            // data value at the last texel's centre
-uniform float uTableSize;          // texels
-uniform float uUnitDistance;       // u, mm
-float gUnitDistance;
+
+struct TransferUniforms {    // render/uniforms.hpp
+  float tableLo;             // data value at the first texel's centre
+  float tableHi;             // data value at the last texel's centre
+  float tableSize;           // texels
+  float unitDistance;        // u, mm
+  float preintegrationLo;    // the pre-integration table's first node (lib/classify.glsl)
+  float preintegrationHi;    // its last node
+  float preintegrationSize;  // nodes per axis
+  int tinted;                // absorption-only: the TF's colour is not grey
+};
+layout(std140, binding = UNIFORM_BLOCK_TRANSFER) uniform TransferBlock { TransferUniforms uTransfer; };
+TransferUniforms latched(TransferUniforms u) {
+  return LATCH_KEEPS ? u : TransferUniforms(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0);
+}
+TransferUniforms gTransfer = latched(uTransfer);
 
 // The axis of a lookup table whose n texels hold the data values lo .. hi at their centres
 // (texel k's centre, (k + 0.5) / n, holds lo + k (hi - lo) / (n - 1)), as the multiplies
@@ -31,7 +42,8 @@ vec2 tableCoordinate(TableAxis a, vec2 values) {
   return clamp((values - a.lo) * a.inverseRange, 0.0, 1.0) * a.scale + a.offset;
 }
 
-TableAxis gTableAxis;  // the TF table's and the segment table's (uTableLo, uTableHi, uTableSize)
+// The TF table's and the segment table's.
+TableAxis gTableAxis = tableAxis(gTransfer.tableLo, gTransfer.tableHi, gTransfer.tableSize);
 float tableCoordinate(float value) { return tableCoordinate(gTableAxis, value); }
 
 vec4 transferFunction(float value) { return texture(uTransferTable, tableCoordinate(value)); }
@@ -45,17 +57,11 @@ vec4 fullSegment(float value) {
 // alpha = 1 - (1 - a)^(l / u); a = 1 stays opaque.
 float correctedOpacity(float a, float segmentLength) {
   if (a >= 1.0) return 1.0;
-  return 1.0 - exp2(segmentLength / gUnitDistance * log2(1.0 - a));
+  return 1.0 - exp2(segmentLength / gTransfer.unitDistance * log2(1.0 - a));
 }
 
 // Colour and opacity (c, a) -> premultiplied (C, alpha) of a segment of length l.
 vec4 segmentFromPoint(vec4 colorOpacity, float segmentLength) {
   float alpha = correctedOpacity(colorOpacity.a, segmentLength);
   return vec4(colorOpacity.rgb * alpha, alpha);
-}
-
-// The uniforms above, latched into their copies (lib/latch.glsl).
-void latchTransferFunction() {
-  gTableAxis = tableAxis(latched(uTableLo), latched(uTableHi), latched(uTableSize));
-  gUnitDistance = latched(uUnitDistance);
 }

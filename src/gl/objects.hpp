@@ -37,6 +37,9 @@ class Handle {
   GLuint id_ = 0;
 };
 
+struct DeleteBuffer {
+  void operator()(GLuint id) const { glDeleteBuffers(1, &id); }
+};
 struct DeleteTexture {
   void operator()(GLuint id) const { glDeleteTextures(1, &id); }
 };
@@ -53,6 +56,7 @@ struct DeleteShader {
   void operator()(GLuint id) const { glDeleteShader(id); }
 };
 
+using Buffer = Handle<DeleteBuffer>;
 using Texture = Handle<DeleteTexture>;
 using Framebuffer = Handle<DeleteFramebuffer>;
 using VertexArray = Handle<DeleteVertexArray>;
@@ -63,6 +67,11 @@ inline Texture createTexture(GLenum target) {
   GLuint id = 0;
   glCreateTextures(target, 1, &id);
   return Texture(id);
+}
+inline Buffer createBuffer() {
+  GLuint id = 0;
+  glCreateBuffers(1, &id);
+  return Buffer(id);
 }
 inline Framebuffer createFramebuffer() {
   GLuint id = 0;

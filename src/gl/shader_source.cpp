@@ -1,5 +1,6 @@
 #include "gl/shader_source.hpp"
 
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -10,40 +11,70 @@ namespace volray {
 
 namespace {
 
+// Includes each file once where that is certain, whatever #if it is first met in. A file
+// included where no #if of the sources encloses it is "settled": later includes of it add
+// nothing. An include inside an #if (or while the file is not yet settled) adds the file's
+// text under an include guard, so that the GLSL preprocessor, which knows which branches
+// are live, keeps exactly one copy; a file first met in a disabled branch is then still
+// there where a later include needs it. (The guards do not count as #ifs: a guarded copy
+// that is skipped had its file included before.)
 struct Assembler {
   const ShaderFiles& files;
   ShaderSource out;
-  std::set<std::string> included;
+  std::map<std::string, int> index;  // path -> source-string number
+  std::set<std::string> settled;
+  int depth = 0;  // #if nesting of the sources at the line being read
 
-  void append(const std::string& path, const Defines* defines, const std::string& from) {
+  static constexpr int kMaxIncludeDepth = 64;  // a cycle of includes ends here
+
+  void append(const std::string& path, const Defines* defines, const std::string& from,
+              int nesting) {
+    if (nesting > kMaxIncludeDepth)
+      throw Error(from, "includes nest deeper than " + std::to_string(kMaxIncludeDepth) +
+                            " files (a cycle?)");
     auto text = files(path);
     if (!text) throw Error(from, "cannot find shader file \"" + path + "\"");
-    int index = int(out.files.size());
-    out.files.push_back(path);
-    included.insert(path);
-    if (!defines) out.text += "#line 1 " + std::to_string(index) + "\n";
+    auto [it, added] = index.emplace(path, int(out.files.size()));
+    if (added) out.files.push_back(path);
+    const int number = it->second;
+    const bool guarded = !defines;
+    if (guarded) {
+      std::string guard = "VOLRAY_INCLUDED_" + std::to_string(number);
+      out.text += "#ifndef " + guard + "\n#define " + guard + "\n";
+      out.text += "#line 1 " + std::to_string(number) + "\n";
+    }
+    const bool unconditional = depth == 0;
     std::istringstream in{std::string(*text)};
     std::string line;
-    int number = 0;
+    int lineNumber = 0;
     static const std::regex include(R"(^\s*#\s*include\s+\"([^\"]+)\"\s*$)");
+    static const std::regex opens(R"(^\s*#\s*(if|ifdef|ifndef)\b.*)");
+    static const std::regex closes(R"(^\s*#\s*endif\b.*)");
     while (std::getline(in, line)) {
-      ++number;
+      ++lineNumber;
       std::smatch m;
-      if (defines && number == 1) {
+      if (defines && lineNumber == 1) {
         if (line.rfind("#version", 0) != 0)
           throw Error(path + ":1", "the entry file must start with #version");
         out.text += line + "\n";
         for (const auto& [name, value] : *defines)
           out.text += "#define " + name + " " + value + "\n";
-        out.text += "#line 2 " + std::to_string(index) + "\n";
+        out.text += "#line 2 " + std::to_string(number) + "\n";
       } else if (std::regex_match(line, m, include)) {
         std::string child = m[1];
-        if (!included.count(child)) append(child, nullptr, path + ":" + std::to_string(number));
-        out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+        if (!settled.count(child)) {
+          append(child, nullptr, path + ":" + std::to_string(lineNumber), nesting + 1);
+          if (depth == 0) settled.insert(child);
+        }
+        out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(number) + "\n";
       } else {
+        if (std::regex_match(line, opens)) ++depth;
+        if (std::regex_match(line, closes)) --depth;
         out.text += line + "\n";
       }
     }
+    if (guarded) out.text += "#endif\n";
+    if (unconditional) settled.insert(path);
   }
 };
 
@@ -59,8 +90,8 @@ std::string compileLog(GLuint shader) {
 
 ShaderSource assembleShader(const std::string& entry, const Defines& defines,
                             const ShaderFiles& files) {
-  Assembler a{files, {}, {}};
-  a.append(entry, &defines, entry);
+  Assembler a{files, {}, {}, {}};
+  a.append(entry, &defines, entry, 0);
   return a.out;
 }
 

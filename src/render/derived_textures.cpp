@@ -9,9 +9,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
+#include "render/bindings.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/raycaster.hpp"
-#include "render/texture_units.hpp"
 
 namespace volray {
 
@@ -24,10 +24,10 @@ std::string exact(double x) {
   return text;
 }
 
-// The compute programs get the texture units as defines (render/texture_units.hpp), as
+// The compute programs get the texture units as defines (render/bindings.hpp), as
 // the fragment variants do through shaderVariant.
 ShaderSource assembleCompute(const std::string& entry, Defines defines) {
-  for (auto& d : textureUnitDefines()) defines.push_back(d);
+  for (auto& d : bindingDefines()) defines.push_back(d);
   return assembleShader(entry, defines, embeddedShaderFile);
 }
 
@@ -70,7 +70,7 @@ void Raycaster::ensureDerived(const Frame& frame, const GpuPlan& plan) {
   }
 }
 
-// The samplers' units are fixed in the shaders (layout(binding), render/texture_units.hpp).
+// The samplers' units are fixed in the shaders (layout(binding), render/bindings.hpp).
 void Raycaster::bindTextures(const GpuPlan& plan) {
   boundSamplers_.clear();
   auto bind = [&](const char* sampler, int unit, const gl::Texture& texture) {
@@ -99,7 +99,7 @@ std::string Raycaster::classifiedVolumeKey(const Frame&, const GpuPlan&) const {
   return "classified";  // the volume and the TF, whose change drops it
 }
 
-gl::Texture Raycaster::buildClassifiedVolume(const Frame&, const GpuPlan&) {
+gl::Texture Raycaster::buildClassifiedVolume(const Frame& frame, const GpuPlan& plan) {
   GLuint prog = cachedProgram("compute classify_voxels", [] {
     return compileComputeProgram(assembleCompute("classify_voxels.comp", {}));
   });
@@ -109,15 +109,10 @@ gl::Texture Raycaster::buildClassifiedVolume(const Frame&, const GpuPlan&) {
   // 2^-11 of 1 round to 1 (opaque).
   gl::Texture texture = gl::create3dTexture(GL_RGBA16F, g.dims);
   glUseProgram(prog);
+  setUniforms(frame, plan);  // the volume's and the TF's blocks
   glBindImageTexture(0, texture.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindTextureUnit(kVolumeUnit, volume_.texture.id());
   glBindTextureUnit(kTransferTableUnit, t.texture.id());
-  glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(g.valueScale));
-  glUniform1f(glGetUniformLocation(prog, "uValueOffset"), float(g.valueOffset));
-  glUniform1f(glGetUniformLocation(prog, "uTableLo"), float(t.lo));
-  glUniform1f(glGetUniformLocation(prog, "uTableHi"), float(t.hi));
-  glUniform1f(glGetUniformLocation(prog, "uTableSize"), float(t.size));
-  glUniform3fv(glGetUniformLocation(prog, "uDims"), 1, glm::value_ptr(glm::vec3(g.dims)));
   glDispatchCompute((g.dims.x + 7) / 8, (g.dims.y + 7) / 8, g.dims.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   gl::checkError("voxel classification");
@@ -131,7 +126,7 @@ std::string Raycaster::gradientVolumeKey(const Frame&, const GpuPlan& plan) cons
          (plan.fieldWithGradient ? " with field" : "");
 }
 
-gl::Texture Raycaster::buildGradientVolume(const Frame&, const GpuPlan& plan) {
+gl::Texture Raycaster::buildGradientVolume(const Frame& frame, const GpuPlan& plan) {
   const std::string sobel = plan.gradientVolumeSource == GradientSource::sobel ? "1" : "0";
   const std::string field = plan.fieldWithGradient ? "1" : "0";
   GLuint prog = cachedProgram("compute compute_gradients SOBEL=" + sobel + " FIELD=" + field, [&] {
@@ -145,14 +140,12 @@ gl::Texture Raycaster::buildGradientVolume(const Frame&, const GpuPlan& plan) {
   GLenum format = plan.fieldWithGradient ? GL_RGBA32F : GL_RGBA16F;
   gl::Texture texture = gl::create3dTexture(format, g.dims);
   glUseProgram(prog);
+  setUniforms(frame, plan);  // the volume's block
   glBindImageTexture(0, texture.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, format);
   glBindTextureUnit(kVolumeUnit, volume_.texture.id());
-  glUniform1f(glGetUniformLocation(prog, "uValueScale"), float(g.valueScale));
-  glUniform1f(glGetUniformLocation(prog, "uValueOffset"), float(g.valueOffset));
   glm::mat3 m(g.worldFromIndexGradient / g.gradientVolumeScale);  // stores g / scale
   glUniformMatrix3fv(glGetUniformLocation(prog, "uWorldFromIndexGradient"), 1, GL_FALSE,
                      glm::value_ptr(m));
-  glUniform3fv(glGetUniformLocation(prog, "uDims"), 1, glm::value_ptr(glm::vec3(g.dims)));
   glDispatchCompute((g.dims.x + 7) / 8, (g.dims.y + 7) / 8, g.dims.z);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   gl::checkError("gradient precomputation");

@@ -1,16 +1,16 @@
-// Single scattering on the GPU (CONTRACT §10): the lights, phase function and shadow
-// uniforms of a frame, and the light volume (shaders/compute_light_volume.comp), built
-// when the frame uses it and kept while its lights, TF, step and cropping stay.
+// Single scattering on the GPU (CONTRACT §10): the shadow step, and the light volume
+// (shaders/compute_light_volume.comp), built when the frame uses it and kept while its lights, TF,
+// step and cropping stay.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
+#include "render/bindings.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/raycaster.hpp"
 #include "render/shader_variant.hpp"
-#include "render/texture_units.hpp"
 
 namespace volray {
 
@@ -22,44 +22,13 @@ double Raycaster::shadowStepMm(const Frame& frame, const GpuPlan& plan) const {
   return frame.settings().scattering.shadowStep * unit;
 }
 
-void Raycaster::setScatteringUniforms(GLuint prog, const Frame& frame, const GpuPlan& plan) {
-  const VolumeGeometry& g = volume_.geometry;
-  const Scattering& s = frame.settings().scattering;
-  auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
-  std::vector<Light> lights = frame.lights();
-  std::vector<glm::vec4> placement;
-  std::vector<glm::vec3> radiance;
-  for (const Light& l : lights) {
-    placement.push_back(l.direction ? glm::vec4(glm::vec3(*l.direction), 0.0f)
-                                    : glm::vec4(glm::vec3(*l.position), 1.0f));
-    radiance.push_back(glm::vec3(l.color * l.intensity));
-  }
-  glUniform4fv(loc("uLightPlacement"), GLsizei(lights.size()), glm::value_ptr(placement[0]));
-  glUniform3fv(loc("uLightRadiance"), GLsizei(lights.size()), glm::value_ptr(radiance[0]));
-  glUniform1f(loc("uLightMinDistance2"), float(g.smallestSpacing * g.smallestSpacing));
-  glUniform1f(loc("uAlbedo"), float(s.albedo));
-  glUniform1f(loc("uSurfaceWeight"), float(s.surfaceWeight));
-  glUniform1f(loc("uPhaseG"), float(s.phase.g));
-  glUniform1f(loc("uPhaseG2"), float(s.phase.g2));
-  glUniform1f(loc("uPhaseWeight"), float(s.phase.weight));
-  double shadowStep = shadowStepMm(frame, plan);  // the compute pass marches at the same step
-  double segments = std::ceil(g.boxDiagonal / shadowStep) + 2;
+void Raycaster::checkShadowStep(double shadowStepMm) const {
+  double segments = std::ceil(volume_.geometry.boxDiagonal / shadowStepMm) + 2;
   if (context_.isSoftware() && segments > 65535)
     throw Error("render.scattering.shadow_step",
-                "shadow rays of " + std::to_string(shadowStep) +
+                "shadow rays of " + std::to_string(shadowStepMm) +
                     " mm need more than the 65535 segments software GL runs along the box's "
                     "diagonal: use a longer shadow step");
-  glUniform1f(loc("uShadowStep"), float(shadowStep));
-  glUniform1i(loc("uMaxShadowSegments"), int(std::min(segments, 2.0e9)));
-  glUniform1f(loc("uShadowTermination"), float(frame.settings().termination));
-  // The surface shading's light (scattering.glsl blends it in): the first light, a point
-  // light's direction taken from the box's centre.
-  const Light& first = lights.front();
-  glm::dvec3 centre = glm::dvec3(g.worldFromIndex * glm::dvec4(glm::dvec3(g.dims - 1) * 0.5, 1.0));
-  glm::dvec3 toward = first.direction ? *first.direction : *first.position - centre;
-  if (glm::length(toward) > 0) toward = glm::normalize(toward);
-  glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(glm::vec3(toward)));
-  glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(glm::vec3(first.color)));
 }
 
 bool Raycaster::countsLoopIterations(const Frame& frame) const {
@@ -116,7 +85,7 @@ gl::Texture Raycaster::buildLightVolume(const Frame& frame, const GpuPlan& plan)
   // RGBA16F: a transmittance in [0, 1] to ~3 digits, one channel per light.
   gl::Texture texture = gl::create3dTexture(GL_RGBA16F, n);
   glUseProgram(prog);
-  setUniforms(prog, frame, plan);
+  setUniforms(frame, plan);
   glUniform3fv(glGetUniformLocation(prog, "uLightVolumeTexels"), 1, glm::value_ptr(glm::vec3(n)));
   glm::mat4 worldFromIndex(g.worldFromIndex);
   glUniformMatrix4fv(glGetUniformLocation(prog, "uWorldFromIndex"), 1, GL_FALSE,

@@ -6,9 +6,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
+#include "render/bindings.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/shader_variant.hpp"
-#include "render/texture_units.hpp"
+#include "render/uniforms.hpp"
 
 namespace volray {
 
@@ -80,7 +81,7 @@ void Raycaster::draw(const Frame& frame) {
   ensureDerived(frame, plan);
   ensureTarget(frame.width(), frame.height(), countsLoopIterations(frame) || countingSamples_);
   glUseProgram(prog);
-  setUniforms(prog, frame, plan);
+  setUniforms(frame, plan);
   bindTextures(plan);
   frameMs_ = drawIntoTarget(frame);
   gl::checkError("draw");
@@ -95,90 +96,22 @@ double Raycaster::minimumStep(const Frame& frame) const {
   return volume_.geometry.boxDiagonal / (65535.0 / iterationsPerSegment - 3.0);
 }
 
-// The uniforms of the frame's camera, volume, TF, step, shading, cropping and lights: the
-// fragment program's, and the light volume's compute program's (a location the compiler
-// dropped is -1, which GL ignores).
-void Raycaster::setUniforms(GLuint prog, const Frame& frame, const GpuPlan& plan) {
-  const RenderSettings& settings = frame.settings();
-  const Camera& camera = frame.camera();
+// Every uniform block of the frame (render/uniforms.hpp), for the fragment program and the
+// compute programs alike: the blocks are bound to their binding points, not to a program.
+void Raycaster::setUniforms(const Frame& frame, const GpuPlan& plan) {
   const VolumeGeometry& g = volume_.geometry;
-  const TransferTable& t = volume_.table;
-  const double step = frame.step();
-  double segments = std::ceil(g.boxDiagonal / step) + 2;
-  auto loc = [&](const char* name) { return glGetUniformLocation(prog, name); };
-  auto vec3 = [](const glm::dvec3& v) { return glm::vec3(v); };
-  glUniform3fv(loc("uEye"), 1, glm::value_ptr(vec3(camera.position)));
-  glUniform3fv(loc("uForward"), 1, glm::value_ptr(vec3(camera.forward())));
-  glUniform3fv(loc("uRight"), 1, glm::value_ptr(vec3(camera.right())));
-  glUniform3fv(loc("uUp"), 1, glm::value_ptr(vec3(camera.up())));
-  glUniform1f(loc("uTanHalfAngle"), float(std::tan(glm::radians(camera.viewAngle) * 0.5)));
-  glUniform1f(loc("uParallelScale"), float(camera.parallelScale));
-  glUniform2f(loc("uImageSize"), float(settings.width), float(settings.height));
-  glm::mat4 indexFromWorld(g.indexFromWorld);
-  glUniformMatrix4fv(loc("uIndexFromWorld"), 1, GL_FALSE, glm::value_ptr(indexFromWorld));
-  glUniform3fv(loc("uDims"), 1, glm::value_ptr(glm::vec3(g.dims)));
-  glUniform1f(loc("uValueScale"), float(g.valueScale));
-  glUniform1f(loc("uValueOffset"), float(g.valueOffset));
-  glUniform1f(loc("uTableLo"), float(t.lo));
-  glUniform1f(loc("uTableHi"), float(t.hi));
-  glUniform1f(loc("uTableSize"), float(t.size));
-  glUniform1f(loc("uUnitDistance"), float(t.unitDistance));
-  glUniform1f(loc("uStep"), float(step));
-  glUniform1i(loc("uMaxSegments"), int(std::min(segments, 2.0e9)));
-  glUniform1f(loc("uTermination"), float(settings.termination));
-  if (settings.iso) glUniform1f(loc("uIsoValue"), float(*settings.iso));
-  const Shading& sh = settings.shading;
-  glUniform1f(loc("uAmbient"), float(sh.ambient));
-  glUniform1f(loc("uDiffuse"), float(sh.diffuse));
-  glUniform1f(loc("uSpecular"), float(sh.specular));
-  glUniform1f(loc("uShininess"), float(sh.shininess));
-  glUniform1f(loc("uRoughness"), float(sh.roughness));
-  glUniform1f(loc("uFresnelF0"), float(sh.fresnelF0));
-  // The headlight: from the focal point toward the camera, the same for every pixel.
-  glm::dvec3 light = sh.lightDirection.value_or(-camera.forward());
-  glUniform3fv(loc("uLightDirection"), 1, glm::value_ptr(vec3(glm::normalize(light))));
-  glUniform3fv(loc("uLightColor"), 1, glm::value_ptr(vec3(sh.lightColor)));
-  glUniform1f(loc("uGradientThreshold"), float(g.gradientThreshold));
-  if (plan.gradientVolume) glUniform1f(loc("uGradientVolumeScale"), float(g.gradientVolumeScale));
-  glm::mat3 gradientMatrix(g.worldFromIndexGradient);
-  glUniformMatrix3fv(loc("uWorldFromIndexGradient"), 1, GL_FALSE, glm::value_ptr(gradientMatrix));
-  if (settings.gradientOpacity) {
-    glUniform1f(loc("uGradientOpacityLow"), float(settings.gradientOpacity->x));
-    glUniform1f(loc("uGradientOpacityHigh"), float(settings.gradientOpacity->y));
+  uniforms_.set(kCameraBlock, cameraUniforms(frame));
+  uniforms_.set(kVolumeBlock, volumeUniforms(g));
+  uniforms_.set(kTransferBlock, transferUniforms(frame, volume_));
+  uniforms_.set(kBlendBlock, blendUniforms(frame, g));
+  uniforms_.set(kCropBlock, cropUniforms(frame));
+  uniforms_.set(kShadingBlock, shadingUniforms(frame, g));
+  uniforms_.set(kSkipBlock, skipUniforms(frame, plan, volume_));
+  if (frame.settings().model == OpticalModel::singleScattering) {
+    double shadowStep = shadowStepMm(frame, plan);  // the compute pass marches at the same step
+    checkShadowStep(shadowStep);
+    uniforms_.set(kScatteringBlock, scatteringUniforms(frame, volume_, shadowStep));
   }
-  glUniform3fv(loc("uBackground"), 1, glm::value_ptr(vec3(settings.background)));
-  if (settings.crop) {
-    glUniform3fv(loc("uCropLo"), 1, glm::value_ptr(vec3(settings.crop->lo)));
-    glUniform3fv(loc("uCropHi"), 1, glm::value_ptr(vec3(settings.crop->hi)));
-  }
-  if (settings.clipPlane) {
-    glUniform3fv(loc("uClipOrigin"), 1, glm::value_ptr(vec3(settings.clipPlane->origin)));
-    glUniform3fv(loc("uClipNormal"), 1, glm::value_ptr(vec3(settings.clipPlane->normal)));
-  }
-  if (plan.emptySpaceSkipping) {
-    const BrickGrid& grid = plan.skipsByExtremum ? volume_.bricks.fine : volume_.bricks.coarse;
-    glUniform3f(loc("uBrickSize"), float(grid.edge), float(grid.edge), float(grid.edge));
-    glUniform3fv(loc("uBrickCount"), 1, glm::value_ptr(glm::vec3(grid.count)));
-    // MIP / MinIP (shaders/lib/extremum.glsl): the extremum starts at the TF's flat end,
-    // and a brick's range is widened by what the texture's quantisation can add.
-    if (plan.skipsByExtremum) {
-      double start = settings.blend == Blend::mip ? t.flatEnds.low : t.flatEnds.high;
-      glUniform1f(loc("uExtremumStart"), float(start));
-      glUniform1f(loc("uSkipMargin"),
-                  float(g.quantisationError + 1e-6 * (g.maxValue - g.minValue)));
-    }
-  }
-  const DerivedShape& shape = volume_.derivedShape;
-  if (plan.preintegrationTable) {
-    glUniform1f(loc("uPreLo"), float(shape.preintegrationLo));
-    glUniform1f(loc("uPreHi"), float(shape.preintegrationHi));
-    glUniform1f(loc("uPreSize"), float(shape.preintegrationSize));
-  }
-  if (plan.lightVolume)
-    glUniform3fv(loc("uLightVolumeSize"), 1, glm::value_ptr(glm::vec3(shape.lightVolumeTexels)));
-  if (settings.model == OpticalModel::absorptionOnly)
-    glUniform1i(loc("uTinted"), frame.tf().isGrey() ? 0 : 1);
-  if (settings.model == OpticalModel::singleScattering) setScatteringUniforms(prog, frame, plan);
 }
 
 Image Raycaster::render(const Frame& frame) {

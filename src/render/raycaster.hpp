@@ -15,6 +15,7 @@
 #include "gl/objects.hpp"
 #include "gl/shader_source.hpp"
 #include "render/gpu_plan.hpp"
+#include "render/uniforms.hpp"
 #include "render/volume_gpu.hpp"
 
 namespace volray {
@@ -76,7 +77,7 @@ class Raycaster {
   struct DerivedKind {
     Derived id;
     const char* sampler;  // the uniform that reads it; its unit is the sampler's binding
-    int unit;             // render/texture_units.hpp
+    int unit;             // render/bindings.hpp
     bool GpuPlan::*used;  // whether a frame's plan uses it
     bool followsTf;       // dropped when the TF changes
     // What it is built for (equal keys: the texture built stays valid), and its build.
@@ -123,15 +124,17 @@ class Raycaster {
   // Software GL with shadow rays: the shader counts each pixel's loop iterations.
   bool countsLoopIterations(const Frame& frame) const;
   void checkLoopIterations() const;
-  void setUniforms(GLuint program, const Frame& frame, const GpuPlan& plan);
-  // render/lighting.cpp: single scattering's lights, phase function and shadows.
-  void setScatteringUniforms(GLuint program, const Frame& frame, const GpuPlan& plan);
+  // Every uniform block (render/uniforms.hpp) of the frame.
+  void setUniforms(const Frame& frame, const GpuPlan& plan);
+  // render/lighting.cpp: the shadow rays' step, and its limit on software GL.
   double shadowStepMm(const Frame& frame, const GpuPlan& plan) const;
+  void checkShadowStep(double shadowStepMm) const;
 
   GlContext& context_;
   std::map<std::string, gl::Program> programs_;  // fragment and compute programs by key
   gl::VertexArray vertexArray_;
   VolumeGpu volume_;
+  UniformBuffers uniforms_;
   Target target_;
   bool countingSamples_ = false;  // the draw in progress is countSamples'
   double frameMs_ = 0;

@@ -5,10 +5,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
+#include "render/bindings.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/raycaster.hpp"
 #include "render/shader_variant.hpp"
-#include "render/texture_units.hpp"
 
 namespace volray {
 
@@ -50,7 +50,7 @@ double Raycaster::drawSampleCeiling(const Frame& frame, const std::vector<float>
   glTextureSubImage2D(counts.id(), 0, 0, 0, settings.width, settings.height, GL_RED, GL_FLOAT,
                       samples.data());
   glUseProgram(prog);
-  setUniforms(prog, frame, plan);
+  setUniforms(frame, plan);
   glBindTextureUnit(kVolumeUnit, volume_.texture.id());
   glBindTextureUnit(kSampleCountsUnit, counts.id());
   double ms = drawIntoTarget(frame);

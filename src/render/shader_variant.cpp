@@ -1,7 +1,7 @@
 #include "render/shader_variant.hpp"
 
 #include "core/error.hpp"
-#include "render/texture_units.hpp"
+#include "render/bindings.hpp"
 
 namespace volray {
 
@@ -35,7 +35,7 @@ ShaderVariant shaderVariant(const Frame& frame, const GpuPlan& plan) {
     v.defines.push_back({"LIGHT_VOLUME", plan.lightVolume ? "1" : "0"});
   }
   for (const auto& [name, value] : v.defines) v.key += name + "=" + value + ";";
-  for (const auto& d : textureUnitDefines()) v.defines.push_back(d);  // the same for all
+  for (const auto& d : bindingDefines()) v.defines.push_back(d);  // the same for all
   return v;
 }
 

@@ -116,13 +116,20 @@ TEST(Preintegration, WithoutSelfAttenuationIsTheCheaperApproximation) {
   PreintegrationTable cheap =
       buildPreintegrationTable(tf, kLo, kHi, kNodes, 2.0, PreintegrationMethod::noSelfAttenuation);
   double worst = 0;
+  std::size_t outside = 0;
   for (std::size_t k = 0; k < full.entries.size(); ++k) {
     EXPECT_FLOAT_EQ(full.entries[k].a, cheap.entries[k].a);  // opacity is exact in both
-    for (int c = 0; c < 3; ++c)
-      worst = std::max(worst, double(std::abs(full.entries[k][c] - cheap.entries[k][c])));
+    for (int c = 0; c < 3; ++c) {
+      float difference = std::abs(full.entries[k][c] - cheap.entries[k][c]);
+      worst = std::max(worst, double(difference));
+      // ... but it is an approximation of the same integral: both premultiplied colours
+      // are a mean colour in [0, 1] times the segment's alpha, so they differ by at most
+      // alpha (a thin, faint segment barely at all).
+      if (difference > full.entries[k].a + 1e-6f) ++outside;
+    }
   }
   EXPECT_GT(worst, 1e-3);  // dropping self-attenuation is visible ...
-  EXPECT_LT(worst, 0.5);   // ... but it is an approximation of the same integral
+  EXPECT_EQ(outside, 0u);
 }
 
 TEST(Preintegration, RangeIsTheVolumes) {

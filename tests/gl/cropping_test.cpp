@@ -114,19 +114,20 @@ TEST(Cropping, TheRayCasterAgreesWithTheReferenceOnACutPhantom) {
 TEST(Cropping, VariantsWithoutCroppingHoldNoneOfItsUniforms) {
   test::sharedContext();
   auto uniformsOf = [](const RenderSettings& s) {
-    ShaderVariant v =
-        test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1);
+    ShaderVariant v = test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1);
     gl::Program p = compileProgram(assembleShader("raycast.vert", {}, embeddedShaderFile),
                                    assembleShader("raycast.frag", v.defines, embeddedShaderFile));
     std::set<std::string> names;
     for (const auto& [name, type] : test::activeUniforms(p.id())) names.insert(name);
+    for (const std::string& block : test::activeUniformBlocks(p.id())) names.insert(block);
     return names;
   };
   RenderSettings plain, cut;
   cut.crop = CropBox{{0, 0, 0}, {1, 1, 1}};
   cut.clipPlane = ClipPlane{};
   auto plainUniforms = uniformsOf(plain), cutUniforms = uniformsOf(cut);
-  for (const char* u : {"uCropLo", "uCropHi", "uClipOrigin", "uClipNormal"}) {
+  for (const char* u :
+       {"CropBlock", "uCrop.cropLo", "uCrop.cropHi", "uCrop.clipOrigin", "uCrop.clipNormal"}) {
     EXPECT_FALSE(plainUniforms.count(u)) << u;
     EXPECT_TRUE(cutUniforms.count(u)) << u;
   }

@@ -33,6 +33,37 @@ TEST(ShaderSource, IncludesOnceAndPutsDefinesAfterVersion) {
   EXPECT_NE(s.text.find("#line 2 2\nfloat b()"), std::string::npos) << s.text;
 }
 
+// A file first met inside an #if is not lost where a later include needs it: each include
+// that is not certain adds the file under an include guard, and the GLSL preprocessor keeps
+// one copy. Once a file is included outside every #if, later includes add nothing.
+TEST(ShaderSource, IncludeOnceDoesNotDependOnTheOrderOfIfs) {
+  const std::map<std::string, std::string> sources = {
+      {"main.frag",
+       "#version 450 core\n#if FEATURE\n#include \"lib/a.glsl\"\n#endif\n"
+       "#include \"lib/b.glsl\"\n#if OTHER\n#include \"lib/a.glsl\"\n#endif\nvoid main() {}\n"},
+      {"lib/a.glsl", "float a() { return 1.0; }\n"},
+      {"lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return a(); }\n"},
+  };
+  auto lookup = [&](const std::string& path) -> std::optional<std::string_view> {
+    auto it = sources.find(path);
+    if (it == sources.end()) return std::nullopt;
+    return it->second;
+  };
+  ShaderSource s = assembleShader("main.frag", {{"FEATURE", "0"}}, lookup);
+  EXPECT_EQ(s.files, (std::vector<std::string>{"main.frag", "lib/a.glsl", "lib/b.glsl"}));
+  // a.glsl twice (inside FEATURE, and for b.glsl, which needs it), each copy guarded; not a
+  // third time inside OTHER, as b.glsl's copy was certain.
+  std::size_t count = 0;
+  for (std::size_t at = s.text.find("float a()"); at != std::string::npos;
+       at = s.text.find("float a()", at + 1))
+    ++count;
+  EXPECT_EQ(count, 2u) << s.text;
+  const std::string guarded =
+      "#ifndef VOLRAY_INCLUDED_1\n#define VOLRAY_INCLUDED_1\n#line 1 1\nfloat a()";
+  EXPECT_NE(s.text.find(guarded), std::string::npos) << s.text;
+  EXPECT_NE(s.text.rfind(guarded), s.text.find(guarded)) << s.text;
+}
+
 TEST(ShaderSource, MissingIncludeNamesTheIncludingLine) {
   auto missing = [](const std::string& p) -> std::optional<std::string_view> {
     if (p == "x.frag") return std::string_view("#version 450 core\n\n#include \"lib/nope.glsl\"\n");

@@ -256,7 +256,7 @@ namespace volray {
 namespace {
 
 // A scene compiles only what it uses: the shading-off variant's source says SHADING 0 and
-// its program has none of the shading or gradient uniforms; the shaded one has them.
+// its program reads neither the shading block nor a gradient texture; the shaded one does.
 TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   test::sharedContext();
   const auto& files = embeddedShaderFile;
@@ -269,6 +269,7 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
                                    assembleShader("raycast.frag", v.defines, files));
     std::set<std::string> names;
     for (const auto& [name, type] : test::activeUniforms(p.id())) names.insert(name);
+    for (const std::string& block : test::activeUniformBlocks(p.id())) names.insert(block);
     ShaderSource src = assembleShader("raycast.frag", v.defines, files);
     return std::pair{names, src.text};
   };
@@ -278,14 +279,14 @@ TEST(ShaderVariants, ShadingOffVariantHoldsNoShadingCode) {
   auto [offUniforms, offText] = activeUniforms(off);
   auto [onUniforms, onText] = activeUniforms(on);
   auto [cubicUniforms, cubicText] = activeUniforms(onCubic);
-  for (const char* u : {"uShininess", "uLightDirection", "uWorldFromIndexGradient",
-                        "uGradientVolume", "uGradientVolumeScale"})
+  for (const char* u : {"ShadingBlock", "uShading.shininess", "uGradientVolume"})
     EXPECT_FALSE(offUniforms.count(u)) << u;
-  for (const char* u : {"uShininess", "uLightDirection", "uGradientVolume", "uGradientVolumeScale"})
+  for (const char* u :
+       {"ShadingBlock", "uShading.shininess", "uShading.lightDirection", "uGradientVolume"})
     EXPECT_TRUE(onUniforms.count(u)) << u;
   EXPECT_FALSE(onUniforms.count("uVolume"));  // f comes with the gradient
-  for (const char* u : {"uShininess", "uLightDirection", "uWorldFromIndexGradient", "uVolume"})
-    EXPECT_TRUE(cubicUniforms.count(u)) << u;
+  for (const char* u : {"ShadingBlock", "uVolume"}) EXPECT_TRUE(cubicUniforms.count(u)) << u;
+  EXPECT_FALSE(cubicUniforms.count("uGradientVolume"));  // six samples of the field
   EXPECT_TRUE(offUniforms.count("uTransferTable"));
   EXPECT_NE(offText.find("#define SHADING 0\n"), std::string::npos);
   EXPECT_NE(onText.find("#define SHADING 1\n"), std::string::npos);

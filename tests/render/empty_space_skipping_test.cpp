@@ -1,4 +1,4 @@
-// Empty-space skipping does not change the image: skipping on against off within 1/255 on
+// Empty-space skipping does not change the image: skipping on against off within 1e-6 on
 // every channel, per blend mode and classification, on the blob phantom and (when
 // fetched) the real CT and MRI; MIP and MinIP through a ramp that is nowhere flat and
 // through one flat at both ends (their extremum starts at the flat end); and it does
@@ -83,7 +83,7 @@ void expectSkippingChangesNothing(const Volume& v, const TransferFunction& tf, d
       Image on = test::renderVolume(v, used, cam, s, step);
       s.skipEmpty = false;
       Image off = test::renderVolume(v, used, cam, s, step);
-      EXPECT_LE(test::maxDifference(on, off, 4), 1.0 / 255) << c.name << which;
+      EXPECT_LE(test::maxDifference(on, off, 4), 1e-6) << c.name << which;
       EXPECT_GT(test::maxDifference(off, Image(size, size), 4), 0.05)
           << c.name << which << ": empty image";
     }

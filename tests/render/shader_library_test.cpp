@@ -3,9 +3,9 @@
 // function that another file happened to declare first.
 #include <gtest/gtest.h>
 
+#include "render/bindings.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/shader_variant.hpp"
-#include "render/texture_units.hpp"
 #include "support/frames.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/variants.hpp"
@@ -39,9 +39,10 @@ std::vector<Defines> variantDefines() {
 
 TEST(ShaderLibrary, EveryLibFileCompilesAlone) {
   test::sharedContext();
-  int compiled = 0;
+  std::size_t compiled = 0, libFiles = 0;
   for (const auto& [path, text] : embeddedShaders()) {
     if (path.rfind("lib/", 0) != 0) continue;
+    ++libFiles;
     std::string entry = "#version 450 core\n#include \"" + path + "\"\nvoid main() {}\n";
     auto files = [&](const std::string& p) -> std::optional<std::string_view> {
       if (p == "alone.frag") return std::string_view(entry);
@@ -54,7 +55,8 @@ TEST(ShaderLibrary, EveryLibFileCompilesAlone) {
       ++compiled;
     }
   }
-  EXPECT_GE(compiled, 5 * 12);  // every lib file under every variant
+  EXPECT_GE(libFiles, 20u);                                 // the library was found
+  EXPECT_EQ(compiled, libFiles * variantDefines().size());  // every lib file, every variant
 }
 
 TEST(ShaderLibrary, ComputeShadersIncludeTheVolumeInsteadOfRedeclaringIt) {
@@ -64,7 +66,7 @@ TEST(ShaderLibrary, ComputeShadersIncludeTheVolumeInsteadOfRedeclaringIt) {
     std::string text(embeddedShaders().at(entry));
     EXPECT_NE(text.find("#include \"lib/volume.glsl\""), std::string::npos) << entry;
     EXPECT_EQ(text.find("uniform sampler3D"), std::string::npos) << entry;
-    Defines defines = textureUnitDefines();
+    Defines defines = bindingDefines();
     defines.push_back({"SOBEL", "1"});
     EXPECT_NO_THROW(compileComputeProgram(assembleShader(entry, defines, files))) << entry;
   }

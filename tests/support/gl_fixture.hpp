@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "gl/context.hpp"
@@ -51,6 +52,19 @@ inline std::map<std::string, GLenum> activeUniforms(GLuint program) {
     uniforms[name] = type;
   }
   return uniforms;
+}
+
+// The uniform blocks a linked program reads (render/uniforms.hpp), by block name.
+inline std::set<std::string> activeUniformBlocks(GLuint program) {
+  std::set<std::string> blocks;
+  GLint count = 0;
+  glGetProgramInterfaceiv(program, GL_UNIFORM_BLOCK, GL_ACTIVE_RESOURCES, &count);
+  for (GLint k = 0; k < count; ++k) {
+    char name[128];
+    glGetProgramResourceName(program, GL_UNIFORM_BLOCK, GLuint(k), sizeof(name), nullptr, name);
+    blocks.insert(name);
+  }
+  return blocks;
 }
 
 // A TF of one constant colour and opacity.

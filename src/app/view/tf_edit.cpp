@@ -71,6 +71,11 @@ Window windowOf(const TransferFunction& tf) {
   return {0.5 * (lo + hi), hi - lo};
 }
 
+Window windowDragged(Window start, double dragRight, double dragDown, double unitsPerPixel) {
+  return {start.level - dragDown * unitsPerPixel,
+          start.width * std::exp(dragRight / kWindowDragPixelsPerE)};
+}
+
 TransferFunction windowLevel(const TransferFunction& tf, Window from, Window to, double minWidth) {
   to.width = std::max(to.width, minWidth);
   // A TF of one x (zero width) moves without widening.

@@ -28,6 +28,13 @@ Window windowOf(const TransferFunction& tf);
 // (Slicer's and ParaView's window/level). A width below `minWidth` is raised to it.
 TransferFunction windowLevel(const TransferFunction& tf, Window from, Window to,
                              double minWidth = 1e-6);
+// The window a window/level drag gives, the one convention of the 3D view, the TF editor
+// and the slice views (VTK's image style and 3D Slicer's slice views): horizontal changes
+// the window (right widens it, by e^(dx / 100)), vertical the level (up raises it, by
+// `unitsPerPixel` a pixel). `drag`: pixels from where the drag began, x right, y down (the
+// screen's).
+inline constexpr double kWindowDragPixelsPerE = 100.0;
+Window windowDragged(Window start, double dragRight, double dragDown, double unitsPerPixel);
 // Every opacity multiplied by `factor` (>= 0), clamped to 1: the global opacity factor.
 TransferFunction scaledOpacity(const TransferFunction& tf, double factor);
 

@@ -1,6 +1,6 @@
 // The transfer-function editor: opacity curve over the histogram, colour bar below.
-// Click adds a point, drag moves it, right-click removes it; Ctrl+drag moves (left-right)
-// and widens (up-down) the whole TF as window/level.
+// Click adds a point, drag moves it, right-click removes it; Ctrl+drag is window/level of
+// the whole TF (tf_edit.hpp, windowDragged: right widens the window, up raises the level).
 #include <imgui.h>
 
 #include <algorithm>
@@ -58,7 +58,8 @@ void TfEditorPanel::draw(ViewerModel& model) {
         "opacity curve: click adds a point, drag moves it, right-click or Delete "
         "removes it\ncolour bar: the same for colour points; a selected one gets "
         "a colour picker\nCtrl+drag (here or in the view): window/level of the "
-        "whole TF\nCtrl+Z / Ctrl+Shift+Z: undo / redo");
+        "whole TF, right widens the window, up raises the level\nCtrl+Z / Ctrl+Shift+Z: undo / "
+        "redo");
   drawCurve(model);
   drawColorBar(model);
 }
@@ -150,7 +151,7 @@ void TfEditorPanel::drawCurve(ViewerModel& model) {
   if (windowDrag_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     ImVec2 drag = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f);
     Window from = windowOf(windowBase_);
-    Window to{from.level + drag.x * unitsPerPixel, from.width * std::exp(-drag.y * 0.01)};
+    Window to = windowDragged(from, drag.x, drag.y, unitsPerPixel);
     tf = windowLevel(windowBase_, from, to);
   }
   if ((dragOpacity_ >= 0 || windowDrag_) && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {

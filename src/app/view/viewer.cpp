@@ -262,12 +262,11 @@ void Viewer::handleViewMouse() {
       dolly(camera, std::pow(1.1, -delta.y / 10.0));
       break;
     case Drag::windowLevel: {
-      // Slicer's: left-right moves the level, up-down the width (up narrows).
+      // tf_edit.hpp, windowDragged: right widens the window, up raises the level.
       dragTotal_.x += delta.x, dragTotal_.y += delta.y;
       Window from = windowOf(windowBase_);
-      double unitsPerPixel = (model_->valueMax() - model_->valueMin()) / viewWidth_;
-      Window to{from.level + dragTotal_.x * unitsPerPixel,
-                from.width * std::exp(dragTotal_.y * 0.01)};
+      double unitsPerPixel = (model_->valueMax() - model_->valueMin()) / viewHeight_;
+      Window to = windowDragged(from, dragTotal_.x, dragTotal_.y, unitsPerPixel);
       model_->state.tf = windowLevel(windowBase_, from, to);
       break;
     }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace volray::view {
 namespace {
 
@@ -75,6 +77,26 @@ TEST(TfEdit, WindowLevelMovesAndWidensTheWholeShape) {
   TransferFunction narrow = windowLevel(tf, from, {0, 0}, 1.0);
   EXPECT_DOUBLE_EQ(narrow.highest() - narrow.lowest(), 1.0);
   EXPECT_NO_THROW(narrow.validate("edited"));
+}
+
+// One window/level drag for the view, the TF editor and the slice views: horizontal is the
+// window (right widens), vertical the level (up raises); screen y runs down.
+TEST(TfEdit, WindowLevelDragHasOneConvention) {
+  const Window start{100, 200};
+  Window right = windowDragged(start, 50, 0, 2.0);
+  EXPECT_DOUBLE_EQ(right.level, 100);
+  EXPECT_DOUBLE_EQ(right.width, 200 * std::exp(0.5));
+  Window left = windowDragged(start, -50, 0, 2.0);
+  EXPECT_DOUBLE_EQ(left.width, 200 * std::exp(-0.5));
+  Window up = windowDragged(start, 0, -30, 2.0);  // 30 pixels up
+  EXPECT_DOUBLE_EQ(up.level, 160);
+  EXPECT_DOUBLE_EQ(up.width, 200);
+  Window down = windowDragged(start, 0, 30, 2.0);
+  EXPECT_DOUBLE_EQ(down.level, 40);
+  // Back where it began, the window is the start's.
+  Window back = windowDragged(start, 0, 0, 2.0);
+  EXPECT_DOUBLE_EQ(back.level, start.level);
+  EXPECT_DOUBLE_EQ(back.width, start.width);
 }
 
 TEST(TfEdit, OpacityFactorScalesAndClamps) {
