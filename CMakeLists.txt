@@ -43,8 +43,8 @@ function(volray_embed target function base)
   add_custom_command(
     OUTPUT "${out}"
     COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DBASE=${base}" "-DFUNCTION=${function}"
-            "-DFILES=${file_list}" -P "${PROJECT_SOURCE_DIR}/tools/embed_files.cmake"
-    DEPENDS ${files} "${PROJECT_SOURCE_DIR}/tools/embed_files.cmake"
+            "-DFILES=${file_list}" -P "${PROJECT_SOURCE_DIR}/tools/dev/embed_files.cmake"
+    DEPENDS ${files} "${PROJECT_SOURCE_DIR}/tools/dev/embed_files.cmake"
     COMMENT "Embedding ${function}" VERBATIM)
   target_sources(${target} PRIVATE "${out}")
 endfunction()
@@ -55,7 +55,7 @@ add_library(volray_core STATIC
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
-  src/core/accuracy.cpp src/core/lighting.cpp)
+  src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -75,7 +75,7 @@ target_link_libraries(volray_io PUBLIC volray_core
                               VTK::IOXML VTK::IOLegacy VTK::DICOM PkgConfig::OIIO ZLIB::ZLIB
                               volray_warnings)
 
-# --- gl: contexts, the glad loader (committed, tools/regenerate_glad.sh), objects -------
+# --- gl: contexts, the glad loader (committed, tools/dev/regenerate_glad.sh), objects -------
 add_library(volray_glad STATIC src/gl/glad/src/gl.c)
 target_include_directories(volray_glad SYSTEM PUBLIC src/gl/glad/include)
 
@@ -106,6 +106,7 @@ target_link_libraries(volray_view_model PUBLIC volray_core PRIVATE volray_warnin
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
   src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp
+  src/app/batch_workers.cpp
   src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/viewer_actions.cpp
   src/app/view/tf_editor_panel.cpp
   src/app/view/settings_panel.cpp)
@@ -117,7 +118,7 @@ if(VOLRAY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The libFuzzer target for the readers' guards (clang only): tools/fuzz.sh.
+# The libFuzzer target for the readers' guards (clang only): tools/dev/fuzz.sh.
 option(VOLRAY_FUZZ "Build the fuzz targets (needs clang)" OFF)
 if(VOLRAY_FUZZ)
   add_executable(volray_fuzz_volume_reader tests/fuzz/volume_reader_fuzz.cpp)

@@ -1,7 +1,7 @@
 #version 450 core
 // Precomputed gradients at the voxels, in world units (CONTRACT §3's central differences, or
 // the 3x3x3 Sobel-smoothed gradient when SOBEL is 1), for gradient sources precomputed / sobel,
-// divided by the power of two the ray caster scales them back with (render/raycaster.hpp).
+// divided by the power of two the ray caster scales them back with (render/volume_gpu.hpp, gradientVolumeScale).
 // FIELD 1: f itself in alpha, for shaded frames that take both in one fetch
 // (GpuPlan::fieldWithGradient).
 #include "lib/volume.glsl"

@@ -26,7 +26,7 @@ download() {  # $1 = package; leaves its .deb unpacked under $fetched/$1
 
 if [ ! -f "$data/cranium_ct.vti" ]; then
   download invesalius-examples
-  python3 tools/convert_cranium.py \
+  python3 tools/data/convert_cranium.py \
     "$fetched/invesalius-examples/usr/share/doc/invesalius-examples/examples/Cranium.inv3" \
     "$data/cranium_ct.vti"
 fi

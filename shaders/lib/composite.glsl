@@ -62,7 +62,7 @@ bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float 
 
 // Returns true when the ray may stop.
 #if FIELD_WITH_GRADIENT
-// f and its gradient at the midpoint in one fetch (core/frame.cpp: a trilinear field that
+// f and its gradient at the midpoint in one fetch (render/gpu_plan.cpp: a trilinear field that
 // is not masked, classified post-interpolatively).
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   float tMid = 0.5 * (ta + tb);

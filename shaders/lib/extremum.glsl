@@ -63,7 +63,7 @@ bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLeng
 // are taken in runs of at most `run` segments, each asked once of the brick grid: a run's
 // samples span less than one brick edge per axis, so they lie in the 2 x 2 x 2 block of
 // bricks whose low corner holds the run's lowest corner, and that brick's texel holds the
-// range of f over the block (render/raycaster.cpp). A run whose range cannot beat the
+// range of f over the block (render/derived_textures.cpp). A run whose range cannot beat the
 // running extremum is passed without sampling. Returns the samples taken.
 int blendMidpoints(inout BlendState s, Ray ray, float tMid, float d, int n) {
   vec3 first = indexAt(ray, tMid), delta = ray.indexDirection * d;

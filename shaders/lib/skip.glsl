@@ -4,7 +4,7 @@
 // compositing (and its shadow rays): r = the leap distance D of a brick the transfer
 // function makes transparent (0: not transparent) for the ray's octant, so that the box of
 // bricks up to D - 1 ahead of it on every axis may be leapt at once (core/bricks.hpp,
-// octantLeapDistances: the eight octants' grids are stacked along z); render/raycaster.cpp
+// octantLeapDistances: the eight octants' grids are stacked along z); render/derived_textures.cpp
 // computes emptiness from the TF as the shader samples it, so skipping does not change the
 // image. The isosurface: (r, g) = the min and max of f over the voxels its samples can
 // touch (core/bricks.hpp: the voxels of their cells; cubic reconstruction's grid is
@@ -43,7 +43,7 @@ struct Brick {
 vec3 brickCell(vec3 p) { return clamp(floor(p * gInverseBrickSize), vec3(0.0), gSkip.brickCount - 1.0); }
 // Fetched by textureLod at the cell's centre (the grid samples nearest), not texelFetch:
 // llvmpipe's texelFetch works out each lane's level and bounds, 179 instructions against
-// 59 (tools/jit_loops.sh), and software GL runs the brick test at every segment.
+// 59 (tools/bench/jit_loops.sh), and software GL runs the brick test at every segment.
 vec4 brickTexel(vec3 cell) { return textureLod(uBricks, (cell + 0.5) * gInverseBrickCount, 0.0); }
 vec4 brickInfoAt(vec3 p) { return brickTexel(brickCell(p)); }
 Brick brickAt(Ray ray, float t) {

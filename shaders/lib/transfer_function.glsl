@@ -2,7 +2,7 @@
 #include "lib/latch.glsl"
 layout(binding = TEXTURE_UNIT_TRANSFER_TABLE) uniform sampler1D uTransferTable;  // rgb = c, a = opacity
 // The segment table: the same texels with the opacity corrected for a segment of the step's
-// length d, (c, 1 - (1 - a)^(d / u)) (render/raycaster.cpp, per TF and step), so that a
+// length d, (c, 1 - (1 - a)^(d / u)) (render/derived_textures.cpp, per TF and step), so that a
 // segment of length d costs one lookup and no log2 / exp2. Filtering it differs from
 // correcting the filtered a at second order in the texel spacing (CONTRACT §2).
 layout(binding = TEXTURE_UNIT_SEGMENT_TABLE) uniform sampler1D uSegmentTable;

@@ -4,8 +4,6 @@
 // variants and tables are reused; one bad job is reported and the others go on. Workers
 // (--jobs N) are forked processes, each with its own context, reporting one line per view
 // through a pipe; --shard I/N takes a stable 1/N of the views for a scheduler's array job.
-#include <poll.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -19,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/batch_workers.hpp"
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/batch.hpp"
@@ -52,26 +51,6 @@ struct BatchFlags {
   std::string shard = "1/1", backend = "osmesa", progress = "auto";
   bool resume = false;
   SettingValues settings;  // scene settings as flags: applied to every view
-};
-
-// One line a view, from a worker to the parent: "D item ms", "F item message", and once
-// "B backend renderer". Lines stay below PIPE_BUF, so writes from workers do not interleave.
-struct Report {
-  std::function<void(const std::string&)> send;
-  void backend(const std::string& name, const std::string& renderer) {
-    send("B " + name + " " + renderer);
-  }
-  void done(std::size_t item, double ms) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "D %zu %.1f", item, ms);
-    send(buf);
-  }
-  void failed(std::size_t item, std::string message) {
-    for (char& c : message)
-      if (c == '\n') c = ' ';
-    if (message.size() > 3000) message.resize(3000);
-    send("F " + std::to_string(item) + " " + message);
-  }
 };
 
 std::unique_ptr<GlContext> openContext(const std::string& backend, std::string& chosen) {
@@ -151,8 +130,7 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         raycaster = std::make_unique<Raycaster>(*context);
         raycaster->upload(volume, frame.settings().textureFormat);
         uploadedFormat = frame.settings().textureFormat;
-        for (const std::string& w : raycaster->uploadWarnings())
-          std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
+        printWarnings(scene.volume, raycaster->uploadWarnings());
       }
       AccuracyChoice accuracy;
       frame = frameForMaxError(*raycaster, frame, volume, &accuracy);
@@ -264,26 +242,26 @@ class ProgressDisplay {
   std::chrono::steady_clock::time_point start_;
 };
 
-void runBatch(const BatchFlags& f) {
-  auto start = std::chrono::steady_clock::now();
-  if (f.jobs < 1 || f.jobs > 256) throw Error("--jobs", "must be in [1, 256]");
-  auto [shardIndex, shardCount] = parseShard(f.shard);
-  auto progressMode = enumFromName<Progress>(f.progress);
-  if (!progressMode) throw Error("--progress", "is not one of " + enumChoices<Progress>());
-  if (f.backend != "auto") backendFromString(f.backend);  // the name, checked now
-  BatchPlan plan;
+// The plan of the manifest, or of the short form (--scene S.json --orbit N -o PATTERN).
+BatchPlan planOf(const BatchFlags& f) {
   if (!f.scene.empty()) {
     if (f.output.empty()) throw Error("-o", "the short form needs an output pattern");
-    plan = planOrbitBatch(f.scene, f.inputs, f.orbit, f.output, settingPatch(f.settings));
-  } else {
-    if (f.inputs.size() != 1)
-      throw Error("batch", "give one manifest (or --scene S.json VOLUME...)");
-    if (f.orbit || !f.output.empty()) throw Error("batch", "--orbit and -o go with --scene");
-    plan = readBatchManifest(f.inputs[0], settingPatch(f.settings));
+    return planOrbitBatch(f.scene, f.inputs, f.orbit, f.output, settingPatch(f.settings));
   }
-  // Every view's scene parsed (checked) before any volume is read.
-  std::vector<std::optional<Scene>> scenes(plan.views.size());
-  std::vector<std::string> sceneErrors(plan.views.size());
+  if (f.inputs.size() != 1) throw Error("batch", "give one manifest (or --scene S.json VOLUME...)");
+  if (f.orbit || !f.output.empty()) throw Error("batch", "--orbit and -o go with --scene");
+  return readBatchManifest(f.inputs[0], settingPatch(f.settings));
+}
+
+// Every view's scene parsed (checked) before any volume is read; a view whose scene or
+// output is bad keeps its error, to be reported as that view's failure.
+struct ViewScenes {
+  std::vector<std::optional<Scene>> scenes;
+  std::vector<std::string> errors;
+};
+ViewScenes parseViewScenes(const BatchPlan& plan) {
+  ViewScenes out{std::vector<std::optional<Scene>>(plan.views.size()),
+                 std::vector<std::string>(plan.views.size())};
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
     const BatchView& v = plan.views[k];
     const BatchJob& job = plan.jobs[v.job];
@@ -294,130 +272,128 @@ void runBatch(const BatchFlags& f) {
       for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
       if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
         throw Error(v.output, "unsupported image extension (use .png, .tif or .exr)");
-      scenes[k] = std::move(s);
+      out.scenes[k] = std::move(s);
     } catch (const Error& e) {
-      sceneErrors[k] = e.what();
+      out.errors[k] = e.what();
     }
   }
-  std::size_t failedJobs = 0;
-  for (const BatchJob& job : plan.jobs)
-    if (job.error) {
-      std::fprintf(stderr, "volray batch: %s\n", job.error->c_str());
-      ++failedJobs;
-    }
+  return out;
+}
 
-  std::vector<std::size_t> items, mine = shardOf(plan.views.size(), shardIndex, shardCount);
-  std::size_t skipped = 0;
-  // A batch killed while writing (SIGKILL cannot be caught) leaves a temporary beside an
-  // output; this shard's views are its own, so their leftovers are removed.
+// This shard's views that are still to render (with --resume, those whose image and scene
+// are whole are skipped). A batch killed while writing (SIGKILL cannot be caught) leaves a
+// temporary beside an output; this shard's views are its own, so their leftovers go.
+std::vector<std::size_t> viewsToRender(const BatchPlan& plan, const ViewScenes& views,
+                                       std::pair<int, int> shard, bool resume,
+                                       std::size_t& skipped) {
+  std::vector<std::size_t> items, mine = shardOf(plan.views.size(), shard.first, shard.second);
   std::vector<std::string> outputs;
   for (std::size_t k : mine) outputs.push_back(plan.views[k].output);
   removeStaleTemporaries(outputs);
+  skipped = 0;
   for (std::size_t k : mine) {
-    if (f.resume && scenes[k] && outputIsWhole(plan.views[k], *scenes[k]))
+    if (resume && views.scenes[k] && outputIsWhole(plan.views[k], *views.scenes[k]))
       ++skipped;
     else
       items.push_back(k);
   }
-  ProgressDisplay progress(*progressMode, items.size());
-  std::size_t done = 0, failed = 0;
-  double frameMs = 0;  // the frames alone, summed over the workers
-  std::vector<bool> reported(plan.views.size(), false);
-  bool backendPrinted = false;
-  auto receive = [&](const std::string& line) {
+  return items;
+}
+
+// What the workers reported (Report's lines), counted and shown as it comes.
+class BatchTally {
+ public:
+  BatchTally(const BatchPlan& plan, ProgressDisplay& progress)
+      : plan_(plan), progress_(progress), reported_(plan.views.size(), false) {}
+  void receive(const std::string& line) {
     std::istringstream in(line);
     char kind = 0;
     in >> kind;
     if (kind == 'B') {
       std::string rest;
       std::getline(in, rest);
-      if (!backendPrinted) std::printf("backend%s\n", rest.c_str());
-      backendPrinted = true;
+      if (!backendPrinted_) std::printf("backend%s\n", rest.c_str());
+      backendPrinted_ = true;
       return;
     }
     std::size_t item = 0;
     in >> item;
-    if (item >= plan.views.size()) return;
-    reported[item] = true;
+    if (item >= plan_.views.size()) return;
+    reported_[item] = true;
     std::string rest;
     std::getline(in, rest);
     if (kind == 'D') {
       ++done;
       frameMs += std::atof(rest.c_str());
-      progress.update(done + failed, failed,
-                      plan.views[item].output + " (" + rest.substr(1) + " ms)");
+      progress_.update(done + failed, failed,
+                       plan_.views[item].output + " (" + rest.substr(1) + " ms)");
     } else {
-      ++failed;
       // Most messages name the image already (they come from its write).
       std::string why = rest.substr(rest.empty() ? 0 : 1);
-      const std::string& output = plan.views[item].output;
-      progress.failure(why.rfind(output + ": ", 0) == 0 ? why : output + ": " + why);
-      progress.update(done + failed, failed, "");
+      const std::string& output = plan_.views[item].output;
+      fail(why.rfind(output + ": ", 0) == 0 ? why : output + ": " + why);
     }
+  }
+  // A view no line reported: its worker died and took it along.
+  void countUnreported(const std::vector<std::size_t>& items) {
+    for (std::size_t k : items)
+      if (!reported_[k]) fail(plan_.views[k].output + ": its worker process died");
+  }
+  std::size_t done = 0, failed = 0;
+  double frameMs = 0;  // the frames alone, summed over the workers
+
+ private:
+  void fail(const std::string& message) {
+    ++failed;
+    progress_.failure(message);
+    progress_.update(done + failed, failed, "");
+  }
+  const BatchPlan& plan_;
+  ProgressDisplay& progress_;
+  std::vector<bool> reported_;
+  bool backendPrinted_ = false;
+};
+
+void runBatch(const BatchFlags& f) {
+  auto start = std::chrono::steady_clock::now();
+  if (f.jobs < 1 || f.jobs > 256) throw Error("--jobs", "must be in [1, 256]");
+  auto shard = parseShard(f.shard);
+  auto progressMode = enumFromName<Progress>(f.progress);
+  if (!progressMode) throw Error("--progress", "is not one of " + enumChoices<Progress>());
+  if (f.backend != "auto") backendFromString(f.backend);  // the name, checked now
+  const BatchPlan plan = planOf(f);
+  const ViewScenes views = parseViewScenes(plan);
+  std::size_t failedJobs = 0;
+  for (const BatchJob& job : plan.jobs)
+    if (job.error) {
+      std::fprintf(stderr, "volray batch: %s\n", job.error->c_str());
+      ++failedJobs;
+    }
+  std::size_t skipped = 0;
+  const std::vector<std::size_t> items = viewsToRender(plan, views, shard, f.resume, skipped);
+  ProgressDisplay progress(*progressMode, items.size());
+  BatchTally tally(plan, progress);
+  auto work = [&](const std::vector<std::size_t>& share, Report& report) {
+    runWorker(plan, views.scenes, views.errors, share, f.backend, report);
   };
   std::fflush(stdout);
   if (f.jobs == 1 || items.size() < 2) {
-    Report report{receive};
-    runWorker(plan, scenes, sceneErrors, items, f.backend, report);
+    Report report{[&](const std::string& line) { tally.receive(line); }};
+    work(items, report);
   } else {
-    int fds[2];
-    if (pipe(fds) != 0) throw Error("batch", "cannot create a pipe for the workers");
-    std::vector<pid_t> workers;
-    int n = std::min<int>(f.jobs, int(items.size()));
-    for (int w = 0; w < n; ++w) {
-      pid_t pid = fork();
-      if (pid < 0) throw Error("batch", "cannot start a worker process");
-      if (pid == 0) {
-        close(fds[0]);
-        std::vector<std::size_t> share;
-        for (std::size_t k = std::size_t(w); k < items.size(); k += std::size_t(n))
-          share.push_back(items[k]);
-        Report report{[&](const std::string& line) {
-          std::string l = line + "\n";
-          if (write(fds[1], l.data(), l.size()) != ssize_t(l.size())) _exit(3);
-        }};
-        runWorker(plan, scenes, sceneErrors, share, f.backend, report);
-        close(fds[1]);
-        _exit(0);
-      }
-      workers.push_back(pid);
-    }
-    close(fds[1]);
-    // Until every worker has closed its end (exited or died): bounded by the workers.
-    std::string buffer;
-    char chunk[4096];
-    for (ssize_t got; (got = read(fds[0], chunk, sizeof chunk)) != 0;) {
-      if (got < 0) {
-        if (errno == EINTR) continue;
-        break;
-      }
-      buffer.append(chunk, std::size_t(got));
-      for (std::size_t nl; (nl = buffer.find('\n')) != std::string::npos;) {
-        receive(buffer.substr(0, nl));
-        buffer.erase(0, nl + 1);
-      }
-    }
-    close(fds[0]);
-    for (pid_t pid : workers) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-    }
-    for (std::size_t k : items)  // a worker that died took its views with it
-      if (!reported[k]) {
-        ++failed;
-        progress.failure(plan.views[k].output + ": its worker process died");
-      }
+    runWorkerPool(f.jobs, items, work, [&](const std::string& line) { tally.receive(line); });
+    tally.countUnreported(items);
   }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "%zu done, %zu skipped, %zu failed%s in %.1f s (%.2f images/s; frames %.1f s of "
       "worker time)\n",
-      done, skipped, failed,
+      tally.done, skipped, tally.failed,
       failedJobs ? (" (+" + std::to_string(failedJobs) + " jobs)").c_str() : "", seconds,
-      seconds > 0 ? done / seconds : 0.0, frameMs / 1000);
-  if (failed || failedJobs)
-    throw Error("batch", std::to_string(failed) + " view(s) and " + std::to_string(failedJobs) +
-                             " job(s) failed");
+      seconds > 0 ? tally.done / seconds : 0.0, tally.frameMs / 1000);
+  if (tally.failed || failedJobs)
+    throw Error("batch", std::to_string(tally.failed) + " view(s) and " +
+                             std::to_string(failedJobs) + " job(s) failed");
 }
 
 }  // namespace

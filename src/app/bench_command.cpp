@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/file_write.hpp"
 #include "core/reference.hpp"
+#include "core/sweep.hpp"
 #include "gl/context.hpp"
 #include "io/image_compare.hpp"
 #include "io/plot.hpp"
@@ -33,32 +34,6 @@ struct BenchFlags : SceneFlags {
   double tolerance = 1e-4;
   bool json = false;
 };
-
-struct Axis {
-  std::string name;  // as the user wrote it
-  const SettingKey* key;
-  std::vector<std::string> values;
-};
-
-// KEY=V1,V2,... with KEY any scene setting (core/scene_patch.hpp): each value becomes a
-// patch of the scene, checked by the scene's own rules.
-std::vector<Axis> parseSweeps(const std::vector<std::string>& sweeps) {
-  std::vector<Axis> axes;
-  for (const auto& s : sweeps) {
-    auto eq = s.find('=');
-    const SettingKey* key = eq == std::string::npos ? nullptr : findSettingKey(s.substr(0, eq));
-    if (!key)
-      throw Error("--sweep",
-                  "\"" + s + "\" is not KEY=V1,V2,... with KEY one of " + settingKeyNames());
-    Axis a{s.substr(0, eq), key, {}};
-    std::istringstream values(s.substr(eq + 1));
-    for (std::string v; std::getline(values, v, ',');)
-      if (!v.empty()) a.values.push_back(v);
-    if (a.values.empty()) throw Error("--sweep", "\"" + s + "\" has no values");
-    axes.push_back(a);
-  }
-  return axes;
-}
 
 struct Point {
   std::vector<std::string> values;  // one per axis
@@ -90,44 +65,153 @@ std::string truthKey(const Frame& truth) {
   s.render = truth.settings();
   s.render.step.reset();
   s.transferFunction = truth.tf();
-  const Camera& c = truth.camera();
-  Json camera = {c.position.x,   c.position.y,   c.position.z, c.focalPoint.x,
-                 c.focalPoint.y, c.focalPoint.z, c.viewUp.x,   c.viewUp.y,
-                 c.viewUp.z,     c.parallel,     c.viewAngle,  c.parallelScale};
-  return s.toJson().dump() + camera.dump();
+  s.camera = specOf(truth.camera());
+  return s.toJson().dump();
+}
+
+// Every point of the sweep with its scene, parsed (and so checked) before the volume is read.
+std::vector<Point> sweepScenes(const BenchFlags& f, const std::vector<SweepAxis>& axes) {
+  constexpr double kMaxPoints = 10000;  // every point is a render and perhaps a reference
+  std::vector<Point> points;
+  for (auto& values : sweepPoints(axes, kMaxPoints)) {
+    Point p;
+    p.scene = sceneFromFlags(f, sweepPatch(axes, values));
+    p.values = std::move(values);
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+// The reference image of `truth`, integrated once per distinct truth.
+const Image& referenceOf(const Frame& truth, const Volume& volume, double tolerance,
+                         std::map<std::string, Image>& references, std::FILE* log) {
+  std::string key = truthKey(truth);
+  auto it = references.find(key);
+  if (it != references.end()) return it->second;
+  ReferenceOptions o;
+  o.tolerance = tolerance;
+  std::fprintf(log, "reference %d x %d (tolerance %.3g) ...", truth.width(), truth.height(),
+               tolerance);
+  std::fflush(log);
+  ReferenceResult r = renderReference(volume, truth, o);
+  std::fprintf(log, " error estimate max %.3g\n", r.maxErrorEstimate);
+  return references.emplace(key, std::move(r.image)).first->second;
+}
+
+// Two warm-up frames (JIT, tables), then `repeat` timed ones; the last image's error.
+void measure(Point& p, Raycaster& caster, int repeat, const Image& reference) {
+  Image image = caster.render(p.frame);
+  image = caster.render(p.frame);
+  std::vector<double> ms;
+  for (int k = 0; k < repeat; ++k) {
+    image = caster.render(p.frame);
+    ms.push_back(caster.lastFrameMs());
+  }
+  p.medianMs = median(ms);
+  p.minMs = *std::min_element(ms.begin(), ms.end());
+  p.maxMs = *std::max_element(ms.begin(), ms.end());
+  p.error = compareImages(image, reference);
+}
+
+// A point is on the front when no other is at least as fast and as accurate, and better in one.
+void markParetoFront(std::vector<Point>& points) {
+  for (Point& p : points)
+    p.front = std::none_of(points.begin(), points.end(), [&](const Point& q) {
+      return (q.medianMs <= p.medianMs && q.error.rmse <= p.error.rmse) &&
+             (q.medianMs < p.medianMs || q.error.rmse < p.error.rmse);
+    });
+}
+
+std::string csvOf(const std::vector<Point>& points, const std::vector<SweepAxis>& axes) {
+  std::ostringstream out;
+  out << "step_mm";
+  for (const SweepAxis& a : axes) out << "," << a.name;
+  out << ",median_ms,min_ms,max_ms,rmse,psnr,max_error,share_above_1_255,pareto\n";
+  for (const Point& p : points) {
+    out << p.frame.step();
+    for (const auto& v : p.values) out << "," << v;
+    out << "," << p.medianMs << "," << p.minMs << "," << p.maxMs << "," << p.error.rmse << ","
+        << p.error.psnr << "," << p.error.maxError << "," << p.error.shareAbove1 << ","
+        << (p.front ? 1 : 0) << "\n";
+  }
+  return out.str();
+}
+
+// The table, fastest first.
+std::string markdownOf(const std::vector<Point>& points, const std::vector<SweepAxis>& axes) {
+  std::vector<const Point*> sorted;
+  for (const Point& p : points) sorted.push_back(&p);
+  std::sort(sorted.begin(), sorted.end(),
+            [](auto* a, auto* b) { return a->medianMs < b->medianMs; });
+  std::ostringstream md;
+  md << "|";
+  for (const SweepAxis& a : axes) md << " " << a.name << " |";
+  md << " ms (median) | RMSE | max error | Pareto |\n|";
+  for (std::size_t k = 0; k < axes.size() + 4; ++k) md << " --- |";
+  md << "\n";
+  for (const Point* p : sorted) {
+    md << "|";
+    for (const auto& v : p->values) md << " " << v << " |";
+    char buf[128];
+    std::snprintf(buf, sizeof buf, " %.1f | %.5f | %.4f | %s |\n", p->medianMs, p->error.rmse,
+                  p->error.maxError, p->front ? "yes" : "");
+    md << buf;
+  }
+  return md.str();
+}
+
+Json jsonOf(const std::vector<Point>& points, const std::vector<SweepAxis>& axes,
+            const std::string& renderer, const std::string& volume) {
+  Json out = {{"renderer", renderer}, {"volume", volume}};
+  for (const Point& p : points) {
+    Json values = Json::object();
+    for (std::size_t k = 0; k < axes.size(); ++k) values[axes[k].key->name] = p.values[k];
+    out["points"].push_back({{"values", values},
+                             {"step_mm", p.frame.step()},
+                             {"median_ms", p.medianMs},
+                             {"min_ms", p.minMs},
+                             {"max_ms", p.maxMs},
+                             {"rmse", p.error.rmse},
+                             {"psnr", p.error.psnr},
+                             {"max_error", p.error.maxError},
+                             {"share_above_1_255", p.error.shareAbove1},
+                             {"pareto", p.front},
+                             {"frame", p.frame.toJson()}});
+  }
+  return out;
+}
+
+// Coloured by the first axis that is not the step; each point labelled with the others.
+std::vector<PlotPoint> plotOf(const std::vector<Point>& points, const std::vector<SweepAxis>& axes,
+                              PlotSpec& spec) {
+  int seriesAxis = -1;
+  for (std::size_t k = 0; k < axes.size() && seriesAxis < 0; ++k)
+    if (std::string(axes[k].key->name) != "step") seriesAxis = int(k);
+  spec.xLabel = "frame time, ms (median)";
+  spec.yLabel = "RMSE against the reference";
+  std::vector<PlotPoint> plotted;
+  for (const Point& p : points) {
+    std::string label;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      if (int(k) == seriesAxis) continue;
+      label += (label.empty() ? "" : " ") + p.values[k];
+    }
+    std::string name = seriesAxis >= 0 ? p.values[seriesAxis] : "all";
+    auto it = std::find(spec.series.begin(), spec.series.end(), name);
+    if (it == spec.series.end()) it = spec.series.insert(spec.series.end(), name);
+    plotted.push_back(
+        {p.medianMs, std::max(p.error.rmse, 1e-7), int(it - spec.series.begin()), label, p.front});
+  }
+  return plotted;
 }
 
 void runBench(const BenchFlags& f) {
   ReferenceOptions check;
   check.tolerance = f.tolerance;
   checkReferenceOptions(check);
-  std::vector<Axis> axes = parseSweeps(f.sweeps);
+  std::vector<SweepAxis> axes = parseSweeps(f.sweeps);
   if (axes.empty()) throw Error("bench", "give at least one --sweep KEY=V1,V2,...");
-  // A bound on the work asked for: every point is a render and perhaps a reference.
-  constexpr double kMaxPoints = 10000;
-  double count = 1;
-  for (const Axis& a : axes) count *= double(a.values.size());
-  if (count > kMaxPoints)
-    throw Error("--sweep", "asks for " + std::to_string(std::int64_t(count)) +
-                               " points; a bench runs at most 10000 (split the sweep)");
-  std::vector<Point> points(1);
-  for (const Axis& a : axes) {
-    std::vector<Point> next;
-    for (const Point& p : points)
-      for (const auto& v : a.values) {
-        Point q = p;
-        q.values.push_back(v);
-        next.push_back(q);
-      }
-    points = next;
-  }
-  // Every point's scene is parsed (and so checked) before the volume is read.
-  for (Point& p : points) {
-    ScenePatch patch;
-    for (std::size_t k = 0; k < axes.size(); ++k)
-      patch.set(*axes[k].key, p.values[k], "--sweep " + axes[k].name);
-    p.scene = sceneFromFlags(f, patch);
-  }
+  std::vector<Point> points = sweepScenes(f, axes);
   const Scene& scene = points.front().scene;
   // The outputs are checked before the work: none is an input, none is named twice.
   refuseRepeatedOutputs({f.csv, f.markdown, f.plot});
@@ -140,140 +224,43 @@ void runBench(const BenchFlags& f) {
   auto context = GlContext::create(backendFromString(f.backend));
   std::map<TextureFormat, std::unique_ptr<Raycaster>> casters;
   std::map<std::string, Image> references;
-  // Progress goes to stderr when stdout carries the JSON summary.
-  std::FILE* log = f.json ? stderr : stdout;
+  std::FILE* log = f.json ? stderr : stdout;  // stdout carries the JSON summary
   std::fprintf(log, "%zu points, %d frames each after a warm-up; %s\n", points.size(), f.repeat,
                context->renderer().c_str());
   for (std::size_t n = 0; n < points.size(); ++n) {
     Point& p = points[n];
-    const RenderSettings& settings = p.frame.settings();
-    Frame truth = truthOf(p.frame, volume);
-    std::string key = truthKey(truth);
-    if (!references.count(key)) {
-      ReferenceOptions o;
-      o.tolerance = f.tolerance;
-      std::fprintf(log, "reference %d x %d (tolerance %.3g) ...", truth.width(), truth.height(),
-                   f.tolerance);
-      std::fflush(log);
-      ReferenceResult r = renderReference(volume, truth, o);
-      std::fprintf(log, " error estimate max %.3g\n", r.maxErrorEstimate);
-      references[key] = r.image;
-    }
-    auto& caster = casters[settings.textureFormat];
+    const Image& reference =
+        referenceOf(truthOf(p.frame, volume), volume, f.tolerance, references, log);
+    auto& caster = casters[p.frame.settings().textureFormat];
     if (!caster) {
       caster = std::make_unique<Raycaster>(*context);
-      caster->upload(volume, settings.textureFormat);
+      caster->upload(volume, p.frame.settings().textureFormat);
     }
-    Image image = caster->render(p.frame);  // warm-up: JIT, tables
-    image = caster->render(p.frame);
-    std::vector<double> ms;
-    for (int k = 0; k < f.repeat; ++k) {
-      image = caster->render(p.frame);
-      ms.push_back(caster->lastFrameMs());
-    }
-    p.medianMs = median(ms);
-    p.minMs = *std::min_element(ms.begin(), ms.end());
-    p.maxMs = *std::max_element(ms.begin(), ms.end());
-    p.error = compareImages(image, references[key]);
+    measure(p, *caster, f.repeat, reference);
     std::string label;
     for (std::size_t k = 0; k < axes.size(); ++k) label += axes[k].name + "=" + p.values[k] + " ";
     std::fprintf(log, "[%zu/%zu] %s median %.1f ms (%.1f .. %.1f), RMSE %.5f\n", n + 1,
                  points.size(), label.c_str(), p.medianMs, p.minMs, p.maxMs, p.error.rmse);
     std::fflush(log);
   }
-  for (Point& p : points) {
-    p.front = std::none_of(points.begin(), points.end(), [&](const Point& q) {
-      return (q.medianMs <= p.medianMs && q.error.rmse <= p.error.rmse) &&
-             (q.medianMs < p.medianMs || q.error.rmse < p.error.rmse);
-    });
-  }
-  std::string csvText;
-  if (!f.csv.empty()) {
-    std::ostringstream out;
-    out << "step_mm";
-    for (const Axis& a : axes) out << "," << a.name;
-    out << ",median_ms,min_ms,max_ms,rmse,psnr,max_error,share_above_1_255,pareto\n";
-    for (const Point& p : points) {
-      out << p.frame.step();
-      for (const auto& v : p.values) out << "," << v;
-      out << "," << p.medianMs << "," << p.minMs << "," << p.maxMs << "," << p.error.rmse << ","
-          << p.error.psnr << "," << p.error.maxError << "," << p.error.shareAbove1 << ","
-          << (p.front ? 1 : 0) << "\n";
-    }
-    csvText = out.str();
-  }
-  std::vector<const Point*> sorted;
-  for (const Point& p : points) sorted.push_back(&p);
-  std::sort(sorted.begin(), sorted.end(),
-            [](auto* a, auto* b) { return a->medianMs < b->medianMs; });
-  std::ostringstream md;
-  md << "|";
-  for (const Axis& a : axes) md << " " << a.name << " |";
-  md << " ms (median) | RMSE | max error | Pareto |\n|";
-  for (std::size_t k = 0; k < axes.size() + 4; ++k) md << " --- |";
-  md << "\n";
-  for (const Point* p : sorted) {
-    md << "|";
-    for (const auto& v : p->values) md << " " << v << " |";
-    char buf[128];
-    std::snprintf(buf, sizeof buf, " %.1f | %.5f | %.4f | %s |\n", p->medianMs, p->error.rmse,
-                  p->error.maxError, p->front ? "yes" : "");
-    md << buf;
-  }
-  if (f.json) {
-    Json out = {{"renderer", context->renderer()}, {"volume", scene.volume}};
-    for (const Point& p : points) {
-      Json values = Json::object();
-      for (std::size_t k = 0; k < axes.size(); ++k) values[axes[k].key->name] = p.values[k];
-      out["points"].push_back({{"values", values},
-                               {"step_mm", p.frame.step()},
-                               {"median_ms", p.medianMs},
-                               {"min_ms", p.minMs},
-                               {"max_ms", p.maxMs},
-                               {"rmse", p.error.rmse},
-                               {"psnr", p.error.psnr},
-                               {"max_error", p.error.maxError},
-                               {"share_above_1_255", p.error.shareAbove1},
-                               {"pareto", p.front},
-                               {"frame", p.frame.toJson()}});
-    }
-    std::printf("%s\n", out.dump(1).c_str());
-  } else {
-    std::printf("\n%s", md.str().c_str());
-  }
+  markParetoFront(points);
+  const std::string md = markdownOf(points, axes);
+  if (f.json)
+    std::printf("%s\n", jsonOf(points, axes, context->renderer(), scene.volume).dump(1).c_str());
+  else
+    std::printf("\n%s", md.c_str());
   // The files, as one write (writeAll): a failure of any leaves all as they were.
   std::vector<Writer> writers;
+  const std::string csv = f.csv.empty() ? std::string() : csvOf(points, axes);
   if (!f.csv.empty())
-    writers.push_back([&](const Alongside& next) { writeTextFile(f.csv, csvText, next); });
+    writers.push_back([&](const Alongside& next) { writeTextFile(f.csv, csv, next); });
   if (!f.markdown.empty())
-    writers.push_back([&](const Alongside& next) { writeTextFile(f.markdown, md.str(), next); });
+    writers.push_back([&](const Alongside& next) { writeTextFile(f.markdown, md, next); });
   PlotSpec spec;
+  spec.title = f.title.empty() ? "speed against accuracy: " + scene.volume : f.title;
   std::vector<PlotPoint> plotted;
   if (!f.plot.empty()) {
-    // Colour by the first axis that is not the step; label points with the step.
-    int seriesAxis = -1;
-    for (std::size_t k = 0; k < axes.size() && seriesAxis < 0; ++k)
-      if (std::string(axes[k].key->name) != "step") seriesAxis = int(k);
-    spec.title = f.title.empty() ? "speed against accuracy: " + scene.volume : f.title;
-    spec.xLabel = "frame time, ms (median)";
-    spec.yLabel = "RMSE against the reference";
-    for (const Point& p : points) {
-      std::string label;
-      for (std::size_t k = 0; k < axes.size(); ++k) {
-        if (int(k) == seriesAxis) continue;
-        label += (label.empty() ? "" : " ") + p.values[k];
-      }
-      if (seriesAxis >= 0) {
-        std::string name = p.values[seriesAxis];
-        auto it = std::find(spec.series.begin(), spec.series.end(), name);
-        if (it == spec.series.end()) spec.series.push_back(name), it = spec.series.end() - 1;
-        plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), int(it - spec.series.begin()),
-                           label, p.front});
-      } else {
-        if (spec.series.empty()) spec.series.push_back("all");
-        plotted.push_back({p.medianMs, std::max(p.error.rmse, 1e-7), 0, label, p.front});
-      }
-    }
+    plotted = plotOf(points, axes, spec);
     writers.push_back(
         [&](const Alongside& next) { writeScatterPlot(f.plot, spec, plotted, next); });
   }

@@ -52,61 +52,66 @@ void runImageInfo(const std::string& path, bool json) {
   }
 }
 
-void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
-  if (isImageFile(path)) return runImageInfo(path, json);
-  std::vector<DicomSeries> series;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) series = listDicomSeries(path);
-  if (!json)
-    for (const auto& s : series)
-      std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
-                  s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
-  Volume v = loadVolume(path, flags);
-  Histogram h = v.histogram(256);
-  const double percentiles[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
+constexpr double kPercentiles[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
+
+Json volumeInfoJson(const std::string& path, const Volume& v, const Histogram& h,
+                    const std::vector<DicomSeries>& series) {
+  Json p = Json::object();
+  for (double q : kPercentiles) p[std::to_string(int(q * 100))] = h.percentile(q);
   Json dir = Json::array();
   for (int r = 0; r < 3; ++r)
     dir.push_back({v.direction[0][r], v.direction[1][r], v.direction[2][r]});
   Box b = v.bounds();
-  std::size_t r32f = v.voxelCount() * 4, r16 = v.voxelCount() * 2;
-  if (json) {
-    Json p = Json::object();
-    for (double q : percentiles) p[std::to_string(int(q * 100))] = h.percentile(q);
-    Json j = {
-        {"file", path},
-        {"dims", {v.dims.x, v.dims.y, v.dims.z}},
-        {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
-        {"origin", {v.origin.x, v.origin.y, v.origin.z}},
-        {"direction", dir},
-        {"frame", "LPS"},
-        {"anatomical_axes", v.anatomicalAxes()},
-        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
-        {"scalar_type", toString(v.storedType)},
-        {"range", {v.minValue, v.maxValue}},
-        {"components", v.components},
-        {"component_rendered", v.componentShown < 0 ? Json("magnitude") : Json(v.componentShown)},
-        {"frames", v.frames},
-        {"frame_rendered", v.frameShown},
-        {"non_finite",
-         {{"nan", v.nanCount}, {"+inf", v.positiveInfCount}, {"-inf", v.negativeInfCount}}},
-        {"histogram",
-         {{"bins", h.counts.size()},
-          {"lo", h.lo},
-          {"hi", h.hi},
-          {"counts", h.counts},
-          {"percentiles", p}}},
-        {"gpu_bytes", {{"r32f", r32f}, {"r16", r16}}},
-        {"warnings", v.warnings}};
-    Json list = Json::array();
-    for (const auto& s : series)
-      list.push_back({{"uid", s.uid},
-                      {"modality", s.modality},
-                      {"description", s.description},
-                      {"files", s.files}});
-    if (!series.empty()) j["series"] = list;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
+  Json j = {
+      {"file", path},
+      {"dims", {v.dims.x, v.dims.y, v.dims.z}},
+      {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
+      {"origin", {v.origin.x, v.origin.y, v.origin.z}},
+      {"direction", dir},
+      {"frame", "LPS"},
+      {"anatomical_axes", v.anatomicalAxes()},
+      {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
+      {"scalar_type", toString(v.storedType)},
+      {"range", {v.minValue, v.maxValue}},
+      {"components", v.components},
+      {"component_rendered", v.componentShown < 0 ? Json("magnitude") : Json(v.componentShown)},
+      {"frames", v.frames},
+      {"frame_rendered", v.frameShown},
+      {"non_finite",
+       {{"nan", v.nanCount}, {"+inf", v.positiveInfCount}, {"-inf", v.negativeInfCount}}},
+      {"histogram",
+       {{"bins", h.counts.size()},
+        {"lo", h.lo},
+        {"hi", h.hi},
+        {"counts", h.counts},
+        {"percentiles", p}}},
+      {"gpu_bytes", {{"r32f", v.voxelCount() * 4}, {"r16", v.voxelCount() * 2}}},
+      {"warnings", v.warnings}};
+  Json list = Json::array();
+  for (const auto& s : series)
+    list.push_back({{"uid", s.uid},
+                    {"modality", s.modality},
+                    {"description", s.description},
+                    {"files", s.files}});
+  if (!series.empty()) j["series"] = list;
+  return j;
+}
+
+// 32 columns, each a bar height of the log count, in eight levels.
+void printHistogram(const Histogram& h) {
+  const char* bars[] = {" ", "▁", "▂", "▃", "▄", "▅", "▆", "▇", "█"};
+  std::vector<double> cols(32, 0);
+  for (std::size_t k = 0; k < h.counts.size(); ++k)
+    cols[k * 32 / h.counts.size()] += double(h.counts[k]);
+  double top = 0;
+  for (double c : cols) top = std::max(top, std::log1p(c));
+  for (double c : cols)
+    std::printf("%s", bars[top > 0 ? int(std::round(8 * std::log1p(c) / top)) : 0]);
+  std::printf("  (log count, %.5g .. %.5g)\n", h.lo, h.hi);
+}
+
+void printVolumeInfo(const std::string& path, const Volume& v, const Histogram& h) {
+  Box b = v.bounds();
   std::printf("file        %s\n", path.c_str());
   std::printf("dims        %d x %d x %d (%zu voxels)\n", v.dims.x, v.dims.y, v.dims.z,
               v.voxelCount());
@@ -130,19 +135,28 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
     std::printf("non-finite  %zu NaN, %zu +inf, %zu -inf: rendered as empty\n", v.nanCount,
                 v.positiveInfCount, v.negativeInfCount);
   std::printf("percentiles");
-  for (double q : percentiles) std::printf(" p%d=%.5g", int(q * 100), h.percentile(q));
+  for (double q : kPercentiles) std::printf(" p%d=%.5g", int(q * 100), h.percentile(q));
   std::printf("\nhistogram   ");
-  // 32 columns, each a bar height of the log count, in eight levels.
-  const char* bars[] = {" ", "▁", "▂", "▃", "▄", "▅", "▆", "▇", "█"};
-  std::vector<double> cols(32, 0);
-  for (std::size_t k = 0; k < h.counts.size(); ++k)
-    cols[k * 32 / h.counts.size()] += double(h.counts[k]);
-  double top = 0;
-  for (double c : cols) top = std::max(top, std::log1p(c));
-  for (double c : cols)
-    std::printf("%s", bars[top > 0 ? int(std::round(8 * std::log1p(c) / top)) : 0]);
-  std::printf("  (log count, %.5g .. %.5g)\n", h.lo, h.hi);
-  std::printf("gpu memory  %.1f MiB as R32F, %.1f MiB as R16\n", r32f / 1048576.0, r16 / 1048576.0);
+  printHistogram(h);
+  std::printf("gpu memory  %.1f MiB as R32F, %.1f MiB as R16\n", v.voxelCount() * 4 / 1048576.0,
+              v.voxelCount() * 2 / 1048576.0);
+}
+
+void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
+  if (isImageFile(path)) return runImageInfo(path, json);
+  std::vector<DicomSeries> series;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) series = listDicomSeries(path);
+  if (!json)
+    for (const auto& s : series)
+      std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
+                  s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
+  Volume v = loadVolume(path, flags);
+  Histogram h = v.histogram(256);
+  if (json)
+    std::cout << volumeInfoJson(path, v, h, series).dump(2) << "\n";
+  else
+    printVolumeInfo(path, v, h);
 }
 
 }  // namespace

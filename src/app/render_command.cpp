@@ -41,8 +41,7 @@ void runRender(const RenderFlags& flags) {
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
   raycaster.upload(volume, frame.settings().textureFormat);
-  for (const std::string& w : raycaster.uploadWarnings())
-    std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
+  printWarnings(scene.volume, raycaster.uploadWarnings());
   AccuracyChoice accuracy;
   frame = frameForMaxError(raycaster, frame, volume, &accuracy);
   if (flags.interaction)  // what the viewer draws while the camera moves
@@ -93,9 +92,10 @@ void runRender(const RenderFlags& flags) {
   std::string model;  // what is not emission-absorption is named
   if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);
   if (r.model == OpticalModel::singleScattering)
-    model += raycaster.planOf(frame).lightVolume ? " (light-volume shadows, built in " +
-                                           std::to_string(int(lightVolumeMs + 0.5)) + " ms)"
-                                     : std::string(" (shadow rays)");
+    model += raycaster.planOf(frame).lightVolume
+                 ? " (light-volume shadows, built in " + std::to_string(int(lightVolumeMs + 0.5)) +
+                       " ms)"
+                 : std::string(" (shadow rays)");
   std::fprintf(
       log, "%s: %d x %d, step %.4g mm, %s%s, %s texture, %s | frame %.1f ms%s, total %.0f ms\n",
       flags.output.c_str(), image.width, image.height, frame.step(), toString(r.classification),

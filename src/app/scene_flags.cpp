@@ -125,6 +125,11 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
   return v;
 }
 
+void printWarnings(const std::string& volume, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "volray: warning: %s: %s\n", volume.c_str(), w.c_str());
+}
+
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   VolumeLoadOptions o;
   if (f.component == "magnitude") {

@@ -26,6 +26,9 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 // readVolume with these flags; the reader's warnings go to stderr, one line each.
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
+// "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
+// warnings: a resampled grid, a quantising texture).
+void printWarnings(const std::string& volume, const std::vector<std::string>& warnings);
 
 // The input and the scene settings as flags: one flag per row of core's settingKeys()
 // (--step, --blend, ...), each turned into a ScenePatch entry, so a flag is checked by the

@@ -46,7 +46,7 @@ Command addViewCommand(CLI::App& app) {
   sub->add_flag("--full-quality", f->fullQuality,
                 "Always render full quality, also while dragging");
   sub->add_flag("--log-frames", f->logFrames,
-                "Print each rendered frame's size and times (tools/measure_viewer.py)");
+                "Print each rendered frame's size and times (tools/bench/measure_viewer.py)");
   sub->add_option("--save-scene", f->sceneOut,
                   "Where \"save scene\" and Ctrl+S write (volray_scene.json)");
   sub->add_option("--screenshot", f->screenshot,

@@ -1,4 +1,4 @@
-// The preset files of data/presets, embedded at build time (tools/embed_files.cmake).
+// The preset files of data/presets, embedded at build time (tools/dev/embed_files.cmake).
 #pragma once
 
 #include <map>

@@ -12,13 +12,7 @@ bool Frame::usesGradient() const {
 }
 
 Json Frame::toJson() const {
-  Json camera = {{"position", vec3Json(camera_.position)},
-                 {"focal_point", vec3Json(camera_.focalPoint)},
-                 {"view_up", vec3Json(camera_.viewUp)}};
-  if (camera_.parallel)
-    camera["parallel_scale"] = camera_.parallelScale;
-  else
-    camera["view_angle"] = camera_.viewAngle;
+  Json camera = cameraSpecJson(specOf(camera_));
   return {{"step_mm", step_},
           {"render", renderSettingsJson(settings_)},
           {"camera", camera},

@@ -2,6 +2,8 @@
 // j down from the top.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -16,5 +18,11 @@ struct Image {
   glm::vec4& at(int i, int j) { return pixels[std::size_t(j) * width + i]; }
   const glm::vec4& at(int i, int j) const { return pixels[std::size_t(j) * width + i]; }
 };
+
+// A channel in [0, 1] (clamped) as the nearest code of 0 .. maxCode: what an 8-bit (255) or
+// 16-bit (65535) file or texture holds.
+inline double quantised(double value, double maxCode) {
+  return std::floor(maxCode * std::clamp(value, 0.0, 1.0) + 0.5);
+}
 
 }  // namespace volray

@@ -71,6 +71,48 @@ void parseShading(JsonFields f, Shading& s) {
   f.finish();
 }
 
+// render.crop and render.clip_plane (CONTRACT §1).
+void parseCropping(JsonFields& f, RenderSettings& r) {
+  if (auto c = f.numbers("crop", 6)) {
+    const auto& n = *c;
+    if (!(n[0] < n[1] && n[2] < n[3] && n[4] < n[5]))
+      f.fail("crop", "must be [xmin, xmax, ymin, ymax, zmin, zmax] (world mm) with each min < max");
+    r.crop = CropBox{{n[0], n[2], n[4]}, {n[1], n[3], n[5]}};
+  }
+  if (auto p = f.object("clip_plane")) {
+    auto origin = p->vec3("origin");
+    auto normal = p->vec3("normal");
+    if (!origin) p->fail("origin", "is required (a point on the plane, world mm)");
+    if (!normal) p->fail("normal", "is required (it points to the side that is kept)");
+    if (!(glm::length(*normal) > 0)) p->fail("normal", "must not be zero");
+    r.clipPlane = ClipPlane{*origin, glm::normalize(*normal)};
+    p->finish();
+  }
+}
+
+void parsePreintegration(JsonFields f, RenderSettings& r) {
+  if (auto n = f.integer("table_size")) {
+    if (*n < 2 || *n > 4096) f.fail("table_size", "must be in [2, 4096]");
+    r.preintegrationTableSize = *n;
+  }
+  if (auto m = f.enumeration<PreintegrationMethod>("method")) r.preintegrationMethod = *m;
+  f.finish();
+}
+
+void parseInteraction(JsonFields f, InteractionSettings& i) {
+  auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
+    if (auto x = f.number(key)) {
+      if (!(*x >= lo && *x <= hi)) f.fail(key, std::string("must be in ") + range);
+      out = *x;
+    }
+  };
+  within("scale", 0.125, 1, "[0.125, 1]", i.scale);
+  within("step_factor", 1, 16, "[1, 16]", i.stepFactor);
+  within("target_ms", 0, 10000, "[0, 10000] (0: the scale stays)", i.targetMs);
+  within("idle_seconds", 0, 60, "[0, 60]", i.idleSeconds);
+  f.finish();
+}
+
 void parseRender(JsonFields f, RenderSettings& r) {
   auto positive = [&](const char* key, auto value) {
     if (value && !(*value > 0)) f.fail(key, "must be positive");
@@ -107,21 +149,7 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (!(*e > 0 && *e < 1)) f.fail("max_error", "must be in (0, 1) (RGB RMSE; 1/255 = 0.0039)");
     r.maxError = *e;
   }
-  if (auto c = f.numbers("crop", 6)) {
-    const auto& n = *c;
-    if (!(n[0] < n[1] && n[2] < n[3] && n[4] < n[5]))
-      f.fail("crop", "must be [xmin, xmax, ymin, ymax, zmin, zmax] (world mm) with each min < max");
-    r.crop = CropBox{{n[0], n[2], n[4]}, {n[1], n[3], n[5]}};
-  }
-  if (auto p = f.object("clip_plane")) {
-    auto origin = p->vec3("origin");
-    auto normal = p->vec3("normal");
-    if (!origin) p->fail("origin", "is required (a point on the plane, world mm)");
-    if (!normal) p->fail("normal", "is required (it points to the side that is kept)");
-    if (!(glm::length(*normal) > 0)) p->fail("normal", "must not be zero");
-    r.clipPlane = ClipPlane{*origin, glm::normalize(*normal)};
-    p->finish();
-  }
+  parseCropping(f, r);
   if (auto j = f.boolean("jitter")) r.jitter = *j;
   if (auto j = f.boolean("skip_empty")) r.skipEmpty = *j;
   if (auto t = f.enumeration<TextureFormat>("texture_format")) r.textureFormat = *t;
@@ -129,28 +157,8 @@ void parseRender(JsonFields f, RenderSettings& r) {
     if (*n < 2 || *n > 65536) f.fail("tf_table_size", "must be in [2, 65536]");
     r.tfTableSize = *n;
   }
-  if (auto p = f.object("preintegration")) {
-    if (auto n = p->integer("table_size")) {
-      if (*n < 2 || *n > 4096) p->fail("table_size", "must be in [2, 4096]");
-      r.preintegrationTableSize = *n;
-    }
-    if (auto m = p->enumeration<PreintegrationMethod>("method")) r.preintegrationMethod = *m;
-    p->finish();
-  }
-  if (auto p = f.object("interaction")) {
-    InteractionSettings& i = r.interaction;
-    auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
-      if (auto x = p->number(key)) {
-        if (!(*x >= lo && *x <= hi)) p->fail(key, std::string("must be in ") + range);
-        out = *x;
-      }
-    };
-    within("scale", 0.125, 1, "[0.125, 1]", i.scale);
-    within("step_factor", 1, 16, "[1, 16]", i.stepFactor);
-    within("target_ms", 0, 10000, "[0, 10000] (0: the scale stays)", i.targetMs);
-    within("idle_seconds", 0, 60, "[0, 60]", i.idleSeconds);
-    p->finish();
-  }
+  if (auto p = f.object("preintegration")) parsePreintegration(*p, r);
+  if (auto p = f.object("interaction")) parseInteraction(*p, r.interaction);
   f.finish();
 }
 
@@ -272,17 +280,33 @@ Json Scene::toJson() const {
   } else if (transferFunctionName) {
     j["transfer_function"] = *transferFunctionName;
   }
-  Json cam = Json::object();
-  if (camera.position) cam["position"] = vec3Json(*camera.position);
-  if (camera.focalPoint) cam["focal_point"] = vec3Json(*camera.focalPoint);
-  if (camera.viewUp) cam["view_up"] = vec3Json(*camera.viewUp);
-  if (camera.viewAngle) cam["view_angle"] = *camera.viewAngle;
-  if (camera.parallelScale) cam["parallel_scale"] = *camera.parallelScale;
-  if (camera.azimuth != 0) cam["azimuth"] = camera.azimuth;
-  if (camera.elevation != 0) cam["elevation"] = camera.elevation;
-  j["camera"] = cam;
+  j["camera"] = cameraSpecJson(camera);
   j["render"] = renderSettingsJson(render);
   return j;
+}
+
+Json cameraSpecJson(const CameraSpec& spec) {
+  Json cam = Json::object();
+  if (spec.position) cam["position"] = vec3Json(*spec.position);
+  if (spec.focalPoint) cam["focal_point"] = vec3Json(*spec.focalPoint);
+  if (spec.viewUp) cam["view_up"] = vec3Json(*spec.viewUp);
+  if (spec.viewAngle) cam["view_angle"] = *spec.viewAngle;
+  if (spec.parallelScale) cam["parallel_scale"] = *spec.parallelScale;
+  if (spec.azimuth != 0) cam["azimuth"] = spec.azimuth;
+  if (spec.elevation != 0) cam["elevation"] = spec.elevation;
+  return cam;
+}
+
+CameraSpec specOf(const Camera& camera) {
+  CameraSpec s;
+  s.position = camera.position;
+  s.focalPoint = camera.focalPoint;
+  s.viewUp = camera.viewUp;
+  if (camera.parallel)
+    s.parallelScale = camera.parallelScale;
+  else
+    s.viewAngle = camera.viewAngle;
+  return s;
 }
 
 TransferFunction Scene::resolveTransferFunction(double minValue, double maxValue,

@@ -55,5 +55,11 @@ struct Scene {
 
 // The scene file's "render" object for these settings (what Scene::parse reads back).
 Json renderSettingsJson(const RenderSettings& settings);
+// The spec that resolves to exactly `camera` (position, focal point, view-up and its angle
+// or parallel scale; no azimuth or elevation left to apply): how a resolved camera is
+// written, by the image metadata, the viewer's saved scene and bench's reference keys.
+CameraSpec specOf(const Camera& camera);
+// A camera spec as the scene's "camera" object (only the fields it sets).
+Json cameraSpecJson(const CameraSpec& spec);
 
 }  // namespace volray

@@ -72,7 +72,7 @@ std::vector<float>& Volume::editValues() {
   return values;
 }
 
-void Volume::finalize(const std::string& source) {
+void Volume::checkGrid(const std::string& source) const {
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
     std::ostringstream s;
     s << "dimensions " << dims.x << " x " << dims.y << " x " << dims.z << " are not positive";
@@ -100,29 +100,40 @@ void Volume::finalize(const std::string& source) {
     for (int c = 0; c < 3; ++c)
       if (std::abs(gram[c][r] - (r == c ? 1.0 : 0.0)) > 1e-4)
         throw Error(source, "direction matrix is not orthonormal");
+}
+
+void Volume::finalize(const std::string& source) {
+  checkGrid(source);
   // A second finalize (after an edit of the values) keeps the voxels masked before.
   std::vector<std::uint8_t> before = std::move(finite);
   finite.clear();
-  if (compact()) {
-    // Codes are finite integers: the range is all there is to find.
-    std::uint16_t lo = 65535, hi = 0;
-    if (before.empty()) {
-      for (std::uint16_t c : codes) lo = std::min(lo, c), hi = std::max(hi, c);  // vectorised
-    } else {
-      for (std::size_t n = 0; n < codes.size(); ++n)
-        if (before[n]) lo = std::min(lo, codes[n]), hi = std::max(hi, codes[n]);
-    }
-    if (lo > hi) throw Error(source, "no voxel is finite");
-    if (before.empty() && lo > 0) {  // codes from 0: codeOrigin is the least value
-      for (std::uint16_t& c : codes) c = std::uint16_t(c - lo);
-      codeOrigin += lo;
-      hi = std::uint16_t(hi - lo), lo = 0;
-    }
-    minValue = float(codeOrigin + lo);
-    maxValue = float(codeOrigin + hi);
-    finite = std::move(before);
-    return;
+  if (compact())
+    finalizeCodes(source, std::move(before));
+  else
+    finalizeValues(source, before);
+}
+
+// Codes are finite integers: the range is all there is to find.
+void Volume::finalizeCodes(const std::string& source, std::vector<std::uint8_t> before) {
+  std::uint16_t lo = 65535, hi = 0;
+  if (before.empty()) {
+    for (std::uint16_t c : codes) lo = std::min(lo, c), hi = std::max(hi, c);  // vectorised
+  } else {
+    for (std::size_t n = 0; n < codes.size(); ++n)
+      if (before[n]) lo = std::min(lo, codes[n]), hi = std::max(hi, codes[n]);
   }
+  if (lo > hi) throw Error(source, "no voxel is finite");
+  if (before.empty() && lo > 0) {  // codes from 0: codeOrigin is the least value
+    for (std::uint16_t& c : codes) c = std::uint16_t(c - lo);
+    codeOrigin += lo;
+    hi = std::uint16_t(hi - lo), lo = 0;
+  }
+  minValue = float(codeOrigin + lo);
+  maxValue = float(codeOrigin + hi);
+  finite = std::move(before);
+}
+
+void Volume::finalizeValues(const std::string& source, const std::vector<std::uint8_t>& before) {
   if (before.empty()) nanCount = positiveInfCount = negativeInfCount = 0;
   float lo = INFINITY, hi = -INFINITY;
   std::size_t nonFinite = 0;

@@ -109,6 +109,13 @@ struct Volume {
   // Where each index axis runs in the LPS patient frame, e.g. "i: R->L, j: A->P, k: I->S"
   // (by the largest component of its direction; "~" marks an oblique axis).
   std::string anatomicalAxes() const;
+
+ private:
+  // finalize's parts: the grid's own checks; the range (and masking) of codes or floats,
+  // keeping the voxels masked `before`.
+  void checkGrid(const std::string& source) const;
+  void finalizeCodes(const std::string& source, std::vector<std::uint8_t> before);
+  void finalizeValues(const std::string& source, const std::vector<std::uint8_t>& before);
 };
 
 }  // namespace volray

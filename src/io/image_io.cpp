@@ -34,9 +34,7 @@ template <class T>
 std::vector<T> quantise(const Image& image, double maxValue) {
   std::vector<T> out(std::size_t(image.width) * image.height * 3);
   for (std::size_t p = 0; p < image.pixels.size(); ++p)
-    for (int c = 0; c < 3; ++c)
-      out[3 * p + c] =
-          T(std::floor(maxValue * std::clamp(double(image.pixels[p][c]), 0.0, 1.0) + 0.5));
+    for (int c = 0; c < 3; ++c) out[3 * p + c] = T(quantised(image.pixels[p][c], maxValue));
   return out;
 }
 

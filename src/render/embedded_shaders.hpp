@@ -1,4 +1,4 @@
-// The files of shaders/, embedded at build time (tools/embed_files.cmake).
+// The files of shaders/, embedded at build time (tools/dev/embed_files.cmake).
 #pragma once
 
 #include <map>

@@ -4,7 +4,7 @@
 // conversion to codes, finalize), as `volray render` loads them.
 //   ./build/tests/volray_bench --benchmark_filter=LoadVolume
 // Writes ~1.6 GB under the system's temporary folder and removes it at exit; with
-// VOLRAY_LOAD_FILES=DIR it writes them there once and keeps them (tools/measure_load.sh
+// VOLRAY_LOAD_FILES=DIR it writes them there once and keeps them (tools/bench/measure_load.sh
 // reads them with whole processes).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -38,7 +38,7 @@ struct BigFiles {
       return;
     }
     fs::create_directories(folder / "dicom");
-    // Air, a soft-tissue cylinder and a bone shell (as tools/make_big_volume.py).
+    // Air, a soft-tissue cylinder and a bone shell (as tools/data/make_big_volume.py).
     Volume v = test::makeVolume(
         {512, 512, 512}, glm::dvec3(0.5), glm::dvec3(0),
         [](const glm::dvec3& x) {

@@ -1,7 +1,7 @@
 // libFuzzer target for the volume readers' guards: the first byte picks the file's
 // extension, the rest is its content. A volray::Error is the expected answer to bad input;
 // anything else (a crash, another exception, a leak, an allocation past the limit) is a
-// finding. Build and run: tools/fuzz.sh [seconds].
+// finding. Build and run: tools/dev/fuzz.sh [seconds].
 #include <unistd.h>
 
 #include <cstdint>

@@ -6,7 +6,7 @@
 // tolerances, in [0, 1] units: RMSE 0.5/255 and max error 4/255 — llvmpipe is
 // deterministic on one machine; the slack covers LLVM code generation on other CPUs. On
 // failure the actual image and a x10 difference image go to $VOLRAY_GOLDEN_OUT.
-// Regenerate with tools/regenerate_goldens.sh (VOLRAY_UPDATE_GOLDEN=1) and look at them.
+// Regenerate with tools/dev/regenerate_goldens.sh (VOLRAY_UPDATE_GOLDEN=1) and look at them.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -74,7 +74,7 @@ TEST_P(Golden, MatchesItsImage) {
     writeImage(golden.string(), actual);
     GTEST_SKIP() << "wrote " << golden;
   }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run tools/regenerate_goldens.sh";
+  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run tools/dev/regenerate_goldens.sh";
   Image expected = readImage(golden.string());
   ImageDifference d = compareImages(actual, expected);
   if (d.rmse > maxRmse || d.maxError > maxError) {
@@ -92,7 +92,7 @@ TEST_P(Golden, MatchesItsImage) {
 INSTANTIATE_TEST_SUITE_P(Cases, Golden, ::testing::ValuesIn(caseNames()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-// The committed phantom is the one the tests build (tools/regenerate_goldens.sh rewrites it).
+// The committed phantom is the one the tests build (tools/dev/regenerate_goldens.sh rewrites it).
 TEST(GoldenPhantom, TheCommittedFileIsTheBlobPhantom) {
   fs::path file = goldenDir() / "blob_phantom.vti";
   if (std::getenv("VOLRAY_UPDATE_GOLDEN")) writeVolume(file.string(), test::blobPhantom());

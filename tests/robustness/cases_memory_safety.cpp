@@ -1,7 +1,7 @@
 // Class 5: memory safety. Corrupt compressed streams, garbage where a decoder expects
 // structure, sizes that would overflow an allocation, nesting without end: each is an
 // error naming the file, never a crash, a garbled message or a read past a buffer. These
-// are the cases that matter most under tools/sanitize.sh (AddressSanitizer + UBSan), which
+// are the cases that matter most under tools/dev/sanitize.sh (AddressSanitizer + UBSan), which
 // runs this suite too.
 #include <zlib.h>
 

@@ -111,7 +111,7 @@ std::string fileText(const fs::path& p) {
 }
 
 // "volray " where a command word starts becomes the program's path, run under
-// VOLRAY_WRAPPER when it is set (tools/valgrind_reads.sh: "valgrind -q --error-exitcode=99").
+// VOLRAY_WRAPPER when it is set (tools/dev/valgrind_reads.sh: "valgrind -q --error-exitcode=99").
 std::string withProgram(std::string cmd) {
   const char* wrapper = std::getenv("VOLRAY_WRAPPER");
   const std::string exe = (wrapper && *wrapper ? std::string(wrapper) + " " : "") + VOLRAY_EXE;

@@ -56,6 +56,8 @@ class TfEditorPanel {
 
  private:
   void drawCurve(ViewerModel& model);
+  void editCurve(ViewerModel& model, bool hovered, int hover, double mouseX, double mouseA,
+                 double unitsPerPixel);
   void drawColorBar(ViewerModel& model);
 
   Histogram histogram_;
@@ -80,6 +82,10 @@ class SettingsPanel {
   const std::string& screenshotPath() const { return screenshotPath_; }
 
  private:
+  void drawStatus(const FrameInfo& info);
+  void drawFiles(const ViewerModel& model, const ViewerActions& actions);
+  void drawPresets(ViewerModel& model, const ViewerActions& actions);
+
   std::string openPath_, scenePath_, screenshotPath_, tfPath_ = "tf.json", presetName_;
   int shotSize_[2] = {3840, 2160};
   TfFormat tfFormat_ = TfFormat::volray;

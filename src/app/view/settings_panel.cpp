@@ -23,7 +23,7 @@ const std::vector<std::pair<const char*, const char*>>& keyBindings() {
       {"left-drag", "rotate (trackball)"},
       {"middle-drag, Shift+left-drag", "pan"},
       {"right-drag, wheel", "zoom"},
-      {"Ctrl+left-drag", "window/level of the TF (left-right: level, up-down: width)"},
+      {"Ctrl+left-drag", "window/level of the TF (right: wider window, up: higher level)"},
       {"r", "reset the camera"},
       {"1 2 3 4 5 6", "anterior, posterior, left, right, superior, inferior view"},
       {"Ctrl+Z, Ctrl+Shift+Z (Ctrl+Y)", "undo, redo (TF and settings)"},
@@ -39,6 +39,14 @@ const std::vector<std::pair<const char*, const char*>>& keyBindings() {
 }
 
 namespace {
+
+// Runs a widget and records what it changed (trackEdit).
+template <class Widget>
+void edited(ViewerModel& model, Widget&& widget) {
+  EditState before = model.state;
+  bool changed = widget();
+  trackEdit(model, before, changed);
+}
 
 // A combo over an enum's name table (core/settings.hpp): the names the scene file uses.
 template <class E>
@@ -180,17 +188,79 @@ void drawLighting(ViewerModel& model) {
     edit([&] { return sliderDouble("surface weight", sc.surfaceWeight, 0, 1, "%.2f"); });
 }
 
+// The render settings of the scene's "render" object: blend, accuracy, sampling, shading.
+void drawRendering(ViewerModel& model) {
+  RenderSettings& r = model.state.render;
+  edited(model, [&] { return enumCombo("blend", r.blend); });
+  if (r.blend == Blend::isosurface) {
+    double iso = r.iso.value_or(0.5 * (model.valueMin() + model.valueMax()));
+    edited(model, [&] {
+      bool c = sliderDouble("iso value", iso, model.valueMin(), model.valueMax(), "%.1f");
+      if (c || !r.iso) r.iso = iso;
+      return c;
+    });
+  }
+  bool bounded = r.maxError.has_value();
+  edited(model, [&] {
+    bool c = ImGui::Checkbox("max error", &bounded);
+    if (c) r.maxError = bounded ? std::optional<double>(4.0 / 255) : std::nullopt;
+    return c;
+  });
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Choose the step and classification for this RMSE against the exact "
+        "image (full-quality frames; the choice shows above)");
+  if (r.maxError) {
+    ImGui::SameLine();
+    double units = *r.maxError * 255;
+    edited(model, [&] {
+      bool c = sliderDouble("/255##maxerror", units, 0.25, 32, "%.2f", true);
+      if (c) r.maxError = units / 255;
+      return c;
+    });
+  }
+  edited(model, [&] { return enumCombo("classification", r.classification); });
+  edited(model, [&] { return enumCombo("interpolation", r.interpolation); });
+  double spacing = model.volume().smallestSpacing();
+  double step = resolveStep(r.step, model.volume());
+  edited(model, [&] {
+    bool c = sliderDouble("step (mm)", step, 0.05 * spacing, 4.0 * spacing, "%.3f", true);
+    if (c) r.step = StepLength(step);
+    return c;
+  });
+  edited(model, [&] { return enumCombo("shading", r.shading.model); });
+  if (r.shading.model != ShadingModel::none) {
+    edited(model, [&] { return sliderDouble("ambient", r.shading.ambient, 0, 1, "%.2f"); });
+    edited(model, [&] { return sliderDouble("diffuse", r.shading.diffuse, 0, 1, "%.2f"); });
+    edited(model, [&] { return sliderDouble("specular", r.shading.specular, 0, 1, "%.2f"); });
+    if (r.shading.model == ShadingModel::blinnPhong)
+      edited(model,
+             [&] { return sliderDouble("shininess", r.shading.shininess, 1, 128, "%.0f", true); });
+    else
+      edited(model,
+             [&] { return sliderDouble("roughness", r.shading.roughness, 0.02, 1, "%.2f"); });
+    edited(model, [&] { return enumCombo("gradient", r.gradient); });
+  }
+  glm::vec3 background(r.background);
+  edited(model, [&] {
+    bool c = ImGui::ColorEdit3("background", &background.x);
+    if (c) r.background = glm::dvec3(background);
+    return c;
+  });
+}
+
+void drawQuality(ViewerModel& model) {
+  float idle = float(model.quality.idleSeconds);
+  if (ImGui::SliderFloat("idle delay (s)", &idle, 0.0f, 2.0f, "%.2f"))
+    model.quality.idleSeconds = idle;
+  ImGui::Checkbox("always full quality", &model.quality.alwaysFull);
+  ImGui::Text("interaction: %.0f%% of the pixels, step x2",
+              100 * model.quality.scale * model.quality.scale);
+}
+
 }  // namespace
 
-void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
-  RenderSettings& r = model.state.render;
-  ImGui::PushItemWidth(-130);  // room for the labels on the right
-  auto edit = [&](auto&& widget) {
-    EditState before = model.state;
-    bool changed = widget();
-    trackEdit(model, before, changed);
-  };
-
+void SettingsPanel::drawStatus(const FrameInfo& info) {
   ImGui::Text("%s frame: %.0f ms, %d x %d", info.fullQuality ? "full-quality" : "interaction",
               info.frameMs, info.width, info.height);
   if (info.maxError > 0)
@@ -204,139 +274,80 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
     ImGui::TextWrapped("%s", status_.c_str());
     ImGui::PopStyleColor();
   }
+}
 
-  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) {
-    bool enter = ImGui::InputTextWithHint("##open", "a volume, scene or TF file; or drop one",
-                                          &openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
-    if (ImGui::Button("open") || enter) actions.open(openPath_);
-    if (actions.recent && !actions.recent->empty() && ImGui::BeginCombo("recent", "recent files")) {
-      for (const std::string& path : *actions.recent)
-        if (ImGui::Selectable(path.c_str())) actions.open(path);
-      ImGui::EndCombo();
-    }
-    ImGui::InputText("##scene", &scenePath_);
-    ImGui::SameLine();
-    if (ImGui::Button("save scene")) actions.saveScene(scenePath_);
-    ImGui::InputText("##tf", &tfPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("save TF")) actions.saveTf(tfPath_, tfFormat_);
-    ImGui::SetNextItemWidth(120);
-    enumCombo("format of save TF", tfFormat_);
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("volray JSON, ParaView JSON, or Slicer .vp (with the shading)");
-    ImGui::InputText("##shot", &screenshotPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);
-    ImGui::SetNextItemWidth(120);
-    ImGui::InputInt2("##shotsize", shotSize_);
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot at size"))
-      actions.screenshot(screenshotPath_, std::clamp(shotSize_[0], 1, 16384),
-                         std::clamp(shotSize_[1], 1, 16384));
-    ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
-                        model.history.redoCount());
+void SettingsPanel::drawFiles(const ViewerModel& model, const ViewerActions& actions) {
+  bool enter = ImGui::InputTextWithHint("##open", "a volume, scene or TF file; or drop one",
+                                        &openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if (ImGui::Button("open") || enter) actions.open(openPath_);
+  if (actions.recent && !actions.recent->empty() && ImGui::BeginCombo("recent", "recent files")) {
+    for (const std::string& path : *actions.recent)
+      if (ImGui::Selectable(path.c_str())) actions.open(path);
+    ImGui::EndCombo();
   }
-  if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (ImGui::BeginTable("presets", 4)) {
-      for (const std::string& key : *actions.presets) {
-        std::string name = std::filesystem::path(key).stem().string();
-        ImGui::TableNextColumn();
-        ImGui::PushID(key.c_str());
-        std::uintptr_t texture = actions.presetThumbnail(key);
-        bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
-                                                    ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
-                               : ImGui::Button("...", ImVec2(64, 64));
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key.c_str());
-        ImGui::TextUnformatted(name.size() > 11 ? (name.substr(0, 10) + ".").c_str()
-                                                : name.c_str());
-        if (clicked) {
-          EditState before = model.state;
-          actions.applyPreset(key);
-          model.history.begin(before);
-          model.history.end(model.state);
-        }
-        ImGui::PopID();
+  ImGui::InputText("##scene", &scenePath_);
+  ImGui::SameLine();
+  if (ImGui::Button("save scene")) actions.saveScene(scenePath_);
+  ImGui::InputText("##tf", &tfPath_);
+  ImGui::SameLine();
+  if (ImGui::Button("load TF")) actions.loadTf(tfPath_);
+  ImGui::SameLine();
+  if (ImGui::Button("save TF")) actions.saveTf(tfPath_, tfFormat_);
+  ImGui::SetNextItemWidth(120);
+  enumCombo("format of save TF", tfFormat_);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("volray JSON, ParaView JSON, or Slicer .vp (with the shading)");
+  ImGui::InputText("##shot", &screenshotPath_);
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot")) actions.screenshot(screenshotPath_, 0, 0);
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt2("##shotsize", shotSize_);
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot at size"))
+    actions.screenshot(screenshotPath_, std::clamp(shotSize_[0], 1, 16384),
+                       std::clamp(shotSize_[1], 1, 16384));
+  ImGui::TextDisabled("undo %zu  redo %zu   (h: help)", model.history.undoCount(),
+                      model.history.redoCount());
+}
+
+void SettingsPanel::drawPresets(ViewerModel& model, const ViewerActions& actions) {
+  if (ImGui::BeginTable("presets", 4)) {
+    for (const std::string& key : *actions.presets) {
+      std::string name = std::filesystem::path(key).stem().string();
+      ImGui::TableNextColumn();
+      ImGui::PushID(key.c_str());
+      std::uintptr_t texture = actions.presetThumbnail(key);
+      bool clicked = texture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(texture),
+                                                  ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0))
+                             : ImGui::Button("...", ImVec2(64, 64));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key.c_str());
+      ImGui::TextUnformatted(name.size() > 11 ? (name.substr(0, 10) + ".").c_str() : name.c_str());
+      if (clicked) {
+        EditState before = model.state;
+        actions.applyPreset(key);
+        model.history.begin(before);
+        model.history.end(model.state);
       }
-      ImGui::EndTable();
+      ImGui::PopID();
     }
-    ImGui::InputTextWithHint("##presetname", "name", &presetName_);
-    ImGui::SameLine();
-    if (ImGui::Button("save as preset")) actions.savePreset(presetName_);
+    ImGui::EndTable();
   }
+  ImGui::InputTextWithHint("##presetname", "name", &presetName_);
+  ImGui::SameLine();
+  if (ImGui::Button("save as preset")) actions.savePreset(presetName_);
+}
 
-  if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) {
-    edit([&] { return enumCombo("blend", r.blend); });
-    if (r.blend == Blend::isosurface) {
-      double iso = r.iso.value_or(0.5 * (model.valueMin() + model.valueMax()));
-      edit([&] {
-        bool c = sliderDouble("iso value", iso, model.valueMin(), model.valueMax(), "%.1f");
-        if (c || !r.iso) r.iso = iso;
-        return c;
-      });
-    }
-    bool bounded = r.maxError.has_value();
-    edit([&] {
-      bool c = ImGui::Checkbox("max error", &bounded);
-      if (c) r.maxError = bounded ? std::optional<double>(4.0 / 255) : std::nullopt;
-      return c;
-    });
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "Choose the step and classification for this RMSE against the exact "
-          "image (full-quality frames; the choice shows above)");
-    if (r.maxError) {
-      ImGui::SameLine();
-      double units = *r.maxError * 255;
-      edit([&] {
-        bool c = sliderDouble("/255##maxerror", units, 0.25, 32, "%.2f", true);
-        if (c) r.maxError = units / 255;
-        return c;
-      });
-    }
-    edit([&] { return enumCombo("classification", r.classification); });
-    edit([&] { return enumCombo("interpolation", r.interpolation); });
-    double spacing =
-        model.volume().smallestSpacing();
-    double step = resolveStep(r.step, model.volume());
-    edit([&] {
-      bool c = sliderDouble("step (mm)", step, 0.05 * spacing, 4.0 * spacing, "%.3f", true);
-      if (c) r.step = StepLength(step);
-      return c;
-    });
-    edit([&] { return enumCombo("shading", r.shading.model); });
-    if (r.shading.model != ShadingModel::none) {
-      edit([&] { return sliderDouble("ambient", r.shading.ambient, 0, 1, "%.2f"); });
-      edit([&] { return sliderDouble("diffuse", r.shading.diffuse, 0, 1, "%.2f"); });
-      edit([&] { return sliderDouble("specular", r.shading.specular, 0, 1, "%.2f"); });
-      if (r.shading.model == ShadingModel::blinnPhong)
-        edit([&] { return sliderDouble("shininess", r.shading.shininess, 1, 128, "%.0f", true); });
-      else
-        edit([&] { return sliderDouble("roughness", r.shading.roughness, 0.02, 1, "%.2f"); });
-      edit([&] { return enumCombo("gradient", r.gradient); });
-    }
-    glm::vec3 background(r.background);
-    edit([&] {
-      bool c = ImGui::ColorEdit3("background", &background.x);
-      if (c) r.background = glm::dvec3(background);
-      return c;
-    });
-  }
-
+void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const ViewerActions& actions) {
+  ImGui::PushItemWidth(-130);  // room for the labels on the right
+  drawStatus(info);
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) drawFiles(model, actions);
+  if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen))
+    drawPresets(model, actions);
+  if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) drawRendering(model);
   if (ImGui::CollapsingHeader("Light")) drawLighting(model);
   if (ImGui::CollapsingHeader("Crop and clip")) drawCropping(model);
-
-  if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float idle = float(model.quality.idleSeconds);
-    if (ImGui::SliderFloat("idle delay (s)", &idle, 0.0f, 2.0f, "%.2f"))
-      model.quality.idleSeconds = idle;
-    ImGui::Checkbox("always full quality", &model.quality.alwaysFull);
-    ImGui::Text("interaction: %.0f%% of the pixels, step x2",
-                100 * model.quality.scale * model.quality.scale);
-  }
-
+  if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) drawQuality(model);
   ImGui::PopItemWidth();
 }
 

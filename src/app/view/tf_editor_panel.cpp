@@ -21,6 +21,70 @@ ImU32 colorU32(const glm::dvec3& c, float alpha = 1.0f) {
 constexpr float kPointRadius = 5.0f;
 constexpr float kColorBarHeight = 18.0f;
 
+// The curve's rectangle on the screen and the data range across it: value along x,
+// opacity 0 .. 1 up y.
+struct CurveArea {
+  ImVec2 origin, end, size;
+  double lo, hi;
+  float screenX(double x) const { return origin.x + float((x - lo) / (hi - lo)) * size.x; }
+  float screenY(double a) const { return end.y - float(a) * size.y; }
+  double valueAt(float px) const { return lo + double(px - origin.x) / size.x * (hi - lo); }
+  double opacityAt(float py) const { return std::clamp(double(end.y - py) / size.y, 0.0, 1.0); }
+  double unitsPerPixel() const { return (hi - lo) / size.x; }
+};
+
+// The histogram behind the curve, over the volume's value range.
+void drawHistogram(ImDrawList* draw, const CurveArea& area, const Histogram& histogram,
+                   bool logScale) {
+  if (histogram.counts.empty() || !(histogram.hi > histogram.lo)) return;
+  double peak = 0;
+  for (auto c : histogram.counts)
+    peak = std::max(peak, logScale ? std::log1p(double(c)) : double(c));
+  double binWidth = (histogram.hi - histogram.lo) / histogram.counts.size();
+  for (std::size_t b = 0; b < histogram.counts.size() && peak > 0; ++b) {
+    double c = double(histogram.counts[b]);
+    double height = (logScale ? std::log1p(c) : c) / peak;
+    float x0 = area.screenX(histogram.lo + b * binWidth);
+    float x1 = area.screenX(histogram.lo + (b + 1) * binWidth);
+    draw->AddRectFilled(ImVec2(x0, area.screenY(height)), ImVec2(std::max(x1, x0 + 1), area.end.y),
+                        IM_COL32(90, 90, 100, 255));
+  }
+}
+
+// The opacity curve, coloured by the TF, filled below with its colour; the value axis.
+void drawOpacityCurve(ImDrawList* draw, const CurveArea& area, const TransferFunction& tf) {
+  const int segments = std::max(int(area.size.x / 2), 2);
+  for (int s = 0; s < segments; ++s) {
+    double x0 = area.lo + (area.hi - area.lo) * s / segments;
+    double x1 = area.lo + (area.hi - area.lo) * (s + 1) / segments;
+    ImVec2 p0(area.screenX(x0), area.screenY(tf.opacityAt(x0)));
+    ImVec2 p1(area.screenX(x1), area.screenY(tf.opacityAt(x1)));
+    glm::dvec3 color = tf.colorAt(0.5 * (x0 + x1));
+    draw->AddQuadFilled(p0, p1, ImVec2(p1.x, area.end.y), ImVec2(p0.x, area.end.y),
+                        colorU32(color, 0.35f));
+    draw->AddLine(p0, p1, colorU32(color), 2.0f);
+  }
+  for (int t = 0; t <= 4; ++t) {
+    double x = area.lo + (area.hi - area.lo) * t / 4;
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f", std::abs(x) < 0.5 ? 0.0 : x);
+    float width = ImGui::CalcTextSize(label).x;
+    float px =
+        std::clamp(area.screenX(x) - 0.5f * width, area.origin.x + 2, area.end.x - width - 2);
+    draw->AddText(ImVec2(px, area.origin.y + 2), IM_COL32(170, 170, 180, 255), label);
+  }
+}
+
+// The histogram's count of voxels in the bin holding `value` (0 outside it).
+std::uint64_t voxelsAt(const Histogram& histogram, double value) {
+  if (histogram.counts.empty() || !(histogram.hi > histogram.lo) || value < histogram.lo ||
+      value > histogram.hi)
+    return 0;
+  auto b =
+      std::size_t((value - histogram.lo) / (histogram.hi - histogram.lo) * histogram.counts.size());
+  return histogram.counts[std::min(b, histogram.counts.size() - 1)];
+}
+
 }  // namespace
 
 void TfEditorPanel::removeSelected(ViewerModel& model) {
@@ -73,71 +137,38 @@ void TfEditorPanel::drawCurve(ViewerModel& model) {
   ImGui::InvisibleButton("tf_curve", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   bool hovered = ImGui::IsItemHovered();
+  const CurveArea area{origin, ImVec2(origin.x + size.x, origin.y + size.y), size, axisLo_,
+                       axisHi_};
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  ImVec2 end(origin.x + size.x, origin.y + size.y);
-  draw->AddRectFilled(origin, end, IM_COL32(30, 30, 34, 255));
-
-  auto toScreenX = [&](double x) {
-    return origin.x + float((x - axisLo_) / (axisHi_ - axisLo_)) * size.x;
-  };
-  auto toScreenY = [&](double a) { return end.y - float(a) * size.y; };
-  auto fromScreenX = [&](float px) {
-    return axisLo_ + double(px - origin.x) / size.x * (axisHi_ - axisLo_);
-  };
-  auto fromScreenY = [&](float py) { return std::clamp(double(end.y - py) / size.y, 0.0, 1.0); };
-
-  // The histogram behind the curve, over the volume's value range.
-  if (!histogram_.counts.empty() && histogram_.hi > histogram_.lo) {
-    double peak = 0;
-    for (auto c : histogram_.counts)
-      peak = std::max(peak, logScale_ ? std::log1p(double(c)) : double(c));
-    double binWidth = (histogram_.hi - histogram_.lo) / histogram_.counts.size();
-    for (std::size_t b = 0; b < histogram_.counts.size() && peak > 0; ++b) {
-      double c = double(histogram_.counts[b]);
-      double height = (logScale_ ? std::log1p(c) : c) / peak;
-      float x0 = toScreenX(histogram_.lo + b * binWidth);
-      float x1 = toScreenX(histogram_.lo + (b + 1) * binWidth);
-      draw->AddRectFilled(ImVec2(x0, toScreenY(height)), ImVec2(std::max(x1, x0 + 1), end.y),
-                          IM_COL32(90, 90, 100, 255));
-    }
-  }
-  // The curve, coloured by the TF, filled below with its colour.
-  const int segments = std::max(int(size.x / 2), 2);
-  for (int s = 0; s < segments; ++s) {
-    double x0 = axisLo_ + (axisHi_ - axisLo_) * s / segments;
-    double x1 = axisLo_ + (axisHi_ - axisLo_) * (s + 1) / segments;
-    ImVec2 p0(toScreenX(x0), toScreenY(tf.opacityAt(x0)));
-    ImVec2 p1(toScreenX(x1), toScreenY(tf.opacityAt(x1)));
-    ImU32 c = colorU32(tf.colorAt(0.5 * (x0 + x1)));
-    draw->AddQuadFilled(p0, p1, ImVec2(p1.x, end.y), ImVec2(p0.x, end.y),
-                        colorU32(tf.colorAt(0.5 * (x0 + x1)), 0.35f));
-    draw->AddLine(p0, p1, c, 2.0f);
-  }
-  // The value axis, in data units.
-  for (int t = 0; t <= 4; ++t) {
-    double x = axisLo_ + (axisHi_ - axisLo_) * t / 4;
-    char label[32];
-    std::snprintf(label, sizeof label, "%.0f", std::abs(x) < 0.5 ? 0.0 : x);
-    float width = ImGui::CalcTextSize(label).x;
-    float px = std::clamp(toScreenX(x) - 0.5f * width, origin.x + 2, end.x - width - 2);
-    draw->AddText(ImVec2(px, origin.y + 2), IM_COL32(170, 170, 180, 255), label);
-  }
-  double unitsPerPixel = (axisHi_ - axisLo_) / size.x;
+  draw->AddRectFilled(area.origin, area.end, IM_COL32(30, 30, 34, 255));
+  drawHistogram(draw, area, histogram_, logScale_);
+  drawOpacityCurve(draw, area, tf);
   ImVec2 mouse = ImGui::GetIO().MousePos;
-  double mouseX = fromScreenX(mouse.x), mouseA = fromScreenY(mouse.y);
-  int hover = hovered ? pickOpacityPoint(tf, mouseX, mouseA, unitsPerPixel, 1.0 / size.y, 8.0) : -1;
+  double mouseX = area.valueAt(mouse.x), mouseA = area.opacityAt(mouse.y);
+  int hover =
+      hovered ? pickOpacityPoint(tf, mouseX, mouseA, area.unitsPerPixel(), 1.0 / size.y, 8.0) : -1;
   for (int i = 0; i < int(tf.opacity.size()); ++i) {
-    ImVec2 p(toScreenX(tf.opacity[i].x), toScreenY(tf.opacity[i].a));
+    ImVec2 p(area.screenX(tf.opacity[i].x), area.screenY(tf.opacity[i].a));
     bool strong = i == hover || i == selectedOpacity_ || i == dragOpacity_;
     draw->AddCircleFilled(p, strong ? kPointRadius + 2 : kPointRadius,
                           i == selectedOpacity_ ? IM_COL32(255, 200, 60, 255) : IM_COL32_WHITE);
     draw->AddCircle(p, kPointRadius + 2, IM_COL32_BLACK);
   }
+  editCurve(model, hovered, hover, mouseX, mouseA, area.unitsPerPixel());
+  if (hovered)  // the value under the mouse, in data units, with the histogram count there
+    ImGui::SetTooltip("value %.1f %s   opacity %.3f   voxels %llu", mouseX, unit_.c_str(),
+                      tf.opacityAt(mouseX),
+                      static_cast<unsigned long long>(voxelsAt(histogram_, mouseX)));
+}
 
-  ImGuiIO& io = ImGui::GetIO();
+// The mouse on the curve: a click adds or picks a point and a drag moves it; Ctrl+drag is
+// window/level (tf_edit.hpp, windowDragged); a right-click removes the point under it.
+void TfEditorPanel::editCurve(ViewerModel& model, bool hovered, int hover, double mouseX,
+                              double mouseA, double unitsPerPixel) {
+  TransferFunction& tf = model.state.tf;
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     model.history.begin(model.state);
-    if (io.KeyCtrl) {
+    if (ImGui::GetIO().KeyCtrl) {
       windowDrag_ = true;
       windowBase_ = tf;
     } else {
@@ -164,18 +195,6 @@ void TfEditorPanel::drawCurve(ViewerModel& model) {
     removeOpacityPoint(tf, hover);
     model.history.end(model.state);
     selectedOpacity_ = -1;
-  }
-  if (hovered) {
-    // The value under the mouse, in data units, with the histogram count there.
-    std::uint64_t count = 0;
-    if (!histogram_.counts.empty() && histogram_.hi > histogram_.lo && mouseX >= histogram_.lo &&
-        mouseX <= histogram_.hi) {
-      auto b = std::size_t((mouseX - histogram_.lo) / (histogram_.hi - histogram_.lo) *
-                           histogram_.counts.size());
-      count = histogram_.counts[std::min(b, histogram_.counts.size() - 1)];
-    }
-    ImGui::SetTooltip("value %.1f %s   opacity %.3f   voxels %llu", mouseX, unit_.c_str(),
-                      tf.opacityAt(mouseX), static_cast<unsigned long long>(count));
   }
 }
 

@@ -133,8 +133,7 @@ void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
   model->quality.alwaysFull = options_.alwaysFull;
   if (model_) model->quality = model_->quality;
   raycaster_.upload(*volume, scene.render.textureFormat);
-  for (const std::string& w : raycaster_.uploadWarnings())  // as loadVolume's warnings
-    std::fprintf(stderr, "volray: warning: %s: %s\n", scene.volume.c_str(), w.c_str());
+  printWarnings(scene.volume, raycaster_.uploadWarnings());  // as loadVolume's warnings
   volume_ = std::move(volume);
   model_ = std::move(model);
   // CT in Hounsfield units by the same test that picks the CT preset (core/transfer_function).

@@ -14,7 +14,7 @@ struct ViewOptions {
   VolumeFlags volumeFlags;         // how the first volume is read
   int width = 1280, height = 800;  // the window
   bool alwaysFull = false;
-  bool logFrames = false;  // one line per rendered frame on stdout (tools/measure_viewer.py)
+  bool logFrames = false;  // one line per rendered frame on stdout (tools/bench/measure_viewer.py)
   std::string scenePath = "volray_scene.json";  // where "save scene" (Ctrl+S) writes
   std::string screenshotPath = "volray_screenshot.png";
 };

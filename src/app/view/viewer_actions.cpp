@@ -196,8 +196,8 @@ void Viewer::renderThumbnail() {
     std::vector<unsigned char> rgba(image.pixels.size() * 4);
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
       for (int c = 0; c < 4; ++c)
-        rgba[4 * i + c] = static_cast<unsigned char>(
-            std::lround(255 * std::clamp(c == 3 ? 1.0f : image.pixels[i][c], 0.0f, 1.0f)));
+        rgba[4 * i + c] =
+            static_cast<unsigned char>(quantised(c == 3 ? 1.0 : image.pixels[i][c], 255));
     gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(texture.id(), 1, GL_RGBA8, image.width, image.height);
     glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,

@@ -94,14 +94,7 @@ Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneF
   s.render.interaction.targetMs = quality.targetMs;
   s.render.width = width;
   s.render.height = height;
-  s.camera = CameraSpec{};
-  s.camera.position = camera.position;
-  s.camera.focalPoint = camera.focalPoint;
-  s.camera.viewUp = camera.viewUp;
-  if (camera.parallel)
-    s.camera.parallelScale = camera.parallelScale;
-  else
-    s.camera.viewAngle = camera.viewAngle;
+  s.camera = specOf(camera);
   std::error_code ec;
   fs::path volume = fs::absolute(scene_.volume, ec);
   fs::path folder = fs::absolute(sceneFolder.empty() ? "." : sceneFolder, ec);

@@ -49,7 +49,7 @@ MetaHeader readMetaHeader(const std::string& path) {
       return s;
     };
     std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-    // VTK's MetaIO copies field names into fixed buffers (tools/fuzz.sh overflowed one with
+    // VTK's MetaIO copies field names into fixed buffers (tools/dev/fuzz.sh overflowed one with
     // a long name): names are short words, values printable.
     bool wordKey = !key.empty() && key.size() <= 64 &&
                    std::all_of(key.begin(), key.end(),

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 namespace volray {
 
 // The NIfTI-1 single-file header, checked before vtkNIFTIImageReader sees it: the reader
-// dereferences null for some headers it accepts (found by tools/fuzz.sh: a .nii whose magic
+// dereferences null for some headers it accepts (found by tools/dev/fuzz.sh: a .nii whose magic
 // is not "n+1" is read as Analyze 7.5 and crashes), takes dim[0] = 0 and pixdim 0 silently,
 // and throws std::bad_alloc for absurd dims.
 namespace {
@@ -94,6 +94,36 @@ NiftiFiles niftiFiles(const std::string& path) {
   return {path, path, false};
 }
 
+// What dim[] declares: the grid, voxels per time point (space and vector components), time
+// points and components; each dim and the spatial pixdims checked.
+struct NiftiExtents {
+  std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1, components = 1;
+};
+
+template <class DimAt, class PixdimAt>
+NiftiExtents niftiExtents(const std::string& path, DimAt dimAt, PixdimAt pixdimAt) {
+  int rank = int(dimAt(0));
+  if (rank < 1 || rank > 7)
+    throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
+  NiftiExtents e;
+  for (int a = 1; a <= rank; ++a) {
+    std::int64_t d = dimAt(a);
+    if (d < 1)
+      throw Error(path,
+                  "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
+    if (d > (std::int64_t(1) << 31))
+      throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is too large");
+    if (a <= 3) e.dims[a - 1] = d;
+    if (a == 4) e.frames = d;
+    if (a == 5) e.components = d;
+    e.voxels *= (a <= 3 || a == 5 ? d : 1);  // space and vector components, per time point
+    if (a <= 3 && !(std::abs(pixdimAt(a)) > 0))
+      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdimAt(a)) +
+                            " is not a positive spacing");
+  }
+  return e;
+}
+
 // `frame`: the time point to be read (0-based); the file must hold it. Returns the number
 // of time points (dim[4], 1 for a 3D file). NIfTI-1 (348-byte header) and NIfTI-2 (540),
 // either byte order; single files (magic n+1 / n+2) and pairs (ni1 / ni2, or none: Analyze
@@ -135,25 +165,10 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
                           " (.nii) file: its magic is not \"" + single.substr(0, 3) + "\"");
   if (files.pair && two && magic != paired)
     throw Error(path, "not a NIfTI-2 pair: its magic is not \"ni2\"");
-  int rank = int(dimAt(0));
-  if (rank < 1 || rank > 7)
-    throw Error(path, "dim[0] = " + std::to_string(rank) + " is not in 1..7");
-  std::int64_t dims[3] = {1, 1, 1}, voxels = 1, frames = 1, components = 1;
-  for (int a = 1; a <= rank; ++a) {
-    std::int64_t d = dimAt(a);
-    if (d < 1)
-      throw Error(path,
-                  "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is not positive");
-    if (d > (std::int64_t(1) << 31))
-      throw Error(path, "dim[" + std::to_string(a) + "] = " + std::to_string(d) + " is too large");
-    if (a <= 3) dims[a - 1] = d;
-    if (a == 4) frames = d;
-    if (a == 5) components = d;
-    voxels *= (a <= 3 || a == 5 ? d : 1);  // space and vector components, per time point
-    if (a <= 3 && !(std::abs(pixdimAt(a)) > 0))
-      throw Error(path, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdimAt(a)) +
-                            " is not a positive spacing");
-  }
+  const NiftiExtents extents = niftiExtents(path, dimAt, pixdimAt);
+  const std::int64_t* dims = extents.dims;
+  const std::int64_t voxels = extents.voxels, frames = extents.frames,
+                     components = extents.components;
   checkVoxelCount(path, dims[0], dims[1], dims[2], kNiftiLoadBytesPerVoxel);
   // NIfTI's datatype codes of scalar voxels.
   static const std::map<int, ScalarType> types = {

@@ -45,7 +45,7 @@ NrrdHeader readNrrdHeader(const std::string& path) {
       h.terminated = true;
       break;
     }
-    // vtkNrrdReader's parser never returns on a header line holding a NUL (tools/fuzz.sh).
+    // vtkNrrdReader's parser never returns on a header line holding a NUL (tools/dev/fuzz.sh).
     if (std::any_of(line.begin(), line.end(), [](char c) {
           return std::iscntrl(static_cast<unsigned char>(c)) && c != '\t';
         }))

@@ -79,6 +79,19 @@ std::string decodeBase64(const std::string& text) {
 // an uncompressed array, or a compressed one's blocks; those must be the extent's voxels x
 // components x type size, and the file must hold every byte of the block (base64: every
 // character).
+// The appended data ends before the closing tag: its last occurrence, in the file's last
+// 4 KiB (after the data, only whitespace and the closing tags follow).
+std::uint64_t appendedDataEnd(const std::string& path) {
+  std::uint64_t fileSize = fs::file_size(path);
+  std::uint64_t tailStart = fileSize > 4096 ? fileSize - 4096 : 0;
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(std::streamoff(tailStart));
+  std::string tail((std::istreambuf_iterator<char>(in)), {});
+  auto close = tail.rfind("</AppendedData>");
+  if (close == std::string::npos) throw Error(path, "no </AppendedData> after the appended data");
+  return tailStart + close;
+}
+
 void checkAppendedData(const std::string& path, const std::string& head, std::uint64_t voxels) {
   auto appended = head.find("<AppendedData");
   if (appended == std::string::npos) return;  // inline arrays: VTK checks their length
@@ -93,18 +106,7 @@ void checkAppendedData(const std::string& path, const std::string& head, std::ui
     throw Error(path, "header_type \"" + headerType + "\" is not UInt32 or UInt64");
   bool compressed = !attribute(vtkFile, "compressor").empty();
   const std::uint64_t start = marker + 1;
-  // The data ends before the closing tag: its last occurrence, in the file's last 4 KiB
-  // (after the data, only whitespace and the closing tags follow).
-  std::uint64_t fileSize = fs::file_size(path);
-  {
-    std::uint64_t tailStart = fileSize > 4096 ? fileSize - 4096 : 0;
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(std::streamoff(tailStart));
-    std::string tail((std::istreambuf_iterator<char>(in)), {});
-    auto close = tail.rfind("</AppendedData>");
-    if (close == std::string::npos) throw Error(path, "no </AppendedData> after the appended data");
-    fileSize = tailStart + close;
-  }
+  const std::uint64_t fileSize = appendedDataEnd(path);
   auto cutShort = [&](const std::string& name, std::uint64_t end) {
     throw Error(path, "truncated: DataArray \"" + name + "\"'s appended block ends at byte " +
                           std::to_string(end) + ", the data at " + std::to_string(fileSize));

@@ -44,7 +44,7 @@ TEST(VolumeReader, NiftiHeadersAreCheckedBeforeVtkSeesThem) {
   dir.write("ok.nii", nifti([](std::string&) {}));
   EXPECT_EQ(readVolume(dir.file("ok.nii")).at(1, 1, 1), 7);
   const std::pair<std::function<void(std::string&)>, std::string> cases[] = {
-      // what tools/fuzz.sh found: VTK reads a .nii without the n+1 magic as Analyze and crashes
+      // what tools/dev/fuzz.sh found: VTK reads a .nii without the n+1 magic as Analyze and crashes
       {[](std::string& h) { h[344] = 'x'; }, "its magic is not \"n+1\""},
       {[](std::string& h) { h[40] = 0; }, "dim[0] = 0 is not in 1..7"},
       {[](std::string& h) { h[42] = 0; }, "dim[1] = 0 is not positive"},

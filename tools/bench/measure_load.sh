@@ -2,12 +2,12 @@
 # Load time and peak memory of whole `volray info` and `volray render` processes on one
 # 512^3 int16 CT-like volume (256 MiB of voxels) in every format volray_bench's LoadVolume
 # writes (.vti raw and zlib, .nii, .nii.gz, .mha, a 512-file DICOM series), for one or more
-# volray binaries (another commit's: tools/bench_against_commit.sh builds one under /tmp).
+# volray binaries (another commit's: tools/bench/build_commit.sh builds one under /tmp).
 # Medians of N runs, files cached; render is one 256^2 frame of the default scene.
-#   tools/measure_load.sh [DIR] [N] [BINARY...]
+#   tools/bench/measure_load.sh [DIR] [N] [BINARY...]
 # defaults: /tmp/volray-load-files, 3, ./build/volray. Writes ~1.6 GB to DIR once.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 dir=${1:-/tmp/volray-load-files}
 n=${2:-3}
 shift $(( $# >= 2 ? 2 : $# ))

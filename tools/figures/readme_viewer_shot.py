@@ -2,14 +2,14 @@
 """The README's viewer screenshot: `volray view` on its own Xvfb at 1280x800, the CT shaded,
 the pointer resting on the TF curve (its tooltip shows the value there), taken with xwd.
 
-  tools/readme_viewer_shot.py VOLRAY VOLUME OUT.png
+  tools/figures/readme_viewer_shot.py VOLRAY VOLUME OUT.png
 """
 import os
 import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "view"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "view"))
 import x11_session as x11  # noqa: E402
 
 volray, volume, out = sys.argv[1:4]

@@ -3,7 +3,7 @@
 frames while rotating, a TF edit (an opacity point dragged) to its frame on screen, and
 the full-quality frame, on a 1280x800 window of its own Xvfb, with real X input.
 
-  tools/measure_viewer.py [VOLRAY] [VOLUME] [-- extra view flags, e.g. --shading blinn-phong]
+  tools/bench/measure_viewer.py [VOLRAY] [VOLUME] [-- extra view flags, e.g. --shading blinn-phong]
 
 Prints medians of the viewer's own per-frame log (`volray view --log-frames`).
 """
@@ -14,7 +14,7 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "view"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "view"))
 import x11_session as x11  # noqa: E402
 
 args = sys.argv[1:]

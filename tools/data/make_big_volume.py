@@ -2,7 +2,7 @@
 """A synthetic 512^3 int16 CT-like volume (air, a soft-tissue cylinder, a bone shell, 0.5 mm
 voxels) as NIfTI-1, for the memory and load-time figures at scale; pure Python, no numpy.
 
-  tools/make_big_volume.py OUT.nii [N]      (N: voxels per axis, 512; OUT.nii.gz compresses)
+  tools/data/make_big_volume.py OUT.nii [N]      (N: voxels per axis, 512; OUT.nii.gz compresses)
 """
 import array
 import gzip

@@ -3,7 +3,7 @@
 # and a narrow one (an opacity peak a few units wide), 256 x 256, steps 1/8 to 2 voxels,
 # the three classification modes. Plots to data/readme/, tables to out/sweeps/.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 mkdir -p out/sweeps
 for scene in cranium_ct cranium_ct_narrow mri_ch2better mri_ch2better_narrow; do
   ./build/volray bench data/scenes/$scene.json --size 256x256 --repeat 3 \

@@ -5,9 +5,9 @@
 # read or write, or use of an uninitialised value, fails (exit status 99). Leaks are not
 # checked (VTK and Mesa keep allocations until exit). Needs build/ (tools/build.sh) and
 # valgrind; about 10 minutes on 2 cores. Not part of CI; its last result is in the notes.
-#   tools/valgrind_reads.sh
+#   tools/dev/valgrind_reads.sh
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 command -v valgrind >/dev/null || { apt-get update -q && apt-get install -y -q valgrind; }
 vg=(valgrind -q --error-exitcode=99 --leak-check=no --track-origins=yes)
 failed=0 count=0

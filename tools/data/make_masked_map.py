@@ -4,7 +4,7 @@
 wherever the template is darker than 40 (outside the head's tissue), float32 NIfTI-1 with
 the template's geometry. Pure Python (no numpy): ~20 s.
 
-  tools/make_masked_map.py data/mri/ch2.nii.gz OUT.nii
+  tools/data/make_masked_map.py data/mri/ch2.nii.gz OUT.nii
 """
 import array
 import gzip

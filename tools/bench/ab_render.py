@@ -6,7 +6,7 @@ of the binaries rotating from round to round (`render SCENE --repeat 3`, the hum
 ratio of per-scene minima (noise only adds time, so the minimum is what the code can do)
 and of per-scene medians; where the two agree, the difference is the code's.
 
-usage: tools/ab_render.py ROUNDS SCENES.txt BINARY [BINARY...]
+usage: tools/bench/ab_render.py ROUNDS SCENES.txt BINARY [BINARY...]
        (SCENES.txt: scene files, whitespace-separated; copy the binaries out of build/
        first, so that a rebuild cannot change one mid-run)
 """

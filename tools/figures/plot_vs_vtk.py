@@ -2,7 +2,7 @@
 """Bar chart of the peer benchmark's table (median ms per frame of VTK's GPU mapper, VTK's
 fixed-point CPU mapper and volray, per configuration, one run): the README's picture.
 
-  tools/plot_vs_vtk.py TABLE.md OUT.png     (TABLE.md: the Markdown table vs_vtk.sh prints)
+  tools/figures/plot_vs_vtk.py TABLE.md OUT.png     (TABLE.md: the Markdown table vs_vtk.sh prints)
 Needs matplotlib (pip install matplotlib); not used by the build or the tests.
 """
 import math

@@ -3,7 +3,7 @@
 # build-fuzz/) and runs it for the given seconds (default 300) from a seed corpus of small
 # valid files. Findings land in build-fuzz/findings/. Not part of CI.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 seconds=${1:-300}
 command -v clang++ >/dev/null || { apt-get update -qq && apt-get install -y -qq clang >/dev/null; }
 bash tools/setup.sh

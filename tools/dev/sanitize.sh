@@ -2,12 +2,12 @@
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), in
 # build-asan/, then run by ctest. Not part of CI (it takes about 25 minutes on 2 cores:
 # the build most of it); the closing notes give its last result.
-#   tools/sanitize.sh [ctest arguments, e.g. -L io]
+#   tools/dev/sanitize.sh [ctest arguments, e.g. -L io]
 # Leak detection is off: Mesa's llvmpipe and VTK keep allocations until exit (and
-# vtkXMLImageDataReader leaks ~1 KB on some malformed files, see tools/fuzz.sh). Any
+# vtkXMLImageDataReader leaks ~1 KB on some malformed files, see tools/dev/fuzz.sh). Any
 # address error or undefined behaviour stops the test that hit it (halt_on_error).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bash tools/setup.sh
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -2,7 +2,7 @@
 # Regenerates the pictures in data/readme/ from the real data (run tools/fetch_data.sh
 # first). Side-by-side panels are joined with oiiotool (Debian's openimageio-tools).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 command -v oiiotool >/dev/null || apt-get install -y -qq --no-install-recommends openimageio-tools >/dev/null
 v=./build/volray
 d=data/readme
@@ -82,13 +82,13 @@ $v render "${ctv[@]}" -o "$tmp/m_ea.png"
 $v render "${ctv[@]}" --model emission-only --tf attenuation -o "$tmp/m_eo.png"
 $v render "${ctv[@]}" --model absorption-only --tf attenuation --background 1,1,1 -o "$tmp/m_ao.png"
 oiiotool "$tmp"/m_ea.png "$tmp"/m_eo.png "$tmp"/m_ao.png --mosaic 3x1 -o $d/optical_models.png
-# A NaN-masked statistical map (tools/make_masked_map.py): the template it is masked by,
+# A NaN-masked statistical map (tools/data/make_masked_map.py): the template it is masked by,
 # the map with the hot preset, its MIP.
-python3 tools/make_masked_map.py data/mri/ch2.nii.gz "$tmp/map.nii"
+python3 tools/data/make_masked_map.py data/mri/ch2.nii.gz "$tmp/map.nii"
 mm=(--azimuth 30 --elevation 10 --size 320x320)
 $v render data/mri/ch2.nii.gz --tf mri-t1-brain "${mm[@]}" -o "$tmp/mm_anatomy.png"
 $v render "$tmp/map.nii" --tf hot "${mm[@]}" -o "$tmp/mm_map.png" 2>/dev/null
 $v render "$tmp/map.nii" --tf grey --blend mip "${mm[@]}" -o "$tmp/mm_mip.png" 2>/dev/null
 oiiotool "$tmp"/mm_anatomy.png "$tmp"/mm_map.png "$tmp"/mm_mip.png --mosaic 3x1 -o $d/masked_map.png
-# The viewer (tools/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
-python3 tools/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png
+# The viewer (tools/figures/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
+python3 tools/figures/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png

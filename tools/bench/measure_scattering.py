@@ -2,7 +2,7 @@
 """What each optical model and shadow method costs and how exact it is (CONTRACT §10), on
 the CT: the closing note's table for issue 15.
 
-  tools/measure_scattering.py [VOLRAY] [SIZE] [REFERENCE_SIZE]   (512, 128)
+  tools/bench/measure_scattering.py [VOLRAY] [SIZE] [REFERENCE_SIZE]   (512, 128)
 
 For each model: ms per frame at SIZE^2 (the median of 5 frames in one process, all rows in
 one run, alternated twice: the median of the two), for the light volume its build time

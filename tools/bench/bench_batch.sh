@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Throughput of volray batch against one `volray render` process per image: an N-view orbit
 # (default 100) of the CT's default scene at 512 x 512, --jobs 1 and --jobs 2, in one sitting.
-#   tools/bench_batch.sh [N]
+#   tools/bench/bench_batch.sh [N]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 n=${1:-100}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

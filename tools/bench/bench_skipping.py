@@ -4,7 +4,7 @@ and the largest difference between the two images. The two runs of a row alterna
 order from round to round, so that they see the same machine noise; the table gives the
 per-row minimum (noise only adds time) and median of `render --repeat 3`'s frame time.
 
-usage: tools/bench_skipping.py [ROUNDS] [SIZE] [BINARY]   (defaults 3, 512x512, build/volray)
+usage: tools/bench/bench_skipping.py [ROUNDS] [SIZE] [BINARY]   (defaults 3, 512x512, build/volray)
 """
 import json
 import os
@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CT, MRI = "data/scenes/cranium_ct.json", "data/scenes/mri_ch2better.json"
 ROWS = [(scene, label, args) for scene in (CT, MRI) for label, args in (
     ("composite post", []),

@@ -2,7 +2,7 @@
 # The machine code llvmpipe made of a render's shaders, and the size of its loops: a count
 # that does not move with the machine's noise, for changes to the walk.
 #
-#   tools/jit_loops.sh VOLRAY SCENE.json OUT_PREFIX
+#   tools/bench/jit_loops.sh VOLRAY SCENE.json OUT_PREFIX
 #
 # Runs `VOLRAY render SCENE --repeat 3` under gdb (address randomisation off), stops at the
 # second draw (the shaders are compiled by then), dumps every anonymous executable mapping

@@ -2,7 +2,7 @@
 """--max-error against the truth and against the best fixed setting, on the real CT and MRI,
 unshaded and shaded, for E = 1/255, 4/255, 16/255 (the issue's table).
 
-  tools/measure_max_error.py [VOLRAY] [SIZE] [LABEL]   (SIZE: 256; LABEL: only rows of that data)
+  tools/bench/measure_max_error.py [VOLRAY] [SIZE] [LABEL]   (SIZE: 256; LABEL: only rows of that data)
 
 For each row: the chosen classification and step, the estimate, the true RMSE against
 `volray reference` (RGB, EXR files, no 8-bit rounding), the final frame's time and the
