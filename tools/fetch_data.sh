@@ -24,6 +24,12 @@ download() {  # $1 = package; leaves its .deb unpacked under $fetched/$1
   rm -rf "$tmp"
 }
 
+# A CT an older conversion wrote (its rows flipped: the face at +y) is converted again.
+marker="volray cranium conversion 2"
+if [ -f "$data/cranium_ct.vti" ] && [[ "$(head -c 400 "$data/cranium_ct.vti")" != *"$marker"* ]]; then
+  echo "tools/fetch_data.sh: $data/cranium_ct.vti is an older conversion: converting again" >&2
+  rm -f "$data/cranium_ct.vti"
+fi
 if [ ! -f "$data/cranium_ct.vti" ]; then
   download invesalius-examples
   python3 tools/data/convert_cranium.py \

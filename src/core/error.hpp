@@ -2,6 +2,7 @@
 // message and where it happened, and is caught once in main, which prints one line.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,5 +15,13 @@ class Error : public std::runtime_error {
       : std::runtime_error(where.empty() ? what : where + ": " + what) {}
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
+
+// A number in a message as a person reads it: 4 significant digits ("0.0001", "1.2e+06"),
+// never six decimals of zero or an integer that overflowed.
+inline std::string readable(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
 
 }  // namespace volray

@@ -51,10 +51,19 @@ void parseCamera(JsonFields f, CameraSpec& c) {
 
 void parseShading(JsonFields f, Shading& s) {
   if (auto m = f.enumeration<ShadingModel>("model")) s.model = *m;
-  if (auto v = f.number("ambient")) s.ambient = *v;
-  if (auto v = f.number("diffuse")) s.diffuse = *v;
-  if (auto v = f.number("specular")) s.specular = *v;
-  if (auto v = f.number("shininess")) s.shininess = *v;
+  // The coefficients of CONTRACT §3 in VTK's ranges (vtkVolumeProperty clamps ka, kd, ks
+  // to [0, 1] and the specular power to [0, 128]): a negative one would make negative
+  // light, a negative power radiance without bound.
+  auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
+    if (auto v = f.number(key)) {
+      if (!(*v >= lo && *v <= hi)) f.fail(key, std::string("must be in ") + range);
+      out = *v;
+    }
+  };
+  within("ambient", 0, 1, "[0, 1]", s.ambient);
+  within("diffuse", 0, 1, "[0, 1]", s.diffuse);
+  within("specular", 0, 1, "[0, 1]", s.specular);
+  within("shininess", 0, 128, "[0, 128] (VTK's specular power)", s.shininess);
   if (auto v = f.number("roughness")) {
     if (!(*v > 0 && *v <= 1)) f.fail("roughness", "must be in (0, 1]");
     s.roughness = *v;
@@ -67,7 +76,11 @@ void parseShading(JsonFields f, Shading& s) {
     if (glm::length(*d) == 0) f.fail("light_direction", "must not be zero");
     s.lightDirection = glm::normalize(*d);
   }
-  if (auto c = f.vec3("light_color")) s.lightColor = *c;
+  if (auto c = f.vec3("light_color")) {
+    if (glm::any(glm::lessThan(*c, glm::dvec3(0))) || glm::any(glm::greaterThan(*c, glm::dvec3(1))))
+      f.fail("light_color", "each component must be in [0, 1]");
+    s.lightColor = *c;
+  }
   f.finish();
 }
 

@@ -26,7 +26,7 @@ void Raycaster::checkShadowStep(double shadowStepMm) const {
   double segments = std::ceil(volume_.geometry.boxDiagonal / shadowStepMm) + 2;
   if (context_.isSoftware() && segments > 65535)
     throw Error("render.scattering.shadow_step",
-                "shadow rays of " + std::to_string(shadowStepMm) +
+                "shadow rays of " + readable(shadowStepMm) +
                     " mm need more than the 65535 segments software GL runs along the box's "
                     "diagonal: use a longer shadow step");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
@@ -62,16 +63,16 @@ void Raycaster::draw(const Frame& frame) {
   checkFrameSize(frame);
   // Every ray's loop is bounded by the segments the longest ray through the box can have;
   // llvmpipe also caps a pixel's loop iterations at 65535, which would cut rays short
-  // silently.
-  double segments = std::ceil(volume_.geometry.boxDiagonal / step) + 2;
-  if (context_.isSoftware() && step < minimumStep(frame))
-    throw Error("--step", "a step of " + std::to_string(step) + " mm needs " +
-                              std::to_string(std::int64_t(segments)) +
-                              " segments along the box's diagonal" +
-                              (plan.defersBlend ? ", two loop iterations each" : "") +
-                              "; software GL runs at most 65535 iterations: use a step of at "
-                              "least " +
-                              std::to_string(minimumStep(frame)) + " mm");
+  // silently. The step may come from --step, the scene, a sweep or the volume's spacing.
+  if (context_.isSoftware() && step < minimumStep(frame)) {
+    double segments = std::ceil(volume_.geometry.boxDiagonal / step) + 2;
+    throw Error("/render/step (--step)",
+                "a step of " + readable(step) + " mm needs " + readable(segments) +
+                    " segments along the box's " + readable(volume_.geometry.boxDiagonal) +
+                    " mm diagonal" + (plan.defersBlend ? ", two loop iterations each" : "") +
+                    "; software GL runs at most 65535 iterations: use a step of at least " +
+                    readable(minimumStep(frame)) + " mm");
+  }
   if (plan.validityMask != bool(volume_.validity))
     throw Error("render", "the frame was resolved against another volume (masked or not)");
   if (!volume_.holdsTransferFunction(frame.tf(), frame.settings().tfTableSize))

@@ -24,6 +24,10 @@ std::vector<Case> boundedWorkCases() {
   const std::string render = "volray render p.vti -o out.png ";
   return {
       {"StepPastTheLoopBound", B, render + "--size 16x16 --step 1e-6", {"--step", "at least"}},
+      // A step so small that its count of segments overflows an integer: the message still
+      // reads (no -9223372036854775808 segments, no 0.000000 mm).
+      {"StepFarPastTheLoopBound", B, render + "--size 16x16 --step 1e-300",
+       {"--step", "at least"}},
       {"StepInVoxelsPastTheLoopBound",
        B,
        render + "--size 16x16 --step 0.00001v",

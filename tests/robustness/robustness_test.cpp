@@ -137,10 +137,14 @@ void expectNoNoise(const std::string& text, const std::string& where) {
   // A number of 21 digits in a message is a range bound printed whole (1.8e308 has 309);
   // on stdout it may be a DICOM UID.
   static const std::regex digits("[0-9]{21,}");
+  // Numbers no person can read: an integer that overflowed, a small value printed to six
+  // decimals as zero, an infinity where a bound was meant.
+  static const std::regex unreadable(R"(-?9223372036854775808|\b0\.000000 mm\b|\binf mm\b)");
   std::smatch m;
   EXPECT_FALSE(std::regex_search(text, m, noise)) << where << " holds \"" << m.str() << "\"";
   if (where == "stderr") {
     EXPECT_FALSE(std::regex_search(text, m, digits)) << where << " holds \"" << m.str() << "\"";
+    EXPECT_FALSE(std::regex_search(text, m, unreadable)) << where << " holds \"" << m.str() << "\"";
   }
   for (unsigned char c : text)
     if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {

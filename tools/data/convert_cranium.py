@@ -3,12 +3,23 @@
 
 The project's main.plist gives the layout: matrix.dat is raw little-endian int16 in
 C order of shape (z, y, x), i.e. x varies fastest -- the order VTK's point data uses --
-with spacing (x, y, z) in mm and values already in Hounsfield units. The .vti is written
-with raw appended data so no numpy is needed; VTK reads it like any other image.
+with spacing (x, y, z) in mm and values already in Hounsfield units. InVesalius keeps the
+matrix as VTK's DICOM readers hand it over, its rows flipped: row j of a slice is DICOM
+row ny - 1 - j. DICOM's rows run from anterior to posterior (+y in the patient frame, LPS),
+so the rows are flipped back here and the volume takes the identity direction: the face is
+anterior (-y), the top of the skull superior (+z), and the head is no longer mirrored (a
+flip of one axis is a reflection). tests/io/volume/cranium_anatomy_test.cpp checks it
+against the anatomy: the teeth (> 2000 HU) are anterior and inferior.
+
+The .vti is written with raw appended data so no numpy is needed; VTK reads it like any
+other image. Its first comment names the conversion (MARKER below), so that
+tools/fetch_data.sh converts again a file an older conversion wrote.
 """
 import plistlib
 import sys
 import tarfile
+
+MARKER = "volray cranium conversion 2: rows in DICOM order, identity direction (LPS)"
 
 
 def main(src: str, dst: str) -> int:
@@ -29,9 +40,19 @@ def main(src: str, dst: str) -> int:
     if len(voxels) != expected:
         print(f"{src}: matrix.dat has {len(voxels)} bytes, expected {expected}", file=sys.stderr)
         return 1
+    # Each slice's rows in reverse order: row j takes row ny - 1 - j.
+    row = nx * 2
+    flipped = bytearray(expected)
+    for k in range(nz):
+        base = k * ny * row
+        for j in range(ny):
+            src_at = base + (ny - 1 - j) * row
+            flipped[base + j * row : base + (j + 1) * row] = voxels[src_at : src_at + row]
+    voxels = bytes(flipped)
 
     header = (
         '<?xml version="1.0"?>\n'
+        f"<!-- {MARKER} -->\n"
         '<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
         f'  <ImageData WholeExtent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}" Origin="0 0 0" '
         f'Spacing="{sx!r} {sy!r} {sz!r}" Direction="1 0 0 0 1 0 0 0 1">\n'

@@ -10,7 +10,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 $v render data/scenes/cranium_ct.json -o $d/cranium_ct.png
-$v render data/cranium_ct.vti --tf ct-skin-bone --azimuth 150 --elevation 10 -o $d/cranium_ct_skin.png
+$v render data/cranium_ct.vti --tf ct-skin-bone --azimuth 30 --elevation 10 -o $d/cranium_ct_skin.png
 $v render data/mri/ch2better.nii.gz -o $d/mri_ch2better.png
 
 # Classification modes: the narrow TF at a coarse step shows what each mode costs.
@@ -21,14 +21,14 @@ $v render data/scenes/cranium_ct_narrow.json --step 0.0191 --size 384x384 -o "$t
 oiiotool "$tmp/post.png" "$tmp/pre.png" "$tmp/preintegrated.png" "$tmp/reference.png" --mosaic 4x1 -o $d/classification_narrow.png
 
 for p in ct-bone ct-skin-bone ct-soft-tissue ct-lung ct-angio; do
-  $v render data/cranium_ct.vti --tf $p --azimuth 180 --size 256x256 -o "$tmp/$p.png"
+  $v render data/cranium_ct.vti --tf $p --size 256x256 -o "$tmp/$p.png"
 done
 $v render data/mri/ch2.nii.gz --tf mri-t1-brain --size 256x256 -o "$tmp/mri.png"
 oiiotool "$tmp"/ct-bone.png "$tmp"/ct-skin-bone.png "$tmp"/ct-soft-tissue.png "$tmp"/ct-lung.png \
   "$tmp"/ct-angio.png "$tmp"/mri.png --mosaic 6x1 -o $d/presets.png
 
 # Shading models and blend modes: the CT (top) and the MRI (bottom).
-ct=(data/cranium_ct.vti --azimuth 180 --size 256x256)
+ct=(data/cranium_ct.vti --size 256x256)
 mr=(data/mri/ch2better.nii.gz --size 256x256)
 $v render "${ct[@]}" --shading blinn-phong -o "$tmp/ct_bp.png"
 $v render "${ct[@]}" --shading cook-torrance -o "$tmp/ct_ct.png"
@@ -44,7 +44,7 @@ oiiotool "$tmp"/ct_bp.png "$tmp"/ct_ct.png "$tmp"/ct_iso.png "$tmp"/ct_mip.png "
   "$tmp"/mr_bp.png "$tmp"/mr_ct.png "$tmp"/mr_iso.png "$tmp"/mr_mip.png "$tmp"/mr_avg.png \
   --mosaic 5x2 -o $d/shading_blend.png
 # Noisy normals: central differences against the Sobel-smoothed gradient, close up.
-close=(data/cranium_ct.vti --azimuth 180 --size 384x384 --shading blinn-phong)
+close=(data/cranium_ct.vti --size 384x384 --shading blinn-phong)
 $v render "${close[@]}" -o "$tmp/central.png"
 $v render "${close[@]}" --gradient sobel -o "$tmp/sobel.png"
 oiiotool "$tmp"/central.png "$tmp"/sobel.png --mosaic 2x1 -o $d/gradients.png
@@ -53,7 +53,7 @@ $v batch --scene data/scenes/cranium_ct.json --orbit 8 --elevation 10 --progress
   -o "$tmp/turn/{name}_{frame:02}.png" data/cranium_ct.vti >/dev/null
 oiiotool "$tmp"/turn/cranium_ct_0{0..7}.png --mosaic 8x1 --resize 1536x192 -o $d/batch_orbit.png
 # Cropping: the whole head, a crop box (the right half), an oblique clip plane, an axial crop.
-cut=(data/cranium_ct.vti --tf ct-skin-bone --azimuth 150 --elevation 10 --shading blinn-phong --size 320x320)
+cut=(data/cranium_ct.vti --tf ct-skin-bone --azimuth 30 --elevation 10 --shading blinn-phong --size 320x320)
 $v render "${cut[@]}" -o "$tmp/whole.png"
 $v render "${cut[@]}" --crop=0,122,0,244,0,160.5 -o "$tmp/crop.png"
 $v render "${cut[@]}" --clip-plane 122,140,80,0,-1,0.3 -o "$tmp/clip.png"
@@ -63,8 +63,8 @@ oiiotool "$tmp"/whole.png "$tmp"/crop.png "$tmp"/clip.png "$tmp"/axial.png --mos
 # shading under the headlight; single scattering lit from the upper left with shadow
 # rays, with the light volume, and blended with the surface shading.
 lit=(--model single-scattering --light-intensity 18)
-ctv=(data/cranium_ct.vti --azimuth 150 --elevation 10 --size 320x320)
-ctl=(--light-direction 1.366,0.366,1)
+ctv=(data/cranium_ct.vti --azimuth 30 --elevation 10 --size 320x320)
+ctl=(--light-direction 1.366,-0.366,1)
 mrv=(data/mri/ch2better.nii.gz --azimuth 30 --elevation 10 --size 320x320)
 mrl=(--light-direction -0.5,-1.2,1)
 for s in ct mr; do
