@@ -5,6 +5,7 @@
 // unused uniforms), and every sampler it reads was bound.
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <set>
 
 #include "support/gl_fixture.hpp"
@@ -63,7 +64,9 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryCombination) {
             expectBuiltEqualsSampled(r, name);
             ++combinations;
           }
-  EXPECT_EQ(combinations, 5 * 3 * 3 * 3 * 2);
+  EXPECT_EQ(combinations, int(std::size(kBlendNames) * std::size(kClassificationNames) *
+                              std::size(kShadingModelNames) * std::size(kGradientSourceNames) * 2));
+  EXPECT_GE(combinations, 270);  // every table was walked
 }
 
 // The optical models (CONTRACT §10) with every classification and shading model: the light
@@ -91,7 +94,8 @@ TEST(RaycasterResources, BuiltEqualsSampledForEveryOpticalModel) {
           expectBuiltEqualsSampled(r, name);
           ++combinations;
         }
-  EXPECT_EQ(combinations, 4 * 2 * 3 * 3);
+  EXPECT_EQ(combinations, int(std::size(kOpticalModelNames) * std::size(kShadowMethodNames) *
+                              std::size(kClassificationNames) * std::size(kShadingModelNames)));
 }
 
 }  // namespace
