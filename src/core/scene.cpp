@@ -31,6 +31,15 @@ std::optional<StepLength> stepField(JsonFields& f, const char* key) {
   return step;
 }
 
+// A number field in [lo, hi] (`range` as the error states it) into `out`, when present.
+void numberWithin(JsonFields& f, const char* key, double lo, double hi, const char* range,
+                  double& out) {
+  if (auto x = f.number(key)) {
+    if (!(*x >= lo && *x <= hi)) f.fail(key, std::string("must be in ") + range);
+    out = *x;
+  }
+}
+
 void parseCamera(JsonFields f, CameraSpec& c) {
   c.position = f.vec3("position");
   c.focalPoint = f.vec3("focal_point");
@@ -54,16 +63,10 @@ void parseShading(JsonFields f, Shading& s) {
   // The coefficients of CONTRACT §3 in VTK's ranges (vtkVolumeProperty clamps ka, kd, ks
   // to [0, 1] and the specular power to [0, 128]): a negative one would make negative
   // light, a negative power radiance without bound.
-  auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
-    if (auto v = f.number(key)) {
-      if (!(*v >= lo && *v <= hi)) f.fail(key, std::string("must be in ") + range);
-      out = *v;
-    }
-  };
-  within("ambient", 0, 1, "[0, 1]", s.ambient);
-  within("diffuse", 0, 1, "[0, 1]", s.diffuse);
-  within("specular", 0, 1, "[0, 1]", s.specular);
-  within("shininess", 0, 128, "[0, 128] (VTK's specular power)", s.shininess);
+  numberWithin(f, "ambient", 0, 1, "[0, 1]", s.ambient);
+  numberWithin(f, "diffuse", 0, 1, "[0, 1]", s.diffuse);
+  numberWithin(f, "specular", 0, 1, "[0, 1]", s.specular);
+  numberWithin(f, "shininess", 0, 128, "[0, 128] (VTK's specular power)", s.shininess);
   if (auto v = f.number("roughness")) {
     if (!(*v > 0 && *v <= 1)) f.fail("roughness", "must be in (0, 1]");
     s.roughness = *v;
@@ -113,16 +116,10 @@ void parsePreintegration(JsonFields f, RenderSettings& r) {
 }
 
 void parseInteraction(JsonFields f, InteractionSettings& i) {
-  auto within = [&](const char* key, double lo, double hi, const char* range, double& out) {
-    if (auto x = f.number(key)) {
-      if (!(*x >= lo && *x <= hi)) f.fail(key, std::string("must be in ") + range);
-      out = *x;
-    }
-  };
-  within("scale", 0.125, 1, "[0.125, 1]", i.scale);
-  within("step_factor", 1, 16, "[1, 16]", i.stepFactor);
-  within("target_ms", 0, 10000, "[0, 10000] (0: the scale stays)", i.targetMs);
-  within("idle_seconds", 0, 60, "[0, 60]", i.idleSeconds);
+  numberWithin(f, "scale", 0.125, 1, "[0.125, 1]", i.scale);
+  numberWithin(f, "step_factor", 1, 16, "[1, 16]", i.stepFactor);
+  numberWithin(f, "target_ms", 0, 10000, "[0, 10000] (0: the scale stays)", i.targetMs);
+  numberWithin(f, "idle_seconds", 0, 60, "[0, 60]", i.idleSeconds);
   f.finish();
 }
 

@@ -121,7 +121,8 @@ const std::vector<SettingKey>& settingKeys() {
        enumChoices<TextureFormat>() + " (auto: R16 on a GPU; on software GL R16 for integer data "
                                       "within 65536 steps, else R32F)"},
       {"tf-table-size", nullptr, "/render/tf_table_size", Kind::integer,
-       "Texels of the transfer-function table (4096)"},
+       "Texels of the transfer-function table, in [2, 65536] and at most the GL context's "
+       "GL_MAX_TEXTURE_SIZE (16384 on llvmpipe) (4096)"},
   };
   return keys;
 }

@@ -39,7 +39,7 @@ GLuint Raycaster::program(const Frame& frame, const GpuPlan& plan) {
 
 // The size checks of a frame, before any work: the renderbuffer's limit, and the float
 // image's memory.
-void Raycaster::checkFrameSize(const Frame& frame) const {
+void Raycaster::checkLimits(const Frame& frame) const {
   const RenderSettings& settings = frame.settings();
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -54,13 +54,21 @@ void Raycaster::checkFrameSize(const Frame& frame) const {
     throw Error("/render/width, /render/height (--size)", size + " pixels exceed the supported " +
                                                               std::to_string(1 << 27) +
                                                               " (4 GiB of float image)");
+  // The TF table and the segment table are 1D textures of tf_table_size texels: the scene
+  // allows 65536, this context what GL_MAX_TEXTURE_SIZE says (16384 on llvmpipe).
+  GLint maxTexture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  if (settings.tfTableSize > maxTexture)
+    throw Error("/render/tf_table_size (--tf-table-size)",
+                std::to_string(settings.tfTableSize) + " texels exceed this GL context's " +
+                    std::to_string(maxTexture) + " (GL_MAX_TEXTURE_SIZE)");
 }
 
 void Raycaster::draw(const Frame& frame) {
   if (!volume_.texture) throw Error("render", "no volume uploaded");
   const GpuPlan plan = planOf(frame);
   const double step = frame.step();
-  checkFrameSize(frame);
+  checkLimits(frame);
   // Every ray's loop is bounded by the segments the longest ray through the box can have;
   // llvmpipe also caps a pixel's loop iterations at 65535, which would cut rays short
   // silently. The step may come from --step, the scene, a sweep or the volume's spacing.
@@ -115,18 +123,27 @@ void Raycaster::setUniforms(const Frame& frame, const GpuPlan& plan) {
   }
 }
 
+// Read back in bands of rows of at most 256 MiB: one glReadPixels of 2^31 bytes or more
+// (2^27 float pixels, the largest image allowed) overflows inside Mesa's read-back, and a
+// whole second copy of the image would double its memory.
 Image Raycaster::render(const Frame& frame) {
   draw(frame);
-  const RenderSettings& settings = frame.settings();
+  const int width = frame.width(), height = frame.height();
   glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer.id());
-  Image image(settings.width, settings.height);
-  std::vector<glm::vec4> rows(image.pixels.size());
+  Image image(width, height);
+  constexpr std::size_t kBandBytes = std::size_t(1) << 28;
+  const int bandRows = int(std::clamp<std::size_t>(
+      kBandBytes / (sizeof(glm::vec4) * std::size_t(width)), 1, std::size_t(height)));
+  std::vector<glm::vec4> band(std::size_t(bandRows) * width);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, settings.width, settings.height, GL_RGBA, GL_FLOAT, rows.data());
-  // GL's first row is the bottom one; the Image's is the top.
-  for (int j = 0; j < settings.height; ++j)
-    std::copy_n(rows.begin() + std::size_t(settings.height - 1 - j) * settings.width,
-                settings.width, image.pixels.begin() + std::size_t(j) * settings.width);
+  for (int y0 = 0; y0 < height; y0 += bandRows) {  // y0: GL's row, up from the bottom
+    const int rows = std::min(bandRows, height - y0);
+    glReadPixels(0, y0, width, rows, GL_RGBA, GL_FLOAT, band.data());
+    // GL's first row is the bottom one; the Image's is the top.
+    for (int r = 0; r < rows; ++r)
+      std::copy_n(band.begin() + std::size_t(r) * width, width,
+                  image.pixels.begin() + std::size_t(height - 1 - (y0 + r)) * width);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   gl::checkError("readback");
   return image;

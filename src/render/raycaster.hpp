@@ -120,7 +120,7 @@ class Raycaster {
   void ensureTarget(int width, int height, bool walkRecord);
   PixelRect pixelsMeetingVolume(const Frame& frame) const;
   double drawIntoTarget(const Frame& frame);  // ms
-  void checkFrameSize(const Frame& frame) const;
+  void checkLimits(const Frame& frame) const;
   // Software GL with shadow rays: the shader counts each pixel's loop iterations.
   bool countsLoopIterations(const Frame& frame) const;
   void checkLoopIterations() const;

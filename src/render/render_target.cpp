@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
 
 #include "core/error.hpp"
 #include "render/raycaster.hpp"
@@ -36,8 +37,15 @@ void Raycaster::ensureTarget(int width, int height, bool walkRecord) {
     glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, t.walkRecord.id(), 0);
   }
   glNamedFramebufferDrawBuffers(fbo.id(), walkRecord ? 2 : 1, buffers);
-  if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("render", "the float framebuffer is incomplete");
+  if (GLenum status = glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER);
+      status != GL_FRAMEBUFFER_COMPLETE) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "this GL context cannot make a %d x %d float framebuffer (%.2g GiB; status "
+                  "0x%x)",
+                  width, height, double(width) * height * 16 / double(1 << 30), unsigned(status));
+    throw Error("/render/width, /render/height (--size)", text);
+  }
   gl::checkError("framebuffer");
   t.framebuffer = std::move(fbo);
   t.size = {width, height};

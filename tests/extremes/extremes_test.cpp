@@ -118,6 +118,35 @@ TEST(Extremes, OpacitiesZeroTinyNearOneAndOne) {
   }
 }
 
+// The TF table at its limits: 2 texels (the scene's least), the context's
+// GL_MAX_TEXTURE_SIZE (the most a 1D texture takes here), and one above it, refused before
+// any work with that limit. The cube's constant field gives alpha = 1 - (1 - a)^10 at
+// every size.
+TEST(Extremes, TransferFunctionTablesAtTheirLimits) {
+  Cube c;
+  test::sharedContext();
+  GLint maxTexture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  ASSERT_GE(maxTexture, 2);
+  const double a = 0.2, alpha = 1 - std::pow(1 - a, 10.0);
+  for (int size : {2, maxTexture - 1, maxTexture}) {
+    c.settings.tfTableSize = size;
+    Image im = test::renderVolume(c.volume, test::constantTf({1, 0.5, 0.25}, a), c.camera,
+                                  c.settings, 0.5);
+    expectFinite(im);
+    EXPECT_NEAR(im.at(4, 4).a, alpha, 1e-5) << size;
+  }
+  c.settings.tfTableSize = maxTexture + 1;
+  try {
+    test::renderVolume(c.volume, test::constantTf({1, 0.5, 0.25}, a), c.camera, c.settings, 0.5);
+    ADD_FAILURE() << "a table of " << maxTexture + 1 << " texels was not refused";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_TEXTURE_SIZE"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(maxTexture)), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Extremes, ExtinctionSoLargeOneStepIsOpaque) {
   Cube c;
   c.settings.background = {0, 1, 0};
@@ -332,21 +361,27 @@ TEST(Extremes, SixteenBitAgainstFloatOnATwelveBitCt) {
 // A 4096 x 4096 image of the cube seen straight on (orthographic, the box's face filling
 // the middle half): every pixel whose ray crosses the face holds the analytic
 // 1 - 0.9^10, every other one the background, with the boundary where CONTRACT §5 puts it.
-TEST(Extremes, A4096By4096Image) {
+// The constant cube seen orthographically over 20 mm of height at W x H pixels: alpha is
+// 1 - 0.9^10 on the cube's face and 0 off it, at pixels sampled across the whole image (so
+// a row or band of rows read back wrong, or flipped, shows).
+void expectCubeImage(int width, int height) {
   Cube c;
   RenderSettings s = c.settings;
-  s.width = s.height = 4096;
+  s.width = width;
+  s.height = height;
   CameraSpec spec;
-  spec.parallelScale = 10;  // 20 mm of view over the 10 mm face
+  spec.parallelScale = 10;  // 20 mm of view height over the 10 mm face
   Image im = test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1),
                                 spec.resolve(c.volume.bounds()), s, 0.5);
-  expectFinite(im);
-  const double full = 1 - std::pow(0.9, 10.0);
+  ASSERT_EQ(im.width, width);
+  ASSERT_EQ(im.height, height);
+  const double full = 1 - std::pow(0.9, 10.0), aspect = double(width) / height;
   int inside = 0, outside = 0;
-  for (int j = 1; j < 4096; j += 97)
-    for (int i = 3; i < 4096; i += 89) {
+  for (int j = 1; j < height; j += std::max(height / 42, 1) + 1)
+    for (int i = 3; i < width; i += std::max(width / 46, 1) + 1) {
+      ASSERT_TRUE(std::isfinite(im.at(i, j).a) && std::isfinite(im.at(i, j).r)) << i << ", " << j;
       // Pixel centre in mm from the face's centre; the face spans [-5, 5].
-      double x = ((i + 0.5) / 4096 - 0.5) * 20, z = (0.5 - (j + 0.5) / 4096) * 20;
+      double x = ((i + 0.5) / width - 0.5) * 20 * aspect, z = (0.5 - (j + 0.5) / height) * 20;
       bool hit = std::abs(x) < 5 - 1e-3 && std::abs(z) < 5 - 1e-3;
       bool miss = std::abs(x) > 5 + 1e-3 || std::abs(z) > 5 + 1e-3;
       if (hit) {
@@ -358,8 +393,28 @@ TEST(Extremes, A4096By4096Image) {
         ++outside;
       }
     }
-  EXPECT_GT(inside, 400);  // a quarter of the ~1900 samples
-  EXPECT_GT(outside, 1200);
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(outside, 300);
+}
+
+TEST(Extremes, A4096By4096Image) {
+  expectCubeImage(4096, 4096);
+}
+
+// The largest image allowed, 2^27 pixels (16384 x 8192: a 2 GiB float target and a 2 GiB
+// image; its single read-back overflowed inside Mesa until it went in bands), and one row
+// more, refused before any work with the limit.
+TEST(Extremes, AnImageAtThePixelLimit) {
+  expectCubeImage(16384, 8192);
+  Cube c;
+  c.settings.width = 16384;
+  c.settings.height = 8193;
+  try {
+    test::renderVolume(c.volume, test::constantTf({1, 1, 1}, 0.1), c.camera, c.settings, 0.5);
+    ADD_FAILURE() << "16384 x 8193 was not refused";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("134217728"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

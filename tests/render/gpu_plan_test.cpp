@@ -6,16 +6,15 @@
 
 #include <cmath>
 
+#include "support/phantoms.hpp"
+
 namespace volray {
 namespace {
 
+// 4^3 voxels of an anisotropic spacing; the plan reads its size and mask, not its values.
 Volume grid() {
-  Volume v;
-  v.dims = {4, 4, 4};
-  v.spacing = {0.8, 0.5, 2.0};
-  v.values.assign(64, 0.0f);
-  v.finalize("grid");
-  return v;
+  return test::makeVolume({4, 4, 4}, {0.8, 0.5, 2.0}, {0, 0, 0},
+                          [](const glm::dvec3&) { return 0.0; });
 }
 
 TransferFunction whiteTf() {

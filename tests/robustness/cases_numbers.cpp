@@ -80,6 +80,10 @@ std::vector<Case> numberCases() {
       flag("PreintegrationTableHuge", "--classify preintegrated --preint-size 100000", "--preint"),
       flag("TfTableZero", "--tf-table-size 0", "--tf-table-size"),
       flag("TfTableHuge", "--tf-table-size 1000000000", "--tf-table-size"),
+      // Within the scene's [2, 65536] but past what the context's 1D textures take
+      // (GL_MAX_TEXTURE_SIZE: 16384 on llvmpipe): refused with that limit, not a GL error.
+      flag("TfTableAboveTheContextsLimit", "--tf-table-size 16385", "GL_MAX_TEXTURE_SIZE"),
+      flag("TfTableAtTheScenesLimit", "--tf-table-size 65536", "GL_MAX_TEXTURE_SIZE"),
       flag("CropInverted", "--crop=5,-5,-5,5,-5,5", "--crop"),
       flag("CropNan", "--crop=nan,5,-5,5,-5,5", "--crop"),
       flag("ClipPlaneZeroNormal", "--clip-plane 0,0,0,0,0,0", "--clip-plane"),
