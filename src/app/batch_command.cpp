@@ -268,16 +268,40 @@ ViewScenes parseViewScenes(const BatchPlan& plan) {
     try {
       Scene s = Scene::parse(v.scene, job.source + " (view " + std::to_string(v.frame) + ")",
                              job.baseDir, &job.origins);
-      std::string ext = fs::path(v.output).extension().string();
-      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
-        throw Error(v.output, "unsupported image extension (use .png, .tif or .exr)");
       out.scenes[k] = std::move(s);
     } catch (const Error& e) {
       out.errors[k] = e.what();
     }
   }
   return out;
+}
+
+// Outputs the batch cannot write, refused before any work in one line (naming how many
+// views share the fault): an image type it does not write, or an image or the scene beside
+// it that would replace what its job reads (volume, scene file, TF file, the manifest).
+void refuseBadOutputs(const BatchPlan& plan, const ViewScenes& views, const std::string& manifest) {
+  std::optional<std::string> first;
+  std::size_t bad = 0;
+  for (std::size_t k = 0; k < plan.views.size(); ++k) {
+    if (!views.scenes[k]) continue;  // its scene's error is the view's report
+    const BatchView& v = plan.views[k];
+    const Scene& s = *views.scenes[k];
+    try {
+      std::string ext = fs::path(v.output).extension().string();
+      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
+        throw Error(v.output, "unsupported image extension (use .png, .tif or .exr)");
+      for (const std::string& written : {v.output, v.output + ".json"})
+        for (const std::string& input :
+             {s.volume, plan.jobs[v.job].sceneFile, manifest, s.transferFunctionName.value_or("")})
+          refuseOutputOverInput(written, input);
+    } catch (const Error& e) {
+      if (!first) first = e.what();
+      ++bad;
+    }
+  }
+  if (first)
+    throw Error(*first + (bad > 1 ? " (and " + std::to_string(bad - 1) + " more views)" : ""));
 }
 
 // This shard's views that are still to render (with --resume, those whose image and scene
@@ -363,6 +387,7 @@ void runBatch(const BatchFlags& f) {
   if (f.backend != "auto") backendFromString(f.backend);  // the name, checked now
   const BatchPlan plan = planOf(f);
   const ViewScenes views = parseViewScenes(plan);
+  refuseBadOutputs(plan, views, f.scene.empty() ? f.inputs.front() : "");
   std::size_t failedJobs = 0;
   for (const BatchJob& job : plan.jobs)
     if (job.error) {

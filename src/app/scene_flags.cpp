@@ -83,6 +83,9 @@ Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra) {
 void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, const Scene& scene) {
   refuseOutputOverInput(output, scene.volume);
   refuseOutputOverInput(output, f.sceneFile.empty() ? f.input : f.sceneFile);
+  // A TF named by a file (--tf FILE, or the scene's "transfer_function"); a preset's name
+  // names no file and passes.
+  if (scene.transferFunctionName) refuseOutputOverInput(output, *scene.transferFunctionName);
 }
 
 void checkOutputPath(const std::string& path) {

@@ -52,7 +52,8 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f);
 // parsed once.
 Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra = {});
 
-// Throws when `output` names the command's volume or its scene file (refuseOutputOverInput).
+// Throws when `output` names the command's volume, its scene file or its TF file
+// (refuseOutputOverInput).
 void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, const Scene& scene);
 
 // Throws unless `path` is "-" (PNG on stdout) or ends in .png, .tif, .tiff or .exr and its

@@ -39,6 +39,7 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
              const std::optional<std::string>& volume, const Json* overrides,
              const std::string& overridesWhere, const Views& views, const std::string& pattern,
              const std::string& outputBase, const ScenePatch& flags) {
+  job.sceneFile = scenePath;
   Json scene;
   try {
     scene = Scene::readJson(scenePath);

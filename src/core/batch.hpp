@@ -33,6 +33,7 @@ struct BatchJob {
   std::string name;                  // for {name} and messages
   std::string source;                // "manifest.json: /jobs/2", for errors
   std::string baseDir;               // the scene file's folder (relative paths in it)
+  std::string sceneFile;             // the job's scene file (an input its outputs must spare)
   FieldOrigins origins;              // who set the overridden fields, for Scene::parse's errors
   std::optional<std::string> error;  // the job could not be planned: reported, skipped
 };

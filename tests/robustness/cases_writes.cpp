@@ -119,6 +119,29 @@ std::vector<Case> writeCases() {
        "volray reference p.vti --size 8x8 -o same.exr --error-image same.exr",
        {"same.exr"}},
       {"BenchCsvOverItsMarkdown", W, bench + "--csv t.txt --markdown t.txt", {"t.txt"}},
+      // Every file a command reads is spared: the TF file too (one mistyped name).
+      {"BenchCsvOverItsTf",
+       W,
+       bench + "--tf tf.json --csv tf.json",
+       {"tf.json", "is also an input"}},
+      {"BenchMarkdownOverItsTf",
+       W,
+       bench + "--tf tf.json --markdown tf.json",
+       {"tf.json", "is also an input"}},
+      // A batch job's outputs spare its inputs: the scene written beside m.png would be the
+      // manifest itself.
+      {"BatchSceneBesideOverItsManifest",
+       W,
+       "volray batch m.png.json --progress lines",
+       {"m.png.json", "is also an input"},
+       [](const Kit& k) {
+         k.write("m.png.json", R"({"jobs": [{"scene": "scene.json", "output": "m.png"}]})");
+       }},
+      // One wrong extension in a 6-view pattern: one refusal before any work.
+      {"BatchPatternWithAWrongExtension",
+       W,
+       "volray batch --scene scene.json p.vti --orbit 6 --size 8x8 -o 'o{frame}.jpg'",
+       {"o0.jpg", "unsupported image extension", "5 more views"}},
       {"OutputIsAFolder",
        W,
        "volray render p.vti --size 16x16 -o out.png",
