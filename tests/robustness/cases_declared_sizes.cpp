@@ -34,6 +34,42 @@ std::size_t appendedStart(const Kit& k, const std::string& name) {
   return bytes.find('_', bytes.find("<AppendedData")) + 1;
 }
 
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t k = 0; k < bytes.size(); k += 3) {
+    std::uint32_t n = std::uint32_t(std::uint8_t(bytes[k])) << 16;
+    if (k + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[k + 1])) << 8;
+    if (k + 2 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[k + 2]));
+    out += digits[(n >> 18) & 63];
+    out += digits[(n >> 12) & 63];
+    out += k + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
+    out += k + 2 < bytes.size() ? digits[n & 63] : '=';
+  }
+  return out;
+}
+
+// A 4 x 3 x 2 .vti of shorts whose one array is inline: `format` "binary" (base64 of the
+// UInt32 byte count and the voxels) or "ascii"; `keep` of its content's characters kept.
+std::string inlineVti(const std::string& format, double keep) {
+  std::string voxelBytes;
+  for (int n = 0; n < 24; ++n) voxelBytes += le16(std::int16_t(10 * n));
+  std::string content;
+  if (format == "binary") {
+    content = base64(le32(48) + voxelBytes);
+  } else {
+    for (int n = 0; n < 24; ++n) content += std::to_string(10 * n) + " ";
+  }
+  if (keep < 1) content.resize(std::size_t(double(content.size()) * keep) / 4 * 4);
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" "
+         "byte_order=\"LittleEndian\" header_type=\"UInt32\">\n"
+         "  <ImageData WholeExtent=\"0 3 0 2 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+         "    <Piece Extent=\"0 3 0 2 0 1\">\n      <PointData Scalars=\"v\">\n"
+         "        <DataArray type=\"Int16\" Name=\"v\" format=\"" +
+         format + "\">" + content +
+         "</DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
+}
+
 void sh(const Kit& k, const std::string& cmd) {
   if (std::system(("cd " + k.dir() + " && " + cmd).c_str()) != 0) std::abort();
 }
@@ -60,6 +96,26 @@ std::vector<Case> declaredSizeCases() {
        info + "p.vti",
        {"p.vti"},
        [](auto& k) { k.truncate("p.vti", 1500); }},
+      // Inline arrays cut short: VTK fills what they lack with zeros, without a word.
+      {"VtiInlineBinaryCutToAQuarter",
+       D,
+       info + "i.vti",
+       {"i.vti", "DataArray"},
+       [](auto& k) { k.write("i.vti", inlineVti("binary", 0.25)); }},
+      {"VtiInlineAsciiCutToAQuarter",
+       D,
+       info + "i.vti",
+       {"i.vti", "DataArray"},
+       [](auto& k) { k.write("i.vti", inlineVti("ascii", 0.25)); }},
+      {"VtiInlineWhole",  // the same files whole read, so the refusals above are the cut's
+       D,
+       info + "b.vti && volray info a.vti",
+       {},
+       [](auto& k) {
+         k.write("b.vti", inlineVti("binary", 1.0));
+         k.write("a.vti", inlineVti("ascii", 1.0));
+       },
+       0},
       {"VtiCutInItsHeader",
        D,
        info + "p.vti",

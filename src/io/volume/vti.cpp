@@ -4,6 +4,7 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -73,12 +74,6 @@ std::string decodeBase64(const std::string& text) {
   return out;
 }
 
-// What the appended data's headers declare, checked against the file before VTK reads it:
-// VTK reads an appended block cut short as zeros, with no error. Per DataArray with
-// format="appended": the block header (header_type, UInt32 by default) gives the bytes of
-// an uncompressed array, or a compressed one's blocks; those must be the extent's voxels x
-// components x type size, and the file must hold every byte of the block (base64: every
-// character).
 // The appended data ends before the closing tag: its last occurrence, in the file's last
 // 4 KiB (after the data, only whitespace and the closing tags follow).
 std::uint64_t appendedDataEnd(const std::string& path) {
@@ -92,6 +87,63 @@ std::uint64_t appendedDataEnd(const std::string& path) {
   return tailStart + close;
 }
 
+// Inline arrays (format="binary", base64 in the element, or "ascii"), checked against the
+// extent before VTK reads them: VTK fills what a cut array lacks with zeros, with no error.
+// An uncompressed binary array's characters must decode to its header and every byte of
+// the extent's voxels x components; an ascii array must hold as many numbers. (A
+// compressed inline array's blocks are checked by the decompressor, which fails on a cut.)
+void checkInlineData(const std::string& path, std::uint64_t voxels) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string vtkFile = text.substr(0, text.find('>', text.find("<VTKFile")));
+  const std::uint64_t headerBytes = attribute(vtkFile, "header_type") == "UInt64" ? 8 : 4;
+  const bool compressed = !attribute(vtkFile, "compressor").empty();
+  // The point data's arrays hold a value per voxel (cell and field data hold other counts).
+  const auto pointData = text.find("<PointData"), pointDataEnd = text.find("</PointData>");
+  if (pointData == std::string::npos || pointDataEnd == std::string::npos) return;
+  for (auto at = text.find("<DataArray", pointData); at != std::string::npos && at < pointDataEnd;
+       at = text.find("<DataArray", at + 1)) {
+    const auto tagEnd = text.find('>', at);
+    if (tagEnd == std::string::npos) break;
+    const std::string array = text.substr(at, tagEnd - at);
+    const std::string format = attribute(array, "format");
+    if (format != "binary" && format != "ascii") continue;
+    if (array.back() == '/') continue;  // an empty element: VTK refuses it itself
+    const auto close = text.find("</DataArray>", tagEnd);
+    if (close == std::string::npos)
+      throw Error(path, "a DataArray has no </DataArray>: the file is cut");
+    const std::string name = attribute(array, "Name");
+    std::uint64_t components = countAttribute(path, array, "NumberOfComponents", 1, 1 << 20);
+    const std::uint64_t values = voxels * components;
+    const std::uint64_t need = values * scalarBytes(path, attribute(array, "type"));
+    std::uint64_t held = 0;
+    if (format == "ascii") {
+      std::istringstream numbers(text.substr(tagEnd + 1, close - tagEnd - 1));
+      for (std::string token; held < values && numbers >> token;) ++held;
+      if (held < values)
+        throw Error(path, "DataArray \"" + name + "\" holds " + std::to_string(held) +
+                              " numbers; its extent needs " + std::to_string(values));
+    } else if (!compressed) {
+      std::uint64_t chars = 0;
+      for (std::size_t k = tagEnd + 1; k < close; ++k)
+        chars +=
+            std::isalnum(static_cast<unsigned char>(text[k])) || text[k] == '+' || text[k] == '/';
+      held = chars * 6 / 8;  // the bytes those base64 characters decode to
+      // (2 bytes of slack: a header encoded apart from the data pads its own group.)
+      if (held + 2 < headerBytes + need)
+        throw Error(path, "truncated: DataArray \"" + name + "\" decodes to " +
+                              std::to_string(held) + " bytes; its header and extent need " +
+                              std::to_string(headerBytes + need));
+    }
+  }
+}
+
+// What the appended data's headers declare, checked against the file before VTK reads it:
+// VTK reads an appended block cut short as zeros, with no error. Per DataArray with
+// format="appended": the block header (header_type, UInt32 by default) gives the bytes of
+// an uncompressed array, or a compressed one's blocks; those must be the extent's voxels x
+// components x type size, and the file must hold every byte of the block (base64: every
+// character).
 void checkAppendedData(const std::string& path, const std::string& head, std::uint64_t voxels) {
   auto appended = head.find("<AppendedData");
   if (appended == std::string::npos) return;  // inline arrays: VTK checks their length
@@ -201,10 +253,14 @@ Volume readVti(const std::string& path, const VolumeLoadOptions& options) {
     }
   }
 
-  if (head.find("byte_order=\"BigEndian\"") == std::string::npos)
-    checkAppendedData(path, head,
-                      std::uint64_t(e[1] - e[0] + 1) * std::uint64_t(e[3] - e[2] + 1) *
-                          std::uint64_t(e[5] - e[4] + 1));
+  const std::uint64_t voxels = std::uint64_t(e[1] - e[0] + 1) * std::uint64_t(e[3] - e[2] + 1) *
+                               std::uint64_t(e[5] - e[4] + 1);
+  if (head.find("byte_order=\"BigEndian\"") == std::string::npos) {
+    if (head.find("<AppendedData") == std::string::npos)
+      checkInlineData(path, voxels);
+    else
+      checkAppendedData(path, head, voxels);
+  }
 
   vtkNew<vtkXMLImageDataReader> reader;
   Conversion conv;
