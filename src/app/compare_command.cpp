@@ -30,7 +30,10 @@ void runCompare(const CompareFlags& f) {
   }
   Image a = readImage(f.a), b = readImage(f.b);
   ImageDifference d = compareImages(a, b);
-  if (!f.errorImagePath.empty()) writeImage(f.errorImagePath, errorImage(a, b, f.scale));
+  if (!f.errorImagePath.empty()) {
+    const Json description = {{"volray_error_image", {{"a", f.a}, {"b", f.b}, {"white", f.scale}}}};
+    writeImage(f.errorImagePath, errorImage(a, b, f.scale), description.dump());
+  }
   if (f.json) {
     Json j = {{"a", f.a},
               {"b", f.b},

@@ -26,7 +26,9 @@ void runImageInfo(const std::string& path, bool json) {
   Image image = readImage(path);
   std::string text = readImageDescription(path);
   Json description = Json::parse(text, nullptr, false);
-  bool ours = description.is_object() && description.contains("volray_frame");
+  bool ours = description.is_object() &&
+              (description.contains("volray_frame") || description.contains("volray_reference") ||
+               description.contains("volray_error_image"));
   if (json) {
     Json j = {{"file", path}, {"width", image.width}, {"height", image.height}};
     j["description"] = ours ? description : Json(text);
@@ -38,6 +40,22 @@ void runImageInfo(const std::string& path, bool json) {
   if (!ours) {
     std::printf("description %s\n", text.empty() ? "(none: not written by volray)" : text.c_str());
     return;
+  }
+  if (description.contains("volray_error_image")) {
+    const Json& e = description["volray_error_image"];
+    std::printf("error image |%s - %s| per pixel, white at %.4g\n", e.value("a", "?").c_str(),
+                e.value("b", "?").c_str(), e.value("white", 0.0));
+    return;
+  }
+  if (description.contains("volray_reference")) {
+    const Json& r = description["volray_reference"];
+    if (description.contains("volray_reference_error"))
+      std::printf("reference   the error estimate of %s\n",
+                  description["volray_reference_error"].value("of", "?").c_str());
+    std::printf("reference   CPU integrator, tolerance %.3g: error estimate max %.3g, mean %.3g\n",
+                r.value("tolerance", 0.0), r.value("max_error_estimate", 0.0),
+                r.value("mean_error_estimate", 0.0));
+    if (!description.contains("volray_frame")) return;
   }
   const Json& frame = description["volray_frame"];
   const Json& render = frame["render"];

@@ -50,9 +50,15 @@ void runReference(const ReferenceFlags& f) {
   auto start = std::chrono::steady_clock::now();
   ReferenceResult r = renderReference(volume, frame, options);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // Both images or neither.
-  writeImage(f.output, r.image, "", [&] {
-    if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate);
+  // Both images or neither; each says what it is (volray info reads it).
+  const Json reference = {{"tolerance", f.tolerance},
+                          {"max_error_estimate", r.maxErrorEstimate},
+                          {"mean_error_estimate", r.meanErrorEstimate}};
+  const Json description = {{"volray_frame", frame.toJson()}, {"volray_reference", reference}};
+  const Json errorDescription = {{"volray_reference_error", {{"of", f.output}}},
+                                 {"volray_reference", reference}};
+  writeImage(f.output, r.image, description.dump(), [&] {
+    if (!f.errorImage.empty()) writeImage(f.errorImage, r.errorEstimate, errorDescription.dump());
   });
   std::printf(
       "%s: %d x %d, tolerance %.3g: error estimate max %.3g, mean %.3g (bound %s), %.1f s\n",

@@ -85,6 +85,28 @@ TEST(Cli, ImagesCarryTheirFrameAndTheirAccuracy) {
   }
 }
 
+// The reference's image and its error estimate, and compare's error image, say what they
+// are too: `volray info` reads them as volray's, not as foreign images.
+TEST(Cli, ReferenceAndErrorImagesCarryWhatTheyAre) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  const std::string ref = dir.file("ref.exr"), err = dir.file("err.exr"), diff = dir.file("d.png");
+  Result r =
+      run("reference " + dir.file("p.vti") + " --size 8x8 -o " + ref + " --error-image " + err);
+  ASSERT_EQ(r.status, 0) << r.output;
+  Result info = run("info " + ref + " --json");
+  ASSERT_EQ(info.status, 0) << info.output;
+  auto j = nlohmann::json::parse(info.output)["description"];
+  EXPECT_TRUE(j.contains("volray_frame")) << info.output;
+  EXPECT_GT(j["volray_reference"]["tolerance"].get<double>(), 0);
+  EXPECT_NE(run("info " + ref).output.find("reference   CPU integrator"), std::string::npos);
+  EXPECT_NE(run("info " + err).output.find("the error estimate of " + ref), std::string::npos);
+  ASSERT_EQ(run("compare " + ref + " " + ref + " --error-image " + diff).status, 0);
+  Result text = run("info " + diff);
+  EXPECT_NE(text.output.find("error image |" + ref), std::string::npos) << text.output;
+  EXPECT_EQ(text.output.find("not written by volray"), std::string::npos) << text.output;
+}
+
 TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
   test::TempDir dir;
   writeVolume(dir.file("p.vti"), test::blobPhantom());
