@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace volray {
 
@@ -88,112 +89,154 @@ struct Ladder {
   int accepted = -1;  // index of the coarsest trial whose estimate meets E
 };
 
-// Probes one classification from coarse to fine until the Richardson estimate of a step
-// is a quarter of E (the steps that may meet E then lie at least one level coarser, with a
-// finer probe to be measured against), or the steps that meet E are settled (see the
-// loop), or the finest step. Then each step's estimate is its distance to the finest probe
-// plus the finest probe's own Richardson estimate: by the triangle inequality an upper
-// bound of its error as long as that last estimate is one, and within it of the truth.
-// `winningStep`: a probe finer than it cannot win (another mode met E at that step more
-// cheaply): the climb stops two levels below it, those levels being the reference (a
-// slowly converging mode needs a fine one: its Richardson tail is D / (2^p - 1)).
-Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
-             int width, int height, const RenderProbe& probe, double minStep,
-             double winningStep = 0) {
-  double spacing = volume.smallestSpacing();
+// A frame's probe at one step (its size, classification and everything else fixed).
+using StepProbe = std::function<ProbeImage(double step)>;
+
+// The ladder of one classification as it is climbed: its trials, their images, the orders
+// measured on the way, and the order taken for the finest probe's estimate.
+struct Climb {
   Ladder ladder;
   std::vector<Image> images;
   std::vector<double> orders;
-  double order = 1.0;  // the order used for the finest probe's estimate
+  double order = 1.0;
+};
+
+// The trial of a probe at `step`, its image kept beside it.
+void addTrial(Climb& c, Classification mode, double step, ProbeImage probed) {
+  AccuracyTrial t;
+  t.classification = mode;
+  t.step = step;
+  t.ms = probed.ms;
+  c.images.push_back(std::move(probed.image));
+  c.ladder.trials.push_back(t);
+}
+
+// D_{k-2}, D_{k-1}: the order at step k-1, clamped (below 1/2 the extrapolation means
+// little, the estimate grows fast; above 4 no scheme here converges); the order taken is
+// the smaller of the last two, with only one measured at most first order (a coarse step
+// may not yet be in the asymptotic regime: assuming less is safer).
+void measureOrder(Climb& c, int k) {
+  double d0 = c.ladder.trials[k - 2].difference, d1 = c.ladder.trials[k - 1].difference;
+  double measured = (d0 > 0 && d1 > 0) ? std::log2(d0 / d1) : 2.0;
+  c.orders.push_back(std::clamp(measured, 0.5, 4.0));
+  const std::vector<double>& o = c.orders;
+  c.order = o.size() > 1 ? std::min(o[o.size() - 1], o[o.size() - 2]) : std::min(o.back(), 1.0);
+  c.ladder.trials[k - 1].order = c.order;
+}
+
+// The Richardson tail of the finest probe: D 2^-p / (1 - 2^-p).
+double richardsonTail(double difference, double order) {
+  return difference * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
+}
+
+// Enough reference already: with probe k as the finest, some step meets E, and the next
+// coarser one misses it by more than a finer reference could take back (the estimates
+// against probe k can fall by at most twice its own tail).
+bool stepsMeetingAreSettled(const Climb& c, int k, double maxError) {
+  double tailK = richardsonTail(c.ladder.trials[k - 1].difference, c.order);
+  int coarsestMeeting = -1;
+  for (int j = k - 1; j >= 0; --j)
+    if (rmseUpperBound(c.images[j], c.images[k]) + tailK <= maxError) coarsestMeeting = j;
+  return coarsestMeeting >= 0 && coarsestMeeting < k - 1 &&
+         (coarsestMeeting == 0 ||
+          rmseUpperBound(c.images[coarsestMeeting - 1], c.images[k]) - tailK > maxError);
+}
+
+// Probes from 4 voxels down by halves until the Richardson estimate of a step is a quarter
+// of E, or a probe finer than `winningStep` could no longer win, or the steps meeting E
+// are settled, or the finest step (and none below `minStep`).
+Climb climbSteps(const StepProbe& probeAt, Classification mode, double spacing, double maxError,
+                 double minStep, double winningStep) {
+  Climb c;
+  for (int k = 0; k < kLevels; ++k) {
+    double step = 4.0 * spacing / std::pow(2.0, k);
+    if (step < minStep) break;
+    addTrial(c, mode, step, probeAt(step));
+    if (k == 0) continue;
+    c.ladder.trials[k - 1].difference = rmseRgb(c.images[k - 1], c.images[k]);
+    if (k < 2) continue;
+    measureOrder(c, k);
+    double richardson = c.ladder.trials[k - 1].difference / (1.0 - std::pow(2.0, -c.order));
+    if (richardson <= 0.25 * maxError) break;
+    if (c.ladder.trials[k - 1].step < 0.25 * winningStep) break;
+    if (stepsMeetingAreSettled(c, k, maxError)) break;
+  }
+  return c;
+}
+
+// Each step's estimate: its distance to the finest probe plus that probe's own tail; the
+// coarsest meeting E is accepted. Returns the tail.
+double estimateAgainstFinest(Climb& c, double maxError) {
+  std::vector<AccuracyTrial>& trials = c.ladder.trials;
+  const int finest = int(c.images.size()) - 1;
+  double tail = 0;  // none known with one probe
+  if (finest > 0) {
+    tail = richardsonTail(trials[finest - 1].difference, c.order);
+    trials[finest].order = c.order;
+  }
+  for (int k = finest; k >= 0; --k) {
+    AccuracyTrial& t = trials[k];
+    t.estimate =
+        (k == finest ? 0.0 : rmseUpperBound(c.images[k], c.images[finest], &t.effectivePixels)) +
+        tail;
+    if (t.order == 0) t.order = c.order;
+    if (finest > 0 && t.estimate <= maxError) c.ladder.accepted = k;  // the coarsest wins
+  }
+  // The finest probe's estimate is its tail alone: spread as the difference it comes from,
+  // the pair (finest - 1, finest) just measured.
+  if (finest > 0) trials[finest].effectivePixels = trials[finest - 1].effectivePixels;
+  return tail;
+}
+
+// Between the accepted step and the next coarser one (which failed), the step where the
+// estimate crosses E by log-log interpolation of the two; probed and estimated against the
+// same finest probe, and taken when its own estimate meets E. Halving steps alone could
+// cost up to twice the time that E needs.
+void probeBetween(Climb& c, const StepProbe& probeAt, Classification mode, double maxError,
+                  double tail) {
+  const int a = c.ladder.accepted, finest = int(c.images.size()) - 1;
+  std::vector<AccuracyTrial>& trials = c.ladder.trials;
+  if (!(a > 0 && a < finest && trials[a].estimate > 0)) return;
+  double coarse = trials[a - 1].estimate, fine = trials[a].estimate;
+  double t = std::log(maxError / fine) / std::log(coarse / fine);  // in [0, 1)
+  double step = trials[a].step * std::pow(2.0, std::clamp(t, 0.0, 1.0));
+  if (step <= 1.05 * trials[a].step) return;
+  ProbeImage probed = probeAt(step);
+  AccuracyTrial between;
+  between.classification = mode;
+  between.step = step;
+  between.ms = probed.ms;
+  between.order = c.order;
+  between.estimate =
+      rmseUpperBound(probed.image, c.images[finest], &between.effectivePixels) + tail;
+  trials.push_back(between);
+  if (between.estimate <= maxError) c.ladder.accepted = int(trials.size()) - 1;
+}
+
+// Probes one classification from coarse to fine (climbSteps), then estimates each step
+// against the finest probe: its distance to it plus the finest probe's own Richardson
+// estimate, by the triangle inequality an upper bound of its error as long as that last
+// estimate is one, and within it of the truth (estimateAgainstFinest); then one probe
+// between the accepted step and the next coarser (probeBetween). `winningStep`: a probe
+// finer than it cannot win (another mode met E at that step more cheaply): the climb stops
+// two levels below it, those levels being the reference (a slowly converging mode needs a
+// fine one: its Richardson tail is D / (2^p - 1)).
+Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
+             int width, int height, const RenderProbe& probe, double minStep,
+             double winningStep = 0) {
   // The frame's settings at the probe's size, this mode and this step.
-  auto probeAt = [&](double step) {
+  StepProbe probeAt = [&](double step) {
     RenderSettings s = frame.settings();
     s.width = width, s.height = height;
     s.classification = mode;
     s.step = StepLength(step);
     return probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
   };
-  for (int k = 0; k < kLevels; ++k) {
-    double step = 4.0 * spacing / std::pow(2.0, k);
-    if (step < minStep) break;
-    ProbeImage probed = probeAt(step);
-    AccuracyTrial t;
-    t.classification = mode;
-    t.step = step;
-    t.ms = probed.ms;
-    images.push_back(std::move(probed.image));
-    ladder.trials.push_back(t);
-    if (k == 0) continue;
-    ladder.trials[k - 1].difference = rmseRgb(images[k - 1], images[k]);
-    if (k < 2) continue;
-    // D_{k-2}, D_{k-1}: the order at step k-1.
-    double d0 = ladder.trials[k - 2].difference, d1 = ladder.trials[k - 1].difference;
-    double measured = (d0 > 0 && d1 > 0) ? std::log2(d0 / d1) : 2.0;
-    // Clamped: below 1/2 the extrapolation means little (the estimate grows fast), above
-    // 4 no scheme here converges.
-    orders.push_back(std::clamp(measured, 0.5, 4.0));
-    // The smaller of the last two orders; with only one measured, at most first order (a
-    // coarse step may not yet be in the asymptotic regime: assuming less is safer).
-    order = orders.size() > 1 ? std::min(orders[orders.size() - 1], orders[orders.size() - 2])
-                              : std::min(orders.back(), 1.0);
-    ladder.trials[k - 1].order = order;
-    double richardson = d1 / (1.0 - std::pow(2.0, -order));
-    if (richardson <= 0.25 * maxError) break;
-    if (ladder.trials[k - 1].step < 0.25 * winningStep) break;
-    // Enough reference already: with this probe as the finest, some step meets E, and the
-    // next coarser one misses it by more than a finer reference could take back (the
-    // estimates against probe k can fall by at most twice its own tail).
-    double tailK = d1 * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
-    int coarsestMeeting = -1;
-    for (int j = k - 1; j >= 0; --j)
-      if (rmseUpperBound(images[j], images[k]) + tailK <= maxError) coarsestMeeting = j;
-    if (coarsestMeeting >= 0 && coarsestMeeting < k - 1 &&
-        (coarsestMeeting == 0 ||
-         rmseUpperBound(images[coarsestMeeting - 1], images[k]) - tailK > maxError))
-      break;
-  }
-  if (images.empty()) return ladder;
-  // The finest probe's own error: D_{K-1} 2^-p / (1 - 2^-p); none known with one probe.
-  const int finest = int(images.size()) - 1;
-  double tail = 0;
-  if (finest > 0) {
-    double d = ladder.trials[finest - 1].difference;
-    tail = d * std::pow(2.0, -order) / (1.0 - std::pow(2.0, -order));
-    ladder.trials[finest].order = order;
-  }
-  for (int k = finest; k >= 0; --k) {
-    AccuracyTrial& t = ladder.trials[k];
-    t.estimate =
-        (k == finest ? 0.0 : rmseUpperBound(images[k], images[finest], &t.effectivePixels)) + tail;
-    if (t.order == 0) t.order = order;
-    if (finest > 0 && t.estimate <= maxError) ladder.accepted = k;  // the coarsest wins
-  }
-  // The finest probe's estimate is its tail alone: spread as the difference it comes from,
-  // the pair (finest - 1, finest) just measured.
-  if (finest > 0) ladder.trials[finest].effectivePixels = ladder.trials[finest - 1].effectivePixels;
-  // Between the accepted step and the next coarser one (which failed), the step where the
-  // estimate crosses E by log-log interpolation of the two; probed and estimated against
-  // the same finest probe, and taken when its own estimate meets E. Halving steps alone
-  // could cost up to twice the time that E needs.
-  const int a = ladder.accepted;
-  if (a > 0 && a < finest && ladder.trials[a].estimate > 0) {
-    double coarse = ladder.trials[a - 1].estimate, fine = ladder.trials[a].estimate;
-    double t = std::log(maxError / fine) / std::log(coarse / fine);  // in [0, 1)
-    double step = ladder.trials[a].step * std::pow(2.0, std::clamp(t, 0.0, 1.0));
-    if (step > 1.05 * ladder.trials[a].step) {
-      ProbeImage probed = probeAt(step);
-      AccuracyTrial between;
-      between.classification = mode;
-      between.step = step;
-      between.ms = probed.ms;
-      between.order = order;
-      between.estimate =
-          rmseUpperBound(probed.image, images[finest], &between.effectivePixels) + tail;
-      ladder.trials.push_back(between);
-      if (between.estimate <= maxError) ladder.accepted = int(ladder.trials.size()) - 1;
-    }
-  }
-  return ladder;
+  Climb c = climbSteps(probeAt, mode, volume.smallestSpacing(), maxError, minStep, winningStep);
+  if (c.images.empty()) return c.ladder;
+  double tail = estimateAgainstFinest(c, maxError);
+  probeBetween(c, probeAt, mode, maxError, tail);
+  return c.ladder;
 }
 
 // One search at one probe size: both ladders, and the cheapest setting whose estimate
