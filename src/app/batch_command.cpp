@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <cctype>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -287,10 +286,7 @@ void refuseBadOutputs(const BatchPlan& plan, const ViewScenes& views, const std:
     const BatchView& v = plan.views[k];
     const Scene& s = *views.scenes[k];
     try {
-      std::string ext = fs::path(v.output).extension().string();
-      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
-        throw Error(v.output, "unsupported image extension (use .png, .tif or .exr)");
+      checkImageExtension(v.output);
       for (const std::string& written : {v.output, v.output + ".json"})
         for (const std::string& input :
              {s.volume, plan.jobs[v.job].sceneFile, manifest, s.transferFunctionName.value_or("")})

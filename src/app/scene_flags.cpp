@@ -88,12 +88,16 @@ void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, cons
   if (scene.transferFunctionName) refuseOutputOverInput(output, *scene.transferFunctionName);
 }
 
-void checkOutputPath(const std::string& path) {
-  if (path == "-") return;  // standard output (PNG)
+void checkImageExtension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
   if (e != ".png" && e != ".tif" && e != ".tiff" && e != ".exr")
     throw Error(path, "unsupported image extension (use .png, .tif or .exr)");
+}
+
+void checkOutputPath(const std::string& path) {
+  if (path == "-") return;  // standard output (PNG)
+  checkImageExtension(path);
   auto dir = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!dir.empty() && !std::filesystem::is_directory(dir, ec))

@@ -28,6 +28,9 @@ VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
 // "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
 // warnings: a resampled grid, a quantising texture).
+// Throws naming `path` unless its extension is an image type volray writes (.png, .tif,
+// .tiff, .exr; any case).
+void checkImageExtension(const std::string& path);
 void printWarnings(const std::string& volume, const std::vector<std::string>& warnings);
 
 // The input and the scene settings as flags: one flag per row of core's settingKeys()

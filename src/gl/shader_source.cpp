@@ -23,9 +23,10 @@ struct Assembler {
   ShaderSource out;
   std::map<std::string, int> index;  // path -> source-string number
   std::set<std::string> settled;
-  int depth = 0;  // #if nesting of the sources at the line being read
+  std::set<std::string> open;  // being appended: an include of one of them is a cycle, skipped
+  int depth = 0;               // #if nesting of the sources at the line being read
 
-  static constexpr int kMaxIncludeDepth = 64;  // a cycle of includes ends here
+  static constexpr int kMaxIncludeDepth = 64;  // a bound on nesting (cycles are skipped)
 
   void append(const std::string& path, const Defines* defines, const std::string& from,
               int nesting) {
@@ -44,6 +45,7 @@ struct Assembler {
       out.text += "#line 1 " + std::to_string(number) + "\n";
     }
     const bool unconditional = depth == 0;
+    open.insert(path);
     std::istringstream in{std::string(*text)};
     std::string line;
     int lineNumber = 0;
@@ -62,7 +64,7 @@ struct Assembler {
         out.text += "#line 2 " + std::to_string(number) + "\n";
       } else if (std::regex_match(line, m, include)) {
         std::string child = m[1];
-        if (!settled.count(child)) {
+        if (!settled.count(child) && !open.count(child)) {
           append(child, nullptr, path + ":" + std::to_string(lineNumber), nesting + 1);
           if (depth == 0) settled.insert(child);
         }
@@ -73,6 +75,7 @@ struct Assembler {
         out.text += line + "\n";
       }
     }
+    open.erase(path);
     if (guarded) out.text += "#endif\n";
     if (unconditional) settled.insert(path);
   }

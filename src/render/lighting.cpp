@@ -23,8 +23,7 @@ double Raycaster::shadowStepMm(const Frame& frame, const GpuPlan& plan) const {
 }
 
 void Raycaster::checkShadowStep(double shadowStepMm) const {
-  double segments = std::ceil(volume_.geometry.boxDiagonal / shadowStepMm) + 2;
-  if (context_.isSoftware() && segments > 65535)
+  if (context_.isSoftware() && volume_.geometry.segmentsAlongDiagonal(shadowStepMm) > 65535)
     throw Error("render.scattering.shadow_step",
                 "shadow rays of " + readable(shadowStepMm) +
                     " mm need more than the 65535 segments software GL runs along the box's "

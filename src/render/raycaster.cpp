@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.hpp"
 #include "render/bindings.hpp"
@@ -72,14 +69,14 @@ void Raycaster::draw(const Frame& frame) {
   // Every ray's loop is bounded by the segments the longest ray through the box can have;
   // llvmpipe also caps a pixel's loop iterations at 65535, which would cut rays short
   // silently. The step may come from --step, the scene, a sweep or the volume's spacing.
-  if (context_.isSoftware() && step < minimumStep(frame)) {
-    double segments = std::ceil(volume_.geometry.boxDiagonal / step) + 2;
+  if (const double smallest = minimumStep(frame); context_.isSoftware() && step < smallest) {
+    double segments = volume_.geometry.segmentsAlongDiagonal(step);
     throw Error("/render/step (--step)",
                 "a step of " + readable(step) + " mm needs " + readable(segments) +
                     " segments along the box's " + readable(volume_.geometry.boxDiagonal) +
                     " mm diagonal" + (plan.defersBlend ? ", two loop iterations each" : "") +
                     "; software GL runs at most 65535 iterations: use a step of at least " +
-                    readable(minimumStep(frame)) + " mm");
+                    readable(smallest) + " mm");
   }
   if (plan.validityMask != bool(volume_.validity))
     throw Error("render", "the frame was resolved against another volume (masked or not)");

@@ -11,9 +11,9 @@ glm::vec3 vec3(const glm::dvec3& v) {
   return glm::vec3(v);
 }
 
-// The loop bound of a walk of segments of `step` mm along the box's diagonal, and 2 more.
-int segmentBound(double boxDiagonal, double step) {
-  return int(std::min(std::ceil(boxDiagonal / step) + 2, 2.0e9));
+// The loop bound of a walk of segments of `step` mm, as the shader's int holds it.
+int segmentBound(const VolumeGeometry& g, double step) {
+  return int(std::min(g.segmentsAlongDiagonal(step), 2.0e9));
 }
 
 }  // namespace
@@ -65,7 +65,7 @@ BlendUniforms blendUniforms(const Frame& frame, const VolumeGeometry& g) {
   const RenderSettings& s = frame.settings();
   BlendUniforms u{};
   u.step = float(frame.step());
-  u.maxSegments = segmentBound(g.boxDiagonal, frame.step());
+  u.maxSegments = segmentBound(g, frame.step());
   u.termination = float(s.termination);
   u.isoValue = float(s.iso.value_or(0.0));
   if (s.gradientOpacity) {
@@ -150,7 +150,7 @@ ScatteringUniforms scatteringUniforms(const Frame& frame, const VolumeGpu& volum
   u.phaseG2 = float(s.phase.g2);
   u.phaseWeight = float(s.phase.weight);
   u.shadowStep = float(shadowStepMm);
-  u.maxShadowSegments = segmentBound(g.boxDiagonal, shadowStepMm);
+  u.maxShadowSegments = segmentBound(g, shadowStepMm);
   u.shadowTermination = float(frame.settings().termination);
   return u;
 }

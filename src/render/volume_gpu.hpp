@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ struct VolumeGeometry {
   // volume's range allows), so that half floats neither overflow on data of large values
   // nor lose digits to the scale of small ones.
   double gradientVolumeScale = 1;
+
+  // The segments of `step` mm the longest ray through the box can have, and 2 more (the
+  // bound of every walk's loop).
+  double segmentsAlongDiagonal(double step) const { return std::ceil(boxDiagonal / step) + 2; }
 };
 
 // The brick grids of the volume's values (core/bricks.hpp), the wider ones made when a

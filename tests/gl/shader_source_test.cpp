@@ -64,6 +64,25 @@ TEST(ShaderSource, IncludeOnceDoesNotDependOnTheOrderOfIfs) {
   EXPECT_NE(s.text.rfind(guarded), s.text.find(guarded)) << s.text;
 }
 
+// Files that include each other: the include that closes the cycle adds nothing (the
+// file is being added already), as an include of a settled file does.
+TEST(ShaderSource, ACycleOfIncludesAddsEachFileOnce) {
+  const std::map<std::string, std::string> sources = {
+      {"main.frag", "#version 450 core\n#include \"lib/a.glsl\"\nvoid main() {}\n"},
+      {"lib/a.glsl", "#include \"lib/b.glsl\"\nfloat a() { return 1.0; }\n"},
+      {"lib/b.glsl", "#include \"lib/a.glsl\"\nfloat b() { return 2.0; }\n"},
+  };
+  auto lookup = [&](const std::string& path) -> std::optional<std::string_view> {
+    auto it = sources.find(path);
+    if (it == sources.end()) return std::nullopt;
+    return it->second;
+  };
+  ShaderSource s = assembleShader("main.frag", {}, lookup);
+  EXPECT_EQ(s.text.find("float a()"), s.text.rfind("float a()")) << s.text;
+  EXPECT_EQ(s.text.find("float b()"), s.text.rfind("float b()")) << s.text;
+  EXPECT_NE(s.text.find("float b()"), std::string::npos);
+}
+
 TEST(ShaderSource, MissingIncludeNamesTheIncludingLine) {
   auto missing = [](const std::string& p) -> std::optional<std::string_view> {
     if (p == "x.frag") return std::string_view("#version 450 core\n\n#include \"lib/nope.glsl\"\n");

@@ -78,13 +78,8 @@ bool sliderDouble(const char* label, double& value, double lo, double hi, const 
 void drawCropping(ViewerModel& model) {
   RenderSettings& r = model.state.render;
   const Box box = model.volume().bounds();
-  auto edit = [&](auto&& widget) {
-    EditState before = model.state;
-    bool changed = widget();
-    trackEdit(model, before, changed);
-  };
   bool cropOn = r.crop.has_value();
-  edit([&] {
+  edited(model, [&] {
     bool c = ImGui::Checkbox("crop box", &cropOn);
     if (c) r.crop = cropOn ? std::optional<CropBox>(CropBox{box.lo, box.hi}) : std::nullopt;
     return c;
@@ -94,7 +89,7 @@ void drawCropping(ViewerModel& model) {
     for (int a = 0; a < 3; ++a) {
       float lo = float(r.crop->lo[a]), hi = float(r.crop->hi[a]);
       float speed = float((box.hi[a] - box.lo[a]) / 400.0);
-      edit([&] {
+      edited(model, [&] {
         bool c =
             ImGui::DragFloatRange2(axes[a], &lo, &hi, speed, float(box.lo[a]), float(box.hi[a]),
                                    "%.1f", "%.1f", ImGuiSliderFlags_AlwaysClamp);
@@ -104,7 +99,7 @@ void drawCropping(ViewerModel& model) {
     }
   }
   bool clipOn = r.clipPlane.has_value();
-  edit([&] {
+  edited(model, [&] {
     bool c = ImGui::Checkbox("clip plane", &clipOn);
     // A new plane through the centre, facing the camera: the near half is cut away.
     if (c)
@@ -117,18 +112,18 @@ void drawCropping(ViewerModel& model) {
     ClipPlane& p = *r.clipPlane;
     double offset = glm::dot(p.origin - box.centre(), p.normal);
     double reach = 0.5 * glm::length(box.size());
-    edit([&] {
+    edited(model, [&] {
       bool c = sliderDouble("offset (mm)", offset, -reach, reach, "%.1f");
       if (c) p.origin = box.centre() + offset * p.normal;
       return c;
     });
-    edit([&] {
+    edited(model, [&] {
       bool c = ImGui::Button("face the camera");
       if (c) p.normal = model.camera.forward(), p.origin = box.centre() + offset * p.normal;
       return c;
     });
     ImGui::SameLine();
-    edit([&] {
+    edited(model, [&] {
       bool c = ImGui::Button("flip");
       if (c) p.normal = -p.normal;
       return c;
@@ -142,26 +137,21 @@ void drawCropping(ViewerModel& model) {
 void drawLighting(ViewerModel& model) {
   RenderSettings& r = model.state.render;
   Scattering& sc = r.scattering;
-  auto edit = [&](auto&& widget) {
-    EditState before = model.state;
-    bool changed = widget();
-    trackEdit(model, before, changed);
-  };
-  edit([&] { return enumCombo("model", r.model); });
+  edited(model, [&] { return enumCombo("model", r.model); });
   if (r.model != OpticalModel::singleScattering) return;
-  edit([&] { return sliderDouble("albedo", sc.albedo, 0, 1, "%.2f"); });
-  edit([&] { return enumCombo("phase", sc.phase.function); });
+  edited(model, [&] { return sliderDouble("albedo", sc.albedo, 0, 1, "%.2f"); });
+  edited(model, [&] { return enumCombo("phase", sc.phase.function); });
   PhaseFunction f = sc.phase.function;
   if (f == PhaseFunction::henyeyGreenstein || f == PhaseFunction::schlick ||
       f == PhaseFunction::mixture)
-    edit([&] { return sliderDouble("g (mean cosine)", sc.phase.g, -0.99, 0.99, "%.2f"); });
+    edited(model, [&] { return sliderDouble("g (mean cosine)", sc.phase.g, -0.99, 0.99, "%.2f"); });
   if (f == PhaseFunction::mixture) {
-    edit([&] { return sliderDouble("g2", sc.phase.g2, -0.99, 0.99, "%.2f"); });
-    edit([&] { return sliderDouble("weight of g", sc.phase.weight, 0, 1, "%.2f"); });
+    edited(model, [&] { return sliderDouble("g2", sc.phase.g2, -0.99, 0.99, "%.2f"); });
+    edited(model, [&] { return sliderDouble("weight of g", sc.phase.weight, 0, 1, "%.2f"); });
   }
   if (sc.lights.empty()) sc.lights.emplace_back();  // the headlight, made editable
   Light& light = sc.lights.front();
-  edit([&] {
+  edited(model, [&] {
     bool c = ImGui::Button("light from the upper left");
     // Fixed in the scene: toward the camera, to its left and up, as the view is now.
     const Camera& cam = model.camera;
@@ -171,21 +161,24 @@ void drawLighting(ViewerModel& model) {
     return c;
   });
   ImGui::SameLine();
-  edit([&] {
+  edited(model, [&] {
     bool c = ImGui::Button("headlight");
     if (c) light.direction.reset(), light.position.reset();
     return c;
   });
-  edit([&] { return sliderDouble("intensity", light.intensity, 0.1, 1000, "%.1f", true); });
-  edit([&] { return enumCombo("shadows", sc.shadows); });
+  edited(model,
+         [&] { return sliderDouble("intensity", light.intensity, 0.1, 1000, "%.1f", true); });
+  edited(model, [&] { return enumCombo("shadows", sc.shadows); });
   if (sc.shadows == ShadowMethod::ray)
-    edit([&] { return sliderDouble("shadow step (steps)", sc.shadowStep, 0.5, 8, "%.2f", true); });
+    edited(model, [&] {
+      return sliderDouble("shadow step (steps)", sc.shadowStep, 0.5, 8, "%.2f", true);
+    });
   else
-    edit([&] {
+    edited(model, [&] {
       return sliderDouble("light volume scale", sc.lightVolumeScale, 0.125, 1, "%.3f", true);
     });
   if (r.shading.model != ShadingModel::none)
-    edit([&] { return sliderDouble("surface weight", sc.surfaceWeight, 0, 1, "%.2f"); });
+    edited(model, [&] { return sliderDouble("surface weight", sc.surfaceWeight, 0, 1, "%.2f"); });
 }
 
 // The render settings of the scene's "render" object: blend, accuracy, sampling, shading.
