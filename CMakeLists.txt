@@ -55,7 +55,8 @@ add_library(volray_core STATIC
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
-  src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp)
+  src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp src/core/labels.cpp
+  src/core/layers.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -85,7 +86,7 @@ target_link_libraries(volray_gl PUBLIC volray_core volray_glad
 
 # --- render: shader variants and the ray caster ----------------------------------------
 add_library(volray_render STATIC src/render/shader_variant.cpp src/render/raycaster.cpp
-  src/render/volume_upload.cpp
+  src/render/volume_upload.cpp src/render/layer_upload.cpp
   src/render/gpu_plan.cpp src/render/derived_textures.cpp src/render/uniforms.cpp
   src/render/lighting.cpp src/render/sample_cost.cpp src/render/render_target.cpp)
 target_link_libraries(volray_render PUBLIC volray_gl PRIVATE volray_warnings)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fetches the real CT and MRI from Debian's packages (apt-get download; no other network)
 # and converts the CT to data/cranium_ct.vti. Fetched and converted files are git-ignored.
-#   CT:  Cranium.inv3 from invesalius-examples -> data/cranium_ct.vti
+#   CT:  Cranium.inv3 from invesalius-examples -> data/cranium_ct.vti, and its two masks ->
+#        data/cranium_masks.vti (a label map) with data/cranium_masks.txt (ITK-SNAP labels)
 #   MRI: ch2.nii.gz, ch2better.nii.gz from mricron-data -> data/mri/
 # Idempotent: does nothing when the files are already there.
 set -euo pipefail
@@ -35,6 +36,12 @@ if [ ! -f "$data/cranium_ct.vti" ]; then
   python3 tools/data/convert_cranium.py \
     "$fetched/invesalius-examples/usr/share/doc/invesalius-examples/examples/Cranium.inv3" \
     "$data/cranium_ct.vti"
+fi
+if [ ! -f "$data/cranium_masks.vti" ] || [ ! -f "$data/cranium_masks.txt" ]; then
+  download invesalius-examples
+  python3 tools/data/convert_cranium_masks.py \
+    "$fetched/invesalius-examples/usr/share/doc/invesalius-examples/examples/Cranium.inv3" \
+    "$data/cranium_masks.vti" "$data/cranium_masks.txt"
 fi
 if [ ! -f "$data/mri/ch2.nii.gz" ] || [ ! -f "$data/mri/ch2better.nii.gz" ]; then
   download mricron-data

@@ -13,6 +13,9 @@
 #include "lib/image.glsl"
 #include "lib/shade.glsl"
 #include "lib/scattering.glsl"
+#if LAYERS > 0
+#include "lib/layers.glsl"
+#endif
 
 
 struct BlendState {
@@ -25,9 +28,10 @@ BlendState beginBlend(Ray ray, float t0) {
   return BlendState(vec3(0.0), 1.0);
 }
 
-// The classified segment (premultiplied C, alpha) with the gradient at its midpoint
-// blended; true when the ray may stop.
-bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid) {
+// The classified segment (premultiplied C, alpha) of length l with the gradient at its
+// midpoint blended; true when the ray may stop.
+bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid,
+                       float segmentLength) {
 #if GRADIENT_OPACITY
   // Surface enhancement: scales the segment's (corrected) opacity.
   segment *= clamp((length(gradient) - gBlend.gradientOpacityLow) /
@@ -36,8 +40,17 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
 #if MODEL == MODEL_SINGLE_SCATTERING
   if (segment.a > 0.0)
     segment.rgb = scatteredColor(segment.rgb / segment.a, pointAt(ray, tMid), ray.direction, gradient) * segment.a;
-#elif SHADING != SHADING_NONE
+#else
+#if LAYERS > 0 && LAYER_TINTS
+  if (segment.a > 0.0) segment.rgb = tinted(segment.rgb / segment.a, pointAt(ray, tMid)) * segment.a;
+#endif
+#if SHADING != SHADING_NONE
   if (segment.a > 0.0) segment.rgb = shade(segment.rgb / segment.a, gradient, -ray.direction) * segment.a;
+#endif
+#endif
+#if LAYERS > 0 && LAYER_MEDIA
+  // CONTRACT §12: the other volumes' media at the midpoint (lib/layers.glsl).
+  segment = withLayers(segment, pointAt(ray, tMid), -ray.direction, segmentLength);
 #endif
   s.radiance += s.transmittance * segment.rgb;
   s.transmittance *= 1.0 - segment.a;
@@ -57,7 +70,7 @@ bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float 
 #if NEEDS_GRADIENT
   if (segment.a > 0.0) gradient = gradientAtIndex(indexAt(ray, tMid));
 #endif
-  return blendWithGradient(s, ray, segment, gradient, tMid);
+  return blendWithGradient(s, ray, segment, gradient, tMid, tb - ta);
 }
 
 // Returns true when the ray may stop.
@@ -67,7 +80,8 @@ bool blendClassified(inout BlendState s, Ray ray, vec4 segment, float ta, float 
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {
   float tMid = 0.5 * (ta + tb);
   vec4 field = fieldWithGradientAt(indexAt(ray, tMid));
-  return blendWithGradient(s, ray, segmentOfValue(field.w, tb - ta, fullLength), field.xyz, tMid);
+  return blendWithGradient(s, ray, segmentOfValue(field.w, tb - ta, fullLength), field.xyz, tMid,
+                           tb - ta);
 }
 #else
 bool blendSegment(inout BlendState s, Ray ray, float ta, float tb, bool fullLength) {

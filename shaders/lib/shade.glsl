@@ -21,9 +21,10 @@ ShadingUniforms latched(ShadingUniforms u) {
 }
 ShadingUniforms gShading = latched(uShading);
 
-vec3 shade(vec3 color, vec3 gradient, vec3 towardEye) {
+// `threshold`: the |grad| at or below which there is no normal (each volume has its own).
+vec3 shadeWithThreshold(vec3 color, vec3 gradient, vec3 towardEye, float threshold) {
   float magnitude = length(gradient);
-  if (!(magnitude > gVolume.gradientThreshold)) return color * (gShading.ambient + gShading.diffuse);
+  if (!(magnitude > threshold)) return color * (gShading.ambient + gShading.diffuse);
   vec3 N = -gradient / magnitude, L = gShading.lightDirection, V = towardEye, H = normalize(L + V);
   float NL = abs(dot(N, L)), NH = abs(dot(N, H));
 #if SHADING == SHADING_BLINN_PHONG
@@ -39,5 +40,9 @@ vec3 shade(vec3 color, vec3 gradient, vec3 towardEye) {
   float specular = D * F * G / (4.0 * NV);
 #endif
   return color * (gShading.ambient + gShading.diffuse * NL) + gShading.specular * specular * gShading.lightColor;
+}
+
+vec3 shade(vec3 color, vec3 gradient, vec3 towardEye) {
+  return shadeWithThreshold(color, gradient, towardEye, gVolume.gradientThreshold);
 }
 #endif

@@ -102,6 +102,7 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
       report.failed(pendingItem, e.what());
     }
   };
+  std::map<std::string, std::shared_ptr<const Volume>> layerVolumes;
   for (std::size_t item : items) {
     const BatchView& view = plan.views[item];
     try {
@@ -120,7 +121,14 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         }
         loadedPath = scene.volume;
       }
-      Frame frame = resolve(scene, volume);
+      // The volumes after the first, read once each across the views.
+      std::vector<std::shared_ptr<const Volume>> layers;
+      for (const SceneLayer& l : scene.layers) {
+        auto& cached = layerVolumes[l.volume];
+        if (!cached) cached = std::make_shared<const Volume>(loadVolume(l.volume, VolumeFlags{}));
+        layers.push_back(cached);
+      }
+      Frame frame = resolve(scene, volume, layers);
       if (!context) {
         context = openContext(backend, chosen);
         report.backend(chosen, context->renderer());

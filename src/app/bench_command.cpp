@@ -56,7 +56,7 @@ Frame truthOf(const Frame& frame, const Volume& volume) {
   truth.jitter = false;
   truth.textureFormat = defaults.textureFormat;
   truth.tfTableSize = defaults.tfTableSize;
-  return resolveFrame(truth, frame.tf(), frame.camera(), volume);
+  return withSettings(frame, truth, volume);
 }
 
 // Equal keys <=> equal reference images.
@@ -219,7 +219,8 @@ void runBench(const BenchFlags& f) {
   for (const std::string* out : {&f.csv, &f.markdown, &f.plot})
     refuseOutputOverInputs(*out, f, scene);
   Volume volume = loadVolume(scene.volume, f.volume);
-  for (Point& p : points) p.frame = resolve(p.scene, volume);
+  auto layers = loadLayers(scene);
+  for (Point& p : points) p.frame = resolve(p.scene, volume, layers);
 
   auto context = GlContext::create(backendFromString(f.backend));
   std::map<TextureFormat, std::unique_ptr<Raycaster>> casters;

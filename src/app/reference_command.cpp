@@ -38,7 +38,7 @@ void runReference(const ReferenceFlags& f) {
                 std::to_string(scene.render.width) + " x " + std::to_string(scene.render.height) +
                     " pixels: the reference integrates at most 4096 x 4096");
   Volume volume = loadVolume(scene.volume, f.volume);
-  Frame frame = resolve(scene, volume);
+  Frame frame = resolve(scene, volume, loadLayers(scene));
   bool tty = isatty(STDERR_FILENO);
   options.progress = [tty](double done) {
     if (!tty) return;

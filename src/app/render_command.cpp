@@ -36,7 +36,7 @@ void runRender(const RenderFlags& flags) {
   std::FILE* log = flags.output == "-" ? stderr : stdout;
 
   Volume volume = loadVolume(scene.volume, flags.volume);
-  Frame frame = resolve(scene, volume);
+  Frame frame = resolve(scene, volume, loadLayers(scene));
 
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);

@@ -86,6 +86,11 @@ void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, cons
   // A TF named by a file (--tf FILE, or the scene's "transfer_function"); a preset's name
   // names no file and passes.
   if (scene.transferFunctionName) refuseOutputOverInput(output, *scene.transferFunctionName);
+  for (const SceneLayer& l : scene.layers) {
+    refuseOutputOverInput(output, l.volume);
+    if (l.transferFunctionName) refuseOutputOverInput(output, *l.transferFunctionName);
+    if (l.labels && !l.labels->table.empty()) refuseOutputOverInput(output, l.labels->table);
+  }
 }
 
 void checkImageExtension(const std::string& path) {
@@ -130,6 +135,13 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
   Volume v = readVolume(path, loadOptionsFromFlags(f));
   for (const auto& w : v.warnings) std::fprintf(stderr, "volray: warning: %s\n", w.c_str());
   return v;
+}
+
+std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene) {
+  std::vector<std::shared_ptr<const Volume>> layers;
+  for (const SceneLayer& l : scene.layers)
+    layers.push_back(std::make_shared<const Volume>(loadVolume(l.volume, VolumeFlags{})));
+  return layers;
 }
 
 void printWarnings(const std::string& volume, const std::vector<std::string>& warnings) {

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 // readVolume with these flags; the reader's warnings go to stderr, one line each.
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
+// The volumes of the scene after the first (CONTRACT §12), each read with its own defaults
+// (the volume flags are the first volume's), in the order of scene.layers.
+std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene);
 // "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
 // warnings: a resampled grid, a quantising texture).
 // Throws naming `path` unless its extension is an image type volray writes (.png, .tif,

@@ -230,7 +230,7 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
     s.width = width, s.height = height;
     s.classification = mode;
     s.step = StepLength(step);
-    return probe(resolveFrame(s, frame.tf(), frame.camera(), volume));
+    return probe(withSettings(frame, s, volume));
   };
   Climb c = climbSteps(probeAt, mode, volume.smallestSpacing(), maxError, minStep, winningStep);
   if (c.images.empty()) return c.ladder;

@@ -11,12 +11,27 @@ bool Frame::usesGradient() const {
   return settings_.shading.model != ShadingModel::none || settings_.gradientOpacity.has_value();
 }
 
+void Frame::setLayers(std::vector<FrameLayer> layers) {
+  if (!layers.empty() &&
+      (settings_.blend != Blend::composite || settings_.model != OpticalModel::emissionAbsorption))
+    throw Error("volumes",
+                std::string("several volumes render with blend composite and model "
+                            "emission-absorption (CONTRACT §12); this scene has blend ") +
+                    toString(settings_.blend) + " and model " + toString(settings_.model));
+  layers_ = std::move(layers);
+}
+
 Json Frame::toJson() const {
   Json camera = cameraSpecJson(specOf(camera_));
-  return {{"step_mm", step_},
-          {"render", renderSettingsJson(settings_)},
-          {"camera", camera},
-          {"transfer_function", tf_.toJson()}};
+  Json j = {{"step_mm", step_},
+            {"render", renderSettingsJson(settings_)},
+            {"camera", camera},
+            {"transfer_function", tf_.toJson()}};
+  for (const FrameLayer& l : layers_)
+    j["layers"].push_back(
+        {{"volume", l.source},
+         {"kind", l.isLabels ? std::string("labels (") + toString(l.mode) + ")" : "intensity"}});
+  return j;
 }
 
 RenderSettings normalised(RenderSettings s) {
@@ -104,11 +119,26 @@ Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
   return f;
 }
 
-Frame resolve(const Scene& scene, const Volume& volume) {
+Frame resolve(const Scene& scene, const Volume& volume,
+              const std::vector<std::shared_ptr<const Volume>>& layerVolumes) {
   std::optional<Shading> technique;
   TransferFunction tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue, &technique);
-  return resolveFrame(scene.renderWith(technique), tf, scene.camera.resolve(volume.bounds()),
-                      volume);
+  // The first volume's opacity factor scales its extinction: its unit distance divided by
+  // it; not visible (or a factor of 0): no opacity anywhere.
+  if (!scene.volumeVisible || scene.volumeOpacity == 0)
+    for (OpacityPoint& p : tf.opacity) p.a = 0;
+  else
+    tf.unitDistance /= scene.volumeOpacity;
+  Frame f =
+      resolveFrame(scene.renderWith(technique), tf, scene.camera.resolve(volume.bounds()), volume);
+  f.setLayers(resolveLayers(scene, layerVolumes));
+  return f;
+}
+
+Frame withSettings(const Frame& frame, RenderSettings settings, const Volume& volume) {
+  Frame f = resolveFrame(std::move(settings), frame.tf(), frame.camera(), volume);
+  f.setLayers(frame.layers());
+  return f;
 }
 
 Frame interactionFrame(const Frame& full, double scale, const Volume& volume) {
@@ -116,7 +146,7 @@ Frame interactionFrame(const Frame& full, double scale, const Volume& volume) {
   s.width = std::max(int(std::lround(s.width * scale)), 1);
   s.height = std::max(int(std::lround(s.height * scale)), 1);
   s.step = StepLength(full.step() * s.interaction.stepFactor);
-  return resolveFrame(s, full.tf(), full.camera(), volume);
+  return withSettings(full, s, volume);
 }
 
 }  // namespace volray

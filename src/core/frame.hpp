@@ -7,7 +7,10 @@
 // tests (and the viewer and batch) consume Frames only.
 #pragma once
 
+#include <memory>
+
 #include "core/camera.hpp"
+#include "core/layers.hpp"
 #include "core/scene.hpp"
 #include "core/settings.hpp"
 #include "core/transfer_function.hpp"
@@ -33,6 +36,12 @@ class Frame {
     return resolvedLights(settings_.scattering, camera_.forward());
   }
 
+  // The volumes after the first that are seen (CONTRACT §12), empty for one volume.
+  const std::vector<FrameLayer>& layers() const { return layers_; }
+  // Sets them; throws unless the frame's blend and model render several volumes
+  // (compositing, emission-absorption).
+  void setLayers(std::vector<FrameLayer> layers);
+
   // What was rendered, for summaries and image metadata: the step in mm, the normalised
   // settings (as a scene's "render" object), the resolved camera and the TF.
   Json toJson() const;
@@ -45,14 +54,20 @@ class Frame {
   Camera camera_;
   double step_ = 0;
   bool masked_ = false;
+  std::vector<FrameLayer> layers_;
 };
 
-// The scene's TF, camera and step against this volume.
-Frame resolve(const Scene& scene, const Volume& volume);
+// The scene's TF, camera and step against this volume; `layerVolumes[k]` is the volume of
+// scene.layers[k] (the first volume's visibility and opacity factor go into its TF).
+Frame resolve(const Scene& scene, const Volume& volume,
+              const std::vector<std::shared_ptr<const Volume>>& layerVolumes = {});
 // The same from parts (tests, and code that builds settings directly): the step comes
 // from settings.step against the volume's spacing; unused features are turned off.
 Frame resolveFrame(RenderSettings settings, TransferFunction tf, Camera camera,
                    const Volume& volume);
+// `frame` with other settings: its TF, camera and layers, resolved again (what --max-error's
+// probes and bench's truth frames are).
+Frame withSettings(const Frame& frame, RenderSettings settings, const Volume& volume);
 // The frame a viewer draws while the camera or the TF moves (CONTRACT §6, interaction):
 // `scale` of the full frame's width and height, its step times the interaction step
 // factor, everything else as the full frame.

@@ -59,14 +59,19 @@ class RayIntegrator {
         o_(o),
         field_(v, s.interpolation),
         shader_{s, surfaceLight(v, frame),
-                1e-6 * (double(v.maxValue) - v.minValue) /
-                    v.smallestSpacing()},
+                1e-6 * (double(v.maxValue) - v.minValue) / v.smallestSpacing()},
         lights_(frame.lights()),
         tinted_(s.model == OpticalModel::absorptionOnly && !tf.isGrey()) {
     double smallest = v.smallestSpacing();
     minDistance2_ = smallest * smallest;
     for (const auto& c : tf.color) controlValues_.push_back(c.x);
     for (const auto& point : tf.opacity) controlValues_.push_back(point.x);
+    for (const FrameLayer& l : frame.layers()) {
+      const Volume& lv = *l.volume;
+      double range = l.isLabels ? 1.0 : double(lv.maxValue) - lv.minValue;
+      layers_.push_back({&l, Field(lv, Interpolation::linear),
+                         SurfaceShader{s, shader_.light, 1e-6 * range / lv.smallestSpacing()}});
+    }
     std::sort(controlValues_.begin(), controlValues_.end());
     controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()),
                          controlValues_.end());
@@ -79,6 +84,7 @@ class RayIntegrator {
     double t0, t1;
     if (!visibleSpan(ray, o, d, t0, t1)) return miss();
     std::vector<double> cuts = cellCuts(o, d, t0, t1);
+    addLayerCuts(ray, t0, t1, cuts);
     Path path{ray, o, d, t1 - t0};
     switch (s_.blend) {
       case Blend::composite:
@@ -141,6 +147,29 @@ class RayIntegrator {
     return cuts;
   }
 
+  // The layers' cell faces too (integer index planes, and half-integer ones where a label
+  // map is nearest), so that adaptive refinement meets every layer's pieces.
+  void addLayerCuts(const Ray& ray, double t0, double t1, std::vector<double>& cuts) const {
+    if (layers_.empty()) return;
+    for (const LayerSampler& l : layers_) {
+      const Volume& v = *l.layer->volume;
+      glm::dvec3 o = v.indexFromWorld(ray.origin),
+                 d = (glm::transpose(v.direction) * ray.direction) / v.spacing;
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0) continue;
+        double xa = o[a] + t0 * d[a], xb = o[a] + t1 * d[a];
+        for (double half : {0.0, 0.5}) {
+          if (half > 0 &&
+              !(l.layer->isLabels && l.layer->interpolation == LabelInterpolation::nearest))
+            continue;
+          for (double q = std::ceil(std::min(xa, xb) - half) + half; q < std::max(xa, xb); q += 1)
+            cuts.push_back((q - o[a]) / d[a]);
+        }
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+  }
+
   struct Path {
     Ray ray;
     glm::dvec3 o, d;  // index-space origin and direction per mm of t
@@ -173,6 +202,18 @@ class RayIntegrator {
   Medium medium(const Path& p, double t) const {
     glm::dvec3 x = p.at(t);
     Medium m = classified(x);
+    if (!layers_.empty()) {
+      glm::dvec3 world = p.ray.origin + t * p.ray.direction;
+      tintFirst(m, world);
+      m = shadedFirst(p, t, m);
+      return mixedWithLayers(m, world, -p.ray.direction);
+    }
+    return shadedFirst(p, t, m);
+  }
+
+  // The first volume's medium at t with gradient opacity and shading (or scattering).
+  Medium shadedFirst(const Path& p, double t, Medium m) const {
+    glm::dvec3 x = p.at(t);
     glm::dvec3 g(0.0);
     if (frame_.usesGradient() && m.extinction > 0) {
       g = field_.gradient(x);
@@ -189,6 +230,62 @@ class RayIntegrator {
       m.color = shader_.shade(m.color, g, -p.ray.direction);
     }
     return m;
+  }
+
+  // CONTRACT §12: a label map in tint mode colours the first volume's samples where the
+  // label there is visible.
+  void tintFirst(Medium& m, const glm::dvec3& world) const {
+    for (const LayerSampler& l : layers_) {
+      if (!l.layer->isLabels || l.layer->mode != LabelMode::tint) continue;
+      LabelSample ls =
+          labelAt(*l.layer->volume, l.layer->volume->indexFromWorld(world), l.layer->interpolation);
+      const LabelEntry* e = l.layer->labels.find(ls.label);
+      if (e && e->visible && ls.label != 0) m.color = e->color;
+    }
+  }
+
+  // CONTRACT §12: overlapping media, kappa = sum kappa_i, c = sum kappa_i c_i / kappa, each
+  // c_i shaded with its own volume's gradient; where some are opaque (kappa_i = inf), the
+  // mean of their colours.
+  Medium mixedWithLayers(const Medium& first, const glm::dvec3& world, const glm::dvec3& V) const {
+    glm::dvec3 weighted =
+        std::isinf(first.extinction) ? glm::dvec3(0.0) : first.color * first.extinction;
+    glm::dvec3 opaqueColor = std::isinf(first.extinction) ? first.color : glm::dvec3(0.0);
+    int opaque = std::isinf(first.extinction) ? 1 : 0;
+    double extinction = std::isinf(first.extinction) ? 0 : first.extinction;
+    bool shaded = s_.shading.model != ShadingModel::none;
+    for (const LayerSampler& l : layers_) {
+      const FrameLayer& layer = *l.layer;
+      if (layer.isLabels && layer.mode == LabelMode::tint) continue;
+      const Volume& v = *layer.volume;
+      glm::dvec3 x = v.indexFromWorld(world);
+      if (!insideVoxelBox(v, x)) continue;
+      Medium m{glm::dvec3(0.0), 0.0};
+      glm::dvec3 g(0.0);
+      if (layer.isLabels) {
+        LabelSample ls = labelAt(v, x, layer.interpolation);
+        const LabelEntry* e = layer.labels.find(ls.label);
+        if (!e) continue;
+        m = {e->color, layer.extinction(*e)};
+        g = v.direction * (ls.gradient / v.spacing);
+      } else {
+        double value = l.field.value(x);
+        m = {layer.tf.colorAt(value), layer.tf.extinctionAt(value)};
+        if (shaded && m.extinction > 0) g = l.field.gradient(x);
+      }
+      if (!(m.extinction > 0)) continue;
+      if (shaded) m.color = l.shader.shade(m.color, g, V);
+      if (std::isinf(m.extinction)) {
+        opaqueColor += m.color;
+        ++opaque;
+      } else {
+        weighted += m.color * m.extinction;
+        extinction += m.extinction;
+      }
+    }
+    if (opaque) return {opaqueColor / double(opaque), kInf};
+    if (!(extinction > 0)) return {first.color, 0.0};
+    return {weighted / extinction, extinction};
   }
 
   // CONTRACT §10: c ((1 - albedo) + albedo sum_l T_l E_l p(cos theta_l)), blended with the
@@ -443,6 +540,14 @@ class RayIntegrator {
   bool tinted_;                // absorption-only with a TF that is not grey
   double minDistance2_;        // a point light's r^2 is at least the smallest spacing squared
   std::vector<double> controlValues_;  // where the TF has kinks or steps
+  // The frame's layers (CONTRACT §12), each with its field (trilinear) and its shading's
+  // gradient threshold.
+  struct LayerSampler {
+    const FrameLayer* layer;
+    Field field;
+    SurfaceShader shader;
+  };
+  std::vector<LayerSampler> layers_;
 };
 
 }  // namespace

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/camera.hpp"
 #include "core/scene_patch.hpp"
@@ -23,8 +25,56 @@ struct CameraSpec {
   Camera resolve(const Box& box) const;
 };
 
+// A label map's reconstruction between voxel centres (CONTRACT §12): the label whose
+// trilinear weights over the voxel's 8-neighbour stencil sum highest, or the nearest voxel's.
+enum class LabelInterpolation { vote, nearest };
+inline constexpr EnumName<LabelInterpolation> kLabelInterpolationNames[] = {
+    {LabelInterpolation::vote, "vote"}, {LabelInterpolation::nearest, "nearest"}};
+constexpr std::span<const EnumName<LabelInterpolation>> enumNames(LabelInterpolation) {
+  return kLabelInterpolationNames;
+}
+// What a label map is over the first volume: a medium of its own (its labels' colours and
+// opacities), or a tint of the first volume's samples (their colour becomes the label's).
+enum class LabelMode { medium, tint };
+inline constexpr EnumName<LabelMode> kLabelModeNames[] = {{LabelMode::medium, "medium"},
+                                                          {LabelMode::tint, "tint"}};
+constexpr std::span<const EnumName<LabelMode>> enumNames(LabelMode) {
+  return kLabelModeNames;
+}
+
+// A volume entry's "labels" object: the volume is a label map.
+struct LabelSpec {
+  std::string table;                        // path; empty: volray's palette
+  std::optional<std::vector<int>> visible;  // the labels drawn; none: every label but 0
+  LabelMode mode = LabelMode::medium;
+  LabelInterpolation interpolation = LabelInterpolation::vote;
+  double unitDistance = 1;        // mm: a label's opacity is that of a slab this thick
+  std::optional<double> opacity;  // every label's opacity, instead of the table's
+  bool operator==(const LabelSpec&) const = default;
+};
+
+// The volumes a scene may hold after the first (the GPU binds each one's texture and table).
+inline constexpr int kMaxLayers = 3;
+
+// A volume of the scene beyond the first (CONTRACT §12): another intensity volume with its
+// own TF, or a label map. Each is sampled in its own index coordinates.
+struct SceneLayer {
+  std::string volume;  // path, resolved as Scene::volume
+  std::optional<std::string> transferFunctionName;
+  std::optional<TransferFunction> transferFunction;
+  bool transferFunctionNormalized = false;
+  std::optional<LabelSpec> labels;  // set: the volume is a label map
+  bool visible = true;
+  double opacity = 1;  // scales its extinction, in [0, 1]
+};
+
 struct Scene {
   std::string volume;  // path, relative paths resolved against the scene file's folder
+  // The first volume's "visible" and "opacity" (a factor on its extinction, in [0, 1]).
+  bool volumeVisible = true;
+  double volumeOpacity = 1;
+  // The volumes after the first ("volumes": [first, layers...]); empty for one volume.
+  std::vector<SceneLayer> layers;
   // Either a preset name / TF file path, or an inline TF; neither: the default preset.
   std::optional<std::string> transferFunctionName;
   std::optional<TransferFunction> transferFunction;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/scene.hpp"
 #include "core/settings.hpp"
 
 namespace volray {
@@ -120,6 +121,20 @@ const std::vector<SettingKey>& settingKeys() {
       {"texture-format", nullptr, "/render/texture_format", Kind::text,
        enumChoices<TextureFormat>() + " (auto: R16 on a GPU; on software GL R16 for integer data "
                                       "within 65536 steps, else R32F)"},
+      {"labels", nullptr, "/volumes/@labels/volume", Kind::text,
+       "A label map over the volume (segmentation, atlas): any volume format, integer labels"},
+      {"label-table", nullptr, "/volumes/@labels/labels/table", Kind::text,
+       "The label map's table: FreeSurfer/Slicer .txt, Slicer .ctbl, ITK-SNAP .txt, MRIcron "
+       ".lut (default: a palette)"},
+      {"label-visible", nullptr, "/volumes/@labels/labels/visible", Kind::numbers,
+       "The labels drawn, V,V,... (default: every label but 0)"},
+      {"label-mode", nullptr, "/volumes/@labels/labels/mode", Kind::text,
+       enumChoices<LabelMode>() + " (medium: the labels are a medium of their own; tint: they "
+                                  "colour the volume's samples)"},
+      {"overlay", nullptr, "/volumes/@overlay/volume", Kind::text,
+       "A second intensity volume (PET, dose, an fMRI map) in the same world space"},
+      {"overlay-tf", nullptr, "/volumes/@overlay/transfer_function", Kind::text,
+       "The overlay's transfer function: a preset name or a file"},
       {"tf-table-size", nullptr, "/render/tf_table_size", Kind::integer,
        "Texels of the transfer-function table, in [2, 65536] and at most the GL context's "
        "GL_MAX_TEXTURE_SIZE (16384 on llvmpipe) (4096)"},
@@ -213,14 +228,67 @@ void ScenePatch::append(const ScenePatch& other) {
   for (const auto& [pointer, origin] : other.origins_) origins_[pointer] = origin;
 }
 
+namespace {
+
+// The one-volume form's volume and TF moved into "volumes": [{...}] (the form in which a
+// patch may add volumes).
+void toVolumesForm(Json& scene) {
+  if (!scene.is_object() || scene.contains("volumes")) return;
+  Json first = Json::object();
+  for (const char* key : {"volume", "transfer_function"})
+    if (scene.contains(key)) {
+      first[key] = scene[key];
+      scene.erase(key);
+    }
+  scene["volumes"] = Json::array({first});
+}
+
+// The entry "@labels" (the first label map after the first volume) or "@overlay" (the first
+// intensity volume after it) stands for, appended when the scene has none.
+std::size_t entryFor(Json& volumes, std::string_view role) {
+  bool labels = role == "@labels";
+  for (std::size_t k = 1; k < volumes.size(); ++k)
+    if (volumes[k].is_object() && volumes[k].contains("labels") == labels) return k;
+  volumes.push_back(labels ? Json{{"labels", Json::object()}} : Json::object());
+  return volumes.size() - 1;
+}
+
+}  // namespace
+
 void ScenePatch::applyTo(Json& scene) const {
-  for (const auto& [pointer, value] : values_) {
+  // Flags that add a volume write "/volumes/@labels/..." and "/volumes/@overlay/...": the
+  // scene takes the volumes form and the role becomes its entry's index; a TF flag then
+  // sets the first volume's.
+  bool addsVolumes = false;
+  for (const auto& [pointer, value] : values_)
+    addsVolumes |= pointer.to_string().rfind("/volumes/@", 0) == 0;
+  if (addsVolumes) toVolumesForm(scene);
+  bool volumesForm = scene.is_object() && scene.contains("volumes") && scene["volumes"].is_array();
+  applied_ = origins_;
+  std::vector<std::pair<std::size_t, std::string>> added;  // entry, the role's first flag
+  for (const auto& [given, value] : values_) {
+    std::string pointer = given.to_string();
+    const std::string& origin = origins_.at(pointer);
+    if (volumesForm && pointer == "/transfer_function") pointer = "/volumes/0/transfer_function";
+    if (volumesForm && pointer.rfind("/volumes/@", 0) == 0) {
+      std::size_t slash = pointer.find('/', 9);
+      std::size_t entry = entryFor(scene["volumes"], pointer.substr(9, slash - 9));
+      pointer = "/volumes/" + std::to_string(entry) + pointer.substr(slash);
+      added.emplace_back(entry, origin);
+    }
+    applied_[pointer] = origin;
     try {
-      scene[pointer] = value;
+      scene[Json::json_pointer(pointer)] = value;
     } catch (const Json::exception&) {
       // A parent the file holds as something other than an object: left as it is, for
       // Scene::parse to report with its path.
     }
+  }
+  for (const auto& [entry, origin] : added) {
+    const Json& v = scene["volumes"][entry];
+    if (v.is_object() && !v.contains("volume"))
+      throw Error(origin, v.contains("labels") ? "needs --labels FILE (the label map)"
+                                               : "needs --overlay FILE (the second volume)");
   }
 }
 

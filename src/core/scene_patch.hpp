@@ -48,13 +48,17 @@ class ScenePatch {
   void set(std::string_view assignment, const std::string& origin);
   // Adds `other`'s values after this one's (they win where both set a field).
   void append(const ScenePatch& other);
+  // Writes the values. A flag that adds a volume (--labels, --overlay) turns a one-volume
+  // scene into the volumes form first; then a TF flag sets the first volume's.
   void applyTo(Json& scene) const;
-  const FieldOrigins& origins() const { return origins_; }
+  // Who set each field, by the pointers the last applyTo wrote (before any: as given).
+  const FieldOrigins& origins() const { return applied_.empty() ? origins_ : applied_; }
   bool empty() const { return values_.empty(); }
 
  private:
   std::vector<std::pair<Json::json_pointer, Json>> values_;
   FieldOrigins origins_;
+  mutable FieldOrigins applied_;  // origins_ under the pointers applyTo resolved them to
 };
 
 }  // namespace volray

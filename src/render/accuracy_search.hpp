@@ -19,7 +19,7 @@ inline Frame frameForMaxError(Raycaster& raycaster, const Frame& frame, const Vo
         return ProbeImage{std::move(image), raycaster.lastFrameMs()};
       },
       raycaster.minimumStep(frame));
-  Frame chosen = resolveFrame(c.settings, frame.tf(), frame.camera(), volume);
+  Frame chosen = withSettings(frame, c.settings, volume);
   if (choice) *choice = std::move(c);
   return chosen;
 }

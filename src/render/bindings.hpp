@@ -6,21 +6,24 @@
 #include <string>
 
 #include "core/lighting.hpp"
+#include "core/scene.hpp"
 #include "gl/shader_source.hpp"
 
 namespace volray {
 
 enum TextureUnit : int {
-  kVolumeUnit = 0,               // uVolume: the field's texels
-  kTransferTableUnit = 1,        // uTransferTable: the 1D TF table
-  kClassifiedVolumeUnit = 2,     // uClassifiedVolume: (c, a) per voxel
-  kPreintegrationTableUnit = 3,  // uPreintegrationTable
-  kGradientVolumeUnit = 4,       // uGradientVolume: world gradient per voxel
-  kBricksUnit = 5,               // uBricks: empty-space skipping's brick grid
-  kLightVolumeUnit = 6,          // uLightVolume: single scattering's light transmittance
-  kValidityUnit = 7,             // uValidity: 1 where a voxel is finite (masked volumes)
-  kSampleCountsUnit = 8,         // uSampleCounts: benchmarks' samples per pixel
-  kSegmentTableUnit = 9,         // uSegmentTable: the TF corrected for a segment of length d
+  kVolumeUnit = 0,                     // uVolume: the field's texels
+  kTransferTableUnit = 1,              // uTransferTable: the 1D TF table
+  kClassifiedVolumeUnit = 2,           // uClassifiedVolume: (c, a) per voxel
+  kPreintegrationTableUnit = 3,        // uPreintegrationTable
+  kGradientVolumeUnit = 4,             // uGradientVolume: world gradient per voxel
+  kBricksUnit = 5,                     // uBricks: empty-space skipping's brick grid
+  kLightVolumeUnit = 6,                // uLightVolume: single scattering's light transmittance
+  kValidityUnit = 7,                   // uValidity: 1 where a voxel is finite (masked volumes)
+  kSampleCountsUnit = 8,               // uSampleCounts: benchmarks' samples per pixel
+  kSegmentTableUnit = 9,               // uSegmentTable: the TF corrected for a segment of length d
+  kLayerVolumeUnits = 10,              // uLayerVolume[MAX_LAYERS]: the volumes after the first
+  kLayerTableUnits = 10 + kMaxLayers,  // uLayerTable[MAX_LAYERS]: their tables
 };
 
 // The uniform blocks by concern (render/uniforms.hpp mirrors each; the shader file that
@@ -34,7 +37,8 @@ enum UniformBlock : int {
   kShadingBlock = 5,     // lib/shade.glsl: the shading model's coefficients and light
   kSkipBlock = 6,        // lib/skip.glsl: the brick grid and MIP / MinIP's start
   kScatteringBlock = 7,  // lib/lights.glsl: single scattering's lights, phase and shadows
-  kUniformBlockCount = 8
+  kLayersBlock = 8,      // lib/layers.glsl: the frames and tables of the volumes after the first
+  kUniformBlockCount = 9
 };
 
 inline Defines bindingDefines() {
@@ -48,6 +52,8 @@ inline Defines bindingDefines() {
           {"TEXTURE_UNIT_VALIDITY", std::to_string(kValidityUnit)},
           {"TEXTURE_UNIT_SAMPLE_COUNTS", std::to_string(kSampleCountsUnit)},
           {"TEXTURE_UNIT_SEGMENT_TABLE", std::to_string(kSegmentTableUnit)},
+          {"TEXTURE_UNIT_LAYER_VOLUMES", std::to_string(kLayerVolumeUnits)},
+          {"TEXTURE_UNIT_LAYER_TABLES", std::to_string(kLayerTableUnits)},
           {"UNIFORM_BLOCK_CAMERA", std::to_string(kCameraBlock)},
           {"UNIFORM_BLOCK_VOLUME", std::to_string(kVolumeBlock)},
           {"UNIFORM_BLOCK_TRANSFER", std::to_string(kTransferBlock)},
@@ -56,6 +62,8 @@ inline Defines bindingDefines() {
           {"UNIFORM_BLOCK_SHADING", std::to_string(kShadingBlock)},
           {"UNIFORM_BLOCK_SKIP", std::to_string(kSkipBlock)},
           {"UNIFORM_BLOCK_SCATTERING", std::to_string(kScatteringBlock)},
+          {"UNIFORM_BLOCK_LAYERS", std::to_string(kLayersBlock)},
+          {"MAX_LAYERS", std::to_string(kMaxLayers)},   // the layers block's array
           {"MAX_LIGHTS", std::to_string(kMaxLights)}};  // the scattering block's arrays
 }
 

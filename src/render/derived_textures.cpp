@@ -176,7 +176,17 @@ std::string Raycaster::bricksKey(const Frame& frame, const GpuPlan& plan) const 
   std::string key = frame.settings().blend == Blend::isosurface ? std::string("iso")
                     : plan.skipsByExtremum                      ? "extremum"
                                                                 : exact(bricksMargin(frame, plan));
-  return key + (frame.settings().interpolation == Interpolation::cubic ? " cubic" : "");
+  key += frame.settings().interpolation == Interpolation::cubic ? " cubic" : "";
+  // The layers' media (their volumes and tables) shape which bricks are empty.
+  for (const FrameLayer& l : frame.layers()) {
+    key += " layer " + std::to_string(reinterpret_cast<std::uintptr_t>(l.volume.get()));
+    if (l.isLabels)
+      for (const LabelEntry& e : l.labels.entries)
+        key += l.extinction(e) > 0 && l.mode == LabelMode::medium ? "1" : "0";
+    else
+      key += l.tf.toJson().dump();
+  }
+  return key;
 }
 
 gl::Texture Raycaster::buildBricks(const Frame& frame, const GpuPlan& plan) {
@@ -198,6 +208,14 @@ gl::Texture Raycaster::buildBricks(const Frame& frame, const GpuPlan& plan) {
   } else {
     std::vector<std::uint8_t> empty =
         emptyBricks(grid, volume_.table.tf, bricksMargin(frame, plan));
+    // With several volumes a brick is empty where every one is (CONTRACT §12).
+    for (std::size_t k = 0; k < frame.layers().size(); ++k) {
+      const LayerGpu& l = layers_[k];
+      double margin = (l.tableHi - l.tableLo) / std::max(l.tableSize - 1, 1);
+      std::vector<std::uint8_t> reached = layerOccupancy(
+          frame.layers()[k], volume_.geometry.indexFromWorld, grid.edge, grid.count, margin);
+      for (std::size_t q = 0; q < empty.size(); ++q) empty[q] &= reached[q] ^ 1;
+    }
     // The eight octants' distances stacked along z (lib/skip.glsl: brickAt).
     std::vector<float> leap = octantLeapDistances(empty, grid.count);
     glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, 8 * n.z);

@@ -42,9 +42,14 @@ GpuPlan plan(const Frame& frame, std::size_t voxelCount) {
   // The field with its gradient makes a segment's normal free: nothing costly to defer.
   p.defersBlend = compositesSegments(r) && !p.samplesFieldWithGradient &&
                   (frame.usesGradient() || r.model == OpticalModel::singleScattering);
+  // With several volumes (CONTRACT §12) a segment the first volume's TF makes empty may
+  // hold another's medium: the walk does not pass the first's zero segments without
+  // blending them, and skips only the bricks empty in every volume (Raycaster::buildBricks).
+  if (!frame.layers().empty()) p.defersBlend = false;
   p.emptySpaceSkipping = r.skipEmpty;
-  p.skipsByExtremum = r.skipEmpty && isExtremum(r.blend);
-  p.skipsByLeapDistance = r.skipEmpty && !isExtremum(r.blend) && r.blend != Blend::isosurface;
+  p.skipsByExtremum = p.emptySpaceSkipping && isExtremum(r.blend);
+  p.skipsByLeapDistance =
+      p.emptySpaceSkipping && !isExtremum(r.blend) && r.blend != Blend::isosurface;
   p.lightVolume = r.model == OpticalModel::singleScattering &&
                   r.scattering.shadows == ShadowMethod::lightVolume;
   return p;

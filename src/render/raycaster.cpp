@@ -82,6 +82,8 @@ void Raycaster::draw(const Frame& frame) {
     throw Error("render", "the frame was resolved against another volume (masked or not)");
   if (!volume_.holdsTransferFunction(frame.tf(), frame.settings().tfTableSize))
     setTransferFunction(frame.tf(), frame.settings().tfTableSize);
+  for (std::size_t k = 0; k < frame.layers().size(); ++k)
+    layers_[k].update(frame.layers()[k], frame.settings().tfTableSize);
   GLuint prog = program(frame, plan);
   lastProgram_ = prog;
   ensureDerived(frame, plan);
@@ -89,6 +91,14 @@ void Raycaster::draw(const Frame& frame) {
   glUseProgram(prog);
   setUniforms(frame, plan);
   bindTextures(plan);
+  for (std::size_t k = 0; k < frame.layers().size(); ++k) {
+    glBindTextureUnit(GLuint(kLayerVolumeUnits + k), layers_[k].texture.id());
+    glBindTextureUnit(GLuint(kLayerTableUnits + k), layers_[k].table.id());
+  }
+  if (!frame.layers().empty()) {
+    boundSamplers_.insert(boundSamplers_.end(), {"uLayerTable[0]", "uLayerVolume[0]"});
+    std::sort(boundSamplers_.begin(), boundSamplers_.end());
+  }
   frameMs_ = drawIntoTarget(frame);
   gl::checkError("draw");
   if (countsLoopIterations(frame)) checkLoopIterations();
@@ -113,6 +123,7 @@ void Raycaster::setUniforms(const Frame& frame, const GpuPlan& plan) {
   uniforms_.set(kCropBlock, cropUniforms(frame));
   uniforms_.set(kShadingBlock, shadingUniforms(frame, g));
   uniforms_.set(kSkipBlock, skipUniforms(frame, plan, volume_));
+  if (!frame.layers().empty()) uniforms_.set(kLayersBlock, layersUniforms(frame, layers_));
   if (frame.settings().model == OpticalModel::singleScattering) {
     double shadowStep = shadowStepMm(frame, plan);  // the compute pass marches at the same step
     checkShadowStep(shadowStep);

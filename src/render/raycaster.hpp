@@ -134,6 +134,7 @@ class Raycaster {
   std::map<std::string, gl::Program> programs_;  // fragment and compute programs by key
   gl::VertexArray vertexArray_;
   VolumeGpu volume_;
+  std::array<LayerGpu, kMaxLayers> layers_;  // the volumes after the first (CONTRACT §12)
   UniformBuffers uniforms_;
   Target target_;
   bool countingSamples_ = false;  // the draw in progress is countSamples'

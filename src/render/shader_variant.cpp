@@ -29,6 +29,21 @@ ShaderVariant shaderVariant(const Frame& frame, const GpuPlan& plan) {
       {"MASKED", plan.validityMask ? "1" : "0"},
       {"DEFERRED_BLEND", plan.defersBlend ? "1" : "0"},
   };
+  // The volumes after the first (CONTRACT §12, lib/layers.glsl): each one's kind.
+  const auto& layers = frame.layers();
+  bool media = false, tints = false;
+  v.defines.push_back({"LAYERS", std::to_string(layers.size())});
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const FrameLayer& l = layers[k];
+    bool tint = l.isLabels && l.mode == LabelMode::tint;
+    (tint ? tints : media) = true;
+    std::string n = "LAYER" + std::to_string(k);
+    v.defines.push_back({n + "_KIND", !l.isLabels ? "1" : tint ? "3" : "2"});
+    v.defines.push_back(
+        {n + "_NEAREST", l.isLabels && l.interpolation == LabelInterpolation::nearest ? "1" : "0"});
+  }
+  v.defines.push_back({"LAYER_MEDIA", media ? "1" : "0"});
+  v.defines.push_back({"LAYER_TINTS", tints ? "1" : "0"});
   if (s.model == OpticalModel::singleScattering) {
     v.defines.push_back({"PHASE", std::to_string(int(s.scattering.phase.function))});
     v.defines.push_back({"LIGHTS", std::to_string(frame.lights().size())});

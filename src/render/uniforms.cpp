@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/gtx/matrix_operation.hpp>
 
 namespace volray {
 
@@ -152,6 +153,29 @@ ScatteringUniforms scatteringUniforms(const Frame& frame, const VolumeGpu& volum
   u.shadowStep = float(shadowStepMm);
   u.maxShadowSegments = segmentBound(g, shadowStepMm);
   u.shadowTermination = float(frame.settings().termination);
+  return u;
+}
+
+LayersUniforms layersUniforms(const Frame& frame, const std::array<LayerGpu, kMaxLayers>& gpu) {
+  LayersUniforms u{};
+  for (std::size_t k = 0; k < frame.layers().size(); ++k) {
+    const Volume& v = *frame.layers()[k].volume;
+    LayerUniforms& l = u.layers[k];
+    glm::dmat4 worldFromIndex(glm::dmat3(v.direction) * glm::dmat3(glm::diagonal3x3(v.spacing)));
+    worldFromIndex[3] = glm::dvec4(v.origin, 1.0);
+    l.indexFromWorld = glm::mat4(glm::inverse(worldFromIndex));
+    glm::mat3 m(v.direction * glm::dmat3(glm::diagonal3x3(1.0 / v.spacing)));
+    l.worldFromIndexGradient =
+        glm::mat3x4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0));
+    l.dims = glm::vec3(v.dims);
+    l.valueScale = 1;
+    l.valueOffset = 0;
+    l.tableLo = float(gpu[k].tableLo);
+    l.tableHi = float(gpu[k].tableHi);
+    l.tableSize = float(gpu[k].tableSize);
+    double range = frame.layers()[k].isLabels ? 1.0 : double(v.maxValue) - v.minValue;
+    l.gradientThreshold = float(1e-6 * range / v.smallestSpacing());
+  }
   return u;
 }
 

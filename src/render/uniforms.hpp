@@ -9,6 +9,7 @@
 // A new uniform: a member here and in the GLSL struct, and its value in the fill function.
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 
 #include "core/frame.hpp"
@@ -99,6 +100,20 @@ struct alignas(16) ScatteringUniforms {
   float shadowTermination;
 };
 
+// One volume after the first (lib/layers.glsl; CONTRACT §12).
+struct alignas(16) LayerUniforms {
+  alignas(16) glm::mat4 indexFromWorld;
+  alignas(16) glm::mat3x4 worldFromIndexGradient;  // R diag(1 / spacing), std140 columns
+  alignas(16) glm::vec3 dims;
+  float valueScale;  // value = texel * valueScale + valueOffset
+  float valueOffset;
+  float tableLo, tableHi, tableSize;  // an intensity volume's table axis
+  float gradientThreshold;            // |grad| at or below it has no direction
+};
+struct alignas(16) LayersUniforms {
+  LayerUniforms layers[kMaxLayers];
+};
+
 CameraUniforms cameraUniforms(const Frame& frame);
 VolumeUniforms volumeUniforms(const VolumeGeometry& g);
 TransferUniforms transferUniforms(const Frame& frame, const VolumeGpu& volume);
@@ -109,6 +124,7 @@ ShadingUniforms shadingUniforms(const Frame& frame, const VolumeGeometry& g);
 SkipUniforms skipUniforms(const Frame& frame, const GpuPlan& plan, const VolumeGpu& volume);
 ScatteringUniforms scatteringUniforms(const Frame& frame, const VolumeGpu& volume,
                                       double shadowStepMm);
+LayersUniforms layersUniforms(const Frame& frame, const std::array<LayerGpu, kMaxLayers>& layers);
 
 // One buffer per block, bound to its binding point once set.
 class UniformBuffers {

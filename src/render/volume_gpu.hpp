@@ -7,10 +7,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/bricks.hpp"
+#include "core/layers.hpp"
 #include "core/preintegration.hpp"
 #include "core/settings.hpp"
 #include "core/transfer_function.hpp"
@@ -123,6 +125,24 @@ struct VolumeGpu {
  private:
   void uploadGrid(const Volume& volume, TextureFormat requested, bool softwareGl);
   void uploadTexels(const Volume& volume);
+};
+
+// A volume after the first (CONTRACT §12, render/layer_upload.cpp): its texture, R32F (an
+// intensity volume's values, or a label map's entry indices, exact), and its table (an
+// intensity volume's (c, kappa) over its value range, or (c, kappa) per label entry), each
+// kept while what it was made from stays.
+struct LayerGpu {
+  gl::Texture texture;
+  std::shared_ptr<const Volume> volume;  // what the texture holds
+  bool labelIndices = false;             // the texture holds entry indices
+  gl::Texture table;
+  FrameLayer tableOf;  // the layer the table was made for
+  int tableSize = 0;
+  double tableLo = 0, tableHi = 1;
+
+  // The texture and table for `layer` (made where they differ from it); throws where its
+  // grid exceeds GL_MAX_3D_TEXTURE_SIZE or its table GL_MAX_TEXTURE_SIZE.
+  void update(const FrameLayer& layer, int tableSize);
 };
 
 }  // namespace volray

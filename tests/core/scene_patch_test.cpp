@@ -157,14 +157,30 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"light-intensity", "20"},
       {"shadows", "light-volume"},
       {"shadow-step", "1"},
-      {"light-volume-scale", "0.25"}};
+      {"light-volume-scale", "0.25"},
+      {"labels", "seg.nii"},
+      {"label-table", "seg.txt"},
+      {"label-visible", "1,2"},
+      {"label-mode", "tint"},
+      {"overlay", "pet.nii"},
+      {"overlay-tf", "ramp"}};
   EXPECT_EQ(samples.size(), settingKeys().size()) << "a key was added: give it a sample here";
   for (const SettingKey& key : settingKeys()) {
     ScenePatch p;
+    // A key of an added volume needs that volume (--labels, --overlay), which is entry 1.
+    std::string pointer = key.pointer;
+    for (const char* role : {"@labels", "@overlay"})
+      if (pointer.rfind(std::string("/volumes/") + role, 0) == 0) {
+        p.set(*findSettingKey(role + 1), role == std::string("@labels") ? "seg.nii" : "pet.nii",
+              role);
+        pointer = "/volumes/1" + pointer.substr(9 + std::string(role).size());
+      }
     p.set(key, samples.at(key.name), key.name);
     Scene s = patched(p);
     Json written = s.toJson();
-    if (std::string(key.name) != "size" && std::string(key.name) != "tf") {
+    if (pointer != key.pointer) {
+      EXPECT_TRUE(written.contains(Json::json_pointer(pointer))) << key.name;
+    } else if (std::string(key.name) != "size" && std::string(key.name) != "tf") {
       EXPECT_TRUE(written.contains(Json::json_pointer(key.pointer))) << key.name;
     }
   }
