@@ -35,7 +35,8 @@ volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
   render/raycaster_resources_test.cpp render/shader_library_test.cpp
   render/empty_space_skipping_test.cpp render/max_error_test.cpp
   gl/classification_test.cpp gl/shading_blend_test.cpp gl/cropping_test.cpp
-  gl/optical_models_test.cpp gl/masked_volume_test.cpp render/uniform_blocks_test.cpp)
+  gl/optical_models_test.cpp gl/masked_volume_test.cpp render/uniform_blocks_test.cpp
+  gl/multi_volume_test.cpp)
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 
 volray_test(volray_cli_tests cli cli/cli_test.cpp cli/batch_test.cpp cli/write_test.cpp)

@@ -69,8 +69,12 @@ class RayIntegrator {
     for (const FrameLayer& l : frame.layers()) {
       const Volume& lv = *l.volume;
       double range = l.isLabels ? 1.0 : double(lv.maxValue) - lv.minValue;
+      std::vector<double> values;
+      for (const auto& c : l.tf.color) values.push_back(c.x);
+      for (const auto& point : l.tf.opacity) values.push_back(point.x);
       layers_.push_back({&l, Field(lv, Interpolation::linear),
-                         SurfaceShader{s, shader_.light, 1e-6 * range / lv.smallestSpacing()}});
+                         SurfaceShader{s, shader_.light, 1e-6 * range / lv.smallestSpacing()},
+                         values});
     }
     std::sort(controlValues_.begin(), controlValues_.end());
     controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()),
@@ -148,25 +152,59 @@ class RayIntegrator {
   }
 
   // The layers' cell faces too (integer index planes, and half-integer ones where a label
-  // map is nearest), so that adaptive refinement meets every layer's pieces.
+  // map is nearest), and within those pieces where a layer's medium has a kink or a step:
+  // an intensity volume's crossings of its TF's control values, a label map's changes of
+  // label (found at 8 points a piece, then bisected; a label region thinner than 1/8 of a
+  // piece along the ray can be missed), so that adaptive refinement meets smooth pieces.
   void addLayerCuts(const Ray& ray, double t0, double t1, std::vector<double>& cuts) const {
     if (layers_.empty()) return;
+    auto indexLine = [&](const Volume& v, glm::dvec3& o, glm::dvec3& d) {
+      o = v.indexFromWorld(ray.origin);
+      d = (glm::transpose(v.direction) * ray.direction) / v.spacing;
+    };
     for (const LayerSampler& l : layers_) {
-      const Volume& v = *l.layer->volume;
-      glm::dvec3 o = v.indexFromWorld(ray.origin),
-                 d = (glm::transpose(v.direction) * ray.direction) / v.spacing;
+      glm::dvec3 o, d;
+      indexLine(*l.layer->volume, o, d);
+      bool nearest = l.layer->isLabels && l.layer->interpolation == LabelInterpolation::nearest;
       for (int a = 0; a < 3; ++a) {
         if (d[a] == 0) continue;
         double xa = o[a] + t0 * d[a], xb = o[a] + t1 * d[a];
-        for (double half : {0.0, 0.5}) {
-          if (half > 0 &&
-              !(l.layer->isLabels && l.layer->interpolation == LabelInterpolation::nearest))
-            continue;
-          for (double q = std::ceil(std::min(xa, xb) - half) + half; q < std::max(xa, xb); q += 1)
-            cuts.push_back((q - o[a]) / d[a]);
+        double half = nearest ? 0.5 : 0.0;
+        for (double q = std::ceil(std::min(xa, xb) - half) + half; q < std::max(xa, xb); q += 1)
+          cuts.push_back((q - o[a]) / d[a]);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<double> inner;
+    for (const LayerSampler& l : layers_) {
+      const FrameLayer& layer = *l.layer;
+      glm::dvec3 o, d;
+      indexLine(*layer.volume, o, d);
+      auto labelOf = [&](double t) {
+        return labelAt(*layer.volume, o + t * d, layer.interpolation).label;
+      };
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        double a = cuts[k], b = cuts[k + 1];
+        if (!(b > a)) continue;
+        if (!layer.isLabels) {
+          l.field.crossings(o, d, a, b, l.controlValues, inner);
+          continue;
+        }
+        int previous = labelOf(a);
+        for (int q = 1; q <= 8; ++q) {
+          double lo = a + (b - a) * (q - 1) / 8, hi = a + (b - a) * q / 8;
+          int label = labelOf(hi);
+          if (label == previous) continue;
+          for (int it = 0; it < 60 && hi - lo > 1e-12 * (1 + std::abs(hi)); ++it) {
+            double mid = 0.5 * (lo + hi);
+            (labelOf(mid) == previous ? lo : hi) = mid;
+          }
+          inner.push_back(0.5 * (lo + hi));
+          previous = label;
         }
       }
     }
+    cuts.insert(cuts.end(), inner.begin(), inner.end());
     std::sort(cuts.begin(), cuts.end());
   }
 
@@ -546,6 +584,7 @@ class RayIntegrator {
     const FrameLayer* layer;
     Field field;
     SurfaceShader shader;
+    std::vector<double> controlValues;  // an intensity volume's TF's
   };
   std::vector<LayerSampler> layers_;
 };

@@ -1,0 +1,262 @@
+// Several volumes in one ray caster (CONTRACT §12) on the GPU, against the CPU reference
+// and against answers that hold by construction: the mixture rule (a volume twice at half
+// extinction is the volume once), a one-label map as its indicator through a step TF, a
+// label boundary that never shows the label between, and two grids that overlap where
+// their world coordinates say.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/layers.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/image_checks.hpp"
+#include "support/phantoms.hpp"
+
+namespace volray {
+namespace {
+
+std::shared_ptr<const Volume> shared(Volume v) {
+  return std::make_shared<const Volume>(std::move(v));
+}
+
+FrameLayer intensityLayer(std::shared_ptr<const Volume> v, TransferFunction tf) {
+  FrameLayer l;
+  l.volume = std::move(v);
+  l.tf = std::move(tf);
+  l.source = "intensity layer";
+  return l;
+}
+
+// Every label the volume holds, coloured from `colors` (value -> colour), opacity a.
+FrameLayer labelLayer(std::shared_ptr<const Volume> v, const std::map<int, glm::dvec3>& colors,
+                      double opacity, LabelMode mode = LabelMode::medium) {
+  FrameLayer l;
+  l.isLabels = true;
+  l.mode = mode;
+  std::vector<int> present;
+  for (const auto& [value, count] : labelCounts(*v, "labels")) present.push_back(value);
+  l.labels = LabelTable{}.covering(present);
+  for (LabelEntry& e : l.labels.entries) {
+    if (auto it = colors.find(e.value); it != colors.end()) e.color = it->second;
+    e.opacity = opacity;
+  }
+  l.volume = std::move(v);
+  l.source = "label layer";
+  return l;
+}
+
+TransferFunction invisible() {
+  TransferFunction tf;
+  tf.color = {{0, glm::dvec3(1.0)}};
+  tf.opacity = {{0, 0.0}};
+  return tf;
+}
+
+Image gpu(const Volume& first, const Frame& frame) {
+  return test::renderFrame(first, frame);
+}
+
+Image referenceOf(const Volume& first, const Frame& frame) {
+  ReferenceOptions o;
+  o.tolerance = 1e-5;
+  return renderReference(first, frame, o).image;
+}
+
+RenderSettings small(bool shaded) {
+  RenderSettings s;
+  s.width = s.height = 32;
+  s.termination = 0;
+  if (shaded) s.shading.model = ShadingModel::blinnPhong;
+  return s;
+}
+
+TEST(MultiVolume, TheSameVolumeTwiceAtHalfExtinctionIsItOnce) {
+  auto blob = shared(test::blobPhantom());
+  TransferFunction tf = test::blueToOrange(*blob, 0.5), half = tf;
+  half.unitDistance *= 2;
+  Camera camera = test::obliqueView(*blob);
+  for (bool shaded : {false, true}) {
+    Frame once = test::frameOf(*blob, tf, camera, small(shaded), 0.25);
+    Frame twice = test::frameOf(*blob, half, camera, small(shaded), 0.25);
+    twice.setLayers({intensityLayer(blob, half)});
+    Image a = gpu(*blob, once), b = gpu(*blob, twice);
+    // Measured 1.7e-6, shaded or not (float rounding of the two depths' sum).
+    EXPECT_LT(test::maxDifference(a, b, 4), 1e-4) << "shaded " << shaded;
+    EXPECT_GT(test::maxDifference(a, Image(32, 32)), 0.1) << "not empty";
+  }
+}
+
+// Two intensity volumes on different grids (the second rotated, coarser, shifted), shaded
+// and not, post-interpolative and pre-integrated first volumes: the GPU against the
+// reference.
+TEST(MultiVolume, FusedIntensityVolumesMatchTheReference) {
+  auto blob = shared(test::blobPhantom());
+  Volume second =
+      test::makeVolume({20, 24, 18}, {2.0, 1.5, 2.0}, {-18, -16, -15}, [](const glm::dvec3& p) {
+        double d = glm::length(p - glm::dvec3(-6, 5, 4)) / 12;
+        return d < 1 ? 50 * (1 - d * d) : 0.0;
+      });
+  double c = std::cos(0.4), sn = std::sin(0.4);
+  second.direction = glm::dmat3(glm::dvec3(c, 0, sn), glm::dvec3(0, 1, 0), glm::dvec3(-sn, 0, c));
+  auto layer = shared(second);
+  TransferFunction green;
+  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
+  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  Camera camera = test::obliqueView(*blob);
+  for (int variant = 0; variant < 3; ++variant) {
+    RenderSettings s = small(variant >= 1);
+    if (variant == 2) s.classification = Classification::preintegrated;
+    Frame frame = test::frameOf(*blob, test::blueToOrange(*blob, 0.3), camera, s, 0.25);
+    frame.setLayers({intensityLayer(layer, green)});
+    Image g = gpu(*blob, frame), r = referenceOf(*blob, frame);
+    // Measured: 6.3e-5 unshaded, 2.7e-4 shaded, 3.6e-4 with a pre-integrated first volume.
+    EXPECT_LT(test::maxDifference(g, r, 4), 1.5e-3) << variant;
+    // The second volume shows: the image differs from the first volume's alone.
+    Frame alone = test::frameOf(*blob, test::blueToOrange(*blob, 0.3), camera, s, 0.25);
+    EXPECT_GT(test::maxDifference(g, gpu(*blob, alone)), 0.05) << variant;
+  }
+}
+
+// A ball as a label map (0 outside, 1 inside), the first volume invisible: the same image
+// as the ball's indicator volume through a step TF at 1/2 (CONTRACT §12: the vote of two
+// labels is the trilinear indicator's side of 1/2).
+TEST(MultiVolume, AOneLabelMapIsItsIndicatorThroughAStepTf) {
+  auto ball = [](const glm::dvec3& p) {
+    return glm::length(p - glm::dvec3(0.3, -0.4, 0.2)) < 6.2 ? 1.0 : 0.0;
+  };
+  auto labels = shared(test::makeVolume({17, 17, 17}, glm::dvec3(1), glm::dvec3(-8), ball));
+  const glm::dvec3 colour(0.9, 0.5, 0.2);
+  const double opacity = 0.3;
+  TransferFunction step;
+  step.color = {{0, colour}};
+  step.opacity = {{0, 0.0}, {0.5, 0.0}, {0.5, opacity}, {1, opacity}};
+  CameraSpec spec;
+  spec.azimuth = 25;
+  spec.elevation = 15;
+  Camera camera = spec.resolve(labels->bounds());
+  RenderSettings s = small(false);
+  Frame indicator = test::frameOf(*labels, step, camera, s, 0.1);
+  Frame layered = test::frameOf(*labels, invisible(), camera, s, 0.1);
+  layered.setLayers({labelLayer(labels, {{1, colour}}, opacity)});
+  Image a = gpu(*labels, indicator), b = gpu(*labels, layered);
+  // Measured 2.8e-3: the step TF's table blurs the step over one of its 4096 texels.
+  EXPECT_LT(test::maxDifference(a, b, 4), 1e-2);
+  // Against the exact integral, 0.0217 both (a step medium sampled at the midpoints of
+  // 0.1 mm segments; the two references agree to 0).
+  EXPECT_LT(test::maxDifference(b, referenceOf(*labels, layered), 4), 3e-2);
+  EXPECT_LT(test::maxDifference(referenceOf(*labels, indicator), referenceOf(*labels, layered), 4),
+            1e-4);
+  EXPECT_GT(test::maxDifference(b, Image(32, 32)), 0.1) << "not empty";
+}
+
+// Labels 1 and 3 side by side: no pixel shows label 2's colour (green), which a numeric
+// interpolation of the labels would at the boundary; hiding label 3 leaves label 1 alone.
+TEST(MultiVolume, ALabelBoundaryNeverShowsTheLabelBetween) {
+  auto labels = shared(
+      test::makeVolume({16, 16, 16}, glm::dvec3(1), glm::dvec3(-7.5), [](const glm::dvec3& p) {
+        if (glm::length(p) > 6.5) return 0.0;
+        return p.x + 0.3 * p.y < 0 ? 1.0 : 3.0;
+      }));
+  Volume withTwo = *labels;  // a single voxel of label 2 far from the boundary keeps 2 in the table
+  withTwo.editValues()[0] = 2;
+  withTwo.finalize("labels");
+  auto three = shared(withTwo);
+  {
+    LabelMode mode = LabelMode::medium;
+    for (bool shaded : {false, true}) {
+      CameraSpec spec;
+      spec.elevation = 30;
+      Camera camera = spec.resolve(three->bounds());
+      RenderSettings s = small(shaded);
+      s.background = glm::dvec3(0.0);
+      Frame frame = test::frameOf(*three, invisible(), camera, s, 0.1);
+      FrameLayer layer =
+          labelLayer(three, {{1, {1, 0, 0}}, {2, {0, 1, 0}}, {3, {0, 0, 1}}}, 0.6, mode);
+      layer.labels.entries[2].visible = true;  // entries: 0, 1, 2, 3
+      frame.setLayers({layer});
+      Image g = gpu(*three, frame);
+      double green = 0, red = 0, blue = 0;
+      for (const glm::vec4& p : g.pixels)
+        green = std::max(green, double(p.g)), red = std::max(red, double(p.r)),
+        blue = std::max(blue, double(p.b));
+      // Shading adds the light's white specular to every label: compare green with it.
+      EXPECT_LT(green, shaded ? std::min(red, blue) * 0.5 : 1e-6) << "shaded " << shaded;
+      EXPECT_GT(red, 0.2);
+      EXPECT_GT(blue, 0.2);
+      // A step medium sampled at midpoints (opacity 0.6 a mm, 0.1 mm segments), as above:
+      // measured 0.049 unshaded, 0.046 shaded.
+      EXPECT_LT(test::maxDifference(g, referenceOf(*three, frame), 4), 6e-2);
+      layer.labels.entries[3].visible = false;
+      frame.setLayers({layer});
+      double blueHidden = 0;
+      for (const glm::vec4& p : gpu(*three, frame).pixels)
+        blueHidden = std::max(blueHidden, double(p.b) - p.r);
+      EXPECT_LT(blueHidden, 0.05) << "label 3 hidden";
+    }
+  }
+}
+
+// A 2 mm label map over a 1 mm volume, its origin shifted: the labelled box shows where its
+// world coordinates put it. Label voxels at x in [2, 8] mm (centres 2, 4, 6, 8): the vote's
+// boundary is half a voxel out, x in [1, 9]; seen straight down the y axis, orthographic.
+TEST(MultiVolume, TwoGridsOverlapWhereTheirWorldCoordinatesSay) {
+  auto first = shared(
+      test::makeVolume({21, 21, 21}, glm::dvec3(1), glm::dvec3(-10), [](auto&) { return 0.0; }));
+  auto labels = shared(test::makeVolume(
+      {10, 10, 10}, glm::dvec3(2), glm::dvec3(-8, -9, -8), [](const glm::dvec3& p) {
+        return p.x >= 1.5 && p.x <= 8.5 && p.z >= -4.5 && p.z <= 4.5 && std::abs(p.y) < 6 ? 5.0
+                                                                                          : 0.0;
+      }));
+  CameraSpec spec;
+  spec.parallelScale = 10;  // 20 mm across 40 pixels: 0.5 mm a pixel
+  spec.focalPoint = glm::dvec3(0);
+  spec.position = glm::dvec3(0, -100, 0);
+  spec.viewUp = glm::dvec3(0, 0, 1);
+  Camera camera = spec.resolve(first->bounds());
+  RenderSettings s = small(false);
+  s.width = s.height = 40;
+  s.background = glm::dvec3(0.0);
+  Frame frame = test::frameOf(*first, invisible(), camera, s, 0.25);
+  frame.setLayers({labelLayer(labels, {{5, {1, 1, 1}}}, 0.9)});
+  Image g = gpu(*first, frame);
+  // Pixel (i, j)'s centre: world x = -10 + 0.5 (i + 0.5) (the image's right is +x seen from
+  // -y with z up), z = 10 - 0.5 (j + 0.5).
+  int wrong = 0;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i) {
+      double x = -10 + 0.5 * (i + 0.5), z = 10 - 0.5 * (j + 0.5);
+      bool inside = x > 1 && x < 9 && z > -5 && z < 5;
+      bool nearEdge =
+          std::abs(x - 1) < 0.6 || std::abs(x - 9) < 0.6 || std::abs(std::abs(z) - 5) < 0.6;
+      if (nearEdge) continue;
+      bool lit = g.at(i, j).a > 0.5;
+      wrong += lit != inside;
+    }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LT(test::maxDifference(g, referenceOf(*first, frame), 4), 1e-3);  // measured 1.8e-7
+}
+
+// Tint mode colours the first volume's samples by the label there, and changes nothing
+// where the label is 0.
+TEST(MultiVolume, TintColoursTheFirstVolumesSamples) {
+  auto blob = shared(test::blobPhantom());
+  auto half = shared(test::makeVolume(blob->dims, blob->spacing, blob->origin,
+                                      [](const glm::dvec3& p) { return p.x > 0 ? 2.0 : 0.0; }));
+  Camera camera = test::obliqueView(*blob);
+  RenderSettings s = small(true);
+  TransferFunction tf = test::blueToOrange(*blob, 0.5);
+  Frame plain = test::frameOf(*blob, tf, camera, s, 0.25);
+  Frame tinted = test::frameOf(*blob, tf, camera, s, 0.25);
+  tinted.setLayers({labelLayer(half, {{2, {0, 1, 0}}}, 1.0, LabelMode::tint)});
+  Image a = gpu(*blob, plain), b = gpu(*blob, tinted);
+  EXPECT_LT(test::maxDifference(b, referenceOf(*blob, tinted), 4), 5e-3);  // measured 2.2e-3
+  EXPECT_GT(test::maxDifference(a, b), 0.1);
+  // Opacity is the first volume's: alpha unchanged.
+  double alpha = 0;
+  for (std::size_t n = 0; n < a.pixels.size(); ++n)
+    alpha = std::max(alpha, double(std::abs(a.pixels[n].a - b.pixels[n].a)));
+  EXPECT_LT(alpha, 1e-5);
+}
+
+}  // namespace
+}  // namespace volray
