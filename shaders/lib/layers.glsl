@@ -60,7 +60,11 @@ LayerUniforms layerUniforms(const int i) {
 #if LAYERS > 1
   if (i == 1) return gLayer1;
 #endif
+#if LAYERS > 0
   return gLayer0;
+#else
+  return latched(uLayers[0]);  // compiled alone (tests): no layer reads it
+#endif
 }
 
 struct LayerMedium {

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
 #include "core/json_fields.hpp"
+#include "core/labels.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
 
@@ -160,7 +161,45 @@ void printVolumeInfo(const std::string& path, const Volume& v, const Histogram& 
               v.voxelCount() * 2 / 1048576.0);
 }
 
-void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
+// A label map's labels (CONTRACT §12): given --labels or --label-table, or found (integer
+// values in [0, 65535], at most 256 of them). Empty when the volume is not one.
+std::vector<std::pair<int, std::size_t>> labelsOf(const Volume& v, const std::string& path,
+                                                  bool asked) {
+  bool looksLike = v.integerValued() && v.minValue >= 0 && v.maxValue <= kMaxLabelValue;
+  if (!asked && !looksLike) return {};
+  auto counts = labelCounts(v, path);  // throws for a volume that cannot be a label map
+  if (!asked && counts.size() > 256) return {};
+  return counts;
+}
+
+Json labelsJson(const std::vector<std::pair<int, std::size_t>>& counts, const LabelTable& table) {
+  Json list = Json::array();
+  for (const auto& [value, voxels] : counts) {
+    Json e = {{"value", value}, {"voxels", voxels}};
+    if (const LabelEntry* entry = table.find(value)) e["name"] = entry->name;
+    list.push_back(e);
+  }
+  return list;
+}
+
+void printLabels(const std::vector<std::pair<int, std::size_t>>& counts, const LabelTable& table,
+                 const std::string& tablePath) {
+  std::string source = tablePath.empty() ? " (no table given: --label-table names them)"
+                                         : ", table " + tablePath + " read as " + table.reading;
+  std::printf("labels      %zu values%s\n", counts.size(), source.c_str());
+  std::size_t unnamed = 0;
+  for (const auto& [value, voxels] : counts) {
+    const LabelEntry* e = table.find(value);
+    if (!e && !tablePath.empty() && value != 0) ++unnamed;
+    std::printf("  %6d  %10zu voxels  %s\n", value, voxels, e ? e->name.c_str() : "");
+  }
+  if (unnamed)
+    std::printf("            %zu labels the table does not name (drawn in the palette's colours)\n",
+                unnamed);
+}
+
+void runInfo(const std::string& path, bool json, const VolumeFlags& flags, bool asLabels,
+             const std::string& tablePath) {
   if (isImageFile(path)) return runImageInfo(path, json);
   std::vector<DicomSeries> series;
   std::error_code ec;
@@ -169,12 +208,19 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags) {
     for (const auto& s : series)
       std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
                   s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
+  LabelTable table = tablePath.empty() ? LabelTable{} : readLabelTable(tablePath);
   Volume v = loadVolume(path, flags);
   Histogram h = v.histogram(256);
-  if (json)
-    std::cout << volumeInfoJson(path, v, h, series).dump(2) << "\n";
-  else
+  auto labels = labelsOf(v, path, asLabels || !tablePath.empty());
+  if (json) {
+    Json j = volumeInfoJson(path, v, h, series);
+    if (!labels.empty()) j["labels"] = labelsJson(labels, table);
+    if (!tablePath.empty()) j["label_table"] = {{"path", tablePath}, {"reading", table.reading}};
+    std::cout << j.dump(2) << "\n";
+  } else {
     printVolumeInfo(path, v, h);
+    if (!labels.empty()) printLabels(labels, table, tablePath);
+  }
 }
 
 }  // namespace
@@ -191,8 +237,18 @@ Command addInfoCommand(CLI::App& app) {
                   "Volume (" + formats + ") or a DICOM folder; or a .png/.tif/.exr image")
       ->required();
   sub->add_flag("--json", *json, "Print JSON");
+  auto asLabels = std::make_shared<bool>(false);
+  auto table = std::make_shared<std::string>();
+  sub->add_flag("--labels", *asLabels,
+                "The volume is a label map: list its labels with voxel counts (found by itself "
+                "for integer volumes with at most 256 values)");
+  sub->add_option("--label-table", *table,
+                  "Name the labels from this table (FreeSurfer/Slicer .txt, .ctbl, ITK-SNAP, "
+                  "MRIcron .lut); says which reading it used");
   addVolumeFlags(sub, *volume);
-  return {sub, [path, json, volume] { runInfo(*path, *json, *volume); }};
+  return {sub, [path, json, volume, asLabels, table] {
+            runInfo(*path, *json, *volume, *asLabels, *table);
+          }};
 }
 
 }  // namespace volray

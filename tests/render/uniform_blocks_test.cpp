@@ -12,6 +12,7 @@
 
 #include "render/uniforms.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/phantoms.hpp"
 #include "support/variants.hpp"
 
 namespace volray {
@@ -34,6 +35,25 @@ struct BlockLayout {
   Member {                                                            \
     std::string(instance) + "." #member "[0]", offsetof(Type, member) \
   }
+
+// The layers block: an array of LayerUniforms, every element's members.
+BlockLayout layersLayout() {
+  BlockLayout l{sizeof(LayersUniforms), {}};
+  for (int k = 0; k < kMaxLayers; ++k) {
+    std::string at = "uLayers[" + std::to_string(k) + "]";
+    std::size_t base = offsetof(LayersUniforms, layers) + std::size_t(k) * sizeof(LayerUniforms);
+    for (Member m :
+         {MEMBER(LayerUniforms, at, indexFromWorld),
+          MEMBER(LayerUniforms, at, worldFromIndexGradient), MEMBER(LayerUniforms, at, dims),
+          MEMBER(LayerUniforms, at, valueScale), MEMBER(LayerUniforms, at, valueOffset),
+          MEMBER(LayerUniforms, at, tableLo), MEMBER(LayerUniforms, at, tableHi),
+          MEMBER(LayerUniforms, at, tableSize), MEMBER(LayerUniforms, at, gradientThreshold)}) {
+      m.offset += base;
+      l.members.push_back(m);
+    }
+  }
+  return l;
+}
 
 const std::map<std::string, BlockLayout>& cppLayouts() {
   static const std::map<std::string, BlockLayout> layouts = {
@@ -100,6 +120,7 @@ const std::map<std::string, BlockLayout>& cppLayouts() {
          MEMBER(ScatteringUniforms, "uScattering", shadowStep),
          MEMBER(ScatteringUniforms, "uScattering", maxShadowSegments),
          MEMBER(ScatteringUniforms, "uScattering", shadowTermination)}}},
+      {"LayersBlock", layersLayout()},
   };
   return layouts;
 }
@@ -123,27 +144,41 @@ std::map<std::string, GLint> glMembers(GLuint program, GLint index) {
 
 TEST(UniformBlocks, TheCppMirrorsLayEveryMemberWhereTheGlDoes) {
   test::sharedContext();
-  // A variant that reads every block: single scattering, shaded, cropped and clipped, with
-  // skipping (on by default).
+  // A variant that reads every block but the layers': single scattering, shaded, cropped
+  // and clipped, with skipping (on by default); and a shaded composite with a volume after
+  // the first (single scattering renders one volume), which reads the layers block.
   RenderSettings s;
   s.model = OpticalModel::singleScattering;
   s.shading.model = ShadingModel::blinnPhong;
   s.crop = CropBox{{0, 0, 0}, {1, 1, 1}};
   s.clipPlane = ClipPlane{};
-  ShaderVariant v = test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1);
-  gl::Program p = compileProgram(assembleShader("raycast.vert", {}, embeddedShaderFile),
-                                 assembleShader("raycast.frag", v.defines, embeddedShaderFile));
+  auto compiled = [](const ShaderVariant& v) {
+    return compileProgram(assembleShader("raycast.vert", {}, embeddedShaderFile),
+                          assembleShader("raycast.frag", v.defines, embeddedShaderFile));
+  };
+  gl::Program p =
+      compiled(test::variantOf(Volume{}, test::constantTf({1, 1, 1}, 1), Camera{}, s, 1));
+  RenderSettings composite;
+  composite.shading.model = ShadingModel::blinnPhong;
+  Volume one = test::constantCube(2, 1.0, 1.0);
+  Frame layered = test::frameOf(one, test::constantTf({1, 1, 1}, 1), Camera{}, composite, 1);
+  std::vector<FrameLayer> layers(kMaxLayers);
+  for (FrameLayer& l : layers) l.volume = std::make_shared<const Volume>(one);
+  layered.setLayers(layers);
+  gl::Program q = compiled(shaderVariant(layered, plan(layered, one)));
   std::set<std::string> blocks = test::activeUniformBlocks(p.id());
-  EXPECT_EQ(blocks.size(), std::size_t(kUniformBlockCount));
+  EXPECT_EQ(blocks.size(), std::size_t(kUniformBlockCount) - 1);
+  EXPECT_TRUE(test::activeUniformBlocks(q.id()).count("LayersBlock"));
   for (const auto& [block, layout] : cppLayouts()) {
     SCOPED_TRACE(block);
-    GLuint index = glGetProgramResourceIndex(p.id(), GL_UNIFORM_BLOCK, block.c_str());
+    GLuint program = block == "LayersBlock" ? q.id() : p.id();
+    GLuint index = glGetProgramResourceIndex(program, GL_UNIFORM_BLOCK, block.c_str());
     ASSERT_NE(index, GL_INVALID_INDEX);
     const GLenum sizeProp = GL_BUFFER_DATA_SIZE;
     GLint size = 0;
-    glGetProgramResourceiv(p.id(), GL_UNIFORM_BLOCK, index, 1, &sizeProp, 1, nullptr, &size);
+    glGetProgramResourceiv(program, GL_UNIFORM_BLOCK, index, 1, &sizeProp, 1, nullptr, &size);
     EXPECT_GE(layout.size, std::size_t(size));
-    std::map<std::string, GLint> members = glMembers(p.id(), GLint(index));
+    std::map<std::string, GLint> members = glMembers(program, GLint(index));
     EXPECT_EQ(members.size(), layout.members.size());
     for (const Member& m : layout.members) {
       ASSERT_TRUE(members.count(m.name)) << m.name;
