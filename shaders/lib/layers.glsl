@@ -20,8 +20,9 @@
 #define LAYER_LABELS 2
 #define LAYER_TINT 3
 
-// Intensity: the value's texels (R32F); a label map: each voxel's label as the index of
-// its entry in the table (exact in R32F).
+// Intensity: the value (R32F), or with shading (world grad f, f) per voxel; a label map:
+// r, each voxel's label as the index of its entry in the table, g, the same for the cell
+// whose low corner the voxel is where its 8 voxels agree, else -1 (render/layer_upload.cpp).
 layout(binding = TEXTURE_UNIT_LAYER_VOLUMES) uniform sampler3D uLayerVolume[MAX_LAYERS];
 // Intensity: one row of (c, kappa per mm) over [tableLo, tableHi], filtered; a label map:
 // (c, kappa) per entry (tint: (c, 1 where visible)), texel k at (k % 256, k / 256).
@@ -84,14 +85,12 @@ vec4 labelVote(const int i, vec3 x, bool nearest) {
   ivec3 hi = ivec3(u.dims) - 1;
   vec3 b = floor(x), f = x - b;
   ivec3 base = ivec3(b);
+  // Inside a region (most samples): its cell's one label, its indicator 1, no gradient.
+  float cell = texelFetch(uLayerVolume[i], clamp(base, ivec3(0), hi), 0).g;
+  if (cell >= 0.0) return vec4(vec3(0.0), cell);
   float labels[8];
-  bool single = true;
-  for (int c = 0; c < 8; ++c) {
+  for (int c = 0; c < 8; ++c)
     labels[c] = texelFetch(uLayerVolume[i], clamp(base + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r;
-    single = single && labels[c] == labels[0];
-  }
-  // Inside a region (most samples): one label, its indicator 1 with no gradient.
-  if (single) return vec4(vec3(0.0), labels[0]);
   float weights[8];
   vec3 dWeights[8];
   for (int c = 0; c < 8; ++c) {
@@ -126,11 +125,6 @@ vec4 labelEntry(const int i, float label) {
   return texelFetch(uLayerTable[i], ivec2(k & 255, k >> 8), 0);
 }
 
-float layerValue(const int i, vec3 x) {
-  LayerUniforms u = layerUniforms(i);
-  return texture(uLayerVolume[i], (x + 0.5) / u.dims).r * u.valueScale + u.valueOffset;
-}
-
 // Layer i's medium at a world point, shaded (kind and nearest are constants).
 LayerMedium layerMedium(const int i, const int kind, const bool nearest, vec3 world, vec3 towardEye) {
   LayerUniforms u = layerUniforms(i);
@@ -143,18 +137,17 @@ LayerMedium layerMedium(const int i, const int kind, const bool nearest, vec3 wo
     entry = labelEntry(i, vote.w);
     gradient = u.worldFromIndexGradient * vote.xyz;
   } else {
-    float v = layerValue(i, x);
+    // (world grad f, f) with shading, f alone without (one fetch either way).
+    vec4 field = texture(uLayerVolume[i], (x + 0.5) / u.dims);
+#if SHADING != SHADING_NONE
+    float v = field.w;
+    gradient = field.xyz;
+#else
+    float v = field.r;
+#endif
     float coordinate = clamp((v - u.tableLo) / (u.tableHi - u.tableLo), 0.0, 1.0) *
                            (u.tableSize - 1.0) / u.tableSize + 0.5 / u.tableSize;
     entry = texture(uLayerTable[i], vec2(coordinate, 0.5));
-#if SHADING != SHADING_NONE
-    if (entry.a > 0.0) {
-      vec3 differences = vec3(layerValue(i, x + vec3(1, 0, 0)) - layerValue(i, x - vec3(1, 0, 0)),
-                              layerValue(i, x + vec3(0, 1, 0)) - layerValue(i, x - vec3(0, 1, 0)),
-                              layerValue(i, x + vec3(0, 0, 1)) - layerValue(i, x - vec3(0, 0, 1)));
-      gradient = u.worldFromIndexGradient * (0.5 * differences);
-    }
-#endif
   }
 #if SHADING != SHADING_NONE
   if (entry.a > 0.0) entry.rgb = shadeWithThreshold(entry.rgb, gradient, towardEye, u.gradientThreshold);

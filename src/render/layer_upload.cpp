@@ -36,32 +36,75 @@ gl::Texture tableTexture(const std::vector<glm::vec4>& texels, int width, bool f
 
 }  // namespace
 
-void LayerGpu::update(const FrameLayer& layer, int size) {
+void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
   const Volume& v = *layer.volume;
-  if (volume != layer.volume || labelIndices != layer.isLabels) {
+  bool gradients = shaded && !layer.isLabels;
+  if (volume != layer.volume || labelIndices != layer.isLabels || withGradient != gradients) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
     if (glm::any(glm::greaterThan(v.dims, glm::ivec3(maxSize))))
-      throw Error(layer.source,
-                  "its " + std::to_string(v.dims.x) + " x " + std::to_string(v.dims.y) + " x " +
-                      std::to_string(v.dims.z) + " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " +
-                      std::to_string(maxSize) + " (a volume after the first is not resampled)");
-    std::vector<float> texels(v.voxelCount());
+      throw Error(layer.source, "its " + std::to_string(v.dims.x) + " x " + std::to_string(v.dims.y) +
+                                    " x " + std::to_string(v.dims.z) +
+                                    " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " +
+                                    std::to_string(maxSize) +
+                                    " (a volume after the first is not resampled)");
+    texture = {};  // the old texture's memory goes before the new one is made
+    const std::size_t n = v.voxelCount();
+    auto at = [&](int i, int j, int k) {
+      return v.at(std::clamp(i, 0, v.dims.x - 1), std::clamp(j, 0, v.dims.y - 1),
+                  std::clamp(k, 0, v.dims.z - 1));
+    };
     if (layer.isLabels) {
-      // Entry k holds the k-th smallest label value the volume has (core/layers.cpp).
+      // r: the voxel's entry (entry k holds the k-th smallest label value the volume has,
+      // core/layers.cpp); g: the entry of the cell whose low corner it is where its 8 voxels
+      // agree, else -1, so that a sample inside a region reads one texel, not eight.
       std::vector<float> index(std::size_t(kMaxLabelValue) + 1, 0.0f);
       for (std::size_t k = 0; k < layer.labels.entries.size(); ++k)
         index[std::size_t(layer.labels.entries[k].value)] = float(k);
-      for (std::size_t n = 0; n < texels.size(); ++n)
-        texels[n] = index[std::size_t(std::clamp(int(v.value(n)), 0, kMaxLabelValue))];
+      std::vector<glm::vec2> texels(n);
+      std::size_t q = 0;
+      for (int k = 0; k < v.dims.z; ++k)
+        for (int j = 0; j < v.dims.y; ++j)
+          for (int i = 0; i < v.dims.x; ++i, ++q) {
+            float label = at(i, j, k);
+            bool same = true;
+            for (int c = 1; c < 8 && same; ++c)
+              same = at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)) == label;
+            float e = index[std::size_t(std::clamp(int(label), 0, kMaxLabelValue))];
+            texels[q] = {e, same ? e : -1.0f};
+          }
+      texture = gl::create3dTexture(GL_RG32F, v.dims);
+      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RG, GL_FLOAT,
+                          texels.data());
+    } else if (gradients) {
+      // (world grad f, f) per voxel: central differences at the voxels, interpolated, are
+      // central differences of the trilinear field (render/gpu_plan.cpp), one fetch a sample.
+      glm::dmat3 toWorld = v.direction * glm::dmat3(glm::dvec3(0.5 / v.spacing.x, 0, 0),
+                                                     glm::dvec3(0, 0.5 / v.spacing.y, 0),
+                                                     glm::dvec3(0, 0, 0.5 / v.spacing.z));
+      std::vector<glm::vec4> texels(n);
+      std::size_t q = 0;
+      for (int k = 0; k < v.dims.z; ++k)
+        for (int j = 0; j < v.dims.y; ++j)
+          for (int i = 0; i < v.dims.x; ++i, ++q) {
+            glm::dvec3 d(double(at(i + 1, j, k)) - at(i - 1, j, k),
+                         double(at(i, j + 1, k)) - at(i, j - 1, k),
+                         double(at(i, j, k + 1)) - at(i, j, k - 1));
+            texels[q] = glm::vec4(glm::vec3(toWorld * d), v.value(q));
+          }
+      texture = gl::create3dTexture(GL_RGBA32F, v.dims);
+      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA,
+                          GL_FLOAT, texels.data());
     } else {
-      for (std::size_t n = 0; n < texels.size(); ++n) texels[n] = v.value(n);
+      std::vector<float> texels(n);
+      for (std::size_t q = 0; q < n; ++q) texels[q] = v.value(q);
+      texture = gl::create3dTexture(GL_R32F, v.dims);
+      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_FLOAT,
+                          texels.data());
     }
-    texture = gl::create3dTexture(GL_R32F, v.dims);
-    glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_FLOAT,
-                        texels.data());
     volume = layer.volume;
     labelIndices = layer.isLabels;
+    withGradient = gradients;
     table = {};
     gl::checkError("layer upload");
   }

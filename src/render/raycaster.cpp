@@ -83,7 +83,8 @@ void Raycaster::draw(const Frame& frame) {
   if (!volume_.holdsTransferFunction(frame.tf(), frame.settings().tfTableSize))
     setTransferFunction(frame.tf(), frame.settings().tfTableSize);
   for (std::size_t k = 0; k < frame.layers().size(); ++k)
-    layers_[k].update(frame.layers()[k], frame.settings().tfTableSize);
+    layers_[k].update(frame.layers()[k], frame.settings().tfTableSize,
+                      frame.settings().shading.model != ShadingModel::none);
   GLuint prog = program(frame, plan);
   lastProgram_ = prog;
   ensureDerived(frame, plan);

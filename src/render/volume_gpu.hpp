@@ -127,14 +127,16 @@ struct VolumeGpu {
   void uploadTexels(const Volume& volume);
 };
 
-// A volume after the first (CONTRACT §12, render/layer_upload.cpp): its texture, R32F (an
-// intensity volume's values, or a label map's entry indices, exact), and its table (an
-// intensity volume's (c, kappa) over its value range, or (c, kappa) per label entry), each
-// kept while what it was made from stays.
+// A volume after the first (CONTRACT §12, render/layer_upload.cpp): its texture (an
+// intensity volume's values, R32F, or with a shaded frame (world grad f, f), RGBA32F; a
+// label map's entry indices with its cells' where uniform, RG32F, exact), and its table
+// (an intensity volume's (c, kappa) over its value range, or (c, kappa) per label entry),
+// each kept while what it was made from stays.
 struct LayerGpu {
   gl::Texture texture;
   std::shared_ptr<const Volume> volume;  // what the texture holds
   bool labelIndices = false;             // the texture holds entry indices
+  bool withGradient = false;             // the texture holds (world grad f, f)
   gl::Texture table;
   FrameLayer tableOf;  // the layer the table was made for
   int tableSize = 0;
@@ -142,7 +144,7 @@ struct LayerGpu {
 
   // The texture and table for `layer` (made where they differ from it); throws where its
   // grid exceeds GL_MAX_3D_TEXTURE_SIZE or its table GL_MAX_TEXTURE_SIZE.
-  void update(const FrameLayer& layer, int tableSize);
+  void update(const FrameLayer& layer, int tableSize, bool shaded);
 };
 
 }  // namespace volray

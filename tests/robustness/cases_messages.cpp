@@ -45,6 +45,23 @@ std::vector<Case> messageCases() {
       {"NewlineInAFileName", G, "volray info \"$(printf 'a\\nb.vti')\"", {"a\\nb.vti"}},
       {"LongPathName", G, "volray info \"$(printf 'd%.0s' $(seq 5000)).vti\"", {"too long"}},
       {"UnknownPreset", G, render + "p.vti --tf ct-bones -o out.png", {"ct-bones"}},
+      // Several volumes (CONTRACT §12).
+      {"LabelMapWithNegativeValues",
+       G,
+       render + "p.vti --labels p.nii -o out.png",
+       {"p.nii", "label map"}},
+      {"LabelTableWithoutLabels",
+       G,
+       render + "p.vti --label-table t.txt -o out.png",
+       {"--label-table", "--labels"}},
+      {"TooManyVolumes",
+       G,
+       render + "five.json -o out.png",
+       {"five.json", "/volumes", "at most 4"},
+       [](const Kit& k) {
+         k.write("five.json", R"({"volumes": [{"volume": "p.vti"}, {"volume": "p.vti"},
+             {"volume": "p.vti"}, {"volume": "p.vti"}, {"volume": "p.vti"}]})");
+       }},
       {"UnknownBlend", G, render + "p.vti --blend maxip -o out.png", {"--blend", "maxip"}},
       {"UnknownInterpolation",
        G,

@@ -130,6 +130,7 @@ double Viewer::secondsSinceStart() const {
 
 void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
   auto model = std::make_unique<ViewerModel>(scene, *volume);
+  model->setLayers(resolveLayers(scene, loadLayers(scene)));
   model->quality.alwaysFull = options_.alwaysFull;
   if (model_) model->quality = model_->quality;
   raycaster_.upload(*volume, scene.render.textureFormat);

@@ -65,7 +65,8 @@ void Viewer::open(const std::string& path) {
   if (ext == ".vp") return loadTf(path);
   if (ext == ".json") {
     Json json = Scene::readJson(path);
-    if (!json.is_object() || !json.contains("volume")) return loadTf(path);
+    if (!json.is_object() || (!json.contains("volume") && !json.contains("volumes")))
+      return loadTf(path);
     // Parsed from the JSON already read (Scene::load would read the file again).
     Scene scene = Scene::parse(json, path, std::filesystem::path(path).parent_path().string());
     setVolume(std::make_unique<Volume>(loadVolume(scene.volume, {})), scene);

@@ -79,6 +79,7 @@ Frame ViewerModel::frame(int width, int height, bool fullQuality) const {
   settings.width = std::max(width, 1);
   settings.height = std::max(height, 1);
   Frame full = resolveFrame(settings, state.tf, camera, *volume_);
+  full.setLayers(layers_);
   return fullQuality ? full : interactionFrame(full, quality.scale, *volume_);
 }
 
@@ -96,10 +97,18 @@ Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneF
   s.render.height = height;
   s.camera = specOf(camera);
   std::error_code ec;
-  fs::path volume = fs::absolute(scene_.volume, ec);
   fs::path folder = fs::absolute(sceneFolder.empty() ? "." : sceneFolder, ec);
-  fs::path relative = fs::relative(volume, folder, ec);
-  s.volume = (ec || relative.empty()) ? volume.string() : relative.string();
+  auto relativeTo = [&](const std::string& path) {
+    std::error_code e;
+    fs::path absolute = fs::absolute(path, e);
+    fs::path relative = fs::relative(absolute, folder, e);
+    return (e || relative.empty()) ? absolute.string() : relative.string();
+  };
+  s.volume = relativeTo(scene_.volume);
+  for (SceneLayer& l : s.layers) {
+    l.volume = relativeTo(l.volume);
+    if (l.labels && !l.labels->table.empty()) l.labels->table = relativeTo(l.labels->table);
+  }
   return s;
 }
 

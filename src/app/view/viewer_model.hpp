@@ -79,6 +79,10 @@ class ViewerModel {
 
   const Scene& scene() const { return scene_; }
   const Volume& volume() const { return *volume_; }
+  // The scene's volumes after the first (CONTRACT §12), drawn as the scene gives them (the
+  // viewer has no panel for them yet).
+  void setLayers(std::vector<FrameLayer> layers) { layers_ = std::move(layers); }
+  const std::vector<FrameLayer>& layers() const { return layers_; }
   double valueMin() const { return volume_->minValue; }
   double valueMax() const { return volume_->maxValue; }
   // The camera of the scene as loaded (the `r` key).
@@ -96,6 +100,7 @@ class ViewerModel {
  private:
   Scene scene_;
   const Volume* volume_;
+  std::vector<FrameLayer> layers_;
 };
 
 }  // namespace volray::view

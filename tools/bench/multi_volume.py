@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Frame times of scenes of several volumes (CONTRACT §12) against their first volume alone.
+
+Each case renders at SIZE (default 512) with `volray render --repeat N --json`; the cases
+run interleaved for ROUNDS rounds (the machine is shared and noisy: only ratios measured in
+one run compare), and the table gives each case's median frame and its ratio to the
+single-volume frame of the same first volume. Needs tools/fetch_data.sh's data.
+
+  tools/bench/multi_volume.py [build/volray] [--size 512] [--rounds 3] [--repeat 5]
+"""
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+T = ROOT / "data/fetched/mricron-data/usr/share/mricron/templates"
+CT, MASKS, TABLE = ROOT / "data/cranium_ct.vti", ROOT / "data/cranium_masks.vti", ROOT / "data/cranium_masks.txt"
+MRI, MRI_1MM = ROOT / "data/mri/ch2better.nii.gz", ROOT / "data/mri/ch2.nii.gz"
+
+# name, first volume's case (the baseline), arguments
+CASES = [
+    ("CT alone", None, [CT]),
+    ("CT + its two masks (medium)", "CT alone", [CT, "--labels", MASKS, "--label-table", TABLE]),
+    ("CT + its two masks (tint)", "CT alone",
+     [CT, "--labels", MASKS, "--label-table", TABLE, "--label-mode", "tint"]),
+    ("CT + CT soft tissue (two intensity volumes)", "CT alone",
+     [CT, "--overlay", CT, "--overlay-tf", "ct-soft-tissue"]),
+    ("ch2better alone", None, [MRI]),
+    ("ch2better + AAL atlas (medium)", "ch2better alone",
+     [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut"]),
+    ("ch2better + AAL atlas (tint)", "ch2better alone",
+     [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut", "--label-mode", "tint"]),
+    ("ch2better + ch2 at 1 mm (two intensity volumes)", "ch2better alone",
+     [MRI, "--overlay", MRI_1MM, "--overlay-tf", "hot"]),
+]
+
+
+def main() -> int:
+    p = argparse.ArgumentParser()
+    p.add_argument("volray", nargs="?", default=str(ROOT / "build/volray"))
+    p.add_argument("--size", type=int, default=512)
+    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--shading", default="blinn-phong")
+    a = p.parse_args()
+    for f in (CT, MASKS, TABLE, MRI, MRI_1MM):
+        if not f.exists():
+            print(f"{f} is missing: run tools/fetch_data.sh", file=sys.stderr)
+            return 1
+    frames = {name: [] for name, _, _ in CASES}
+    out = "/tmp/volray-multi-volume.png"
+    for r in range(a.rounds):
+        for name, _, args in CASES:
+            cmd = [a.volray, "render", *map(str, args), "-o", out, "--size", str(a.size),
+                   "--shading", a.shading, "--repeat", str(a.repeat), "--json"]
+            run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+            if run.returncode != 0:
+                print(f"{name}: {run.stderr.strip()}", file=sys.stderr)
+                return 1
+            frames[name] += json.loads(run.stdout)["frames_ms"][1:]  # the first compiles
+            print(f"round {r + 1}/{a.rounds}: {name}", file=sys.stderr)
+    print(f"| scene ({a.size}², shading {a.shading}) | frame ms (median) | vs its first volume alone |")
+    print("|---|---:|---:|")
+    for name, base, _ in CASES:
+        m = statistics.median(frames[name])
+        ratio = f"{m / statistics.median(frames[base]):.2f}x" if base else "1"
+        print(f"| {name} | {m:.0f} | {ratio} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
