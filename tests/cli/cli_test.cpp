@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
+#include "support/image_checks.hpp"
 #include "support/phantoms.hpp"
 #include "support/run_volray.hpp"
 #include "support/temp_dir.hpp"
@@ -225,6 +227,52 @@ TEST(Cli, BadInputIsOneLineNamingTheFileAndNoOutput) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("out.png"))) << args;
   }
+}
+
+}  // namespace
+}  // namespace volray
+
+namespace volray {
+namespace {
+
+// A label map over a volume from the command line (CONTRACT §12): the image changes where
+// the labels are, a scene file saying the same renders the same image, and `volray info`
+// lists the labels with their counts and the table's names.
+TEST(Cli, LabelMapsRenderFromFlagsAndSceneFilesAlike) {
+  test::TempDir dir;
+  Volume blob = test::blobPhantom();
+  writeVolume(dir.file("p.vti"), blob);
+  writeVolume(dir.file("labels.vti"), test::makeVolume(
+                                          blob.dims, blob.spacing, blob.origin,
+                                          [](const glm::dvec3& p) {
+                                            return p.x > 4 ? 7.0 : p.x < -4 ? 2.0 : 0.0;
+                                          },
+                                          ScalarType::u8));
+  dir.write("labels.ctbl", "# Color table file\n2 left 255 0 0 255\n7 right 0 0 255 128\n");
+  std::string common = " --size 32x32 --step 0.5 --shading blinn-phong -o ";
+  Result alone = run("render " + dir.file("p.vti") + common + dir.file("alone.exr"));
+  Result flags = run("render " + dir.file("p.vti") + " --labels " + dir.file("labels.vti") +
+                     " --label-table " + dir.file("labels.ctbl") + common + dir.file("flags.exr"));
+  ASSERT_EQ(flags.status, 0) << flags.output;
+  dir.write("scene.json", R"({"volumes": [{"volume": "p.vti"},
+      {"volume": "labels.vti", "labels": {"table": "labels.ctbl"}}]})");
+  Result scene = run("render " + dir.file("scene.json") + common + dir.file("scene.exr"));
+  ASSERT_EQ(scene.status, 0) << scene.output;
+  Image a = readImage(dir.file("alone.exr")), b = readImage(dir.file("flags.exr")),
+        c = readImage(dir.file("scene.exr"));
+  EXPECT_GT(test::maxDifference(a, b), 0.1);
+  EXPECT_EQ(test::maxDifference(b, c, 4), 0.0);
+  Result info = run("info " + dir.file("labels.vti") + " --label-table " + dir.file("labels.ctbl"));
+  ASSERT_EQ(info.status, 0) << info.output;
+  EXPECT_NE(info.output.find("3 values"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("right"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("3D Slicer"), std::string::npos) << info.output;
+  // A label the volume does not hold is refused by name.
+  Result missing = run("render " + dir.file("p.vti") + " --labels " + dir.file("labels.vti") +
+                       " --label-visible 5" + common + dir.file("x.png"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.output.find("label 5"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
 }
 
 }  // namespace

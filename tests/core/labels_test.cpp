@@ -14,11 +14,15 @@
 #include "core/reference.hpp"
 #include "core/scene.hpp"
 #include "core/scene_patch.hpp"
+#include "support/layers.hpp"
 #include "support/phantoms.hpp"
 #include "support/temp_dir.hpp"
 
 namespace volray {
 namespace {
+
+using test::intensityLayer;
+using test::shared;
 
 std::string write(const test::TempDir& dir, const std::string& name, const std::string& text) {
   std::string path = dir.file(name);
@@ -254,18 +258,6 @@ RenderSettings slab() {
   s.termination = 0;
   s.background = {0.2, 0.3, 0.4};
   return s;
-}
-
-std::shared_ptr<const Volume> shared(Volume v) {
-  return std::make_shared<const Volume>(std::move(v));
-}
-
-FrameLayer intensityLayer(std::shared_ptr<const Volume> v, TransferFunction tf) {
-  FrameLayer l;
-  l.volume = std::move(v);
-  l.tf = std::move(tf);
-  l.source = "layer";
-  return l;
 }
 
 TransferFunction constant(glm::dvec3 c, double a) {

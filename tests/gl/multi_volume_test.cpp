@@ -10,22 +10,14 @@
 #include "core/layers.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
+#include "support/layers.hpp"
 #include "support/phantoms.hpp"
 
 namespace volray {
 namespace {
 
-std::shared_ptr<const Volume> shared(Volume v) {
-  return std::make_shared<const Volume>(std::move(v));
-}
-
-FrameLayer intensityLayer(std::shared_ptr<const Volume> v, TransferFunction tf) {
-  FrameLayer l;
-  l.volume = std::move(v);
-  l.tf = std::move(tf);
-  l.source = "intensity layer";
-  return l;
-}
+using test::intensityLayer;
+using test::shared;
 
 // Every label the volume holds, coloured from `colors` (value -> colour), opacity a.
 FrameLayer labelLayer(std::shared_ptr<const Volume> v, const std::map<int, glm::dvec3>& colors,

@@ -92,3 +92,15 @@ $v render "$tmp/map.nii" --tf grey --blend mip "${mm[@]}" -o "$tmp/mm_mip.png" 2
 oiiotool "$tmp"/mm_anatomy.png "$tmp"/mm_map.png "$tmp"/mm_mip.png --mosaic 3x1 -o $d/masked_map.png
 # The viewer (tools/figures/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
 python3 tools/figures/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png
+
+# Several volumes (CONTRACT §12): the CT with its skin mask as a faint medium, the CT tinted
+# by its two masks, the AAL atlas tinting ch2better, the CT with itself as an overlay
+# through another TF (two intensity volumes).
+$v render data/scenes/cranium_ct_masks.json --size 256x256 -o "$tmp/masks_medium.png"
+$v render data/cranium_ct.vti --labels data/cranium_masks.vti --label-table data/cranium_masks.txt \
+  --label-mode tint --tf ct-skin-bone --shading blinn-phong --azimuth 35 --size 256x256 -o "$tmp/masks_tint.png"
+$v render data/scenes/mri_ch2better_aal.json --size 256x256 -o "$tmp/aal.png"
+$v render data/cranium_ct.vti --overlay data/cranium_ct.vti --overlay-tf ct-soft-tissue --tf ct-bone \
+  --shading blinn-phong --azimuth 35 --size 256x256 -o "$tmp/overlay.png"
+oiiotool "$tmp/masks_medium.png" "$tmp/masks_tint.png" "$tmp/aal.png" "$tmp/overlay.png" --mosaic 4x1 \
+  -o $d/multi_volume.png
