@@ -20,10 +20,12 @@
 #define LAYER_LABELS 2
 #define LAYER_TINT 3
 
-// Intensity: the value (R32F), or with shading (world grad f, f) per voxel; a label map:
-// r, each voxel's label as the index of its entry in the table, g, the same for the cell
-// whose low corner the voxel is where its 8 voxels agree, else -1 (render/layer_upload.cpp).
+// An intensity volume: the value (R32F), or with shading (world grad f, f) per voxel.
 layout(binding = TEXTURE_UNIT_LAYER_VOLUMES) uniform sampler3D uLayerVolume[MAX_LAYERS];
+// A label map: per voxel, the entries (indices into the table) of the 8 voxels of the cell
+// whose low corner it is, 16 bits each, voxel (dx, dy, dz) at bit 16 (dx + 2 dy + 4 dz)
+// (render/layer_upload.cpp).
+layout(binding = TEXTURE_UNIT_LAYER_LABELS) uniform usampler3D uLayerLabels[MAX_LAYERS];
 // Intensity: one row of (c, kappa per mm) over [tableLo, tableHi], filtered; a label map:
 // (c, kappa) per entry (tint: (c, 1 where visible)), texel k at (k % 256, k / 256).
 layout(binding = TEXTURE_UNIT_LAYER_TABLES) uniform sampler2D uLayerTable[MAX_LAYERS];
@@ -73,51 +75,70 @@ struct LayerMedium {
   float extinction;  // per mm
 };
 
+// The gradient of the trilinear indicator of `label` over the cell's 8 voxels, in index
+// space (the derivative of the trilinear interpolant). Tints need no gradient: for them it
+// is folded away.
+vec3 indicatorGradient(float labels[8], float label, vec3 f) {
+  vec3 gradient = vec3(0.0);
+  for (int c = 0; c < 8; ++c) {
+    vec3 o = vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+    vec3 w = mix(1.0 - f, f, o), dw = 2.0 * o - 1.0;
+    gradient += labels[c] == label ? vec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z) : vec3(0.0);
+  }
+  return gradient;
+}
+
 bool insideVoxelBox(vec3 x, vec3 dims) {
   return all(greaterThanEqual(x, vec3(0.0))) && all(lessThanEqual(x, dims - 1.0));
 }
 
 // The label map's reconstruction (CONTRACT §12): the entry whose trilinear weights over the
 // 8 voxels around x sum highest (ties: the smaller entry, as entries are sorted by value),
-// or the nearest voxel's; xyz: the gradient of its trilinear indicator in index space.
+// or the nearest voxel's; xyz: the gradient of its trilinear indicator in index space. The
+// 8 entries come in one fetch: the texel of the cell's low corner packs them, 16 bits each.
 vec4 labelVote(const int i, vec3 x, bool nearest) {
   LayerUniforms u = layerUniforms(i);
-  ivec3 hi = ivec3(u.dims) - 1;
   vec3 b = floor(x), f = x - b;
-  ivec3 base = ivec3(b);
-  // Inside a region (most samples): its cell's one label, its indicator 1, no gradient.
-  float cell = texelFetch(uLayerVolume[i], clamp(base, ivec3(0), hi), 0).g;
-  if (cell >= 0.0) return vec4(vec3(0.0), cell);
+  uvec4 stencil = texelFetch(uLayerLabels[i], clamp(ivec3(b), ivec3(0), ivec3(u.dims) - 1), 0);
+  // Inside a region (most samples): one label, its indicator 1, no gradient.
+  if (stencil.x == stencil.y && stencil.x == stencil.z && stencil.x == stencil.w &&
+      (stencil.x & 0xFFFFu) == (stencil.x >> 16))
+    return vec4(vec3(0.0), float(stencil.x & 0xFFFFu));
   float labels[8];
-  for (int c = 0; c < 8; ++c)
-    labels[c] = texelFetch(uLayerVolume[i], clamp(base + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r;
-  float weights[8];
-  vec3 dWeights[8];
-  for (int c = 0; c < 8; ++c) {
-    vec3 o = vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-    vec3 w = mix(1.0 - f, f, o);
-    vec3 dw = 2.0 * o - 1.0;
-    weights[c] = w.x * w.y * w.z;
-    dWeights[c] = vec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
-  }
+  for (int c = 0; c < 8; ++c) labels[c] = float((stencil[c >> 1] >> (16 * (c & 1))) & 0xFFFFu);
   float label;
   if (nearest) {
-    label = texelFetch(uLayerVolume[i], clamp(ivec3(floor(x + 0.5)), ivec3(0), hi), 0).r;
+    ivec3 o = ivec3(greaterThanEqual(f, vec3(0.5)));
+    label = labels[o.x + 2 * o.y + 4 * o.z];
   } else {
-    float best = -1.0;
-    label = labels[0];
+    float weights[8];
     for (int c = 0; c < 8; ++c) {
-      float sum = 0.0;
-      for (int d = 0; d < 8; ++d) sum += labels[d] == labels[c] ? weights[d] : 0.0;
-      if (sum > best || (sum == best && labels[c] < label)) {
-        best = sum;
-        label = labels[c];
+      vec3 w = mix(1.0 - f, f, vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+      weights[c] = w.x * w.y * w.z;
+    }
+    // Most boundary cells hold two labels: a = the first voxel's, b = the first other one;
+    // the weights of the two then sum to 1 and the larger wins. Junctions of three or more
+    // labels take the full count over the 8 voxels.
+    float a = labels[0], b = a, sumA = 0.0, sumB = 0.0;
+    for (int c = 0; c < 8; ++c) b = (b == a && labels[c] != a) ? labels[c] : b;
+    for (int c = 0; c < 8; ++c) {
+      sumA += labels[c] == a ? weights[c] : 0.0;
+      sumB += labels[c] == b ? weights[c] : 0.0;
+    }
+    label = (sumB > sumA || (sumB == sumA && b < a)) ? b : a;
+    if (sumA + sumB < 1.0 - 1e-5) {
+      float best = -1.0;
+      for (int c = 0; c < 8; ++c) {
+        float sum = 0.0;
+        for (int d = 0; d < 8; ++d) sum += labels[d] == labels[c] ? weights[d] : 0.0;
+        if (sum > best || (sum == best && labels[c] < label)) {
+          best = sum;
+          label = labels[c];
+        }
       }
     }
   }
-  vec3 gradient = vec3(0.0);
-  for (int c = 0; c < 8; ++c) gradient += labels[c] == label ? dWeights[c] : vec3(0.0);
-  return vec4(gradient, label);
+  return vec4(indicatorGradient(labels, label, f), label);
 }
 
 vec4 labelEntry(const int i, float label) {

@@ -24,6 +24,7 @@ enum TextureUnit : int {
   kSegmentTableUnit = 9,               // uSegmentTable: the TF corrected for a segment of length d
   kLayerVolumeUnits = 10,              // uLayerVolume[MAX_LAYERS]: the volumes after the first
   kLayerTableUnits = 10 + kMaxLayers,  // uLayerTable[MAX_LAYERS]: their tables
+  kLayerLabelUnits = 10 + 2 * kMaxLayers,  // uLayerLabels[MAX_LAYERS]: label maps' stencils
 };
 
 // The uniform blocks by concern (render/uniforms.hpp mirrors each; the shader file that
@@ -54,6 +55,7 @@ inline Defines bindingDefines() {
           {"TEXTURE_UNIT_SEGMENT_TABLE", std::to_string(kSegmentTableUnit)},
           {"TEXTURE_UNIT_LAYER_VOLUMES", std::to_string(kLayerVolumeUnits)},
           {"TEXTURE_UNIT_LAYER_TABLES", std::to_string(kLayerTableUnits)},
+          {"TEXTURE_UNIT_LAYER_LABELS", std::to_string(kLayerLabelUnits)},
           {"UNIFORM_BLOCK_CAMERA", std::to_string(kCameraBlock)},
           {"UNIFORM_BLOCK_VOLUME", std::to_string(kVolumeBlock)},
           {"UNIFORM_BLOCK_TRANSFER", std::to_string(kTransferBlock)},

@@ -1,6 +1,7 @@
 // The GPU resources of the volumes after the first (CONTRACT §12, shaders/lib/layers.glsl).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "core/error.hpp"
@@ -43,11 +44,10 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
     if (glm::any(glm::greaterThan(v.dims, glm::ivec3(maxSize))))
-      throw Error(layer.source, "its " + std::to_string(v.dims.x) + " x " + std::to_string(v.dims.y) +
-                                    " x " + std::to_string(v.dims.z) +
-                                    " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " +
-                                    std::to_string(maxSize) +
-                                    " (a volume after the first is not resampled)");
+      throw Error(layer.source,
+                  "its " + std::to_string(v.dims.x) + " x " + std::to_string(v.dims.y) + " x " +
+                      std::to_string(v.dims.z) + " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " +
+                      std::to_string(maxSize) + " (a volume after the first is not resampled)");
     texture = {};  // the old texture's memory goes before the new one is made
     const std::size_t n = v.voxelCount();
     auto at = [&](int i, int j, int k) {
@@ -55,33 +55,33 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
                   std::clamp(k, 0, v.dims.z - 1));
     };
     if (layer.isLabels) {
-      // r: the voxel's entry (entry k holds the k-th smallest label value the volume has,
-      // core/layers.cpp); g: the entry of the cell whose low corner it is where its 8 voxels
-      // agree, else -1, so that a sample inside a region reads one texel, not eight.
-      std::vector<float> index(std::size_t(kMaxLabelValue) + 1, 0.0f);
+      // Per voxel, the entries of its cell's 8 voxels (the cell whose low corner it is),
+      // 16 bits each (entry k holds the k-th smallest label value the volume has,
+      // core/layers.cpp): the vote reads one texel (shaders/lib/layers.glsl).
+      std::vector<std::uint16_t> index(std::size_t(kMaxLabelValue) + 1, 0);
       for (std::size_t k = 0; k < layer.labels.entries.size(); ++k)
-        index[std::size_t(layer.labels.entries[k].value)] = float(k);
-      std::vector<glm::vec2> texels(n);
+        index[std::size_t(layer.labels.entries[k].value)] = std::uint16_t(k);
+      std::vector<glm::uvec4> texels(n);
       std::size_t q = 0;
       for (int k = 0; k < v.dims.z; ++k)
         for (int j = 0; j < v.dims.y; ++j)
-          for (int i = 0; i < v.dims.x; ++i, ++q) {
-            float label = at(i, j, k);
-            bool same = true;
-            for (int c = 1; c < 8 && same; ++c)
-              same = at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)) == label;
-            float e = index[std::size_t(std::clamp(int(label), 0, kMaxLabelValue))];
-            texels[q] = {e, same ? e : -1.0f};
-          }
-      texture = gl::create3dTexture(GL_RG32F, v.dims);
-      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RG, GL_FLOAT,
-                          texels.data());
+          for (int i = 0; i < v.dims.x; ++i, ++q)
+            for (int c = 0; c < 8; ++c) {
+              int label = std::clamp(int(at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))),
+                                     0, kMaxLabelValue);
+              texels[q][c >> 1] |= std::uint32_t(index[std::size_t(label)]) << (16 * (c & 1));
+            }
+      texture = gl::create3dTexture(GL_RGBA32UI, v.dims);
+      for (GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+        glTextureParameteri(texture.id(), filter, GL_NEAREST);  // integer textures are not filtered
+      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA_INTEGER,
+                          GL_UNSIGNED_INT, texels.data());
     } else if (gradients) {
       // (world grad f, f) per voxel: central differences at the voxels, interpolated, are
       // central differences of the trilinear field (render/gpu_plan.cpp), one fetch a sample.
       glm::dmat3 toWorld = v.direction * glm::dmat3(glm::dvec3(0.5 / v.spacing.x, 0, 0),
-                                                     glm::dvec3(0, 0.5 / v.spacing.y, 0),
-                                                     glm::dvec3(0, 0, 0.5 / v.spacing.z));
+                                                    glm::dvec3(0, 0.5 / v.spacing.y, 0),
+                                                    glm::dvec3(0, 0, 0.5 / v.spacing.z));
       std::vector<glm::vec4> texels(n);
       std::size_t q = 0;
       for (int k = 0; k < v.dims.z; ++k)
@@ -93,8 +93,8 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
             texels[q] = glm::vec4(glm::vec3(toWorld * d), v.value(q));
           }
       texture = gl::create3dTexture(GL_RGBA32F, v.dims);
-      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA,
-                          GL_FLOAT, texels.data());
+      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA, GL_FLOAT,
+                          texels.data());
     } else {
       std::vector<float> texels(n);
       for (std::size_t q = 0; q < n; ++q) texels[q] = v.value(q);

@@ -93,11 +93,17 @@ void Raycaster::draw(const Frame& frame) {
   setUniforms(frame, plan);
   bindTextures(plan);
   for (std::size_t k = 0; k < frame.layers().size(); ++k) {
-    glBindTextureUnit(GLuint(kLayerVolumeUnits + k), layers_[k].texture.id());
+    bool labels = frame.layers()[k].isLabels;
+    glBindTextureUnit(GLuint((labels ? kLayerLabelUnits : kLayerVolumeUnits) + k),
+                      layers_[k].texture.id());
     glBindTextureUnit(GLuint(kLayerTableUnits + k), layers_[k].table.id());
   }
   if (!frame.layers().empty()) {
-    boundSamplers_.insert(boundSamplers_.end(), {"uLayerTable[0]", "uLayerVolume[0]"});
+    bool labels = false, intensity = false;
+    for (const FrameLayer& l : frame.layers()) (l.isLabels ? labels : intensity) = true;
+    boundSamplers_.emplace_back("uLayerTable[0]");
+    if (labels) boundSamplers_.emplace_back("uLayerLabels[0]");
+    if (intensity) boundSamplers_.emplace_back("uLayerVolume[0]");
     std::sort(boundSamplers_.begin(), boundSamplers_.end());
   }
   frameMs_ = drawIntoTarget(frame);

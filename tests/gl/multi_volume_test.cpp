@@ -252,3 +252,36 @@ TEST(MultiVolume, TintColoursTheFirstVolumesSamples) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// Three labels meeting along a line (the vote's full count over the 8 voxels, not its
+// two-label shortcut), nearest and vote, against the reference.
+TEST(MultiVolume, AJunctionOfThreeLabelsMatchesTheReference) {
+  auto labels = test::shared(
+      test::makeVolume({14, 14, 14}, glm::dvec3(1), glm::dvec3(-6.5), [](const glm::dvec3& p) {
+        if (glm::length(p) > 6) return 0.0;
+        double a = std::atan2(p.y, p.x);
+        return a < -1.0 ? 1.0 : a < 1.2 ? 2.0 : 3.0;
+      }));
+  CameraSpec spec;
+  spec.position = glm::dvec3(0, 0, 60);  // down the junction's line
+  spec.focalPoint = glm::dvec3(0);
+  spec.viewUp = glm::dvec3(0, 1, 0);
+  Camera camera = spec.resolve(labels->bounds());
+  for (LabelInterpolation interpolation : {LabelInterpolation::vote, LabelInterpolation::nearest}) {
+    RenderSettings s = small(false);
+    Frame frame = test::frameOf(*labels, invisible(), camera, s, 0.1);
+    FrameLayer layer = labelLayer(labels, {{1, {1, 0, 0}}, {2, {0, 1, 0}}, {3, {0, 0, 1}}}, 0.3);
+    layer.interpolation = interpolation;
+    frame.setLayers({layer});
+    Image g = gpu(*labels, frame);
+    // Measured 6.3e-3 (vote) and 1.6e-3 (nearest): the midpoint sampling of a step medium.
+    EXPECT_LT(test::maxDifference(g, referenceOf(*labels, frame), 4), 3e-2) << int(interpolation);
+    EXPECT_GT(test::maxDifference(g, Image(32, 32)), 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace volray

@@ -4,7 +4,8 @@
 Each case renders at SIZE (default 512) with `volray render --repeat N --json`; the cases
 run interleaved for ROUNDS rounds (the machine is shared and noisy: only ratios measured in
 one run compare), and the table gives each case's median frame and its ratio to the
-single-volume frame of the same first volume. Needs tools/fetch_data.sh's data.
+single-volume frame of its first volume and to the costliest of its volumes rendered alone
+(what the second medium costs by itself, skipping included). Needs tools/fetch_data.sh's data.
 
   tools/bench/multi_volume.py [build/volray] [--size 512] [--rounds 3] [--repeat 5]
 """
@@ -20,20 +21,22 @@ T = ROOT / "data/fetched/mricron-data/usr/share/mricron/templates"
 CT, MASKS, TABLE = ROOT / "data/cranium_ct.vti", ROOT / "data/cranium_masks.vti", ROOT / "data/cranium_masks.txt"
 MRI, MRI_1MM = ROOT / "data/mri/ch2better.nii.gz", ROOT / "data/mri/ch2.nii.gz"
 
-# name, first volume's case (the baseline), arguments
+# name, the baselines (its first volume alone; the costliest of its volumes alone), arguments
 CASES = [
     ("CT alone", None, [CT]),
-    ("CT + its two masks (medium)", "CT alone", [CT, "--labels", MASKS, "--label-table", TABLE]),
-    ("CT + its two masks (tint)", "CT alone",
+    ("CT soft tissue alone", None, [CT, "--tf", "ct-soft-tissue"]),
+    ("CT + its two masks (medium)", ("CT alone",), [CT, "--labels", MASKS, "--label-table", TABLE]),
+    ("CT + its two masks (tint)", ("CT alone",),
      [CT, "--labels", MASKS, "--label-table", TABLE, "--label-mode", "tint"]),
-    ("CT + CT soft tissue (two intensity volumes)", "CT alone",
+    ("CT + CT soft tissue (two intensity volumes)", ("CT alone", "CT soft tissue alone"),
      [CT, "--overlay", CT, "--overlay-tf", "ct-soft-tissue"]),
     ("ch2better alone", None, [MRI]),
-    ("ch2better + AAL atlas (medium)", "ch2better alone",
+    ("ch2 (1 mm, hot) alone", None, [MRI_1MM, "--tf", "hot"]),
+    ("ch2better + AAL atlas (medium)", ("ch2better alone",),
      [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut"]),
-    ("ch2better + AAL atlas (tint)", "ch2better alone",
+    ("ch2better + AAL atlas (tint)", ("ch2better alone",),
      [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut", "--label-mode", "tint"]),
-    ("ch2better + ch2 at 1 mm (two intensity volumes)", "ch2better alone",
+    ("ch2better + ch2 at 1 mm (two intensity volumes)", ("ch2better alone", "ch2 (1 mm, hot) alone"),
      [MRI, "--overlay", MRI_1MM, "--overlay-tf", "hot"]),
 ]
 
@@ -62,12 +65,14 @@ def main() -> int:
                 return 1
             frames[name] += json.loads(run.stdout)["frames_ms"][1:]  # the first compiles
             print(f"round {r + 1}/{a.rounds}: {name}", file=sys.stderr)
-    print(f"| scene ({a.size}², shading {a.shading}) | frame ms (median) | vs its first volume alone |")
-    print("|---|---:|---:|")
-    for name, base, _ in CASES:
-        m = statistics.median(frames[name])
-        ratio = f"{m / statistics.median(frames[base]):.2f}x" if base else "1"
-        print(f"| {name} | {m:.0f} | {ratio} |")
+    print(f"| scene ({a.size}², shading {a.shading}) | frame ms (median) | vs its first volume alone "
+          "| vs the costliest of its volumes alone |")
+    print("|---|---:|---:|---:|")
+    med = {name: statistics.median(f) for name, f in frames.items()}
+    for name, bases, _ in CASES:
+        first = f"{med[name] / med[bases[0]]:.2f}x" if bases else ""
+        worst = f"{med[name] / max(med[b] for b in bases):.2f}x" if bases else ""
+        print(f"| {name} | {med[name]:.0f} | {first} | {worst} |")
     return 0
 
 
