@@ -168,6 +168,7 @@ void main() {
   // passes over are zero: blending them changes nothing).
   for (int outer = 0; outer <= gMaxSegments && w.k <= gMaxSegments; ++outer) {
     vec4 segment = vec4(0.0);
+    bool visible = false;  // the segment blends to something
     next = WALK_PASSED;
     for (int i = 0; i < DEFER_RUN && w.k <= gMaxSegments; ++i) {
       next = segmentAt(w, state, ray, span, firstCut);
@@ -175,12 +176,17 @@ void main() {
       if (next == WALK_SEGMENT) {
         ++samples;
         segment = classifySegment(ray, w.ta, w.tb, true);
-        if (segment != vec4(0.0)) break;
+        visible = segment != vec4(0.0);
+#if LAYERS > 0 && LAYER_MEDIA
+        // Or another volume's medium is there (CONTRACT §12, lib/layers.glsl).
+        if (!visible) visible = layerMediaAt(pointAt(ray, 0.5 * (w.ta + w.tb)));
+#endif
+        if (visible) break;
       }
       ++w.k;
     }
     if (next == WALK_ENDED || next == WALK_LAST) break;
-    if (segment != vec4(0.0)) {
+    if (visible) {
       if (blendClassified(state, ray, segment, w.ta, w.tb)) {
         terminated = true;
         break;

@@ -43,9 +43,9 @@ GpuPlan plan(const Frame& frame, std::size_t voxelCount) {
   p.defersBlend = compositesSegments(r) && !p.samplesFieldWithGradient &&
                   (frame.usesGradient() || r.model == OpticalModel::singleScattering);
   // With several volumes (CONTRACT §12) a segment the first volume's TF makes empty may
-  // hold another's medium: the walk does not pass the first's zero segments without
-  // blending them, and skips only the bricks empty in every volume (Raycaster::buildBricks).
-  if (!frame.layers().empty()) p.defersBlend = false;
+  // hold another's medium: the deferred walk asks the layers before it passes one
+  // (raycast.frag), and skipping passes only the bricks empty in every volume
+  // (Raycaster::buildBricks).
   p.emptySpaceSkipping = r.skipEmpty;
   p.skipsByExtremum = p.emptySpaceSkipping && isExtremum(r.blend);
   p.skipsByLeapDistance =

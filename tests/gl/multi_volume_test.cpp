@@ -95,13 +95,18 @@ TEST(MultiVolume, FusedIntensityVolumesMatchTheReference) {
   green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
   green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
   Camera camera = test::obliqueView(*blob);
-  for (int variant = 0; variant < 3; ++variant) {
+  for (int variant = 0; variant < 4; ++variant) {
     RenderSettings s = small(variant >= 1);
     if (variant == 2) s.classification = Classification::preintegrated;
+    // Pre-integrated and cubic take the deferred walk, which asks the layers before it
+    // passes a segment the first volume leaves empty.
+    if (variant == 3) s.interpolation = Interpolation::cubic;
     Frame frame = test::frameOf(*blob, test::blueToOrange(*blob, 0.3), camera, s, 0.25);
     frame.setLayers({intensityLayer(layer, green)});
+    ASSERT_EQ(plan(frame, *blob).defersBlend, variant >= 2) << variant;
     Image g = gpu(*blob, frame), r = referenceOf(*blob, frame);
-    // Measured: 6.3e-5 unshaded, 2.7e-4 shaded, 3.6e-4 with a pre-integrated first volume.
+    // Measured: 6.3e-5 unshaded, 2.7e-4 shaded, 3.6e-4 with a pre-integrated first volume,
+    // 2.0e-4 cubic (the last two take the deferred walk).
     EXPECT_LT(test::maxDifference(g, r, 4), 1.5e-3) << variant;
     // The second volume shows: the image differs from the first volume's alone.
     Frame alone = test::frameOf(*blob, test::blueToOrange(*blob, 0.3), camera, s, 0.25);

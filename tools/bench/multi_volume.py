@@ -31,12 +31,13 @@ CASES = [
     ("CT + CT soft tissue (two intensity volumes)", ("CT alone", "CT soft tissue alone"),
      [CT, "--overlay", CT, "--overlay-tf", "ct-soft-tissue"]),
     ("ch2better alone", None, [MRI]),
-    ("ch2 (1 mm, hot) alone", None, [MRI_1MM, "--tf", "hot"]),
+    # At ch2better's step (0.25 mm): the step of a scene is its first volume's.
+    ("ch2 (1 mm, hot) alone, step 0.25 mm", None, [MRI_1MM, "--tf", "hot", "--step", "0.25"]),
     ("ch2better + AAL atlas (medium)", ("ch2better alone",),
      [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut"]),
     ("ch2better + AAL atlas (tint)", ("ch2better alone",),
      [MRI, "--labels", T / "aal.nii.gz", "--label-table", T / "aal.nii.lut", "--label-mode", "tint"]),
-    ("ch2better + ch2 at 1 mm (two intensity volumes)", ("ch2better alone", "ch2 (1 mm, hot) alone"),
+    ("ch2better + ch2 at 1 mm (two intensity volumes)", ("ch2better alone", "ch2 (1 mm, hot) alone, step 0.25 mm"),
      [MRI, "--overlay", MRI_1MM, "--overlay-tf", "hot"]),
 ]
 
