@@ -110,7 +110,7 @@ add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_c
   src/app/batch_workers.cpp
   src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/viewer_actions.cpp
   src/app/view/tf_editor_panel.cpp
-  src/app/view/settings_panel.cpp)
+  src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render volray_window volray_view_model
                       PkgConfig::IMGUI PkgConfig::GLFW CLI11::CLI11 volray_warnings)
 

@@ -27,10 +27,23 @@ Json Frame::toJson() const {
             {"render", renderSettingsJson(settings_)},
             {"camera", camera},
             {"transfer_function", tf_.toJson()}};
-  for (const FrameLayer& l : layers_)
-    j["layers"].push_back(
-        {{"volume", l.source},
-         {"kind", l.isLabels ? std::string("labels (") + toString(l.mode) + ")" : "intensity"}});
+  // Each layer as it is drawn: its TF, or its labels' mode, reconstruction and entries.
+  for (const FrameLayer& l : layers_) {
+    Json layer = {{"volume", l.source}};
+    if (l.isLabels) {
+      layer["labels"] = {{"mode", toString(l.mode)},
+                         {"interpolation", toString(l.interpolation)},
+                         {"unit_distance", l.unitDistance}};
+      for (const LabelEntry& e : l.labels.entries)
+        layer["labels"]["entries"].push_back({{"value", e.value},
+                                              {"color", vec3Json(e.color)},
+                                              {"opacity", e.opacity},
+                                              {"visible", e.visible}});
+    } else {
+      layer["transfer_function"] = l.tf.toJson();
+    }
+    j["layers"].push_back(layer);
+  }
   return j;
 }
 

@@ -138,6 +138,14 @@ FrameLayer labelLayer(const SceneLayer& l, const std::shared_ptr<const Volume>& 
   }
   if (l.labels->opacity)
     for (LabelEntry& e : f.labels.entries) e.opacity = *l.labels->opacity;
+  for (const LabelSpec::Entry& x : l.labels->entries) {
+    auto it = std::find_if(f.labels.entries.begin(), f.labels.entries.end(),
+                           [&](const LabelEntry& e) { return e.value == x.value; });
+    if (it == f.labels.entries.end())
+      continue;  // a label the volume does not hold: no voxel shows it
+    if (x.color) it->color = *x.color;
+    if (x.opacity) it->opacity = *x.opacity;
+  }
   return f;
 }
 

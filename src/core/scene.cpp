@@ -241,6 +241,33 @@ LabelSpec parseLabels(JsonFields f, const std::string& baseDir) {
     if (!(*o >= 0 && *o <= 1)) f.fail("opacity", "must be in [0, 1] (every label's opacity)");
     l.opacity = *o;
   }
+  if (const Json* entries = f.take("entries")) {
+    if (!entries->is_array()) f.fail("entries", "expected an array of {value, color, opacity}");
+    for (std::size_t k = 0; k < entries->size(); ++k) {
+      const Json& entry = (*entries)[k];
+      std::string at = f.pathOf("entries") + "/" + std::to_string(k);
+      if (!entry.is_object()) throw Error(f.source() + ": " + at, "expected an object");
+      JsonFields e(entry, f.source(), at, f.origins());
+      LabelSpec::Entry x;
+      auto value = e.integer("value");
+      if (!value || *value < 0 || *value > kMaxLabelValue)
+        e.fail("value",
+               "is required: a label value in [0, " + std::to_string(kMaxLabelValue) + "]");
+      x.value = *value;
+      if (auto c = e.vec3("color")) {
+        if (glm::any(glm::lessThan(*c, glm::dvec3(0))) ||
+            glm::any(glm::greaterThan(*c, glm::dvec3(1))))
+          e.fail("color", "each component must be in [0, 1]");
+        x.color = *c;
+      }
+      if (auto o = e.number("opacity")) {
+        if (!(*o >= 0 && *o <= 1)) e.fail("opacity", "must be in [0, 1]");
+        x.opacity = *o;
+      }
+      e.finish();
+      l.entries.push_back(x);
+    }
+  }
   f.finish();
   return l;
 }
@@ -410,6 +437,12 @@ Json labelsJson(const LabelSpec& l) {
   if (!l.table.empty()) j["table"] = l.table;
   if (l.visible) j["visible"] = *l.visible;
   if (l.opacity) j["opacity"] = *l.opacity;
+  for (const LabelSpec::Entry& e : l.entries) {
+    Json x = {{"value", e.value}};
+    if (e.color) x["color"] = vec3Json(*e.color);
+    if (e.opacity) x["opacity"] = *e.opacity;
+    j["entries"].push_back(x);
+  }
   return j;
 }
 

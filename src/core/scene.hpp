@@ -50,6 +50,14 @@ struct LabelSpec {
   LabelInterpolation interpolation = LabelInterpolation::vote;
   double unitDistance = 1;        // mm: a label's opacity is that of a slab this thick
   std::optional<double> opacity;  // every label's opacity, instead of the table's
+  // Labels whose colour or opacity the scene sets over the table's (the viewer's edits).
+  struct Entry {
+    int value = 0;
+    std::optional<glm::dvec3> color;
+    std::optional<double> opacity;
+    bool operator==(const Entry&) const = default;
+  };
+  std::vector<Entry> entries;
   bool operator==(const LabelSpec&) const = default;
 };
 

@@ -10,8 +10,12 @@ Ctrl+Z brings the previous image back and Ctrl+Shift+Z the edit; a bad file type
 the open field shows the reader's error and keeps the volume; Ctrl+S saves a scene
 that `volray render` draws as the viewer showed it (max 1/255); a bad file given on the
 command line exits 1 naming it; WM_DELETE_WINDOW (the window manager's close) exits 0.
+With a label map over the phantom (CONTRACT §12): a click in the view picks the label
+under the pointer by name; unchecking a label in the volumes panel removes its colour
+from the view, Ctrl+Z brings it back, and the saved scene lists the visible labels.
 Exits 77 (skipped) when the X tools are missing outside CI.
 """
+import json
 import os
 import subprocess
 import sys
@@ -30,6 +34,99 @@ def check(condition, what):
     print(("ok:   " if condition else "FAIL: ") + what, flush=True)
     if not condition:
         FAILURES.append(what)
+
+
+def colour_share(png, wanted):
+    """The share of the image's pixels whose (r, g, b) in [0, 255] satisfy `wanted`."""
+    ppm = subprocess.run(["pngtopnm", png], capture_output=True, check=True, timeout=30).stdout
+    fields, at = [], 0
+    while len(fields) < 4:  # P6 W H MAX, whitespace-separated
+        while ppm[at:at + 1].isspace():
+            at += 1
+        start = at
+        while not ppm[at:at + 1].isspace():
+            at += 1
+        fields.append(ppm[start:at])
+    width, height, pixels = int(fields[1]), int(fields[2]), ppm[at + 1:]
+    hits = sum(1 for n in range(0, 3 * width * height, 3) if wanted(pixels[n], pixels[n + 1], pixels[n + 2]))
+    return hits / float(width * height)
+
+
+def label_session(work):
+    """The phantom invisible, a label map over it: left half red (1), right half blue (2)."""
+    phantom = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "golden", "blob_phantom.vti")
+    dims, spacing, origin = (48, 48, 40), (1.0, 1.0, 1.25), (-23.5, -23.5, -24.375)
+    voxels = bytearray()
+    for k in range(dims[2]):
+        for j in range(dims[1]):
+            for i in range(dims[0]):
+                x, y, z = (origin[a] + (i, j, k)[a] * spacing[a] for a in range(3))
+                voxels.append(0 if x * x + y * y + z * z > 18 * 18 else (1 if x < 0 else 2))
+    labels = os.path.join(work, "labels.nrrd")
+    with open(labels, "wb") as f:
+        f.write(("NRRD0004\ntype: uint8\ndimension: 3\nspace: left-posterior-superior\n"
+                 "sizes: %d %d %d\nspace directions: (%g,0,0) (0,%g,0) (0,0,%g)\n"
+                 "space origin: (%g,%g,%g)\nencoding: raw\n\n" % (dims + spacing + origin)).encode())
+        f.write(bytes(voxels))
+    with open(os.path.join(work, "labels.ctbl"), "w") as f:
+        f.write("# Color table file\n0 background 0 0 0 0\n1 left-red 255 0 0 255\n"
+                "2 right-blue 0 0 255 255\n")
+    scene = os.path.join(work, "labels_scene.json")
+    with open(scene, "w") as f:
+        f.write('{"volumes": [{"volume": "%s", "visible": false},'
+                ' {"volume": "labels.nrrd", "labels": {"table": "labels.ctbl", "opacity": 0.5}}]}'
+                % os.path.abspath(phantom))
+    return scene
+
+
+def check_labels(display):
+    saved = os.path.join(WORK, "labels_saved.json")
+    log = os.path.join(WORK, "labels_viewer.log")
+    viewer, view, window, _ = x11.start_viewer(
+        VOLRAY, [label_session(WORK), "--window", "%dx%d" % WINDOW, "--save-scene", saved,
+                 "--log-frames"], log)
+    try:
+        w, h = view
+        blue = lambda r, g, b: b > 100 and r < 60  # noqa: E731
+        red = lambda r, g, b: r > 100 and b < 60  # noqa: E731
+        shot0 = x11.settle(VOLRAY, WORK, window, view, "labels_0", log)
+        check(colour_share(shot0, blue) > 0.01 and colour_share(shot0, red) > 0.01,
+              "both labels are drawn (%.1f%% blue, %.1f%% red)"
+              % (100 * colour_share(shot0, blue), 100 * colour_share(shot0, red)))
+        # A click without motion picks the label under the pointer, by name (the log).
+        for x in (w // 2 - 40, w // 2 + 40):
+            x11.xdotool("mousemove", "--window", window, x, h // 2, "click", "1")
+        time.sleep(1.0)
+        with open(log) as f:
+            text = f.read()
+        check("picked left-red (1)" in text and "picked right-blue (2)" in text,
+              "clicks in the view pick each label by name: " +
+              ", ".join(l for l in text.splitlines() if "picked" in l))
+        # The volumes panel under the settings: label 2's checkbox is row 2 of its table,
+        # which starts at row 3 (src/app/view/panels.hpp: kVolumesTop 30, kVolumesRow 24).
+        panel_top = WINDOW[1] - 330
+        drawn_before = len(x11.frames(log))
+        x11.between_frames(viewer, "mousemove", "--window", window, w + 17, panel_top + 30 + 24 * 3 + 24 * 2 + 9,
+                           "click", "1", "mousemove", "--window", window, w // 2, h + 100)
+        shot1 = x11.settle(VOLRAY, WORK, window, view, "labels_1_hidden", log, drawn_before)
+        check(colour_share(shot1, blue) < 0.001 and colour_share(shot1, red) > 0.01,
+              "unchecking label 2 removes its colour (%.2f%% blue left, %.1f%% red)"
+              % (100 * colour_share(shot1, blue), 100 * colour_share(shot1, red)))
+        drawn_before = len(x11.frames(log))
+        x11.xdotool("key", "ctrl+z")
+        shot2 = x11.settle(VOLRAY, WORK, window, view, "labels_2_undone", log, drawn_before)
+        check(x11.compare(VOLRAY, shot0, shot2)["max_error"] == 0, "Ctrl+Z shows label 2 again")
+        x11.xdotool("key", "ctrl+shift+z", "ctrl+s")
+        deadline = time.time() + 20
+        while not os.path.exists(saved) and time.time() < deadline:
+            time.sleep(0.1)
+        with open(saved) as f:
+            labels = json.load(f)["volumes"][1]["labels"]
+        check(labels.get("visible") == [1], "the saved scene lists the visible labels: %s" % labels.get("visible"))
+        x11.close_window(display, window)
+        viewer.wait(timeout=20)
+    finally:
+        x11.stop(viewer)
 
 
 def main():
@@ -139,6 +236,7 @@ def main():
         except subprocess.TimeoutExpired:
             rc = None
         check(rc == 0, "closing the window exits 0 (got %s)" % rc)
+        check_labels(display)
     finally:
         x11.shut_down(viewer, xvfb)
     if FAILURES:

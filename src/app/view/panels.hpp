@@ -93,6 +93,22 @@ class SettingsPanel {
   bool error_ = false;
 };
 
+// The volumes panel's layout: row r's top at kVolumesTop + r kVolumesRow (window
+// coordinates, the title bar included); tests/view/viewer_x11_test.py clicks by them.
+constexpr float kVolumesTop = 30;
+constexpr float kVolumesRow = 24;
+
+class VolumesPanel {
+ public:
+  // The scene's volumes after the first and the selected label map's labels; `picked`:
+  // the label last clicked in the view.
+  void draw(ViewerModel& model, const std::string& picked);
+
+ private:
+  int selected_ = -1;  // the label map whose table is shown
+  std::string filter_;
+};
+
 // Records the edit a widget just made in model.history: call right after the widget with
 // the state from before it and whether it changed anything. A drag or slider is one entry
 // (from its activation to its release); a one-shot widget (combo, checkbox) one each.

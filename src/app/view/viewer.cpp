@@ -130,7 +130,10 @@ double Viewer::secondsSinceStart() const {
 
 void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
   auto model = std::make_unique<ViewerModel>(scene, *volume);
-  model->setLayers(resolveLayers(scene, loadLayers(scene)));
+  // Every layer resolved shown and at opacity 1: the model holds both as edits.
+  Scene full = scene;
+  for (SceneLayer& l : full.layers) l.visible = true, l.opacity = 1;
+  model->setLayers(resolveLayers(full, loadLayers(scene)));
   model->quality.alwaysFull = options_.alwaysFull;
   if (model_) model->quality = model_->quality;
   raycaster_.upload(*volume, scene.render.textureFormat);
@@ -224,9 +227,10 @@ void Viewer::handleViewMouse() {
                 io.MousePos.y < viewHeight_ && !io.WantCaptureMouse;
   Camera& camera = model_->camera;
   if (drag_ == Drag::none && inView) {
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       drag_ = io.KeyCtrl ? Drag::windowLevel : io.KeyShift ? Drag::pan : Drag::rotate;
-    else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle))
+      pressedAt_ = io.MousePos;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle))
       drag_ = Drag::pan;
     else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right))
       drag_ = Drag::zoom;
@@ -247,6 +251,13 @@ void Viewer::handleViewMouse() {
   if (drag_ == Drag::none) return;
   if (!down) {
     if (drag_ == Drag::windowLevel) model_->history.end(model_->state);
+    // A click that did not move picks the label under the pointer (CONTRACT §12).
+    if (drag_ == Drag::rotate && !model_->state.layers.empty() &&
+        std::abs(io.MousePos.x - pressedAt_.x) + std::abs(io.MousePos.y - pressedAt_.y) < 3) {
+      picked_ = model_->labelAt(viewWidth_, viewHeight_, pressedAt_.x, pressedAt_.y);
+      if (!picked_.empty()) std::printf("volray view: picked %s\n", picked_.c_str());
+      std::fflush(stdout);
+    }
     drag_ = Drag::none;
     return;
   }
@@ -283,11 +294,21 @@ void Viewer::drawPanels(int fbWidth, int fbHeight) {
   ImGui::Begin("Transfer function", nullptr, fixed);
   tf_.draw(*model_);
   ImGui::End();
+  // With several volumes the right column's lower part is the volumes panel.
+  float volumesHeight =
+      model_->state.layers.empty() ? 0.0f : std::min(kVolumesHeight, 0.5f * fbHeight);
   ImGui::SetNextWindowPos(ImVec2(float(viewWidth_), 0));
-  ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), float(fbHeight)));
+  ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), float(fbHeight) - volumesHeight));
   ImGui::Begin("volray   (h: help)", nullptr, fixed);
   settings_.draw(*model_, info_, actions());
   ImGui::End();
+  if (volumesHeight > 0) {
+    ImGui::SetNextWindowPos(ImVec2(float(viewWidth_), float(fbHeight) - volumesHeight));
+    ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), volumesHeight));
+    ImGui::Begin("volumes", nullptr, fixed);
+    volumes_.draw(*model_, picked_);
+    ImGui::End();
+  }
   if (ImGui::IsAnyItemActive() || tf_.dragging()) lastInput_ = glfwGetTime();
   if (showHelp_) {
     ImGui::SetNextWindowPos(ImVec2(viewWidth_ * 0.5f, viewHeight_ * 0.5f), ImGuiCond_Always,

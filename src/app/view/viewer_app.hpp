@@ -27,8 +27,9 @@
 
 namespace volray::view {
 
-constexpr float kPanelWidth = 390;  // the settings panel, right
-constexpr float kTfHeight = 240;    // the TF editor, under the view
+constexpr float kPanelWidth = 390;     // the settings panel, right
+constexpr float kTfHeight = 240;       // the TF editor, under the view
+constexpr float kVolumesHeight = 330;  // the volumes panel, under the settings (several volumes)
 constexpr int kThumbnailSize = 56;
 
 enum class Drag { none, rotate, pan, zoom, windowLevel };
@@ -100,6 +101,9 @@ class Viewer {
   std::unique_ptr<ViewerModel> model_;
   TfEditorPanel tf_;
   SettingsPanel settings_;
+  VolumesPanel volumes_;
+  std::string picked_;  // the label last clicked in the view (CONTRACT §12)
+  ImVec2 pressedAt_{0, 0};
   FrameInfo info_;
   gl::Framebuffer display_;  // the view's last frame (keepForDisplay)
   gl::Texture displayColor_;

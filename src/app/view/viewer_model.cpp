@@ -8,7 +8,8 @@ namespace volray::view {
 
 bool EditState::operator==(const EditState& o) const {
   // RenderSettings has optionals of glm vectors; its scene JSON is its identity.
-  return tf == o.tf && renderSettingsJson(render) == renderSettingsJson(o.render);
+  return tf == o.tf && renderSettingsJson(render) == renderSettingsJson(o.render) &&
+         layers == o.layers;
 }
 
 void EditHistory::begin(const EditState& current) {
@@ -70,6 +71,37 @@ ViewerModel::ViewerModel(Scene scene, const Volume& volume)
   camera = resetCamera();
 }
 
+void ViewerModel::setLayers(std::vector<FrameLayer> layers) {
+  state.layers.clear();
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    LayerState l{std::move(layers[k])};
+    if (k < scene_.layers.size()) {
+      l.visible = scene_.layers[k].visible;
+      l.opacity = scene_.layers[k].opacity;
+    }
+    state.layers.push_back(std::move(l));
+  }
+}
+
+std::string ViewerModel::labelAt(int width, int height, double x, double y) const {
+  Ray ray = camera.rayThroughPixel(int(x), int(y), std::max(width, 1), std::max(height, 1));
+  for (const LayerState& l : state.layers) {
+    if (!l.visible || !l.layer.isLabels) continue;
+    const Volume& v = *l.layer.volume;
+    // March at half the label map's smallest spacing through its box's reach.
+    double step = 0.5 * v.smallestSpacing();
+    Box box = v.bounds();
+    double far = glm::length(ray.origin - box.centre()) + glm::length(box.size());
+    for (double t = 0; t <= far; t += step) {
+      LabelSample s = volray::labelAt(v, v.indexFromWorld(ray.origin + t * ray.direction),
+                                      l.layer.interpolation);
+      const LabelEntry* e = s.label != 0 ? l.layer.labels.find(s.label) : nullptr;
+      if (e && e->visible) return e->name + " (" + std::to_string(e->value) + ")";
+    }
+  }
+  return "";
+}
+
 Camera ViewerModel::resetCamera() const {
   return scene_.camera.resolve(volume_->bounds());
 }
@@ -79,7 +111,15 @@ Frame ViewerModel::frame(int width, int height, bool fullQuality) const {
   settings.width = std::max(width, 1);
   settings.height = std::max(height, 1);
   Frame full = resolveFrame(settings, state.tf, camera, *volume_);
-  full.setLayers(layers_);
+  std::vector<FrameLayer> shown;
+  for (const LayerState& l : state.layers) {
+    if (!l.visible || l.opacity <= 0) continue;
+    FrameLayer f = l.layer;
+    // The opacity factor scales the extinction (CONTRACT §12), as core resolveLayers does.
+    (f.isLabels ? f.unitDistance : f.tf.unitDistance) /= l.opacity;
+    shown.push_back(std::move(f));
+  }
+  full.setLayers(std::move(shown));
   return fullQuality ? full : interactionFrame(full, quality.scale, *volume_);
 }
 
@@ -105,9 +145,23 @@ Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneF
     return (e || relative.empty()) ? absolute.string() : relative.string();
   };
   s.volume = relativeTo(scene_.volume);
-  for (SceneLayer& l : s.layers) {
+  for (std::size_t k = 0; k < s.layers.size(); ++k) {
+    SceneLayer& l = s.layers[k];
     l.volume = relativeTo(l.volume);
     if (l.labels && !l.labels->table.empty()) l.labels->table = relativeTo(l.labels->table);
+    if (k >= state.layers.size()) continue;
+    const LayerState& edited = state.layers[k];
+    l.visible = edited.visible;
+    l.opacity = edited.opacity;
+    if (!l.labels) continue;
+    // The labels as edited: which are drawn, and each one's colour and opacity.
+    l.labels->visible = std::vector<int>();
+    l.labels->opacity.reset();
+    l.labels->entries.clear();
+    for (const LabelEntry& e : edited.layer.labels.entries) {
+      if (e.visible) l.labels->visible->push_back(e.value);
+      l.labels->entries.push_back({e.value, e.color, e.opacity});
+    }
   }
   return s;
 }

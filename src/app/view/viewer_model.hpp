@@ -17,10 +17,22 @@
 
 namespace volray::view {
 
-// The undoable part of the view: a TF and the render settings.
+// A volume after the first as the viewer edits it (CONTRACT §12): shown or not, its
+// opacity factor, and for a label map each label's colour, opacity and visibility.
+struct LayerState {
+  FrameLayer layer;  // resolved at full visibility and opacity 1; labels: the edited entries
+  bool visible = true;
+  double opacity = 1;
+  bool operator==(const LayerState& o) const {
+    return layer == o.layer && visible == o.visible && opacity == o.opacity;
+  }
+};
+
+// The undoable part of the view: a TF, the render settings and the volumes after the first.
 struct EditState {
   TransferFunction tf;
   RenderSettings render;
+  std::vector<LayerState> layers;
   bool operator==(const EditState& o) const;
 };
 
@@ -79,10 +91,13 @@ class ViewerModel {
 
   const Scene& scene() const { return scene_; }
   const Volume& volume() const { return *volume_; }
-  // The scene's volumes after the first (CONTRACT §12), drawn as the scene gives them (the
-  // viewer has no panel for them yet).
-  void setLayers(std::vector<FrameLayer> layers) { layers_ = std::move(layers); }
-  const std::vector<FrameLayer>& layers() const { return layers_; }
+  // The scene's volumes after the first (CONTRACT §12), `layers[k]` resolved from
+  // scene().layers[k] at full visibility and opacity 1 (core resolveLayers): they become
+  // state.layers with the scene's visibility and opacity.
+  void setLayers(std::vector<FrameLayer> layers);
+  // The label under a view pixel (the first visible label of a label map along its ray,
+  // CONTRACT §12): "NAME (VALUE)", or empty where the ray meets none.
+  std::string labelAt(int width, int height, double x, double y) const;
   double valueMin() const { return volume_->minValue; }
   double valueMax() const { return volume_->maxValue; }
   // The camera of the scene as loaded (the `r` key).
@@ -100,7 +115,6 @@ class ViewerModel {
  private:
   Scene scene_;
   const Volume* volume_;
-  std::vector<FrameLayer> layers_;
 };
 
 }  // namespace volray::view
