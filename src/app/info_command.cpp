@@ -208,18 +208,20 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags, bool 
     for (const auto& s : series)
       std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
                   s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
-  LabelTable table = tablePath.empty() ? LabelTable{} : readLabelTable(tablePath);
+  // A Slicer segmentation carries its table.
+  std::string tableFile = tablePath.empty() && isSegmentation(path) ? path : tablePath;
+  LabelTable table = tableFile.empty() ? LabelTable{} : readLabelTable(tableFile);
   Volume v = loadVolume(path, flags);
   Histogram h = v.histogram(256);
-  auto labels = labelsOf(v, path, asLabels || !tablePath.empty());
+  auto labels = labelsOf(v, path, asLabels || !tableFile.empty());
   if (json) {
     Json j = volumeInfoJson(path, v, h, series);
     if (!labels.empty()) j["labels"] = labelsJson(labels, table);
-    if (!tablePath.empty()) j["label_table"] = {{"path", tablePath}, {"reading", table.reading}};
+    if (!tableFile.empty()) j["label_table"] = {{"path", tableFile}, {"reading", table.reading}};
     std::cout << j.dump(2) << "\n";
   } else {
     printVolumeInfo(path, v, h);
-    if (!labels.empty()) printLabels(labels, table, tablePath);
+    if (!labels.empty()) printLabels(labels, table, tableFile);
   }
 }
 

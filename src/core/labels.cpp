@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -199,6 +200,77 @@ LabelTable readMricronLut(const std::string& path) {
   return t;
 }
 
+// 3D Slicer's segmentation (.seg.nrrd): the NRRD header's key/value pairs name each
+// segment: SegmentN_Name, SegmentN_Color (three numbers in [0, 1]), SegmentN_LabelValue
+// (older files: N + 1), SegmentN_Layer. The voxels are the NRRD's (io reads them).
+LabelTable readSegNrrd(const std::string& path) {
+  requireRegularFile(path, "a segmentation");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "cannot open the segmentation");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("NRRD000", 0) != 0) throw Error(path, "not a NRRD file (no NRRD000x magic)");
+  std::map<int, LabelEntry> segments;
+  std::map<int, int> layers;
+  std::size_t bytes = line.size();
+  int lineNumber = 1;
+  while (std::getline(in, line) && bytes < 1 << 20) {  // headers end at a blank line
+    bytes += line.size() + 1;
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) break;
+    std::size_t sep = line.find(":=");
+    if (line.rfind("Segment", 0) != 0 || sep == std::string::npos) continue;
+    std::size_t underscore = line.find('_');
+    if (underscore == std::string::npos || underscore > sep) continue;
+    int n = std::atoi(line.substr(7, underscore - 7).c_str());
+    std::string key = line.substr(underscore + 1, sep - underscore - 1),
+                value = line.substr(sep + 2);
+    LabelEntry& e = segments[n];
+    if (e.name.empty() && e.value == 0) e.value = n + 1;
+    std::istringstream v(value);
+    if (key == "Name") {
+      e.name = value;
+    } else if (key == "Color") {
+      glm::dvec3 c;
+      if (!(v >> c.r >> c.g >> c.b) || glm::any(glm::lessThan(c, glm::dvec3(0))) ||
+          glm::any(glm::greaterThan(c, glm::dvec3(1))))
+        throw Error(path + ":" + std::to_string(lineNumber),
+                    "Segment" + std::to_string(n) + "_Color needs three numbers in [0, 1]");
+      e.color = c;
+    } else if (key == "LabelValue") {
+      double x = 0;
+      if (!(v >> x) || x != std::floor(x) || x < 0 || x > kMaxLabelValue)
+        throw Error(path + ":" + std::to_string(lineNumber),
+                    "Segment" + std::to_string(n) + "_LabelValue must be an integer in [0, " +
+                        std::to_string(kMaxLabelValue) + "]");
+      e.value = int(x);
+    } else if (key == "Layer") {
+      layers[n] = std::atoi(value.c_str());
+    }
+  }
+  if (segments.empty()) throw Error(path, "a .seg.nrrd that names no segments (no SegmentN_Name)");
+  LabelTable t;
+  std::size_t otherLayers = 0;
+  for (auto& [n, e] : segments) {
+    if (layers[n] != 0) {
+      ++otherLayers;
+      continue;
+    }
+    if (e.name.empty()) e.name = "Segment" + std::to_string(n);
+    if (std::any_of(t.entries.begin(), t.entries.end(),
+                    [&](const LabelEntry& o) { return o.value == e.value; }))
+      throw Error(path, "two segments of layer 0 share label value " + std::to_string(e.value));
+    t.entries.push_back(e);
+  }
+  t.reading =
+      "3D Slicer segmentation (.seg.nrrd header: SegmentN_Name, _Color, _LabelValue, _Layer)";
+  if (otherLayers)
+    t.reading +=
+        "; " + std::to_string(otherLayers) + " segments of other layers left out (layer 0 is read)";
+  return t;
+}
+
 bool mentions(const std::string& text, const char* word) {
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(),
@@ -283,7 +355,9 @@ LabelTable readLabelTable(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   LabelTable t;
-  if (ext == ".lut") {
+  if (isSegmentation(path)) {
+    t = readSegNrrd(path);
+  } else if (ext == ".lut") {
     t = readMricronLut(path);
   } else if (ext == ".ctbl") {
     std::string header;
@@ -300,6 +374,13 @@ LabelTable readLabelTable(const std::string& path) {
   }
   sortEntries(t);
   return t;
+}
+
+bool isSegmentation(const std::string& path) {
+  std::string name = std::filesystem::path(path).filename().string();
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return name.size() > 9 && name.compare(name.size() - 9, 9, ".seg.nrrd") == 0;
 }
 
 glm::dvec3 paletteColor(int value) {

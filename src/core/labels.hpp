@@ -47,8 +47,12 @@ struct LabelTable {
 //        Slicer's .txt colour table (the same columns, A an alpha: 255 is opaque), told
 //        from FreeSurfer's by its header or else by its alphas; or MRIcron's names
 //        ("value name ..."), colours then from the .lut beside it or the palette.
+//   .seg.nrrd: 3D Slicer's segmentation, the table in its own header (SegmentN_Name,
+//        _Color, _LabelValue, _Layer; layer 0's segments);
 // Errors name the file and line.
 LabelTable readLabelTable(const std::string& path);
+// A 3D Slicer segmentation (.seg.nrrd): a label map that carries its own table.
+bool isSegmentation(const std::string& path);
 
 // A fixed palette of distinct colours, by label value (value 0 black): golden-angle hues
 // at two lightnesses, so that neighbouring values differ.

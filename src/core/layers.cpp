@@ -123,7 +123,10 @@ FrameLayer labelLayer(const SceneLayer& l, const std::shared_ptr<const Volume>& 
   f.unitDistance = l.labels->unitDistance / l.opacity;
   std::vector<int> present;
   for (const auto& [value, count] : labelCounts(*volume, l.volume)) present.push_back(value);
-  LabelTable table = l.labels->table.empty() ? LabelTable{} : readLabelTable(l.labels->table);
+  // A Slicer segmentation names its segments itself.
+  const std::string& tablePath =
+      l.labels->table.empty() && isSegmentation(l.volume) ? l.volume : l.labels->table;
+  LabelTable table = tablePath.empty() ? LabelTable{} : readLabelTable(tablePath);
   f.labels = table.covering(present);
   if (const auto& visible = l.labels->visible) {
     for (LabelEntry& e : f.labels.entries)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
@@ -267,6 +268,30 @@ TEST(Cli, LabelMapsRenderFromFlagsAndSceneFilesAlike) {
   EXPECT_NE(info.output.find("3 values"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("right"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("3D Slicer"), std::string::npos) << info.output;
+  // A Slicer segmentation (.seg.nrrd) over the same grid names its segments itself.
+  {
+    std::string voxels;
+    Volume labels = test::makeVolume(blob.dims, blob.spacing, blob.origin,
+                                     [](const glm::dvec3& p) { return p.x > 4 ? 7.0 : 0.0; });
+    for (std::size_t n = 0; n < labels.voxelCount(); ++n) voxels.push_back(char(labels.value(n)));
+    std::ostringstream h;
+    h << "NRRD0004\ntype: uint8\ndimension: 3\nspace: left-posterior-superior\nsizes: "
+      << blob.dims.x << " " << blob.dims.y << " " << blob.dims.z << "\nspace directions: ("
+      << blob.spacing.x << ",0,0) (0," << blob.spacing.y << ",0) (0,0," << blob.spacing.z
+      << ")\nspace origin: (" << blob.origin.x << "," << blob.origin.y << "," << blob.origin.z
+      << ")\nencoding: raw\nSegment0_Name:=tumour\nSegment0_Color:=0 1 0\n"
+         "Segment0_LabelValue:=7\nSegment0_Layer:=0\n\n";
+    dir.write("case.seg.nrrd", h.str() + voxels);
+    Result seg = run("info " + dir.file("case.seg.nrrd"));
+    EXPECT_NE(seg.output.find("tumour"), std::string::npos) << seg.output;
+    Result drawn = run("render " + dir.file("p.vti") + " --labels " + dir.file("case.seg.nrrd") +
+                       common + dir.file("seg.exr"));
+    ASSERT_EQ(drawn.status, 0) << drawn.output;
+    double green = 0;
+    for (const glm::vec4& p : readImage(dir.file("seg.exr")).pixels)
+      green = std::max(green, double(p.g) - p.r);
+    EXPECT_GT(green, 0.2) << "the segment's own colour";
+  }
   // A label the volume does not hold is refused by name.
   Result missing = run("render " + dir.file("p.vti") + " --labels " + dir.file("labels.vti") +
                        " --label-visible 5" + common + dir.file("x.png"));

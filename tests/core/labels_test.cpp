@@ -94,6 +94,30 @@ TEST(LabelTables, MricronLutTakesItsNamesFromTheTextBesideIt) {
   EXPECT_EQ(readLabelTable(dir.file("atlas.nii.txt")).find(1)->color, t.find(1)->color);
 }
 
+TEST(LabelTables, SlicerSegmentationsCarryTheirTable) {
+  test::TempDir dir;
+  std::string header =
+      "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 1 1\nencoding: raw\n"
+      "Segment0_Color:=0.9 0.1 0.2\nSegment0_ID:=Segment_1\nSegment0_LabelValue:=3\n"
+      "Segment0_Layer:=0\nSegment0_Name:=liver\n"
+      "Segment1_Color:=0.1 0.2 0.9\nSegment1_LabelValue:=1\nSegment1_Layer:=1\n"
+      "Segment1_Name:=vessels\n\n";
+  std::string path = write(dir, "case.seg.nrrd", header + std::string("\x03\x00", 2));
+  ASSERT_TRUE(isSegmentation(path));
+  LabelTable t = readLabelTable(path);
+  ASSERT_EQ(t.entries.size(), 1u);  // layer 0's
+  EXPECT_EQ(t.find(3)->name, "liver");
+  EXPECT_NEAR(t.find(3)->color.r, 0.9, 1e-12);
+  EXPECT_NE(t.reading.find("1 segments of other layers"), std::string::npos) << t.reading;
+  std::string bad = write(dir, "bad.seg.nrrd", "NRRD0004\nSegment0_Color:=2 0 0\n\n");
+  try {
+    readLabelTable(bad);
+    FAIL() << "a colour of 2 was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":2"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LabelTables, BadLinesNameTheFileAndLine) {
   test::TempDir dir;
   std::string path = write(dir, "bad.txt", "0 a 0 0 0 0\n1 b 300 0 0 255\n");
