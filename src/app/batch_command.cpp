@@ -124,8 +124,14 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
       // The volumes after the first, read once each across the views.
       std::vector<std::shared_ptr<const Volume>> layers;
       for (const SceneLayer& l : scene.layers) {
-        auto& cached = layerVolumes[l.volume];
-        if (!cached) cached = std::make_shared<const Volume>(loadVolume(l.volume, VolumeFlags{}));
+        auto& cached = layerVolumes[l.volume + "|" + l.component.value_or("") + "|" +
+                                    std::to_string(l.frame.value_or(-1))];
+        if (!cached) {
+          VolumeFlags own;  // the entry's component and time point
+          own.component = l.component;
+          own.frame = l.frame;
+          cached = std::make_shared<const Volume>(loadVolume(l.volume, own));
+        }
         layers.push_back(cached);
       }
       Frame frame = resolve(scene, volume, layers);

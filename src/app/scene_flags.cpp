@@ -139,8 +139,12 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
 
 std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene) {
   std::vector<std::shared_ptr<const Volume>> layers;
-  for (const SceneLayer& l : scene.layers)
-    layers.push_back(std::make_shared<const Volume>(loadVolume(l.volume, VolumeFlags{})));
+  for (const SceneLayer& l : scene.layers) {
+    VolumeFlags own;  // the entry's component and time point (the flags are the first volume's)
+    own.component = l.component;
+    own.frame = l.frame;
+    layers.push_back(std::make_shared<const Volume>(loadVolume(l.volume, own)));
+  }
   return layers;
 }
 

@@ -301,6 +301,17 @@ void parseVolumes(JsonFields& f, Scene& scene, const std::string& baseDir) {
     }
     SceneLayer layer;
     layer.volume = volumePath(e, baseDir);
+    if (const Json* c = e.take("component")) {
+      bool index =
+          c->is_number_integer() && c->get<long long>() >= 0 && c->get<long long>() < 1 << 20;
+      if (!index && !(c->is_string() && c->get<std::string>() == "magnitude"))
+        e.fail("component", "expected a component index (0, 1, ...) or \"magnitude\"");
+      layer.component = index ? std::to_string(c->get<long long>()) : std::string("magnitude");
+    }
+    if (auto fr = e.integer("frame")) {
+      if (*fr < 0) e.fail("frame", "must be a time point index (0 or more)");
+      layer.frame = *fr;
+    }
     parseTransferFunction(e, layer.transferFunctionName, layer.transferFunction,
                           layer.transferFunctionNormalized);
     parseVisibility(e, layer.visible, layer.opacity);
@@ -460,6 +471,10 @@ Json Scene::toJson() const {
     j["volumes"] = Json::array({first});
     for (const SceneLayer& l : layers) {
       Json e = {{"volume", l.volume}, {"visible", l.visible}, {"opacity", l.opacity}};
+      if (l.component)
+        e["component"] =
+            *l.component == "magnitude" ? Json("magnitude") : Json(std::stoi(*l.component));
+      if (l.frame) e["frame"] = *l.frame;
       putTransferFunction(e, l.transferFunctionName, l.transferFunction,
                           l.transferFunctionNormalized);
       if (l.labels) e["labels"] = labelsJson(*l.labels);

@@ -72,6 +72,10 @@ struct SceneLayer {
   std::optional<TransferFunction> transferFunction;
   bool transferFunctionNormalized = false;
   std::optional<LabelSpec> labels;  // set: the volume is a label map
+  // Which component of a multi-component file ("0", "1", ... or "magnitude") and which time
+  // point of a 4D file: its own, as the first volume's flags are the first volume's.
+  std::optional<std::string> component;
+  std::optional<int> frame;
   bool visible = true;
   double opacity = 1;  // scales its extinction, in [0, 1]
 };

@@ -193,7 +193,8 @@ TEST(SceneVolumes, ParsesEntriesAndNamesUnknownKeysByPath) {
   Json j = Json::parse(R"({"volumes": [
       {"volume": "ct.vti", "transfer_function": "ct-bone", "opacity": 0.5},
       {"volume": "seg.nii.gz", "labels": {"table": "seg.txt", "visible": [3, 1], "mode": "tint"}},
-      {"volume": "pet.nii", "transfer_function": "ramp", "visible": false}]})");
+      {"volume": "pet.nii", "transfer_function": "ramp", "visible": false, "component": 1,
+       "frame": 2}]})");
   Scene s = Scene::parse(j, "scene.json", "/data");
   EXPECT_EQ(s.volume, "/data/ct.vti");
   EXPECT_EQ(s.volumeOpacity, 0.5);
@@ -203,9 +204,12 @@ TEST(SceneVolumes, ParsesEntriesAndNamesUnknownKeysByPath) {
   EXPECT_EQ(*s.layers[0].labels->visible, (std::vector<int>{1, 3}));
   EXPECT_EQ(s.layers[0].labels->mode, LabelMode::tint);
   EXPECT_FALSE(s.layers[1].visible);
+  EXPECT_EQ(s.layers[1].component, "1");
+  EXPECT_EQ(s.layers[1].frame, 2);
   // What toJson writes parses back to the same.
   Scene again = Scene::parse(s.toJson(), "again", "");
   EXPECT_EQ(again.layers.size(), 2u);
+  EXPECT_EQ(again.layers[1].component, "1");
   EXPECT_EQ(again.layers[0].labels, s.layers[0].labels);
 
   auto message = [](const char* text) {
@@ -220,6 +224,9 @@ TEST(SceneVolumes, ParsesEntriesAndNamesUnknownKeysByPath) {
                 .find("/volumes/1/labels/colour"),
             std::string::npos);
   EXPECT_NE(message(R"({"volume": "a", "volumes": [{"volume": "a"}]})").find("not both"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"volumes": [{"volume": "a"}, {"volume": "b", "component": "x"}]})")
+                .find("/volumes/1/component"),
             std::string::npos);
   EXPECT_NE(message(R"({"volumes": [{"volume": "a", "opacity": 2}]})").find("/volumes/0/opacity"),
             std::string::npos);

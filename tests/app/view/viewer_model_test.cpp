@@ -173,3 +173,52 @@ TEST(ViewerModel, TheScenesInteractionSettingsDriveTheInteractionFrames) {
 
 }  // namespace
 }  // namespace volray::view
+
+namespace volray::view {
+namespace {
+
+// The volumes panel's edits (CONTRACT §12): a hidden layer leaves the frame, an opacity
+// factor divides its unit distance, label edits undo, and the saved scene holds them.
+TEST(ViewerModelLayers, EditsReachTheFrameUndoAndTheSavedScene) {
+  Volume blob = test::blobPhantom();
+  auto labels = std::make_shared<const Volume>(
+      test::makeVolume(blob.dims, blob.spacing, blob.origin,
+                       [](const glm::dvec3& p) { return p.x > 0 ? 4.0 : 0.0; }));
+  Scene scene;
+  scene.volume = "blob.vti";
+  SceneLayer layer;
+  layer.volume = "labels.nii";
+  layer.labels = LabelSpec{};
+  scene.layers = {layer};
+  ViewerModel model(scene, blob);
+  Scene full = scene;
+  model.setLayers(resolveLayers(full, {labels}));
+  ASSERT_EQ(model.state.layers.size(), 1u);
+  EXPECT_EQ(model.frame(16, 16, true).layers().size(), 1u);
+
+  EditState before = model.state;
+  model.history.begin(before);
+  model.state.layers[0].opacity = 0.5;
+  model.state.layers[0].layer.labels.entries[1].visible = false;  // entries: 0, 4
+  model.state.layers[0].layer.labels.entries[1].color = {0.1, 0.2, 0.3};
+  model.history.end(model.state);
+  Frame f = model.frame(16, 16, true);
+  ASSERT_EQ(f.layers().size(), 1u);
+  EXPECT_DOUBLE_EQ(f.layers()[0].unitDistance, 2.0);  // 1 mm / 0.5
+  EXPECT_FALSE(f.layers()[0].labels.entries[1].visible);
+
+  Scene saved = model.sceneForView(16, 16, "");
+  ASSERT_TRUE(saved.layers[0].labels);
+  EXPECT_EQ(saved.layers[0].opacity, 0.5);
+  EXPECT_TRUE(saved.layers[0].labels->visible->empty());
+  ASSERT_EQ(saved.layers[0].labels->entries.size(), 2u);
+  EXPECT_EQ(saved.layers[0].labels->entries[1].color, glm::dvec3(0.1, 0.2, 0.3));
+
+  ASSERT_TRUE(model.undo());
+  EXPECT_TRUE(model.state.layers[0].layer.labels.entries[1].visible);
+  model.state.layers[0].visible = false;
+  EXPECT_TRUE(model.frame(16, 16, true).layers().empty());
+}
+
+}  // namespace
+}  // namespace volray::view
