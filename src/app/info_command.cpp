@@ -208,10 +208,10 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags, bool 
     for (const auto& s : series)
       std::printf("series      %s  %s, %d files%s\n", s.uid.c_str(), s.modality.c_str(), s.files,
                   s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
-  // A Slicer segmentation carries its table.
-  std::string tableFile = tablePath.empty() && isSegmentation(path) ? path : tablePath;
-  LabelTable table = tableFile.empty() ? LabelTable{} : readLabelTable(tableFile);
   Volume v = loadVolume(path, flags);
+  // Without --label-table, the table the file carries (.seg.nrrd, a NIfTI's Caret extension).
+  LabelTable table = tablePath.empty() ? labelTableOf(path, v) : readLabelTable(tablePath);
+  std::string tableFile = !tablePath.empty() ? tablePath : table.entries.empty() ? "" : path;
   Histogram h = v.histogram(256);
   auto labels = labelsOf(v, path, asLabels || !tableFile.empty());
   if (json) {

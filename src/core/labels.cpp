@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -381,6 +382,54 @@ bool isSegmentation(const std::string& path) {
   std::transform(name.begin(), name.end(), name.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   return name.size() > 9 && name.compare(name.size() - 9, 9, ".seg.nrrd") == 0;
+}
+
+LabelTable parseCaretLabelTable(const std::string& xml, const std::string& source) {
+  LabelTable t;
+  static const std::regex attribute(R"re((\w+)="([^"]*)")re");
+  for (std::size_t at = xml.find("<Label "), n = 0; at != std::string::npos && n < 100000;
+       at = xml.find("<Label ", at + 1), ++n) {
+    std::size_t close = xml.find('>', at), end = xml.find("</Label>", at);
+    if (close == std::string::npos || end == std::string::npos || end < close)
+      throw Error(source, "the NIfTI extension's label table has an unclosed <Label>");
+    std::string tag = xml.substr(at, close - at), name = xml.substr(close + 1, end - close - 1);
+    if (name.rfind("<![CDATA[", 0) == 0 && name.size() >= 12)
+      name = name.substr(9, name.size() - 12);
+    std::map<std::string, double> a;
+    for (auto it = std::sregex_iterator(tag.begin(), tag.end(), attribute);
+         it != std::sregex_iterator(); ++it) {
+      double v = 0;
+      if (!parseNumber((*it)[2].str(), v))
+        throw Error(source, "the NIfTI extension's label " + tag + ": " + (*it)[1].str() +
+                                " is not a number");
+      a[(*it)[1].str()] = v;
+    }
+    if (!a.count("Key") || a["Key"] != std::floor(a["Key"]) || a["Key"] < 0 ||
+        a["Key"] > kMaxLabelValue)
+      throw Error(source, "the NIfTI extension's label " + tag + " needs Key, an integer in [0, " +
+                              std::to_string(kMaxLabelValue) + "]");
+    LabelEntry e;
+    e.value = int(a["Key"]);
+    e.name = name;
+    e.color =
+        glm::clamp(glm::dvec3(a.count("Red") ? a["Red"] : 1, a.count("Green") ? a["Green"] : 1,
+                              a.count("Blue") ? a["Blue"] : 1),
+                   0.0, 1.0);
+    e.opacity = std::clamp(a.count("Alpha") ? a["Alpha"] : 1.0, 0.0, 1.0);
+    if (t.find(e.value))
+      throw Error(source, "the NIfTI extension lists label " + std::to_string(e.value) + " twice");
+    t.entries.push_back(e);
+    sortEntries(t);
+  }
+  if (t.entries.empty()) throw Error(source, "the NIfTI extension's label table lists no labels");
+  t.reading = "NIfTI header extension, Caret XML label table (as TotalSegmentator writes it)";
+  return t;
+}
+
+LabelTable labelTableOf(const std::string& path, const Volume& volume) {
+  if (isSegmentation(path)) return readLabelTable(path);
+  if (!volume.labelTableText.empty()) return parseCaretLabelTable(volume.labelTableText, path);
+  return {};
 }
 
 glm::dvec3 paletteColor(int value) {

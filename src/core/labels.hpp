@@ -53,6 +53,12 @@ struct LabelTable {
 LabelTable readLabelTable(const std::string& path);
 // A 3D Slicer segmentation (.seg.nrrd): a label map that carries its own table.
 bool isSegmentation(const std::string& path);
+// The Caret XML label table (<Label Key="1" Red=".." Green=".." Blue=".." Alpha="..">
+// <![CDATA[name]]></Label>) a NIfTI extension holds; `source` names the file in errors.
+LabelTable parseCaretLabelTable(const std::string& xml, const std::string& source);
+// The table a label volume carries itself, if any: a .seg.nrrd's header, a NIfTI's Caret
+// extension (Volume::labelTableText); empty entries where none.
+LabelTable labelTableOf(const std::string& path, const Volume& volume);
 
 // A fixed palette of distinct colours, by label value (value 0 black): golden-angle hues
 // at two lightnesses, so that neighbouring values differ.

@@ -123,10 +123,9 @@ FrameLayer labelLayer(const SceneLayer& l, const std::shared_ptr<const Volume>& 
   f.unitDistance = l.labels->unitDistance / l.opacity;
   std::vector<int> present;
   for (const auto& [value, count] : labelCounts(*volume, l.volume)) present.push_back(value);
-  // A Slicer segmentation names its segments itself.
-  const std::string& tablePath =
-      l.labels->table.empty() && isSegmentation(l.volume) ? l.volume : l.labels->table;
-  LabelTable table = tablePath.empty() ? LabelTable{} : readLabelTable(tablePath);
+  // Without a table, the one the file carries (a .seg.nrrd's, a NIfTI's Caret extension).
+  LabelTable table =
+      l.labels->table.empty() ? labelTableOf(l.volume, *volume) : readLabelTable(l.labels->table);
   f.labels = table.covering(present);
   if (const auto& visible = l.labels->visible) {
     for (LabelEntry& e : f.labels.entries)

@@ -60,6 +60,9 @@ struct Volume {
   float minValue = 0, maxValue = 0;  // set by finalize()
   // What the reader noticed but did not refuse (a DICOM gap, uneven slice spacing, ...).
   std::vector<std::string> warnings;
+  // A label table the file carries (a NIfTI header extension's Caret XML, as
+  // TotalSegmentator writes): read by core/labels.hpp's labelTableOf.
+  std::string labelTableText;
   // NaN and infinite voxels (CONTRACT §11): finalize() counts them, sets `finite` (1 per
   // finite voxel; empty when every voxel is finite) and replaces their values by minValue
   // so that everything that reads `values` sees finite numbers; the renderers treat any

@@ -207,6 +207,39 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
   return layout;
 }
 
+// The Caret XML label table a single-file NIfTI may carry in a header extension
+// (TotalSegmentator's multilabel output and the Caret/Connectome tools write one: an
+// extension whose text holds <CaretExtension> ... <LabelTable>); empty when none. The
+// extensions lie between the header (348 or 540 bytes and the 4-byte extender) and
+// vox_offset, each an esize (a multiple of 16, at least 16) and an ecode, then its bytes.
+std::string niftiLabelTableText(const std::string& path, const NiftiFiles& files,
+                                const NiftiVoxels& layout) {
+  if (layout.pair || layout.offset <= 352) return "";
+  constexpr std::uint64_t kMostExtensionBytes = std::uint64_t(16) << 20;
+  const std::string head =
+      readHead(files.header, std::size_t(std::min(layout.offset, kMostExtensionBytes)));
+  std::uint32_t size = 0;
+  std::memcpy(&size, head.data(), 4);
+  if (layout.swap) size = __builtin_bswap32(size);
+  std::size_t at = size;
+  if (head.size() < at + 4 || head[at] == 0) return "";  // the extender says: none
+  at += 4;
+  for (int n = 0; n < 1024 && at + 8 <= head.size(); ++n) {  // bounded: at most 1024 extensions
+    std::int32_t esize = 0;
+    std::memcpy(&esize, head.data() + at, 4);
+    if (layout.swap) esize = std::int32_t(__builtin_bswap32(std::uint32_t(esize)));
+    if (esize < 16 || at + std::size_t(esize) > head.size())
+      throw Error(path, "a NIfTI header extension of " + std::to_string(esize) +
+                            " bytes does not fit before vox_offset");
+    std::string text = head.substr(at + 8, std::size_t(esize) - 8);
+    if (text.find("<CaretExtension") != std::string::npos &&
+        text.find("<LabelTable") != std::string::npos)
+      return text;
+    at += std::size_t(esize);
+  }
+  return "";
+}
+
 }  // namespace
 
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
@@ -244,6 +277,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   layout.reverseSlices = reader->GetQFac() < 0;
   Volume v;
   readNiftiVoxels(path, layout, frame, options.component, slope, intercept, v);
+  v.labelTableText = niftiLabelTableText(path, files, layout);
   const double* spacing = reader->GetDataSpacing();
   v.spacing = {spacing[0], spacing[1], spacing[2]};
   if (frames > 1 && !options.frame)

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/labels.hpp"
+#include "support/temp_dir.hpp"
 #include "support/volume_files.hpp"
 
 namespace volray {
@@ -298,4 +300,45 @@ TEST(VolumeReader, AGzipStreamsCheckSumsAreChecked) {
   }
 }
 
+}  // namespace volray
+
+namespace volray {
+namespace {
+
+// TotalSegmentator's multilabel NIfTI: the label names in a header extension as Caret XML
+// (CONTRACT §12). The reader hands the text over; core reads the table from it.
+TEST(VolumeReader, NiftiCarriesItsCaretLabelTable) {
+  std::string xml =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?> <CaretExtension> <VolumeInformation Index=\"0\">"
+      " <LabelTable>\n<Label Key=\"1\" Red=\"1.0\" Green=\"0.0\" Blue=\"0.0\" Alpha=\"1\">"
+      "<![CDATA[spleen]]></Label>\n<Label Key=\"5\" Red=\"0.0\" Green=\"0.5\" Blue=\"1.0\" "
+      "Alpha=\"1\"><![CDATA[liver]]></Label>\n </LabelTable> </VolumeInformation></CaretExtension>";
+  xml.resize((xml.size() + 8 + 15) / 16 * 16 - 8, ' ');  // esize: a multiple of 16
+  std::int32_t esize = std::int32_t(xml.size() + 8), ecode = 0;
+  std::string plain = test::nifti([](std::string&) {});
+  std::string header = plain.substr(0, 348), voxels = plain.substr(352);
+  float offset = float(352 + esize);
+  std::memcpy(&header[108], &offset, 4);
+  std::string extension(8, '\0');
+  std::memcpy(&extension[0], &esize, 4);
+  std::memcpy(&extension[4], &ecode, 4);
+  std::string file = header + std::string("\1\0\0\0", 4) + extension + xml + voxels;
+  test::TempDir dir;
+  dir.write("seg.nii", file);
+  Volume v = readVolume(dir.file("seg.nii"));
+  ASSERT_NE(v.labelTableText.find("spleen"), std::string::npos);
+  EXPECT_EQ(v.at(1, 0, 0), 1.0f);  // the voxels after the extension
+  LabelTable t = labelTableOf(dir.file("seg.nii"), v);
+  ASSERT_EQ(t.entries.size(), 2u);
+  EXPECT_EQ(t.find(5)->name, "liver");
+  EXPECT_NEAR(t.find(5)->color.b, 1.0, 1e-12);
+  // An extension whose size runs past vox_offset is refused by name.
+  std::string bad = file;
+  std::int32_t huge = 4096;
+  std::memcpy(&bad[352], &huge, 4);
+  dir.write("bad.nii", bad);
+  EXPECT_THROW(readVolume(dir.file("bad.nii")), Error);
+}
+
+}  // namespace
 }  // namespace volray
