@@ -19,6 +19,8 @@ import plistlib
 import sys
 import tarfile
 
+from vti_raw import write_vti
+
 MARKER = "volray cranium conversion 2: rows in DICOM order, identity direction (LPS)"
 
 
@@ -50,26 +52,8 @@ def main(src: str, dst: str) -> int:
             flipped[base + j * row : base + (j + 1) * row] = voxels[src_at : src_at + row]
     voxels = bytes(flipped)
 
-    header = (
-        '<?xml version="1.0"?>\n'
-        f"<!-- {MARKER} -->\n"
-        '<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
-        f'  <ImageData WholeExtent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}" Origin="0 0 0" '
-        f'Spacing="{sx!r} {sy!r} {sz!r}" Direction="1 0 0 0 1 0 0 0 1">\n'
-        f'    <Piece Extent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}">\n'
-        '      <PointData Scalars="HU">\n'
-        '        <DataArray type="Int16" Name="HU" format="appended" offset="0"/>\n'
-        "      </PointData>\n"
-        "    </Piece>\n"
-        "  </ImageData>\n"
-        '  <AppendedData encoding="raw">\n   _'
-    )
     tmp = dst + ".part"
-    with open(tmp, "wb") as out:
-        out.write(header.encode("ascii"))
-        out.write(expected.to_bytes(8, "little"))
-        out.write(voxels)
-        out.write(b"\n  </AppendedData>\n</VTKFile>\n")
+    write_vti(tmp, MARKER, (nx, ny, nz), (sx, sy, sz), "Int16", "HU", voxels)
     import os
 
     os.replace(tmp, dst)  # never leave a half-written volume behind

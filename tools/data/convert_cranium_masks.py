@@ -17,6 +17,8 @@ import plistlib
 import sys
 import tarfile
 
+from vti_raw import write_vti
+
 MARKER = "volray cranium masks conversion 1: labels on the CT's grid, rows in DICOM order"
 
 
@@ -55,26 +57,8 @@ def main(src: str, dst_vti: str, dst_table: str) -> int:
                 v = 1 if bone[i] >= 128 else 2 if skin[i] >= 128 else 0
                 labels[out + i] = v
                 counts[v] += 1
-    header = (
-        '<?xml version="1.0"?>\n'
-        f"<!-- {MARKER} -->\n"
-        '<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
-        f'  <ImageData WholeExtent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}" Origin="0 0 0" '
-        f'Spacing="{sx!r} {sy!r} {sz!r}" Direction="1 0 0 0 1 0 0 0 1">\n'
-        f'    <Piece Extent="0 {nx - 1} 0 {ny - 1} 0 {nz - 1}">\n'
-        '      <PointData Scalars="labels">\n'
-        '        <DataArray type="UInt8" Name="labels" format="appended" offset="0"/>\n'
-        "      </PointData>\n"
-        "    </Piece>\n"
-        "  </ImageData>\n"
-        '  <AppendedData encoding="raw">\n   _'
-    )
     tmp = dst_vti + ".part"
-    with open(tmp, "wb") as out:
-        out.write(header.encode("ascii"))
-        out.write(len(labels).to_bytes(8, "little"))
-        out.write(labels)
-        out.write(b"\n  </AppendedData>\n</VTKFile>\n")
+    write_vti(tmp, MARKER, (nx, ny, nz), (sx, sy, sz), "UInt8", "labels", bytes(labels))
     lines = ["# ITK-SnAP Label Description File",
              f"# {MARKER}",
              "# IDX   -R-  -G-  -B-  -A--  VIS MSH  LABEL",
