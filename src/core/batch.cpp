@@ -54,7 +54,23 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
   // reads the same file from anywhere.
   if (scene.contains("volume") && scene["volume"].is_string())
     scene["volume"] = absolute(scene["volume"], job.baseDir);
-  if (volume) scene["volume"] = *volume;
+  // The volumes form (CONTRACT §12): each entry's volume and label table likewise; a job's
+  // volume replaces the first.
+  bool volumesForm = scene.contains("volumes") && scene["volumes"].is_array() &&
+                     !scene["volumes"].empty() && scene["volumes"][0].is_object();
+  if (volumesForm) {
+    for (Json& entry : scene["volumes"]) {
+      if (!entry.is_object()) continue;
+      if (entry.contains("volume") && entry["volume"].is_string())
+        entry["volume"] = absolute(entry["volume"], job.baseDir);
+      if (entry.contains("labels") && entry["labels"].is_object() &&
+          entry["labels"].contains("table") && entry["labels"]["table"].is_string())
+        entry["labels"]["table"] = absolute(entry["labels"]["table"], job.baseDir);
+    }
+    if (volume) scene["volumes"][0]["volume"] = *volume;
+  } else if (volume) {
+    scene["volume"] = *volume;
+  }
   if (overrides) {
     Json leaves = overrides->flatten();  // {"/render/step": -2, ...}
     for (const auto& [pointer, value] : leaves.items())
@@ -63,10 +79,15 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
   }
   flags.applyTo(scene);
   for (const auto& [pointer, who] : flags.origins()) job.origins[pointer] = who;
-  if (job.name.empty())
-    job.name = scene.contains("volume") && scene["volume"].is_string()
-                   ? volumeStem(scene["volume"].get<std::string>())
-                   : "scene";
+  if (job.name.empty()) {
+    const Json* v = scene.contains("volume") ? &scene["volume"]
+                    : scene.contains("volumes") && scene["volumes"].is_array() &&
+                            !scene["volumes"].empty() && scene["volumes"][0].is_object() &&
+                            scene["volumes"][0].contains("volume")
+                        ? &scene["volumes"][0]["volume"]
+                        : nullptr;
+    job.name = v && v->is_string() ? volumeStem(v->get<std::string>()) : "scene";
+  }
   std::size_t index = plan.jobs.size();
   plan.jobs.push_back(job);
 

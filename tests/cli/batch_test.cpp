@@ -216,3 +216,42 @@ TEST(Batch, ManifestErrorsNameTheirJsonPath) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// A scene of several volumes (CONTRACT §12) through batch: each view equals `volray render`
+// of the scene written beside it (its paths absolute, so it renders from anywhere), and
+// the label map shows in it.
+TEST(Batch, ScenesOfSeveralVolumesRenderAsTheirWrittenScenes) {
+  test::TempDir dir;
+  Volume blob = test::blobPhantom();
+  writeVolume(dir.file("a.vti"), blob);
+  writeVolume(dir.file("labels.vti"),
+              test::makeVolume(
+                  blob.dims, blob.spacing, blob.origin,
+                  [](const glm::dvec3& p) { return p.x > 3 ? 2.0 : 0.0; }, ScalarType::u8));
+  dir.write("labels.ctbl", "2 green 0 255 0 255\n");
+  dir.write("scene.json", R"({"volumes": [{"volume": "a.vti", "transfer_function": "ramp"},
+      {"volume": "labels.vti", "labels": {"table": "labels.ctbl", "opacity": 0.3}}],
+      "render": {"width": 32, "height": 32, "step": 1}})");
+  // The short form's volume replaces the scene's first.
+  auto r = run("batch --scene " + dir.file("scene.json") + " --orbit 2 -o " +
+               dir.file("out/{frame}.png") + " " + dir.file("a.vti"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* name : {"0.png", "1.png"}) {
+    std::string image = dir.file(std::string("out/") + name);
+    auto again = run("render " + image + ".json -o " + dir.file("again.png"));
+    ASSERT_EQ(again.status, 0) << again.output;
+    EXPECT_LE(test::maxDifference(readImage(image), readImage(dir.file("again.png"))), 1.0 / 255)
+        << name;
+  }
+  auto alone = run("render " + dir.file("a.vti") + " --tf ramp --size 32 --step 1 -o " +
+                   dir.file("alone.png"));
+  ASSERT_EQ(alone.status, 0) << alone.output;
+  EXPECT_GT(test::maxDifference(readImage(dir.file("out/0.png")), readImage(dir.file("alone.png"))),
+            0.05);
+}
+
+}  // namespace
+}  // namespace volray
