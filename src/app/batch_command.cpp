@@ -102,7 +102,7 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
       report.failed(pendingItem, e.what());
     }
   };
-  std::map<std::string, std::shared_ptr<const Volume>> layerVolumes;
+  LayerVolumes layerVolumes;
   for (std::size_t item : items) {
     const BatchView& view = plan.views[item];
     try {
@@ -122,18 +122,7 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         loadedPath = scene.volume;
       }
       // The volumes after the first, read once each across the views.
-      std::vector<std::shared_ptr<const Volume>> layers;
-      for (const SceneLayer& l : scene.layers) {
-        auto& cached = layerVolumes[l.volume + "|" + l.component.value_or("") + "|" +
-                                    std::to_string(l.frame.value_or(-1))];
-        if (!cached) {
-          VolumeFlags own;  // the entry's component and time point
-          own.component = l.component;
-          own.frame = l.frame;
-          cached = std::make_shared<const Volume>(loadVolume(l.volume, own));
-        }
-        layers.push_back(cached);
-      }
+      std::vector<std::shared_ptr<const Volume>> layers = loadLayers(scene, &layerVolumes);
       Frame frame = resolve(scene, volume, layers);
       if (!context) {
         context = openContext(backend, chosen);

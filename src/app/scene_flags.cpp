@@ -137,13 +137,20 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
   return v;
 }
 
-std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene) {
+std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene, LayerVolumes* cache) {
   std::vector<std::shared_ptr<const Volume>> layers;
   for (const SceneLayer& l : scene.layers) {
-    VolumeFlags own;  // the entry's component and time point (the flags are the first volume's)
+    std::string key =
+        l.volume + "|" + l.component.value_or("") + "|" + std::to_string(l.frame.value_or(-1));
+    if (cache && cache->count(key)) {
+      layers.push_back(cache->at(key));
+      continue;
+    }
+    VolumeFlags own;  // the entry's component and time point
     own.component = l.component;
     own.frame = l.frame;
     layers.push_back(std::make_shared<const Volume>(loadVolume(l.volume, own)));
+    if (cache) (*cache)[key] = layers.back();
   }
   return layers;
 }

@@ -27,9 +27,13 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 // readVolume with these flags; the reader's warnings go to stderr, one line each.
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
-// The volumes of the scene after the first (CONTRACT §12), each read with its own defaults
-// (the volume flags are the first volume's), in the order of scene.layers.
-std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene);
+// Volumes after the first already read, by path, component and time point.
+using LayerVolumes = std::map<std::string, std::shared_ptr<const Volume>>;
+// The volumes of the scene after the first (CONTRACT §12), each read with its entry's
+// component and time point (the volume flags are the first volume's), in the order of
+// scene.layers; with `cache`, each read once across calls.
+std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene,
+                                                      LayerVolumes* cache = nullptr);
 // "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
 // warnings: a resampled grid, a quantising texture).
 // Throws naming `path` unless its extension is an image type volray writes (.png, .tif,

@@ -35,6 +35,30 @@ std::string volumeStem(const std::string& path) {
   return name.stem().string();
 }
 
+// Volume paths absolute, so that each view's scene (also written beside its image) reads
+// the same files from anywhere; in the volumes form (CONTRACT §12) each entry's volume and
+// label table likewise. A job's volume replaces the (first) volume.
+void setVolumePaths(Json& scene, const std::string& baseDir,
+                    const std::optional<std::string>& volume) {
+  if (scene.contains("volume") && scene["volume"].is_string())
+    scene["volume"] = absolute(scene["volume"], baseDir);
+  bool volumesForm = scene.contains("volumes") && scene["volumes"].is_array() &&
+                     !scene["volumes"].empty() && scene["volumes"][0].is_object();
+  if (volumesForm) {
+    for (Json& entry : scene["volumes"]) {
+      if (!entry.is_object()) continue;
+      if (entry.contains("volume") && entry["volume"].is_string())
+        entry["volume"] = absolute(entry["volume"], baseDir);
+      if (entry.contains("labels") && entry["labels"].is_object() &&
+          entry["labels"].contains("table") && entry["labels"]["table"].is_string())
+        entry["labels"]["table"] = absolute(entry["labels"]["table"], baseDir);
+    }
+    if (volume) scene["volumes"][0]["volume"] = *volume;
+  } else if (volume) {
+    scene["volume"] = *volume;
+  }
+}
+
 void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
              const std::optional<std::string>& volume, const Json* overrides,
              const std::string& overridesWhere, const Views& views, const std::string& pattern,
@@ -50,27 +74,7 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
     return;
   }
   job.baseDir = fs::path(scenePath).parent_path().string();
-  // Volume paths absolute, so that each view's scene (also written beside its image)
-  // reads the same file from anywhere.
-  if (scene.contains("volume") && scene["volume"].is_string())
-    scene["volume"] = absolute(scene["volume"], job.baseDir);
-  // The volumes form (CONTRACT §12): each entry's volume and label table likewise; a job's
-  // volume replaces the first.
-  bool volumesForm = scene.contains("volumes") && scene["volumes"].is_array() &&
-                     !scene["volumes"].empty() && scene["volumes"][0].is_object();
-  if (volumesForm) {
-    for (Json& entry : scene["volumes"]) {
-      if (!entry.is_object()) continue;
-      if (entry.contains("volume") && entry["volume"].is_string())
-        entry["volume"] = absolute(entry["volume"], job.baseDir);
-      if (entry.contains("labels") && entry["labels"].is_object() &&
-          entry["labels"].contains("table") && entry["labels"]["table"].is_string())
-        entry["labels"]["table"] = absolute(entry["labels"]["table"], job.baseDir);
-    }
-    if (volume) scene["volumes"][0]["volume"] = *volume;
-  } else if (volume) {
-    scene["volume"] = *volume;
-  }
+  setVolumePaths(scene, job.baseDir, volume);
   if (overrides) {
     Json leaves = overrides->flatten();  // {"/render/step": -2, ...}
     for (const auto& [pointer, value] : leaves.items())

@@ -11,19 +11,13 @@
 #include "core/cropping.hpp"
 #include "core/error.hpp"
 #include "core/field.hpp"
+#include "core/reference_layers.hpp"
 
 namespace volray {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Colour and extinction of the medium at a point: for single scattering the colour is the
-// source term per unit extinction (CONTRACT §10).
-struct Medium {
-  glm::dvec3 color;
-  double extinction;
-};
 
 // A slab's effect on what lies behind it, for every optical model (CONTRACT §2, §10): the
 // radiance it adds, the transmittance of colour (per channel: absorption-only may tint)
@@ -61,24 +55,11 @@ class RayIntegrator {
         shader_{s, surfaceLight(v, frame),
                 1e-6 * (double(v.maxValue) - v.minValue) / v.smallestSpacing()},
         lights_(frame.lights()),
-        tinted_(s.model == OpticalModel::absorptionOnly && !tf.isGrey()) {
+        tinted_(s.model == OpticalModel::absorptionOnly && !tf.isGrey()),
+        controlValues_(tf.controlValues()),
+        layers_(frame, s, shader_.light) {
     double smallest = v.smallestSpacing();
     minDistance2_ = smallest * smallest;
-    for (const auto& c : tf.color) controlValues_.push_back(c.x);
-    for (const auto& point : tf.opacity) controlValues_.push_back(point.x);
-    for (const FrameLayer& l : frame.layers()) {
-      const Volume& lv = *l.volume;
-      double range = l.isLabels ? 1.0 : double(lv.maxValue) - lv.minValue;
-      std::vector<double> values;
-      for (const auto& c : l.tf.color) values.push_back(c.x);
-      for (const auto& point : l.tf.opacity) values.push_back(point.x);
-      layers_.push_back({&l, Field(lv, Interpolation::linear),
-                         SurfaceShader{s, shader_.light, 1e-6 * range / lv.smallestSpacing()},
-                         values});
-    }
-    std::sort(controlValues_.begin(), controlValues_.end());
-    controlValues_.erase(std::unique(controlValues_.begin(), controlValues_.end()),
-                         controlValues_.end());
   }
 
  public:
@@ -88,7 +69,7 @@ class RayIntegrator {
     double t0, t1;
     if (!visibleSpan(ray, o, d, t0, t1)) return miss();
     std::vector<double> cuts = cellCuts(o, d, t0, t1);
-    addLayerCuts(ray, t0, t1, cuts);
+    layers_.addCuts(ray, t0, t1, cuts);
     Path path{ray, o, d, t1 - t0};
     switch (s_.blend) {
       case Blend::composite:
@@ -151,63 +132,6 @@ class RayIntegrator {
     return cuts;
   }
 
-  // The layers' cell faces too (integer index planes, and half-integer ones where a label
-  // map is nearest), and within those pieces where a layer's medium has a kink or a step:
-  // an intensity volume's crossings of its TF's control values, a label map's changes of
-  // label (found at 8 points a piece, then bisected; a label region thinner than 1/8 of a
-  // piece along the ray can be missed), so that adaptive refinement meets smooth pieces.
-  void addLayerCuts(const Ray& ray, double t0, double t1, std::vector<double>& cuts) const {
-    if (layers_.empty()) return;
-    auto indexLine = [&](const Volume& v, glm::dvec3& o, glm::dvec3& d) {
-      o = v.indexFromWorld(ray.origin);
-      d = (glm::transpose(v.direction) * ray.direction) / v.spacing;
-    };
-    for (const LayerSampler& l : layers_) {
-      glm::dvec3 o, d;
-      indexLine(*l.layer->volume, o, d);
-      bool nearest = l.layer->isLabels && l.layer->interpolation == LabelInterpolation::nearest;
-      for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0) continue;
-        double xa = o[a] + t0 * d[a], xb = o[a] + t1 * d[a];
-        double half = nearest ? 0.5 : 0.0;
-        for (double q = std::ceil(std::min(xa, xb) - half) + half; q < std::max(xa, xb); q += 1)
-          cuts.push_back((q - o[a]) / d[a]);
-      }
-    }
-    std::sort(cuts.begin(), cuts.end());
-    std::vector<double> inner;
-    for (const LayerSampler& l : layers_) {
-      const FrameLayer& layer = *l.layer;
-      glm::dvec3 o, d;
-      indexLine(*layer.volume, o, d);
-      auto labelOf = [&](double t) {
-        return labelAt(*layer.volume, o + t * d, layer.interpolation).label;
-      };
-      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-        double a = cuts[k], b = cuts[k + 1];
-        if (!(b > a)) continue;
-        if (!layer.isLabels) {
-          l.field.crossings(o, d, a, b, l.controlValues, inner);
-          continue;
-        }
-        int previous = labelOf(a);
-        for (int q = 1; q <= 8; ++q) {
-          double lo = a + (b - a) * (q - 1) / 8, hi = a + (b - a) * q / 8;
-          int label = labelOf(hi);
-          if (label == previous) continue;
-          for (int it = 0; it < 60 && hi - lo > 1e-12 * (1 + std::abs(hi)); ++it) {
-            double mid = 0.5 * (lo + hi);
-            (labelOf(mid) == previous ? lo : hi) = mid;
-          }
-          inner.push_back(0.5 * (lo + hi));
-          previous = label;
-        }
-      }
-    }
-    cuts.insert(cuts.end(), inner.begin(), inner.end());
-    std::sort(cuts.begin(), cuts.end());
-  }
-
   struct Path {
     Ray ray;
     glm::dvec3 o, d;  // index-space origin and direction per mm of t
@@ -242,9 +166,9 @@ class RayIntegrator {
     Medium m = classified(x);
     if (!layers_.empty()) {
       glm::dvec3 world = p.ray.origin + t * p.ray.direction;
-      tintFirst(m, world);
+      layers_.tint(m.color, world);
       m = shadedFirst(p, t, m);
-      return mixedWithLayers(m, world, -p.ray.direction);
+      return layers_.mixed(m, world, -p.ray.direction);
     }
     return shadedFirst(p, t, m);
   }
@@ -268,62 +192,6 @@ class RayIntegrator {
       m.color = shader_.shade(m.color, g, -p.ray.direction);
     }
     return m;
-  }
-
-  // CONTRACT §12: a label map in tint mode colours the first volume's samples where the
-  // label there is visible.
-  void tintFirst(Medium& m, const glm::dvec3& world) const {
-    for (const LayerSampler& l : layers_) {
-      if (!l.layer->isLabels || l.layer->mode != LabelMode::tint) continue;
-      LabelSample ls =
-          labelAt(*l.layer->volume, l.layer->volume->indexFromWorld(world), l.layer->interpolation);
-      const LabelEntry* e = l.layer->labels.find(ls.label);
-      if (e && e->visible && ls.label != 0) m.color = e->color;
-    }
-  }
-
-  // CONTRACT §12: overlapping media, kappa = sum kappa_i, c = sum kappa_i c_i / kappa, each
-  // c_i shaded with its own volume's gradient; where some are opaque (kappa_i = inf), the
-  // mean of their colours.
-  Medium mixedWithLayers(const Medium& first, const glm::dvec3& world, const glm::dvec3& V) const {
-    glm::dvec3 weighted =
-        std::isinf(first.extinction) ? glm::dvec3(0.0) : first.color * first.extinction;
-    glm::dvec3 opaqueColor = std::isinf(first.extinction) ? first.color : glm::dvec3(0.0);
-    int opaque = std::isinf(first.extinction) ? 1 : 0;
-    double extinction = std::isinf(first.extinction) ? 0 : first.extinction;
-    bool shaded = s_.shading.model != ShadingModel::none;
-    for (const LayerSampler& l : layers_) {
-      const FrameLayer& layer = *l.layer;
-      if (layer.isLabels && layer.mode == LabelMode::tint) continue;
-      const Volume& v = *layer.volume;
-      glm::dvec3 x = v.indexFromWorld(world);
-      if (!insideVoxelBox(v, x)) continue;
-      Medium m{glm::dvec3(0.0), 0.0};
-      glm::dvec3 g(0.0);
-      if (layer.isLabels) {
-        LabelSample ls = labelAt(v, x, layer.interpolation);
-        const LabelEntry* e = layer.labels.find(ls.label);
-        if (!e) continue;
-        m = {e->color, layer.extinction(*e)};
-        g = v.direction * (ls.gradient / v.spacing);
-      } else {
-        double value = l.field.value(x);
-        m = {layer.tf.colorAt(value), layer.tf.extinctionAt(value)};
-        if (shaded && m.extinction > 0) g = l.field.gradient(x);
-      }
-      if (!(m.extinction > 0)) continue;
-      if (shaded) m.color = l.shader.shade(m.color, g, V);
-      if (std::isinf(m.extinction)) {
-        opaqueColor += m.color;
-        ++opaque;
-      } else {
-        weighted += m.color * m.extinction;
-        extinction += m.extinction;
-      }
-    }
-    if (opaque) return {opaqueColor / double(opaque), kInf};
-    if (!(extinction > 0)) return {first.color, 0.0};
-    return {weighted / extinction, extinction};
   }
 
   // CONTRACT §10: c ((1 - albedo) + albedo sum_l T_l E_l p(cos theta_l)), blended with the
@@ -578,15 +446,7 @@ class RayIntegrator {
   bool tinted_;                // absorption-only with a TF that is not grey
   double minDistance2_;        // a point light's r^2 is at least the smallest spacing squared
   std::vector<double> controlValues_;  // where the TF has kinks or steps
-  // The frame's layers (CONTRACT §12), each with its field (trilinear) and its shading's
-  // gradient threshold.
-  struct LayerSampler {
-    const FrameLayer* layer;
-    Field field;
-    SurfaceShader shader;
-    std::vector<double> controlValues;  // an intensity volume's TF's
-  };
-  std::vector<LayerSampler> layers_;
+  ReferenceLayers layers_;             // the volumes after the first (core/reference_layers.hpp)
 };
 
 }  // namespace

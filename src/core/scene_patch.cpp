@@ -49,8 +49,30 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 }  // namespace
 
-const std::vector<SettingKey>& settingKeys() {
-  static const std::vector<SettingKey> keys = {
+// The flags that add a volume to the scene (CONTRACT §12): ScenePatch::applyTo resolves
+// "@labels" and "@overlay" to the scene's entries.
+static std::vector<SettingKey> volumeKeys() {
+  return {
+      {"labels", nullptr, "/volumes/@labels/volume", Kind::text,
+       "A label map over the volume (segmentation, atlas): any volume format, integer labels"},
+      {"label-table", nullptr, "/volumes/@labels/labels/table", Kind::text,
+       "The label map's table: FreeSurfer/Slicer .txt, Slicer .ctbl, ITK-SNAP .txt, MRIcron "
+       ".lut (default: a palette)"},
+      {"label-visible", nullptr, "/volumes/@labels/labels/visible", Kind::numbers,
+       "The labels drawn, V,V,... (default: every label but 0)"},
+      {"label-mode", nullptr, "/volumes/@labels/labels/mode", Kind::text,
+       enumChoices<LabelMode>() + " (medium: the labels are a medium of their own; tint: they "
+                                  "colour the volume's samples)"},
+      {"overlay", nullptr, "/volumes/@overlay/volume", Kind::text,
+       "A second intensity volume (PET, dose, an fMRI map) in the same world space"},
+      {"overlay-tf", nullptr, "/volumes/@overlay/transfer_function", Kind::text,
+       "The overlay's transfer function: a preset name or a file"},
+  };
+}
+
+// The render, camera and TF settings.
+static std::vector<SettingKey> renderKeys() {
+  return {
       {"size", nullptr, "/render", Kind::size, "Image size WxH (512x512)"},
       {"step", nullptr, "/render/step", Kind::step,
        "Step length: mm, or voxels with a trailing v (0.5v: half the smallest spacing, the "
@@ -121,24 +143,18 @@ const std::vector<SettingKey>& settingKeys() {
       {"texture-format", nullptr, "/render/texture_format", Kind::text,
        enumChoices<TextureFormat>() + " (auto: R16 on a GPU; on software GL R16 for integer data "
                                       "within 65536 steps, else R32F)"},
-      {"labels", nullptr, "/volumes/@labels/volume", Kind::text,
-       "A label map over the volume (segmentation, atlas): any volume format, integer labels"},
-      {"label-table", nullptr, "/volumes/@labels/labels/table", Kind::text,
-       "The label map's table: FreeSurfer/Slicer .txt, Slicer .ctbl, ITK-SNAP .txt, MRIcron "
-       ".lut (default: a palette)"},
-      {"label-visible", nullptr, "/volumes/@labels/labels/visible", Kind::numbers,
-       "The labels drawn, V,V,... (default: every label but 0)"},
-      {"label-mode", nullptr, "/volumes/@labels/labels/mode", Kind::text,
-       enumChoices<LabelMode>() + " (medium: the labels are a medium of their own; tint: they "
-                                  "colour the volume's samples)"},
-      {"overlay", nullptr, "/volumes/@overlay/volume", Kind::text,
-       "A second intensity volume (PET, dose, an fMRI map) in the same world space"},
-      {"overlay-tf", nullptr, "/volumes/@overlay/transfer_function", Kind::text,
-       "The overlay's transfer function: a preset name or a file"},
       {"tf-table-size", nullptr, "/render/tf_table_size", Kind::integer,
        "Texels of the transfer-function table, in [2, 65536] and at most the GL context's "
        "GL_MAX_TEXTURE_SIZE (16384 on llvmpipe) (4096)"},
   };
+}
+
+const std::vector<SettingKey>& settingKeys() {
+  static const std::vector<SettingKey> keys = [] {
+    std::vector<SettingKey> k = renderKeys();
+    for (SettingKey& v : volumeKeys()) k.push_back(std::move(v));
+    return k;
+  }();
   return keys;
 }
 

@@ -274,4 +274,13 @@ std::string defaultPresetFor(double minValue, double maxValue) {
   return (minValue <= -900 && maxValue >= 1000) ? "ct-bone" : "ramp";
 }
 
+std::vector<double> TransferFunction::controlValues() const {
+  std::vector<double> x;
+  for (const auto& c : color) x.push_back(c.x);
+  for (const auto& point : opacity) x.push_back(point.x);
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+  return x;
+}
+
 }  // namespace volray

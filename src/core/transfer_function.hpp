@@ -52,6 +52,9 @@ struct TransferFunction {
   }
   double lowest() const;
   double highest() const;
+  // The x of every colour and opacity point, sorted, each once: where either function has
+  // a kink or a step (the CPU reference cuts its pieces there).
+  std::vector<double> controlValues() const;
 
   // n samples (r, g, b, a) at x_k = lo + k (hi - lo) / (n - 1), for a texture whose texel
   // centres sit on those x_k (so linear filtering reproduces the function between them).

@@ -35,6 +35,96 @@ gl::Texture tableTexture(const std::vector<glm::vec4>& texels, int width, bool f
   return texture;
 }
 
+// Voxel (i, j, k) clamped to the grid, as the samplers' clamp-to-edge.
+float clampedAt(const Volume& v, int i, int j, int k) {
+  return v.at(std::clamp(i, 0, v.dims.x - 1), std::clamp(j, 0, v.dims.y - 1),
+              std::clamp(k, 0, v.dims.z - 1));
+}
+
+gl::Texture labelStencilTexture(const FrameLayer& layer) {
+  const Volume& v = *layer.volume;
+  const std::size_t n = v.voxelCount();
+  auto at = [&](int i, int j, int k) { return clampedAt(v, i, j, k); };
+  // Per voxel, the entries of its cell's 8 voxels (the cell whose low corner it is),
+  // 16 bits each (entry k holds the k-th smallest label value the volume has,
+  // core/layers.cpp): the vote reads one texel (shaders/lib/layers.glsl).
+  std::vector<std::uint16_t> index(std::size_t(kMaxLabelValue) + 1, 0);
+  for (std::size_t k = 0; k < layer.labels.entries.size(); ++k)
+    index[std::size_t(layer.labels.entries[k].value)] = std::uint16_t(k);
+  std::vector<glm::uvec4> texels(n);
+  std::size_t q = 0;
+  for (int k = 0; k < v.dims.z; ++k)
+    for (int j = 0; j < v.dims.y; ++j)
+      for (int i = 0; i < v.dims.x; ++i, ++q)
+        for (int c = 0; c < 8; ++c) {
+          int label = std::clamp(int(at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))), 0,
+                                 kMaxLabelValue);
+          texels[q][c >> 1] |= std::uint32_t(index[std::size_t(label)]) << (16 * (c & 1));
+        }
+  gl::Texture texture = gl::create3dTexture(GL_RGBA32UI, v.dims);
+  for (GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
+    glTextureParameteri(texture.id(), filter, GL_NEAREST);  // integer textures are not filtered
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA_INTEGER,
+                      GL_UNSIGNED_INT, texels.data());
+  return texture;
+}
+
+gl::Texture fieldWithGradientTexture(const Volume& v) {
+  const std::size_t n = v.voxelCount();
+  auto at = [&](int i, int j, int k) { return clampedAt(v, i, j, k); };
+  // (world grad f, f) per voxel: central differences at the voxels, interpolated, are
+  // central differences of the trilinear field (render/gpu_plan.cpp), one fetch a sample.
+  glm::dmat3 toWorld = v.direction * glm::dmat3(glm::dvec3(0.5 / v.spacing.x, 0, 0),
+                                                glm::dvec3(0, 0.5 / v.spacing.y, 0),
+                                                glm::dvec3(0, 0, 0.5 / v.spacing.z));
+  std::vector<glm::vec4> texels(n);
+  std::size_t q = 0;
+  for (int k = 0; k < v.dims.z; ++k)
+    for (int j = 0; j < v.dims.y; ++j)
+      for (int i = 0; i < v.dims.x; ++i, ++q) {
+        glm::dvec3 d(double(at(i + 1, j, k)) - at(i - 1, j, k),
+                     double(at(i, j + 1, k)) - at(i, j - 1, k),
+                     double(at(i, j, k + 1)) - at(i, j, k - 1));
+        texels[q] = glm::vec4(glm::vec3(toWorld * d), v.value(q));
+      }
+  gl::Texture texture = gl::create3dTexture(GL_RGBA32F, v.dims);
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA, GL_FLOAT,
+                      texels.data());
+  return texture;
+}
+
+gl::Texture valueTexture(const Volume& v) {
+  const std::size_t n = v.voxelCount();
+  std::vector<float> texels(n);
+  for (std::size_t q = 0; q < n; ++q) texels[q] = v.value(q);
+  gl::Texture texture = gl::create3dTexture(GL_R32F, v.dims);
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_FLOAT,
+                      texels.data());
+  return texture;
+}
+
+// An intensity layer's table: (c, kappa) at `size` values over the volume's range.
+std::vector<glm::vec4> intensityTable(const FrameLayer& layer, int size, double lo, double hi) {
+  std::vector<glm::vec4> texels;
+  for (int k = 0; k < size; ++k) {
+    double x = lo + (hi - lo) * k / (size - 1);
+    texels.emplace_back(glm::vec3(layer.tf.colorAt(x)),
+                        float(cappedExtinction(layer.tf.extinctionAt(x))));
+  }
+  return texels;
+}
+
+// A label map's table: (c, kappa) per entry, or a tint's (c, 1 where visible).
+std::vector<glm::vec4> labelTable(const FrameLayer& layer) {
+  std::vector<glm::vec4> texels;
+  for (const LabelEntry& e : layer.labels.entries) {
+    float a = layer.mode == LabelMode::tint ? (e.visible && e.value != 0 ? 1.0f : 0.0f)
+                                            : float(cappedExtinction(layer.extinction(e)));
+    texels.emplace_back(glm::vec3(e.color), a);
+  }
+  return texels;
+}
+
 }  // namespace
 
 void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
@@ -49,59 +139,9 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
                       std::to_string(v.dims.z) + " voxels exceed GL_MAX_3D_TEXTURE_SIZE = " +
                       std::to_string(maxSize) + " (a volume after the first is not resampled)");
     texture = {};  // the old texture's memory goes before the new one is made
-    const std::size_t n = v.voxelCount();
-    auto at = [&](int i, int j, int k) {
-      return v.at(std::clamp(i, 0, v.dims.x - 1), std::clamp(j, 0, v.dims.y - 1),
-                  std::clamp(k, 0, v.dims.z - 1));
-    };
-    if (layer.isLabels) {
-      // Per voxel, the entries of its cell's 8 voxels (the cell whose low corner it is),
-      // 16 bits each (entry k holds the k-th smallest label value the volume has,
-      // core/layers.cpp): the vote reads one texel (shaders/lib/layers.glsl).
-      std::vector<std::uint16_t> index(std::size_t(kMaxLabelValue) + 1, 0);
-      for (std::size_t k = 0; k < layer.labels.entries.size(); ++k)
-        index[std::size_t(layer.labels.entries[k].value)] = std::uint16_t(k);
-      std::vector<glm::uvec4> texels(n);
-      std::size_t q = 0;
-      for (int k = 0; k < v.dims.z; ++k)
-        for (int j = 0; j < v.dims.y; ++j)
-          for (int i = 0; i < v.dims.x; ++i, ++q)
-            for (int c = 0; c < 8; ++c) {
-              int label = std::clamp(int(at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))),
-                                     0, kMaxLabelValue);
-              texels[q][c >> 1] |= std::uint32_t(index[std::size_t(label)]) << (16 * (c & 1));
-            }
-      texture = gl::create3dTexture(GL_RGBA32UI, v.dims);
-      for (GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
-        glTextureParameteri(texture.id(), filter, GL_NEAREST);  // integer textures are not filtered
-      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA_INTEGER,
-                          GL_UNSIGNED_INT, texels.data());
-    } else if (gradients) {
-      // (world grad f, f) per voxel: central differences at the voxels, interpolated, are
-      // central differences of the trilinear field (render/gpu_plan.cpp), one fetch a sample.
-      glm::dmat3 toWorld = v.direction * glm::dmat3(glm::dvec3(0.5 / v.spacing.x, 0, 0),
-                                                    glm::dvec3(0, 0.5 / v.spacing.y, 0),
-                                                    glm::dvec3(0, 0, 0.5 / v.spacing.z));
-      std::vector<glm::vec4> texels(n);
-      std::size_t q = 0;
-      for (int k = 0; k < v.dims.z; ++k)
-        for (int j = 0; j < v.dims.y; ++j)
-          for (int i = 0; i < v.dims.x; ++i, ++q) {
-            glm::dvec3 d(double(at(i + 1, j, k)) - at(i - 1, j, k),
-                         double(at(i, j + 1, k)) - at(i, j - 1, k),
-                         double(at(i, j, k + 1)) - at(i, j, k - 1));
-            texels[q] = glm::vec4(glm::vec3(toWorld * d), v.value(q));
-          }
-      texture = gl::create3dTexture(GL_RGBA32F, v.dims);
-      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA, GL_FLOAT,
-                          texels.data());
-    } else {
-      std::vector<float> texels(n);
-      for (std::size_t q = 0; q < n; ++q) texels[q] = v.value(q);
-      texture = gl::create3dTexture(GL_R32F, v.dims);
-      glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RED, GL_FLOAT,
-                          texels.data());
-    }
+    texture = layer.isLabels ? labelStencilTexture(layer)
+              : gradients    ? fieldWithGradientTexture(v)
+                             : valueTexture(v);
     volume = layer.volume;
     labelIndices = layer.isLabels;
     withGradient = gradients;
@@ -109,13 +149,8 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
     gl::checkError("layer upload");
   }
   if (table && tableOf == layer && tableSize == size) return;
-  std::vector<glm::vec4> texels;
   if (layer.isLabels) {
-    for (const LabelEntry& e : layer.labels.entries) {
-      float a = layer.mode == LabelMode::tint ? (e.visible && e.value != 0 ? 1.0f : 0.0f)
-                                              : float(cappedExtinction(layer.extinction(e)));
-      texels.emplace_back(glm::vec3(e.color), a);
-    }
+    std::vector<glm::vec4> texels = labelTable(layer);
     GLint maxTexture = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
     if (texels.size() > std::size_t(256) * std::size_t(maxTexture))
@@ -124,12 +159,7 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
   } else {
     tableLo = v.minValue;
     tableHi = v.maxValue > v.minValue ? double(v.maxValue) : tableLo + 1;
-    for (int k = 0; k < size; ++k) {
-      double x = tableLo + (tableHi - tableLo) * k / (size - 1);
-      texels.emplace_back(glm::vec3(layer.tf.colorAt(x)),
-                          float(cappedExtinction(layer.tf.extinctionAt(x))));
-    }
-    table = tableTexture(texels, size, true);
+    table = tableTexture(intensityTable(layer, size, tableLo, tableHi), size, true);
   }
   tableOf = layer;
   tableSize = size;

@@ -105,6 +105,10 @@ class VolumesPanel {
   void draw(ViewerModel& model, const std::string& picked);
 
  private:
+  // Row r on of the volumes' rows; returns the next row.
+  int drawVolumes(ViewerModel& model, int r);
+  // The selected label map's filter, show/hide all and table, from row r on.
+  void drawLabels(ViewerModel& model, std::vector<LabelEntry>& entries, int r);
   int selected_ = -1;  // the label map whose table is shown
   std::string filter_;
 };
@@ -113,6 +117,14 @@ class VolumesPanel {
 // the state from before it and whether it changed anything. A drag or slider is one entry
 // (from its activation to its release); a one-shot widget (combo, checkbox) one each.
 void trackEdit(ViewerModel& model, const EditState& before, bool changed);
+
+// Runs a widget (a callable returning whether it changed something) and records its edit.
+template <class Widget>
+void edited(ViewerModel& model, Widget&& widget) {
+  EditState before = model.state;
+  bool changed = widget();
+  trackEdit(model, before, changed);
+}
 
 // The bindings, one line each, for the help overlay (and the README).
 const std::vector<std::pair<const char*, const char*>>& keyBindings();

@@ -40,14 +40,6 @@ const std::vector<std::pair<const char*, const char*>>& keyBindings() {
 
 namespace {
 
-// Runs a widget and records what it changed (trackEdit).
-template <class Widget>
-void edited(ViewerModel& model, Widget&& widget) {
-  EditState before = model.state;
-  bool changed = widget();
-  trackEdit(model, before, changed);
-}
-
 // A combo over an enum's name table (core/settings.hpp): the names the scene file uses.
 template <class E>
 bool enumCombo(const char* label, E& value) {

@@ -28,42 +28,33 @@ void row(int r) {
 
 }  // namespace
 
-void VolumesPanel::draw(ViewerModel& model, const std::string& picked) {
-  int r = 0;
+int VolumesPanel::drawVolumes(ViewerModel& model, int r) {
   auto& layers = model.state.layers;
   for (std::size_t k = 0; k < layers.size(); ++k) {
     ImGui::PushID(int(k));
     LayerState& l = layers[k];
     row(r++);
-    EditState before = model.state;
-    bool changed = ImGui::Checkbox("##shown", &l.visible);
-    trackEdit(model, before, changed);
+    edited(model, [&] { return ImGui::Checkbox("##shown", &l.visible); });
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    before = model.state;
-    float opacity = float(l.opacity);
-    changed = ImGui::SliderFloat("##opacity", &opacity, 0.0f, 1.0f, "opacity %.2f");
-    if (changed) l.opacity = opacity;
-    trackEdit(model, before, changed);
+    edited(model, [&] {
+      float opacity = float(l.opacity);
+      bool changed = ImGui::SliderFloat("##opacity", &opacity, 0.0f, 1.0f, "opacity %.2f");
+      if (changed) l.opacity = opacity;
+      return changed;
+    });
     ImGui::SameLine();
-    std::string name = std::filesystem::path(l.layer.source).filename().string();
-    ImGui::Text("%s", name.c_str());
+    ImGui::Text("%s", std::filesystem::path(l.layer.source).filename().string().c_str());
     if (l.layer.isLabels) {
       ImGui::SameLine();
       if (ImGui::RadioButton("labels", selected_ == int(k))) selected_ = int(k);
     }
     ImGui::PopID();
   }
-  if (selected_ >= int(layers.size()) || selected_ < 0 ||
-      !layers[std::size_t(selected_)].layer.isLabels) {
-    selected_ = -1;
-    for (std::size_t k = 0; k < layers.size() && selected_ < 0; ++k)
-      if (layers[k].layer.isLabels) selected_ = int(k);
-  }
-  row(r++);
-  ImGui::TextDisabled("picked: %s", picked.empty() ? "(click the view)" : picked.c_str());
-  if (selected_ < 0) return;
-  std::vector<LabelEntry>& entries = layers[std::size_t(selected_)].layer.labels.entries;
+  return r;
+}
+
+void VolumesPanel::drawLabels(ViewerModel& model, std::vector<LabelEntry>& entries, int r) {
   row(r++);
   ImGui::SetNextItemWidth(150);
   ImGui::InputTextWithHint("##filter", "search labels by name", &filter_);
@@ -73,12 +64,13 @@ void VolumesPanel::draw(ViewerModel& model, const std::string& picked) {
   };
   for (bool show : {true, false}) {
     ImGui::SameLine();
-    EditState before = model.state;
-    bool changed = ImGui::Button(show ? "show all" : "hide all");
-    if (changed)
-      for (LabelEntry& e : entries)
-        if (matches(e) && e.value != 0) e.visible = show;
-    trackEdit(model, before, changed);
+    edited(model, [&] {
+      bool pressed = ImGui::Button(show ? "show all" : "hide all");
+      if (pressed)
+        for (LabelEntry& e : entries)
+          if (matches(e) && e.value != 0) e.visible = show;
+      return pressed;
+    });
   }
   // The table's rows, in a child that scrolls; row i at a fixed pitch inside it.
   row(r);
@@ -88,27 +80,41 @@ void VolumesPanel::draw(ViewerModel& model, const std::string& picked) {
     if (!matches(e)) continue;
     ImGui::SetCursorPos(ImVec2(0, kVolumesRow * float(shown++)));
     ImGui::PushID(e.value);
-    EditState before = model.state;
-    bool changed = ImGui::Checkbox("##visible", &e.visible);
-    trackEdit(model, before, changed);
+    edited(model, [&] { return ImGui::Checkbox("##visible", &e.visible); });
     ImGui::SameLine();
-    float color[3] = {float(e.color.r), float(e.color.g), float(e.color.b)};
-    before = model.state;
-    changed = ImGui::ColorEdit3("##color", color, ImGuiColorEditFlags_NoInputs);
-    if (changed) e.color = glm::dvec3(color[0], color[1], color[2]);
-    trackEdit(model, before, changed);
+    edited(model, [&] {
+      float color[3] = {float(e.color.r), float(e.color.g), float(e.color.b)};
+      bool changed = ImGui::ColorEdit3("##color", color, ImGuiColorEditFlags_NoInputs);
+      if (changed) e.color = glm::dvec3(color[0], color[1], color[2]);
+      return changed;
+    });
     ImGui::SameLine();
     ImGui::SetNextItemWidth(80);
-    float opacity = float(e.opacity);
-    before = model.state;
-    changed = ImGui::SliderFloat("##a", &opacity, 0.0f, 1.0f, "%.2f");
-    if (changed) e.opacity = opacity;
-    trackEdit(model, before, changed);
+    edited(model, [&] {
+      float opacity = float(e.opacity);
+      bool changed = ImGui::SliderFloat("##a", &opacity, 0.0f, 1.0f, "%.2f");
+      if (changed) e.opacity = opacity;
+      return changed;
+    });
     ImGui::SameLine();
     ImGui::Text("%d %s", e.value, e.name.c_str());
     ImGui::PopID();
   }
   ImGui::EndChild();
+}
+
+void VolumesPanel::draw(ViewerModel& model, const std::string& picked) {
+  auto& layers = model.state.layers;
+  int r = drawVolumes(model, 0);
+  if (selected_ >= int(layers.size()) || selected_ < 0 ||
+      !layers[std::size_t(selected_)].layer.isLabels) {
+    selected_ = -1;
+    for (std::size_t k = 0; k < layers.size() && selected_ < 0; ++k)
+      if (layers[k].layer.isLabels) selected_ = int(k);
+  }
+  row(r++);
+  ImGui::TextDisabled("picked: %s", picked.empty() ? "(click the view)" : picked.c_str());
+  if (selected_ >= 0) drawLabels(model, layers[std::size_t(selected_)].layer.labels.entries, r);
 }
 
 }  // namespace volray::view
