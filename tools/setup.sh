@@ -14,7 +14,8 @@ PACKAGES=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri   # offscreen GL: OSMesa and EGL (llvmpipe)
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  fonts-dejavu-core      # the bench plot's text (OpenImageIO renders it with FreeType)
+  fonts-dejavu-core      # annotations and the bench plot: text (OpenImageIO renders it with FreeType)
+  ffmpeg                 # batch movies (.mp4, .webm, .gif): the ffmpeg and ffprobe programs
   xvfb xdotool x11-apps netpbm   # the viewer's tests: an X server, real input, xwd screenshots
 )
 

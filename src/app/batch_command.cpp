@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/batch_movies.hpp"
 #include "app/batch_workers.hpp"
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
@@ -25,6 +26,7 @@
 #include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
+#include "io/movie.hpp"
 #include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 
@@ -47,6 +49,10 @@ struct BatchFlags {
   std::vector<std::string> inputs;  // the manifest, or with --scene the volumes
   std::string scene, output;
   int orbit = 0, jobs = 1;
+  std::string orbitKind = "turn";
+  std::optional<double> orbitAngle;
+  std::optional<int> fps;
+  std::optional<std::string> quality;
   std::string shard = "1/1", backend = "osmesa", progress = "auto";
   bool resume = false;
   SettingValues settings;  // scene settings as flags: applied to every view
@@ -163,6 +169,7 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
 
 // ".NAME.part-XXXXXX.EXT" beside these outputs and their scenes: what
 // writeThroughTemporary leaves when the process is killed. One pass per folder.
+// Movies likewise (their own and their sidecars' temporaries).
 void removeStaleTemporaries(const std::vector<std::string>& outputs) {
   std::map<fs::path, std::set<std::string>> byFolder;
   for (const std::string& output : outputs) {
@@ -181,17 +188,6 @@ void removeStaleTemporaries(const std::vector<std::string>& outputs) {
           names.count(f.substr(1, part - 1)))
         fs::remove(e.path(), ec);
     }
-  }
-}
-
-// Whole: readable, and of the scene's size.
-bool outputIsWhole(const BatchView& view, const Scene& scene) {
-  if (!fs::exists(view.output) || !fs::exists(view.output + ".json")) return false;
-  try {
-    Image im = readImage(view.output);
-    return im.width == scene.render.width && im.height == scene.render.height;
-  } catch (const Error&) {
-    return false;
   }
 }
 
@@ -246,13 +242,31 @@ class ProgressDisplay {
 
 // The plan of the manifest, or of the short form (--scene S.json --orbit N -o PATTERN).
 BatchPlan planOf(const BatchFlags& f) {
+  MovieSettings movie;
+  if (f.fps) checkFps(*f.fps, "--fps");
+  movie.fps = f.fps;
+  if (f.quality) {
+    movie.quality = enumFromName<MovieQuality>(*f.quality);
+    if (!movie.quality) throw Error("--quality", "is not one of " + enumChoices<MovieQuality>());
+  }
   if (!f.scene.empty()) {
     if (f.output.empty()) throw Error("-o", "the short form needs an output pattern");
-    return planOrbitBatch(f.scene, f.inputs, f.orbit, f.output, settingPatch(f.settings));
+    Orbit orbit;
+    orbit.frames = f.orbit;
+    auto kind = enumFromName<OrbitKind>(f.orbitKind);
+    if (!kind) throw Error("--orbit-kind", "is not one of " + enumChoices<OrbitKind>());
+    orbit.kind = *kind;
+    if (f.orbitAngle && orbit.kind == OrbitKind::turn)
+      throw Error("--orbit-angle", "is for --orbit-kind rock and elevation");
+    orbit.angle = f.orbitAngle.value_or(orbit.angle);
+    if (f.orbit == 0 && (f.orbitKind != "turn" || f.orbitAngle))
+      throw Error("--orbit-kind", "needs --orbit N (the number of views)");
+    return planOrbitBatch(f.scene, f.inputs, orbit, f.output, settingPatch(f.settings), movie);
   }
   if (f.inputs.size() != 1) throw Error("batch", "give one manifest (or --scene S.json VOLUME...)");
-  if (f.orbit || !f.output.empty()) throw Error("batch", "--orbit and -o go with --scene");
-  return readBatchManifest(f.inputs[0], settingPatch(f.settings));
+  if (f.orbit || !f.output.empty() || f.orbitKind != "turn" || f.orbitAngle)
+    throw Error("batch", "--orbit, --orbit-kind, --orbit-angle and -o go with --scene");
+  return readBatchManifest(f.inputs[0], settingPatch(f.settings), movie);
 }
 
 // Every view's scene parsed (checked) before any volume is read; a view whose scene or
@@ -290,7 +304,10 @@ void refuseBadOutputs(const BatchPlan& plan, const ViewScenes& views, const std:
     const Scene& s = *views.scenes[k];
     try {
       checkImageExtension(v.output);
-      for (const std::string& written : {v.output, v.output + ".json"})
+      const auto& movie = plan.jobs[v.job].movie;
+      std::vector<std::string> outputs = {v.output, v.output + ".json"};
+      if (movie) outputs.insert(outputs.end(), {movie->path, movie->path + ".json"});
+      for (const std::string& written : outputs)
         for (const std::string& input :
              {s.volume, plan.jobs[v.job].sceneFile, manifest, s.transferFunctionName.value_or("")})
           refuseOutputOverInput(written, input);
@@ -312,10 +329,17 @@ std::vector<std::size_t> viewsToRender(const BatchPlan& plan, const ViewScenes& 
   std::vector<std::size_t> items, mine = shardOf(plan.views.size(), shard.first, shard.second);
   std::vector<std::string> outputs;
   for (std::size_t k : mine) outputs.push_back(plan.views[k].output);
+  for (const BatchJob& job : plan.jobs)
+    if (job.movie) outputs.push_back(job.movie->path);
   removeStaleTemporaries(outputs);
   skipped = 0;
   for (std::size_t k : mine) {
-    if (resume && views.scenes[k] && outputIsWhole(plan.views[k], *views.scenes[k]))
+    const BatchJob& job = plan.jobs[plan.views[k].job];
+    const Scene* scene = views.scenes[k] ? &*views.scenes[k] : nullptr;
+    // A movie that is whole holds this view already; else a frame that is whole is kept.
+    if (resume && scene &&
+        ((job.movie && movieIsWhole(*job.movie, job.views.size())) ||
+         imageIsWhole(plan.views[k].output, scene->render.width, scene->render.height)))
       ++skipped;
     else
       items.push_back(k);
@@ -387,7 +411,9 @@ void runBatch(const BatchFlags& f) {
   const BatchPlan plan = planOf(f);
   const ViewScenes views = parseViewScenes(plan);
   refuseBadOutputs(plan, views, f.scene.empty() ? f.inputs.front() : "");
-  std::size_t failedJobs = 0;
+  for (const BatchJob& job : plan.jobs)
+    if (job.movie) requireMovieEncoder(job.source + ": " + job.movie->path);
+  std::size_t failedJobs = 0, failedMovies = 0;
   for (const BatchJob& job : plan.jobs)
     if (job.error) {
       std::fprintf(stderr, "volray batch: %s\n", job.error->c_str());
@@ -408,6 +434,11 @@ void runBatch(const BatchFlags& f) {
     runWorkerPool(f.jobs, items, work, [&](const std::string& line) { tally.receive(line); });
     tally.countUnreported(items);
   }
+  // Movies whose frames are now all whole (this shard's and the others').
+  assembleMovies(plan, views.scenes, stdout, [&](const std::string& why) {
+    progress.failure(why);
+    ++failedMovies;
+  });
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "%zu done, %zu skipped, %zu failed%s in %.1f s (%.2f images/s; frames %.1f s of "
@@ -415,9 +446,9 @@ void runBatch(const BatchFlags& f) {
       tally.done, skipped, tally.failed,
       failedJobs ? (" (+" + std::to_string(failedJobs) + " jobs)").c_str() : "", seconds,
       seconds > 0 ? tally.done / seconds : 0.0, tally.frameMs / 1000);
-  if (tally.failed || failedJobs)
-    throw Error("batch", std::to_string(tally.failed) + " view(s) and " +
-                             std::to_string(failedJobs) + " job(s) failed");
+  if (tally.failed || failedJobs || failedMovies)
+    throw Error("batch", std::to_string(tally.failed) + " view(s), " + std::to_string(failedJobs) +
+                             " job(s) and " + std::to_string(failedMovies) + " movie(s) failed");
 }
 
 }  // namespace
@@ -429,9 +460,17 @@ Command addBatchCommand(CLI::App& app) {
   sub->add_option("inputs", f->inputs, "MANIFEST.json, or with --scene the volumes");
   sub->add_option("--scene", f->scene, "The short form: this scene through every volume");
   sub->add_option("--orbit", f->orbit, "The short form: N views turning about the view-up");
+  sub->add_option("--orbit-kind", f->orbitKind,
+                  enumChoices<OrbitKind>() +
+                      ": a full turn (default), a rock of +-angle, or an "
+                      "elevation sweep of +-angle");
+  sub->add_option("--orbit-angle", f->orbitAngle, "Degrees of a rock or sweep (30)");
+  sub->add_option("--fps", f->fps, "Movie outputs (.mp4, .webm, .gif): frames per second (30)");
+  sub->add_option("--quality", f->quality,
+                  "Movie outputs: " + enumChoices<MovieQuality>() + " (high)");
   sub->add_option("-o,--output", f->output,
                   "The short form: output pattern with {name}, {frame}, {frame:03}; the "
-                  "extension picks the format");
+                  "extension picks the format (.mp4, .webm, .gif: one movie a volume)");
   sub->add_option("--jobs", f->jobs, "Worker processes (1)");
   sub->add_option("--shard", f->shard, "I/N: render the I-th of N stable shares of the views");
   sub->add_flag("--resume", f->resume, "Skip views whose image (and scene) exist and are whole");

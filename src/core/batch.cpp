@@ -1,7 +1,10 @@
 #include "core/batch.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <set>
 
 #include "core/error.hpp"
@@ -16,10 +19,26 @@ namespace {
 constexpr int kMaxFrames = 100000;
 
 struct Views {
-  int orbitFrames = 0;  // 0: no orbit
-  std::optional<double> orbitElevation;
+  Orbit orbit;                // frames 0: no orbit
+  std::string orbitWhere;     // who gave it, for errors
   std::vector<Json> cameras;  // "views"
 };
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// A movie job's fps and quality: the command line's over the manifest's over the defaults.
+Movie movieOf(const std::string& path, const MovieSettings& own, const MovieSettings& flags) {
+  Movie m;
+  m.path = path;
+  m.framesDir = path + ".frames";
+  m.fps = flags.fps.value_or(own.fps.value_or(30));
+  m.quality = flags.quality.value_or(own.quality.value_or(MovieQuality::high));
+  return m;
+}
 
 std::string absolute(const std::string& path, const std::string& base) {
   fs::path p(path);
@@ -62,7 +81,8 @@ void setVolumePaths(Json& scene, const std::string& baseDir,
 void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
              const std::optional<std::string>& volume, const Json* overrides,
              const std::string& overridesWhere, const Views& views, const std::string& pattern,
-             const std::string& outputBase, const ScenePatch& flags) {
+             const std::string& outputBase, const ScenePatch& flags,
+             const MovieSettings& movieSettings, const MovieSettings& movieFlags) {
   job.sceneFile = scenePath;
   Json scene;
   try {
@@ -96,37 +116,74 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
   plan.jobs.push_back(job);
 
   std::vector<Json> cameras;
-  Json base = scene.contains("camera") ? scene["camera"] : Json::object();
-  if (views.orbitFrames > 0) {
-    double azimuth = base.is_object() && base.contains("azimuth") && base["azimuth"].is_number()
-                         ? base["azimuth"].get<double>()
-                         : 0.0;
-    for (int k = 0; k < views.orbitFrames; ++k) {
-      Json camera = base.is_object() ? base : Json::object();
-      camera["azimuth"] = azimuth + 360.0 * k / views.orbitFrames;
-      if (views.orbitElevation) camera["elevation"] = *views.orbitElevation;
-      cameras.push_back(camera);
-    }
+  Json base =
+      scene.contains("camera") && scene["camera"].is_object() ? scene["camera"] : Json::object();
+  if (views.orbit.frames > 0) {
+    for (int k = 0; k < views.orbit.frames; ++k)
+      cameras.push_back(views.orbit.camera(base, k, views.orbitWhere));
   } else if (!views.cameras.empty()) {
     cameras = views.cameras;
   } else {
     cameras.push_back(base);
   }
+  // A movie's frames: numbered PNGs in its frames folder, in view order.
+  std::optional<Movie> movie;
+  if (isMovieOutput(pattern)) {
+    if (pattern.find("{frame") != std::string::npos)
+      throw Error(job.source + ": /output",
+                  "a movie holds every frame of its job: no {frame} in \"" + pattern + "\"");
+    movie = movieOf(
+        absolute(expandOutputPattern(pattern, job.name, 0, job.source + ": /output"), outputBase),
+        movieSettings, movieFlags);
+  }
+  plan.jobs[index].movie = movie;
   for (std::size_t k = 0; k < cameras.size(); ++k) {
     BatchView v;
     v.job = index;
     v.frame = int(k);
     v.scene = scene;
     v.scene["camera"] = cameras[k];
-    v.output = absolute(expandOutputPattern(pattern, job.name, int(k), job.source + ": /output"),
-                        outputBase);
+    if (movie) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/%06zu.png", k);
+      v.output = movie->framesDir + name;
+    } else {
+      v.output = absolute(expandOutputPattern(pattern, job.name, int(k), job.source + ": /output"),
+                          outputBase);
+    }
+    plan.jobs[index].views.push_back(plan.views.size());
     plan.views.push_back(std::move(v));
   }
 }
 
+void checkOrbitAngle(double angle, const std::string& where) {
+  if (!std::isfinite(angle) || angle <= 0 || angle > 180)
+    throw Error(where, "must be in (0, 180] degrees");
+}
+
+Orbit readOrbit(JsonFields& f) {
+  Orbit orbit;
+  orbit.frames = f.integer("frames").value_or(Orbit::kDefaultFrames);
+  if (orbit.frames < 1 || orbit.frames > kMaxFrames)
+    f.fail("frames", "must be in [1, " + std::to_string(kMaxFrames) + "]");
+  orbit.kind = f.enumeration<OrbitKind>("kind").value_or(OrbitKind::turn);
+  if (auto angle = f.number("angle")) {
+    if (orbit.kind == OrbitKind::turn) f.fail("angle", "is for the rock and elevation orbits");
+    checkOrbitAngle(*angle, f.source() + ": " + f.pathOf("angle"));
+    orbit.angle = *angle;
+  }
+  orbit.elevation = f.number("elevation");
+  f.finish();
+  return orbit;
+}
+
 // Two views writing one file would overwrite each other: refuse the plan.
 void checkDistinctOutputs(const BatchPlan& plan) {
-  std::set<std::string> seen;
+  std::set<std::string> seen, movies;
+  for (const BatchJob& job : plan.jobs)
+    if (job.movie && !movies.insert(job.movie->path).second)
+      throw Error(job.source + ": /output",
+                  "two jobs write the movie " + job.movie->path + " (put {name} in the pattern)");
   for (const BatchView& v : plan.views)
     if (!seen.insert(v.output).second)
       throw Error(plan.jobs[v.job].source + ": /output",
@@ -164,7 +221,8 @@ std::string expandOutputPattern(const std::string& pattern, const std::string& n
   return out;
 }
 
-BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags) {
+BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags,
+                            const MovieSettings& movieFlags) {
   Json manifest = Scene::readJson(path);
   std::string dir = fs::path(path).parent_path().string();
   JsonFields root(manifest, path, "");
@@ -186,17 +244,14 @@ BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags) {
     if (overrides && !overrides->is_object())
       f.fail("overrides", "expected an object of scene fields, found " + typeName(*overrides));
     Views views;
-    if (auto orbit = f.object("orbit")) {
-      auto frames = orbit->integer("frames");
-      if (!frames) orbit->fail("frames", "is required");
-      if (*frames < 1 || *frames > kMaxFrames)
-        orbit->fail("frames", "must be in [1, " + std::to_string(kMaxFrames) + "]");
-      views.orbitFrames = *frames;
-      views.orbitElevation = orbit->number("elevation");
-      orbit->finish();
-    }
+    if (auto orbit = f.object("orbit")) views.orbit = readOrbit(*orbit);
+    views.orbitWhere = path + ": " + pointer + "/orbit";
+    MovieSettings movie;
+    movie.fps = f.integer("fps");
+    if (movie.fps) checkFps(*movie.fps, f.source() + ": " + f.pathOf("fps"));
+    movie.quality = f.enumeration<MovieQuality>("quality");
     if (const Json* cameras = f.take("views")) {
-      if (views.orbitFrames) f.fail("views", "give either orbit or views, not both");
+      if (views.orbit.frames) f.fail("views", "give either orbit or views, not both");
       if (!cameras->is_array() || cameras->empty() || cameras->size() > kMaxFrames)
         f.fail("views", "expected a non-empty array of camera objects");
       for (std::size_t k = 0; k < cameras->size(); ++k) {
@@ -208,30 +263,80 @@ BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags) {
     }
     auto output = f.string("output");
     if (!output) f.fail("output", "is required");
+    if ((movie.fps || movie.quality) && !isMovieOutput(*output))
+      f.fail(movie.fps ? "fps" : "quality", "is for movies (an output ending .mp4, .webm or .gif)");
     f.finish();
     planJob(plan, job, absolute(*scene, dir),
             volume ? std::optional(absolute(*volume, dir)) : std::nullopt, overrides,
-            path + ": " + pointer + "/overrides", views, *output, dir, flags);
+            path + ": " + pointer + "/overrides", views, *output, dir, flags, movie, movieFlags);
   }
   checkDistinctOutputs(plan);
   return plan;
 }
 
 BatchPlan planOrbitBatch(const std::string& scenePath, const std::vector<std::string>& volumes,
-                         int frames, const std::string& pattern, const ScenePatch& flags) {
-  if (frames < 0 || frames > kMaxFrames)
+                         const Orbit& orbit, const std::string& pattern, const ScenePatch& flags,
+                         const MovieSettings& movieFlags) {
+  if (orbit.frames < 0 || orbit.frames > kMaxFrames)
     throw Error("--orbit", "must be in [0, " + std::to_string(kMaxFrames) + "]");
+  checkOrbitAngle(orbit.angle, "--orbit-angle");
   if (volumes.empty()) throw Error("batch", "give a manifest, or --scene with volumes");
+  if ((movieFlags.fps || movieFlags.quality) && !isMovieOutput(pattern))
+    throw Error(movieFlags.fps ? "--fps" : "--quality",
+                "is for movies (an output ending .mp4, .webm or .gif)");
   BatchPlan plan;
   Views views;
-  views.orbitFrames = frames;
+  views.orbit = orbit;
+  views.orbitWhere = "--orbit-kind elevation";
   for (const std::string& volume : volumes) {
     BatchJob job;
     job.source = volume;
-    planJob(plan, job, scenePath, absolute(volume, ""), nullptr, "", views, pattern, "", flags);
+    planJob(plan, job, scenePath, absolute(volume, ""), nullptr, "", views, pattern, "", flags, {},
+            movieFlags);
   }
   checkDistinctOutputs(plan);
   return plan;
+}
+
+static std::string degrees(double d) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g degrees", d);
+  return buf;
+}
+
+bool isMovieOutput(const std::string& path) {
+  std::string ext = lowerExtension(path);
+  return ext == ".mp4" || ext == ".webm" || ext == ".gif";
+}
+
+void checkFps(int fps, const std::string& where) {
+  if (fps < 1 || fps > 120) throw Error(where, "must be in [1, 120] frames per second");
+}
+
+Json Orbit::camera(const Json& base, int k, const std::string& where) const {
+  Json camera = base.is_object() ? base : Json::object();
+  auto number = [&](const char* key) {
+    return camera.contains(key) && camera[key].is_number() ? camera[key].get<double>() : 0.0;
+  };
+  if (elevation) camera["elevation"] = *elevation;
+  double t = double(k) / frames, wave = std::sin(2 * std::numbers::pi * t);
+  switch (kind) {
+    case OrbitKind::turn:
+      camera["azimuth"] = number("azimuth") + 360.0 * t;
+      break;
+    case OrbitKind::rock:
+      camera["azimuth"] = number("azimuth") + angle * wave;
+      break;
+    case OrbitKind::elevation: {
+      double start = number("elevation");
+      if (std::abs(start) + angle >= 90)
+        throw Error(where, "a sweep of +-" + degrees(angle) + " from an elevation of " +
+                               degrees(start) + " passes a pole (keep |elevation| < 90)");
+      camera["elevation"] = start + angle * wave;
+      break;
+    }
+  }
+  return camera;
 }
 
 std::vector<std::size_t> shardOf(std::size_t views, int index, int count) {
