@@ -56,6 +56,17 @@ add_test(NAME viewer.x11_session
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden/blob_phantom.vti)
 set_tests_properties(viewer.x11_session PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# batch on a real scheduler (tests/cluster/cluster_test.py): a single-node Slurm of its own
+# runs the README's sbatch script as an array, one task cancelled and resubmitted; then
+# GNU parallel with one shard killed. 77 = skipped (no Slurm, munge or parallel, outside CI).
+add_test(NAME cluster.slurm_and_parallel
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.py
+                 $<TARGET_FILE:volray> ${PROJECT_SOURCE_DIR}/tools/cluster/volray_array.sbatch
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/blob_phantom.vti
+                 ${PROJECT_BINARY_DIR}/cluster-test)
+set_tests_properties(cluster.slurm_and_parallel PROPERTIES LABELS cluster SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
+
 # Benchmarks report figures; they are not tests and ctest does not run them.
 find_package(benchmark REQUIRED)
 add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp

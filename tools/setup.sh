@@ -17,6 +17,7 @@ PACKAGES=(
   fonts-dejavu-core      # annotations and the bench plot: text (OpenImageIO renders it with FreeType)
   ffmpeg                 # batch movies (.mp4, .webm, .gif): the ffmpeg and ffprobe programs
   xvfb xdotool x11-apps netpbm   # the viewer's tests: an X server, real input, xwd screenshots
+  slurm-wlm munge parallel       # the cluster test: a single-node Slurm, GNU parallel
 )
 
 missing=()
