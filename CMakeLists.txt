@@ -57,7 +57,7 @@ add_library(volray_core STATIC
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
   src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp src/core/labels.cpp src/core/reference_layers.cpp
   src/core/scene_volumes.cpp
-  src/core/layers.cpp)
+  src/core/layers.cpp src/core/annotations.cpp src/core/figure.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -71,7 +71,7 @@ add_library(volray_io STATIC src/io/volume_reader.cpp src/io/volume/guards.cpp
   src/io/volume/vtk_bridge.cpp src/io/volume/vti.cpp src/io/volume/legacy_vtk.cpp
   src/io/volume/nifti.cpp src/io/volume/nifti_voxels.cpp src/io/volume/metaimage.cpp src/io/volume/nrrd.cpp src/io/volume/raw.cpp
   src/io/volume/dicom.cpp src/io/image_io.cpp src/io/image_compare.cpp
-  src/io/plot.cpp src/io/movie.cpp)
+  src/io/plot.cpp src/io/movie.cpp src/io/annotate.cpp)
 target_link_libraries(volray_io PUBLIC volray_core
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOImage
                               VTK::IOXML VTK::IOLegacy VTK::DICOM PkgConfig::OIIO ZLIB::ZLIB

@@ -17,7 +17,7 @@ volray_test(volray_unit_tests unit
   core/preintegration_test.cpp
   core/tf_formats_test.cpp core/reference_test.cpp core/accuracy_test.cpp core/lighting_test.cpp
   gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp
-  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp)
+  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp core/figure_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_view_model_tests unit app/view/tf_edit_test.cpp
@@ -40,7 +40,7 @@ volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 
 volray_test(volray_cli_tests cli cli/cli_test.cpp cli/batch_test.cpp cli/write_test.cpp
-  cli/movie_test.cpp)
+  cli/movie_test.cpp cli/annotation_test.cpp)
 target_link_libraries(volray_cli_tests PRIVATE volray_io)
 target_compile_definitions(volray_cli_tests PRIVATE VOLRAY_EXE="$<TARGET_FILE:volray>")
 add_dependencies(volray_cli_tests volray)

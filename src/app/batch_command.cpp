@@ -154,9 +154,14 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         description["max_error"] = accuracy.toJson();
       }
       std::string sceneText = sceneJson.dump(2) + "\n";
+      // Annotated (CONTRACT §14) and written while the next view renders.
       pending = std::async(std::launch::async,
-                           [&view, sceneText, image = std::move(image), text = description.dump()] {
-                             writeView(view, sceneText, image, text);
+                           [&view, &plan, sceneText, scene, frame, units = volume.units,
+                            image = std::move(image), text = description.dump()] {
+                             writeView(view, sceneText,
+                                       annotated(image, scene, frame, units,
+                                                 plan.jobs[view.job].name, view.frame, view.output),
+                                       text);
                            });
       pendingItem = item;
       pendingMs = ms;
@@ -339,7 +344,7 @@ std::vector<std::size_t> viewsToRender(const BatchPlan& plan, const ViewScenes& 
     // A movie that is whole holds this view already; else a frame that is whole is kept.
     if (resume && scene &&
         ((job.movie && movieIsWhole(*job.movie, job.views.size())) ||
-         imageIsWhole(plan.views[k].output, scene->render.width, scene->render.height)))
+         imageIsWhole(plan.views[k].output, writtenSize(*scene, plan.views[k].output))))
       ++skipped;
     else
       items.push_back(k);

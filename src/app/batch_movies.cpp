@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "app/scene_flags.hpp"
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 #include "io/movie.hpp"
@@ -73,18 +74,18 @@ std::size_t wholeFrames(const BatchPlan& plan, const BatchJob& job,
   std::size_t whole = 0;
   for (std::size_t k : job.views)
     if (scenes[k] &&
-        imageIsWhole(plan.views[k].output, scenes[k]->render.width, scenes[k]->render.height))
+        imageIsWhole(plan.views[k].output, writtenSize(*scenes[k], plan.views[k].output)))
       ++whole;
   return whole;
 }
 
 }  // namespace
 
-bool imageIsWhole(const std::string& output, int width, int height) {
+bool imageIsWhole(const std::string& output, glm::ivec2 size) {
   if (!fs::exists(output) || !fs::exists(output + ".json")) return false;
   try {
     Image im = readImage(output);
-    return im.width == width && im.height == height;
+    return im.width == size.x && im.height == size.y;
   } catch (const Error&) {
     return false;
   }

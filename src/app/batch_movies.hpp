@@ -13,7 +13,7 @@
 namespace volray {
 
 // Whole: the image and the scene beside it exist, the image reads and is of this size.
-bool imageIsWhole(const std::string& output, int width, int height);
+bool imageIsWhole(const std::string& output, glm::ivec2 size);
 
 // Whether the movie and its sidecar (MOVIE.json) exist and the sidecar counts `frames`.
 bool movieIsWhole(const Movie& movie, std::size_t frames);

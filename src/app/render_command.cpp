@@ -57,7 +57,10 @@ void runRender(const RenderFlags& flags) {
   // The image says what it is: the frame (settings, camera, TF), and what --max-error chose.
   Json description = {{"volray_frame", frame.toJson()}};
   if (frame.settings().maxError) description["max_error"] = accuracy.toJson();
-  writeImage(flags.output, image, description.dump());
+  writeImage(
+      flags.output,
+      annotated(image, scene, frame, volume.units, volumeName(scene.volume), 0, flags.output),
+      description.dump());
   double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (flags.json) {

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/figure.hpp"
 #include "core/file_write.hpp"
+#include "io/annotate.hpp"
 
 namespace volray {
 
@@ -52,6 +54,10 @@ void addSettingFlags(CLI::App* sub, SettingValues& values) {
       sub->add_flag(names + "{true}", values[key.name], key.help);
       continue;
     }
+    if (key.alone) {  // --orientation-marker alone is cube; --orientation-marker=axes
+      sub->add_flag(names + "{" + key.alone + "}", values[key.name], key.help);
+      continue;
+    }
     const char* type = key.kind == Kind::number    ? "NUMBER"
                        : key.kind == Kind::integer ? "INT"
                        : key.kind == Kind::triple  ? "R,G,B"
@@ -91,6 +97,43 @@ void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, cons
     if (l.transferFunctionName) refuseOutputOverInput(output, *l.transferFunctionName);
     if (l.labels && !l.labels->table.empty()) refuseOutputOverInput(output, l.labels->table);
   }
+}
+
+std::string volumeName(const std::string& path) {
+  std::filesystem::path name = std::filesystem::path(path).filename();
+  if (name.extension() == ".gz") name = name.stem();
+  return name.stem().string();
+}
+
+namespace {
+// Whether the image written at `output` carries the annotations: EXR holds the render
+// alone unless asked.
+bool annotates(const Annotations& a, const std::string& output) {
+  std::string ext = std::filesystem::path(output).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return a.any() && (ext != ".exr" || a.exr);
+}
+}  // namespace
+
+glm::ivec2 writtenSize(const Scene& scene, const std::string& output) {
+  if (!annotates(scene.annotations, output)) return {scene.render.width, scene.render.height};
+  return figureSize(scene.annotations, scene.render.width, scene.render.height);
+}
+
+Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,
+                const std::string& name, int index, const std::string& output) {
+  const Annotations& a = scene.annotations;
+  if (!annotates(a, output)) return image;
+  FigureInputs in;
+  in.width = image.width;
+  in.height = image.height;
+  in.camera = frame.camera();
+  in.tf = &frame.tf();
+  in.units = units;
+  in.background = frame.settings().background;
+  in.label = expandLabel(a.label, name, index, scene.labelFields(), "/annotations/label");
+  return drawFigure(image, layoutFigure(a, in));
 }
 
 void checkImageExtension(const std::string& path) {

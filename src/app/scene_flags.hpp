@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/frame.hpp"
+#include "core/image.hpp"
 #include "core/scene.hpp"
 #include "io/volume_reader.hpp"
 
@@ -34,12 +36,23 @@ using LayerVolumes = std::map<std::string, std::shared_ptr<const Volume>>;
 // scene.layers; with `cache`, each read once across calls.
 std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene,
                                                       LayerVolumes* cache = nullptr);
-// "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
-// warnings: a resampled grid, a quantising texture).
 // Throws naming `path` unless its extension is an image type volray writes (.png, .tif,
 // .tiff, .exr; any case).
 void checkImageExtension(const std::string& path);
+// "volray: warning: VOLUME: WARNING" on stderr, one line each (the ray caster's upload
+// warnings: a resampled grid, a quantising texture).
 void printWarnings(const std::string& volume, const std::vector<std::string>& warnings);
+
+// The image as the scene's annotations draw it (CONTRACT §14): unchanged when there are
+// none, and for an EXR output unless annotations.exr; `name` and `index` fill the label's
+// {name} and {frame}. The one place render, batch and the viewer's screenshots annotate.
+// `units`: the volume's (Volume::units).
+Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,
+                const std::string& name, int index, const std::string& output);
+// The size of the image written at `output` for this scene: the render's, or the figure's.
+glm::ivec2 writtenSize(const Scene& scene, const std::string& output);
+// The name a label's {name} gives a volume: its file name without the extension(s).
+std::string volumeName(const std::string& path);
 
 // The input and the scene settings as flags: one flag per row of core's settingKeys()
 // (--step, --blend, ...), each turned into a ScenePatch entry, so a flag is checked by the

@@ -200,6 +200,9 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
     scene.shadingGiven = json["render"].contains("shading");
     parseRender(*r, scene.render);
   }
+  // Last: a label's fields are checked against the scene read so far.
+  if (auto a = f.object("annotations"))
+    scene.annotations = parseAnnotations(*a, scene.labelFields());
   f.finish();
   return scene;
 }
@@ -281,6 +284,14 @@ Json Scene::toJson() const {
   Json j = sceneVolumesJson(*this);
   j["camera"] = cameraSpecJson(camera);
   j["render"] = renderSettingsJson(render);
+  if (annotations != Annotations{}) j["annotations"] = annotationsJson(annotations);
+  return j;
+}
+
+Json Scene::labelFields() const {
+  Json j = toJson();
+  j["camera"]["azimuth"] = camera.azimuth;
+  j["camera"]["elevation"] = camera.elevation;
   return j;
 }
 

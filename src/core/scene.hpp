@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/annotations.hpp"
 #include "core/camera.hpp"
 #include "core/scene_patch.hpp"
 #include "core/settings.hpp"
@@ -93,6 +94,7 @@ struct Scene {
   bool transferFunctionNormalized = false;
   CameraSpec camera;
   RenderSettings render;
+  Annotations annotations;  // drawn on the image by the commands that write one
   // Whether the scene (or a flag) set render.shading: a TF file's technique (a Slicer .vp's
   // shade flag and coefficients) applies only when it did not.
   bool shadingGiven = false;
@@ -106,6 +108,9 @@ struct Scene {
   // The file with the patch applied, parsed once.
   static Scene load(const std::string& path, const ScenePatch& patch = {});
   Json toJson() const;
+  // What an annotation label's {field.path} reads: toJson(), with the camera's azimuth and
+  // elevation always present (toJson leaves out zeros).
+  Json labelFields() const;
 
   // The transfer function for a volume with this value range; `technique`: the shading
   // its file carries, if any.

@@ -70,6 +70,31 @@ static std::vector<SettingKey> volumeKeys() {
   };
 }
 
+// A figure's annotations (core/annotations.hpp, CONTRACT §14).
+static std::vector<SettingKey> annotationKeys() {
+  return {
+      {"orientation-marker", nullptr, "/annotations/orientation_marker", Kind::text,
+       "An orientation marker turning with the camera: " + enumChoices<MarkerStyle>() +
+           " (alone: cube; --orientation-marker=axes)",
+       "cube"},
+      {"color-bar", nullptr, "/annotations/color_bar", Kind::boolean,
+       "The transfer function's colour and opacity over its values, with units"},
+      {"units", nullptr, "/annotations/units", Kind::text,
+       "The colour bar's units (default: the volume's, HU for a DICOM CT)"},
+      {"scale-bar", nullptr, "/annotations/scale_bar", Kind::boolean,
+       "A length in mm (perspective: at the focal point, and it says so)"},
+      {"scale-bar-length", nullptr, "/annotations/scale_bar_length", Kind::number,
+       "The scale bar's length, mm (default: a round length near a quarter of the view)"},
+      {"label", nullptr, "/annotations/label", Kind::text,
+       "A text label: {name}, {frame} and scene fields such as {camera.azimuth}"},
+      {"annotation-placement", nullptr, "/annotations/placement", Kind::text,
+       enumChoices<AnnotationPlacement>() +
+           " (margin: bands beside the render, never over it; overlay: over its edges)"},
+      {"font-size", nullptr, "/annotations/font_size", Kind::integer,
+       "Annotation text, pixels (default: the image height / 32)"},
+  };
+}
+
 // The render, camera and TF settings.
 static std::vector<SettingKey> renderKeys() {
   return {
@@ -153,6 +178,7 @@ const std::vector<SettingKey>& settingKeys() {
   static const std::vector<SettingKey> keys = [] {
     std::vector<SettingKey> k = renderKeys();
     for (SettingKey& v : volumeKeys()) k.push_back(std::move(v));
+    for (SettingKey& v : annotationKeys()) k.push_back(std::move(v));
     return k;
   }();
   return keys;

@@ -30,6 +30,8 @@ struct SettingKey {
   const char* pointer;  // the JSON pointer of the scene field it sets
   Kind kind;
   std::string help;  // names of an enum's values come from its table
+  // A flag that may stand alone (--orientation-marker): the text it then means.
+  const char* alone = nullptr;
 };
 
 // Every row, in the order --help lists them.

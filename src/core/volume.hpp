@@ -60,6 +60,9 @@ struct Volume {
   float minValue = 0, maxValue = 0;  // set by finalize()
   // What the reader noticed but did not refuse (a DICOM gap, uneven slice spacing, ...).
   std::vector<std::string> warnings;
+  // The values' units when the file says them ("HU" for a DICOM CT), else "": what an
+  // annotation's colour bar writes beside its values.
+  std::string units;
   // A label table the file carries (a NIfTI header extension's Caret XML, as
   // TotalSegmentator writes): read by core/labels.hpp's labelTableOf.
   std::string labelTableText;

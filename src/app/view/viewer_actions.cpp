@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/scene_flags.hpp"
 #include "app/view/viewer_app.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -122,7 +123,10 @@ void Viewer::saveScene(const std::string& path) {
 
 void Viewer::screenshot(const std::string& path, int width, int height) {
   if (width <= 0 || height <= 0) width = viewWidth_, height = viewHeight_;
-  writeImage(path, raycaster_.render(model_->frame(width, height, true)));
+  // With the scene's annotations, as `volray render` of the saved scene draws them.
+  Frame frame = model_->frame(width, height, true);
+  writeImage(path, annotated(raycaster_.render(frame), model_->scene(), frame, volume_->units,
+                             volumeName(model_->scene().volume), 0, path));
   report("wrote " + path + " (" + std::to_string(width) + " x " + std::to_string(height) + ")",
          false);
 }

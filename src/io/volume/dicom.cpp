@@ -183,6 +183,9 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
     v.direction = dir * v.direction;
   }
   checkSliceSpacing(path, reader, v);
+  // CT values after the rescale are Hounsfield units (PS3.3 C.11.1.1.2: a CT's
+  // RescaleType is HU when absent); what the colour bar calls them.
+  if (describe(scan, chosen).modality == "CT") v.units = "HU";
   return v;
 }
 
