@@ -140,6 +140,8 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
         uploadedFormat = frame.settings().textureFormat;
         printWarnings(scene.volume, raycaster->uploadWarnings());
       }
+      // Its annotations laid out before the render (a failure costs no frame).
+      figureOf(scene, frame, volume.units, plan.jobs[view.job].name, view.frame, view.output);
       AccuracyChoice accuracy;
       frame = frameForMaxError(*raycaster, frame, volume, &accuracy);
       Image image = raycaster->render(frame);

@@ -38,6 +38,8 @@ void runRender(const RenderFlags& flags) {
   Volume volume = loadVolume(scene.volume, flags.volume);
   Frame frame = resolve(scene, volume, loadLayers(scene));
 
+  // The annotations laid out once now: what cannot be drawn is refused before any work.
+  figureOf(scene, frame, volume.units, volumeName(scene.volume), 0, flags.output);
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
   raycaster.upload(volume, frame.settings().textureFormat);

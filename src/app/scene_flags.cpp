@@ -121,19 +121,25 @@ glm::ivec2 writtenSize(const Scene& scene, const std::string& output) {
   return figureSize(scene.annotations, scene.render.width, scene.render.height);
 }
 
-Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,
-                const std::string& name, int index, const std::string& output) {
+std::optional<Figure> figureOf(const Scene& scene, const Frame& frame, const std::string& units,
+                               const std::string& name, int index, const std::string& output) {
   const Annotations& a = scene.annotations;
-  if (!annotates(a, output)) return image;
+  if (!annotates(a, output)) return std::nullopt;
   FigureInputs in;
-  in.width = image.width;
-  in.height = image.height;
+  in.width = frame.width();
+  in.height = frame.height();
   in.camera = frame.camera();
   in.tf = &frame.tf();
   in.units = units;
   in.background = frame.settings().background;
   in.label = expandLabel(a.label, name, index, scene.labelFields(), "/annotations/label");
-  return drawFigure(image, layoutFigure(a, in));
+  return layoutFigure(a, in);
+}
+
+Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,
+                const std::string& name, int index, const std::string& output) {
+  auto figure = figureOf(scene, frame, units, name, index, output);
+  return figure ? drawFigure(image, *figure) : image;
 }
 
 void checkImageExtension(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/figure.hpp"
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "core/scene.hpp"
@@ -47,6 +48,10 @@ void printWarnings(const std::string& volume, const std::vector<std::string>& wa
 // none, and for an EXR output unless annotations.exr; `name` and `index` fill the label's
 // {name} and {frame}. The one place render, batch and the viewer's screenshots annotate.
 // `units`: the volume's (Volume::units).
+// figureOf lays the figure out without drawing (none when nothing is drawn): called before
+// the render, it refuses an image too small for its annotations before any work.
+std::optional<Figure> figureOf(const Scene& scene, const Frame& frame, const std::string& units,
+                               const std::string& name, int index, const std::string& output);
 Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,
                 const std::string& name, int index, const std::string& output);
 // The size of the image written at `output` for this scene: the render's, or the figure's.

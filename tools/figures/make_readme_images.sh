@@ -104,3 +104,14 @@ $v render data/cranium_ct.vti --overlay data/cranium_ct.vti --overlay-tf ct-soft
   --shading blinn-phong --azimuth 35 --size 256x256 -o "$tmp/overlay.png"
 oiiotool "$tmp/masks_medium.png" "$tmp/masks_tint.png" "$tmp/aal.png" "$tmp/overlay.png" --mosaic 4x1 \
   -o $d/multi_volume.png
+
+# Figures and movies (CONTRACT §13, §14): the CT annotated (orientation cube, the TF's colour
+# bar in HU, a scale bar, a label), and a 24-frame turntable GIF of the annotated view.
+fig=(data/cranium_ct.vti --tf ct-skin-bone --shading blinn-phong --azimuth 30 --elevation 10
+  --size 512x448 --orientation-marker --color-bar --units HU --scale-bar)
+$v render "${fig[@]}" --label "{name}: ct-skin-bone, Blinn-Phong, azimuth {camera.azimuth}" \
+  -o $d/annotated_figure.png
+$v batch --scene data/scenes/cranium_ct.json --orbit 24 --elevation 10 --size 256x256 \
+  --orientation-marker --label "{name}, view {frame}" --fps 12 --progress none \
+  -o $d/turntable.gif data/cranium_ct.vti >/dev/null
+rm -f $d/turntable.gif.json
