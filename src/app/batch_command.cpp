@@ -86,6 +86,28 @@ void writeView(const BatchView& view, const std::string& sceneText, const Image&
              [&] { writeTextFile(view.output + ".json", sceneText); });
 }
 
+// The view's image annotated (CONTRACT §14) and written with its scene on another thread,
+// while the next view renders (one write in flight). With --max-error the scene beside the
+// image and the image itself carry what it achieved.
+std::future<void> writeLater(const BatchPlan& plan, const BatchView& view, const Scene& scene,
+                             const Frame& frame, const std::string& units, Image image,
+                             const AccuracyChoice& accuracy) {
+  Json sceneJson = scene.toJson();
+  Json description = {{"volray_frame", frame.toJson()}};
+  if (frame.settings().maxError) {
+    sceneJson["accuracy"] = accuracy.toJson();
+    description["max_error"] = accuracy.toJson();
+  }
+  return std::async(std::launch::async, [&view, &plan, sceneText = sceneJson.dump(2) + "\n", scene,
+                                         frame, units, image = std::move(image),
+                                         text = description.dump()] {
+    writeView(
+        view, sceneText,
+        annotated(image, scene, frame, units, plan.jobs[view.job].name, view.frame, view.output),
+        text);
+  });
+}
+
 // Renders the views `items` (indices into plan.views) in order, reporting each.
 void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& scenes,
                const std::vector<std::string>& sceneErrors, const std::vector<std::size_t>& items,
@@ -146,25 +168,8 @@ void runWorker(const BatchPlan& plan, const std::vector<std::optional<Scene>>& s
       frame = frameForMaxError(*raycaster, frame, volume, &accuracy);
       Image image = raycaster->render(frame);
       double ms = raycaster->lastFrameMs();
-      // The files are written while the next view renders (one write in flight). With
-      // --max-error the scene beside the image and the image itself carry what it achieved.
-      finishWrite();
-      Json sceneJson = scene.toJson();
-      Json description = {{"volray_frame", frame.toJson()}};
-      if (frame.settings().maxError) {
-        sceneJson["accuracy"] = accuracy.toJson();
-        description["max_error"] = accuracy.toJson();
-      }
-      std::string sceneText = sceneJson.dump(2) + "\n";
-      // Annotated (CONTRACT §14) and written while the next view renders.
-      pending = std::async(std::launch::async,
-                           [&view, &plan, sceneText, scene, frame, units = volume.units,
-                            image = std::move(image), text = description.dump()] {
-                             writeView(view, sceneText,
-                                       annotated(image, scene, frame, units,
-                                                 plan.jobs[view.job].name, view.frame, view.output),
-                                       text);
-                           });
+      finishWrite();  // the previous view's
+      pending = writeLater(plan, view, scene, frame, volume.units, std::move(image), accuracy);
       pendingItem = item;
       pendingMs = ms;
     } catch (const std::exception& e) {

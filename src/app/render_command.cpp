@@ -26,6 +26,22 @@ struct RenderFlags : SceneFlags {
   bool interaction = false;
 };
 
+// What --max-error chose, and how sure the estimate is.
+void printMaxError(std::FILE* log, const Frame& frame, const AccuracyChoice& accuracy) {
+  // Sparse probes that were refined say so: the probe time grows fourfold a round.
+  std::string rounds =
+      accuracy.probeRounds > 1
+          ? " (round " + std::to_string(accuracy.probeRounds) + ": the errors sat on few pixels)"
+          : "";
+  std::fprintf(log,
+               "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (order %.2f)%s; %zu "
+               "probes at %d x %d%s, %.0f ms\n",
+               *frame.settings().maxError, toString(frame.settings().classification), frame.step(),
+               accuracy.estimate, accuracy.order,
+               accuracy.met ? "" : " - NOT met: the finest probed setting", accuracy.trials.size(),
+               accuracy.probeWidth, accuracy.probeHeight, rounds.c_str(), accuracy.probeMs);
+}
+
 void runRender(const RenderFlags& flags) {
   auto start = std::chrono::steady_clock::now();
   checkOutputPath(flags.output);  // fail before any work, and before anything is written
@@ -78,21 +94,7 @@ void runRender(const RenderFlags& flags) {
     std::fprintf(log, "%s\n", summary.dump(1).c_str());
     return;
   }
-  if (frame.settings().maxError) {
-    // Sparse probes that were refined say so: the probe time grows fourfold a round.
-    std::string rounds =
-        accuracy.probeRounds > 1
-            ? " (round " + std::to_string(accuracy.probeRounds) + ": the errors sat on few pixels)"
-            : "";
-    std::fprintf(log,
-                 "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (order %.2f)%s; %zu "
-                 "probes at %d x %d%s, %.0f ms\n",
-                 *frame.settings().maxError, toString(frame.settings().classification),
-                 frame.step(), accuracy.estimate, accuracy.order,
-                 accuracy.met ? "" : " - NOT met: the finest probed setting",
-                 accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight, rounds.c_str(),
-                 accuracy.probeMs);
-  }
+  if (frame.settings().maxError) printMaxError(log, frame, accuracy);
   const RenderSettings& r = frame.settings();
   std::string model;  // what is not emission-absorption is named
   if (r.model != OpticalModel::emissionAbsorption) model = std::string(", ") + toString(r.model);

@@ -163,7 +163,15 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"label-visible", "1,2"},
       {"label-mode", "tint"},
       {"overlay", "pet.nii"},
-      {"overlay-tf", "ramp"}};
+      {"overlay-tf", "ramp"},
+      {"orientation-marker", "axes"},
+      {"color-bar", "true"},
+      {"units", "HU"},
+      {"scale-bar", "true"},
+      {"scale-bar-length", "20"},
+      {"label", "{name} {frame}"},
+      {"annotation-placement", "overlay"},
+      {"font-size", "12"}};
   EXPECT_EQ(samples.size(), settingKeys().size()) << "a key was added: give it a sample here";
   for (const SettingKey& key : settingKeys()) {
     ScenePatch p;

@@ -17,6 +17,7 @@ Exits 77 (skipped) when the X tools are missing outside CI.
 """
 import json
 import os
+import struct
 import subprocess
 import sys
 import time
@@ -82,9 +83,10 @@ def label_session(work):
 def check_labels(display):
     saved = os.path.join(WORK, "labels_saved.json")
     log = os.path.join(WORK, "labels_viewer.log")
+    shot = os.path.join(WORK, "labels_f12.png")
     viewer, view, window, _ = x11.start_viewer(
         VOLRAY, [label_session(WORK), "--window", "%dx%d" % WINDOW, "--save-scene", saved,
-                 "--log-frames"], log)
+                 "--log-frames", "--screenshot", shot, "--label", "{name}"], log)
     try:
         w, h = view
         blue = lambda r, g, b: b > 100 and r < 60  # noqa: E731
@@ -123,6 +125,18 @@ def check_labels(display):
         with open(saved) as f:
             labels = json.load(f)["volumes"][1]["labels"]
         check(labels.get("visible") == [1], "the saved scene lists the visible labels: %s" % labels.get("visible"))
+        # F12: the screenshot carries the scene's annotations (a label band above the view).
+        x11.xdotool("key", "F12")
+        deadline = time.time() + 20
+        while not os.path.exists(shot) and time.time() < deadline:
+            time.sleep(0.1)
+        size = (0, 0)
+        if os.path.exists(shot):
+            with open(shot, "rb") as f:
+                size = struct.unpack(">II", f.read(24)[16:24])  # PNG IHDR: width, height
+        check(size[0] == w and size[1] > h,
+              "F12 writes the view with its label band (%d x %d for a %d x %d view)"
+              % (size[0], size[1], w, h))
         x11.close_window(display, window)
         viewer.wait(timeout=20)
     finally:
