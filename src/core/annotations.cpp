@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/placeholders.hpp"
 
 namespace volray {
 
@@ -34,29 +35,14 @@ std::optional<std::string> fieldText(const Json& scene, const std::string& dotte
 
 std::string expandLabel(const std::string& label, const std::string& name, int frame,
                         const Json& scene, const std::string& where) {
-  std::string out;
-  for (std::size_t i = 0; i < label.size(); ++i) {
-    if (label[i] != '{') {
-      out += label[i];
-      continue;
-    }
-    std::size_t close = label.find('}', i);
-    if (close == std::string::npos) throw Error(where, "an unclosed { in \"" + label + "\"");
-    std::string field = label.substr(i + 1, close - i - 1);
-    if (field == "name") {
-      out += name;
-    } else if (field == "frame") {
-      out += std::to_string(frame);
-    } else if (auto text = fieldText(scene, field)) {
-      out += *text;
-    } else {
-      throw Error(where, "{" + field +
-                             "} is not {name}, {frame} or a scene field of a number or text "
-                             "(such as {camera.azimuth}, {render.step})");
-    }
-    i = close;
-  }
-  return out;
+  return expandPlaceholders(label, where,
+                            "{name}, {frame} or a scene field of a number or text (such as "
+                            "{camera.azimuth}, {render.step})",
+                            [&](const std::string& field) -> std::optional<std::string> {
+                              if (field == "name") return name;
+                              if (field == "frame") return std::to_string(frame);
+                              return fieldText(scene, field);
+                            });
 }
 
 Annotations parseAnnotations(JsonFields f, const Json& scene) {

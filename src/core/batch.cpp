@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/placeholders.hpp"
 #include "core/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -194,31 +195,20 @@ void checkDistinctOutputs(const BatchPlan& plan) {
 
 std::string expandOutputPattern(const std::string& pattern, const std::string& name, int frame,
                                 const std::string& where) {
-  std::string out;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] != '{') {
-      out += pattern[i];
-      continue;
-    }
-    std::size_t close = pattern.find('}', i);
-    if (close == std::string::npos) throw Error(where, "an unclosed { in \"" + pattern + "\"");
-    std::string field = pattern.substr(i + 1, close - i - 1);
-    if (field == "name") {
-      out += name;
-    } else if (field == "frame") {
-      out += std::to_string(frame);
-    } else if (field.size() == 8 && field.rfind("frame:0", 0) == 0 && std::isdigit(field[7]) &&
-               field[7] != '0') {
-      std::string digits = std::to_string(frame);
-      int width = field[7] - '0';
-      if (int(digits.size()) < width) digits.insert(0, std::size_t(width) - digits.size(), '0');
-      out += digits;
-    } else {
-      throw Error(where, "{" + field + "} is not one of {name}, {frame}, {frame:0N} (N in 1..9)");
-    }
-    i = close;
-  }
-  return out;
+  return expandPlaceholders(pattern, where, "one of {name}, {frame}, {frame:0N} (N in 1..9)",
+                            [&](const std::string& field) -> std::optional<std::string> {
+                              if (field == "name") return name;
+                              if (field == "frame") return std::to_string(frame);
+                              if (field.size() == 8 && field.rfind("frame:0", 0) == 0 &&
+                                  std::isdigit(field[7]) && field[7] != '0') {
+                                std::string digits = std::to_string(frame);
+                                int width = field[7] - '0';
+                                if (int(digits.size()) < width)
+                                  digits.insert(0, std::size_t(width) - digits.size(), '0');
+                                return digits;
+                              }
+                              return std::nullopt;
+                            });
 }
 
 BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags,
