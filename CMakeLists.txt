@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(VOLRAY_BUILD_TESTS "Build the tests" ON)
+option(VOLRAY_PYTHON "Build the Python module (needs pybind11 and the Python headers)" ON)
+# The libraries are linked into the Python module too (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # --- dependencies (Debian bookworm packages; tools/setup.sh installs them) -------------
 find_package(glm CONFIG REQUIRED)
@@ -114,6 +117,35 @@ add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_c
   src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render volray_window volray_view_model
                       PkgConfig::IMGUI PkgConfig::GLFW CLI11::CLI11 volray_warnings)
+
+# --- python: the module volray._volray, beside the package's Python files ---------------
+# In the build tree build/python/volray/ is an importable package (the tests' PYTHONPATH);
+# `pip install .` (pyproject.toml, scikit-build-core) builds this same project and installs
+# the module and the volray program into the package.
+if(VOLRAY_PYTHON)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_Development.Module_FOUND AND pybind11_FOUND)
+    pybind11_add_module(volray_python MODULE NO_EXTRAS src/python/module.cpp)
+    set_target_properties(volray_python PROPERTIES OUTPUT_NAME _volray
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/volray)
+    target_link_libraries(volray_python PRIVATE volray_render volray_io volray_warnings)
+    file(GLOB VOLRAY_PY_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/volray/*)
+    add_custom_command(TARGET volray_python POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E copy ${VOLRAY_PY_FILES}
+                               ${PROJECT_BINARY_DIR}/python/volray/)
+    file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/python/volray/_cli_path.py
+         CONTENT "CLI = \"$<TARGET_FILE:volray>\"\n")
+    add_dependencies(volray_python volray)
+    if(SKBUILD)
+      install(TARGETS volray_python LIBRARY DESTINATION volray)
+      install(TARGETS volray RUNTIME DESTINATION volray/bin)
+    endif()
+  else()
+    message(STATUS "volray: pybind11 or the Python headers are missing: no Python module")
+  endif()
+endif()
 
 if(VOLRAY_BUILD_TESTS)
   enable_testing()

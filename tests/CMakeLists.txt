@@ -67,6 +67,14 @@ add_test(NAME cluster.slurm_and_parallel
 set_tests_properties(cluster.slurm_and_parallel PROPERTIES LABELS cluster SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
+# The Python module (tests/python, pytest): only when the build made it.
+if(TARGET volray_python)
+  add_test(NAME python.module
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+
 # Benchmarks report figures; they are not tests and ctest does not run them.
 find_package(benchmark REQUIRED)
 add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp

@@ -18,6 +18,7 @@ PACKAGES=(
   ffmpeg                 # batch movies (.mp4, .webm, .gif): the ffmpeg and ffprobe programs
   xvfb xdotool x11-apps netpbm   # the viewer's tests: an X server, real input, xwd screenshots
   slurm-wlm munge parallel       # the cluster test: a single-node Slurm, GNU parallel
+  pybind11-dev python3-dev python3-venv   # the Python module, and its tests' environment
 )
 
 missing=()

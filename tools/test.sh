@@ -9,4 +9,9 @@ if ! bash tools/fetch_data.sh; then
   if [ "${CI:-}" = "true" ]; then echo "tools/test.sh: fetching the real data failed" >&2; exit 1; fi
   echo "tools/test.sh: could not fetch the real CT/MRI; their tests will be skipped" >&2
 fi
+# The Python tests' packages (numpy, nibabel, SimpleITK, pytest from PyPI) in build/python-venv.
+if ! bash tools/python_env.sh; then
+  if [ "${CI:-}" = "true" ]; then echo "tools/test.sh: the Python test environment failed" >&2; exit 1; fi
+  echo "tools/test.sh: no Python test environment; the Python tests will be skipped" >&2
+fi
 ctest --preset release -j "$(nproc)" "$@"

@@ -232,4 +232,20 @@ double Histogram::percentile(double p) const {
   return hi;
 }
 
+void setGridFromRasAffine(Volume& v, const glm::dmat4& affine, const std::string& source) {
+  const glm::dvec3 flip(-1, -1, 1);  // RAS -> LPS
+  for (int c = 0; c < 3; ++c) {
+    glm::dvec3 column(affine[c]);
+    double length = glm::length(column);
+    if (!std::isfinite(length) || length <= 0)
+      throw Error(source, "affine column " + std::to_string(c) + " is zero or not finite");
+    v.spacing[c] = length;
+    v.direction[c] = flip * column / length;
+  }
+  glm::dvec3 t(affine[3]);
+  if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z))
+    throw Error(source, "the affine's translation is not finite");
+  v.origin = flip * t;
+}
+
 }  // namespace volray

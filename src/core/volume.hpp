@@ -124,4 +124,10 @@ struct Volume {
   void finalizeValues(const std::string& source, const std::vector<std::uint8_t>& before);
 };
 
+// The grid of an affine from voxel index to RAS millimetres (NIfTI's sform, nibabel's
+// `affine`): spacing the columns' lengths, direction the columns normalised, origin the
+// translation, the last two flipped to volray's LPS (x and y negated, CONTRACT §1).
+// Throws naming `source` when a column is zero or the matrix is not finite.
+void setGridFromRasAffine(Volume& v, const glm::dmat4& affine, const std::string& source);
+
 }  // namespace volray

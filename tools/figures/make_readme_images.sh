@@ -115,3 +115,7 @@ $v batch --scene data/scenes/cranium_ct.json --orbit 24 --elevation 10 --size 25
   --orientation-marker --label "{name}, view {frame}" --fps 12 --progress none \
   -o $d/turntable.gif data/cranium_ct.vti >/dev/null
 rm -f $d/turntable.gif.json
+
+# The README's Python example (the module from this build; tools/python_env.sh's venv).
+bash tools/python_env.sh
+PYTHONPATH=build/python build/python-venv/bin/python tools/figures/python_example.py

@@ -1,0 +1,247 @@
+// volray's Python bindings (pybind11): the library's own types and calls, no logic of
+// their own. The package python/volray/ turns numpy arrays, nibabel and SimpleITK images
+// and keyword settings into these calls; every setting goes through the scene's patch and
+// parser (core/scene_patch.hpp, Scene::parse), so a keyword obeys the flag's rule and
+// message. C++ errors become volray.Error with the CLI's one-line message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cstring>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/frame.hpp"
+#include "core/reference.hpp"
+#include "core/scene.hpp"
+#include "gl/context.hpp"
+#include "io/image_compare.hpp"
+#include "io/image_io.hpp"
+#include "io/volume_reader.hpp"
+#include "render/accuracy_search.hpp"
+#include "render/raycaster.hpp"
+
+namespace py = pybind11;
+
+namespace volray {
+namespace {
+
+using Settings = std::vector<std::pair<std::string, std::string>>;
+using FloatArray = py::array_t<float, py::array::f_style | py::array::forcecast>;
+
+// A volume from a 3D array indexed [i, j, k] (copied once into the volume's storage).
+std::shared_ptr<Volume> volumeFromArray(FloatArray data, const std::string& source) {
+  if (data.ndim() != 3)
+    throw Error(source, "expected a 3D array, got " + std::to_string(data.ndim()) + "D");
+  auto v = std::make_shared<Volume>();
+  v->dims = {int(data.shape(0)), int(data.shape(1)), int(data.shape(2))};
+  v->storedType = ScalarType::f32;
+  v->values.assign(data.data(), data.data() + data.size());
+  return v;
+}
+
+std::shared_ptr<Volume> fromGrid(FloatArray data, std::array<double, 3> spacing,
+                                 std::array<double, 3> origin,
+                                 std::array<std::array<double, 3>, 3> direction,
+                                 const std::string& source) {
+  auto v = volumeFromArray(data, source);
+  v->spacing = {spacing[0], spacing[1], spacing[2]};
+  v->origin = {origin[0], origin[1], origin[2]};
+  for (int c = 0; c < 3; ++c)  // rows of the matrix as given; column c is axis c (ITK's)
+    v->direction[c] = glm::dvec3(direction[0][c], direction[1][c], direction[2][c]);
+  v->finalize(source);
+  return v;
+}
+
+std::shared_ptr<Volume> fromAffine(FloatArray data, std::array<std::array<double, 4>, 4> affine,
+                                   const std::string& source) {
+  auto v = volumeFromArray(data, source);
+  glm::dmat4 m(1.0);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[c][r] = affine[r][c];
+  setGridFromRasAffine(*v, m, source);
+  v->finalize(source);
+  return v;
+}
+
+// The scene (its JSON text) with the keyword settings patched in, parsed once; a keyword
+// that is not a setting, or a value the field refuses, names the keyword.
+Scene sceneOf(const std::string& json, const std::string& source, const std::string& baseDir,
+              const Settings& settings) {
+  Json j = parseJson(json, source);
+  ScenePatch patch;
+  for (const auto& [name, text] : settings) {
+    const SettingKey* key = findSettingKey(name);
+    std::string origin = "keyword " + name;
+    if (!key) throw Error(origin, "is not a scene setting (one of " + settingKeyNames() + ")");
+    patch.set(*key, text, origin);
+  }
+  patch.applyTo(j);
+  Scene scene = Scene::parse(j, source, baseDir, &patch.origins());
+  if (!scene.layers.empty())
+    throw Error(source,
+                "scenes of several volumes are rendered by the CLI for now (volray "
+                "render); the Python module takes one volume");
+  return scene;
+}
+
+py::array_t<float> toArray(const Image& image) {
+  py::array_t<float> out({image.height, image.width, 4});
+  std::memcpy(out.mutable_data(), image.pixels.data(), image.pixels.size() * sizeof(glm::vec4));
+  return out;
+}
+
+Image fromArray(py::array_t<float, py::array::c_style | py::array::forcecast> a,
+                const std::string& what) {
+  if (a.ndim() != 3 || (a.shape(2) != 4 && a.shape(2) != 3))
+    throw Error(what, "expected an (H, W, 4) or (H, W, 3) image array");
+  Image im(int(a.shape(1)), int(a.shape(0)));
+  auto r = a.unchecked<3>();
+  for (int j = 0; j < im.height; ++j)
+    for (int i = 0; i < im.width; ++i)
+      im.at(i, j) = {r(j, i, 0), r(j, i, 1), r(j, i, 2), a.shape(2) == 4 ? r(j, i, 3) : 1.0f};
+  return im;
+}
+
+// The GL context and the last uploaded volume, kept across calls (one per thread: a GL
+// context is current on the thread that made it).
+class Renderer {
+ public:
+  explicit Renderer(const std::string& backend)
+      : context_(GlContext::create(backendFromString(backend))), raycaster_(*context_) {}
+  // Several Renderers share a thread: each makes its own context current before it touches
+  // GL, and before its GL objects are deleted.
+  ~Renderer() { context_->makeCurrent(); }
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // The image and a JSON text of what was rendered (the frame, the --max-error choice).
+  std::pair<py::array_t<float>, std::string> render(const std::shared_ptr<Volume>& volume,
+                                                    const std::string& json,
+                                                    const std::string& source,
+                                                    const std::string& baseDir,
+                                                    const Settings& settings) {
+    Scene scene = sceneOf(json, source, baseDir, settings);
+    Image image;
+    Json info;
+    {
+      py::gil_scoped_release release;
+      context_->makeCurrent();
+      Frame frame = resolve(scene, *volume, {});
+      if (uploaded_ != volume || format_ != frame.settings().textureFormat) {
+        raycaster_.upload(*volume, frame.settings().textureFormat);
+        uploaded_ = volume;
+        format_ = frame.settings().textureFormat;
+        ++uploads_;
+      }
+      AccuracyChoice accuracy;
+      frame = frameForMaxError(raycaster_, frame, *volume, &accuracy);
+      image = raycaster_.render(frame);
+      info = {{"frame", frame.toJson()},
+              {"frame_ms", raycaster_.lastFrameMs()},
+              {"renderer", context_->renderer()}};
+      if (frame.settings().maxError) info["max_error"] = accuracy.toJson();
+    }
+    return {toArray(image), info.dump()};
+  }
+  int uploads() const { return uploads_; }
+
+ private:
+  std::unique_ptr<GlContext> context_;
+  Raycaster raycaster_;
+  std::shared_ptr<Volume> uploaded_;  // kept alive while its texture is
+  TextureFormat format_ = TextureFormat::automatic;
+  int uploads_ = 0;
+};
+
+py::array_t<float> reference(const std::shared_ptr<Volume>& volume, const std::string& json,
+                             const std::string& source, const std::string& baseDir,
+                             const Settings& settings, double tolerance) {
+  Scene scene = sceneOf(json, source, baseDir, settings);
+  ReferenceOptions options;
+  options.tolerance = tolerance;
+  checkReferenceOptions(options);
+  Image image;
+  {
+    py::gil_scoped_release release;
+    image = renderReference(*volume, resolve(scene, *volume, {}), options).image;
+  }
+  return toArray(image);
+}
+
+py::dict compare(py::array_t<float> a, py::array_t<float> b) {
+  ImageDifference d = compareImages(fromArray(a, "a"), fromArray(b, "b"));
+  py::dict out;
+  out["rmse"] = d.rmse;
+  out["psnr"] = d.psnr;
+  out["max_error"] = d.maxError;
+  out["max_at"] = py::make_tuple(d.maxX, d.maxY);
+  out["share_above_1_255"] = d.shareAbove1;
+  out["share_above_8_255"] = d.shareAbove8;
+  out["ssim"] = d.ssim;
+  return out;
+}
+
+}  // namespace
+}  // namespace volray
+
+PYBIND11_MODULE(_volray, m) {
+  using namespace volray;
+  m.doc() = "volray's engine (the package volray wraps it; use that)";
+  static py::exception<Error> error(m, "Error");
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::bad_alloc&) {
+      throw;  // MemoryError
+    } catch (const std::exception& e) {
+      error(e.what());
+    }
+  });
+  py::class_<Volume, std::shared_ptr<Volume>>(m, "Volume")
+      .def_static(
+          "read",
+          [](const std::string& path) { return std::make_shared<Volume>(readVolume(path)); },
+          py::call_guard<py::gil_scoped_release>())
+      .def_static("from_grid", &fromGrid)
+      .def_static("from_affine", &fromAffine)
+      .def_property_readonly("dims",
+                             [](const Volume& v) {
+                               return std::array<int, 3>{v.dims.x, v.dims.y, v.dims.z};
+                             })
+      .def_property_readonly("spacing",
+                             [](const Volume& v) {
+                               return std::array<double, 3>{v.spacing.x, v.spacing.y, v.spacing.z};
+                             })
+      .def_property_readonly("origin",
+                             [](const Volume& v) {
+                               return std::array<double, 3>{v.origin.x, v.origin.y, v.origin.z};
+                             })
+      .def_property_readonly("direction",
+                             [](const Volume& v) {
+                               std::array<std::array<double, 3>, 3> d;
+                               for (int r = 0; r < 3; ++r)
+                                 for (int c = 0; c < 3; ++c) d[r][c] = v.direction[c][r];
+                               return d;
+                             })
+      .def_property_readonly(
+          "value_range",
+          [](const Volume& v) { return std::pair<double, double>(v.minValue, v.maxValue); })
+      .def_property_readonly("units", [](const Volume& v) { return v.units; });
+  py::class_<Renderer>(m, "Renderer")
+      .def(py::init<const std::string&>())
+      .def("render", &Renderer::render)
+      .def_property_readonly("uploads", &Renderer::uploads);
+  m.def("reference", &reference);
+  m.def("compare", &compare);
+  m.def("write_image",
+        [](const std::string& path, py::array_t<float> image, const std::string& description) {
+          writeImage(path, fromArray(image, path), description);
+        });
+  m.def("read_image", [](const std::string& path) { return toArray(readImage(path)); });
+  m.def("check_scene",
+        [](const std::string& json, const std::string& source, const std::string& baseDir) {
+          return sceneOf(json, source, baseDir, {}).toJson().dump();
+        });
+}
