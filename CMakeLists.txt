@@ -132,9 +132,12 @@ if(VOLRAY_PYTHON)
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/volray)
     target_link_libraries(volray_python PRIVATE volray_render volray_io volray_warnings)
     file(GLOB VOLRAY_PY_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/volray/*)
-    add_custom_command(TARGET volray_python POST_BUILD
-                       COMMAND ${CMAKE_COMMAND} -E copy ${VOLRAY_PY_FILES}
-                               ${PROJECT_BINARY_DIR}/python/volray/)
+    # Copied on every build (copy_if_different: cheap), so an edit of the package shows.
+    add_custom_target(volray_python_files ALL
+                      COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/python/volray
+                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VOLRAY_PY_FILES}
+                              ${PROJECT_BINARY_DIR}/python/volray/)
+    add_dependencies(volray_python volray_python_files)
     file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/python/volray/_cli_path.py
          CONTENT "CLI = \"$<TARGET_FILE:volray>\"\n")
     add_dependencies(volray_python volray)

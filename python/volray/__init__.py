@@ -61,6 +61,9 @@ class Volume:
         data = np.asarray(array)
         if data.ndim != 3:
             raise Error(f"volume: expected a 3D array, got shape {data.shape}")
+        if data.dtype.kind not in "biuf":
+            raise Error(f"volume: an array of {data.dtype} is not a scalar field (give "
+                        "booleans, integers or floats)")
         data = np.asfortranarray(data, dtype=np.float32)
         if affine is not None:
             return Volume(_volray.Volume.from_affine(data, np.asarray(affine, float).tolist(),
@@ -229,6 +232,9 @@ def _request(volume: Any, scene: Union[None, str, os.PathLike, Scene],
     elif not isinstance(scene, Scene):
         scene = Scene.load(scene)
     if volume is None:
+        if "volumes" in scene:
+            raise Error(f"{scene.source}: scenes of several volumes are rendered by the CLI "
+                        "for now (volray render); the Python module takes one volume")
         if "volume" not in scene:
             raise Error("render: give a volume (or a scene that names one)")
         volume = os.path.join(scene.base_dir, scene["volume"])

@@ -97,6 +97,12 @@ def test_errors_name_what_caused_them():
         volray.render(PHANTOM, blend="sideways")
     with pytest.raises(volray.Error, match="cannot render a dict"):
         volray.render({"not": "a volume"})
+    with pytest.raises(volray.Error, match="complex128 is not a scalar field"):
+        volray.render(np.ones((4, 4, 4), complex))
+    with pytest.raises(volray.Error, match="no voxel is finite"):
+        volray.render(np.full((4, 4, 4), np.nan))
+    with pytest.raises(volray.Error, match="keyword size"):
+        volray.render(PHANTOM, size=(0, 0))
     assert issubclass(volray.Error, Exception)
 
 
