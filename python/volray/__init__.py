@@ -35,7 +35,8 @@ Error = _volray.Error
 __all__ = ["Error", "Volume", "Scene", "Image", "Renderer", "Animation", "render",
            "reference", "compare", "orbit", "batch", "cli_path"]
 
-_IN_MEMORY = "(in memory)"  # the scene's volume path when the volume is an array
+# The scene's volume paths of volumes held in memory (absolute, so no folder is prefixed).
+_SLOT = "/(volray in-memory volume {})"
 
 
 class Volume:
@@ -149,11 +150,21 @@ class Scene:
     def keys(self):
         return self.fields.keys()
 
-    def _json(self, volume_given: bool) -> str:
-        fields = dict(self.fields)
-        if volume_given or ("volume" not in fields and "volumes" not in fields):
-            fields.pop("volumes", None)
-            fields["volume"] = _IN_MEMORY
+    def _json(self, volume_given: bool, layer_slots: Sequence[int] = ()) -> str:
+        """The JSON the engine reads: volumes held in memory named by their slots."""
+        fields = json.loads(json.dumps(self.fields))  # a deep copy
+        entries = fields.get("volumes")
+        if isinstance(entries, list) and entries and isinstance(entries[0], dict):
+            if volume_given:
+                entries[0]["volume"] = _SLOT.format(0)
+            for k in layer_slots:
+                if k >= len(entries) or not isinstance(entries[k], dict):
+                    raise Error(f"layers: the scene has no volume entry {k} to take it")
+                entries[k]["volume"] = _SLOT.format(k)
+        elif volume_given or "volume" not in fields:
+            fields["volume"] = _SLOT.format(0)
+            if layer_slots:
+                raise Error("layers: the scene has no \"volumes\" entries to take them")
         return json.dumps(fields)
 
     def validate(self) -> dict:
@@ -226,20 +237,35 @@ def _setting_text(name: str, value: Any) -> str:
 
 
 def _request(volume: Any, scene: Union[None, str, os.PathLike, Scene],
-             settings: Mapping[str, Any]) -> Tuple[Any, Scene, list]:
+             settings: Mapping[str, Any], layers: Sequence[Any] = ()):
+    """The volume, the scene, the settings as text, the JSON, and the volumes in memory."""
     if scene is None:
         scene = Scene()
     elif not isinstance(scene, Scene):
         scene = Scene.load(scene)
+    volume_given = volume is not None
     if volume is None:
-        if "volumes" in scene:
-            raise Error(f"{scene.source}: scenes of several volumes are rendered by the CLI "
-                        "for now (volray render); the Python module takes one volume")
-        if "volume" not in scene:
+        entries = scene.fields.get("volumes")
+        first = entries[0] if isinstance(entries, list) and entries and \
+            isinstance(entries[0], dict) else scene.fields
+        if "volume" not in first:
             raise Error("render: give a volume (or a scene that names one)")
-        volume = os.path.join(scene.base_dir, scene["volume"])
-    pairs = [(k, _setting_text(k, v)) for k, v in settings.items() if v is not None]
-    return volume, scene, pairs
+        volume = os.path.join(scene.base_dir, first["volume"])
+    memory = {}
+    pairs = []
+    for k, v in settings.items():
+        if v is None:
+            continue
+        # --labels / --overlay given an array or an image: held in memory, named by a slot.
+        if k in ("labels", "overlay") and not isinstance(v, (str, os.PathLike)):
+            slot = _SLOT.format(100 + len(memory))
+            memory[slot] = as_volume(v)._engine
+            v = slot
+        pairs.append((k, _setting_text(k, v)))
+    for k, layer in enumerate(layers, start=1):
+        memory[_SLOT.format(k)] = as_volume(layer)._engine
+    text = scene._json(volume_given, range(1, len(layers) + 1))
+    return volume, scene, pairs, text, memory
 
 
 class Renderer:
@@ -260,16 +286,19 @@ class Renderer:
         return self._volume
 
     def render(self, volume: Any = None, *, scene: Union[None, str, Scene] = None,
-               spacing=None, origin=None, direction=None, affine=None,
-               **settings: Any) -> Image:
+               layers: Sequence[Any] = (), spacing=None, origin=None, direction=None,
+               affine=None, **settings: Any) -> Image:
         """The image of the volume under the scene and settings; ``image.info`` holds the
-        frame, its time and, with ``max_error=``, what the search chose and estimated."""
-        volume, scene, pairs = _request(volume, scene, settings)
+        frame, its time and, with ``max_error=``, what the search chose and estimated.
+        ``layers``: volumes (arrays, images, paths) for the scene's entries after the first
+        (CONTRACT §12), in order; ``labels=`` and ``overlay=`` take an array or an image
+        as well as a path."""
+        volume, scene, pairs, text, memory = _request(volume, scene, settings, layers)
         grid = {k: v for k, v in dict(spacing=spacing, origin=origin, direction=direction,
                                        affine=affine).items() if v is not None}
         v = self._volume_of(volume, grid)
-        array, info = self._engine.render(v._engine, scene._json(True), scene.source,
-                                          scene.base_dir, pairs)
+        array, info = self._engine.render(v._engine, text, scene.source, scene.base_dir, pairs,
+                                          memory)
         return _image(array, json.loads(info))
 
     @property
@@ -299,10 +328,11 @@ def reference(volume: Any = None, *, scene: Union[None, str, Scene] = None,
               tolerance: float = 1e-4, **settings: Any) -> Image:
     """The CPU reference integral (volray reference): the ground truth the GPU is checked
     against, to ``tolerance`` a pixel."""
-    volume, scene, pairs = _request(volume, scene, settings)
+    volume, scene, pairs, text, memory = _request(volume, scene, settings,
+                                                  settings.pop("layers", ()))
     v = as_volume(volume)
-    return _image(_volray.reference(v._engine, scene._json(True), scene.source, scene.base_dir,
-                                    pairs, float(tolerance)), None)
+    return _image(_volray.reference(v._engine, text, scene.source, scene.base_dir, pairs,
+                                    memory, float(tolerance)), None)
 
 
 def compare(a: Any, b: Any) -> dict:

@@ -187,21 +187,9 @@ Volume loadVolume(const std::string& path, const VolumeFlags& f) {
 }
 
 std::vector<std::shared_ptr<const Volume>> loadLayers(const Scene& scene, LayerVolumes* cache) {
-  std::vector<std::shared_ptr<const Volume>> layers;
-  for (const SceneLayer& l : scene.layers) {
-    std::string key =
-        l.volume + "|" + l.component.value_or("") + "|" + std::to_string(l.frame.value_or(-1));
-    if (cache && cache->count(key)) {
-      layers.push_back(cache->at(key));
-      continue;
-    }
-    VolumeFlags own;  // the entry's component and time point
-    own.component = l.component;
-    own.frame = l.frame;
-    layers.push_back(std::make_shared<const Volume>(loadVolume(l.volume, own)));
-    if (cache) (*cache)[key] = layers.back();
-  }
-  return layers;
+  return readLayers(scene, cache, [](const std::string&, const Volume& v) {
+    for (const auto& w : v.warnings) std::fprintf(stderr, "volray: warning: %s\n", w.c_str());
+  });
 }
 
 void printWarnings(const std::string& volume, const std::vector<std::string>& warnings) {
@@ -211,16 +199,7 @@ void printWarnings(const std::string& volume, const std::vector<std::string>& wa
 
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   VolumeLoadOptions o;
-  if (f.component == "magnitude") {
-    o.component = ComponentChoice::length();
-  } else if (f.component) {
-    int index = -1;
-    auto [end, ec] =
-        std::from_chars(f.component->data(), f.component->data() + f.component->size(), index);
-    if (ec != std::errc() || end != f.component->data() + f.component->size() || index < 0)
-      throw Error("--component", "\"" + *f.component + "\" is not a component index or magnitude");
-    o.component = index;
-  }
+  if (f.component) o.component = parseComponentChoice(*f.component, "--component");
   o.frame = f.frame;
   o.series = f.series;
   if (!f.rawDims && !f.rawType && !f.rawSpacing) return o;

@@ -14,6 +14,7 @@
 #include "core/frame.hpp"
 #include "core/image.hpp"
 #include "core/scene.hpp"
+#include "io/scene_volumes.hpp"
 #include "io/volume_reader.hpp"
 
 namespace volray {
@@ -30,8 +31,6 @@ void addVolumeFlags(CLI::App* sub, VolumeFlags& f);
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f);
 // readVolume with these flags; the reader's warnings go to stderr, one line each.
 Volume loadVolume(const std::string& path, const VolumeFlags& f);
-// Volumes after the first already read, by path, component and time point.
-using LayerVolumes = std::map<std::string, std::shared_ptr<const Volume>>;
 // The volumes of the scene after the first (CONTRACT §12), each read with its entry's
 // component and time point (the volume flags are the first volume's), in the order of
 // scene.layers; with `cache`, each read once across calls.

@@ -18,6 +18,7 @@
 #include "gl/context.hpp"
 #include "io/image_compare.hpp"
 #include "io/image_io.hpp"
+#include "io/scene_volumes.hpp"
 #include "io/volume_reader.hpp"
 #include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
@@ -78,12 +79,20 @@ Scene sceneOf(const std::string& json, const std::string& source, const std::str
     patch.set(*key, text, origin);
   }
   patch.applyTo(j);
-  Scene scene = Scene::parse(j, source, baseDir, &patch.origins());
-  if (!scene.layers.empty())
-    throw Error(source,
-                "scenes of several volumes are rendered by the CLI for now (volray "
-                "render); the Python module takes one volume");
-  return scene;
+  return Scene::parse(j, source, baseDir, &patch.origins());
+}
+
+// The scene's volumes after the first: those Python holds in memory (by their placeholder
+// paths), the others read from their files once (`files`).
+using Memory = std::map<std::string, std::shared_ptr<Volume>>;
+std::vector<std::shared_ptr<const Volume>> layersOf(const Scene& scene, const Memory& memory,
+                                                    LayerVolumes& files) {
+  LayerVolumes cache = files;
+  for (const auto& [path, v] : memory) cache[path] = v;
+  auto layers = readLayers(scene, &cache);
+  for (const auto& [key, v] : cache)
+    if (!memory.count(key)) files[key] = v;
+  return layers;
 }
 
 py::array_t<float> toArray(const Image& image) {
@@ -117,18 +126,16 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The image and a JSON text of what was rendered (the frame, the --max-error choice).
-  std::pair<py::array_t<float>, std::string> render(const std::shared_ptr<Volume>& volume,
-                                                    const std::string& json,
-                                                    const std::string& source,
-                                                    const std::string& baseDir,
-                                                    const Settings& settings) {
+  std::pair<py::array_t<float>, std::string> render(
+      const std::shared_ptr<Volume>& volume, const std::string& json, const std::string& source,
+      const std::string& baseDir, const Settings& settings, const Memory& memory) {
     Scene scene = sceneOf(json, source, baseDir, settings);
     Image image;
     Json info;
     {
       py::gil_scoped_release release;
       context_->makeCurrent();
-      Frame frame = resolve(scene, *volume, {});
+      Frame frame = resolve(scene, *volume, layersOf(scene, memory, files_));
       if (uploaded_ != volume || format_ != frame.settings().textureFormat) {
         raycaster_.upload(*volume, frame.settings().textureFormat);
         uploaded_ = volume;
@@ -151,21 +158,25 @@ class Renderer {
   std::unique_ptr<GlContext> context_;
   Raycaster raycaster_;
   std::shared_ptr<Volume> uploaded_;  // kept alive while its texture is
+  LayerVolumes files_;                // the layers read from files, by path
   TextureFormat format_ = TextureFormat::automatic;
   int uploads_ = 0;
 };
 
 py::array_t<float> reference(const std::shared_ptr<Volume>& volume, const std::string& json,
                              const std::string& source, const std::string& baseDir,
-                             const Settings& settings, double tolerance) {
+                             const Settings& settings, const Memory& memory, double tolerance) {
   Scene scene = sceneOf(json, source, baseDir, settings);
+  LayerVolumes files;
   ReferenceOptions options;
   options.tolerance = tolerance;
   checkReferenceOptions(options);
   Image image;
   {
     py::gil_scoped_release release;
-    image = renderReference(*volume, resolve(scene, *volume, {}), options).image;
+    image =
+        renderReference(*volume, resolve(scene, *volume, layersOf(scene, memory, files)), options)
+            .image;
   }
   return toArray(image);
 }

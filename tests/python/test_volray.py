@@ -77,6 +77,36 @@ def test_nibabel_flipped_array_and_simpleitk_give_the_same_picture(tmp_path):
     assert largest(volray.render(image, **VIEW), from_path) <= 1 / 255
 
 
+def test_a_label_map_from_an_array_a_nibabel_image_and_a_file(tmp_path):
+    nib = pytest.importorskip("nibabel")
+    grid = volray.Volume.read(PHANTOM)
+    i = np.arange(grid.dims[0])[:, None, None] + np.zeros(grid.dims)
+    labels = np.where(i < grid.dims[0] // 2, 1, 2).astype(np.uint8)  # two halves
+    # The phantom's LPS grid as a RAS affine (x and y negated), for the NIfTI file.
+    affine = np.eye(4)
+    affine[:3, :3] = np.diag([-1, -1, 1]) @ (grid.direction * np.array(grid.spacing))
+    affine[:3, 3] = np.diag([-1, -1, 1]) @ np.array(grid.origin)
+    path = str(tmp_path / "labels.nii.gz")
+    nib.save(nib.Nifti1Image(labels, affine), path)
+    exr = str(tmp_path / "cli.exr")
+    view = dict(tf="ramp", size=(48, 40), label_mode="tint", azimuth=20)
+    cli("render", PHANTOM, "--tf", "ramp", "--size", "48x40", "--labels", path, "--label-mode",
+        "tint", "--azimuth", "20", "-o", exr)
+    expected = volray._volray.read_image(exr)
+    assert largest(volray.render(PHANTOM, labels=path, **view), expected) <= 1 / 255
+    assert largest(volray.render(PHANTOM, labels=nib.load(path), **view), expected) <= 1 / 255
+    in_memory = volray.Volume.from_array(labels, spacing=grid.spacing, origin=grid.origin,
+                                         direction=grid.direction)
+    assert largest(volray.render(PHANTOM, labels=in_memory, **view), expected) <= 1 / 255
+    # The labels change the picture (the test can fail).
+    assert largest(volray.render(PHANTOM, tf="ramp", size=(48, 40), azimuth=20), expected) > 0.05
+    # A scene of several volumes, its second volume given as an array through layers=.
+    scene = volray.Scene({"volumes": [{"volume": PHANTOM, "transfer_function": "ramp"},
+                                      {"volume": "placeholder.nii", "labels": {"mode": "tint"}}],
+                          "render": {"width": 48, "height": 40}, "camera": {"azimuth": 20}})
+    assert largest(volray.render(scene=scene, layers=[in_memory]), expected) <= 1 / 255
+
+
 def test_an_array_with_spacing_origin_direction():
     data = blob()
     v = volray.Volume.from_array(data, spacing=(1, 2, 3), origin=(5, 6, 7))
