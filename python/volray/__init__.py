@@ -193,15 +193,23 @@ class Scene:
 
 
 class Image(np.ndarray):
-    """An (H, W, 4) float32 image: linear RGB and alpha; ``info`` says what was rendered."""
+    """An (H, W, 4) float32 image: linear RGB and alpha; ``info`` says what was rendered;
+    ``figure``, with the scene's annotations (CONTRACT §14), the annotated picture."""
 
     info: Optional[dict] = None
+    figure: Optional[np.ndarray] = None
 
     def save(self, path: Union[str, os.PathLike]) -> None:
-        """PNG (8-bit), TIFF (16-bit) or EXR (float RGBA), by the extension (CONTRACT §5)."""
+        """PNG (8-bit), TIFF (16-bit) or EXR (float RGBA), by the extension (CONTRACT §5);
+        PNG and TIFF carry the annotations, EXR the render alone unless annotations.exr."""
         info = self.info or {}
         description = json.dumps({"volray_frame": info["frame"]}) if "frame" in info else ""
-        _volray.write_image(os.fspath(path), np.asarray(self, np.float32), description)
+        pixels = np.asarray(self, np.float32)
+        exr = os.fspath(path).lower().endswith(".exr")
+        asked = info.get("annotations", {}).get("exr", False)
+        if self.figure is not None and (not exr or asked):
+            pixels = self.figure
+        _volray.write_image(os.fspath(path), pixels, description)
 
     def png(self) -> bytes:
         with tempfile.TemporaryDirectory() as d:
@@ -210,7 +218,7 @@ class Image(np.ndarray):
             with open(path, "rb") as f:
                 return f.read()
 
-    def _repr_png_(self) -> bytes:  # Jupyter displays it
+    def _repr_png_(self) -> bytes:  # Jupyter displays it (with its annotations)
         return self.png()
 
 
@@ -297,9 +305,14 @@ class Renderer:
         grid = {k: v for k, v in dict(spacing=spacing, origin=origin, direction=direction,
                                        affine=affine).items() if v is not None}
         v = self._volume_of(volume, grid)
-        array, info = self._engine.render(v._engine, text, scene.source, scene.base_dir, pairs,
-                                          memory)
-        return _image(array, json.loads(info))
+        name = os.path.basename(os.fspath(volume)).split(".")[0] \
+            if isinstance(volume, (str, os.PathLike)) else "array"
+        array, info, figure = self._engine.render(v._engine, text, scene.source, scene.base_dir,
+                                                  pairs, memory, name)
+        image = _image(array, json.loads(info))
+        if figure is not None:
+            image.figure = np.asarray(figure)
+        return image
 
     @property
     def uploads(self) -> int:

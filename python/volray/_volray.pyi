@@ -1,5 +1,5 @@
 # Type stubs of the engine module (src/python/module.cpp); use the package volray.
-from typing import Dict, List, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -23,7 +23,8 @@ class Volume:
 class Renderer:
     def __init__(self, backend: str) -> None: ...
     def render(self, volume: Volume, scene_json: str, source: str, base_dir: str,
-               settings: List[Tuple[str, str]], memory: Dict[str, Volume]) -> Tuple[np.ndarray, str]: ...
+               settings: List[Tuple[str, str]], memory: Dict[str, Volume],
+               name: str) -> Tuple[np.ndarray, str, Optional[np.ndarray]]: ...
     uploads: int
 
 def reference(volume: Volume, scene_json: str, source: str, base_dir: str,

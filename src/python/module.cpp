@@ -12,10 +12,12 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/figure.hpp"
 #include "core/frame.hpp"
 #include "core/reference.hpp"
 #include "core/scene.hpp"
 #include "gl/context.hpp"
+#include "io/annotate.hpp"
 #include "io/image_compare.hpp"
 #include "io/image_io.hpp"
 #include "io/scene_volumes.hpp"
@@ -125,13 +127,16 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // The image and a JSON text of what was rendered (the frame, the --max-error choice).
-  std::pair<py::array_t<float>, std::string> render(
-      const std::shared_ptr<Volume>& volume, const std::string& json, const std::string& source,
-      const std::string& baseDir, const Settings& settings, const Memory& memory) {
+  // The image, a JSON text of what was rendered (the frame, the --max-error choice), and
+  // with the scene's annotations (CONTRACT §14) the annotated figure, else None; `name`
+  // fills a label's {name}.
+  py::tuple render(const std::shared_ptr<Volume>& volume, const std::string& json,
+                   const std::string& source, const std::string& baseDir, const Settings& settings,
+                   const Memory& memory, const std::string& name) {
     Scene scene = sceneOf(json, source, baseDir, settings);
     Image image;
     Json info;
+    std::optional<Figure> figure;
     {
       py::gil_scoped_release release;
       context_->makeCurrent();
@@ -142,6 +147,18 @@ class Renderer {
         format_ = frame.settings().textureFormat;
         ++uploads_;
       }
+      if (scene.annotations.any()) {  // laid out first: what cannot be drawn costs no frame
+        FigureInputs in;
+        in.width = frame.width();
+        in.height = frame.height();
+        in.camera = frame.camera();
+        in.tf = &frame.tf();
+        in.units = volume->units;
+        in.background = frame.settings().background;
+        in.label = expandLabel(scene.annotations.label, name, 0, scene.labelFields(),
+                               "/annotations/label");
+        figure = layoutFigure(scene.annotations, in);
+      }
       AccuracyChoice accuracy;
       frame = frameForMaxError(raycaster_, frame, *volume, &accuracy);
       image = raycaster_.render(frame);
@@ -149,8 +166,11 @@ class Renderer {
               {"frame_ms", raycaster_.lastFrameMs()},
               {"renderer", context_->renderer()}};
       if (frame.settings().maxError) info["max_error"] = accuracy.toJson();
+      if (figure) info["annotations"] = annotationsJson(scene.annotations);
     }
-    return {toArray(image), info.dump()};
+    py::object drawn = py::none();
+    if (figure) drawn = toArray(drawFigure(image, *figure));
+    return py::make_tuple(toArray(image), info.dump(), drawn);
   }
   int uploads() const { return uploads_; }
 

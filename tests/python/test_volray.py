@@ -107,6 +107,20 @@ def test_a_label_map_from_an_array_a_nibabel_image_and_a_file(tmp_path):
     assert largest(volray.render(scene=scene, layers=[in_memory]), expected) <= 1 / 255
 
 
+def test_annotations_as_the_cli_draws_them(tmp_path):
+    flags = ["--tf", "ramp", "--size", "160x120", "--color-bar", "--orientation-marker",
+             "--label", "{name} {camera.azimuth}", "--azimuth", "25"]
+    cli("render", PHANTOM, *flags, "-o", str(tmp_path / "cli.png"))
+    image = volray.render(PHANTOM, tf="ramp", size=(160, 120), color_bar=True,
+                          orientation_marker="cube", label="{name} {camera.azimuth}", azimuth=25)
+    assert image.shape == (120, 160, 4) and image.figure.shape[0] > 120
+    image.save(tmp_path / "py.png")
+    image.save(tmp_path / "py.exr")
+    read = volray._volray.read_image
+    assert largest(read(str(tmp_path / "py.png")), read(str(tmp_path / "cli.png"))) == 0
+    assert read(str(tmp_path / "py.exr")).shape == (120, 160, 4)  # EXR: the render alone
+
+
 def test_an_array_with_spacing_origin_direction():
     data = blob()
     v = volray.Volume.from_array(data, spacing=(1, 2, 3), origin=(5, 6, 7))
