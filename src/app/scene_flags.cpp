@@ -123,17 +123,8 @@ glm::ivec2 writtenSize(const Scene& scene, const std::string& output) {
 
 std::optional<Figure> figureOf(const Scene& scene, const Frame& frame, const std::string& units,
                                const std::string& name, int index, const std::string& output) {
-  const Annotations& a = scene.annotations;
-  if (!annotates(a, output)) return std::nullopt;
-  FigureInputs in;
-  in.width = frame.width();
-  in.height = frame.height();
-  in.camera = frame.camera();
-  in.tf = &frame.tf();
-  in.units = units;
-  in.background = frame.settings().background;
-  in.label = expandLabel(a.label, name, index, scene.labelFields(), "/annotations/label");
-  return layoutFigure(a, in);
+  if (!annotates(scene.annotations, output)) return std::nullopt;
+  return sceneFigure(scene, frame, units, name, index);
 }
 
 Image annotated(Image image, const Scene& scene, const Frame& frame, const std::string& units,

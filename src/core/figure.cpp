@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/frame.hpp"
+#include "core/scene.hpp"
 
 namespace volray {
 
@@ -249,6 +251,20 @@ Figure layoutFigure(const Annotations& a, const FigureInputs& in) {
     fig.regions["label"] = {0, 0, W, m.labelBand};
   }
   return fig;
+}
+
+Figure sceneFigure(const Scene& scene, const Frame& frame, const std::string& units,
+                   const std::string& name, int index) {
+  FigureInputs in;
+  in.width = frame.width();
+  in.height = frame.height();
+  in.camera = frame.camera();
+  in.tf = &frame.tf();
+  in.units = units;
+  in.background = frame.settings().background;
+  in.label =
+      expandLabel(scene.annotations.label, name, index, scene.labelFields(), "/annotations/label");
+  return layoutFigure(scene.annotations, in);
 }
 
 }  // namespace volray

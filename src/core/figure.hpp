@@ -64,6 +64,14 @@ glm::ivec2 figureSize(const Annotations& a, int width, int height);
 // scale bar's length does not fit its place.
 Figure layoutFigure(const Annotations& a, const FigureInputs& in);
 
+struct Scene;
+class Frame;
+// The figure of `scene`'s annotations over a frame of it: `units` the volume's, `name` and
+// `index` fill the label's {name} and {frame}. What render, batch, the viewer and the
+// Python module draw.
+Figure sceneFigure(const Scene& scene, const Frame& frame, const std::string& units,
+                   const std::string& name, int index);
+
 // The six letters of the LPS axes' ends, as the marker draws them: the screen position of
 // each direction's tip (unit length, x right and y down) and its depth toward the viewer.
 struct MarkerLetter {

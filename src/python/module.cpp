@@ -147,18 +147,8 @@ class Renderer {
         format_ = frame.settings().textureFormat;
         ++uploads_;
       }
-      if (scene.annotations.any()) {  // laid out first: what cannot be drawn costs no frame
-        FigureInputs in;
-        in.width = frame.width();
-        in.height = frame.height();
-        in.camera = frame.camera();
-        in.tf = &frame.tf();
-        in.units = volume->units;
-        in.background = frame.settings().background;
-        in.label = expandLabel(scene.annotations.label, name, 0, scene.labelFields(),
-                               "/annotations/label");
-        figure = layoutFigure(scene.annotations, in);
-      }
+      // Laid out first: what cannot be drawn costs no frame.
+      if (scene.annotations.any()) figure = sceneFigure(scene, frame, volume->units, name, 0);
       AccuracyChoice accuracy;
       frame = frameForMaxError(raycaster_, frame, *volume, &accuracy);
       image = raycaster_.render(frame);
