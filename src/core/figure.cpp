@@ -228,7 +228,7 @@ Figure layoutFigure(const Annotations& a, const FigureInputs& in) {
   double luminance = glm::dot(in.background, glm::dvec3(0.2126, 0.7152, 0.0722));
   glm::dvec3 ink = a.color.value_or(glm::dvec3(luminance > 0.5 ? 0.0 : 1.0));
   int W = in.width, bandTop = margin ? m.labelBand + in.height : in.height - m.band;
-  if (m.band > in.height || W < m.band)
+  if (m.band > in.height || W < m.band || m.labelBand > in.height)
     throw Error("/annotations", "the image (" + std::to_string(W) + " x " +
                                     std::to_string(in.height) +
                                     ") is too small for its annotations");

@@ -151,6 +151,13 @@ TEST(Figure, ColorBarTicksAndBands) {
     }
   a.placement = AnnotationPlacement::overlay;
   EXPECT_EQ(figureSize(a, 640, 320), glm::ivec2(640, 320));
+  // A label whose band would be taller than the image is refused, as a band would be.
+  Annotations big;
+  big.label = "x";
+  big.fontSize = 200;
+  in.height = in.width = 32;
+  in.label = "x";
+  EXPECT_THROW(layoutFigure(big, in), Error);
 }
 
 TEST(Figure, AnnotationFieldsAreCheckedAtTheSceneParse) {
