@@ -431,5 +431,6 @@ def batch(manifest: Union[str, os.PathLike], *, progress: bool = True, jobs: int
         sys.stderr.write("\n")
     summary = next((l for l in reversed(out.splitlines()) if " done, " in l), out.strip())
     if code != 0:
-        raise Error(errors[-1] if errors else f"volray batch exited {code}")
+        message = errors[-1] if errors else f"volray batch exited {code}"
+        raise Error(message[len("volray: "):] if message.startswith("volray: ") else message)
     return summary
