@@ -58,14 +58,20 @@ class Volume:
         """A 3D array indexed [i, j, k], with its grid in LPS (spacing mm, origin mm,
         direction: a 3x3 matrix whose column c is index axis c, as ITK's), or an
         ``affine``: a 4x4 matrix from index to RAS mm, as nibabel's. The values are copied
-        once into the engine's storage (as float32)."""
+        once into the engine's storage: 16-bit codes for integer data within 65536 steps
+        (two bytes a voxel), else float32."""
         data = np.asarray(array)
         if data.ndim != 3:
             raise Error(f"volume: expected a 3D array, got shape {data.shape}")
         if data.dtype.kind not in "biuf":
             raise Error(f"volume: an array of {data.dtype} is not a scalar field (give "
                         "booleans, integers or floats)")
-        data = np.asfortranarray(data, dtype=np.float32)
+        # Fortran order (i fastest) without a copy where it is so already (nibabel's
+        # arrays); 64-bit integers become floats; the engine copies once into its storage
+        # (16-bit codes for integer data spanning at most 65536 steps).
+        if data.dtype.kind in "iu" and data.dtype.itemsize > 4:
+            data = data.astype(np.float64)
+        data = np.asfortranarray(data)
         if affine is not None:
             return Volume(_volray.Volume.from_affine(data, np.asarray(affine, float).tolist(),
                                                      "array"))

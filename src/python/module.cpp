@@ -7,9 +7,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <memory>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/figure.hpp"
@@ -31,20 +33,61 @@ namespace volray {
 namespace {
 
 using Settings = std::vector<std::pair<std::string, std::string>>;
-using FloatArray = py::array_t<float, py::array::f_style | py::array::forcecast>;
+// The voxels of an array of type T, indexed [i, j, k] in Fortran order (i fastest): integer
+// data spanning at most 65536 steps straight into 16-bit codes (value = codeOrigin + code:
+// two bytes a voxel, no float copy between), anything else into floats.
+template <class T>
+void fill(Volume& v, const T* src, std::size_t n, ScalarType type) {
+  v.storedType = type;
+  if constexpr (std::is_integral_v<T>) {
+    if (n == 0) return;  // finalize() names the empty grid
+    auto [lo, hi] = std::minmax_element(src, src + n);
+    if (double(*hi) - double(*lo) <= Volume::kCodeSpan) {
+      v.codeOrigin = double(*lo);
+      v.codes.resize(n);
+      for (std::size_t k = 0; k < n; ++k) v.codes[k] = std::uint16_t(src[k] - *lo);
+      return;
+    }
+  }
+  v.values.resize(n);
+  for (std::size_t k = 0; k < n; ++k) v.values[k] = float(src[k]);
+}
 
-// A volume from a 3D array indexed [i, j, k] (copied once into the volume's storage).
-std::shared_ptr<Volume> volumeFromArray(FloatArray data, const std::string& source) {
+// A volume from a 3D array indexed [i, j, k], copied once into the volume's own storage
+// (it masks non-finite voxels and holds integer data as codes, so it cannot share numpy's).
+std::shared_ptr<Volume> volumeFromArray(const py::array& data, const std::string& source) {
   if (data.ndim() != 3)
     throw Error(source, "expected a 3D array, got " + std::to_string(data.ndim()) + "D");
+  if (!(data.flags() & py::array::f_style) && data.size() > 1)
+    throw Error(source, "expected an array in Fortran order (i fastest)");
   auto v = std::make_shared<Volume>();
   v->dims = {int(data.shape(0)), int(data.shape(1)), int(data.shape(2))};
-  v->storedType = ScalarType::f32;
-  v->values.assign(data.data(), data.data() + data.size());
+  std::size_t n = std::size_t(data.size());
+  auto is = [&](auto tag) { return py::isinstance<py::array_t<decltype(tag)>>(data); };
+  if (is(std::uint8_t{}) || is(bool{}))
+    fill(*v, static_cast<const std::uint8_t*>(data.data()), n, ScalarType::u8);
+  else if (is(std::int8_t{}))
+    fill(*v, static_cast<const std::int8_t*>(data.data()), n, ScalarType::i8);
+  else if (is(std::uint16_t{}))
+    fill(*v, static_cast<const std::uint16_t*>(data.data()), n, ScalarType::u16);
+  else if (is(std::int16_t{}))
+    fill(*v, static_cast<const std::int16_t*>(data.data()), n, ScalarType::i16);
+  else if (is(std::uint32_t{}))
+    fill(*v, static_cast<const std::uint32_t*>(data.data()), n, ScalarType::u32);
+  else if (is(std::int32_t{}))
+    fill(*v, static_cast<const std::int32_t*>(data.data()), n, ScalarType::i32);
+  else if (is(float{}))
+    fill(*v, static_cast<const float*>(data.data()), n, ScalarType::f32);
+  else if (is(double{}))
+    fill(*v, static_cast<const double*>(data.data()), n, ScalarType::f64);
+  else
+    throw Error(source,
+                "an array of this type is not a scalar field (booleans, integers of up to 32 bits, "
+                "floats)");
   return v;
 }
 
-std::shared_ptr<Volume> fromGrid(FloatArray data, std::array<double, 3> spacing,
+std::shared_ptr<Volume> fromGrid(const py::array& data, std::array<double, 3> spacing,
                                  std::array<double, 3> origin,
                                  std::array<std::array<double, 3>, 3> direction,
                                  const std::string& source) {
@@ -57,7 +100,8 @@ std::shared_ptr<Volume> fromGrid(FloatArray data, std::array<double, 3> spacing,
   return v;
 }
 
-std::shared_ptr<Volume> fromAffine(FloatArray data, std::array<std::array<double, 4>, 4> affine,
+std::shared_ptr<Volume> fromAffine(const py::array& data,
+                                   std::array<std::array<double, 4>, 4> affine,
                                    const std::string& source) {
   auto v = volumeFromArray(data, source);
   glm::dmat4 m(1.0);

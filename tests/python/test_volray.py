@@ -155,6 +155,22 @@ def rss_mb():
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
 
 
+def test_every_array_type_renders_as_its_float_values():
+    data = blob()
+    expected = volray.render(np.round(data).astype(np.float32), tf="ramp", size=(24, 24))
+    for dtype in (np.uint8, np.int16, np.uint16, np.int32, np.uint32, np.int64, np.float64):
+        image = volray.render(np.round(data).astype(dtype), tf="ramp", size=(24, 24))
+        assert largest(image, expected) <= 1 / 255, dtype
+    c_order = np.ascontiguousarray(np.round(data).astype(np.int16))
+    assert largest(volray.render(c_order, tf="ramp", size=(24, 24)), expected) <= 1 / 255
+    assert volray.render(data > 50, tf="ramp", size=(24, 24)).shape == (24, 24, 4)
+    with pytest.raises(volray.Error, match="not a scalar field"):
+        volray.render(data.astype(np.float16))
+    # A wide integer range is held as floats, still exactly for these values.
+    wide = np.round(data).astype(np.int32) * 1000
+    assert volray.Volume.from_array(wide).value_range[1] == float(wide.max())
+
+
 def test_a_hundred_renders_do_not_grow_memory():
     data = blob()
     for k in range(10):
