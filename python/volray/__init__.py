@@ -311,7 +311,7 @@ class Renderer:
         grid = {k: v for k, v in dict(spacing=spacing, origin=origin, direction=direction,
                                        affine=affine).items() if v is not None}
         v = self._volume_of(volume, grid)
-        name = os.path.basename(os.fspath(volume)).split(".")[0] \
+        name = _volray.volume_stem(os.fspath(volume)) \
             if isinstance(volume, (str, os.PathLike)) else "array"
         array, info, figure = self._engine.render(v._engine, text, scene.source, scene.base_dir,
                                                   pairs, memory, name)

@@ -345,12 +345,17 @@ std::vector<std::size_t> viewsToRender(const BatchPlan& plan, const ViewScenes& 
     if (job.movie) outputs.push_back(job.movie->path);
   removeStaleTemporaries(outputs);
   skipped = 0;
+  // A movie that is whole holds its views already (its sidecar read once a job); else a
+  // frame that is whole is kept.
+  std::vector<bool> wholeMovie(plan.jobs.size(), false);
+  if (resume)
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+      wholeMovie[j] =
+          plan.jobs[j].movie && movieIsWhole(*plan.jobs[j].movie, plan.jobs[j].views.size());
   for (std::size_t k : mine) {
-    const BatchJob& job = plan.jobs[plan.views[k].job];
     const Scene* scene = views.scenes[k] ? &*views.scenes[k] : nullptr;
-    // A movie that is whole holds this view already; else a frame that is whole is kept.
     if (resume && scene &&
-        ((job.movie && movieIsWhole(*job.movie, job.views.size())) ||
+        (wholeMovie[plan.views[k].job] ||
          imageIsWhole(plan.views[k].output, writtenSize(*scene, plan.views[k].output))))
       ++skipped;
     else

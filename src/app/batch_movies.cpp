@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include "app/scene_flags.hpp"
@@ -44,19 +43,13 @@ class MovieLock {
   int fd_ = -1;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 // The sidecar: what the movie is (frames, fps, quality) and what each frame shows (the first
 // frame's scene, and every frame's camera), from the scenes written beside the frames.
 std::string sidecarText(const BatchPlan& plan, const BatchJob& job) {
   const Movie& movie = *job.movie;
   Json cameras = Json::array(), first;
   for (std::size_t k : job.views) {
-    Json scene =
-        parseJson(readText(plan.views[k].output + ".json"), plan.views[k].output + ".json");
+    Json scene = Scene::readJson(plan.views[k].output + ".json");
     if (first.is_null()) first = scene;
     cameras.push_back(scene.value("camera", Json::object()));
   }
@@ -94,7 +87,7 @@ bool imageIsWhole(const std::string& output, glm::ivec2 size) {
 bool movieIsWhole(const Movie& movie, std::size_t frames) {
   if (!fs::exists(movie.path) || !fs::exists(movie.path + ".json")) return false;
   try {
-    Json sidecar = parseJson(readText(movie.path + ".json"), movie.path + ".json");
+    Json sidecar = Scene::readJson(movie.path + ".json");
     return sidecar.at("movie").at("frames").get<std::size_t>() == frames;
   } catch (const std::exception&) {
     return false;

@@ -8,6 +8,7 @@
 #include "app/scene_flags.hpp"
 #include "core/json_fields.hpp"
 #include "core/labels.hpp"
+#include "core/paths.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
 
@@ -16,8 +17,7 @@ namespace volray {
 namespace {
 
 bool isImageFile(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::string ext = lowerExtension(path);
   return ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".exr";
 }
 

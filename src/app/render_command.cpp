@@ -8,6 +8,7 @@
 #include "app/scene_flags.hpp"
 #include "core/error.hpp"
 #include "core/frame.hpp"
+#include "core/paths.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
 #include "io/volume_reader.hpp"
@@ -55,7 +56,7 @@ void runRender(const RenderFlags& flags) {
   Frame frame = resolve(scene, volume, loadLayers(scene));
 
   // The annotations laid out once now: what cannot be drawn is refused before any work.
-  figureOf(scene, frame, volume.units, volumeName(scene.volume), 0, flags.output);
+  figureOf(scene, frame, volume.units, volumeStem(scene.volume), 0, flags.output);
   auto context = GlContext::create(backend);
   Raycaster raycaster(*context);
   raycaster.upload(volume, frame.settings().textureFormat);
@@ -77,7 +78,7 @@ void runRender(const RenderFlags& flags) {
   if (frame.settings().maxError) description["max_error"] = accuracy.toJson();
   writeImage(
       flags.output,
-      annotated(image, scene, frame, volume.units, volumeName(scene.volume), 0, flags.output),
+      annotated(image, scene, frame, volume.units, volumeStem(scene.volume), 0, flags.output),
       description.dump());
   double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/figure.hpp"
 #include "core/file_write.hpp"
+#include "core/paths.hpp"
 #include "io/annotate.hpp"
 
 namespace volray {
@@ -99,20 +100,11 @@ void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, cons
   }
 }
 
-std::string volumeName(const std::string& path) {
-  std::filesystem::path name = std::filesystem::path(path).filename();
-  if (name.extension() == ".gz") name = name.stem();
-  return name.stem().string();
-}
-
 namespace {
 // Whether the image written at `output` carries the annotations: EXR holds the render
 // alone unless asked.
 bool annotates(const Annotations& a, const std::string& output) {
-  std::string ext = std::filesystem::path(output).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return a.any() && (ext != ".exr" || a.exr);
+  return a.any() && (lowerExtension(output) != ".exr" || a.exr);
 }
 }  // namespace
 
@@ -134,8 +126,7 @@ Image annotated(Image image, const Scene& scene, const Frame& frame, const std::
 }
 
 void checkImageExtension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::string e = lowerExtension(path);
   if (e != ".png" && e != ".tif" && e != ".tiff" && e != ".exr")
     throw Error(path, "unsupported image extension (use .png, .tif or .exr)");
 }

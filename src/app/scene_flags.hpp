@@ -55,8 +55,6 @@ Image annotated(Image image, const Scene& scene, const Frame& frame, const std::
                 const std::string& name, int index, const std::string& output);
 // The size of the image written at `output` for this scene: the render's, or the figure's.
 glm::ivec2 writtenSize(const Scene& scene, const std::string& output);
-// The name a label's {name} gives a volume: its file name without the extension(s).
-std::string volumeName(const std::string& path);
 
 // The input and the scene settings as flags: one flag per row of core's settingKeys()
 // (--step, --blend, ...), each turned into a ScenePatch entry, so a flag is checked by the

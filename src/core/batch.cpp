@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "core/placeholders.hpp"
 #include "core/scene.hpp"
 
@@ -25,12 +26,6 @@ struct Views {
   std::vector<Json> cameras;  // "views"
 };
 
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 // A movie job's fps and quality: the command line's over the manifest's over the defaults.
 Movie movieOf(const std::string& path, const MovieSettings& own, const MovieSettings& flags) {
   Movie m;
@@ -45,14 +40,6 @@ std::string absolute(const std::string& path, const std::string& base) {
   fs::path p(path);
   if (p.is_relative() && !base.empty()) p = fs::path(base) / p;
   return fs::absolute(p).lexically_normal().string();
-}
-
-// "ct.nii.gz" -> "ct", "brain.vti" -> "brain": the extension, and one more under ".gz"
-// (core cannot see io's format table; this rule needs none).
-std::string volumeStem(const std::string& path) {
-  fs::path name = fs::path(path).filename();
-  if (name.extension() == ".gz") name = name.stem();
-  return name.stem().string();
 }
 
 // Volume paths absolute, so that each view's scene (also written beside its image) reads
@@ -288,12 +275,6 @@ BatchPlan planOrbitBatch(const std::string& scenePath, const std::vector<std::st
   return plan;
 }
 
-static std::string degrees(double d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g degrees", d);
-  return buf;
-}
-
 bool isMovieOutput(const std::string& path) {
   std::string ext = lowerExtension(path);
   return ext == ".mp4" || ext == ".webm" || ext == ".gif";
@@ -320,8 +301,8 @@ Json Orbit::camera(const Json& base, int k, const std::string& where) const {
     case OrbitKind::elevation: {
       double start = number("elevation");
       if (std::abs(start) + angle >= 90)
-        throw Error(where, "a sweep of +-" + degrees(angle) + " from an elevation of " +
-                               degrees(start) + " passes a pole (keep |elevation| < 90)");
+        throw Error(where, "a sweep of +-" + readable(angle) + " degrees from an elevation of " +
+                               readable(start) + " degrees passes a pole (keep |elevation| < 90)");
       camera["elevation"] = start + angle * wave;
       break;
     }

@@ -63,8 +63,7 @@ void drawCube(Figure& fig, const Camera& cam, glm::dvec2 c, double half, int fon
   for (const MarkerLetter& face : markerLetters(cam)) {
     if (face.towardViewer <= 1e-6) continue;  // faces away: hidden by the cube
     // The face's corners: its normal plus the four sign pairs of the other two axes.
-    glm::dvec3 n = face.world, e1 = glm::dvec3(n.y != 0 || n.z != 0, n.x != 0, 0);
-    if (n.z != 0) e1 = {1, 0, 0};
+    glm::dvec3 n = face.world, e1 = n.x != 0 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
     glm::dvec3 e2 = glm::cross(n, e1);
     std::vector<glm::dvec2> corners;
     for (auto [s, t] : std::array<std::pair<int, int>, 4>{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}})

@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
+#include "core/paths.hpp"
 
 namespace volray {
 
@@ -352,9 +353,7 @@ LabelTable LabelTable::covering(const std::vector<int>& values) const {
 }
 
 LabelTable readLabelTable(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
+  std::string ext = lowerExtension(path);
   LabelTable t;
   if (isSegmentation(path)) {
     t = readSegNrrd(path);

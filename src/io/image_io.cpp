@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/file_write.hpp"
+#include "core/paths.hpp"
 #include "io/quiet_stderr.hpp"
 
 namespace fs = std::filesystem;
@@ -23,12 +24,6 @@ namespace fs = std::filesystem;
 namespace volray {
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string e = fs::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
-}
 
 template <class T>
 std::vector<T> quantise(const Image& image, double maxValue) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -145,12 +146,6 @@ std::vector<std::string> codecArgs(const std::string& ext, MovieQuality q) {
       "gif"};
 }
 
-std::string extensionOf(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
 
 void requireMovieEncoder(const std::string& who) {
@@ -174,7 +169,7 @@ int countMovieFrames(const std::string& path) {
 
 void encodeMovie(const Movie& movie, int frames, const Alongside& alongside) {
   if (frames < 1) throw Error(movie.path, "a movie needs at least one frame");
-  std::string ext = extensionOf(movie.path);
+  std::string ext = lowerExtension(movie.path);
   writeThroughTemporary(
       movie.path,
       [&](const std::string& temporary) {

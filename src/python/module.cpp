@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/figure.hpp"
 #include "core/frame.hpp"
+#include "core/paths.hpp"
 #include "core/reference.hpp"
 #include "core/scene.hpp"
 #include "gl/context.hpp"
@@ -304,6 +305,7 @@ PYBIND11_MODULE(_volray, m) {
         [](const std::string& path, py::array_t<float> image, const std::string& description) {
           writeImage(path, fromArray(image, path), description);
         });
+  m.def("volume_stem", &volumeStem);
   m.def("read_image", [](const std::string& path) { return toArray(readImage(path)); });
   m.def("check_scene",
         [](const std::string& json, const std::string& source, const std::string& baseDir) {

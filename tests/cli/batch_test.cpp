@@ -57,11 +57,6 @@ struct BatchDir {
   }
 };
 
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 std::set<std::string> expectedImages(int frames) {
   std::set<std::string> names;
   for (const char* v : {"a", "b"})
@@ -147,7 +142,7 @@ TEST(Batch, AKilledBatchResumesWithoutRedoingFinishedImages) {
   for (const auto& [n, time] : finished) EXPECT_EQ(fs::last_write_time(d.out(n)), time) << n;
   for (const auto& n : expectedImages(12)) {
     if (n.substr(n.size() - 4) == ".png") {
-      EXPECT_EQ(bytes(d.out(n)), bytes(reference.out(n))) << n;
+      EXPECT_EQ(test::readFile(d.out(n)), test::readFile(reference.out(n))) << n;
     }
   }
 }
@@ -159,7 +154,7 @@ TEST(Batch, TwoWorkersMakeTheSameImagesAsOne) {
   EXPECT_NE(r.output.find("8 done"), std::string::npos) << r.output;
   for (const auto& n : expectedImages(4)) {
     if (n.substr(n.size() - 4) == ".png") {
-      EXPECT_EQ(bytes(one.out(n)), bytes(two.out(n))) << n;
+      EXPECT_EQ(test::readFile(one.out(n)), test::readFile(two.out(n))) << n;
     }
   }
 }
@@ -177,7 +172,8 @@ TEST(Batch, TheShortFormAndTheEglBackend) {
           "--azimuth 30 -o '" + d.dir.file("sized/{frame}.png") + "' " + d.dir.file("a.vti"));
   ASSERT_EQ(sized.status, 0) << sized.output;
   EXPECT_EQ(readImage(d.dir.file("sized/1.png")).width, 20);
-  EXPECT_NE(bytes(d.dir.file("sized/1.png.json")).find("\"azimuth\": 210.0"), std::string::npos);
+  EXPECT_NE(test::readFile(d.dir.file("sized/1.png.json")).find("\"azimuth\": 210.0"),
+            std::string::npos);
   EXPECT_NE(run("batch --scene " + d.dir.file("scene.json") + " --step -1 -o x.png " +
                 d.dir.file("a.vti"))
                 .output.find("--step (/render/step): must be positive"),

@@ -40,11 +40,6 @@ bool haveFfmpeg() {
     GTEST_SKIP() << "ffmpeg is not installed";                                         \
   }
 
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 struct MovieDir {
   test::TempDir dir;
   explicit MovieDir(int width = 96, int height = 80) {
@@ -79,7 +74,7 @@ TEST(Movie, EveryFrameIsInTheFileAndTheFirstIsTheRenderOfItsView) {
     EXPECT_EQ(countMovieFrames(movie), 24) << ext;
     EXPECT_FALSE(fs::exists(movie + ".frames")) << "the frames stay after the encode";
     // The sidecar holds the scene and each frame's camera.
-    auto sidecar = nlohmann::json::parse(bytes(movie + ".json"));
+    auto sidecar = nlohmann::json::parse(test::readFile(movie + ".json"));
     EXPECT_EQ(sidecar["movie"]["frames"], 24);
     EXPECT_EQ(sidecar["cameras"].size(), 24u);
     EXPECT_DOUBLE_EQ(sidecar["cameras"][6]["azimuth"].get<double>(), 90.0);
@@ -145,7 +140,8 @@ TEST(Movie, AKilledMovieJobResumedEqualsAnUninterruptedOne) {
   EXPECT_EQ(done + skipped, 16) << r.output;
   EXPECT_GE(skipped, int(kept) - 2) << r.output;
   EXPECT_GE(skipped, 2) << r.output;
-  EXPECT_EQ(bytes(killed.dir.file("blob.mp4")), bytes(whole.dir.file("blob.mp4")));
+  EXPECT_EQ(test::readFile(killed.dir.file("blob.mp4")),
+            test::readFile(whole.dir.file("blob.mp4")));
   // Resumed again: nothing to do, the movie stays.
   auto again = run(killed.batch(16, "{name}.mp4", "--resume"));
   EXPECT_NE(again.output.find("0 done, 16 skipped"), std::string::npos) << again.output;
@@ -161,14 +157,14 @@ TEST(Movie, ShardsMakeTheMovieOfOneProcess) {
   EXPECT_FALSE(fs::exists(shards.dir.file("blob.gif")));
   auto second = run(shards.batch(9, "{name}.gif", "--shard 2/2"));
   ASSERT_EQ(second.status, 0) << second.output;
-  EXPECT_EQ(bytes(shards.dir.file("blob.gif")), bytes(one.dir.file("blob.gif")));
+  EXPECT_EQ(test::readFile(shards.dir.file("blob.gif")), test::readFile(one.dir.file("blob.gif")));
 }
 
 TEST(Movie, OrbitsTurnRockAndSweepTheCamera) {
   MovieDir d(16, 16);
   auto camera = [&](const std::string& dir, int k) {
     return nlohmann::json::parse(
-        bytes(d.dir.file(dir + "/" + std::to_string(k) + ".png.json")))["camera"];
+        test::readFile(d.dir.file(dir + "/" + std::to_string(k) + ".png.json")))["camera"];
   };
   ASSERT_EQ(run(d.batch(8, "rock/{frame}.png", "--orbit-kind rock --orbit-angle 20")).status, 0);
   ASSERT_EQ(run(d.batch(8, "sweep/{frame}.png", "--orbit-kind elevation --orbit-angle 40")).status,

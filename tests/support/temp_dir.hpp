@@ -11,6 +11,12 @@
 
 namespace volray::test {
 
+// A file's bytes ("" when it cannot be read).
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 class TempDir {
  public:
   TempDir() {
@@ -30,10 +36,7 @@ class TempDir {
   void write(const std::string& name, const std::string& bytes) const {
     std::ofstream(file(name), std::ios::binary) << bytes;
   }
-  std::string read(const std::string& name) const {
-    std::ifstream in(file(name), std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
+  std::string read(const std::string& name) const { return readFile(file(name)); }
 
  private:
   std::filesystem::path path_;

@@ -9,6 +9,7 @@
 #include "app/view/viewer_app.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
+#include "core/paths.hpp"
 #include "core/tf_formats.hpp"
 #include "io/image_io.hpp"
 #include "render/accuracy_search.hpp"
@@ -126,7 +127,7 @@ void Viewer::screenshot(const std::string& path, int width, int height) {
   // With the scene's annotations, as `volray render` of the saved scene draws them.
   Frame frame = model_->frame(width, height, true);
   writeImage(path, annotated(raycaster_.render(frame), model_->scene(), frame, volume_->units,
-                             volumeName(model_->scene().volume), 0, path));
+                             volumeStem(model_->scene().volume), 0, path));
   report("wrote " + path + " (" + std::to_string(width) + " x " + std::to_string(height) + ")",
          false);
 }
