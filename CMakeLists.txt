@@ -60,7 +60,7 @@ add_library(volray_core STATIC
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
   src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp src/core/labels.cpp src/core/reference_layers.cpp
   src/core/scene_volumes.cpp
-  src/core/layers.cpp src/core/annotations.cpp src/core/figure.cpp)
+  src/core/layers.cpp src/core/annotations.cpp src/core/figure.cpp src/core/slice.cpp)
 target_include_directories(volray_core PUBLIC src)
 target_compile_definitions(volray_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 find_package(Threads REQUIRED)
@@ -104,17 +104,18 @@ target_link_libraries(volray_window PUBLIC volray_gl PRIVATE PkgConfig::GLFW vol
 
 # --- app/view: the viewer's model (plain C++, unit-tested) and its window and panels ---
 add_library(volray_view_model STATIC src/app/view/tf_edit.cpp src/app/view/camera_control.cpp
-  src/app/view/viewer_model.cpp src/app/view/recent_files.cpp src/app/view/input_replay.cpp)
+  src/app/view/viewer_model.cpp src/app/view/recent_files.cpp src/app/view/input_replay.cpp
+  src/app/view/slice_views.cpp)
 target_link_libraries(volray_view_model PUBLIC volray_core PRIVATE volray_warnings)
 
 # --- app: the volray command -----------------------------------------------------------
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
   src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp
-  src/app/batch_workers.cpp src/app/batch_movies.cpp
+  src/app/batch_workers.cpp src/app/batch_movies.cpp src/app/slice_command.cpp
   src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/viewer_actions.cpp
   src/app/view/tf_editor_panel.cpp
-  src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp)
+  src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp src/app/view/slice_panel.cpp)
 target_link_libraries(volray PRIVATE volray_io volray_render volray_window volray_view_model
                       PkgConfig::IMGUI PkgConfig::GLFW CLI11::CLI11 volray_warnings)
 

@@ -17,12 +17,12 @@ volray_test(volray_unit_tests unit
   core/preintegration_test.cpp
   core/tf_formats_test.cpp core/reference_test.cpp core/accuracy_test.cpp core/lighting_test.cpp
   gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp
-  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp core/figure_test.cpp)
+  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp core/figure_test.cpp core/slice_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_view_model_tests unit app/view/tf_edit_test.cpp
   app/view/camera_control_test.cpp app/view/viewer_model_test.cpp app/view/recent_files_test.cpp
-  app/view/input_replay_test.cpp)
+  app/view/input_replay_test.cpp app/view/slice_views_test.cpp)
 target_link_libraries(volray_view_model_tests PRIVATE volray_view_model)
 
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/volume/vti_test.cpp
@@ -79,7 +79,7 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(volray_bench bench/render_bench.cpp bench/preintegration_bench.cpp
   bench/bricks_bench.cpp
-  bench/feature_bench.cpp bench/load_bench.cpp bench/sample_cost_bench.cpp)
+  bench/feature_bench.cpp bench/load_bench.cpp bench/sample_cost_bench.cpp bench/slice_bench.cpp)
 target_include_directories(volray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(volray_bench PRIVATE VOLRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(volray_bench PRIVATE benchmark::benchmark volray_render volray_io

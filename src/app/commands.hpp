@@ -18,5 +18,6 @@ Command addReferenceCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addBatchCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
+Command addSliceCommand(CLI::App& app);
 
 }  // namespace volray

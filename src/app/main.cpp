@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
       volray::addRenderCommand(app),    volray::addInfoCommand(app),
       volray::addCompareCommand(app),   volray::addTfCommand(app),
       volray::addReferenceCommand(app), volray::addBenchCommand(app),
-      volray::addBatchCommand(app),     volray::addViewCommand(app)};
+      volray::addBatchCommand(app),     volray::addViewCommand(app),
+      volray::addSliceCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,13 @@
 
 namespace volray {
 
+double roundLength(double x) {
+  double decade = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= x) return m * decade;
+  return decade;
+}
+
 namespace {
 
 // The sizes every part is laid out by, from the font size: a band of 5.5 text heights
@@ -33,14 +40,6 @@ std::string format(const char* spec, double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, spec, v);
   return buf;
-}
-
-// The largest 1, 2 or 5 times a power of ten not above `x` (x > 0).
-double roundDown(double x) {
-  double decade = std::pow(10.0, std::floor(std::log10(x)));
-  for (double m : {5.0, 2.0, 1.0})
-    if (m * decade <= x) return m * decade;
-  return decade;
 }
 
 // A rectangle as a polygon.
@@ -136,7 +135,7 @@ void layoutColorBar(Figure& fig, const FigureInputs& in, const std::string& unit
     fig.polygons.push_back(box(x, top + plot, x + 1, top + plot + strip, glm::dvec4(color, 1)));
   }
   // Ticks at round values, as many as fit four characters apart.
-  double step = roundDown((hi - lo) / std::max(1.0, (x1 - x0) / (4.5 * m.font)));
+  double step = roundLength((hi - lo) / std::max(1.0, (x1 - x0) / (4.5 * m.font)));
   for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
     double x = x0 + (t - lo) / (hi - lo) * (x1 - x0);
     fig.polygons.push_back(box(x - 0.5, top + plot + strip, x + 0.5,
@@ -166,12 +165,12 @@ void layoutScaleBar(Figure& fig, const Annotations& a, const FigureInputs& in, F
                                    : 2 * glm::length(cam.focalPoint - cam.position) *
                                          std::tan(glm::radians(cam.viewAngle) / 2);
   double pxPerMm = in.height / viewHeight, room = r.x1 - r.x0 - 2 * m.pad;
-  double mm = a.scaleBarLength.value_or(roundDown(0.8 * room / pxPerMm)), px = mm * pxPerMm;
+  double mm = a.scaleBarLength.value_or(roundLength(0.8 * room / pxPerMm)), px = mm * pxPerMm;
   if (px > room)
     throw Error("/annotations/scale_bar_length",
                 format("%g mm", mm) + " is " + format("%.0f", px) + " px here, wider than the " +
                     format("%.0f", room) + " px of its place: at most " +
-                    format("%g mm", roundDown(room / pxPerMm)));
+                    format("%g mm", roundLength(room / pxPerMm)));
   if (px < 2)
     throw Error("/annotations/scale_bar_length",
                 format("%g mm", mm) + " is under 2 px here: choose a longer length");

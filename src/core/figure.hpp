@@ -64,6 +64,9 @@ glm::ivec2 figureSize(const Annotations& a, int width, int height);
 // scale bar's length does not fit its place.
 Figure layoutFigure(const Annotations& a, const FigureInputs& in);
 
+// The largest 1, 2 or 5 times a power of ten not above `x` (x > 0): a scale bar's length.
+double roundLength(double x);
+
 struct Scene;
 class Frame;
 // The figure of `scene`'s annotations over a frame of it: `units` the volume's, `name` and

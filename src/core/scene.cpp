@@ -200,6 +200,7 @@ Scene Scene::parse(const Json& json, const std::string& source, const std::strin
     scene.shadingGiven = json["render"].contains("shading");
     parseRender(*r, scene.render);
   }
+  if (auto s = f.object("slices")) scene.slices = parseSliceViews(*s);
   // Last: a label's fields are checked against the scene read so far.
   if (auto a = f.object("annotations"))
     scene.annotations = parseAnnotations(*a, scene.labelFields());
@@ -285,6 +286,7 @@ Json Scene::toJson() const {
   j["camera"] = cameraSpecJson(camera);
   j["render"] = renderSettingsJson(render);
   if (annotations != Annotations{}) j["annotations"] = annotationsJson(annotations);
+  if (slices != SliceViews{}) j["slices"] = sliceViewsJson(slices);
   return j;
 }
 

@@ -13,6 +13,7 @@
 #include "core/camera.hpp"
 #include "core/scene_patch.hpp"
 #include "core/settings.hpp"
+#include "core/slice.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
@@ -95,6 +96,7 @@ struct Scene {
   CameraSpec camera;
   RenderSettings render;
   Annotations annotations;  // drawn on the image by the commands that write one
+  SliceViews slices;        // the viewer's layout and slice views, `volray slice`
   // Whether the scene (or a flag) set render.shading: a TF file's technique (a Slicer .vp's
   // shade flag and coefficients) applies only when it did not.
   bool shadingGiven = false;

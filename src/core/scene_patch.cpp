@@ -95,6 +95,29 @@ static std::vector<SettingKey> annotationKeys() {
   };
 }
 
+// The slice views (core/slice.hpp, CONTRACT §15): the viewer's layout, `volray slice`.
+static std::vector<SettingKey> sliceKeys() {
+  return {
+      {"layout", nullptr, "/slices/layout", Kind::text,
+       "The viewer's views: " + enumChoices<ViewLayout>() +
+           " (four-up: axial, 3D / coronal, sagittal; conventional: 3D over three slices)"},
+      {"convention", nullptr, "/slices/convention", Kind::text,
+       enumChoices<SliceConvention>() +
+           " (radiological: the patient's left on the image's right, the default)"},
+      {"slice-align", nullptr, "/slices/align", Kind::text,
+       enumChoices<SliceAlign>() + " (world: the patient frame's planes; volume: the "
+                                   "volume's own planes nearest to them)"},
+      {"crosshair", nullptr, "/slices/crosshair", Kind::triple,
+       "The point the slices pass through, LPS mm (default: the volume's centre)"},
+      {"slice-window", nullptr, "/slices/window", Kind::number,
+       "The slices' window width, data units (default: 0.5th to 99.5th percentile)"},
+      {"slice-level", nullptr, "/slices/level", Kind::number,
+       "The slices' window centre, data units"},
+      {"slice-tf-colors", nullptr, "/slices/tf_colors", Kind::boolean,
+       "The TF's colours over the slices' grey, by its opacity"},
+  };
+}
+
 // The render, camera and TF settings.
 static std::vector<SettingKey> renderKeys() {
   return {
@@ -179,6 +202,7 @@ const std::vector<SettingKey>& settingKeys() {
     std::vector<SettingKey> k = renderKeys();
     for (SettingKey& v : volumeKeys()) k.push_back(std::move(v));
     for (SettingKey& v : annotationKeys()) k.push_back(std::move(v));
+    for (SettingKey& v : sliceKeys()) k.push_back(std::move(v));
     return k;
   }();
   return keys;

@@ -307,6 +307,7 @@ PYBIND11_MODULE(_volray, m) {
         });
   m.def("volume_stem", &volumeStem);
   m.def("read_image", [](const std::string& path) { return toArray(readImage(path)); });
+  m.def("read_image_description", &readImageDescription);
   m.def("check_scene",
         [](const std::string& json, const std::string& source, const std::string& baseDir) {
           return sceneOf(json, source, baseDir, {}).toJson().dump();

@@ -13,6 +13,7 @@ command line exits 1 naming it; WM_DELETE_WINDOW (the window manager's close) ex
 With a label map over the phantom (CONTRACT §12): a click in the view picks the label
 under the pointer by name; unchecking a label in the volumes panel removes its colour
 from the view, Ctrl+Z brings it back, and the saved scene lists the visible labels.
+The slice views (tests/view/slice_session.py): four-up, the wheel, a click, the layouts.
 Exits 77 (skipped) when the X tools are missing outside CI.
 """
 import json
@@ -24,6 +25,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import x11_session as x11  # noqa: E402
+import slice_session  # noqa: E402
 
 VOLRAY, WORK = sys.argv[1], sys.argv[2]
 VOLUME = next((v for v in sys.argv[3:] if os.path.exists(v)), None) or sys.exit("no volume")
@@ -251,6 +253,7 @@ def main():
             rc = None
         check(rc == 0, "closing the window exits 0 (got %s)" % rc)
         check_labels(display)
+        slice_session.check_slices(VOLRAY, WORK, VOLUME, WINDOW, display, check)
     finally:
         x11.shut_down(viewer, xvfb)
     if FAILURES:

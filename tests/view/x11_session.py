@@ -79,14 +79,15 @@ def between_frames(viewer, *args):
         viewer.send_signal(signal.SIGCONT)
 
 
-def capture(window, view, path):
-    """The window (view None) or the view's rectangle at its top left, from the X server."""
+def capture(window, view, path, at=(0, 0)):
+    """The window (view None) or a rectangle of the view's size at `at` (its top left by
+    default), from the X server."""
     xwd = subprocess.run(["xwd", "-silent", "-id", window], capture_output=True, timeout=30,
                          check=True).stdout
     pnm = subprocess.run(["xwdtopnm"], input=xwd, capture_output=True, timeout=30,
                          check=True).stdout
     if view is not None:
-        pnm = subprocess.run(["pnmcut", "-left", "0", "-top", "0", "-width", str(view[0]),
+        pnm = subprocess.run(["pnmcut", "-left", str(at[0]), "-top", str(at[1]), "-width", str(view[0]),
                               "-height", str(view[1])], input=pnm, capture_output=True,
                              timeout=30, check=True).stdout
     png = subprocess.run(["pnmtopng"], input=pnm, capture_output=True, timeout=30,
@@ -180,7 +181,7 @@ def start_viewer(volray, args, log_path, timeout=60):
     while time.time() < deadline and viewer.poll() is None:
         time.sleep(0.1)
         log.seek(0)
-        m = re.search(r"view (\d+) x (\d+) at \(0, 0\).*first frame after (\d+) ms", log.read())
+        m = re.search(r"view (\d+) x (\d+) at \(\d+, \d+\).*first frame after (\d+) ms", log.read())
         if m:
             window = xdotool("search", "--sync", "--onlyvisible", "--name", "^volray").split()[0]
             xdotool("windowfocus", "--sync", window)

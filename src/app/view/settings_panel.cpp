@@ -34,6 +34,12 @@ const std::vector<std::pair<const char*, const char*>>& keyBindings() {
       {"Ctrl+Q, Esc", "quit (Esc closes this help first)"},
       {"TF: click / drag / right-click", "add / move / remove a point"},
       {"drop a file on the window", "open a volume, scene or TF file"},
+      {"l", "next layout: 3D, four-up, conventional, axial, coronal, sagittal"},
+      {"double-click a view", "maximise it, and back"},
+      {"slice: wheel, Up/Down, PgUp/PgDn", "move the slice a voxel step (Shift: ten)"},
+      {"slice: click, left-drag", "move the crosshair (the other slices follow)"},
+      {"slice: right-drag", "window/level of the slices (right: wider, up: higher)"},
+      {"slice: middle-drag, Ctrl+wheel", "pan, zoom"},
   };
   return bindings;
 }
@@ -122,6 +128,28 @@ void drawCropping(ViewerModel& model) {
     });
     ImGui::TextDisabled("normal %.2f %.2f %.2f (kept side)", p.normal.x, p.normal.y, p.normal.z);
   }
+}
+
+// The layout and the slice views (CONTRACT §15), as the scene's "slices" holds them.
+void drawViews(ViewerModel& model) {
+  SliceViews& s = model.slices;
+  enumCombo("layout (l)", s.layout);
+  if (s.layout == ViewLayout::threeD) return;
+  enumCombo("convention", s.convention);
+  enumCombo("planes", s.align);
+  ImGui::Checkbox("TF colours in the slices", &s.tfColors);
+  ImGui::TextUnformatted("window:");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("auto")) s.windowLevel.reset();
+  for (const std::string& name : windowPresetNames()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton(name.c_str())) s.windowLevel = windowPreset(name);
+  }
+  if (s.windowLevel)
+    ImGui::TextDisabled("W %.5g  L %.5g (right-drag in a slice)", s.windowLevel->window,
+                        s.windowLevel->level);
+  const glm::dvec3& c = model.sliceState.crosshair;
+  ImGui::TextDisabled("crosshair (%.1f, %.1f, %.1f) mm LPS", c.x, c.y, c.z);
 }
 
 // The optical model and single scattering's albedo, phase function, light and shadows, as
@@ -329,6 +357,7 @@ void SettingsPanel::draw(ViewerModel& model, const FrameInfo& info, const Viewer
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) drawFiles(model, actions);
   if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen))
     drawPresets(model, actions);
+  if (ImGui::CollapsingHeader("Views", ImGuiTreeNodeFlags_DefaultOpen)) drawViews(model);
   if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) drawRendering(model);
   if (ImGui::CollapsingHeader("Light")) drawLighting(model);
   if (ImGui::CollapsingHeader("Crop and clip")) drawCropping(model);

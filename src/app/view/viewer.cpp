@@ -34,6 +34,7 @@ Viewer::Viewer(const ViewOptions& options, std::unique_ptr<Volume> volume,
   });
   glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int) {
     self(w)->noteEvent();
+    if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) self(w)->notePress();
     self(w)->input_.changed(InputReplay::Kind::button, button, action == GLFW_PRESS);
   });
   double x = 0, y = 0;
@@ -76,12 +77,11 @@ void Viewer::run() {
     ImGui::NewFrame();
     int fbWidth = 0, fbHeight = 0;
     glfwGetFramebufferSize(window_.handle(), &fbWidth, &fbHeight);
-    viewWidth_ = std::max(fbWidth - int(kPanelWidth), 16);
-    viewHeight_ = std::max(fbHeight - int(kTfHeight), 16);
-    handleViewMouse();
+    placeViews(std::max(fbWidth - int(kPanelWidth), 16), std::max(fbHeight - int(kTfHeight), 16));
+    if (has3d_) handleViewMouse();
     drawPanels(fbWidth, fbHeight);
     ImGui::Render();
-    rendered = renderVolume();
+    rendered = has3d_ && renderVolume();
     renderThumbnail();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbWidth, fbHeight);
@@ -89,9 +89,10 @@ void Viewer::run() {
     glClear(GL_COLOR_BUFFER_BIT);
     glm::ivec2 size = displaySize_;
     // The view's top-left corner is the window's; GL counts rows from the bottom.
-    if (display_)
-      glBlitNamedFramebuffer(display_.id(), 0, 0, 0, size.x, size.y, 0, fbHeight - viewHeight_,
-                             viewWidth_, fbHeight, GL_COLOR_BUFFER_BIT,
+    if (display_ && has3d_)
+      glBlitNamedFramebuffer(display_.id(), 0, 0, 0, size.x, size.y, viewX_,
+                             fbHeight - viewY_ - viewHeight_, viewX_ + viewWidth_,
+                             fbHeight - viewY_, GL_COLOR_BUFFER_BIT,
                              info_.fullQuality ? GL_NEAREST : GL_LINEAR);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window_.handle());
@@ -112,9 +113,9 @@ void Viewer::run() {
     if (first) {
       first = false;
       std::printf(
-          "volray view: view %d x %d at (0, 0) of a %d x %d window; first frame after "
+          "volray view: view %d x %d at (%d, %d) of a %d x %d window; first frame after "
           "%.0f ms\n",
-          viewWidth_, viewHeight_, fbWidth, fbHeight, secondsSinceStart() * 1000);
+          viewWidth_, viewHeight_, viewX_, viewY_, fbWidth, fbHeight, secondsSinceStart() * 1000);
       std::fflush(stdout);
     }
   }
@@ -143,9 +144,66 @@ void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
   // CT in Hounsfield units by the same test that picks the CT preset (core/transfer_function).
   bool ct = defaultPresetFor(volume_->minValue, volume_->maxValue) == "ct-bone";
   tf_.setVolume(volume_->histogram(256), ct ? "HU" : "");
+  slices_.reset();
   thumbnails_.clear();
   lastKey_.clear();
   glfwSetWindowTitle(window_.handle(), windowTitle(scene.volume).c_str());
+}
+
+void Viewer::placeViews(int width, int height) {
+  areaWidth_ = width, areaHeight_ = height;
+  if (doubleClick_) {  // over a view: maximise it, or restore the layout
+    for (const ViewRect& r : views_)
+      if (r.contains(doubleClick_->x, doubleClick_->y) &&
+          (maximised_ || layoutViews(model_->slices.layout, {}, width, height).size() > 1))
+        toggleMaximised(r.kind);
+    doubleClick_.reset();
+  }
+  std::vector<ViewRect> views = layoutViews(model_->slices.layout, maximised_, width, height);
+  if (views != views_) {  // where each view is, for a person and for tests/view
+    std::string text;
+    for (const ViewRect& r : views)
+      text += (text.empty() ? "" : ", ") +
+              std::string(r.kind == ViewKind::threeD ? "3d" : toString(planeOf(r.kind))) + " " +
+              std::to_string(r.width) + " x " + std::to_string(r.height) + " at (" +
+              std::to_string(r.x) + ", " + std::to_string(r.y) + ")";
+    std::printf("volray view: views %s\n", text.c_str());
+    std::fflush(stdout);
+  }
+  views_ = std::move(views);
+  has3d_ = false;
+  for (const ViewRect& r : views_)
+    if (r.kind == ViewKind::threeD)
+      has3d_ = true, viewX_ = r.x, viewY_ = r.y, viewWidth_ = r.width, viewHeight_ = r.height;
+  // Without a 3D view, screenshots and saved scenes keep the whole area's size.
+  if (!has3d_) viewX_ = viewY_ = 0, viewWidth_ = width, viewHeight_ = height;
+}
+
+void Viewer::notePress() {
+  // Timed by the events, not by frames: ImGui's double-click (frame times) misses one that
+  // arrives behind a slow frame.
+  double x = 0, y = 0, t = glfwGetTime();
+  glfwGetCursorPos(window_.handle(), &x, &y);
+  if (t - lastPress_ < 0.4 && std::abs(x - lastPressAt_.x) + std::abs(y - lastPressAt_.y) < 5) {
+    doubleClick_ = ImVec2(float(x), float(y));
+    lastPress_ = -1;
+    return;
+  }
+  lastPress_ = t, lastPressAt_ = ImVec2(float(x), float(y));
+}
+
+void Viewer::toggleMaximised(ViewKind kind) {
+  maximised_ = maximised_ ? std::nullopt : std::optional<ViewKind>(kind);
+  std::printf("volray view: %s the %s view\n", maximised_ ? "maximised" : "restored",
+              kind == ViewKind::threeD ? "3D" : toString(planeOf(kind)));
+  std::fflush(stdout);
+}
+
+void Viewer::setLayout(ViewLayout layout) {
+  model_->slices.layout = layout;
+  maximised_.reset();
+  std::printf("volray view: layout %s\n", toString(layout));
+  std::fflush(stdout);
 }
 
 double Viewer::waitSeconds() const {
@@ -201,6 +259,8 @@ void Viewer::onKey(int key, int action, int mods) {
       screenshot(settings_.screenshotPath(), 0, 0);
     } else if (key == GLFW_KEY_DELETE) {
       tf_.removeSelected(*model_);
+    } else if (!ctrl && key == GLFW_KEY_L) {
+      setLayout(nextLayout(model_->slices.layout));
     } else if (!ctrl && key == GLFW_KEY_R) {
       model_->camera = model_->resetCamera();
     } else if (!ctrl && key >= GLFW_KEY_1 && key <= GLFW_KEY_6) {
@@ -223,8 +283,10 @@ void Viewer::handleViewMouse() {
     noteEvent();
   ImVec2 delta(io.MousePos.x - lastMouse_.x, io.MousePos.y - lastMouse_.y);
   lastMouse_ = io.MousePos;
-  bool inView = io.MousePos.x >= 0 && io.MousePos.y >= 0 && io.MousePos.x < viewWidth_ &&
-                io.MousePos.y < viewHeight_ && !io.WantCaptureMouse;
+  bool inView = io.MousePos.x >= viewX_ && io.MousePos.y >= viewY_ &&
+                io.MousePos.x < viewX_ + viewWidth_ && io.MousePos.y < viewY_ + viewHeight_ &&
+                !io.WantCaptureMouse;
+
   Camera& camera = model_->camera;
   if (drag_ == Drag::none && inView) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
@@ -254,7 +316,8 @@ void Viewer::handleViewMouse() {
     // A click that did not move picks the label under the pointer (CONTRACT §12).
     if (drag_ == Drag::rotate && !model_->state.layers.empty() &&
         std::abs(io.MousePos.x - pressedAt_.x) + std::abs(io.MousePos.y - pressedAt_.y) < 3) {
-      picked_ = model_->labelAt(viewWidth_, viewHeight_, pressedAt_.x, pressedAt_.y);
+      picked_ =
+          model_->labelAt(viewWidth_, viewHeight_, pressedAt_.x - viewX_, pressedAt_.y - viewY_);
       if (!picked_.empty()) std::printf("volray view: picked %s\n", picked_.c_str());
       std::fflush(stdout);
     }
@@ -289,29 +352,31 @@ void Viewer::handleViewMouse() {
 void Viewer::drawPanels(int fbWidth, int fbHeight) {
   constexpr ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
-  ImGui::SetNextWindowPos(ImVec2(0, float(viewHeight_)));
-  ImGui::SetNextWindowSize(ImVec2(float(viewWidth_), float(fbHeight - viewHeight_)));
+  slices_.draw(*model_, views_, options_.logFrames);
+  if (slices_.active()) lastInput_ = glfwGetTime();
+  ImGui::SetNextWindowPos(ImVec2(0, float(areaHeight_)));
+  ImGui::SetNextWindowSize(ImVec2(float(areaWidth_), float(fbHeight - areaHeight_)));
   ImGui::Begin("Transfer function", nullptr, fixed);
   tf_.draw(*model_);
   ImGui::End();
   // With several volumes the right column's lower part is the volumes panel.
   float volumesHeight =
       model_->state.layers.empty() ? 0.0f : std::min(kVolumesHeight, 0.5f * fbHeight);
-  ImGui::SetNextWindowPos(ImVec2(float(viewWidth_), 0));
-  ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), float(fbHeight) - volumesHeight));
+  ImGui::SetNextWindowPos(ImVec2(float(areaWidth_), 0));
+  ImGui::SetNextWindowSize(ImVec2(float(fbWidth - areaWidth_), float(fbHeight) - volumesHeight));
   ImGui::Begin("volray   (h: help)", nullptr, fixed);
   settings_.draw(*model_, info_, actions());
   ImGui::End();
   if (volumesHeight > 0) {
-    ImGui::SetNextWindowPos(ImVec2(float(viewWidth_), float(fbHeight) - volumesHeight));
-    ImGui::SetNextWindowSize(ImVec2(float(fbWidth - viewWidth_), volumesHeight));
+    ImGui::SetNextWindowPos(ImVec2(float(areaWidth_), float(fbHeight) - volumesHeight));
+    ImGui::SetNextWindowSize(ImVec2(float(fbWidth - areaWidth_), volumesHeight));
     ImGui::Begin("volumes", nullptr, fixed);
     volumes_.draw(*model_, picked_);
     ImGui::End();
   }
   if (ImGui::IsAnyItemActive() || tf_.dragging()) lastInput_ = glfwGetTime();
   if (showHelp_) {
-    ImGui::SetNextWindowPos(ImVec2(viewWidth_ * 0.5f, viewHeight_ * 0.5f), ImGuiCond_Always,
+    ImGui::SetNextWindowPos(ImVec2(areaWidth_ * 0.5f, areaHeight_ * 0.5f), ImGuiCond_Always,
                             ImVec2(0.5f, 0.5f));
     ImGui::Begin("Help (h, ?, Esc to close)", &showHelp_,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);

@@ -14,12 +14,14 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/view/input_replay.hpp"
 #include "app/view/panels.hpp"
 #include "app/view/recent_files.hpp"
+#include "app/view/slice_panel.hpp"
 #include "app/view/viewer.hpp"
 #include "app/view/viewer_model.hpp"
 #include "gl/window.hpp"
@@ -47,6 +49,13 @@ class Viewer {
   double secondsSinceStart() const;
   void setVolume(std::unique_ptr<Volume> volume, const Scene& scene);
   double waitSeconds() const;
+  // The layout's views in the area left of the panels and above the TF editor; the 3D
+  // view's rectangle becomes viewX_, viewY_, viewWidth_, viewHeight_.
+  void placeViews(int width, int height);
+  void toggleMaximised(ViewKind kind);
+  // A left press (GLFW's callback): two within 0.4 s at one place are a double-click.
+  void notePress();
+  void setLayout(ViewLayout layout);
   void noteEvent() { lastEvent_ = glfwGetTime(); }
 
   // --- input -------------------------------------------------------------------------
@@ -116,7 +125,15 @@ class Viewer {
   std::string recentFile_ = RecentFiles::defaultFile();
   RecentFiles recent_;
   std::vector<std::string> presets_;  // built-in names, then user preset paths
-  int viewWidth_ = 0, viewHeight_ = 0;
+  int viewX_ = 0, viewY_ = 0, viewWidth_ = 0, viewHeight_ = 0;  // the 3D view
+  int areaWidth_ = 0, areaHeight_ = 0;                          // all the views
+  std::vector<ViewRect> views_;
+  std::optional<ViewKind> maximised_;
+  bool has3d_ = true;
+  double lastPress_ = -1;
+  ImVec2 lastPressAt_{0, 0};
+  std::optional<ImVec2> doubleClick_;
+  SlicePanel slices_;
   Drag drag_ = Drag::none;
   TransferFunction windowBase_;
   ImVec2 dragTotal_{0, 0};

@@ -69,6 +69,8 @@ ViewerModel::ViewerModel(Scene scene, const Volume& volume)
   quality.targetMs = state.render.interaction.targetMs;
   quality.idleSeconds = state.render.interaction.idleSeconds;
   camera = resetCamera();
+  slices = scene_.slices;
+  sliceState = SliceViewsModel(volume, slices);
 }
 
 void ViewerModel::setLayers(std::vector<FrameLayer> layers) {
@@ -136,6 +138,9 @@ Scene ViewerModel::sceneForView(int width, int height, const std::string& sceneF
   s.render.width = width;
   s.render.height = height;
   s.camera = specOf(camera);
+  s.slices = slices;
+  if (slices.layout != ViewLayout::threeD || slices.crosshair)
+    s.slices.crosshair = sliceState.crosshair;
   std::error_code ec;
   fs::path folder = fs::absolute(sceneFolder.empty() ? "." : sceneFolder, ec);
   auto relativeTo = [&](const std::string& path) {

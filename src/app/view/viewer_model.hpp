@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/view/slice_views.hpp"
 #include "core/camera.hpp"
 #include "core/frame.hpp"
 #include "core/scene.hpp"
@@ -88,6 +89,9 @@ class ViewerModel {
   Camera camera;
   EditHistory history;
   QualityPolicy quality;
+  // The layout and slice views (the scene's "slices", saved with it) and the crosshair.
+  SliceViews slices;
+  SliceViewsModel sliceState;
 
   const Scene& scene() const { return scene_; }
   const Volume& volume() const { return *volume_; }

@@ -1,0 +1,177 @@
+#include "app/view/slice_panel.hpp"
+
+// glad before GLFW, and GLFW without its own GL header.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace volray::view {
+
+namespace {
+const char* nameOf(ViewKind kind) {
+  return kind == ViewKind::axial ? "axial" : kind == ViewKind::coronal ? "coronal" : "sagittal";
+}
+ImU32 amber(float alpha = 1) {
+  return ImGui::GetColorU32(ImVec4(1, 0.85f, 0.3f, alpha));
+}
+}  // namespace
+
+WindowLevel SlicePanel::windowLevel(const ViewerModel& model) {
+  if (model.slices.windowLevel) return *model.slices.windowLevel;
+  if (!defaultWindow_) defaultWindow_ = defaultWindowLevel(model.volume());
+  return *defaultWindow_;
+}
+
+void SlicePanel::update(Drawn& d, const ViewerModel& model, const SliceGrid& grid,
+                        const WindowLevel& wl, bool logFrames) {
+  bool tfColors = model.slices.tfColors;
+  const SliceGrid& g = d.grid;
+  bool same = d.valid && g.width == grid.width && g.height == grid.height &&
+              g.pixelMm == grid.pixelMm && g.first == grid.first &&
+              g.frame.right == grid.frame.right && g.frame.down == grid.frame.down &&
+              d.windowLevel == wl && d.tfColors == tfColors &&
+              (!tfColors || d.tf == model.state.tf);
+  if (same) return;
+  auto start = std::chrono::steady_clock::now();
+  std::vector<float> values = reslice(model.volume(), grid);
+  double resliceMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  Image image = sliceImage(values, grid, wl, tfColors ? &model.state.tf : nullptr);
+  std::vector<unsigned char> rgba(image.pixels.size() * 4);
+  for (std::size_t n = 0; n < image.pixels.size(); ++n)
+    for (int c = 0; c < 4; ++c)
+      rgba[4 * n + c] = static_cast<unsigned char>(quantised(image.pixels[n][c], 255));
+  if (!d.texture || g.width != grid.width || g.height != grid.height) {
+    d.texture = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(d.texture.id(), 1, GL_RGBA8, grid.width, grid.height);
+    glTextureParameteri(d.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(d.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(d.texture.id(), 0, 0, 0, grid.width, grid.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                      rgba.data());
+  d.grid = grid, d.windowLevel = wl, d.tfColors = tfColors, d.valid = true;
+  if (tfColors) d.tf = model.state.tf;
+  if (logFrames) {
+    double totalMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("volray view: slice %s %d x %d at %.2f mm: reslice %.2f ms, shown after %.2f ms\n",
+                toString(grid.plane), grid.width, grid.height, grid.position(), resliceMs, totalMs);
+    std::fflush(stdout);
+  }
+}
+
+void SlicePanel::draw(ViewerModel& model, const std::vector<ViewRect>& views, bool logFrames) {
+  active_ = false;
+  constexpr ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+      ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  for (const ViewRect& rect : views) {
+    if (rect.kind == ViewKind::threeD) continue;
+    SliceGrid grid = model.sliceState.grid(model.volume(), model.slices, rect);
+    Drawn& d = views_[int(grid.plane)];
+    update(d, model, grid, windowLevel(model), logFrames);
+    ImGui::SetNextWindowPos(ImVec2(float(rect.x), float(rect.y)));
+    ImGui::SetNextWindowSize(ImVec2(float(rect.width), float(rect.height)));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
+    ImGui::Begin(nameOf(rect.kind), nullptr, flags);
+    ImGui::Image(reinterpret_cast<ImTextureID>(std::uintptr_t(d.texture.id())),
+                 ImVec2(float(grid.width), float(grid.height)));
+    bool hovered = ImGui::IsItemHovered();
+    input(model, rect, grid, hovered);
+    overlay(model, rect, model.sliceState.grid(model.volume(), model.slices, rect), hovered);
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+  }
+}
+
+void SlicePanel::input(ViewerModel& model, const ViewRect& rect, const SliceGrid& grid,
+                       bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  SliceViewsModel& s = model.sliceState;
+  if (hovered && !dragging_) {
+    if (io.MouseWheel != 0) {
+      // Ctrl+wheel zooms; the wheel moves the slice a voxel step a notch (Shift: ten).
+      if (io.KeyCtrl)
+        s.zoom(rect.kind, std::pow(1.15, io.MouseWheel));
+      else
+        s.scroll(model.volume(), model.slices, rect.kind, io.MouseWheel * (io.KeyShift ? 10 : 1));
+      active_ = true;
+    }
+    double keySteps =
+        ImGui::IsKeyPressed(GLFW_KEY_UP) || ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP)       ? 1
+        : ImGui::IsKeyPressed(GLFW_KEY_DOWN) || ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN) ? -1
+                                                                                        : 0;
+    if (keySteps != 0)
+      s.scroll(model.volume(), model.slices, rect.kind, keySteps * (io.KeyShift ? 10 : 1));
+    for (int button = 0; button < 3; ++button)
+      if (ImGui::IsMouseClicked(button)) {
+        dragging_ = rect.kind, dragButton_ = button;
+        dragFrom_ = windowLevel(model);
+        dragX_ = io.MousePos.x, dragY_ = io.MousePos.y;
+        break;
+      }
+  }
+  if (dragging_ != rect.kind) return;
+  if (!ImGui::IsMouseDown(dragButton_)) {
+    dragging_.reset();
+    return;
+  }
+  active_ = true;
+  if (dragButton_ == ImGuiMouseButton_Left) {  // the crosshair follows the pointer
+    s.moveCrosshair(grid, rect, io.MousePos.x, io.MousePos.y);
+  } else if (dragButton_ == ImGuiMouseButton_Right) {  // window/level: the slices' own
+    double units = (model.valueMax() - model.valueMin()) / std::max(rect.height, 1);
+    model.slices.windowLevel =
+        windowLevelDragged(dragFrom_, io.MousePos.x - dragX_, io.MousePos.y - dragY_, units);
+  } else {
+    s.pan(grid, rect.kind, io.MouseDelta.x, io.MouseDelta.y);
+  }
+}
+
+void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const SliceGrid& grid,
+                         bool hovered) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  ImVec2 o(float(rect.x), float(rect.y));
+  // The crosshair: its point projected on this plane, two lines through it.
+  glm::dvec2 c = grid.pixelOf(model.sliceState.crosshair) + 0.5;
+  ImU32 line = ImGui::GetColorU32(ImVec4(0.3f, 0.9f, 1.0f, 0.6f));
+  draw->AddLine(ImVec2(o.x + float(c.x), o.y), ImVec2(o.x + float(c.x), o.y + rect.height), line);
+  draw->AddLine(ImVec2(o.x, o.y + float(c.y)), ImVec2(o.x + rect.width, o.y + float(c.y)), line);
+  // The edges' letters, the position and a scale bar: addSliceAnnotations' layout, the
+  // texts drawn with ImGui's font.
+  Figure figure;
+  addSliceAnnotations(figure, grid, model.slices.align, rect.x, rect.y, true);
+  for (const FigureText& t : figure.texts) {
+    ImVec2 size = ImGui::CalcTextSize(t.text.c_str());
+    float x = float(t.at.x) - (t.align == TextAlign::center  ? 0.5f * size.x
+                               : t.align == TextAlign::right ? size.x
+                                                             : 0.0f);
+    draw->AddText(ImVec2(x, float(t.at.y) - 0.5f * size.y), amber(), t.text.c_str());
+  }
+  for (const FigurePolygon& p : figure.polygons)
+    if (p.points.size() == 4)
+      draw->AddRectFilled(ImVec2(float(p.points[0].x), float(p.points[0].y)),
+                          ImVec2(float(p.points[2].x), float(p.points[2].y)), amber());
+  if (!hovered) return;
+  // Under the pointer: the value (with the volume's units), the world point, the voxel.
+  ImVec2 m = ImGui::GetIO().MousePos;
+  glm::dvec3 p = worldUnder(grid, rect, m.x, m.y);
+  float v = sampleTrilinear(model.volume(), p);
+  glm::dvec3 ijk = glm::round(model.volume().indexFromWorld(p));
+  char text[160];
+  if (std::isnan(v))
+    std::snprintf(text, sizeof text, "outside  (%.1f, %.1f, %.1f) mm", p.x, p.y, p.z);
+  else
+    std::snprintf(text, sizeof text, "%.5g %s  (%.1f, %.1f, %.1f) mm  voxel (%.0f, %.0f, %.0f)", v,
+                  model.volume().units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
+  float h = ImGui::GetTextLineHeight();
+  draw->AddText(ImVec2(o.x + 4, o.y + rect.height - 1.3f * h), amber(), text);
+}
+
+}  // namespace volray::view
