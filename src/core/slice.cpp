@@ -312,6 +312,7 @@ void addSliceAnnotations(Figure& figure, const SliceGrid& g, SliceAlign align, i
   int font = std::clamp(std::min(g.width, g.height) / 20, 10, 24), pad = font / 2 + 2;
   const glm::dvec3 ink(1.0, 0.85, 0.3);  // amber: legible on grey and on TF colours
   double w = g.width, h = g.height;
+  if (w < 12 * font || h < 6 * font) return;  // a tile too small to hold them legibly
   if (letters) {
     SliceLetters l = sliceLetters(g.frame);
     figure.texts.push_back({{x0 + pad, y0 + 0.5 * h}, {l.left}, font, TextAlign::left, ink});
@@ -321,14 +322,18 @@ void addSliceAnnotations(Figure& figure, const SliceGrid& g, SliceAlign align, i
     figure.texts.push_back(
         {{x0 + 0.5 * w, y0 + h - pad - 0.5 * font}, {l.bottom}, font, TextAlign::center, ink});
   }
-  figure.texts.push_back({{x0 + pad, y0 + pad + 0.5 * font},
-                          slicePositionText(g, align),
+  // The position at the top left, a line lower where it would reach the top letter (about
+  // 0.6 em a character).
+  std::string position = slicePositionText(g, align);
+  double below = letters && pad + 0.6 * font * position.size() > 0.5 * w - font ? 1.3 * font : 0;
+  figure.texts.push_back({{x0 + pad, y0 + pad + 0.5 * font + below},
+                          position,
                           std::max(font - 2, 10),
                           TextAlign::left,
                           ink});
   // A round length near a fifth of the width, at the bottom right.
   double mm = roundLength(0.2 * w * g.pixelMm), px = mm / g.pixelMm;
-  if (px < 4 || w < 8 * font) return;
+  if (px < 4) return;
   double xr = x0 + w - pad, xl = xr - px, yb = y0 + h - pad, t = std::max(2, font / 6);
   figure.polygons.push_back({{{xl, yb - t}, {xr, yb - t}, {xr, yb}, {xl, yb}}, glm::dvec4(ink, 1)});
   char text[32];

@@ -75,7 +75,9 @@ def check_slices(volray, work, volume, window_size, display, check):
         planes = set(reslices(log)[n:])
         check(planes == {"axial"}, "the wheel over the axial view reslices it alone: %s" % planes)
         share = {k: changed(volray, before[k], after[k]) for k in before}
-        check(share["axial"] > 0.02 and share["coronal"] < 0.01 and share["sagittal"] < 0.01,
+        # The others change by the crosshair's horizontal line alone: two rows (where it was,
+        # where it is), each a pixel or two: under 2.5 % of a view 239 rows high.
+        check(share["axial"] > 0.04 and share["coronal"] < 0.025 and share["sagittal"] < 0.025,
               "only the axial view changed (axial %.1f%%, coronal %.2f%% and sagittal %.2f%%: "
               "the crosshair's line)" % tuple(100 * share[k] for k in ("axial", "coronal", "sagittal")))
         check(len(x11.frames(log)) == frames, "the 3D view did not redraw for a slice")

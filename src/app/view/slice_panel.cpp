@@ -152,7 +152,11 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
     float x = float(t.at.x) - (t.align == TextAlign::center  ? 0.5f * size.x
                                : t.align == TextAlign::right ? size.x
                                                              : 0.0f);
-    draw->AddText(ImVec2(x, float(t.at.y) - 0.5f * size.y), amber(), t.text.c_str());
+    ImVec2 at(x, float(t.at.y) - 0.5f * size.y);
+    // A dark backing: legible over bone and over the crosshair.
+    draw->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y),
+                        ImGui::GetColorU32(ImVec4(0, 0, 0, 0.55f)));
+    draw->AddText(at, amber(), t.text.c_str());
   }
   for (const FigurePolygon& p : figure.polygons)
     if (p.points.size() == 4)
@@ -170,8 +174,12 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
   else
     std::snprintf(text, sizeof text, "%.5g %s  (%.1f, %.1f, %.1f) mm  voxel (%.0f, %.0f, %.0f)", v,
                   model.volume().units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
+  // Above the bottom edge's letter and scale bar.
   float h = ImGui::GetTextLineHeight();
-  draw->AddText(ImVec2(o.x + 4, o.y + rect.height - 1.3f * h), amber(), text);
+  ImVec2 at(o.x + 4, o.y + rect.height - 2.8f * h), size = ImGui::CalcTextSize(text);
+  draw->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y),
+                      ImGui::GetColorU32(ImVec4(0, 0, 0, 0.55f)));
+  draw->AddText(at, amber(), text);
 }
 
 }  // namespace volray::view

@@ -353,7 +353,9 @@ void Viewer::drawPanels(int fbWidth, int fbHeight) {
   constexpr ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
   slices_.draw(*model_, views_, options_.logFrames);
-  if (slices_.active()) lastInput_ = glfwGetTime();
+  // Slice input keeps the loop turning, but is not the 3D view's input: that view keeps
+  // its full-quality frame (an interaction frame would follow every wheel notch).
+  if (slices_.active()) noteEvent();
   ImGui::SetNextWindowPos(ImVec2(0, float(areaHeight_)));
   ImGui::SetNextWindowSize(ImVec2(float(areaWidth_), float(fbHeight - areaHeight_)));
   ImGui::Begin("Transfer function", nullptr, fixed);
