@@ -16,6 +16,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "view"))
 import x11_session as x11  # noqa: E402
+import slice_session  # noqa: E402
 
 args = sys.argv[1:]
 extra = []
@@ -64,16 +65,25 @@ def main():
         viewer, view, window, first_ms = x11.start_viewer(
             VOLRAY, [VOLUME, "--window", "1280x800", "--log-frames", *extra], log)
         seen = time.time() - t0
-        w, h = view
         time.sleep(2)
-        print("volume %s, view %d x %d, flags %s" % (VOLUME, w, h, " ".join(extra) or "(none)"))
+        # The 3D view's rectangle (with --layout, not the whole area) and the area's height:
+        # the TF editor starts under it.
+        views = slice_session.views_of(log)
+        ox, oy, w, h = views.get("3d", (0, 0) + tuple(view))
+        area_h = max(r[1] + r[3] for r in views.values()) if views else view[1]
+        if "3d" not in views:
+            sys.exit("the layout has no 3D view to measure")
+        print("volume %s, 3D view %d x %d at (%d, %d), flags %s" % (VOLUME, w, h, ox, oy,
+                                                                    " ".join(extra) or "(none)"))
         print("start-up: first frame after %d ms (viewer's clock), %.2f s from launch" %
               (first_ms, seen))
         print()
         print("| what | frames | sizes | draw ms (median) | tables+setup ms | on screen after ms |")
         print("|---|---|---|---|---|---|")
         n = line_count(log)
-        x11.drag(window, [(w // 2 - 200 + 8 * i, h // 2 + (i % 10)) for i in range(60)], pause=0.05)
+        reach = min(200, w // 2 - 10)  # the drag stays in the 3D view
+        x11.drag(window, [(ox + w // 2 - reach + (2 * reach // 60) * i, oy + h // 2 + (i % 10))
+                          for i in range(60)], pause=0.05)
         rotate = [r for r in frames(log, n) if r[0] == "interaction"]
         time.sleep(1.5)
         n = line_count(log)
@@ -81,8 +91,8 @@ def main():
         full = [r for r in frames(log, n - 2) if r[0] == "full"][-1:]
         # A TF edit: a new opacity point, then dragged along the curve.
         n = line_count(log)
-        y = h + 80
-        x11.drag(window, [(w // 3 + 4 * i, y + (i % 5)) for i in range(40)], pause=0.05)
+        y = area_h + 80
+        x11.drag(window, [(300 + 4 * i, y + (i % 5)) for i in range(40)], pause=0.05)
         tf = [r for r in frames(log, n) if r[0] == "interaction"]
         summary("rotate (left-drag)", rotate)
         summary("TF edit (point drag)", tf)

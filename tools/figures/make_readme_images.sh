@@ -92,6 +92,12 @@ $v render "$tmp/map.nii" --tf grey --blend mip "${mm[@]}" -o "$tmp/mm_mip.png" 2
 oiiotool "$tmp"/mm_anatomy.png "$tmp"/mm_map.png "$tmp"/mm_mip.png --mosaic 3x1 -o $d/masked_map.png
 # The viewer (tools/figures/readme_viewer_shot.py drives it on its own Xvfb): data/readme/viewer.png
 python3 tools/figures/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer.png
+# The viewer four-up (CONTRACT §15) on the CT and the MRI, and a sagittal montage headless.
+python3 tools/figures/readme_viewer_shot.py $v data/cranium_ct.vti $d/viewer_four_up.png \
+  --layout four-up --tf ct-skin-bone --shading blinn-phong --slice-window 1000 --slice-level 400
+python3 tools/figures/readme_viewer_shot.py $v data/mri/ch2better.nii.gz $d/viewer_four_up_mri.png \
+  --layout four-up --tf mri-t1-brain --shading blinn-phong
+$v slice data/mri/ch2better.nii.gz -o $d/slice_montage.png --plane sagittal --montage 12 --size 192x192
 
 # Several volumes (CONTRACT §12): the CT with its skin mask as a faint medium, the CT tinted
 # by its two masks, the AAL atlas tinting ch2better, the CT with itself as an overlay
