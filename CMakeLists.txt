@@ -112,7 +112,8 @@ target_link_libraries(volray_view_model PUBLIC volray_core PRIVATE volray_warnin
 add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_command.cpp
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
   src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp
-  src/app/batch_workers.cpp src/app/batch_movies.cpp src/app/slice_command.cpp
+  src/app/batch_workers.cpp src/app/batch_movies.cpp src/app/batch_render.cpp
+  src/app/slice_command.cpp src/app/slice_image.cpp
   src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/viewer_actions.cpp
   src/app/view/tf_editor_panel.cpp
   src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp src/app/view/slice_panel.cpp)

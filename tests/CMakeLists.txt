@@ -40,7 +40,7 @@ volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp
 target_link_libraries(volray_gl_tests PRIVATE volray_render volray_io)
 
 volray_test(volray_cli_tests cli cli/cli_test.cpp cli/batch_test.cpp cli/write_test.cpp
-  cli/movie_test.cpp cli/annotation_test.cpp)
+  cli/movie_test.cpp cli/annotation_test.cpp cli/slice_cli_test.cpp)
 target_link_libraries(volray_cli_tests PRIVATE volray_io)
 target_compile_definitions(volray_cli_tests PRIVATE VOLRAY_EXE="$<TARGET_FILE:volray>")
 add_dependencies(volray_cli_tests volray)

@@ -78,7 +78,7 @@ bool imageIsWhole(const std::string& output, glm::ivec2 size) {
   if (!fs::exists(output) || !fs::exists(output + ".json")) return false;
   try {
     Image im = readImage(output);
-    return im.width == size.x && im.height == size.y;
+    return (size.x <= 0 || im.width == size.x) && (size.y <= 0 || im.height == size.y);
   } catch (const Error&) {
     return false;
   }

@@ -12,7 +12,8 @@
 
 namespace volray {
 
-// Whole: the image and the scene beside it exist, the image reads and is of this size.
+// Whole: the image and the scene beside it exist, the image reads and is of this size (0 on
+// an axis: any; a slice view whose size follows its volume).
 bool imageIsWhole(const std::string& output, glm::ivec2 size);
 
 // Whether the movie and its sidecar (MOVIE.json) exist and the sidecar counts `frames`.

@@ -21,9 +21,10 @@ namespace {
 constexpr int kMaxFrames = 100000;
 
 struct Views {
-  Orbit orbit;                // frames 0: no orbit
-  std::string orbitWhere;     // who gave it, for errors
-  std::vector<Json> cameras;  // "views"
+  Orbit orbit;                       // frames 0: no orbit
+  std::string orbitWhere;            // who gave it, for errors
+  std::vector<Json> cameras;         // "views"
+  std::optional<BatchSlice> slices;  // "slices": count views, index unset
 };
 
 // A movie job's fps and quality: the command line's over the manifest's over the defaults.
@@ -106,7 +107,9 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
   std::vector<Json> cameras;
   Json base =
       scene.contains("camera") && scene["camera"].is_object() ? scene["camera"] : Json::object();
-  if (views.orbit.frames > 0) {
+  if (views.slices) {
+    cameras.assign(std::size_t(views.slices->count), base);
+  } else if (views.orbit.frames > 0) {
     for (int k = 0; k < views.orbit.frames; ++k)
       cameras.push_back(views.orbit.camera(base, k, views.orbitWhere));
   } else if (!views.cameras.empty()) {
@@ -131,6 +134,7 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
     v.frame = int(k);
     v.scene = scene;
     v.scene["camera"] = cameras[k];
+    if (views.slices) v.slice = *views.slices, v.slice->index = int(k);
     if (movie) {
       char name[32];
       std::snprintf(name, sizeof name, "/%06zu.png", k);
@@ -147,6 +151,23 @@ void planJob(BatchPlan& plan, BatchJob job, const std::string& scenePath,
 void checkOrbitAngle(double angle, const std::string& where) {
   if (!std::isfinite(angle) || angle <= 0 || angle > 180)
     throw Error(where, "must be in (0, 180] degrees");
+}
+
+BatchSlice readSlices(JsonFields f) {
+  BatchSlice s;
+  s.plane = f.enumeration<SlicePlane>("plane").value_or(SlicePlane::axial);
+  s.count = f.integer("count").value_or(1);
+  if (s.count < 1 || s.count > kMaxFrames)
+    f.fail("count", "must be in [1, " + std::to_string(kMaxFrames) + "]");
+  if (auto size = f.numbers("size", 2)) {
+    for (double n : *size)
+      if (!(n >= 2 && n <= 8192 && n == std::floor(n)))
+        f.fail("size", "expected [W, H], whole numbers of pixels in [2, 8192]");
+    s.size = {int((*size)[0]), int((*size)[1])};
+  }
+  s.annotate = f.boolean("annotate").value_or(true);
+  f.finish();
+  return s;
 }
 
 Orbit readOrbit(JsonFields& f) {
@@ -227,8 +248,13 @@ BatchPlan readBatchManifest(const std::string& path, const ScenePatch& flags,
     movie.fps = f.integer("fps");
     if (movie.fps) checkFps(*movie.fps, f.source() + ": " + f.pathOf("fps"));
     movie.quality = f.enumeration<MovieQuality>("quality");
+    if (auto slices = f.object("slices")) {
+      if (views.orbit.frames) f.fail("slices", "give one of orbit, views and slices");
+      views.slices = readSlices(*slices);
+    }
     if (const Json* cameras = f.take("views")) {
-      if (views.orbit.frames) f.fail("views", "give either orbit or views, not both");
+      if (views.orbit.frames || views.slices)
+        f.fail("views", "give one of orbit, views and slices");
       if (!cameras->is_array() || cameras->empty() || cameras->size() > kMaxFrames)
         f.fail("views", "expected a non-empty array of camera objects");
       for (std::size_t k = 0; k < cameras->size(); ++k) {

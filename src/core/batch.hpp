@@ -8,6 +8,7 @@
 //              "volume": "ct.vti",                  optional: replaces the scene's
 //              "overrides": {"render": {...}},      optional: any scene fields
 //              "orbit": {"frames": 36, "elevation": 10},   or "views": [camera objects]
+//                                                   or "slices": {"plane": "axial", "count": 24}
 //              "output": "out/{name}_{frame:03}.png",
 //              "fps": 30, "quality": "high"}]}       movies only
 // An orbit (Orbit below) turns the camera view by view; "views" replace the scene's camera
@@ -22,6 +23,7 @@
 
 #include "core/json_fields.hpp"
 #include "core/scene_patch.hpp"
+#include "core/slice.hpp"
 
 namespace volray {
 
@@ -70,11 +72,22 @@ bool isMovieOutput(const std::string& path);
 // Throws naming `where` unless fps is in [1, 120].
 void checkFps(int fps, const std::string& where);
 
+// A job's slice views (its "slices": {"plane", "count", "size": [W, H], "annotate"}):
+// view k of count is the slice at evenlySpacedPositions(count)[k] (CONTRACT §15), written
+// as `volray slice` writes one; a movie of them scrolls through the volume.
+struct BatchSlice {
+  SlicePlane plane = SlicePlane::axial;
+  int index = 0, count = 1;
+  glm::ivec2 size{0};  // 0 x 0: the extent at the smallest spacing
+  bool annotate = true;
+};
+
 struct BatchView {
-  std::size_t job = 0;  // index into BatchPlan::jobs
-  int frame = 0;        // the view's index within its job
-  std::string output;   // the image path, {name} and {frame} filled in
-  Json scene;           // the full scene JSON of this view (volume path absolute)
+  std::size_t job = 0;              // index into BatchPlan::jobs
+  int frame = 0;                    // the view's index within its job
+  std::string output;               // the image path, {name} and {frame} filled in
+  Json scene;                       // the full scene JSON of this view (volume path absolute)
+  std::optional<BatchSlice> slice;  // set: a slice, not a render
 };
 
 struct BatchJob {

@@ -95,4 +95,19 @@ PixelRect Camera::pixelsMeeting(std::span<const glm::dvec3> points, int width, i
   return rect;
 }
 
+std::optional<glm::dvec2> Camera::project(const glm::dvec3& p, int width, int height) const {
+  glm::dvec3 rel = p - position, f = forward(), r = right(), u = up();
+  double aspect = double(width) / height, t = std::tan(glm::radians(viewAngle) * 0.5);
+  glm::dvec2 ndc;
+  if (parallel) {
+    ndc = {glm::dot(rel, r) / (parallelScale * aspect), glm::dot(rel, u) / parallelScale};
+  } else {
+    double depth = glm::dot(rel, f);
+    if (!(depth > 1e-9 * glm::length(rel))) return std::nullopt;
+    ndc = {glm::dot(rel, r) / (depth * t * aspect), glm::dot(rel, u) / (depth * t)};
+  }
+  // Pixel centre i + 0.5 has x = 2 (i + 0.5) / width - 1; y = 1 - 2 (j + 0.5) / height.
+  return glm::dvec2((ndc.x + 1) * 0.5 * width, (1 - ndc.y) * 0.5 * height);
+}
+
 }  // namespace volray

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <span>
 
 #include "core/volume.hpp"
@@ -56,6 +57,10 @@ struct Camera {
   // The whole image when one does not (perspective), or when one is not finite; none when
   // all lie behind the eye plane.
   PixelRect pixelsMeeting(std::span<const glm::dvec3> points, int width, int height) const;
+  // Where a world point lies on the image, in pixel coordinates with pixel (i, j)'s centre
+  // at (i + 0.5, j + 0.5) (rayThroughPixel inverted); none when it lies at or behind the
+  // eye plane (perspective).
+  std::optional<glm::dvec2> project(const glm::dvec3& p, int width, int height) const;
 };
 
 }  // namespace volray

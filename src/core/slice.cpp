@@ -6,6 +6,7 @@
 #include <limits>
 #include <thread>
 
+#include "core/layers.hpp"
 #include "core/transfer_function.hpp"
 
 namespace volray {
@@ -63,6 +64,7 @@ SliceViews parseSliceViews(JsonFields f) {
     s.windowLevel = WindowLevel{*window, *level};
   }
   s.tfColors = f.boolean("tf_colors").value_or(false);
+  s.planesIn3d = f.boolean("planes_in_3d").value_or(true);
   f.finish();
   return s;
 }
@@ -71,7 +73,8 @@ Json sliceViewsJson(const SliceViews& s) {
   Json j = {{"layout", toString(s.layout)},
             {"convention", toString(s.convention)},
             {"align", toString(s.align)},
-            {"tf_colors", s.tfColors}};
+            {"tf_colors", s.tfColors},
+            {"planes_in_3d", s.planesIn3d}};
   if (s.crosshair) j["crosshair"] = vec3Json(*s.crosshair);
   if (s.windowLevel) j["window"] = s.windowLevel->window, j["level"] = s.windowLevel->level;
   return j;
@@ -111,6 +114,14 @@ SliceExtent sliceExtent(const Volume& volume, const SliceFrame& frame) {
 double centrePosition(const Volume& volume, const SliceFrame& frame) {
   glm::dvec2 n = sliceExtent(volume, frame).normal;
   return 0.5 * (n.x + n.y);
+}
+
+std::vector<double> evenlySpacedPositions(const Volume& volume, const SliceFrame& frame,
+                                          int count) {
+  glm::dvec2 n = sliceExtent(volume, frame).normal;
+  std::vector<double> at;
+  for (int k = 0; k < count; ++k) at.push_back(n.x + (k + 0.5) / count * (n.y - n.x));
+  return at;
 }
 
 SliceGrid sliceGrid(const Volume& volume, SlicePlane plane, const SliceFrame& frame,
@@ -276,6 +287,31 @@ Image sliceImage(const std::vector<float>& values, const SliceGrid& grid, const 
     image.pixels[n] = glm::vec4(glm::vec3(rgb), 1);
   }
   return image;
+}
+
+void overlaySlice(Image& image, const SliceGrid& grid, const std::vector<SliceOverlay>& overlays) {
+  for (const SliceOverlay& o : overlays) {
+    const FrameLayer& layer = *o.layer;
+    const Volume& v = *layer.volume;
+    for (int r = 0; r < grid.height && r < image.height; ++r)
+      for (int c = 0; c < grid.width && c < image.width; ++c) {
+        glm::dvec3 world = grid.worldAt(c, r);
+        glm::dvec3 color(0.0);
+        double a = 0;
+        if (layer.isLabels) {
+          glm::dvec3 x = v.indexFromWorld(world);
+          if (!insideVoxelBox(v, x)) continue;
+          const LabelEntry* e = layer.labels.find(labelAt(v, x, layer.interpolation).label);
+          if (e && e->visible) color = e->color, a = e->opacity;
+        } else if (float value = sampleTrilinear(v, world); !std::isnan(value)) {
+          color = layer.tf.colorAt(value), a = std::clamp(layer.tf.opacityAt(value), 0.0, 1.0);
+        }
+        a *= std::clamp(o.opacity, 0.0, 1.0);
+        if (a <= 0) continue;
+        glm::vec4& p = image.at(c, r);
+        p = glm::vec4(glm::mix(glm::dvec3(p), color, a), p.a);
+      }
+  }
 }
 
 namespace {

@@ -83,6 +83,7 @@ struct SliceViews {
   std::optional<glm::dvec3> crosshair;     // LPS mm; none: the volume's centre
   std::optional<WindowLevel> windowLevel;  // none: defaultWindowLevel
   bool tfColors = false;                   // the TF's colours over the grey
+  bool planesIn3d = true;                  // the viewer's 3D view outlines the slices' planes
   bool operator==(const SliceViews&) const = default;
 };
 SliceViews parseSliceViews(JsonFields f);
@@ -130,6 +131,10 @@ SliceGrid sliceGrid(const Volume& volume, SlicePlane plane, const SliceFrame& fr
 // The default position: the centre of the volume's extent along the normal.
 double centrePosition(const Volume& volume, const SliceFrame& frame);
 
+// `count` positions evenly through the extent along the normal, each at the middle of its
+// share: lo + (k + 1/2)(hi - lo)/count (a montage, batch's slice views).
+std::vector<double> evenlySpacedPositions(const Volume& volume, const SliceFrame& frame, int count);
+
 // The volume's value at each pixel, row-major from the top: trilinear in its index
 // coordinates; NaN where the point lies outside the box of voxel centres or the stencil
 // weighs a non-finite voxel (CONTRACT §11).
@@ -148,6 +153,18 @@ std::vector<std::string> windowPresetNames();
 // when `tf` is given; NaN (outside, masked) black. Alpha 1.
 Image sliceImage(const std::vector<float>& values, const SliceGrid& grid, const WindowLevel& wl,
                  const TransferFunction* tf = nullptr);
+
+// A volume after the first drawn over a slice (CONTRACT §15): a label map's visible labels
+// in their colours, each by its opacity (the table's, at its unit distance) times
+// `opacity`; an intensity volume's TF colour by the TF's opacity times `opacity`. Each
+// sampled in its own index coordinates: labels by their reconstruction (the vote or the
+// nearest voxel, never a number between two labels), values trilinear.
+struct FrameLayer;
+struct SliceOverlay {
+  const FrameLayer* layer = nullptr;  // at opacity factor 1
+  double opacity = 1;                 // the volume's opacity factor, in [0, 1]
+};
+void overlaySlice(Image& image, const SliceGrid& grid, const std::vector<SliceOverlay>& overlays);
 
 // The patient directions at the image's four edges ('L' 'R' 'P' 'A' 'S' 'I' of each
 // edge's direction by its largest LPS component).

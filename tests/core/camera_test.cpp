@@ -158,3 +158,26 @@ TEST(Camera, PixelsMeetingABoxAroundOrBehindTheEye) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+TEST(Camera, ProjectInvertsRayThroughPixel) {
+  for (bool parallel : {false, true}) {
+    Camera c = Camera::lookingAt(Box{{-10, -20, -5}, {30, 10, 25}}, 30);
+    c.parallel = parallel;
+    c.azimuth(35), c.elevation(20);
+    for (auto [i, j] : {std::pair{0.0, 0.0}, {63.0, 12.0}, {17.5, 47.0}}) {
+      Ray ray = c.rayThroughPixel(i, j, 64, 48);
+      auto p = c.project(ray.origin + 40.0 * ray.direction, 64, 48);
+      ASSERT_TRUE(p);
+      EXPECT_NEAR(p->x, i + 0.5, 1e-9) << parallel;
+      EXPECT_NEAR(p->y, j + 0.5, 1e-9) << parallel;
+    }
+  }
+  Camera c = Camera::lookingAt(Box{{-1, -1, -1}, {1, 1, 1}}, 30);
+  EXPECT_FALSE(c.project(c.position - c.forward(), 64, 48));  // behind the eye
+}
+
+}  // namespace
+}  // namespace volray

@@ -171,7 +171,17 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
       {"scale-bar-length", "20"},
       {"label", "{name} {frame}"},
       {"annotation-placement", "overlay"},
-      {"font-size", "12"}};
+      {"font-size", "12"},
+      {"layout", "four-up"},
+      {"convention", "neurological"},
+      {"slice-align", "volume"},
+      {"crosshair", "1,2,3"},
+      {"slice-window", "400"},
+      {"slice-level", "40"},
+      {"slice-tf-colors", "true"}};
+  // Keys that come in pairs: the other one's value too.
+  const std::map<std::string, std::string> companions = {{"slice-window", "slice-level=40"},
+                                                         {"slice-level", "slice-window=400"}};
   EXPECT_EQ(samples.size(), settingKeys().size()) << "a key was added: give it a sample here";
   for (const SettingKey& key : settingKeys()) {
     ScenePatch p;
@@ -184,6 +194,7 @@ TEST(ScenePatch, NamesAndAliasesFindOneKey) {
         pointer = "/volumes/1" + pointer.substr(9 + std::string(role).size());
       }
     p.set(key, samples.at(key.name), key.name);
+    if (auto c = companions.find(key.name); c != companions.end()) p.set(c->second, "test");
     Scene s = patched(p);
     Json written = s.toJson();
     if (pointer != key.pointer) {

@@ -138,6 +138,7 @@ void drawViews(ViewerModel& model) {
   enumCombo("convention", s.convention);
   enumCombo("planes", s.align);
   ImGui::Checkbox("TF colours in the slices", &s.tfColors);
+  ImGui::Checkbox("the planes in the 3D view", &s.planesIn3d);
   ImGui::TextUnformatted("window:");
   ImGui::SameLine();
   if (ImGui::SmallButton("auto")) s.windowLevel.reset();

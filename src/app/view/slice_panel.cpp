@@ -12,6 +12,10 @@
 namespace volray::view {
 
 namespace {
+// A window point as the grid's pixel coordinates (centres at integers).
+glm::dvec2 pixelIn(const ViewRect& rect, ImVec2 p) {
+  return glm::dvec2(p.x - rect.x - 0.5, p.y - rect.y - 0.5);
+}
 const char* nameOf(ViewKind kind) {
   return kind == ViewKind::axial ? "axial" : kind == ViewKind::coronal ? "coronal" : "sagittal";
 }
@@ -34,13 +38,18 @@ void SlicePanel::update(Drawn& d, const ViewerModel& model, const SliceGrid& gri
               g.pixelMm == grid.pixelMm && g.first == grid.first &&
               g.frame.right == grid.frame.right && g.frame.down == grid.frame.down &&
               d.windowLevel == wl && d.tfColors == tfColors &&
-              (!tfColors || d.tf == model.state.tf);
+              (!tfColors || d.tf == model.state.tf) && d.layers == model.state.layers;
   if (same) return;
   auto start = std::chrono::steady_clock::now();
   std::vector<float> values = reslice(model.volume(), grid);
   double resliceMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   Image image = sliceImage(values, grid, wl, tfColors ? &model.state.tf : nullptr);
+  // The other volumes over it, as the volumes panel shows them (CONTRACT §15).
+  std::vector<SliceOverlay> overlays;
+  for (const LayerState& l : model.state.layers)
+    if (l.visible) overlays.push_back({&l.layer, l.opacity});
+  overlaySlice(image, grid, overlays);
   std::vector<unsigned char> rgba(image.pixels.size() * 4);
   for (std::size_t n = 0; n < image.pixels.size(); ++n)
     for (int c = 0; c < 4; ++c)
@@ -55,6 +64,7 @@ void SlicePanel::update(Drawn& d, const ViewerModel& model, const SliceGrid& gri
   glTextureSubImage2D(d.texture.id(), 0, 0, 0, grid.width, grid.height, GL_RGBA, GL_UNSIGNED_BYTE,
                       rgba.data());
   d.grid = grid, d.windowLevel = wl, d.tfColors = tfColors, d.valid = true;
+  d.layers = model.state.layers;
   if (tfColors) d.tf = model.state.tf;
   if (logFrames) {
     double totalMs =
@@ -90,6 +100,36 @@ void SlicePanel::draw(ViewerModel& model, const std::vector<ViewRect>& views, bo
   }
 }
 
+void SlicePanel::drawPlanesIn3d(const ViewerModel& model, const ViewRect& rect) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  draw->PushClipRect(ImVec2(float(rect.x), float(rect.y)),
+                     ImVec2(float(rect.x + rect.width), float(rect.y + rect.height)));
+  auto screen = [&](const glm::dvec3& p) -> std::optional<ImVec2> {
+    auto q = model.camera.project(p, rect.width, rect.height);
+    if (!q) return std::nullopt;
+    return ImVec2(float(rect.x + q->x), float(rect.y + q->y));
+  };
+  const ImVec4 colors[3] = {{0.95f, 0.35f, 0.35f, 0.9f},   // axial
+                            {0.45f, 0.85f, 0.35f, 0.9f},   // coronal
+                            {0.95f, 0.85f, 0.30f, 0.9f}};  // sagittal
+  for (SlicePlane plane : {SlicePlane::axial, SlicePlane::coronal, SlicePlane::sagittal}) {
+    SliceFrame f = sliceFrame(plane, model.slices.convention, model.slices.align, model.volume());
+    SliceExtent e = sliceExtent(model.volume(), f);
+    double n = glm::dot(model.sliceState.crosshair, f.normal);
+    glm::dvec2 corners[4] = {
+        {e.right.x, e.down.x}, {e.right.y, e.down.x}, {e.right.y, e.down.y}, {e.right.x, e.down.y}};
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec2 &a = corners[k], &b = corners[(k + 1) % 4];
+      auto pa = screen(a.x * f.right + a.y * f.down + n * f.normal);
+      auto pb = screen(b.x * f.right + b.y * f.down + n * f.normal);
+      if (pa && pb) draw->AddLine(*pa, *pb, ImGui::GetColorU32(colors[int(plane)]), 1.5f);
+    }
+  }
+  if (auto c = screen(model.sliceState.crosshair))
+    draw->AddCircleFilled(*c, 3.5f, ImGui::GetColorU32(ImVec4(0.3f, 0.9f, 1.0f, 1.0f)));
+  draw->PopClipRect();
+}
+
 void SlicePanel::input(ViewerModel& model, const ViewRect& rect, const SliceGrid& grid,
                        bool hovered) {
   ImGuiIO& io = ImGui::GetIO();
@@ -114,16 +154,26 @@ void SlicePanel::input(ViewerModel& model, const ViewRect& rect, const SliceGrid
         dragging_ = rect.kind, dragButton_ = button;
         dragFrom_ = windowLevel(model);
         dragX_ = io.MousePos.x, dragY_ = io.MousePos.y;
+        // A press on the crop box's edge drags that face (one undoable edit).
+        const auto& crop = model.state.render.crop;
+        cropEdge_.reset();
+        if (button == ImGuiMouseButton_Left && crop)
+          cropEdge_ = cropEdgeNear(grid, *crop, pixelIn(rect, io.MousePos), 5);
+        if (cropEdge_) model.history.begin(model.state);
         break;
       }
   }
   if (dragging_ != rect.kind) return;
   if (!ImGui::IsMouseDown(dragButton_)) {
-    dragging_.reset();
+    if (cropEdge_) model.history.end(model.state);
+    dragging_.reset(), cropEdge_.reset();
     return;
   }
   active_ = true;
-  if (dragButton_ == ImGuiMouseButton_Left) {  // the crosshair follows the pointer
+  if (cropEdge_ && model.state.render.crop) {
+    dragCropEdge(*model.state.render.crop, *cropEdge_, grid, pixelIn(rect, io.MousePos),
+                 model.volume());
+  } else if (dragButton_ == ImGuiMouseButton_Left) {  // the crosshair follows the pointer
     s.moveCrosshair(grid, rect, io.MousePos.x, io.MousePos.y);
   } else if (dragButton_ == ImGuiMouseButton_Right) {  // window/level: the slices' own
     double units = (model.valueMax() - model.valueMin()) / std::max(rect.height, 1);
@@ -143,6 +193,19 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
   ImU32 line = ImGui::GetColorU32(ImVec4(0.3f, 0.9f, 1.0f, 0.6f));
   draw->AddLine(ImVec2(o.x + float(c.x), o.y), ImVec2(o.x + float(c.x), o.y + rect.height), line);
   draw->AddLine(ImVec2(o.x, o.y + float(c.y)), ImVec2(o.x + rect.width, o.y + float(c.y)), line);
+  // The crop box's section (its edges drag) and the clip plane's line.
+  const RenderSettings& r = model.state.render;
+  auto screen = [&](glm::dvec2 p) {
+    return ImVec2(o.x + float(p.x + 0.5), o.y + float(p.y + 0.5));
+  };
+  if (r.crop)
+    if (auto section = cropSection(grid, *r.crop))
+      draw->AddRect(screen((*section)[0]), screen((*section)[1]),
+                    ImGui::GetColorU32(ImVec4(0.5f, 1.0f, 0.4f, 0.9f)), 0, 0, 1.5f);
+  if (r.clipPlane)
+    if (auto ends = clipLine(grid, *r.clipPlane))
+      draw->AddLine(screen((*ends)[0]), screen((*ends)[1]),
+                    ImGui::GetColorU32(ImVec4(1.0f, 0.4f, 0.9f, 0.9f)), 1.5f);
   // The edges' letters, the position and a scale bar: addSliceAnnotations' layout, the
   // texts drawn with ImGui's font.
   Figure figure;

@@ -20,6 +20,10 @@ class SlicePanel {
   // The slice views among `views` at `origin` (window pixels): drawn, their input handled.
   // `logFrames`: each reslice's time on stdout (tools/bench/measure_viewer.py).
   void draw(ViewerModel& model, const std::vector<ViewRect>& views, bool logFrames);
+  // Over the 3D view at `rect` seen by `camera`: each slice plane's outline through the
+  // volume's extent (Slicer's colours: axial red, coronal green, sagittal yellow) and the
+  // crosshair point, drawn over the image (not depth-tested).
+  void drawPlanesIn3d(const ViewerModel& model, const ViewRect& rect);
   // Whether a slice view holds a drag or had the wheel this frame (the viewer's input time).
   bool active() const { return active_; }
   void reset() {
@@ -34,6 +38,7 @@ class SlicePanel {
     WindowLevel windowLevel;
     bool tfColors = false;
     TransferFunction tf;
+    std::vector<LayerState> layers;
     bool valid = false;
   };
   void update(Drawn& d, const ViewerModel& model, const SliceGrid& grid, const WindowLevel& wl,
@@ -46,6 +51,7 @@ class SlicePanel {
   std::optional<WindowLevel> defaultWindow_;
   std::optional<ViewKind> dragging_;
   int dragButton_ = -1;
+  std::optional<CropEdge> cropEdge_;  // the crop box's face a left-drag moves
   WindowLevel dragFrom_;
   double dragX_ = 0, dragY_ = 0;
   bool active_ = false;

@@ -99,6 +99,72 @@ void SliceViewsModel::pan(const SliceGrid& grid, ViewKind kind, double dx, doubl
   fits[int(planeOf(kind))].pan -= glm::dvec2(dx, dy) * grid.pixelMm;
 }
 
+namespace {
+// The world axis a unit direction lies on (its largest component), or -1 when oblique.
+int worldAxis(const glm::dvec3& d) {
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(std::abs(d[a]) - 1) < 1e-9) return a;
+  return -1;
+}
+}  // namespace
+
+std::optional<std::array<glm::dvec2, 2>> cropSection(const SliceGrid& grid, const CropBox& crop) {
+  int u = worldAxis(grid.frame.right), v = worldAxis(grid.frame.down);
+  int n = worldAxis(grid.frame.normal);
+  if (u < 0 || v < 0 || n < 0) return std::nullopt;
+  double position = grid.first[n];
+  if (position < crop.lo[n] || position > crop.hi[n]) return std::nullopt;
+  glm::dvec2 a = grid.pixelOf(crop.lo), b = grid.pixelOf(crop.hi);
+  return std::array<glm::dvec2, 2>{glm::min(a, b), glm::max(a, b)};
+}
+
+std::optional<CropEdge> cropEdgeNear(const SliceGrid& grid, const CropBox& crop, glm::dvec2 at,
+                                     double tolerance) {
+  auto section = cropSection(grid, crop);
+  if (!section) return std::nullopt;
+  auto [lo, hi] = *section;
+  const glm::dvec3* dirs[2] = {&grid.frame.right, &grid.frame.down};
+  for (int k = 0; k < 2; ++k) {
+    int other = 1 - k;
+    if (at[other] < lo[other] - tolerance || at[other] > hi[other] + tolerance) continue;
+    for (bool high : {false, true}) {
+      double edge = high ? hi[k] : lo[k];
+      if (std::abs(at[k] - edge) > tolerance) continue;
+      // The pixel axis's direction decides which world end that edge is.
+      int axis = worldAxis(*dirs[k]);
+      bool positive = (*dirs[k])[axis] > 0;
+      return CropEdge{axis, high == positive};
+    }
+  }
+  return std::nullopt;
+}
+
+void dragCropEdge(CropBox& crop, CropEdge edge, const SliceGrid& grid, glm::dvec2 at,
+                  const Volume& volume) {
+  Box box = volume.bounds();
+  double to = grid.worldAt(at.x, at.y)[edge.axis];
+  double gap = volume.spacing[edge.axis];
+  if (edge.high)
+    crop.hi[edge.axis] =
+        std::clamp(to, std::min(crop.lo[edge.axis] + gap, box.hi[edge.axis]), box.hi[edge.axis]);
+  else
+    crop.lo[edge.axis] =
+        std::clamp(to, box.lo[edge.axis], std::max(crop.hi[edge.axis] - gap, box.lo[edge.axis]));
+}
+
+std::optional<std::array<glm::dvec2, 2>> clipLine(const SliceGrid& grid, const ClipPlane& plane) {
+  // dot(p(c, r) - origin, n) = 0 with p(c, r) = first + s (c right + r down): a line
+  // k + c a + r b = 0 in pixels.
+  double a = grid.pixelMm * glm::dot(grid.frame.right, plane.normal);
+  double b = grid.pixelMm * glm::dot(grid.frame.down, plane.normal);
+  double k = glm::dot(grid.first - plane.origin, plane.normal);
+  double norm2 = a * a + b * b;
+  if (norm2 < 1e-12 * grid.pixelMm * grid.pixelMm) return std::nullopt;
+  glm::dvec2 foot = -k / norm2 * glm::dvec2(a, b), along = glm::dvec2(-b, a) / std::sqrt(norm2);
+  double reach = 2.0 * (grid.width + grid.height) + glm::length(foot);
+  return std::array<glm::dvec2, 2>{foot - reach * along, foot + reach * along};
+}
+
 WindowLevel windowLevelDragged(const WindowLevel& from, double dx, double dy,
                                double unitsPerPixel) {
   return {std::max(from.window + dx * unitsPerPixel, 1e-6 * std::max(from.window, 1.0)),

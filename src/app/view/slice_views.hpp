@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/settings.hpp"
 #include "core/slice.hpp"
 #include "core/volume.hpp"
 
@@ -61,6 +62,25 @@ class SliceViewsModel {
 
 // The world point under window pixel (px, py) of a slice view.
 glm::dvec3 worldUnder(const SliceGrid& grid, const ViewRect& rect, double px, double py);
+
+// The crop box (world mm, axis-aligned) where a slice cuts it: its rectangle in the grid's
+// pixel coordinates (centres at integers), [lo, hi] per axis; none when the slice misses
+// it or its plane is not a world plane (`volume` alignment of an oblique volume).
+std::optional<std::array<glm::dvec2, 2>> cropSection(const SliceGrid& grid, const CropBox& crop);
+// The crop box's face under a pointer at grid pixel `at`, within `tolerance` pixels of the
+// section's edge: the world axis and which end.
+struct CropEdge {
+  int axis = 0;
+  bool high = false;
+};
+std::optional<CropEdge> cropEdgeNear(const SliceGrid& grid, const CropBox& crop, glm::dvec2 at,
+                                     double tolerance);
+// That face moved to the pointer, kept within the volume's box and a voxel from the other.
+void dragCropEdge(CropBox& crop, CropEdge edge, const SliceGrid& grid, glm::dvec2 at,
+                  const Volume& volume);
+// Two grid points on the line where the clip plane cuts the slice, none when it is
+// parallel to it.
+std::optional<std::array<glm::dvec2, 2>> clipLine(const SliceGrid& grid, const ClipPlane& plane);
 
 // A window/level dragged by (dx, dy) pixels from `from` (right: wider; up: higher level),
 // `unitsPerPixel` of data a pixel.

@@ -353,6 +353,8 @@ void Viewer::drawPanels(int fbWidth, int fbHeight) {
   constexpr ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
   slices_.draw(*model_, views_, options_.logFrames);
+  if (has3d_ && views_.size() > 1 && model_->slices.planesIn3d)
+    slices_.drawPlanesIn3d(*model_, {ViewKind::threeD, viewX_, viewY_, viewWidth_, viewHeight_});
   // Slice input keeps the loop turning, but is not the 3D view's input: that view keeps
   // its full-quality frame (an interaction frame would follow every wheel notch).
   if (slices_.active()) noteEvent();

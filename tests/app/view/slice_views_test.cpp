@@ -76,6 +76,55 @@ TEST(SliceViews, AClickMovesTheCrosshairInThatPlaneOnly) {
   EXPECT_NEAR(m.grid(v, settings, coronal).position(), m.crosshair.y, 1e-12);
 }
 
+TEST(SliceViews, CropBoxSectionAndItsEdges) {
+  Volume v = boxVolume();  // x 0..5, y 0..10, z 0..10 mm
+  SliceViews settings;
+  SliceViewsModel m(v, settings);
+  ViewRect axial{ViewKind::axial, 0, 0, 101, 201};
+  SliceGrid g = m.grid(v, settings, axial);
+  CropBox crop{{1, 2, 0}, {4, 8, 10}};
+  auto section = cropSection(g, crop);
+  ASSERT_TRUE(section);
+  glm::dvec2 lo = g.pixelOf(crop.lo), hi = g.pixelOf(crop.hi);
+  EXPECT_EQ((*section)[0], glm::min(lo, hi));
+  // The right edge (x = 4 mm, radiological: +x to the image's right) is the high x face.
+  glm::dvec2 onRight((*section)[1].x + 1, 0.5 * ((*section)[0].y + (*section)[1].y));
+  auto edge = cropEdgeNear(g, crop, onRight, 3);
+  ASSERT_TRUE(edge);
+  EXPECT_EQ(edge->axis, 0);
+  EXPECT_TRUE(edge->high);
+  EXPECT_FALSE(cropEdgeNear(g, crop, onRight + glm::dvec2(10, 0), 3));
+  dragCropEdge(crop, *edge, g, g.pixelOf({4.5, 5, 5}), v);
+  EXPECT_NEAR(crop.hi.x, 4.5, 1e-9);
+  dragCropEdge(crop, *edge, g, g.pixelOf({-3, 5, 5}), v);
+  EXPECT_NEAR(crop.hi.x, crop.lo.x + v.spacing.x, 1e-9);  // a voxel from the other face
+  // Neurological: the same face is at the image's left.
+  settings.convention = SliceConvention::neurological;
+  SliceGrid n = m.grid(v, settings, axial);
+  CropBox c2{{1, 2, 0}, {4, 8, 10}};
+  auto left = cropEdgeNear(n, c2, n.pixelOf({4, 5, 5}), 1);
+  ASSERT_TRUE(left);
+  EXPECT_TRUE(left->high);
+  EXPECT_LT(n.pixelOf({4, 5, 5}).x, n.pixelOf({1, 5, 5}).x);
+  // A slice outside the box's z range misses it.
+  CropBox thin{{1, 2, 0}, {4, 8, 1}};
+  EXPECT_FALSE(cropSection(g, thin));
+}
+
+TEST(SliceViews, ClipPlaneLineLiesOnThePlane) {
+  Volume v = boxVolume();
+  SliceViews settings;
+  SliceViewsModel m(v, settings);
+  SliceGrid g = m.grid(v, settings, {ViewKind::coronal, 0, 0, 120, 90});
+  ClipPlane plane{{2, 3, 4}, glm::normalize(glm::dvec3(1, 0.5, 2))};
+  auto line = clipLine(g, plane);
+  ASSERT_TRUE(line);
+  for (const glm::dvec2& p : *line)
+    EXPECT_NEAR(glm::dot(g.worldAt(p.x, p.y) - plane.origin, plane.normal), 0, 1e-9);
+  EXPECT_GT(glm::length((*line)[1] - (*line)[0]), 120);
+  EXPECT_FALSE(clipLine(g, {{0, 0, 0}, {0, 1, 0}}));  // parallel to the coronal plane
+}
+
 TEST(SliceViews, WindowLevelDrag) {
   WindowLevel wl = windowLevelDragged({100, 40}, 10, -5, 2);
   EXPECT_DOUBLE_EQ(wl.window, 120);
