@@ -17,7 +17,8 @@ volray_test(volray_unit_tests unit
   core/preintegration_test.cpp
   core/tf_formats_test.cpp core/reference_test.cpp core/accuracy_test.cpp core/lighting_test.cpp
   gl/shader_source_test.cpp render/shader_constants_test.cpp render/shader_variant_test.cpp
-  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp core/figure_test.cpp core/slice_test.cpp)
+  render/gpu_plan_test.cpp core/sweep_test.cpp core/labels_test.cpp core/figure_test.cpp core/slice_test.cpp
+  core/color_spaces_test.cpp)
 target_link_libraries(volray_unit_tests PRIVATE volray_render)
 
 volray_test(volray_view_model_tests unit app/view/tf_edit_test.cpp

@@ -11,9 +11,11 @@
 
 namespace volray {
 
-enum class TfFormat { volray, paraview, slicer };
-inline constexpr EnumName<TfFormat> kTfFormatNames[] = {
-    {TfFormat::volray, "volray"}, {TfFormat::paraview, "paraview"}, {TfFormat::slicer, "slicer"}};
+enum class TfFormat { volray, paraview, slicer, slicerJson };
+inline constexpr EnumName<TfFormat> kTfFormatNames[] = {{TfFormat::volray, "volray"},
+                                                        {TfFormat::paraview, "paraview"},
+                                                        {TfFormat::slicer, "slicer"},
+                                                        {TfFormat::slicerJson, "slicer-json"}};
 constexpr std::span<const EnumName<TfFormat>> enumNames(TfFormat) {
   return kTfFormatNames;
 }
@@ -36,8 +38,20 @@ TransferFunction readSlicerVolumeProperty(const std::string& text, const std::st
 std::string writeSlicerVolumeProperty(const TransferFunction& tf,
                                       const Shading* technique = nullptr);
 
-// Reads any of the three by content: ".vp" files as Slicer, JSON with RGBPoints (or an
-// array) as ParaView, else volray's own object.
+// Slicer's .vp.json (since Slicer 5.9; volume-property-schema v1): the first volume
+// property's first component: its rgbTransferFunction and scalarOpacity points
+// ({x, color} and {x, y}; a midpoint other than 0.5 or a sharpness other than 0 is refused
+// as for ParaView), its scalarOpacityUnitDistance (the TF's unit distance), and its shade
+// flag and lighting as the technique, as for .vp. The gradient opacity is not imported.
+TransferFunction readSlicerVolumePropertyJson(const Json& json, const std::string& source,
+                                              std::optional<Shading>* technique = nullptr);
+Json writeSlicerVolumePropertyJson(const TransferFunction& tf, const Shading* technique = nullptr);
+
+// The format a file name asks for: ".vp" Slicer, ".vp.json" Slicer's JSON; none otherwise.
+std::optional<TfFormat> tfFormatOfPath(const std::string& path);
+
+// Reads any of the four by content: ".vp" files as Slicer, JSON with "volumeProperties" as
+// Slicer's JSON, with RGBPoints (or an array) as ParaView, else volray's own object.
 // `technique`: a Slicer file's shading (other formats carry none).
 TransferFunction readTransferFunctionFile(const std::string& path, bool* normalized = nullptr,
                                           std::optional<Shading>* technique = nullptr);

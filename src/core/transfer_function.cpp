@@ -197,6 +197,7 @@ Json TransferFunction::toJson() const {
 TransferFunction TransferFunction::rescaled(double lo, double hi) const {
   TransferFunction tf = *this;
   for (auto& p : tf.color) p.x = lo + p.x * (hi - lo);
+  for (auto& p : tf.colorNodes) p.x = lo + p.x * (hi - lo);
   for (auto& p : tf.opacity) p.x = lo + p.x * (hi - lo);
   return tf;
 }

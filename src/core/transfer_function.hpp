@@ -28,6 +28,11 @@ struct TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   double unitDistance = 1.0;  // mm
+  // A ParaView preset's colour nodes as it gave them in a space other than RGB
+  // (core/color_spaces.hpp): `color` holds them baked into RGB points; the export writes
+  // the space back while `color` is still their baking. Empty: the colour is RGB.
+  std::string colorSpace;
+  std::vector<ColorPoint> colorNodes;
 
   bool operator==(const TransferFunction&) const = default;
 

@@ -157,3 +157,87 @@ TEST(TfFormats, BadFilesNameWhatIsWrong) {
 
 }  // namespace
 }  // namespace volray
+
+namespace volray {
+namespace {
+
+// The example of Slicer's documentation (a .vp.json of volume-property-schema v1.0.0).
+const char* kSlicerVpJson = R"({
+  "@schema": "https://raw.githubusercontent.com/slicer/slicer/main/Modules/Loadable/VolumeRendering/Resources/Schema/volume-property-schema-v1.0.0.json#",
+  "volumeProperties": [{
+    "effectiveRange": [0.0, 220.0],
+    "components": [{
+      "shade": true,
+      "lighting": {"diffuse": 1.0, "ambient": 0.2, "specular": 0.0, "specularPower": 1.0},
+      "rgbTransferFunction": {"type": "colorTransferFunction", "points": [
+        {"x": 0.0, "color": [0.0, 0.0, 0.0]}, {"x": 20.0, "color": [0.168627, 0.0, 0.0]},
+        {"x": 40.0, "color": [0.403922, 0.145098, 0.0784314]},
+        {"x": 40.0, "color": [0.403922, 0.145098, 0.0784314]},
+        {"x": 120.0, "color": [0.780392, 0.607843, 0.380392]},
+        {"x": 220.0, "color": [0.847059, 0.835294, 0.788235]},
+        {"x": 1024.0, "color": [1.0, 1.0, 1.0]}]},
+      "scalarOpacityUnitDistance": 2.5,
+      "scalarOpacity": {"type": "piecewiseLinearFunction", "points": [
+        {"x": 0.0, "y": 0.0}, {"x": 120.0, "y": 0.3}, {"x": 220.0, "y": 0.375},
+        {"x": 1024.0, "y": 0.5}]},
+      "gradientOpacity": {"type": "piecewiseLinearFunction", "points": [
+        {"x": 0.0, "y": 1.0}, {"x": 255.0, "y": 1.0}]}
+    }]
+  }]
+})";
+
+TEST(SlicerJson, ReadsTheDocumentedExampleWithItsTechnique) {
+  std::optional<Shading> technique;
+  TransferFunction tf = readSlicerVolumePropertyJson(parseJson(kSlicerVpJson, "ex.vp.json"),
+                                                     "ex.vp.json", &technique);
+  ASSERT_EQ(tf.color.size(), 7u);
+  ASSERT_EQ(tf.opacity.size(), 4u);
+  EXPECT_DOUBLE_EQ(tf.opacityAt(170), 0.3375);
+  EXPECT_DOUBLE_EQ(tf.unitDistance, 2.5);
+  EXPECT_EQ(tf.colorAt(120), glm::dvec3(0.780392, 0.607843, 0.380392));
+  ASSERT_TRUE(technique);
+  EXPECT_EQ(technique->model, ShadingModel::blinnPhong);
+  EXPECT_DOUBLE_EQ(technique->diffuse, 1.0);
+  EXPECT_DOUBLE_EQ(technique->ambient, 0.2);
+  EXPECT_DOUBLE_EQ(technique->shininess, 1.0);
+  // Written and read back: the same function and technique.
+  Json back = writeSlicerVolumePropertyJson(tf, &*technique);
+  std::optional<Shading> again;
+  EXPECT_EQ(readSlicerVolumePropertyJson(back, "back", &again), tf);
+  EXPECT_EQ(again->diffuse, technique->diffuse);
+  EXPECT_NE(back["@schema"].get<std::string>().find("volume-property-schema-v1.0.0.json#"),
+            std::string::npos);
+}
+
+TEST(SlicerJson, RefusesWhatItCannotHoldNamingWhere) {
+  Json j = parseJson(kSlicerVpJson, "ex.vp.json");
+  Json curved = j;
+  curved["volumeProperties"][0]["components"][0]["scalarOpacity"]["points"][1]["sharpness"] = 0.5;
+  Json empty = j;
+  empty["volumeProperties"] = Json::array();
+  Json noColor = j;
+  noColor["volumeProperties"][0]["components"][0]["rgbTransferFunction"]["points"][2].erase(
+      "color");
+  struct Case {
+    Json json;
+    std::string message;
+  } cases[] = {
+      {curved, "/components/0/scalarOpacity/points/1: midpoint 0.5 and sharpness 0.5"},
+      {empty, "no volumeProperties array"},
+      {noColor, "/rgbTransferFunction: each point needs \"color\""},
+  };
+  for (const Case& c : cases) {
+    try {
+      readSlicerVolumePropertyJson(c.json, "ex.vp.json");
+      ADD_FAILURE() << c.message;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(tfFormatOfPath("a/CT.VP.json"), TfFormat::slicerJson);
+  EXPECT_EQ(tfFormatOfPath("bone.vp"), TfFormat::slicer);
+  EXPECT_FALSE(tfFormatOfPath("bone.json"));
+}
+
+}  // namespace
+}  // namespace volray

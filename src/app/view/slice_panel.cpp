@@ -231,12 +231,16 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
   glm::dvec3 p = worldUnder(grid, rect, m.x, m.y);
   float v = sampleTrilinear(model.volume(), p);
   glm::dvec3 ijk = glm::round(model.volume().indexFromWorld(p));
+  // The volume's units, or HU where the value range is CT's (the TF editor's rule).
+  std::string units = model.volume().units;
+  if (units.empty() && defaultPresetFor(model.valueMin(), model.valueMax()) == "ct-bone")
+    units = "HU";
   char text[160];
   if (std::isnan(v))
     std::snprintf(text, sizeof text, "outside  (%.1f, %.1f, %.1f) mm", p.x, p.y, p.z);
   else
     std::snprintf(text, sizeof text, "%.5g %s  (%.1f, %.1f, %.1f) mm  voxel (%.0f, %.0f, %.0f)", v,
-                  model.volume().units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
+                  units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
   // Above the bottom edge's letter and scale bar.
   float h = ImGui::GetTextLineHeight();
   ImVec2 at(o.x + 4, o.y + rect.height - 2.8f * h), size = ImGui::CalcTextSize(text);

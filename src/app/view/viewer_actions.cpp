@@ -46,9 +46,9 @@ ViewerActions Viewer::actions() {
   a.loadTf = [this](const std::string& p) { guarded([&] { loadTf(p); }); };
   a.saveTf = [this](const std::string& p, TfFormat format) {
     guarded([&] {
-      // A .vp is a Slicer file whatever the menu says; it carries the shading, as Slicer's
-      // presets do.
-      if (std::filesystem::path(p).extension() == ".vp") format = TfFormat::slicer;
+      // A .vp or .vp.json is a Slicer file whatever the menu says; it carries the shading,
+      // as Slicer's presets do.
+      format = tfFormatOfPath(p).value_or(format);
       writeTransferFunctionFile(p, model_->state.tf, format, &model_->state.render.shading);
       report("saved the TF to " + p, false);
     });
