@@ -18,7 +18,8 @@ find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 # Readers only: VTK's rendering is never linked.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOImage IOXML IOLegacy)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOCore IOImage IOXML IOLegacy
+             IOMINC)
 # vtk-dicom (Debian's libvtk-dicom-dev): VTK's own vtkDICOMImageReader is too limited.
 find_package(DICOM 0.8 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # to check .nii.gz headers before VTK reads them
@@ -73,11 +74,12 @@ volray_embed(volray_core embeddedPresets "${PROJECT_SOURCE_DIR}/data"
 add_library(volray_io STATIC src/io/volume_reader.cpp src/io/volume/guards.cpp
   src/io/volume/vtk_bridge.cpp src/io/volume/vti.cpp src/io/volume/legacy_vtk.cpp
   src/io/volume/nifti.cpp src/io/volume/nifti_voxels.cpp src/io/volume/metaimage.cpp src/io/volume/nrrd.cpp src/io/volume/raw.cpp
-  src/io/volume/dicom.cpp src/io/image_io.cpp src/io/image_compare.cpp
+  src/io/volume/dicom.cpp src/io/volume/minc.cpp src/io/image_io.cpp src/io/image_compare.cpp
   src/io/plot.cpp src/io/movie.cpp src/io/annotate.cpp src/io/scene_volumes.cpp)
 target_link_libraries(volray_io PUBLIC volray_core
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOImage
-                              VTK::IOXML VTK::IOLegacy VTK::DICOM PkgConfig::OIIO ZLIB::ZLIB
+                              VTK::IOXML VTK::IOLegacy VTK::IOMINC VTK::DICOM PkgConfig::OIIO
+                              ZLIB::ZLIB
                               volray_warnings)
 
 # --- gl: contexts, the glad loader (committed, tools/dev/regenerate_glad.sh), objects -------

@@ -37,6 +37,7 @@ const Format kFormats[] = {
     {".mhd", readMetaImage, nullptr},
     {".nrrd", readNrrd, nullptr},
     {".nhdr", readNrrd, nullptr},
+    {".mnc", readMinc, nullptr},
     // NIfTI-1 / NIfTI-2 pairs and Analyze 7.5: NAME.hdr with NAME.img (either name).
     {".hdr", readNifti, nullptr},
     {".img", readNifti, nullptr},

@@ -25,6 +25,8 @@ void writeMetaImage(const std::string& path, const Volume& v);
 
 Volume readNrrd(const std::string& path, const VolumeLoadOptions& options);
 
+Volume readMinc(const std::string& path, const VolumeLoadOptions& options);
+
 Volume readRaw(const std::string& path, const RawLayout& raw);
 
 bool hasDicomMagic(const std::string& path);
