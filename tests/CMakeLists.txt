@@ -29,7 +29,8 @@ target_link_libraries(volray_view_model_tests PRIVATE volray_view_model)
 volray_test(volray_io_tests io io/volume_reader_test.cpp io/volume/vti_test.cpp
   io/volume/nifti_test.cpp io/volume/metaimage_test.cpp io/volume/legacy_vtk_test.cpp
   io/volume/nrrd_test.cpp io/volume/raw_test.cpp io/image_io_test.cpp
-  io/image_compare_test.cpp io/volume/dicom_test.cpp io/volume/cranium_anatomy_test.cpp)
+  io/image_compare_test.cpp io/volume/dicom_test.cpp io/volume/cranium_anatomy_test.cpp
+  io/volume/others_files_test.cpp)
 target_link_libraries(volray_io_tests PRIVATE volray_io ZLIB::ZLIB)
 
 volray_test(volray_gl_tests gl gl/render_analytic_test.cpp gl/golden_test.cpp

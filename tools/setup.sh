@@ -19,6 +19,7 @@ PACKAGES=(
   xvfb xdotool x11-apps netpbm   # the viewer's tests: an X server, real input, xwd screenshots
   slurm-wlm munge parallel       # the cluster test: a single-node Slurm, GNU parallel
   pybind11-dev python3-dev python3-venv   # the Python module, and its tests' environment
+  python3-pydicom python3-nibabel         # real files other tools wrote: their test files (DICOM, MINC)
 )
 
 missing=()

@@ -26,6 +26,7 @@
 
 #include "core/error.hpp"
 #include "io/quiet_stderr.hpp"
+#include "io/volume/dicom_objects.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
 #include "io/volume/vtk_bridge.hpp"
@@ -41,11 +42,20 @@ bool hasDicomMagic(const std::string& path) {
 
 namespace {
 
+// Why a file with the DICOM magic is in no series: what vtk-dicom could not read.
+std::string unreadableReason(const std::string& file) {
+  std::string ts = transferSyntaxOf(file);
+  return "a DICOM file vtk-dicom could not read (transfer syntax " + transferSyntaxName(ts) +
+         (ts == "1.2.840.10008.1.2.1.99" ? ", which it does not decode" : "; corrupt?") + ")";
+}
+
 struct ScannedFolder {
   vtkNew<vtkDICOMDirectory> directory;
-  // A file the scan cannot parse (cut short, a bad item length) is an error naming it: the
-  // directory would leave it out and the series would load with a gap.
-  explicit ScannedFolder(const std::string& folder) {
+  std::vector<std::string> unreadable;  // files with the DICOM magic in no series
+  // A file the scan cannot parse (cut short, a bad item length) is an error naming it when
+  // `strict` (a folder is read: the directory would leave it out and the series would load
+  // with a gap); otherwise it is listed in `unreadable`.
+  explicit ScannedFolder(const std::string& folder, bool strict = true) {
     quietVtk();
     VtkErrorTrap trap(directory);
     directory->SetDirectoryName(folder.c_str());
@@ -67,8 +77,10 @@ struct ScannedFolder {
          it.increment(ec)) {
       if (++listed > 100000) break;  // a bound on the listing
       std::string name = it->path().lexically_normal().string();
-      if (it->is_regular_file(ec) && !seen.count(name) && hasDicomMagic(name))
-        throw Error(name, "a DICOM file of this folder that could not be read (corrupt?)");
+      if (it->is_regular_file(ec) && !seen.count(name) && hasDicomMagic(name)) {
+        if (strict) throw Error(name, unreadableReason(name) + ", in the folder being read");
+        unreadable.push_back(name);
+      }
     }
   }
   std::string uid(int s) {
@@ -128,7 +140,11 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   bool isFolder = fs::is_directory(path);
   std::string folder = isFolder ? path : fs::path(path).parent_path().string();
   if (folder.empty()) folder = ".";
-  ScannedFolder scan(folder);
+  // Given one file, its own series is read: a stranger in its folder that cannot be read
+  // is left out with a warning; the file itself unreadable is the error.
+  ScannedFolder scan(folder, isFolder);
+  for (const std::string& bad : scan.unreadable)
+    if (std::error_code e; fs::equivalent(bad, path, e)) throw Error(path, unreadableReason(path));
   int n = scan.directory->GetNumberOfSeries();
   if (n == 0) throw Error(path, "no DICOM series with pixel data in " + folder);
   int chosen = -1;
@@ -163,6 +179,9 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   reader->SetFileNames(scan.directory->GetFileNamesForSeries(chosen));
   reader->SetMemoryRowOrderToFileNative();  // rows as stored; the patient matrix places them
   reader->AutoRescaleOn();                  // RescaleSlope / RescaleIntercept applied (CT in HU)
+  reader->UpdateInformation();  // the files' meta data, before any pixel is read
+  trap.check(path);
+  refuseMosaic(path, reader->GetMetaData());
   {
     // GDCM's JPEG 2000 codec prints "Warning: In .../gdcmBitmap.cxx ..." to stderr on
     // streams it decodes fine (gdcmconv --j2k output); errors still reach the trap.
@@ -182,7 +201,21 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
     v.origin = dir * v.origin + t;
     v.direction = dir * v.direction;
   }
+  // An RT Dose's frames are slices at its GridFrameOffsetVector: vtk-dicom gives them as
+  // the components of one slice.
+  if (framesAreOffsets(reader->GetMetaData()))
+    v = stackFrames(path, reader->GetOutput(), reader->GetMetaData(), v);
   checkSliceSpacing(path, reader, v);
+  if (!scan.unreadable.empty()) {
+    std::string names;
+    for (std::size_t k = 0; k < scan.unreadable.size() && k < 3; ++k)
+      names += (k ? ", " : "") + fs::path(scan.unreadable[k]).filename().string();
+    if (scan.unreadable.size() > 3) names += ", ...";
+    v.warnings.push_back(std::to_string(scan.unreadable.size()) +
+                         " other DICOM file(s) of its folder could not be read and were left "
+                         "out (" +
+                         names + "; `volray info` on one says why)");
+  }
   // CT values after the rescale are Hounsfield units (PS3.3 C.11.1.1.2: a CT's
   // RescaleType is HU when absent); what the colour bar calls them.
   if (describe(scan, chosen).modality == "CT") v.units = "HU";
