@@ -14,6 +14,9 @@ namespace volray {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// A sample whose stencil weighs a non-finite voxel: no finite value is infinite (finalize
+// replaced them), so +inf tells masked from outside (NaN).
+constexpr float kMasked = std::numeric_limits<float>::infinity();
 
 // The world directions a plane's grid wants (CONTRACT §15's table).
 SliceFrame worldFrame(SlicePlane plane, SliceConvention convention) {
@@ -178,7 +181,7 @@ float trilinear(const Volume& v, const glm::dvec3& x, const ValueAt& valueAt) {
     for (int c = 0; c < 8; ++c) {
       float w = ((c & 1) ? fx : 1 - fx) * ((c & 2) ? fy : 1 - fy) * ((c & 4) ? fz : 1 - fz);
       if (w != 0 && !ok[n + ((c & 1) ? ox : 0) + ((c & 2) ? oy : 0) + ((c & 4) ? oz : 0)])
-        return kNaN;
+        return kMasked;
     }
   }
   auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
@@ -275,8 +278,9 @@ Image sliceImage(const std::vector<float>& values, const SliceGrid& grid, const 
   double lo = wl.level - 0.5 * wl.window;
   for (std::size_t n = 0; n < values.size() && n < image.pixels.size(); ++n) {
     float v = values[n];
-    if (std::isnan(v)) {
-      image.pixels[n] = glm::vec4(0, 0, 0, 1);
+    if (!std::isfinite(v)) {  // outside black; masked in the TF's NaN colour, else black
+      glm::dvec3 c = std::isinf(v) && tf && tf->nanColor ? *tf->nanColor : glm::dvec3(0.0);
+      image.pixels[n] = glm::vec4(glm::vec3(c), 1);
       continue;
     }
     glm::dvec3 rgb(std::clamp((v - lo) / wl.window, 0.0, 1.0));
@@ -303,7 +307,7 @@ void overlaySlice(Image& image, const SliceGrid& grid, const std::vector<SliceOv
           if (!insideVoxelBox(v, x)) continue;
           const LabelEntry* e = layer.labels.find(labelAt(v, x, layer.interpolation).label);
           if (e && e->visible) color = e->color, a = e->opacity;
-        } else if (float value = sampleTrilinear(v, world); !std::isnan(value)) {
+        } else if (float value = sampleTrilinear(v, world); std::isfinite(value)) {
           color = layer.tf.colorAt(value), a = std::clamp(layer.tf.opacityAt(value), 0.0, 1.0);
         }
         a *= std::clamp(o.opacity, 0.0, 1.0);

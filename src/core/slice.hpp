@@ -136,8 +136,8 @@ double centrePosition(const Volume& volume, const SliceFrame& frame);
 std::vector<double> evenlySpacedPositions(const Volume& volume, const SliceFrame& frame, int count);
 
 // The volume's value at each pixel, row-major from the top: trilinear in its index
-// coordinates; NaN where the point lies outside the box of voxel centres or the stencil
-// weighs a non-finite voxel (CONTRACT §11).
+// coordinates; NaN where the point lies outside the box of voxel centres, +infinity where
+// the stencil weighs a non-finite voxel (CONTRACT §11).
 std::vector<float> reslice(const Volume& volume, const SliceGrid& grid);
 // One point, as reslice samples it.
 float sampleTrilinear(const Volume& volume, const glm::dvec3& world);
@@ -150,7 +150,7 @@ std::optional<WindowLevel> windowPreset(const std::string& name);
 std::vector<std::string> windowPresetNames();
 
 // The displayed slice: grey by the window, the TF's colour over it by the TF's opacity
-// when `tf` is given; NaN (outside, masked) black. Alpha 1.
+// when `tf` is given; outside black, masked the TF's nanColor (black without). Alpha 1.
 Image sliceImage(const std::vector<float>& values, const SliceGrid& grid, const WindowLevel& wl,
                  const TransferFunction* tf = nullptr);
 

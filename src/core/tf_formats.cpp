@@ -69,6 +69,14 @@ TransferFunction readParaViewPreset(const Json& json, const std::string& source)
                       "Diverging, Step)");
     space = *parsed;
   }
+  if (preset->contains("NanColor")) {
+    const Json& nan = (*preset)["NanColor"];
+    bool ok = nan.is_array() && nan.size() == 3;
+    for (std::size_t k = 0; ok && k < 3; ++k)
+      ok = nan[k].is_number() && nan[k].get<double>() >= 0 && nan[k].get<double>() <= 1;
+    if (!ok) throw Error(where + "/NanColor", "expected [r, g, b], each in [0, 1]");
+    tf.nanColor = glm::dvec3(nan[0].get<double>(), nan[1].get<double>(), nan[2].get<double>());
+  }
   if (space != ColorSpace::rgb) {
     TransferFunction nodes;  // checked as given, before the baking
     nodes.color = tf.color;
@@ -105,10 +113,12 @@ Json writeParaViewPreset(const TransferFunction& tf, const std::string& name) {
     for (double v : {p.x, p.rgb.r, p.rgb.g, p.rgb.b}) rgb.push_back(v);
   for (const auto& p : tf.opacity)
     for (double v : {p.x, p.a, 0.5, 0.0}) pts.push_back(v);
-  return Json::array({{{"Name", name},
-                       {"ColorSpace", asRead ? colorSpaceName(*space) : "RGB"},
-                       {"RGBPoints", rgb},
-                       {"Points", pts}}});
+  Json preset = {{"Name", name},
+                 {"ColorSpace", asRead ? colorSpaceName(*space) : "RGB"},
+                 {"RGBPoints", rgb},
+                 {"Points", pts}};
+  if (tf.nanColor) preset["NanColor"] = vec3Json(*tf.nanColor);
+  return Json::array({preset});
 }
 
 TransferFunction readSlicerVolumeProperty(const std::string& text, const std::string& source,

@@ -178,6 +178,12 @@ TransferFunction TransferFunction::fromJson(JsonFields f, bool* normalized) {
   for (auto& p : points("color", 4)) tf.color.push_back({p[0], {p[1], p[2], p[3]}});
   for (auto& p : points("opacity", 2)) tf.opacity.push_back({p[0], p[1]});
   if (auto u = f.number("unit_distance")) tf.unitDistance = *u;
+  if (auto nan = f.vec3("nan_color")) {
+    for (int k = 0; k < 3; ++k)
+      if (!((*nan)[k] >= 0 && (*nan)[k] <= 1))
+        f.fail("nan_color", "each channel must be in [0, 1]");
+    tf.nanColor = *nan;
+  }
   f.string("name");
   f.string("description");
   bool norm = f.boolean("normalized").value_or(false);
@@ -191,7 +197,9 @@ Json TransferFunction::toJson() const {
   Json c = Json::array(), o = Json::array();
   for (const auto& p : color) c.push_back({p.x, p.rgb.r, p.rgb.g, p.rgb.b});
   for (const auto& p : opacity) o.push_back({p.x, p.a});
-  return {{"color", c}, {"opacity", o}, {"unit_distance", unitDistance}};
+  Json j = {{"color", c}, {"opacity", o}, {"unit_distance", unitDistance}};
+  if (nanColor) j["nan_color"] = vec3Json(*nanColor);
+  return j;
 }
 
 TransferFunction TransferFunction::rescaled(double lo, double hi) const {

@@ -33,6 +33,9 @@ struct TransferFunction {
   // the space back while `color` is still their baking. Empty: the colour is RGB.
   std::string colorSpace;
   std::vector<ColorPoint> colorNodes;
+  // The colour of a non-finite voxel where it is drawn as a colour: the slices (CONTRACT
+  // §15; ParaView's NanColor). The renderers treat such samples as empty (§11).
+  std::optional<glm::dvec3> nanColor;
 
   bool operator==(const TransferFunction&) const = default;
 

@@ -66,6 +66,8 @@ TEST(ColorSpaces, AParaViewPresetIsReadInItsSpaceAndWrittenBack) {
   EXPECT_NEAR(tf.colorAt(0).r, tf.colorAt(0).b, 0.01);
   Json back = writeParaViewPreset(tf, "ctw")[0];
   EXPECT_EQ(back["ColorSpace"], "Diverging");
+  EXPECT_EQ(tf.nanColor, glm::dvec3(1, 1, 0));  // kept: the slices' masked voxels
+  EXPECT_EQ(back["NanColor"], Json::array({1, 1, 0}));
   EXPECT_EQ(back["RGBPoints"].size(), 8u);  // the two nodes, not the baking
   EXPECT_EQ(readParaViewPreset(Json::array({back}), "back.json"), tf);
   TransferFunction edited = tf;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/scene.hpp"
@@ -116,10 +117,10 @@ TEST(Slice, MaskedVoxelsAreNaNOnlyWhereWeighed) {
   Volume v = linearVolume();
   v.editValues()[1] = std::nanf("");  // voxel (1, 0, 0)
   v.finalize("test");
-  EXPECT_TRUE(std::isnan(sampleTrilinear(v, v.worldFromIndex({0.5, 0, 0}))));
-  EXPECT_FLOAT_EQ(sampleTrilinear(v, v.worldFromIndex({0, 0, 0})), 0);  // weight 0 on it
+  EXPECT_TRUE(std::isinf(sampleTrilinear(v, v.worldFromIndex({0.5, 0, 0}))));  // masked
+  EXPECT_FLOAT_EQ(sampleTrilinear(v, v.worldFromIndex({0, 0, 0})), 0);         // weight 0 on it
   EXPECT_FLOAT_EQ(sampleTrilinear(v, v.worldFromIndex({2.5, 1, 0})), 12.5f);
-  EXPECT_TRUE(std::isnan(sampleTrilinear(v, v.worldFromIndex({-0.1, 0, 0}))));
+  EXPECT_TRUE(std::isnan(sampleTrilinear(v, v.worldFromIndex({-0.1, 0, 0}))));  // outside
 }
 
 TEST(Slice, FittedGridIsCentredWithSquarePixels) {
@@ -151,6 +152,13 @@ TEST(Slice, WindowAndTfColours) {
   tf.color = {{0, {1, 0, 0}}, {10, {1, 0, 0}}};
   tf.opacity = {{0, 0}, {10, 1}};
   Image tinted = sliceImage(values, g, {10, 5}, &tf);
+  tf.nanColor = glm::dvec3(1, 1, 0);
+  std::vector<float> masked = {std::numeric_limits<float>::infinity(), std::nanf("")};
+  g.width = 2;
+  Image shown = sliceImage(masked, g, {10, 5}, &tf);
+  EXPECT_EQ(shown.pixels[0], glm::vec4(1, 1, 0, 1));  // masked: the NaN colour
+  EXPECT_EQ(shown.pixels[1], glm::vec4(0, 0, 0, 1));  // outside: black
+  g.width = 4;
   EXPECT_FLOAT_EQ(tinted.pixels[1].r, 0.75f);  // (1 - 0.5) 0.5 + 0.5 * 1
   EXPECT_FLOAT_EQ(tinted.pixels[1].g, 0.25f);
   EXPECT_FLOAT_EQ(tinted.pixels[2].r, 1);

@@ -236,8 +236,9 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
   if (units.empty() && defaultPresetFor(model.valueMin(), model.valueMax()) == "ct-bone")
     units = "HU";
   char text[160];
-  if (std::isnan(v))
-    std::snprintf(text, sizeof text, "outside  (%.1f, %.1f, %.1f) mm", p.x, p.y, p.z);
+  if (!std::isfinite(v))
+    std::snprintf(text, sizeof text, "%s  (%.1f, %.1f, %.1f) mm",
+                  std::isnan(v) ? "outside" : "not finite (masked)", p.x, p.y, p.z);
   else
     std::snprintf(text, sizeof text, "%.5g %s  (%.1f, %.1f, %.1f) mm  voxel (%.0f, %.0f, %.0f)", v,
                   units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
