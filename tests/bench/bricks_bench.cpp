@@ -8,24 +8,13 @@
 
 #include "core/bricks.hpp"
 #include "io/volume_reader.hpp"
-#include "support/phantoms.hpp"
+#include "support/bench_volumes.hpp"
 
 namespace volray {
 namespace {
 
 const Volume* volumeFor(int which) {
-  static std::optional<Volume> ct, big;
-  if (which == 0) {
-    std::filesystem::path p = std::filesystem::path(VOLRAY_SOURCE_DIR) / "data/cranium_ct.vti";
-    if (!ct && std::filesystem::exists(p)) ct = readVolume(p.string());
-    return ct ? &*ct : nullptr;
-  }
-  if (!big)
-    big =
-        test::makeVolume({512, 512, 512}, glm::dvec3(0.5), glm::dvec3(0), [](const glm::dvec3& x) {
-          return 1000 * std::sin(x.x * 0.05) * std::cos(x.y * 0.04) + 200 * std::sin(x.z * 0.03);
-        });
-  return &*big;
+  return test::benchVolume(which);
 }
 
 // What an upload builds (render/volume_upload.cpp): the 4-voxel grid from the voxels and
@@ -55,7 +44,8 @@ void BrickOccupancyOnTfEdit(benchmark::State& state) {
   BrickGrid g = buildBrickGrid(*v);
   TransferFunction tf = preset("ct-bone", v->minValue, v->maxValue);
   // What a TF edit recomputes: which bricks are empty, and their leap distances.
-  for (auto _ : state) benchmark::DoNotOptimize(octantLeapDistances(emptyBricks(g, tf, 1.0), g.count));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(octantLeapDistances(emptyBricks(g, tf, 1.0), g.count));
   state.counters["bricks"] = double(g.range.size());
 }
 BENCHMARK(BrickOccupancyOnTfEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

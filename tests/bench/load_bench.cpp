@@ -25,15 +25,16 @@ namespace fs = std::filesystem;
 
 struct BigFiles {
   const char* kept = std::getenv("VOLRAY_LOAD_FILES");
-  fs::path folder = kept ? fs::path(kept)
-                         : fs::temp_directory_path() /
-                               ("volray-load-bench-" + std::to_string(::getpid()));
+  fs::path folder =
+      kept ? fs::path(kept)
+           : fs::temp_directory_path() / ("volray-load-bench-" + std::to_string(::getpid()));
   std::vector<std::pair<std::string, std::string>> files;  // label, path
   BigFiles() {
     const char* exts[] = {".vti", ".nii", ".nii.gz", ".mha"};
     if (kept && fs::exists(folder / "complete")) {  // written before
       files.emplace_back(".vti (raw)", (folder / "ct_raw.vti").string());
-      for (const char* ext : exts) files.emplace_back(ext, (folder / (std::string("ct") + ext)).string());
+      for (const char* ext : exts)
+        files.emplace_back(ext, (folder / (std::string("ct") + ext)).string());
       files.emplace_back("DICOM (512 files)", (folder / "dicom").string());
       return;
     }

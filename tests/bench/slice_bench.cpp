@@ -8,31 +8,14 @@
 #include <string>
 
 #include "core/slice.hpp"
-#include "io/volume_reader.hpp"
-#include "support/phantoms.hpp"
+#include "support/bench_volumes.hpp"
 
 namespace volray {
 namespace {
 
-const Volume* sliceVolume(int which) {
-  static std::optional<Volume> ct, big;
-  if (which == 0) {
-    std::filesystem::path p = std::filesystem::path(VOLRAY_SOURCE_DIR) / "data/cranium_ct.vti";
-    if (!ct && std::filesystem::exists(p)) ct = readVolume(p.string());
-    return ct ? &*ct : nullptr;
-  }
-  if (!big)
-    big =
-        test::makeVolume({512, 512, 512}, glm::dvec3(0.5), glm::dvec3(0), [](const glm::dvec3& x) {
-          return std::round(1000 * std::sin(x.x * 0.05) * std::cos(x.y * 0.04) +
-                            200 * std::sin(x.z * 0.03));
-        });
-  return &*big;
-}
-
 // arg 0: the volume (0 CT, 1 512^3); arg 1: the plane.
 void Reslice512(benchmark::State& state) {
-  const Volume* v = sliceVolume(int(state.range(0)));
+  const Volume* v = test::benchVolume(int(state.range(0)), true);
   if (!v) return state.SkipWithError("data/cranium_ct.vti is absent: run tools/fetch_data.sh");
   auto plane = SlicePlane(state.range(1));
   state.SetLabel(std::string(state.range(0) == 0 ? "CT " : "512^3 ") + toString(plane) +

@@ -71,7 +71,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
       {"piece.vti", "piece.vti: its Piece extent is not its WholeExtent"},
       {"vol.xyz",
        "vol.xyz: unsupported volume format (expected one of .vti, .vtk, .nii, .nii.gz, .mha, "
-       ".mhd, .nrrd, .nhdr, .hdr, .img, .hdr.gz, .img.gz)"},
+       ".mhd, .nrrd, .nhdr, .mnc, .hdr, .img, .hdr.gz, .img.gz)"},
   };
   for (const auto& [name, message] : cases) {
     std::string e = errorOf(dir.file(name));
@@ -81,7 +81,7 @@ TEST(VolumeReader, BadFilesGetOneClearError) {
 
 TEST(VolumeReader, TheExtensionListIsTheDispatchersTable) {
   std::vector<std::string> e = supportedVolumeExtensions();
-  EXPECT_EQ(e.size(), 12u);
+  EXPECT_EQ(e.size(), 13u);
   // Every listed extension reaches a reader: an empty file is refused as empty, not as an
   // unsupported format.
   test::TempDir dir;

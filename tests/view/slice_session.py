@@ -1,5 +1,5 @@
 """The viewer's slice views driven by real X input (CONTRACT §15), part of
-viewer_x11_test.py: four-up from the command line; the wheel over the axial view moves that
+viewer_x11_test.py: `l` switches to four-up; the wheel over the axial view moves that
 slice alone (the other views change only by the crosshair's line); a click in the axial
 view moves the coronal and sagittal slices; `l` changes the layout; a double-click maximises
 a view and another restores it; Ctrl+S saves the layout and the crosshair."""
@@ -48,12 +48,16 @@ def check_slices(volray, work, volume, window_size, display, check):
     log = os.path.join(work, "slices_viewer.log")
     saved = os.path.join(work, "slices_saved.json")
     viewer, view, window, _ = x11.start_viewer(
-        volray, [volume, "--window", "%dx%d" % window_size, "--layout", "four-up", "--log-frames",
-                 "--save-scene", saved], log)
+        volray, [volume, "--window", "%dx%d" % window_size, "--log-frames", "--save-scene",
+                 saved], log)
     try:
+        check(sorted(views_of(log)) == ["3d"], "the viewer opens on the 3D view alone")
+        # `l`: the next layout, four-up.
+        x11.xdotool("mousemove", "--window", window, view[0] // 2, view[1] // 2, "key", "l")
+        wait_for(lambda: len(views_of(log)) == 4)
         views = views_of(log)
         check(sorted(views) == ["3d", "axial", "coronal", "sagittal"],
-              "--layout four-up shows the 3D view and three slices: %s" % views)
+              "l switches to four-up: the 3D view and three slices: %s" % views)
         check(wait_for(lambda: set(reslices(log)) >= {"axial", "coronal", "sagittal"}),
               "the three slices are drawn")
         x11.settle(volray, work, window, views["3d"][2:], "slices_3d", log)
