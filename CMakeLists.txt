@@ -75,7 +75,7 @@ add_library(volray_io STATIC src/io/volume_reader.cpp src/io/volume/guards.cpp
   src/io/volume/vtk_bridge.cpp src/io/volume/vti.cpp src/io/volume/legacy_vtk.cpp
   src/io/volume/nifti.cpp src/io/volume/nifti_voxels.cpp src/io/volume/metaimage.cpp src/io/volume/nrrd.cpp src/io/volume/raw.cpp
   src/io/volume/dicom.cpp src/io/volume/dicom_objects.cpp src/io/volume/minc.cpp src/io/image_io.cpp src/io/image_compare.cpp
-  src/io/plot.cpp src/io/movie.cpp src/io/annotate.cpp src/io/scene_volumes.cpp)
+  src/io/plot.cpp src/io/movie.cpp src/io/annotate.cpp src/io/scene_volumes.cpp src/io/slice_image.cpp)
 target_link_libraries(volray_io PUBLIC volray_core
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOImage
                               VTK::IOXML VTK::IOLegacy VTK::IOMINC VTK::DICOM PkgConfig::OIIO
@@ -115,7 +115,7 @@ add_executable(volray src/app/main.cpp src/app/render_command.cpp src/app/info_c
   src/app/compare_command.cpp src/app/tf_command.cpp src/app/scene_flags.cpp
   src/app/reference_command.cpp src/app/bench_command.cpp src/app/batch_command.cpp
   src/app/batch_workers.cpp src/app/batch_movies.cpp src/app/batch_render.cpp
-  src/app/slice_command.cpp src/app/slice_image.cpp
+  src/app/slice_command.cpp
   src/app/view_command.cpp src/app/view/viewer.cpp src/app/view/viewer_actions.cpp
   src/app/view/tf_editor_panel.cpp
   src/app/view/settings_panel.cpp src/app/view/volumes_panel.cpp src/app/view/slice_panel.cpp)

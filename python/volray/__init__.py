@@ -33,7 +33,7 @@ from . import _volray
 
 Error = _volray.Error
 __all__ = ["Error", "Volume", "Scene", "Image", "Renderer", "Animation", "render",
-           "reference", "compare", "orbit", "batch", "cli_path"]
+           "reference", "slice", "compare", "orbit", "batch", "cli_path"]
 
 # The scene's volume paths of volumes held in memory (absolute, so no folder is prefixed).
 _SLOT = "/(volray in-memory volume {})"
@@ -209,7 +209,8 @@ class Image(np.ndarray):
         """PNG (8-bit), TIFF (16-bit) or EXR (float RGBA), by the extension (CONTRACT §5);
         PNG and TIFF carry the annotations, EXR the render alone unless annotations.exr."""
         info = self.info or {}
-        description = json.dumps({"volray_frame": info["frame"]}) if "frame" in info else ""
+        description = json.dumps({"volray_frame": info["frame"]}) if "frame" in info else \
+            json.dumps(info) if "volray_slice" in info else ""
         pixels = np.asarray(self, np.float32)
         exr = os.fspath(path).lower().endswith(".exr")
         asked = info.get("annotations", {}).get("exr", False)
@@ -352,6 +353,28 @@ def reference(volume: Any = None, *, scene: Union[None, str, Scene] = None,
     v = as_volume(volume)
     return _image(_volray.reference(v._engine, text, scene.source, scene.base_dir, pairs,
                                     memory, float(tolerance)), None)
+
+
+def slice(volume: Any = None, *, plane: str = "axial", position: Optional[float] = None,
+          count: int = 1, size: Optional[Sequence[int]] = None, annotate: bool = False,
+          scene: Union[None, str, Scene] = None, **settings: Any) -> Image:
+    """An axial, coronal or sagittal slice as ``volray slice`` writes it (CONTRACT §15):
+    (H, W, 4) float32, alpha 1, radiological by default. ``position`` mm along the plane's
+    normal (LPS z, y or x; default the scene's crosshair, else the centre), or ``count`` N
+    evenly spaced slices as a montage; ``size=(W, H)`` a tile's size (default one pixel per
+    smallest spacing); ``annotate`` the edges' letters, position and scale bar. Slice
+    settings by their scene names: ``convention=``, ``slice_align=``, ``slice_window=`` with
+    ``slice_level=``, ``slice_tf_colors=`` (with ``tf=``), ``labels=`` over it. ``info``
+    holds the grid (``info["volray_slice"]``: first pixel, directions, pixel size)."""
+    volume, scene, pairs, text, memory = _request(volume, scene, settings,
+                                                  settings.pop("layers", ()))
+    v = as_volume(volume)
+    positions = [] if position is None else [float(position)]
+    w, h = (0, 0) if size is None else (int(size[0]), int(size[1]))
+    array, description = _volray.slice(v._engine, text, scene.source, scene.base_dir, pairs,
+                                       memory, plane, positions, int(count), (w, h),
+                                       bool(annotate))
+    return _image(array, json.loads(description))
 
 
 def compare(a: Any, b: Any) -> dict:

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "app/scene_flags.hpp"
-#include "app/slice_image.hpp"
+#include "io/slice_image.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
 #include "core/frame.hpp"

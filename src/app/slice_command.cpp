@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
-#include "app/slice_image.hpp"
+#include "io/slice_image.hpp"
 #include "core/error.hpp"
 #include "core/slice.hpp"
 #include "io/image_io.hpp"

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <type_traits>
@@ -24,6 +25,7 @@
 #include "io/image_compare.hpp"
 #include "io/image_io.hpp"
 #include "io/scene_volumes.hpp"
+#include "io/slice_image.hpp"
 #include "io/volume_reader.hpp"
 #include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
@@ -236,6 +238,37 @@ py::array_t<float> reference(const std::shared_ptr<Volume>& volume, const std::s
   return toArray(image);
 }
 
+// volray.slice: the slice or montage `volray slice` writes (io/slice_image.hpp), and its
+// description (the grid).
+py::tuple slice(const std::shared_ptr<Volume>& volume, const std::string& json,
+                const std::string& source, const std::string& baseDir, const Settings& settings,
+                const Memory& memory, const std::string& planeName, std::vector<double> positions,
+                int count, std::pair<int, int> size, bool annotate) {
+  Scene scene = sceneOf(json, source, baseDir, settings);
+  auto plane = enumFromName<SlicePlane>(planeName);
+  if (!plane)
+    throw Error("plane", "\"" + planeName + "\" is not " + enumChoices<SlicePlane>(", "));
+  if (count < 1 || count > 400) throw Error("count", "must be in [1, 400]");
+  for (int n : {size.first, size.second})
+    if (n != 0 && (n < 2 || n > 8192))
+      throw Error("size", "must be (W, H) within 2..8192, or none for the extent's own");
+  for (double p : positions)
+    if (!std::isfinite(p)) throw Error("position", "must be finite mm");
+  SliceFrame frame = sliceFrame(*plane, scene.slices.convention, scene.slices.align, *volume);
+  if (positions.empty())
+    positions = count > 1 ? evenlySpacedPositions(*volume, frame, count)
+                          : std::vector<double>{defaultSlicePosition(scene, *volume, *plane)};
+  SliceRequest request{*plane, positions, {size.first, size.second}, annotate};
+  LayerVolumes files;
+  std::vector<std::shared_ptr<const Volume>> layers = layersOf(scene, memory, files);
+  SliceShot shot;
+  {
+    py::gil_scoped_release release;
+    shot = drawSlices(scene, *volume, layers, request);
+  }
+  return py::make_tuple(toArray(shot.image), shot.description.dump());
+}
+
 py::dict compare(py::array_t<float> a, py::array_t<float> b) {
   ImageDifference d = compareImages(fromArray(a, "a"), fromArray(b, "b"));
   py::dict out;
@@ -300,6 +333,7 @@ PYBIND11_MODULE(_volray, m) {
       .def("render", &Renderer::render)
       .def_property_readonly("uploads", &Renderer::uploads);
   m.def("reference", &reference);
+  m.def("slice", &slice);
   m.def("compare", &compare);
   m.def("write_image",
         [](const std::string& path, py::array_t<float> image, const std::string& description) {

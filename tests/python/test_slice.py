@@ -155,3 +155,28 @@ def test_montage_and_its_description(tmp_path):
     step = np.diff(description["positions"])
     assert np.allclose(step, step[0]) and step[0] > 0
     assert np.all(image[30:, 80:, :3] == 0)  # the sixth tile is empty
+
+
+def test_the_python_slice_is_the_clis(tmp_path):
+    nib = pytest.importorskip("nibabel")
+    data = field((30, 26, 18))
+    affine = CASES["oblique"]
+    path = str(tmp_path / "v.nii.gz")
+    nib.save(nib.Nifti1Image(data, affine), path)
+    png = str(tmp_path / "cli.png")
+    cli("slice", path, "-o", png, "--plane", "coronal", "--montage", 4, "--size", "48x40",
+        "--plain", "--convention", "neurological")
+    from_path = volray.slice(path, plane="coronal", count=4, size=(48, 40),
+                             convention="neurological")
+    from_nibabel = volray.slice(nib.load(path), plane="coronal", count=4, size=(48, 40),
+                                convention="neurological")
+    assert from_path.shape == (80, 96, 4) and from_path.dtype == np.float32
+    assert np.max(np.abs(from_path - volray._volray.read_image(png))) <= 1 / 255 + 1e-6
+    assert np.max(np.abs(from_path - from_nibabel)) <= 1 / 255 + 1e-6
+    grid = from_path.info["volray_slice"]
+    assert grid["plane"] == "coronal" and len(grid["positions"]) == 4
+    assert grid["right"] == [-1, 0, 0]  # neurological: the patient's left on the left
+    with pytest.raises(volray.Error, match="plane"):
+        volray.slice(path, plane="oblique")
+    with pytest.raises(volray.Error, match="slice_window|slice-window"):
+        volray.slice(path, slice_window=-1, slice_level=0)

@@ -1,6 +1,7 @@
 // A slice, or a montage of slices, of a scene's first volume with its other volumes over
-// it (CONTRACT §15): what `volray slice` writes and batch's slice views. core/slice holds
-// the geometry and the reslice; this lays the tiles out and annotates them (io/annotate).
+// it (CONTRACT §15): what `volray slice`, batch's slice views and the Python module's
+// volray.slice draw. core/slice holds the geometry and the reslice; this lays the tiles out
+// and annotates them (io/annotate).
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "app/slice_image.hpp"
+#include "io/slice_image.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -39,7 +39,7 @@ SliceShot drawSlices(const Scene& scene, const Volume& volume,
   shot.first = sliceGrid(volume, request.plane, frame, positions[0], {request.size});
   const SliceGrid& first = shot.first;
   if (double(first.width) * columns * first.height * rows > double(1 << 27))
-    throw Error("--montage", "the image would be larger than 2^27 pixels: fewer slices or --size");
+    throw Error("slices", "the image would be larger than 2^27 pixels: fewer slices or a smaller size");
   Image canvas(first.width * columns, first.height * rows);
   for (glm::vec4& p : canvas.pixels) p = glm::vec4(0, 0, 0, 1);  // a montage's empty tiles
   Figure figure;
