@@ -143,8 +143,12 @@ SliceGrid sliceGrid(const Volume& volume, SlicePlane plane, const SliceFrame& fr
   } else {
     // Centres on the extent's ends when it is a whole number of pixels (an axis-aligned
     // volume's voxel centres), 1e-6 of a pixel forgiven.
-    g.width = int(std::floor(spanU / g.pixelMm + 1e-6)) + 1;
-    g.height = int(std::floor(spanV / g.pixelMm + 1e-6)) + 1;
+    // Capped before the conversion (a 1e-9 mm spacing beside a 500 mm extent): the callers
+    // refuse an image past their pixel limit.
+    auto pixels = [&](double span) {
+      return int(std::min(std::floor(span / g.pixelMm + 1e-6), double(1 << 24))) + 1;
+    };
+    g.width = pixels(spanU), g.height = pixels(spanV);
   }
   g.pixelMm /= fit.zoom;
   double cu = 0.5 * (e.right.x + e.right.y) + fit.pan.x;

@@ -136,6 +136,17 @@ TEST(Slice, FittedGridIsCentredWithSquarePixels) {
   EXPECT_NEAR(zoomed.worldAt(49.5, 49.5).x, centre.x + 1, 1e-12);
 }
 
+TEST(Slice, AnExtremeSpacingGivesABoundedGrid) {
+  Volume v = linearVolume({1e-9, 1, 1});
+  SliceFrame f =
+      sliceFrame(SlicePlane::coronal, SliceConvention::radiological, SliceAlign::world, v);
+  SliceGrid g = sliceGrid(v, SlicePlane::coronal, f, 0, {});
+  EXPECT_EQ(g.width, 4);  // x spans 3e-9 mm: 4 pixels of 1e-9
+  f = sliceFrame(SlicePlane::axial, SliceConvention::radiological, SliceAlign::world, v);
+  g = sliceGrid(v, SlicePlane::axial, f, 0, {});
+  EXPECT_EQ(g.height, (1 << 24) + 1);  // y spans 4 mm of 1e-9 mm pixels: capped, not overflowed
+}
+
 TEST(Slice, WindowAndTfColours) {
   Volume v = linearVolume();
   SliceFrame f = sliceFrame(SlicePlane::axial, SliceConvention::radiological, SliceAlign::world, v);
