@@ -88,6 +88,17 @@ struct ScannedFolder {
   }
 };
 
+// The one warning for the strangers of a file's folder that could not be read.
+std::string leftOut(const std::vector<std::string>& unreadable) {
+  std::string names;
+  for (std::size_t k = 0; k < unreadable.size() && k < 3; ++k)
+    names += (k ? ", " : "") + fs::path(unreadable[k]).filename().string();
+  if (unreadable.size() > 3) names += ", ...";
+  return std::to_string(unreadable.size()) +
+         " other DICOM file(s) of its folder could not be read and were left out (" + names +
+         "; `volray info` on one says why)";
+}
+
 DicomSeries describe(ScannedFolder& scan, int s) {
   vtkDICOMMetaData* meta = scan.directory->GetMetaDataForSeries(s);
   return {scan.uid(s), meta->Get(DC::Modality).AsString(),
@@ -179,7 +190,7 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   reader->SetFileNames(scan.directory->GetFileNamesForSeries(chosen));
   reader->SetMemoryRowOrderToFileNative();  // rows as stored; the patient matrix places them
   reader->AutoRescaleOn();                  // RescaleSlope / RescaleIntercept applied (CT in HU)
-  reader->UpdateInformation();  // the files' meta data, before any pixel is read
+  reader->UpdateInformation();              // the files' meta data, before any pixel is read
   trap.check(path);
   refuseMosaic(path, reader->GetMetaData());
   {
@@ -206,16 +217,7 @@ Volume readDicom(const std::string& path, const VolumeLoadOptions& options) {
   if (framesAreOffsets(reader->GetMetaData()))
     v = stackFrames(path, reader->GetOutput(), reader->GetMetaData(), v);
   checkSliceSpacing(path, reader, v);
-  if (!scan.unreadable.empty()) {
-    std::string names;
-    for (std::size_t k = 0; k < scan.unreadable.size() && k < 3; ++k)
-      names += (k ? ", " : "") + fs::path(scan.unreadable[k]).filename().string();
-    if (scan.unreadable.size() > 3) names += ", ...";
-    v.warnings.push_back(std::to_string(scan.unreadable.size()) +
-                         " other DICOM file(s) of its folder could not be read and were left "
-                         "out (" +
-                         names + "; `volray info` on one says why)");
-  }
+  if (!scan.unreadable.empty()) v.warnings.push_back(leftOut(scan.unreadable));
   // CT values after the rescale are Hounsfield units (PS3.3 C.11.1.1.2: a CT's
   // RescaleType is HU when absent); what the colour bar calls them.
   if (describe(scan, chosen).modality == "CT") v.units = "HU";
