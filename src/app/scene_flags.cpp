@@ -32,6 +32,14 @@ glm::dvec3 parseTriple(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
+std::optional<glm::ivec2> parseWidthHeight(const std::string& text) {
+  glm::ivec2 size{0};
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &size.x, &x, &size.y, &extra) != 3 || x != 'x')
+    return std::nullopt;
+  return size;
+}
+
 ScenePatch settingPatch(const SettingValues& values) {
   ScenePatch p;
   for (const SettingKey& key : settingKeys()) {

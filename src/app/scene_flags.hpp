@@ -86,5 +86,8 @@ void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, cons
 // folder exists.
 void checkOutputPath(const std::string& path);
 double median(std::vector<double> v);
+// "WxH" as two integers (nothing after them); none when the text is not of that form. Each
+// flag checks its own bounds (view's --window, slice's --size).
+std::optional<glm::ivec2> parseWidthHeight(const std::string& text);
 
 }  // namespace volray

@@ -7,10 +7,10 @@
 
 #include "app/commands.hpp"
 #include "app/scene_flags.hpp"
-#include "io/slice_image.hpp"
 #include "core/error.hpp"
 #include "core/slice.hpp"
 #include "io/image_io.hpp"
+#include "io/slice_image.hpp"
 
 namespace volray {
 
@@ -56,12 +56,10 @@ ScenePatch slicePatch(const SliceFlags& f) {
 
 glm::ivec2 sizeOf(const std::string& text) {
   if (text.empty()) return {0, 0};
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 2 ||
-      h < 2 || w > 8192 || h > 8192)
+  auto size = parseWidthHeight(text);
+  if (!size || size->x < 2 || size->y < 2 || size->x > 8192 || size->y > 8192)
     throw Error("--size", "\"" + text + "\" is not WIDTHxHEIGHT within 2x2..8192x8192");
-  return {w, h};
+  return *size;
 }
 
 void runSlice(const SliceFlags& f) {

@@ -1,6 +1,5 @@
 // volray view INPUT_OR_SCENE: the interactive viewer (app/view/). The scene flags are
 // render's, so a view opens as `volray render` with the same flags would draw it.
-#include <cstdio>
 #include <memory>
 
 #include "app/commands.hpp"
@@ -20,11 +19,10 @@ struct ViewFlags : SceneFlags {
 
 void runView(const ViewFlags& f) {
   view::ViewOptions options;
-  char x = 0, extra = 0;
-  if (std::sscanf(f.window.c_str(), "%d%c%d%c", &options.width, &x, &options.height, &extra) != 3 ||
-      x != 'x' || options.width < 320 || options.height < 240 || options.width > 16384 ||
-      options.height > 16384)
+  auto size = parseWidthHeight(f.window);
+  if (!size || size->x < 320 || size->y < 240 || size->x > 16384 || size->y > 16384)
     throw Error("--window", "\"" + f.window + "\" is not WIDTHxHEIGHT within 320x240..16384x16384");
+  options.width = size->x, options.height = size->y;
   options.scene = sceneFromFlags(f);
   options.inputPath = f.sceneFile.empty() ? f.input : f.sceneFile;
   options.volumeFlags = f.volume;

@@ -153,6 +153,13 @@ FrameLayer labelLayer(const SceneLayer& l, const std::shared_ptr<const Volume>& 
 
 }  // namespace
 
+std::vector<FrameLayer> resolveLayersAtFullOpacity(
+    const Scene& scene, const std::vector<std::shared_ptr<const Volume>>& volumes) {
+  Scene full = scene;
+  for (SceneLayer& l : full.layers) l.visible = true, l.opacity = 1;
+  return resolveLayers(full, volumes);
+}
+
 std::vector<FrameLayer> resolveLayers(const Scene& scene,
                                       const std::vector<std::shared_ptr<const Volume>>& volumes) {
   if (volumes.size() != scene.layers.size())

@@ -70,5 +70,10 @@ std::vector<std::uint8_t> layerOccupancy(const FrameLayer& layer, const glm::dma
 // scene.layers[k]'s volume. Label tables are read here; errors name the scene's field.
 std::vector<FrameLayer> resolveLayers(const Scene& scene,
                                       const std::vector<std::shared_ptr<const Volume>>& volumes);
+// The same with every volume shown and at opacity 1, for a caller that applies each one's
+// `visible` and `opacity` itself (the viewer's volumes panel edits them; the slices weigh
+// their colours by them).
+std::vector<FrameLayer> resolveLayersAtFullOpacity(
+    const Scene& scene, const std::vector<std::shared_ptr<const Volume>>& volumes);
 
 }  // namespace volray

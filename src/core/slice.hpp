@@ -92,6 +92,7 @@ Json sliceViewsJson(const SliceViews& s);
 // The directions of a plane's grid (unit, orthogonal; right x down = normal or -normal).
 struct SliceFrame {
   glm::dvec3 right{1, 0, 0}, down{0, 1, 0}, normal{0, 0, 1};
+  bool operator==(const SliceFrame&) const = default;
 };
 SliceFrame sliceFrame(SlicePlane plane, SliceConvention convention, SliceAlign align,
                       const Volume& volume);
@@ -108,6 +109,7 @@ struct SliceGrid {
   double pixelMm = 1;
   glm::dvec3 first{0.0};  // the centre of pixel (0, 0)
   SliceFrame frame;
+  bool operator==(const SliceGrid&) const = default;
   double position() const { return glm::dot(first, frame.normal); }
   glm::dvec3 worldAt(double col, double row) const {
     return first + pixelMm * (col * frame.right + row * frame.down);

@@ -27,9 +27,7 @@ SliceShot drawSlices(const Scene& scene, const Volume& volume,
   std::optional<TransferFunction> tf;
   if (s.tfColors) tf = scene.resolveTransferFunction(volume.minValue, volume.maxValue);
   // The volumes after the first, resolved at opacity 1 with their factors kept apart.
-  Scene full = scene;
-  for (SceneLayer& l : full.layers) l.visible = true, l.opacity = 1;
-  std::vector<FrameLayer> layers = resolveLayers(full, layerVolumes);
+  std::vector<FrameLayer> layers = resolveLayersAtFullOpacity(scene, layerVolumes);
   std::vector<SliceOverlay> overlays;
   for (std::size_t k = 0; k < layers.size(); ++k)
     if (scene.layers[k].visible) overlays.push_back({&layers[k], scene.layers[k].opacity});
@@ -39,7 +37,8 @@ SliceShot drawSlices(const Scene& scene, const Volume& volume,
   shot.first = sliceGrid(volume, request.plane, frame, positions[0], {request.size});
   const SliceGrid& first = shot.first;
   if (double(first.width) * columns * first.height * rows > double(1 << 27))
-    throw Error("slices", "the image would be larger than 2^27 pixels: fewer slices or a smaller size");
+    throw Error("slices",
+                "the image would be larger than 2^27 pixels: fewer slices or a smaller size");
   Image canvas(first.width * columns, first.height * rows);
   for (glm::vec4& p : canvas.pixels) p = glm::vec4(0, 0, 0, 1);  // a montage's empty tiles
   Figure figure;

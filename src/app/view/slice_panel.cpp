@@ -1,5 +1,7 @@
 #include "app/view/slice_panel.hpp"
 
+#include "app/view/image_texture.hpp"
+
 // glad before GLFW, and GLFW without its own GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -22,6 +24,13 @@ const char* nameOf(ViewKind kind) {
 ImU32 amber(float alpha = 1) {
   return ImGui::GetColorU32(ImVec4(1, 0.85f, 0.3f, alpha));
 }
+// Amber text on a dark backing: legible over bone and over the crosshair.
+void backedText(ImDrawList* draw, ImVec2 at, const char* text) {
+  ImVec2 size = ImGui::CalcTextSize(text);
+  draw->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y),
+                      ImGui::GetColorU32(ImVec4(0, 0, 0, 0.55f)));
+  draw->AddText(at, amber(), text);
+}
 }  // namespace
 
 WindowLevel SlicePanel::windowLevel(const ViewerModel& model) {
@@ -33,11 +42,7 @@ WindowLevel SlicePanel::windowLevel(const ViewerModel& model) {
 void SlicePanel::update(Drawn& d, const ViewerModel& model, const SliceGrid& grid,
                         const WindowLevel& wl, bool logFrames) {
   bool tfColors = model.slices.tfColors;
-  const SliceGrid& g = d.grid;
-  bool same = d.valid && g.width == grid.width && g.height == grid.height &&
-              g.pixelMm == grid.pixelMm && g.first == grid.first &&
-              g.frame.right == grid.frame.right && g.frame.down == grid.frame.down &&
-              d.windowLevel == wl && d.tfColors == tfColors &&
+  bool same = d.valid && d.grid == grid && d.windowLevel == wl && d.tfColors == tfColors &&
               (!tfColors || d.tf == model.state.tf) && d.layers == model.state.layers;
   if (same) return;
   auto start = std::chrono::steady_clock::now();
@@ -50,19 +55,7 @@ void SlicePanel::update(Drawn& d, const ViewerModel& model, const SliceGrid& gri
   for (const LayerState& l : model.state.layers)
     if (l.visible) overlays.push_back({&l.layer, l.opacity});
   overlaySlice(image, grid, overlays);
-  std::vector<unsigned char> rgba(image.pixels.size() * 4);
-  for (std::size_t n = 0; n < image.pixels.size(); ++n)
-    for (int c = 0; c < 4; ++c)
-      rgba[4 * n + c] = static_cast<unsigned char>(quantised(image.pixels[n][c], 255));
-  if (!d.texture || g.width != grid.width || g.height != grid.height) {
-    d.texture = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(d.texture.id(), 1, GL_RGBA8, grid.width, grid.height);
-    glTextureParameteri(d.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(d.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage2D(d.texture.id(), 0, 0, 0, grid.width, grid.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                      rgba.data());
+  d.texture = rgba8Texture(image, false, true);
   d.grid = grid, d.windowLevel = wl, d.tfColors = tfColors, d.valid = true;
   d.layers = model.state.layers;
   if (tfColors) d.tf = model.state.tf;
@@ -94,6 +87,8 @@ void SlicePanel::draw(ViewerModel& model, const std::vector<ViewRect>& views, bo
                  ImVec2(float(grid.width), float(grid.height)));
     bool hovered = ImGui::IsItemHovered();
     input(model, rect, grid, hovered);
+    // The overlay follows this frame's input (the crosshair may have moved); the image
+    // catches up next frame.
     overlay(model, rect, model.sliceState.grid(model.volume(), model.slices, rect), hovered);
     ImGui::End();
     ImGui::PopStyleVar(2);
@@ -215,11 +210,7 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
     float x = float(t.at.x) - (t.align == TextAlign::center  ? 0.5f * size.x
                                : t.align == TextAlign::right ? size.x
                                                              : 0.0f);
-    ImVec2 at(x, float(t.at.y) - 0.5f * size.y);
-    // A dark backing: legible over bone and over the crosshair.
-    draw->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y),
-                        ImGui::GetColorU32(ImVec4(0, 0, 0, 0.55f)));
-    draw->AddText(at, amber(), t.text.c_str());
+    backedText(draw, ImVec2(x, float(t.at.y) - 0.5f * size.y), t.text.c_str());
   }
   for (const FigurePolygon& p : figure.polygons)
     if (p.points.size() == 4)
@@ -243,11 +234,7 @@ void SlicePanel::overlay(const ViewerModel& model, const ViewRect& rect, const S
     std::snprintf(text, sizeof text, "%.5g %s  (%.1f, %.1f, %.1f) mm  voxel (%.0f, %.0f, %.0f)", v,
                   units.c_str(), p.x, p.y, p.z, ijk.x, ijk.y, ijk.z);
   // Above the bottom edge's letter and scale bar.
-  float h = ImGui::GetTextLineHeight();
-  ImVec2 at(o.x + 4, o.y + rect.height - 2.8f * h), size = ImGui::CalcTextSize(text);
-  draw->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y),
-                      ImGui::GetColorU32(ImVec4(0, 0, 0, 0.55f)));
-  draw->AddText(at, amber(), text);
+  backedText(draw, ImVec2(o.x + 4, o.y + rect.height - 2.8f * ImGui::GetTextLineHeight()), text);
 }
 
 }  // namespace volray::view

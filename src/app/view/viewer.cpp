@@ -132,9 +132,7 @@ double Viewer::secondsSinceStart() const {
 void Viewer::setVolume(std::unique_ptr<Volume> volume, const Scene& scene) {
   auto model = std::make_unique<ViewerModel>(scene, *volume);
   // Every layer resolved shown and at opacity 1: the model holds both as edits.
-  Scene full = scene;
-  for (SceneLayer& l : full.layers) l.visible = true, l.opacity = 1;
-  model->setLayers(resolveLayers(full, loadLayers(scene)));
+  model->setLayers(resolveLayersAtFullOpacity(scene, loadLayers(scene)));
   model->quality.alwaysFull = options_.alwaysFull;
   if (model_) model->quality = model_->quality;
   raycaster_.upload(*volume, scene.render.textureFormat);

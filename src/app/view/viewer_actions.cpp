@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/scene_flags.hpp"
+#include "app/view/image_texture.hpp"
 #include "app/view/viewer_app.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
@@ -198,17 +199,7 @@ void Viewer::renderThumbnail() {
     Frame frame =
         resolveFrame(settings, loadTransferFunction(name, model_->valueMin(), model_->valueMax()),
                      model_->resetCamera(), *volume_);
-    Image image = raycaster_.render(frame);
-    std::vector<unsigned char> rgba(image.pixels.size() * 4);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-      for (int c = 0; c < 4; ++c)
-        rgba[4 * i + c] =
-            static_cast<unsigned char>(quantised(c == 3 ? 1.0 : image.pixels[i][c], 255));
-    gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(texture.id(), 1, GL_RGBA8, image.width, image.height);
-    glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                        rgba.data());
-    thumbnails_[name] = std::move(texture);
+    thumbnails_[name] = rgba8Texture(raycaster_.render(frame), true, false);
   });
 }
 
