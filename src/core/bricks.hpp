@@ -23,10 +23,33 @@ struct BrickGrid {
   std::vector<glm::vec2> range;  // (min, max) of f per brick, x fastest
 };
 
+// Bricks per axis of a grid of `edge` voxels a brick over `dims` voxels.
+glm::ivec3 brickCount(glm::ivec3 dims, int edge);
+
 // Brick b covers index points [B b, B b + B] per axis. Nearest and trilinear samples there
 // read voxels B b .. B b + B + 1, the voxels of their cells: the ranges cover those. One
 // pass over the voxels (each read once per brick that covers it).
 BrickGrid buildBrickGrid(const Volume& volume, int edge = kBrickVoxels);
+
+// The same grid from z-slices given in order (x fastest), value = origin + scale * stored:
+// from a volume's storage or from texels read back a slab at a time, so that no second
+// copy of the voxels is needed.
+class BrickGridBuilder {
+ public:
+  BrickGridBuilder(glm::ivec3 dims, int edge);
+  void addSlice(const float* slice, double origin = 0, double scale = 1);
+  void addSlice(const std::uint16_t* slice, double origin, double scale = 1);
+  // Throws std::logic_error unless every slice was given.
+  BrickGrid finish() &&;
+
+ private:
+  template <class T>
+  void add(const T* slice, double origin, double scale);
+  glm::ivec3 dims_;
+  BrickGrid grid_;
+  std::vector<glm::vec2> rx_, ry_;  // one slice's ranges along x, then over y
+  int nextSlice_ = 0;
+};
 
 // For cubic B-splines, which read one voxel more on each side: each brick's range merged
 // with its 26 neighbours' (which hold those voxels). Wider than needed, never too narrow.
@@ -37,17 +60,16 @@ BrickGrid mergedWithNeighbours(const BrickGrid& grid);
 // one brick edge per axis lies in the block of the brick holding its lowest corner.
 BrickGrid mergedWithUpperNeighbours(const BrickGrid& grid);
 
-// The grid of bricks twice the edge: brick b's range is that of the fine bricks 2b and
-// 2b + 1 per axis, which read the same voxels (2B b .. 2B b + 2B + 1). Equal to
-// buildBrickGrid(volume, 2B) without a second pass over the voxels.
-BrickGrid coarsenedByTwo(const BrickGrid& fine);
-
 // Brick k is empty (1) when the opacity the shader can see for any value in its range
 // (widened by `margin`: a TF table texel and a pre-integration node, so that filtering
 // between table entries cannot reach an opaque value) is exactly 0: then every segment in
 // it has alpha 0 and skipping it leaves the image unchanged.
 std::vector<std::uint8_t> emptyBricks(const BrickGrid& grid, const TransferFunction& tf,
                                       double margin);
+
+// The largest whole number a half float holds with every smaller one (2^11): the leap
+// texture is R16F, and a distance rounded up would leap a brick that is not empty.
+inline constexpr int kLargestLeapDistance = 2048;
 
 // Leap distances by octant (the anisotropic Chebyshev distance of Deakin & Knackstedt
 // 2020, "Efficient ray casting of volumetric images using distance maps for empty space
@@ -59,8 +81,10 @@ std::vector<std::uint8_t> emptyBricks(const BrickGrid& grid, const TransferFunct
 // open space much further than the symmetric box of the chessboard distance, which must
 // also hold the bricks behind. One sweep per octant, against s (D_o(p) = 1 + the least
 // D_o of the 7 neighbours p + s e, e in {0, 1}^3 \ 0: exact for this metric); capped at
-// the grid's largest count. Octant o's distances are slice o: index o * bricks + brick.
-std::vector<float> octantLeapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 count);
+// the grid's largest count and at kLargestLeapDistance. Octant o (0..7) a call: the
+// texture stacks them along z, uploaded one at a time.
+std::vector<float> octantLeapDistances(const std::vector<std::uint8_t>& empty, glm::ivec3 count,
+                                       int octant);
 
 // The largest opacity of the piecewise-linear TF over [lo, hi] (exact: the ends and the
 // control points inside).

@@ -194,6 +194,7 @@ gl::Texture Raycaster::buildBricks(const Frame& frame, const GpuPlan& plan) {
   bool cubic = frame.settings().interpolation == Interpolation::cubic;
   bool extremum = plan.skipsByExtremum;
   if (cubic && b.cubic.range.empty()) b.cubic = mergedWithNeighbours(b.coarse);
+  if (extremum && b.fine.range.empty()) b.fine = volume_.fineBricksFromTexture();
   if (extremum && (b.extremum.range.empty() || b.extremumCubic != cubic)) {
     b.extremum = mergedWithUpperNeighbours(cubic ? mergedWithNeighbours(b.fine) : b.fine);
     b.extremumCubic = cubic;
@@ -216,10 +217,14 @@ gl::Texture Raycaster::buildBricks(const Frame& frame, const GpuPlan& plan) {
           frame.layers()[k], volume_.geometry.indexFromWorld, grid.edge, grid.count, margin);
       for (std::size_t q = 0; q < empty.size(); ++q) empty[q] &= reached[q] ^ 1;
     }
-    // The eight octants' distances stacked along z (lib/skip.glsl: brickAt).
-    std::vector<float> leap = octantLeapDistances(empty, grid.count);
-    glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, 8 * n.z);
-    glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, 8 * n.z, GL_RED, GL_FLOAT, leap.data());
+    // The eight octants' distances stacked along z (lib/skip.glsl: brickAt), made and
+    // uploaded one at a time (an eighth of them held). Half floats hold them exactly (whole
+    // numbers up to kLargestLeapDistance = 2048) in half the memory of R32F.
+    glTextureStorage3D(t, 1, GL_R16F, n.x, n.y, 8 * n.z);
+    for (int o = 0; o < 8; ++o) {
+      std::vector<float> leap = octantLeapDistances(empty, grid.count, o);
+      glTextureSubImage3D(t, 0, 0, 0, o * n.z, n.x, n.y, n.z, GL_RED, GL_FLOAT, leap.data());
+    }
   }
   glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

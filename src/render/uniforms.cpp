@@ -119,10 +119,10 @@ ShadingUniforms shadingUniforms(const Frame& frame, const VolumeGeometry& g) {
 SkipUniforms skipUniforms(const Frame& frame, const GpuPlan& plan, const VolumeGpu& volume) {
   const VolumeGeometry& g = volume.geometry;
   // MIP / MinIP ask the fine grid's blocks (lib/extremum.glsl); the others the coarse grid.
-  const BrickGrid& grid = plan.skipsByExtremum ? volume.bricks.fine : volume.bricks.coarse;
+  const int edge = plan.skipsByExtremum ? kExtremumBrickVoxels : kBrickVoxels;
   SkipUniforms u{};
-  u.brickSize = glm::vec3(float(grid.edge));
-  u.brickCount = glm::vec3(grid.count);
+  u.brickSize = glm::vec3(float(edge));
+  u.brickCount = glm::vec3(brickCount(g.dims, edge));
   // MIP / MinIP (shaders/lib/extremum.glsl): the extremum starts at the TF's flat end, and
   // a brick's range is widened by what the texture's quantisation can add.
   const TableFlatEnds& ends = volume.table.flatEnds;

@@ -73,8 +73,8 @@ struct VolumeGeometry {
 // The brick grids of the volume's values (core/bricks.hpp), the wider ones made when a
 // frame first needs them.
 struct VolumeBricks {
-  BrickGrid fine;      // kExtremumBrickVoxels a brick
-  BrickGrid coarse;    // nearest and trilinear samples (made from fine)
+  BrickGrid fine;      // kExtremumBrickVoxels a brick: MIP / MinIP, made from the texture
+  BrickGrid coarse;    // nearest and trilinear samples, made at the upload
   BrickGrid cubic;     // widened for cubic samples
   BrickGrid extremum;  // MIP / MinIP: fine (cubic: widened) in 2^3 blocks
   bool extremumCubic = false;
@@ -121,6 +121,8 @@ struct VolumeGpu {
   bool holdsTransferFunction(const TransferFunction& tf, int tableSize) const {
     return table.texture && table.size == tableSize && table.tf == tf;
   }
+  // The kExtremumBrickVoxels grid of the texture's values, read back a slab at a time.
+  BrickGrid fineBricksFromTexture() const;
 
  private:
   void uploadGrid(const Volume& volume, TextureFormat requested, bool softwareGl);

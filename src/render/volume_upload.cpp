@@ -75,8 +75,9 @@ void VolumeGpu::uploadGrid(const Volume& volume, TextureFormat requested, bool s
   g.minValue = volume.minValue;
   g.maxValue = volume.maxValue;
   bricks = {};
-  bricks.fine = buildBrickGrid(volume, kExtremumBrickVoxels);
-  bricks.coarse = coarsenedByTwo(bricks.fine);  // kBrickVoxels = 2 kExtremumBrickVoxels
+  // The 8-voxel grid only: MIP / MinIP's 4-voxel one (8 times the bricks, 16 MiB for 512^3)
+  // is read from the texture when their first frame needs it (fineBricksFromTexture).
+  bricks.coarse = buildBrickGrid(volume, kBrickVoxels);
   // World gradient = R diag(1/spacing) (index-space differences); CONTRACT §3's threshold.
   g.worldFromIndexGradient = volume.direction * glm::dmat3(glm::dvec3(1 / volume.spacing.x, 0, 0),
                                                            glm::dvec3(0, 1 / volume.spacing.y, 0),
@@ -179,6 +180,34 @@ void VolumeGpu::uploadTexels(const Volume& volume) {
                         texels.data());
   }
   gl::checkError("volume upload");
+}
+
+BrickGrid VolumeGpu::fineBricksFromTexture() const {
+  // Slabs of z-slices (about 1 M texels each) read back and given to the builder in order:
+  // the grid of what the shaders sample (the texels, quantised or not), with no copy of the
+  // voxels held beside the texture.
+  const glm::ivec3 dims = geometry.dims;
+  const std::size_t slice = std::size_t(dims.x) * dims.y;
+  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 20) / slice, 1, dims.z));
+  BrickGridBuilder builder(dims, kExtremumBrickVoxels);
+  auto readSlabs = [&](GLenum type, auto texel, double origin, double scale) {
+    std::vector<decltype(texel)> slab(slice * slabSlices);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (int z0 = 0; z0 < dims.z; z0 += slabSlices) {
+      int depth = std::min(slabSlices, dims.z - z0);
+      glGetTextureSubImage(texture.id(), 0, 0, 0, z0, dims.x, dims.y, depth, GL_RED, type,
+                           GLsizei(slab.size() * sizeof(texel)), slab.data());
+      for (int k = 0; k < depth; ++k) builder.addSlice(&slab[slice * k], origin, scale);
+    }
+  };
+  // value = texel * valueScale + valueOffset, the R16 texel read as u = 65535 texel.
+  if (format == TextureFormat::r32f)
+    readSlabs(GL_FLOAT, 0.0f, 0.0, 1.0);
+  else
+    readSlabs(GL_UNSIGNED_SHORT, std::uint16_t(0), geometry.valueOffset,
+              geometry.valueScale / 65535.0);
+  gl::checkError("brick grid read-back");
+  return std::move(builder).finish();
 }
 
 }  // namespace volray

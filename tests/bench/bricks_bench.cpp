@@ -17,20 +17,16 @@ const Volume* volumeFor(int which) {
   return test::benchVolume(which);
 }
 
-// What an upload builds (render/volume_upload.cpp): the 4-voxel grid from the voxels and
-// the 8-voxel one from it (arg 1 = 1); arg 1 = 0: the 8-voxel grid from the voxels alone.
+// What an upload builds (render/volume_upload.cpp): the 8-voxel grid from the voxels
+// (arg 1 = 0); arg 1 = 1: the 4-voxel grid MIP / MinIP build on their first frame (there
+// from texels read back, here from the voxels).
 void BrickGridBuild(benchmark::State& state) {
   const Volume* v = volumeFor(int(state.range(0)));
   if (!v) return state.SkipWithError("data/cranium_ct.vti is absent: run tools/fetch_data.sh");
-  bool both = state.range(1) != 0;
-  state.SetLabel(std::string(state.range(0) == 0 ? "CT" : "512^3") +
-                 (both ? ", 4- and 8-voxel grids" : ", 8-voxel grid"));
-  for (auto _ : state) {
-    if (both)
-      benchmark::DoNotOptimize(coarsenedByTwo(buildBrickGrid(*v, kExtremumBrickVoxels)));
-    else
-      benchmark::DoNotOptimize(buildBrickGrid(*v));
-  }
+  int edge = state.range(1) != 0 ? kExtremumBrickVoxels : kBrickVoxels;
+  state.SetLabel(std::string(state.range(0) == 0 ? "CT" : "512^3") + ", " + std::to_string(edge) +
+                 "-voxel grid");
+  for (auto _ : state) benchmark::DoNotOptimize(buildBrickGrid(*v, edge));
 }
 BENCHMARK(BrickGridBuild)
     ->ArgsProduct({{0, 1}, {0, 1}})
@@ -44,8 +40,10 @@ void BrickOccupancyOnTfEdit(benchmark::State& state) {
   BrickGrid g = buildBrickGrid(*v);
   TransferFunction tf = preset("ct-bone", v->minValue, v->maxValue);
   // What a TF edit recomputes: which bricks are empty, and their leap distances.
-  for (auto _ : state)
-    benchmark::DoNotOptimize(octantLeapDistances(emptyBricks(g, tf, 1.0), g.count));
+  for (auto _ : state) {
+    std::vector<std::uint8_t> empty = emptyBricks(g, tf, 1.0);
+    for (int o = 0; o < 8; ++o) benchmark::DoNotOptimize(octantLeapDistances(empty, g.count, o));
+  }
   state.counters["bricks"] = double(g.range.size());
 }
 BENCHMARK(BrickOccupancyOnTfEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -172,8 +172,8 @@ TEST(EmptySpaceSkipping, BrickRangesCoverTheirMargin) {
   EXPECT_DOUBLE_EQ(maxOpacity(tf, 1.5, 9), 0.5);
 }
 
-// The 8-voxel grid is made from the 4-voxel one (the voxels each reads are the same), and
-// a 2 x 2 x 2 block's range is the merge of its bricks', clipped at the grid's edge.
+// An 8-voxel brick reads the voxels of the 2 x 2 x 2 block of 4-voxel bricks at its low
+// corner, and a block's range is the merge of its bricks', clipped at the grid's edge.
 TEST(EmptySpaceSkipping, CoarseAndBlockGridsMatchTheirFineBricks) {
   Volume v = test::constantCube(37, 1.0, 0.0);
   std::uint32_t state = 12345;
@@ -182,14 +182,18 @@ TEST(EmptySpaceSkipping, CoarseAndBlockGridsMatchTheirFineBricks) {
     x = float(state >> 20);
   }
   v.finalize("noise");
-  BrickGrid fine = buildBrickGrid(v, 4), coarse = coarsenedByTwo(fine);
+  BrickGrid fine = buildBrickGrid(v, 4);
   BrickGrid direct = buildBrickGrid(v, 8), block = mergedWithUpperNeighbours(fine);
   ASSERT_EQ(fine.count, glm::ivec3(10));
-  ASSERT_EQ(coarse.count, direct.count);
-  EXPECT_EQ(coarse.edge, 8);
-  for (std::size_t b = 0; b < direct.range.size(); ++b)
-    ASSERT_EQ(coarse.range[b], direct.range[b]) << b;
+  ASSERT_EQ(direct.count, glm::ivec3(5));
+  EXPECT_EQ(direct.edge, 8);
   auto at = [](int x, int y, int z) { return (std::size_t(z) * 10 + y) * 10 + x; };
+  for (int z = 0; z < 5; ++z)
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 5; ++x)
+        ASSERT_EQ(direct.range[(std::size_t(z) * 5 + y) * 5 + x],
+                  block.range[at(2 * x, 2 * y, 2 * z)])
+            << x << " " << y << " " << z;
   for (int z : {0, 4, 9})
     for (int y : {0, 9})
       for (int x : {3, 9}) {
@@ -205,6 +209,38 @@ TEST(EmptySpaceSkipping, CoarseAndBlockGridsMatchTheirFineBricks) {
       }
 }
 
+// The grid of slices read back from a 16-bit texture (texel u, value = origin + scale u)
+// equals the grid of the float values those texels stand for.
+TEST(EmptySpaceSkipping, GridFromTexelSlicesMatchesTheVolumes) {
+  const glm::ivec3 dims(13, 9, 11);
+  const double origin = -1024, scale = 0.5;
+  std::vector<std::uint16_t> texels(std::size_t(dims.x) * dims.y * dims.z);
+  std::uint32_t state = 777;
+  for (std::uint16_t& u : texels) {
+    state = state * 1664525u + 1013904223u;
+    u = std::uint16_t(state >> 16);
+  }
+  Volume v = test::constantCube(1, 1.0, 0.0);
+  v.dims = dims;
+  std::vector<float>& f = v.editValues();
+  f.resize(texels.size());
+  for (std::size_t n = 0; n < f.size(); ++n) f[n] = float(origin + scale * texels[n]);
+  v.finalize("texels");
+  for (int edge : {4, 8}) {
+    BrickGridBuilder builder(dims, edge);
+    for (int k = 0; k < dims.z; ++k)
+      builder.addSlice(&texels[std::size_t(k) * dims.x * dims.y], origin, scale);
+    BrickGrid fromTexels = std::move(builder).finish(), fromVolume = buildBrickGrid(v, edge);
+    ASSERT_EQ(fromTexels.count, fromVolume.count);
+    ASSERT_EQ(fromTexels.count, brickCount(dims, edge));
+    for (std::size_t b = 0; b < fromVolume.range.size(); ++b)
+      ASSERT_EQ(fromTexels.range[b], fromVolume.range[b]) << edge << " " << b;
+  }
+  BrickGridBuilder cut(dims, 8);
+  cut.addSlice(texels.data(), origin, scale);
+  EXPECT_THROW(std::move(cut).finish(), std::logic_error);
+}
+
 TEST(EmptySpaceSkipping, OctantLeapDistancesAreTheLargestEmptyBoxesAhead) {
   // Against brute force on a 7 x 5 x 4 grid with a few occupied bricks, and with none.
   const glm::ivec3 c(7, 5, 4);
@@ -215,10 +251,10 @@ TEST(EmptySpaceSkipping, OctantLeapDistancesAreTheLargestEmptyBoxesAhead) {
     return glm::all(glm::greaterThanEqual(b, glm::ivec3(0))) && glm::all(glm::lessThan(b, c));
   };
   for (glm::ivec3 b : occupied) empty[at(b)] = 0;
-  std::vector<float> d = octantLeapDistances(empty, c);
-  ASSERT_EQ(d.size(), 8 * empty.size());
   int leapsFurther = 0;  // bricks where an octant's box reaches past the chessboard distance
   for (int o = 0; o < 8; ++o) {
+    std::vector<float> d = octantLeapDistances(empty, c, o);
+    ASSERT_EQ(d.size(), empty.size());
     const glm::ivec3 s((o & 1) ? -1 : 1, (o & 2) ? -1 : 1, (o & 4) ? -1 : 1);
     for (int z = 0; z < c.z; ++z)
       for (int y = 0; y < c.y; ++y)
@@ -237,8 +273,7 @@ TEST(EmptySpaceSkipping, OctantLeapDistancesAreTheLargestEmptyBoxesAhead) {
             if (!clear) break;
             want = D;
           }
-          EXPECT_EQ(d[o * empty.size() + at(p)], float(want))
-              << o << ": " << x << " " << y << " " << z;
+          EXPECT_EQ(d[at(p)], float(want)) << o << ": " << x << " " << y << " " << z;
           int chessboard = 1 << 20;
           for (glm::ivec3 b : occupied)
             chessboard = std::min(
@@ -248,8 +283,14 @@ TEST(EmptySpaceSkipping, OctantLeapDistancesAreTheLargestEmptyBoxesAhead) {
         }
   }
   EXPECT_GT(leapsFurther, 0);
-  std::vector<float> none = octantLeapDistances(std::vector<std::uint8_t>(empty.size(), 1), c);
-  EXPECT_EQ(*std::min_element(none.begin(), none.end()), 7.0f);  // the largest count
+  for (int o = 0; o < 8; ++o) {
+    std::vector<float> none = octantLeapDistances(std::vector<std::uint8_t>(empty.size(), 1), c, o);
+    EXPECT_EQ(*std::min_element(none.begin(), none.end()), 7.0f);  // the largest count
+  }
+  // A grid longer than a half float counts whole numbers: capped, never rounded up.
+  const glm::ivec3 line(3000, 1, 1);
+  std::vector<float> open = octantLeapDistances(std::vector<std::uint8_t>(3000, 1), line, 0);
+  EXPECT_EQ(*std::max_element(open.begin(), open.end()), float(kLargestLeapDistance));
 }
 
 }  // namespace
