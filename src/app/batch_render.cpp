@@ -7,12 +7,12 @@
 #include <memory>
 
 #include "app/scene_flags.hpp"
-#include "io/slice_image.hpp"
 #include "core/error.hpp"
 #include "core/file_write.hpp"
 #include "core/frame.hpp"
 #include "gl/context.hpp"
 #include "io/image_io.hpp"
+#include "io/slice_image.hpp"
 #include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 

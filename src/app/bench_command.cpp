@@ -20,6 +20,7 @@
 #include "io/image_compare.hpp"
 #include "io/plot.hpp"
 #include "io/volume_reader.hpp"
+#include "render/accuracy_search.hpp"
 #include "render/raycaster.hpp"
 
 namespace volray {
@@ -54,6 +55,7 @@ Frame truthOf(const Frame& frame, const Volume& volume) {
   truth.classification = Classification::post;
   truth.termination = defaults.termination;
   truth.jitter = false;
+  truth.maxError.reset();  // what it chooses is sampling
   truth.textureFormat = defaults.textureFormat;
   truth.tfTableSize = defaults.tfTableSize;
   return withSettings(frame, truth, volume);
@@ -221,6 +223,8 @@ void runBench(const BenchFlags& f) {
   Volume volume = loadVolume(scene.volume, f.volume);
   auto layers = loadLayers(scene);
   for (Point& p : points) p.frame = resolve(p.scene, volume, layers);
+  warnUnusedFlags(f, scene);
+  warnFrame(scene, points.front().frame, volume);
 
   auto context = GlContext::create(backendFromString(f.backend));
   std::map<TextureFormat, std::unique_ptr<Raycaster>> casters;
@@ -237,9 +241,18 @@ void runBench(const BenchFlags& f) {
       caster = std::make_unique<Raycaster>(*context);
       caster->upload(volume, p.frame.settings().textureFormat);
     }
+    // A point with max-error renders what the search chooses for it, as render does.
+    std::string chose;
+    if (p.frame.settings().maxError) {
+      AccuracyChoice accuracy;
+      p.frame = frameForMaxError(*caster, p.frame, volume, &accuracy);
+      chose = std::string("chose ") + toString(p.frame.settings().classification) + " " +
+              readable(p.frame.step()) + " mm" + (accuracy.met ? "" : " (NOT met)") + ", ";
+    }
     measure(p, *caster, f.repeat, reference);
     std::string label;
     for (std::size_t k = 0; k < axes.size(); ++k) label += axes[k].name + "=" + p.values[k] + " ";
+    label += chose;
     std::fprintf(log, "[%zu/%zu] %s median %.1f ms (%.1f .. %.1f), RMSE %.5f\n", n + 1,
                  points.size(), label.c_str(), p.medianMs, p.minMs, p.maxMs, p.error.rmse);
     std::fflush(log);

@@ -39,6 +39,8 @@ void runReference(const ReferenceFlags& f) {
                     " pixels: the reference integrates at most 4096 x 4096");
   Volume volume = loadVolume(scene.volume, f.volume);
   Frame frame = resolve(scene, volume, loadLayers(scene));
+  warnUnusedFlags(f, scene);
+  warnFrame(scene, frame, volume);
   bool tty = isatty(STDERR_FILENO);
   options.progress = [tty](double done) {
     if (!tty) return;

@@ -34,13 +34,16 @@ void printMaxError(std::FILE* log, const Frame& frame, const AccuracyChoice& acc
       accuracy.probeRounds > 1
           ? " (round " + std::to_string(accuracy.probeRounds) + ": the errors sat on few pixels)"
           : "";
+  // The order is unknown for a step probed finer only to meet the reference.
+  std::string order = accuracy.order > 0 ? "order " + readable(accuracy.order) + ", " : "";
   std::fprintf(log,
-               "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (order %.2f)%s; %zu "
-               "probes at %d x %d%s, %.0f ms\n",
+               "max-error %.4g: %s, step %.4g mm, estimated RMSE %.3g (%sthe reference on the "
+               "probe's rays %.3g)%s; %zu probes at %d x %d%s, %.0f ms\n",
                *frame.settings().maxError, toString(frame.settings().classification), frame.step(),
-               accuracy.estimate, accuracy.order,
-               accuracy.met ? "" : " - NOT met: the finest probed setting", accuracy.trials.size(),
-               accuracy.probeWidth, accuracy.probeHeight, rounds.c_str(), accuracy.probeMs);
+               accuracy.estimate, order.c_str(), accuracy.referenceBound,
+               accuracy.met ? "" : " - NOT met: the setting nearest the reference",
+               accuracy.trials.size(), accuracy.probeWidth, accuracy.probeHeight, rounds.c_str(),
+               accuracy.probeMs);
 }
 
 void runRender(const RenderFlags& flags) {
@@ -54,6 +57,8 @@ void runRender(const RenderFlags& flags) {
 
   Volume volume = loadVolume(scene.volume, flags.volume);
   Frame frame = resolve(scene, volume, loadLayers(scene));
+  warnUnusedFlags(flags, scene);
+  warnFrame(scene, frame, volume);
 
   // The annotations laid out once now: what cannot be drawn is refused before any work.
   figureOf(scene, frame, volume.units, volumeStem(scene.volume), 0, flags.output);

@@ -187,6 +187,37 @@ void printWarnings(const std::string& volume, const std::vector<std::string>& wa
     std::fprintf(stderr, "volray: warning: %s: %s\n", volume.c_str(), w.c_str());
 }
 
+void warnUnusedFlags(const SceneFlags& f, const Scene& scene) {
+  Scene used = scene;
+  used.render = normalised(scene.render);
+  const Json given = scene.toJson(), kept = used.toJson();
+  std::string unused;
+  int count = 0;
+  const ScenePatch patch = f.patch();
+  for (const auto& [pointer, origin] : patch.origins()) {
+    if (pointer.rfind("/render/", 0) != 0) continue;
+    const Json::json_pointer p(pointer);
+    bool inGiven = given.contains(p), inKept = kept.contains(p);
+    if (inGiven == inKept && (!inGiven || given.at(p) == kept.at(p))) continue;
+    unused += (count++ ? ", " : "") + origin;
+  }
+  if (!count) return;
+  // What makes them dead, as the frame will have it.
+  const RenderSettings& r = used.render;
+  std::string why = std::string("blend ") + toString(r.blend);
+  if (r.blend == Blend::composite) why += std::string(", model ") + toString(r.model);
+  if (unused.find("--shading") == std::string::npos)
+    why += std::string(", shading ") + toString(r.shading.model);
+  if (r.model == OpticalModel::singleScattering)
+    why += std::string(", phase ") + toString(r.scattering.phase.function);
+  std::fprintf(stderr, "volray: warning: %s %s no effect with %s\n", unused.c_str(),
+               count > 1 ? "have" : "has", why.c_str());
+}
+
+void warnFrame(const Scene& scene, const Frame& frame, const Volume& volume) {
+  printWarnings(scene.volume, frameWarnings(frame, volume));
+}
+
 VolumeLoadOptions loadOptionsFromFlags(const VolumeFlags& f) {
   VolumeLoadOptions o;
   if (f.component) o.component = parseComponentChoice(*f.component, "--component");

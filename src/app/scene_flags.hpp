@@ -78,6 +78,12 @@ void addSceneFlags(CLI::App* sub, SceneFlags& f);
 // parsed once.
 Scene sceneFromFlags(const SceneFlags& f, const ScenePatch& extra = {});
 
+// One warning line naming the flags given that the scene's blend, model or shading does not
+// use (normalised() turns them off: --iso without the isosurface, a scattering flag
+// without single scattering), and one a line for what frameWarnings() finds.
+void warnUnusedFlags(const SceneFlags& f, const Scene& scene);
+void warnFrame(const Scene& scene, const Frame& frame, const Volume& volume);
+
 // Throws when `output` names the command's volume, its scene file or its TF file
 // (refuseOutputOverInput).
 void refuseOutputOverInputs(const std::string& output, const SceneFlags& f, const Scene& scene);

@@ -24,6 +24,7 @@ void runView(const ViewFlags& f) {
     throw Error("--window", "\"" + f.window + "\" is not WIDTHxHEIGHT within 320x240..16384x16384");
   options.width = size->x, options.height = size->y;
   options.scene = sceneFromFlags(f);
+  warnUnusedFlags(f, options.scene);
   options.inputPath = f.sceneFile.empty() ? f.input : f.sceneFile;
   options.volumeFlags = f.volume;
   options.alwaysFull = f.fullQuality;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include "core/reference.hpp"
+
 namespace volray {
 
 // An upper bound of the RMSE of the whole image from the probe's pixels: the mean squared
@@ -50,12 +52,15 @@ Json AccuracyChoice::toJson() const {
     if (trial.estimate >= 0) j["estimated_rmse"] = trial.estimate;
     if (trial.order > 0) j["order"] = trial.order;
     if (trial.effectivePixels > 0) j["effective_pixels"] = trial.effectivePixels;
+    if (trial.referenceBound >= 0) j["reference_rmse_bound"] = trial.referenceBound;
     t.push_back(j);
   }
   return {{"met", met},
           {"classification", toString(settings.classification)},
           {"step_mm", settings.step ? settings.step->value : 0.0},
           {"estimated_rmse", estimate},
+          {"reference_rmse_bound", referenceBound},
+          {"reference_tolerance", referenceTolerance},
           {"order", order},
           {"probe_ms", probeMs},
           {"preintegration_cost", preintegrationCost},
@@ -86,7 +91,8 @@ constexpr int kMaxProbeRounds = 3;
 
 struct Ladder {
   std::vector<AccuracyTrial> trials;
-  int accepted = -1;  // index of the coarsest trial whose estimate meets E
+  std::vector<Image> images;  // each trial's probe image
+  int accepted = -1;          // index of the coarsest trial whose estimate meets E
 };
 
 // A frame's probe at one step (its size, classification and everything else fixed).
@@ -96,7 +102,6 @@ using StepProbe = std::function<ProbeImage(double step)>;
 // measured on the way, and the order taken for the finest probe's estimate.
 struct Climb {
   Ladder ladder;
-  std::vector<Image> images;
   std::vector<double> orders;
   double order = 1.0;
 };
@@ -107,7 +112,7 @@ void addTrial(Climb& c, Classification mode, double step, ProbeImage probed) {
   t.classification = mode;
   t.step = step;
   t.ms = probed.ms;
-  c.images.push_back(std::move(probed.image));
+  c.ladder.images.push_back(std::move(probed.image));
   c.ladder.trials.push_back(t);
 }
 
@@ -136,10 +141,12 @@ bool stepsMeetingAreSettled(const Climb& c, int k, double maxError) {
   double tailK = richardsonTail(c.ladder.trials[k - 1].difference, c.order);
   int coarsestMeeting = -1;
   for (int j = k - 1; j >= 0; --j)
-    if (rmseUpperBound(c.images[j], c.images[k]) + tailK <= maxError) coarsestMeeting = j;
+    if (rmseUpperBound(c.ladder.images[j], c.ladder.images[k]) + tailK <= maxError)
+      coarsestMeeting = j;
   return coarsestMeeting >= 0 && coarsestMeeting < k - 1 &&
          (coarsestMeeting == 0 ||
-          rmseUpperBound(c.images[coarsestMeeting - 1], c.images[k]) - tailK > maxError);
+          rmseUpperBound(c.ladder.images[coarsestMeeting - 1], c.ladder.images[k]) - tailK >
+              maxError);
 }
 
 // Probes from 4 voxels down by halves until the Richardson estimate of a step is a quarter
@@ -153,7 +160,7 @@ Climb climbSteps(const StepProbe& probeAt, Classification mode, double spacing, 
     if (step < minStep) break;
     addTrial(c, mode, step, probeAt(step));
     if (k == 0) continue;
-    c.ladder.trials[k - 1].difference = rmseRgb(c.images[k - 1], c.images[k]);
+    c.ladder.trials[k - 1].difference = rmseRgb(c.ladder.images[k - 1], c.ladder.images[k]);
     if (k < 2) continue;
     measureOrder(c, k);
     double richardson = c.ladder.trials[k - 1].difference / (1.0 - std::pow(2.0, -c.order));
@@ -168,7 +175,7 @@ Climb climbSteps(const StepProbe& probeAt, Classification mode, double spacing, 
 // coarsest meeting E is accepted. Returns the tail.
 double estimateAgainstFinest(Climb& c, double maxError) {
   std::vector<AccuracyTrial>& trials = c.ladder.trials;
-  const int finest = int(c.images.size()) - 1;
+  const int finest = int(c.ladder.images.size()) - 1;
   double tail = 0;  // none known with one probe
   if (finest > 0) {
     tail = richardsonTail(trials[finest - 1].difference, c.order);
@@ -176,9 +183,10 @@ double estimateAgainstFinest(Climb& c, double maxError) {
   }
   for (int k = finest; k >= 0; --k) {
     AccuracyTrial& t = trials[k];
-    t.estimate =
-        (k == finest ? 0.0 : rmseUpperBound(c.images[k], c.images[finest], &t.effectivePixels)) +
-        tail;
+    t.estimate = (k == finest ? 0.0
+                              : rmseUpperBound(c.ladder.images[k], c.ladder.images[finest],
+                                               &t.effectivePixels)) +
+                 tail;
     if (t.order == 0) t.order = c.order;
     if (finest > 0 && t.estimate <= maxError) c.ladder.accepted = k;  // the coarsest wins
   }
@@ -194,7 +202,7 @@ double estimateAgainstFinest(Climb& c, double maxError) {
 // cost up to twice the time that E needs.
 void probeBetween(Climb& c, const StepProbe& probeAt, Classification mode, double maxError,
                   double tail) {
-  const int a = c.ladder.accepted, finest = int(c.images.size()) - 1;
+  const int a = c.ladder.accepted, finest = int(c.ladder.images.size()) - 1;
   std::vector<AccuracyTrial>& trials = c.ladder.trials;
   if (!(a > 0 && a < finest && trials[a].estimate > 0)) return;
   double coarse = trials[a - 1].estimate, fine = trials[a].estimate;
@@ -208,8 +216,9 @@ void probeBetween(Climb& c, const StepProbe& probeAt, Classification mode, doubl
   between.ms = probed.ms;
   between.order = c.order;
   between.estimate =
-      rmseUpperBound(probed.image, c.images[finest], &between.effectivePixels) + tail;
+      rmseUpperBound(probed.image, c.ladder.images[finest], &between.effectivePixels) + tail;
   trials.push_back(between);
+  c.ladder.images.push_back(std::move(probed.image));
   if (between.estimate <= maxError) c.ladder.accepted = int(trials.size()) - 1;
 }
 
@@ -221,26 +230,80 @@ void probeBetween(Climb& c, const StepProbe& probeAt, Classification mode, doubl
 // finer than it cannot win (another mode met E at that step more cheaply): the climb stops
 // two levels below it, those levels being the reference (a slowly converging mode needs a
 // fine one: its Richardson tail is D / (2^p - 1)).
-Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
-             int width, int height, const RenderProbe& probe, double minStep,
-             double winningStep = 0) {
-  // The frame's settings at the probe's size, this mode and this step.
-  StepProbe probeAt = [&](double step) {
+// The frame's probe at one step: its settings at the probe's size, `mode` and `step`.
+StepProbe stepProbe(const Frame& frame, const Volume& volume, Classification mode, int width,
+                    int height, const RenderProbe& probe) {
+  return [&frame, &volume, &probe, mode, width, height](double step) {
     RenderSettings s = frame.settings();
     s.width = width, s.height = height;
     s.classification = mode;
     s.step = StepLength(step);
     return probe(withSettings(frame, s, volume));
   };
-  Climb c = climbSteps(probeAt, mode, volume.smallestSpacing(), maxError, minStep, winningStep);
-  if (c.images.empty()) return c.ladder;
-  double tail = estimateAgainstFinest(c, maxError);
-  probeBetween(c, probeAt, mode, maxError, tail);
-  return c.ladder;
 }
 
-// One search at one probe size: both ladders, and the cheapest setting whose estimate
-// meets E (or, none meeting it, the one with the smallest estimate).
+Ladder climb(const Frame& frame, const Volume& volume, Classification mode, double maxError,
+             int width, int height, const RenderProbe& probe, double minStep,
+             double winningStep = 0) {
+  StepProbe probeAt = stepProbe(frame, volume, mode, width, height, probe);
+  Climb c = climbSteps(probeAt, mode, volume.smallestSpacing(), maxError, minStep, winningStep);
+  if (c.ladder.images.empty()) return std::move(c.ladder);
+  double tail = estimateAgainstFinest(c, maxError);
+  probeBetween(c, probeAt, mode, maxError, tail);
+  return std::move(c.ladder);
+}
+
+// The truth on the probe's rays: the CPU reference (CONTRACT §2-§4, post-interpolative and
+// pre-integrated share it) of the probe's frame, to E / 16 a pixel.
+struct ProbeTruth {
+  Image image;
+  double tolerance = 0;
+};
+
+ProbeTruth probeTruth(const Frame& frame, const Volume& volume, double maxError, int width,
+                      int height) {
+  RenderSettings s = frame.settings();
+  s.width = width, s.height = height;
+  s.classification = Classification::post;
+  ReferenceOptions options;
+  options.tolerance = std::max(maxError / 16, 1e-6);
+  return {renderReference(volume, withSettings(frame, s, volume), options).image,
+          options.tolerance};
+}
+
+// The trial's distance to the truth: an upper bound of the RMSE over the probe's rays (+ 2
+// standard errors) plus the reference's own tolerance. The Richardson estimate cannot see
+// what no step refinement changes between two probes: two equal coarse probes of an
+// isosurface that both miss a thin feature read as converged (estimate 0, truth 0.005).
+void checkAgainstTruth(AccuracyTrial& t, const Image& image, const ProbeTruth& truth) {
+  t.referenceBound =
+      rmseUpperBound(image, truth.image, &t.referenceEffectivePixels) + truth.tolerance;
+}
+
+// No probed setting met E against the truth: the post-interpolative ladder goes on to finer
+// steps, each checked, until one meets it (down to 1/64 voxel and the renderer's bound).
+void probeFinerAgainstTruth(Ladder& post, const StepProbe& probeAt, const ProbeTruth& truth,
+                            double spacing, double maxError, double minStep) {
+  double finest = 4.0 * spacing;
+  for (const AccuracyTrial& t : post.trials) finest = std::min(finest, t.step);
+  const double floor = std::max(minStep, 4.0 * spacing / std::pow(2.0, kLevels - 1));
+  for (double step = finest / 2; step >= floor * (1 - 1e-9); step /= 2) {
+    ProbeImage probed = probeAt(step);
+    AccuracyTrial t;
+    t.classification = Classification::post;
+    t.step = step;
+    t.ms = probed.ms;
+    checkAgainstTruth(t, probed.image, truth);
+    t.estimate = t.referenceBound;  // no finer probe to extrapolate from: the truth's bound
+    t.effectivePixels = t.referenceEffectivePixels;
+    post.trials.push_back(t);
+    post.images.push_back(std::move(probed.image));
+    if (t.referenceBound <= maxError) return;
+  }
+}
+
+// Both ladders, each trial checked against the truth on the probe's rays, and the cheapest
+// setting whose estimate and check meet E (none meeting it: the one nearest the truth).
 AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, double maxError,
                                  const RenderProbe& probe, double minStep, int width, int height) {
   AccuracyChoice choice;
@@ -263,27 +326,42 @@ AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, doubl
     return (t.classification == Classification::preintegrated ? choice.preintegrationCost : 1.0) /
            t.step;
   };
+  ProbeTruth truth = probeTruth(frame, volume, maxError, width, height);
+  choice.referenceTolerance = truth.tolerance;
+  auto meets = [&](const AccuracyTrial& t) {
+    return t.estimate >= 0 && t.estimate <= maxError && t.referenceBound <= maxError;
+  };
+  bool any = false;
+  for (Ladder& l : ladders)
+    for (std::size_t k = 0; k < l.trials.size(); ++k) {
+      checkAgainstTruth(l.trials[k], l.images[k], truth);
+      any = any || meets(l.trials[k]);
+    }
+  if (!any)
+    probeFinerAgainstTruth(ladders[0],
+                           stepProbe(frame, volume, Classification::post, width, height, probe),
+                           truth, volume.smallestSpacing(), maxError, minStep);
   const AccuracyTrial* best = nullptr;
-  const AccuracyTrial* finest = nullptr;
-  for (const Ladder& l : ladders) {
+  const AccuracyTrial* nearest = nullptr;
+  for (const Ladder& l : ladders)
     for (const AccuracyTrial& t : l.trials) {
       choice.probeMs += t.ms;
       choice.trials.push_back(t);
+      if (meets(t) && (!best || cost(t) < cost(*best))) best = &t;
+      if (!nearest || t.referenceBound < nearest->referenceBound) nearest = &t;
     }
-    if (l.accepted >= 0 && (!best || cost(l.trials[l.accepted]) < cost(*best)))
-      best = &l.trials[l.accepted];
-    for (const AccuracyTrial& t : l.trials)
-      if (t.estimate >= 0 && (!finest || t.estimate < finest->estimate)) finest = &t;
-  }
   choice.met = best != nullptr;
-  const AccuracyTrial* chosen = best ? best : finest;
+  const AccuracyTrial* chosen = best ? best : nearest;
   choice.settings = frame.settings();
   if (chosen) {
     choice.settings.classification = chosen->classification;
     choice.settings.step = StepLength(chosen->step);
-    choice.estimate = chosen->estimate;
+    // The larger of the two: each bounds the error by what it can see.
+    choice.estimate = std::max(chosen->estimate, chosen->referenceBound);
+    choice.referenceBound = chosen->referenceBound;
     choice.order = chosen->order;
-    choice.effectivePixels = chosen->effectivePixels;
+    // The weaker of the two samples decides whether the probe is refined.
+    choice.effectivePixels = std::min(chosen->effectivePixels, chosen->referenceEffectivePixels);
   }
   return choice;
 }
@@ -292,8 +370,17 @@ AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, doubl
 
 AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
                                  const RenderProbe& probe, double minStep) {
+  // An isosurface's errors are rays that hit or miss a thin feature: a few pixels that a
+  // sparse probe does not see (one of the CT's 128 x 128 pixels off by 0.88 is an RMSE of
+  // 0.0069 by itself). Its frames are cheap: it is probed at the frame's size.
+  const bool sparseErrors = frame.settings().blend == Blend::isosurface;
+  // Single scattering's reference traces shadow rays from every piece (about 5 ms a ray
+  // here, 50 times emission-absorption's): its probes, and so its check, stay at 32 x 32.
+  const bool costlyTruth = frame.settings().model == OpticalModel::singleScattering;
   int width = std::max(frame.width() / 8, std::min(frame.width(), 32));
   int height = std::max(frame.height() / 8, std::min(frame.height(), 32));
+  if (sparseErrors) width = frame.width(), height = frame.height();
+  if (costlyTruth) width = std::min(width, 32), height = std::min(height, 32);
   double probeMs = 0;
   for (int round = 1;; ++round) {
     AccuracyChoice choice =
@@ -306,7 +393,7 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
     // Only a choice that met E is in doubt: a target no probe met is not met by a finer probe
     // of the same images, and would only cost four times as much again.
     bool full = width >= frame.width() && height >= frame.height();
-    if (!choice.met || choice.effectivePixels >= kMinEffectivePixels || full ||
+    if (!choice.met || choice.effectivePixels >= kMinEffectivePixels || full || costlyTruth ||
         round >= kMaxProbeRounds) {
       choice.probeMs = probeMs;
       choice.probeRounds = round;

@@ -20,6 +20,12 @@
 // The standard error assumes the probe's pixels sample the image's errors; when the chosen
 // estimate's squared differences sit on fewer than 32 effective pixels ((sum e)^2 / sum e^2)
 // the search is repeated at twice the probe resolution per axis (at most three rounds).
+// Every probe is then checked against the truth on its rays: the CPU reference integral of
+// the probe's frame (core/reference.hpp, to E / 16 a pixel; its cost is that of a few
+// probes). A setting is chosen only when both its estimate and its check meet E; where none
+// does, finer post-interpolative steps are probed and checked until one does, and failing
+// that the setting nearest the truth is chosen and reported as not met. Richardson alone
+// reads two equal probes as converged: an isosurface's hits, or a thin feature both miss.
 #pragma once
 
 #include <functional>
@@ -40,12 +46,20 @@ struct AccuracyTrial {
   double estimate = -1;    // estimated RMSE against the exact image (-1: not yet known)
   // Over how many of the probe's pixels the estimate's differences are spread (0: none).
   double effectivePixels = 0;
+  // The RMSE to the CPU reference of the probe's rays (upper bound, + 2 standard errors,
+  // + the reference's tolerance; -1: not checked), and over how many pixels it is spread.
+  double referenceBound = -1;
+  double referenceEffectivePixels = 0;
 };
 
 struct AccuracyChoice {
   bool met = false;         // false: no probed setting reached E (the finest one is chosen)
   RenderSettings settings;  // the frame's settings with the chosen step and classification
-  double estimate = 0;      // the chosen setting's estimated RMSE
+  // The chosen setting's estimated RMSE: the larger of the Richardson estimate and the
+  // check against the reference on the probe's rays (referenceBound).
+  double estimate = 0;
+  double referenceBound = 0;
+  double referenceTolerance = 0;  // of the reference the probes were checked against
   double order = 0;
   double probeMs = 0;  // frame time spent on probes
   // Pre-integrated over post-interpolative time per segment (the cost model: segments,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -160,6 +161,37 @@ Frame interactionFrame(const Frame& full, double scale, const Volume& volume) {
   s.height = std::max(int(std::lround(s.height * scale)), 1);
   s.step = StepLength(full.step() * s.interaction.stepFactor);
   return withSettings(full, s, volume);
+}
+
+std::vector<std::string> frameWarnings(const Frame& frame, const Volume& volume) {
+  std::vector<std::string> warnings;
+  const RenderSettings& s = frame.settings();
+  Box box = volume.bounds();
+  if (s.crop) {
+    box.lo = glm::max(box.lo, s.crop->lo);
+    box.hi = glm::min(box.hi, s.crop->hi);
+    if (glm::any(glm::greaterThan(box.lo, box.hi)))
+      warnings.push_back("the crop box lies outside the volume's box: nothing is visible");
+  }
+  if (s.clipPlane && glm::all(glm::lessThanEqual(box.lo, box.hi))) {
+    // The kept side is where the normal points (CONTRACT §1): nothing is kept when every
+    // corner of the (cropped) box is behind the plane.
+    bool anyKept = false;
+    for (const glm::dvec3& corner : boxCorners(box.lo, box.hi))
+      anyKept = anyKept || glm::dot(corner - s.clipPlane->origin, s.clipPlane->normal) > 0;
+    if (!anyKept) warnings.push_back("the clip plane keeps none of the volume: nothing is visible");
+  }
+  if (s.blend == Blend::isosurface && s.iso &&
+      (*s.iso < volume.minValue || *s.iso > volume.maxValue)) {
+    auto digits = [](double x) {  // all of an iso value's digits a person typed
+      char text[32];
+      std::snprintf(text, sizeof text, "%.7g", x);
+      return std::string(text);
+    };
+    warnings.push_back("iso " + digits(*s.iso) + " is outside the data's range [" +
+                       digits(volume.minValue) + ", " + digits(volume.maxValue) + "]: no surface");
+  }
+  return warnings;
 }
 
 }  // namespace volray

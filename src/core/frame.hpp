@@ -74,6 +74,9 @@ Frame withSettings(const Frame& frame, RenderSettings settings, const Volume& vo
 Frame interactionFrame(const Frame& full, double scale, const Volume& volume);
 // The settings with what `blend` does not use turned off (their defaults).
 RenderSettings normalised(RenderSettings settings);
+// What the frame will show that its settings cannot have meant, one line each: a crop box
+// beside the volume, a clip plane that keeps none of it, an iso value outside the data.
+std::vector<std::string> frameWarnings(const Frame& frame, const Volume& volume);
 // mm: the given length, voxels times the smallest spacing, or half the smallest spacing.
 double resolveStep(const std::optional<StepLength>& step, const Volume& volume);
 

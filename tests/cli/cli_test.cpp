@@ -136,6 +136,58 @@ TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
   EXPECT_LT(points[1]["rmse"].get<double>(), points[0]["rmse"].get<double>());
 }
 
+// A flag the frame does not use, a crop box or clip plane that leaves nothing, an iso value
+// outside the data: one warning line each, the image still written; a flag in use: none.
+TEST(Cli, SettingsThatCannotMatterAreNamed) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  const std::string base =
+      "render " + dir.file("p.vti") + " -o " + dir.file("p.png") + " --size 16 ";
+  auto warnings = [&](const std::string& flags) {
+    Result r = run(base + flags);
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::vector<std::string> lines;
+    std::istringstream in(r.output);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("warning") != std::string::npos) lines.push_back(line);
+    return lines;
+  };
+  auto one = [&](const std::string& flags, const std::string& want) {
+    std::vector<std::string> lines = warnings(flags);
+    ASSERT_EQ(lines.size(), 1u) << flags;
+    EXPECT_NE(lines[0].find(want), std::string::npos) << flags << ": " << lines[0];
+  };
+  one("--iso 400", "--iso has no effect with blend composite");
+  one("--blend mip --shading blinn-phong --termination 0.01",
+      "--shading, --termination have no effect with blend mip");
+  one("--model single-scattering --phase-g 0.3", "--phase-g has no effect");
+  one("--crop=500,600,0,1,0,1", "the crop box lies outside the volume's box");
+  one("--clip-plane 0,0,-1000,0,0,-1", "the clip plane keeps none of the volume");
+  one("--blend isosurface --iso 99999", "iso 99999 is outside the data's range");
+  EXPECT_TRUE(warnings("--blend isosurface --iso 100 --shading blinn-phong").empty());
+  EXPECT_TRUE(
+      warnings("--model single-scattering --phase henyey-greenstein --phase-g 0.3").empty());
+  EXPECT_TRUE(warnings("--clip-plane 0,0,-1000,0,0,1 --termination 0.01").empty());
+}
+
+// bench --sweep max-error=...: each point renders the setting the search chooses for its
+// E (every point rendered at the default step before), and meets it against the reference.
+TEST(Cli, BenchSweepsOfMaxErrorRenderWhatEachChooses) {
+  test::TempDir dir;
+  writeVolume(dir.file("p.vti"), test::blobPhantom());
+  Result b = run("bench " + dir.file("p.vti") +
+                 " --size 48x48 --repeat 1 --tolerance 1e-4 --sweep max-error=0.06,0.0005 --json");
+  ASSERT_EQ(b.status, 0) << b.output;
+  auto points = nlohmann::json::parse(b.output.substr(b.output.find("\n{") + 1))["points"];
+  ASSERT_EQ(points.size(), 2u);
+  double loose = points[0]["step_mm"], tight = points[1]["step_mm"];
+  EXPECT_GT(loose, tight) << b.output;
+  EXPECT_LE(points[0]["rmse"].get<double>(), 0.06);
+  EXPECT_LE(points[1]["rmse"].get<double>(), 0.0005);
+  EXPECT_GT(points[0]["rmse"].get<double>(), points[1]["rmse"].get<double>());
+  EXPECT_NE(b.output.find("chose "), std::string::npos) << b.output;
+}
+
 // The optical-model flags set render.model and render.scattering: the summary names the
 // model and the light volume's build, the frame carries the light, and a value out of
 // range is refused with the flag's name.

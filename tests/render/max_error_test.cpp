@@ -26,7 +26,7 @@ struct Outcome {
 };
 
 Outcome run(const Volume& v, const TransferFunction& tf, const Camera& camera, RenderSettings s,
-            double target) {
+            double target, double truthTolerance = 1e-5) {
   s.maxError = target;
   Frame frame = resolveFrame(s, tf, camera, v);
   Raycaster raycaster(test::sharedContext());
@@ -35,7 +35,7 @@ Outcome run(const Volume& v, const TransferFunction& tf, const Camera& camera, R
   Frame chosen = frameForMaxError(raycaster, frame, v, &out.choice);
   Image image = raycaster.render(chosen);
   ReferenceOptions options;
-  options.tolerance = 1e-5;
+  options.tolerance = truthTolerance;
   out.truth = rmseRgb(image, renderReference(v, chosen, options).image);
   return out;
 }
@@ -100,6 +100,70 @@ TEST(MaxError, TheEstimateBoundsTheTrueErrorOnANarrowPeakOfTheRealMri) {
   Outcome o = run(mri, frame.tf(), frame.camera(), s, target);
   expectBound(o, target, "MRI, 8-unit peak, E=4/255");
   EXPECT_GT(o.choice.probeRounds, 1);
+}
+
+// Every blend mode and optical model on the real CT and MRI, at two sizes: a setting said
+// to meet E does (the truth: the chosen frame at full size against the reference), and
+// "not met" is said only where the truth misses E. Before the search checked its probes against the
+// reference, the CT's isosurface at 400 HU read two equal coarse probes as converged (estimate 0,
+// true RMSE 0.009 at 128 x 128: three rays that missed a thin edge).
+struct Mode {
+  const char* name;
+  Blend blend;
+  OpticalModel model;
+};
+
+void expectEveryModeMeetsItsTarget(const std::string& scenePath, double iso) {
+  Scene scene = Scene::load(scenePath);
+  if (!fs::exists(scene.volume))
+    GTEST_SKIP() << scene.volume << " is absent: run tools/fetch_data.sh";
+  Volume v = readVolume(scene.volume);
+  Frame frame = resolve(scene, v);
+  const Mode modes[] = {{"composite", Blend::composite, OpticalModel::emissionAbsorption},
+                        {"emission-only", Blend::composite, OpticalModel::emissionOnly},
+                        {"absorption-only", Blend::composite, OpticalModel::absorptionOnly},
+                        {"single-scattering", Blend::composite, OpticalModel::singleScattering},
+                        {"mip", Blend::mip, OpticalModel::emissionAbsorption},
+                        {"minip", Blend::minip, OpticalModel::emissionAbsorption},
+                        {"average", Blend::average, OpticalModel::emissionAbsorption},
+                        {"isosurface", Blend::isosurface, OpticalModel::emissionAbsorption}};
+  const double target = 4.0 / 255;
+  int met = 0;
+  for (int larger : {0, 1})
+    for (const Mode& m : modes) {
+      // Single scattering's reference costs 50 times more a ray: smaller frames, and a
+      // truth to 1e-3 (a sixteenth of E).
+      const bool scattering = m.model == OpticalModel::singleScattering;
+      const int size = scattering ? (larger ? 48 : 32) : (larger ? 96 : 48);
+      RenderSettings s = frame.settings();
+      s.width = s.height = size;
+      s.blend = m.blend;
+      s.model = m.model;
+      s.iso = m.blend == Blend::isosurface ? std::optional<double>(iso) : std::nullopt;
+      Outcome o = run(v, frame.tf(), frame.camera(), s, target, scattering ? 1e-3 : 1e-4);
+      std::string what = scene.volume + " " + m.name + " " + std::to_string(size) + "^2";
+      std::printf("%-60s met %d step %.4g estimate %.5f truth %.5f\n", what.c_str(), o.choice.met,
+                  o.choice.settings.step ? o.choice.settings.step->value : 0.0, o.choice.estimate,
+                  o.truth);
+      std::fflush(stdout);
+      // Met exactly when the truth meets E: never a claim the image does not bear out, nor a
+      // refusal where the chosen image in fact meets E (the MRI's isosurface at 96 x 96 does
+      // not: one ray grazes the surface over less than 1/64 voxel, and its pixel alone is
+      // an RMSE of 0.0104).
+      EXPECT_EQ(o.choice.met, o.truth <= target) << what << ": truth " << o.truth;
+      met += o.choice.met;
+    }
+  EXPECT_GE(met, 15) << "of 16";
+}
+
+TEST(MaxError, EveryBlendAndModelMeetsItsTargetOnTheRealCt) {
+  expectEveryModeMeetsItsTarget(
+      (fs::path(VOLRAY_SOURCE_DIR) / "data/scenes/cranium_ct.json").string(), 400);
+}
+
+TEST(MaxError, EveryBlendAndModelMeetsItsTargetOnTheRealMri) {
+  expectEveryModeMeetsItsTarget(
+      (fs::path(VOLRAY_SOURCE_DIR) / "data/scenes/mri_ch2better.json").string(), 100);
 }
 
 }  // namespace
