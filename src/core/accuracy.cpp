@@ -258,26 +258,30 @@ Ladder climb(const Frame& frame, const Volume& volume, Classification mode, doub
 struct ProbeTruth {
   Image image;
   double tolerance = 0;
+  bool wholeFrame = false;  // the probe is the frame: its RMSE is the image's, no sample
 };
 
 ProbeTruth probeTruth(const Frame& frame, const Volume& volume, double maxError, int width,
-                      int height) {
+                      int height, const TruthProbe& given) {
   RenderSettings s = frame.settings();
   s.width = width, s.height = height;
   s.classification = Classification::post;
   ReferenceOptions options;
   options.tolerance = std::max(maxError / 16, 1e-6);
-  return {renderReference(volume, withSettings(frame, s, volume), options).image,
-          options.tolerance};
+  Frame probe = withSettings(frame, s, volume);
+  bool whole = width == frame.width() && height == frame.height();
+  if (given) return {given(probe, options.tolerance), options.tolerance, whole};
+  return {renderReference(volume, probe, options).image, options.tolerance, whole};
 }
 
 // The trial's distance to the truth: an upper bound of the RMSE over the probe's rays (+ 2
-// standard errors) plus the reference's own tolerance. The Richardson estimate cannot see
-// what no step refinement changes between two probes: two equal coarse probes of an
-// isosurface that both miss a thin feature read as converged (estimate 0, truth 0.005).
+// standard errors; the RMSE itself where the probe is the whole frame) plus the
+// reference's own tolerance. The Richardson estimate cannot see what no step refinement
+// changes between two probes: two equal coarse probes of an isosurface that both miss a
+// thin feature read as converged (estimate 0, truth 0.009).
 void checkAgainstTruth(AccuracyTrial& t, const Image& image, const ProbeTruth& truth) {
-  t.referenceBound =
-      rmseUpperBound(image, truth.image, &t.referenceEffectivePixels) + truth.tolerance;
+  double bound = rmseUpperBound(image, truth.image, &t.referenceEffectivePixels);
+  t.referenceBound = (truth.wholeFrame ? rmseRgb(image, truth.image) : bound) + truth.tolerance;
 }
 
 // No probed setting met E against the truth: the post-interpolative ladder goes on to finer
@@ -305,7 +309,8 @@ void probeFinerAgainstTruth(Ladder& post, const StepProbe& probeAt, const ProbeT
 // Both ladders, each trial checked against the truth on the probe's rays, and the cheapest
 // setting whose estimate and check meet E (none meeting it: the one nearest the truth).
 AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, double maxError,
-                                 const RenderProbe& probe, double minStep, int width, int height) {
+                                 const RenderProbe& probe, double minStep, int width, int height,
+                                 const TruthProbe& given) {
   AccuracyChoice choice;
   choice.probeWidth = width;
   choice.probeHeight = height;
@@ -326,7 +331,7 @@ AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, doubl
     return (t.classification == Classification::preintegrated ? choice.preintegrationCost : 1.0) /
            t.step;
   };
-  ProbeTruth truth = probeTruth(frame, volume, maxError, width, height);
+  ProbeTruth truth = probeTruth(frame, volume, maxError, width, height, given);
   choice.referenceTolerance = truth.tolerance;
   auto meets = [&](const AccuracyTrial& t) {
     return t.estimate >= 0 && t.estimate <= maxError && t.referenceBound <= maxError;
@@ -369,7 +374,8 @@ AccuracyChoice searchAtProbeSize(const Frame& frame, const Volume& volume, doubl
 }  // namespace
 
 AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
-                                 const RenderProbe& probe, double minStep) {
+                                 const RenderProbe& probe, double minStep,
+                                 const TruthProbe& truth) {
   // An isosurface's errors are rays that hit or miss a thin feature: a few pixels that a
   // sparse probe does not see (one of the CT's 128 x 128 pixels off by 0.88 is an RMSE of
   // 0.0069 by itself). Its frames are cheap: it is probed at the frame's size.
@@ -384,7 +390,7 @@ AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, doubl
   double probeMs = 0;
   for (int round = 1;; ++round) {
     AccuracyChoice choice =
-        searchAtProbeSize(frame, volume, maxError, probe, minStep, width, height);
+        searchAtProbeSize(frame, volume, maxError, probe, minStep, width, height, truth);
     probeMs += choice.probeMs;
     // The standard error trusts the probe's pixels to sample the image's errors; where a few
     // pixels hold them (a narrow TF peak's thin shells) a sparse probe can miss most of them

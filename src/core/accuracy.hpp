@@ -78,6 +78,9 @@ struct ProbeImage {
   double ms = 0;
 };
 using RenderProbe = std::function<ProbeImage(const Frame&)>;
+// The truth on a probe's rays: the exact image of the probe's frame, to `tolerance` a pixel.
+// Empty: the CPU reference (core/reference.hpp); the search's own tests give a known one.
+using TruthProbe = std::function<Image(const Frame&, double tolerance)>;
 
 // RMSE over pixels and RGB of a - b (images of one size).
 double rmseRgb(const Image& a, const Image& b);
@@ -86,6 +89,7 @@ double rmseRgb(const Image& a, const Image& b);
 // post-interpolative and pre-integrated classification are probed from a step of four
 // voxels down to 1/64 voxel (fewer where `minStep` forbids: the renderer's own bound).
 AccuracyChoice chooseForMaxError(const Frame& frame, const Volume& volume, double maxError,
-                                 const RenderProbe& probe, double minStep = 0);
+                                 const RenderProbe& probe, double minStep = 0,
+                                 const TruthProbe& truth = {});
 
 }  // namespace volray

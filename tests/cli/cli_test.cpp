@@ -116,7 +116,9 @@ TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
   Result r = run("render " + dir.file("p.vti") + " -o " + dir.file("p.png") +
                  " --size 20x10 --step 2v --blend mip --shading blinn-phong --repeat 2 --json");
   ASSERT_EQ(r.status, 0) << r.output;
-  auto j = nlohmann::json::parse(r.output);
+  // stderr first: "--shading has no effect with blend mip"
+  EXPECT_NE(r.output.find("--shading has no effect with blend mip"), std::string::npos);
+  auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   EXPECT_EQ(j["width"], 20);
   EXPECT_EQ(j["height"], 10);
   EXPECT_EQ(j["frames_ms"].size(), 2u);

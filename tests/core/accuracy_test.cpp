@@ -30,6 +30,15 @@ RenderProbe syntheticProbe(Model post, Model preint) {
   };
 }
 
+// The synthetic probes' truth: the image their error vanishes from (step -> 0).
+TruthProbe syntheticTruth(RenderProbe probe) {
+  return [probe](const Frame& f, double) {
+    RenderSettings s = f.settings();
+    s.step = StepLength(1e-9);
+    return probe(withSettings(f, s, test::constantCube(9, 1.0, 1.0))).image;
+  };
+}
+
 double trueError(Model m, double step) {
   return m.c * std::pow(step, m.p);
 }
@@ -48,7 +57,8 @@ TEST(Accuracy, TheChoiceMeetsTheTargetAndTheEstimateBoundsTheTruth) {
   for (double order : {1.0, 2.0}) {
     for (double target : {1.0 / 255, 4.0 / 255, 16.0 / 255}) {
       Model post{0.01, order, 1.0}, never{10.0, order, 0.5};  // pre-integration never meets E
-      AccuracyChoice c = chooseForMaxError(frameOf(v), v, target, syntheticProbe(post, never));
+      AccuracyChoice c = chooseForMaxError(frameOf(v), v, target, syntheticProbe(post, never), 0,
+                                           syntheticTruth(syntheticProbe(post, never)));
       ASSERT_TRUE(c.met) << order << " " << target;
       EXPECT_EQ(c.settings.classification, Classification::post);
       double step = c.settings.step->value;
@@ -71,7 +81,8 @@ TEST(Accuracy, TheCheaperModeThatMeetsTheTargetWins) {
   // Pre-integration: ten times less error; it meets 4/255 at a step about three times as
   // long, more than its 1.8 times the cost per segment, so it is cheaper.
   Model post{0.01, 2.0, 1.0}, preint{0.001, 2.0, 1.5};
-  AccuracyChoice c = chooseForMaxError(frameOf(v), v, 4.0 / 255, syntheticProbe(post, preint));
+  AccuracyChoice c = chooseForMaxError(frameOf(v), v, 4.0 / 255, syntheticProbe(post, preint), 0,
+                                       syntheticTruth(syntheticProbe(post, preint)));
   ASSERT_TRUE(c.met);
   EXPECT_EQ(c.settings.classification, Classification::preintegrated);
   EXPECT_FALSE(c.trials.empty());
@@ -104,7 +115,7 @@ TEST(Accuracy, ErrorsOnAFewPixelsAreProbedAtAHigherResolution) {
   RenderProbe probe = ringProbe(post);
   Frame frame = frameOf(v);  // 128 x 128
   for (double target : {1.0 / 255, 4.0 / 255}) {
-    AccuracyChoice c = chooseForMaxError(frame, v, target, probe);
+    AccuracyChoice c = chooseForMaxError(frame, v, target, probe, 0, syntheticTruth(probe));
     ASSERT_TRUE(c.met);
     // 32 x 32 saw the ring on too few pixels to trust; the search was repeated larger.
     EXPECT_GE(c.probeRounds, 2) << target;
@@ -124,10 +135,30 @@ TEST(Accuracy, ErrorsOnAFewPixelsAreProbedAtAHigherResolution) {
 TEST(Accuracy, AnUnreachableTargetSaysSoAndTakesTheFinestSetting) {
   Volume v = test::constantCube(9, 1.0, 1.0);
   Model post{100.0, 1.0, 1.0};  // 1.5 RMSE even at 1/64 voxel
-  AccuracyChoice c = chooseForMaxError(frameOf(v), v, 1.0 / 255, syntheticProbe(post, post));
+  AccuracyChoice c = chooseForMaxError(frameOf(v), v, 1.0 / 255, syntheticProbe(post, post), 0,
+                                       syntheticTruth(syntheticProbe(post, post)));
   EXPECT_FALSE(c.met);
   EXPECT_LT(c.settings.step->value, 0.1);
   EXPECT_GT(c.estimate, 1.0 / 255);
+}
+
+// Probes that stop changing before they are right (an isosurface's coarse probes all miss
+// the same thin edge): an error of 0.05 at every step down to 1/4 mm, none below. The
+// Richardson estimate of equal probes is 0; the check against the truth refuses them.
+TEST(Accuracy, ProbesThatAgreeButAreWrongAreCheckedAgainstTheTruth) {
+  Volume v = test::constantCube(9, 1.0, 1.0);
+  RenderProbe probe = [](const Frame& f) {
+    double error = f.step() > 0.3 ? 0.05 : 0.0;
+    Image im(f.width(), f.height());
+    for (int j = 0; j < im.height; ++j)
+      for (int i = 0; i < im.width; ++i)
+        im.at(i, j) = glm::vec4(glm::vec3(float(0.5 + ((i + j) % 2 ? error : -error))), 1.0f);
+    return ProbeImage{im, 1.0 / f.step()};
+  };
+  AccuracyChoice c = chooseForMaxError(frameOf(v), v, 4.0 / 255, probe, 0, syntheticTruth(probe));
+  ASSERT_TRUE(c.met);
+  EXPECT_LE(c.settings.step->value, 0.25 + 1e-9);  // the first step that is right
+  EXPECT_LT(c.referenceBound, 4.0 / 255);
 }
 
 TEST(Accuracy, RmseIsOverPixelsAndRgb) {

@@ -147,9 +147,9 @@ void expectEveryModeMeetsItsTarget(const std::string& scenePath, double iso) {
                   o.truth);
       std::fflush(stdout);
       // Met exactly when the truth meets E: never a claim the image does not bear out, nor a
-      // refusal where the chosen image in fact meets E (the MRI's isosurface at 96 x 96 does
-      // not: one ray grazes the surface over less than 1/64 voxel, and its pixel alone is
-      // an RMSE of 0.0104).
+      // refusal where the chosen image in fact meets E (the MRI's isosurface at 96 x 96
+      // keeps one wrong pixel at every step: a ray that grazes the surface over less than
+      // 1/64 voxel, an RMSE of 0.0102 by itself; the whole-frame probe sees it exactly).
       EXPECT_EQ(o.choice.met, o.truth <= target) << what << ": truth " << o.truth;
       met += o.choice.met;
     }

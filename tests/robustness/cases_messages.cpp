@@ -18,6 +18,13 @@ std::vector<Case> messageCases() {
       {"MissingOutput", G, render + "p.vti", {"--output"}},
       {"FlagWithoutItsValue", G, render + "p.vti -o out.png --step", {"--step"}},
       {"MissingVolume", G, render + "gone.vti -o out.png", {"gone.vti", "no such file"}},
+      // netCDF without MINC's "image" variable: VTK's "Couldn't convert NetCDF data type 0
+      // signed to a VTK data type" reached the user.
+      {"NetcdfWithoutAnImage",
+       G,
+       "volray info x.mnc",
+       {"x.mnc", "not MINC 1"},
+       [](const Kit& k) { k.write("x.mnc", std::string("CDF\x01", 4) + std::string(60, '\0')); }},
       {"EmptyVolumeFile",
        G,
        render + "e.vti -o out.png",

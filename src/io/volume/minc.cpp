@@ -58,8 +58,9 @@ class NetcdfHeader {
     }
     attributes();
     std::uint64_t end = 0, recordSize = 0, recordsBegin = 0;
+    bool image = false;  // MINC 1 keeps its voxels in the variable "image"
     for (std::uint64_t n = list(0x0b), k = 0; k < n; ++k) {
-      name();
+      image = name() == "image" || image;
       std::uint64_t rank = word(), bytes = 1;
       bool record = false;
       for (std::uint64_t d = 0; d < bounded(rank, 1024); ++d) {
@@ -82,6 +83,7 @@ class NetcdfHeader {
         end = std::max(end, begin + bytes);
       }
     }
+    if (!image) throw Error(path_, "a netCDF file without an \"image\" variable: not MINC 1");
     return std::max(end, recordsBegin + records * recordSize);
   }
 
@@ -110,7 +112,13 @@ class NetcdfHeader {
     in_.seekg(std::streamoff((bytes + 3) / 4 * 4), std::ios::cur);
     if (!in_) fail("it ends early");
   }
-  void name() { skip(bounded(word(), 1 << 16)); }
+  std::string name() {
+    std::string text(bounded(word(), 1 << 16), '\0');
+    if (!in_.read(text.data(), std::streamsize(text.size()))) fail("it ends early");
+    in_.seekg(std::streamoff((4 - text.size() % 4) % 4), std::ios::cur);  // padded to 4 bytes
+    if (!in_) fail("it ends early");
+    return text;
+  }
   std::uint64_t typeSize(std::uint64_t type) {
     static const std::uint64_t sizes[] = {0, 1, 1, 2, 4, 4, 8};
     if (type < 1 || type > 6) fail("a value type " + std::to_string(type));
