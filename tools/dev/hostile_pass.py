@@ -41,7 +41,7 @@ PROBES = [
     ("tf -o over its input", "tf {d}/t.json -o {d}/t.json"),
     ("slice -o over the volume", "slice {d}/v.vti --plane axial -o {d}/v.vti"),
     ("slice -o over the TF", "slice {d}/v.vti --plane axial --tf {d}/t.json -o {d}/t.json"),
-    ("batch: a view over the manifest", "batch {d}/m_over.json"),
+    ("batch: a view's scene beside it over the manifest", "batch {d}/m.png.json"),
     ("batch -o over the scene's TF sidecar", "batch --scene {d}/s.json {d}/v.vti -o {d}/t.png"),
     ("batch --orbit over the volume name", "batch --scene {d}/s.json {d}/v.vti --orbit 2 -o {d}/v.vti"),
     # 2. estimates against the truth
@@ -80,7 +80,7 @@ PROBES = [
     ("slice size 1x1", "slice {d}/v.vti --plane axial --size 1x1 -o {d}/sl1.png"),
     ("batch fps 0", "batch --scene {d}/s.json {d}/v.vti --orbit 2 --fps 0 -o {d}/o.mp4"),
     ("batch fps 121", "batch --scene {d}/s.json {d}/v.vti --orbit 2 --fps 121 -o {d}/o.mp4"),
-    ("batch orbit 0", "batch --scene {d}/s.json {d}/v.vti --orbit 0 -o {d}/o_{view}.png"),
+    ("batch orbit 0", "batch --scene {d}/s.json {d}/v.vti --orbit 0 -o {d}/o_{frame}.png"),
     ("frame 1000001", "render {d}/v.vti --frame 1000001 --size 8 -o {d}/f.png"),
     ("VOLRAY_MAX_VOLUME_MB=0", "ENV:VOLRAY_MAX_VOLUME_MB=0 render {d}/v.vti --size 8 -o {d}/mb.png"),
     ("VOLRAY_MAX_VOLUME_MB=abc", "ENV:VOLRAY_MAX_VOLUME_MB=abc render {d}/v.vti --size 8 -o {d}/mb.png"),
@@ -144,7 +144,7 @@ PROBES = [
     ("iso outside the data (warning)", "render {d}/v.vti --blend isosurface --iso 1e6 --size 8 -o {d}/p6.png"),
     ("output in a missing folder", "render {d}/v.vti --size 8 -o {d}/no/such/dir/p.png"),
     ("output with an odd extension", "render {d}/v.vti --size 8 -o {d}/p.jpeg"),
-    ("batch pattern with a wrong extension", "batch --scene {d}/s.json {d}/v.vti --orbit 36 -o {d}/o_{view}.bmp"),
+    ("batch pattern with a wrong extension", "batch --scene {d}/s.json {d}/v.vti --orbit 36 -o {d}/o_{frame}.bmp"),
     ("info of a reference image", "info {d}/ref.exr"),
     ("compare of images of two sizes", "compare {d}/a.png {d}/small.png"),
     ("slice plane misspelt", "slice {d}/v.vti --plane axail -o {d}/p6.png"),
@@ -207,7 +207,7 @@ def prepare(d, volray):
     write(f"{d}/bad_lut.txt", "0 bg 0 0 0 0\n1 one 255 0\n")
     write(f"{d}/bad.lut", "x" * 100)
     write(f"{d}/bad.ctbl", "0 bg 0 0 0 0\n1 one 300 0 0 255\n")
-    write(f"{d}/m_over.json", '{"jobs": [{"scene": "s.json", "volumes": ["v.vti"], "output": "m_over.png"}]}')
+    write(f"{d}/m.png.json", '{"jobs": [{"scene": "s.json", "output": "m.png"}]}')
     write(f"{d}/m_bad.json", '{"jobs": {}}')
     write(f"{d}/empty.nii", "")
     os.mkdir(f"{d}/emptydir")
