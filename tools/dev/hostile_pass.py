@@ -154,6 +154,12 @@ PROBES = [
     ("component 5 of a scalar volume", "render {d}/v.vti --component 5 --size 8 -o {d}/p6.png"),
     ("raw dims without type", "info {d}/raw.raw --raw-dims 4,4,4"),
     ("raw dims that do not fit the file", "info {d}/raw.raw --raw-dims 40,40,40 --raw-type u8"),
+    # the viewer, without a display: what it reads is checked before the window
+    ("view of a missing file", "ENV:DISPLAY= view {d}/nope.vti"),
+    ("view --window 100x100", "ENV:DISPLAY= view {d}/v.vti --window 100x100"),
+    ("view --layout misspelt", "ENV:DISPLAY= view {d}/v.vti --layout bogus"),
+    ("view --max-error 2", "ENV:DISPLAY= view {d}/v.vti --max-error 2"),
+    ("view without a display (after a warning)", "ENV:DISPLAY= view {d}/v.vti --iso 5"),
 ]
 
 
