@@ -193,6 +193,7 @@ void warnUnusedFlags(const SceneFlags& f, const Scene& scene) {
   const Json given = scene.toJson(), kept = used.toJson();
   std::string unused;
   int count = 0;
+  bool shadingUnused = false;  // then the shading is not a reason
   const ScenePatch patch = f.patch();
   for (const auto& [pointer, origin] : patch.origins()) {
     if (pointer.rfind("/render/", 0) != 0) continue;
@@ -200,14 +201,14 @@ void warnUnusedFlags(const SceneFlags& f, const Scene& scene) {
     bool inGiven = given.contains(p), inKept = kept.contains(p);
     if (inGiven == inKept && (!inGiven || given.at(p) == kept.at(p))) continue;
     unused += (count++ ? ", " : "") + origin;
+    shadingUnused = shadingUnused || pointer == "/render/shading/model";
   }
   if (!count) return;
   // What makes them dead, as the frame will have it.
   const RenderSettings& r = used.render;
   std::string why = std::string("blend ") + toString(r.blend);
   if (r.blend == Blend::composite) why += std::string(", model ") + toString(r.model);
-  if (unused.find("--shading") == std::string::npos)
-    why += std::string(", shading ") + toString(r.shading.model);
+  if (!shadingUnused) why += std::string(", shading ") + toString(r.shading.model);
   if (r.model == OpticalModel::singleScattering)
     why += std::string(", phase ") + toString(r.scattering.phase.function);
   std::fprintf(stderr, "volray: warning: %s %s no effect with %s\n", unused.c_str(),

@@ -17,10 +17,11 @@ class Error : public std::runtime_error {
 };
 
 // A number in a message as a person reads it: 4 significant digits ("0.0001", "1.2e+06"),
-// never six decimals of zero or an integer that overflowed.
-inline std::string readable(double x) {
+// never six decimals of zero or an integer that overflowed; more where a value the user
+// typed must come back whole (an iso value of 99999, not 1e+05).
+inline std::string readable(double x, int significant = 4) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
+  std::snprintf(text, sizeof text, "%.*g", significant, x);
   return text;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -183,13 +182,9 @@ std::vector<std::string> frameWarnings(const Frame& frame, const Volume& volume)
   }
   if (s.blend == Blend::isosurface && s.iso &&
       (*s.iso < volume.minValue || *s.iso > volume.maxValue)) {
-    auto digits = [](double x) {  // all of an iso value's digits a person typed
-      char text[32];
-      std::snprintf(text, sizeof text, "%.7g", x);
-      return std::string(text);
-    };
-    warnings.push_back("iso " + digits(*s.iso) + " is outside the data's range [" +
-                       digits(volume.minValue) + ", " + digits(volume.maxValue) + "]: no surface");
+    warnings.push_back("iso " + readable(*s.iso, 7) + " is outside the data's range [" +
+                       readable(volume.minValue, 7) + ", " + readable(volume.maxValue, 7) +
+                       "]: no surface");
   }
   return warnings;
 }

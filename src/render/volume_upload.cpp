@@ -26,6 +26,13 @@ gl::Texture createTableTexture(const std::vector<glm::vec4>& texels) {
   return texture;
 }
 
+// Whole z-slices of about `texels` a slab, at least one: what a texel conversion or read-back
+// holds at a time.
+static int slicesPerSlab(glm::ivec3 dims, std::size_t texels) {
+  const std::size_t slice = std::size_t(dims.x) * dims.y;
+  return int(std::clamp<std::size_t>(texels / slice, 1, dims.z));
+}
+
 TextureFormat automaticFormat(const Volume& volume, bool softwareGl) {
   // R16 where it holds the values exactly (codes: integer data spanning fewer than 65536
   // steps, CT in HU, most MRI): half the bytes of R32F, so more of the volume stays in the
@@ -128,7 +135,7 @@ void VolumeGpu::uploadTexels(const Volume& volume) {
   // What the volume holds as it is goes up in one call; a conversion goes slab by slab of
   // z-slices (about 4 M voxels each), so that no second whole copy is ever held.
   const std::size_t slice = std::size_t(dims.x) * dims.y;
-  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 22) / slice, 1, dims.z));
+  const int slabSlices = slicesPerSlab(dims, std::size_t(1) << 22);
   auto uploadSlabs = [&](GLenum type, auto texel) {
     using Texel = decltype(texel(std::size_t(0)));
     std::vector<Texel> slab(slice * slabSlices);
@@ -188,7 +195,7 @@ BrickGrid VolumeGpu::fineBricksFromTexture() const {
   // voxels held beside the texture.
   const glm::ivec3 dims = geometry.dims;
   const std::size_t slice = std::size_t(dims.x) * dims.y;
-  const int slabSlices = int(std::clamp<std::size_t>((std::size_t(1) << 20) / slice, 1, dims.z));
+  const int slabSlices = slicesPerSlab(dims, std::size_t(1) << 20);
   BrickGridBuilder builder(dims, kExtremumBrickVoxels);
   auto readSlabs = [&](GLenum type, auto texel, double origin, double scale) {
     std::vector<decltype(texel)> slab(slice * slabSlices);
