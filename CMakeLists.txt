@@ -73,7 +73,7 @@ volray_embed(volray_core embeddedPresets "${PROJECT_SOURCE_DIR}/data"
 # --- io: the only code that includes VTK and OpenImageIO headers -----------------------
 add_library(volray_io STATIC src/io/volume_reader.cpp src/io/volume/guards.cpp
   src/io/volume/vtk_bridge.cpp src/io/volume/vti.cpp src/io/volume/legacy_vtk.cpp
-  src/io/volume/nifti.cpp src/io/volume/nifti_voxels.cpp src/io/volume/metaimage.cpp src/io/volume/nrrd.cpp src/io/volume/raw.cpp
+  src/io/volume/nifti.cpp src/io/volume/voxel_stream.cpp src/io/volume/metaimage.cpp src/io/volume/nrrd.cpp src/io/volume/raw.cpp
   src/io/volume/dicom.cpp src/io/volume/dicom_objects.cpp src/io/volume/minc.cpp src/io/image_io.cpp src/io/image_compare.cpp
   src/io/plot.cpp src/io/movie.cpp src/io/annotate.cpp src/io/scene_volumes.cpp src/io/slice_image.cpp)
 target_link_libraries(volray_io PUBLIC volray_core

@@ -210,7 +210,8 @@ void runInfo(const std::string& path, bool json, const VolumeFlags& flags, bool 
                   s.description.empty() ? "" : (", \"" + s.description + "\"").c_str());
   Volume v = loadVolume(path, flags);
   // Without --label-table, the table the file carries (.seg.nrrd, a NIfTI's Caret extension).
-  LabelTable table = tablePath.empty() ? labelTableOf(path, v) : readLabelTable(tablePath);
+  LabelTable table = tablePath.empty() ? labelTableOf(path, v)
+                                       : readLabelTable(tablePath, std::max(0, v.componentShown));
   std::string tableFile = !tablePath.empty() ? tablePath : table.entries.empty() ? "" : path;
   Histogram h = v.histogram(256);
   auto labels = labelsOf(v, path, asLabels || !tableFile.empty());

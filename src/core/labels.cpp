@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -204,16 +205,21 @@ LabelTable readMricronLut(const std::string& path) {
 
 // 3D Slicer's segmentation (.seg.nrrd): the NRRD header's key/value pairs name each
 // segment: SegmentN_Name, SegmentN_Color (three numbers in [0, 1]), SegmentN_LabelValue
-// (older files: N + 1), SegmentN_Layer. The voxels are the NRRD's (io reads them).
-LabelTable readSegNrrd(const std::string& path) {
+// (older files: N + 1), SegmentN_Layer (the component of a 4D file's first axis that holds
+// it: segments may overlap across layers). The voxels are the NRRD's (io reads them).
+struct Segment {
+  LabelEntry entry;
+  int layer = 0;
+};
+
+std::vector<Segment> readSegments(const std::string& path) {
   requireRegularFile(path, "a segmentation");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open the segmentation");
   std::string line;
   std::getline(in, line);
   if (line.rfind("NRRD000", 0) != 0) throw Error(path, "not a NRRD file (no NRRD000x magic)");
-  std::map<int, LabelEntry> segments;
-  std::map<int, int> layers;
+  std::map<int, Segment> segments;
   std::size_t bytes = line.size();
   int lineNumber = 1;
   while (std::getline(in, line) && bytes < 1 << 20) {  // headers end at a blank line
@@ -228,7 +234,8 @@ LabelTable readSegNrrd(const std::string& path) {
     int n = std::atoi(line.substr(7, underscore - 7).c_str());
     std::string key = line.substr(underscore + 1, sep - underscore - 1),
                 value = line.substr(sep + 2);
-    LabelEntry& e = segments[n];
+    std::string where = path + ":" + std::to_string(lineNumber);
+    LabelEntry& e = segments[n].entry;
     if (e.name.empty() && e.value == 0) e.value = n + 1;
     std::istringstream v(value);
     if (key == "Name") {
@@ -237,39 +244,49 @@ LabelTable readSegNrrd(const std::string& path) {
       glm::dvec3 c;
       if (!(v >> c.r >> c.g >> c.b) || glm::any(glm::lessThan(c, glm::dvec3(0))) ||
           glm::any(glm::greaterThan(c, glm::dvec3(1))))
-        throw Error(path + ":" + std::to_string(lineNumber),
-                    "Segment" + std::to_string(n) + "_Color needs three numbers in [0, 1]");
+        throw Error(where, "Segment" + std::to_string(n) + "_Color needs three numbers in [0, 1]");
       e.color = c;
     } else if (key == "LabelValue") {
       double x = 0;
       if (!(v >> x) || x != std::floor(x) || x < 0 || x > kMaxLabelValue)
-        throw Error(path + ":" + std::to_string(lineNumber),
-                    "Segment" + std::to_string(n) + "_LabelValue must be an integer in [0, " +
-                        std::to_string(kMaxLabelValue) + "]");
+        throw Error(where, "Segment" + std::to_string(n) +
+                               "_LabelValue must be an integer in [0, " +
+                               std::to_string(kMaxLabelValue) + "]");
       e.value = int(x);
     } else if (key == "Layer") {
-      layers[n] = std::atoi(value.c_str());
+      double x = 0;
+      if (!(v >> x) || x != std::floor(x) || x < 0 || x > 255)
+        throw Error(where, "Segment" + std::to_string(n) + "_Layer must be an integer in [0, 255]");
+      segments[n].layer = int(x);
     }
   }
   if (segments.empty()) throw Error(path, "a .seg.nrrd that names no segments (no SegmentN_Name)");
+  std::vector<Segment> all;
+  for (auto& [n, s] : segments) {
+    if (s.entry.name.empty()) s.entry.name = "Segment" + std::to_string(n);
+    for (const Segment& o : all)
+      if (o.layer == s.layer && o.entry.value == s.entry.value)
+        throw Error(path, "two segments of layer " + std::to_string(s.layer) +
+                              " share label value " + std::to_string(s.entry.value));
+    all.push_back(s);
+  }
+  return all;
+}
+
+LabelTable readSegNrrd(const std::string& path, int layer) {
+  std::vector<Segment> segments = readSegments(path);
   LabelTable t;
-  std::size_t otherLayers = 0;
-  for (auto& [n, e] : segments) {
-    if (layers[n] != 0) {
-      ++otherLayers;
-      continue;
-    }
-    if (e.name.empty()) e.name = "Segment" + std::to_string(n);
-    if (std::any_of(t.entries.begin(), t.entries.end(),
-                    [&](const LabelEntry& o) { return o.value == e.value; }))
-      throw Error(path, "two segments of layer 0 share label value " + std::to_string(e.value));
-    t.entries.push_back(e);
+  std::set<int> layers;
+  for (const Segment& s : segments) {
+    if (s.layer == layer) t.entries.push_back(s.entry);
+    layers.insert(s.layer);
   }
   t.reading =
       "3D Slicer segmentation (.seg.nrrd header: SegmentN_Name, _Color, _LabelValue, _Layer)";
-  if (otherLayers)
-    t.reading +=
-        "; " + std::to_string(otherLayers) + " segments of other layers left out (layer 0 is read)";
+  if (layers.size() > 1 || !layers.count(layer))
+    t.reading += "; layer " + std::to_string(layer) +
+                 "'s segments (its layers: " + std::to_string(*layers.rbegin() + 1) +
+                 ", each a component of the file, rendered as a label map of its own)";
   return t;
 }
 
@@ -352,11 +369,11 @@ LabelTable LabelTable::covering(const std::vector<int>& values) const {
   return t;
 }
 
-LabelTable readLabelTable(const std::string& path) {
+LabelTable readLabelTable(const std::string& path, int segmentationLayer) {
   std::string ext = lowerExtension(path);
   LabelTable t;
   if (isSegmentation(path)) {
-    t = readSegNrrd(path);
+    t = readSegNrrd(path, segmentationLayer);
   } else if (ext == ".lut") {
     t = readMricronLut(path);
   } else if (ext == ".ctbl") {
@@ -425,8 +442,18 @@ LabelTable parseCaretLabelTable(const std::string& xml, const std::string& sourc
   return t;
 }
 
+std::vector<std::vector<int>> segmentationLayers(const std::string& path) {
+  std::vector<std::vector<int>> layers;
+  for (const Segment& s : readSegments(path)) {
+    if (int(layers.size()) <= s.layer) layers.resize(std::size_t(s.layer) + 1);
+    layers[std::size_t(s.layer)].push_back(s.entry.value);
+  }
+  for (auto& values : layers) std::sort(values.begin(), values.end());
+  return layers;
+}
+
 LabelTable labelTableOf(const std::string& path, const Volume& volume) {
-  if (isSegmentation(path)) return readLabelTable(path);
+  if (isSegmentation(path)) return readLabelTable(path, std::max(0, volume.componentShown));
   if (!volume.labelTableText.empty()) return parseCaretLabelTable(volume.labelTableText, path);
   return {};
 }

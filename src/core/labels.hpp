@@ -48,11 +48,14 @@ struct LabelTable {
 //        from FreeSurfer's by its header or else by its alphas; or MRIcron's names
 //        ("value name ..."), colours then from the .lut beside it or the palette.
 //   .seg.nrrd: 3D Slicer's segmentation, the table in its own header (SegmentN_Name,
-//        _Color, _LabelValue, _Layer; layer 0's segments);
+//        _Color, _LabelValue, _Layer; the segments of `segmentationLayer`);
 // Errors name the file and line.
-LabelTable readLabelTable(const std::string& path);
+LabelTable readLabelTable(const std::string& path, int segmentationLayer = 0);
 // A 3D Slicer segmentation (.seg.nrrd): a label map that carries its own table.
 bool isSegmentation(const std::string& path);
+// A segmentation's layers (the components of its 4D NRRD; segments of different layers may
+// overlap), each with its segments' label values, sorted, from its header.
+std::vector<std::vector<int>> segmentationLayers(const std::string& path);
 // The Caret XML label table (<Label Key="1" Red=".." Green=".." Blue=".." Alpha="..">
 // <![CDATA[name]]></Label>) a NIfTI extension holds; `source` names the file in errors.
 LabelTable parseCaretLabelTable(const std::string& xml, const std::string& source);

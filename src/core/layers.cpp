@@ -124,8 +124,9 @@ FrameLayer labelLayer(const SceneLayer& l, const std::shared_ptr<const Volume>& 
   std::vector<int> present;
   for (const auto& [value, count] : labelCounts(*volume, l.volume)) present.push_back(value);
   // Without a table, the one the file carries (a .seg.nrrd's, a NIfTI's Caret extension).
-  LabelTable table =
-      l.labels->table.empty() ? labelTableOf(l.volume, *volume) : readLabelTable(l.labels->table);
+  LabelTable table = l.labels->table.empty()
+                         ? labelTableOf(l.volume, *volume)
+                         : readLabelTable(l.labels->table, std::max(0, volume->componentShown));
   f.labels = table.covering(present);
   if (const auto& visible = l.labels->visible) {
     for (LabelEntry& e : f.labels.entries)

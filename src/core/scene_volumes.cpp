@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
+#include "core/error.hpp"
 #include "core/labels.hpp"
 
 namespace volray {
@@ -138,6 +140,43 @@ void putTransferFunction(Json& j, const std::optional<std::string>& name,
   }
 }
 
+namespace {
+
+// A label map that is a 3D Slicer segmentation of several layers (its 4D NRRD's first axis),
+// named without a component, stands for one label map per layer (component k, the
+// segments of layer k: they may overlap those of another layer, and overlapping media mix,
+// CONTRACT §12); its visible labels and entries go to the layers that hold them. The scene
+// then holds the entries as written out (a saved scene names each layer).
+void addLayer(Scene& scene, SceneLayer layer, const std::string& where) {
+  std::vector<std::vector<int>> layers;
+  if (layer.labels && !layer.component && isSegmentation(layer.volume) &&
+      std::filesystem::is_regular_file(layer.volume))
+    layers = segmentationLayers(layer.volume);
+  if (layers.size() <= 1) {
+    scene.layers.push_back(std::move(layer));
+  } else {
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+      SceneLayer one = layer;
+      one.component = std::to_string(k);
+      auto holds = [&](int value) {
+        return std::binary_search(layers[k].begin(), layers[k].end(), value);
+      };
+      if (auto& visible = one.labels->visible) std::erase_if(*visible, std::not_fn(holds));
+      std::erase_if(one.labels->entries,
+                    [&](const LabelSpec::Entry& x) { return !holds(x.value); });
+      scene.layers.push_back(std::move(one));
+    }
+  }
+  if (int(scene.layers.size()) > kMaxLayers)
+    throw Error(where, std::to_string(1 + scene.layers.size()) + " volumes" +
+                           (layers.size() > 1 ? " (" + layer.volume + " holds " +
+                                                    std::to_string(layers.size()) + " layers)"
+                                              : "") +
+                           "; at most " + std::to_string(1 + kMaxLayers) + " render together");
+}
+
+}  // namespace
+
 // "volumes": the first entry is the volume the others lie over (its box is the scene's).
 void parseVolumes(JsonFields& f, Scene& scene, const std::string& baseDir) {
   const Json* volumes = f.take("volumes");
@@ -188,7 +227,7 @@ void parseVolumes(JsonFields& f, Scene& scene, const std::string& baseDir) {
       layer.labels = parseLabels(*l, baseDir);
     }
     e.finish();
-    scene.layers.push_back(std::move(layer));
+    addLayer(scene, std::move(layer), f.source() + ": " + at);
   }
 }
 

@@ -345,6 +345,40 @@ TEST(Cli, LabelMapsRenderFromFlagsAndSceneFilesAlike) {
     for (const glm::vec4& p : readImage(dir.file("seg.exr")).pixels)
       green = std::max(green, double(p.g) - p.r);
     EXPECT_GT(green, 0.2) << "the segment's own colour";
+    // Two layers (a 4D NRRD, the layer its first axis; layer 1's "oedema" overlaps the
+    // tumour) render as two label maps: the same image as each layer in a file of its own.
+    std::string both;
+    for (std::size_t n = 0; n < labels.voxelCount(); ++n) {
+      both.push_back(char(labels.value(n)));
+      both.push_back(char(n % std::size_t(blob.dims.x) > std::size_t(blob.dims.x / 2) ? 1 : 0));
+    }
+    std::string layers = h.str();
+    layers.replace(layers.find("dimension: 3"), 12, "dimension: 4");
+    layers.replace(layers.find("sizes: "), 7, "sizes: 2 ");
+    layers.replace(layers.find("space directions: "), 18, "space directions: none ");
+    layers.insert(layers.size() - 1,
+                  "Segment1_Name:=oedema\nSegment1_Color:=0 0 1\nSegment1_LabelValue:=1\n"
+                  "Segment1_Layer:=1\n");
+    dir.write("two.seg.nrrd", layers + both);
+    std::string second;
+    for (std::size_t n = 0; n < labels.voxelCount(); ++n) second.push_back(both[2 * n + 1]);
+    std::string own = h.str();
+    own.replace(own.find("Segment0_Name:=tumour\nSegment0_Color:=0 1 0\nSegment0_LabelValue:=7"),
+                67, "Segment0_Name:=oedema\nSegment0_Color:=0 0 1\nSegment0_LabelValue:=1");
+    dir.write("oedema.seg.nrrd", own + second);
+    dir.write("layers.json", R"({"volumes": [{"volume": "p.vti"},
+        {"volume": "case.seg.nrrd", "labels": {}}, {"volume": "oedema.seg.nrrd", "labels": {}}]})");
+    Result two = run("render " + dir.file("p.vti") + " --labels " + dir.file("two.seg.nrrd") +
+                     common + dir.file("two.exr"));
+    ASSERT_EQ(two.status, 0) << two.output;
+    Result apart = run("render " + dir.file("layers.json") + common + dir.file("apart.exr"));
+    ASSERT_EQ(apart.status, 0) << apart.output;
+    Image layered = readImage(dir.file("two.exr"));
+    EXPECT_EQ(test::maxDifference(layered, readImage(dir.file("apart.exr")), 4), 0.0);
+    EXPECT_GT(test::maxDifference(layered, readImage(dir.file("seg.exr"))), 0.05);
+    Result named = run("info " + dir.file("two.seg.nrrd") + " --component 1");
+    EXPECT_NE(named.output.find("oedema"), std::string::npos) << named.output;
+    EXPECT_EQ(named.output.find("tumour"), std::string::npos) << named.output;
   }
   // A label the volume does not hold is refused by name.
   Result missing = run("render " + dir.file("p.vti") + " --labels " + dir.file("labels.vti") +

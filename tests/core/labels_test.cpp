@@ -108,7 +108,11 @@ TEST(LabelTables, SlicerSegmentationsCarryTheirTable) {
   ASSERT_EQ(t.entries.size(), 1u);  // layer 0's
   EXPECT_EQ(t.find(3)->name, "liver");
   EXPECT_NEAR(t.find(3)->color.r, 0.9, 1e-12);
-  EXPECT_NE(t.reading.find("1 segments of other layers"), std::string::npos) << t.reading;
+  EXPECT_NE(t.reading.find("layer 0's segments (its layers: 2"), std::string::npos) << t.reading;
+  LabelTable second = readLabelTable(path, 1);
+  ASSERT_EQ(second.entries.size(), 1u);
+  EXPECT_EQ(second.find(1)->name, "vessels");
+  EXPECT_EQ(segmentationLayers(path), (std::vector<std::vector<int>>{{3}, {1}}));
   std::string bad = write(dir, "bad.seg.nrrd", "NRRD0004\nSegment0_Color:=2 0 0\n\n");
   try {
     readLabelTable(bad);
@@ -234,6 +238,40 @@ TEST(SceneVolumes, ParsesEntriesAndNamesUnknownKeysByPath) {
                                        "labels": {}}]})")
                 .find("label map"),
             std::string::npos);
+}
+
+// A segmentation of several layers named without a component stands for one label map per
+// layer; its visible labels go to the layers that hold them, and the scene says so written out.
+TEST(SceneVolumes, ASegmentationOfSeveralLayersIsALabelMapPerLayer) {
+  test::TempDir dir;
+  write(dir, "case.seg.nrrd",
+        "NRRD0004\nSegment0_LabelValue:=3\nSegment0_Layer:=0\nSegment0_Name:=liver\n"
+        "Segment1_LabelValue:=1\nSegment1_Layer:=1\nSegment1_Name:=vessels\n"
+        "Segment2_LabelValue:=1\nSegment2_Layer:=0\nSegment2_Name:=kidney\n\n");
+  Json j = Json::parse(R"({"volumes": [{"volume": "ct.vti"},
+      {"volume": "case.seg.nrrd", "labels": {"visible": [1, 3], "mode": "tint",
+       "entries": [{"value": 3, "opacity": 0.5}]}}]})");
+  Scene s = Scene::parse(j, "scene.json", dir.file(""));
+  ASSERT_EQ(s.layers.size(), 2u);
+  EXPECT_EQ(s.layers[0].component, "0");
+  EXPECT_EQ(s.layers[1].component, "1");
+  EXPECT_EQ(*s.layers[0].labels->visible, (std::vector<int>{1, 3}));
+  EXPECT_EQ(*s.layers[1].labels->visible, (std::vector<int>{1}));
+  EXPECT_EQ(s.layers[0].labels->entries.size(), 1u);
+  EXPECT_TRUE(s.layers[1].labels->entries.empty());
+  EXPECT_EQ(s.layers[1].labels->mode, LabelMode::tint);
+  Scene again = Scene::parse(s.toJson(), "again", "");
+  ASSERT_EQ(again.layers.size(), 2u);
+  EXPECT_EQ(again.layers[1].labels, s.layers[1].labels);
+  // Layers count against the scene's limit, and the error says where they came from.
+  Json many = Json::parse(R"({"volumes": [{"volume": "ct.vti"}, {"volume": "a.nii"},
+      {"volume": "b.nii"}, {"volume": "case.seg.nrrd", "labels": {}}]})");
+  try {
+    Scene::parse(many, "scene.json", dir.file(""));
+    FAIL() << "five volumes were taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds 2 layers"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneVolumes, FlagsAddALabelMapToAOneVolumeScene) {

@@ -1,7 +1,7 @@
 // NIfTI-1 and -2 (.nii, .nii.gz, .hdr/.img pairs, Analyze 7.5): the header is checked here
 // before vtkNIFTIImageReader reads it and its geometry; the orientation (sform, else qform)
 // is applied and converted from RAS to LPS, since the reader returns origin 0 and an
-// identity direction; the voxels are streamed by nifti_voxels, not by VTK.
+// identity direction; the voxels are streamed by voxel_stream, not by VTK.
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNIFTIImageHeader.h>
@@ -22,7 +22,7 @@
 #include "core/file_write.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
-#include "io/volume/nifti_voxels.hpp"
+#include "io/volume/voxel_stream.hpp"
 #include "io/volume/vtk_bridge.hpp"
 
 namespace fs = std::filesystem;
@@ -128,7 +128,7 @@ NiftiExtents niftiExtents(const std::string& path, DimAt dimAt, PixdimAt pixdimA
 // of time points (dim[4], 1 for a 3D file). NIfTI-1 (348-byte header) and NIfTI-2 (540),
 // either byte order; single files (magic n+1 / n+2) and pairs (ni1 / ni2, or none: Analyze
 // 7.5).
-NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, std::int64_t frame) {
+VoxelLayout checkNiftiHeader(const std::string& path, const NiftiFiles& files, std::int64_t frame) {
   const std::string header = readHead(files.header, 544);
   if (header.size() < 348) throw Error(path, "too short for a NIfTI header (348 bytes)");
   std::uint32_t size0;
@@ -189,7 +189,7 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
                           std::to_string(frame) + " does not exist");
   // Every time point the header declares, whichever is read: a file cut after the first
   // is cut, not a shorter series.
-  NiftiVoxels layout;
+  VoxelLayout layout;
   layout.file = files.data;
   layout.offset = std::uint64_t(voxOffset);
   layout.need =
@@ -203,7 +203,7 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
   layout.pair = files.pair;
   // A gzip stream's length is known at its end, when the voxels are read.
   if (std::uint64_t length = fs::file_size(files.data); !layout.gzip && length < layout.need)
-    throwTruncatedNifti(path, layout, length);
+    throwTruncatedVoxels(path, layout, length);
   return layout;
 }
 
@@ -213,7 +213,7 @@ NiftiVoxels checkNiftiHeader(const std::string& path, const NiftiFiles& files, s
 // extensions lie between the header (348 or 540 bytes and the 4-byte extender) and
 // vox_offset, each an esize (a multiple of 16, at least 16) and an ecode, then its bytes.
 std::string niftiLabelTableText(const std::string& path, const NiftiFiles& files,
-                                const NiftiVoxels& layout) {
+                                const VoxelLayout& layout) {
   if (layout.pair || layout.offset <= 352) return "";
   constexpr std::uint64_t kMostExtensionBytes = std::uint64_t(16) << 20;
   const std::string head =
@@ -245,7 +245,7 @@ std::string niftiLabelTableText(const std::string& path, const NiftiFiles& files
 Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   NiftiFiles files = niftiFiles(path);
   const std::int64_t frame = options.frame.value_or(0);
-  NiftiVoxels layout = checkNiftiHeader(path, files, frame);
+  VoxelLayout layout = checkNiftiHeader(path, files, frame);
   const std::int64_t frames = layout.frames;
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str())) throw Error(path, "not a NIfTI file (bad header)");
@@ -254,7 +254,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   // here (sform, else qform), and the header check has made sure of the sizes.
   VtkErrorTrap trap(reader, false);
   reader->SetFileName(files.header.c_str());
-  // VTK reads the header and the geometry; the voxels are streamed here (nifti_voxels).
+  // VTK reads the header and the geometry; the voxels are streamed here (voxel_stream).
   reader->UpdateInformation();
   trap.check(path);
   vtkNIFTIImageHeader* h = reader->GetNIFTIHeader();
@@ -276,7 +276,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   // qfac = -1: VTK's slice k is the file's nz - 1 - k, and its matrices say so.
   layout.reverseSlices = reader->GetQFac() < 0;
   Volume v;
-  readNiftiVoxels(path, layout, frame, options.component, slope, intercept, v);
+  readVoxels(path, layout, frame, options.component, slope, intercept, v);
   v.labelTableText = niftiLabelTableText(path, files, layout);
   const double* spacing = reader->GetDataSpacing();
   v.spacing = {spacing[0], spacing[1], spacing[2]};

@@ -1,9 +1,12 @@
 // NRRD (.nrrd, .nhdr): the header is read here (vtkNrrdReader never returns on a NUL in it),
-// and the geometry taken from it: the reader ignores the sign of "space directions".
+// and the geometry taken from it: the reader ignores the sign of "space directions". A 4D
+// file (a 3D Slicer segmentation's layers, vectors, time points) is streamed by volray
+// (voxel_stream): Debian's VTK 9.1 vtkNrrdReader drops its fourth axis.
 #include <vtkImageData.h>
 #include <vtkNrrdReader.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +18,7 @@
 #include "core/error.hpp"
 #include "io/volume/formats.hpp"
 #include "io/volume/guards.hpp"
+#include "io/volume/voxel_stream.hpp"
 #include "io/volume/vtk_bridge.hpp"
 
 namespace fs = std::filesystem;
@@ -62,6 +66,142 @@ NrrdHeader readNrrdHeader(const std::string& path) {
   return h;
 }
 
+// The axis that is not space in a 4D file: its "kinds" entry is not "domain"/"space", or
+// its "space directions" entry is "none". -1 in a 3D file.
+int listAxis(const std::string& path, const NrrdHeader& h, int dimension) {
+  if (dimension == 3) return -1;
+  auto words = [](const std::string& text) {
+    std::vector<std::string> w;
+    std::istringstream in(text);
+    for (std::string x; in >> x && w.size() < 8;) w.push_back(x);
+    return w;
+  };
+  auto kinds = h.fields.count("kinds") ? words(h.fields.at("kinds")) : std::vector<std::string>{};
+  int axis = -1;
+  if (kinds.size() == 4) {
+    for (int a = 0; a < 4; ++a)
+      if (kinds[a] != "domain" && kinds[a] != "space" && axis < 0) axis = a;
+  } else if (h.fields.count("space directions")) {
+    auto dirs = words(h.fields.at("space directions"));
+    for (int a = 0; a < int(dirs.size()); ++a)
+      if (dirs[a] == "none" && axis < 0) axis = a;
+  }
+  if (axis != 0 && axis != 3)
+    throw Error(path,
+                "a 4D NRRD needs its one non-spatial axis (kinds: list, vector, time, ...; space "
+                "direction none) first or last");
+  return axis;
+}
+
+struct NrrdGeometry {
+  glm::dvec3 spacing{1.0}, origin{0.0};
+  glm::dmat3 direction{1.0};
+};
+
+// "space directions" (with their signs; `skip`: the entry "none" of the non-spatial axis),
+// else "spacings"; "space origin"; RAS converted to LPS.
+NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip) {
+  auto field = [&](const char* key) -> std::string {
+    auto it = h.fields.find(key);
+    return it == h.fields.end() ? "" : it->second;
+  };
+  NrrdGeometry g;
+  std::string dirs = field("space directions");
+  if (!dirs.empty()) {
+    std::istringstream d(dirs);
+    for (int a = 0, axis = 0; a < 3; ++axis) {
+      if (axis == skip) {
+        std::string none;
+        if (!(d >> none) || none != "none")
+          throw Error(path, "\"space directions\" needs \"none\" for the non-spatial axis");
+        continue;
+      }
+      char open = 0, c1 = 0, c2 = 0, close = 0;
+      glm::dvec3 v;
+      if (!(d >> open >> v.x >> c1 >> v.y >> c2 >> v.z >> close) || open != '(' || close != ')')
+        throw Error(path, "\"space directions\" needs three vectors (x,y,z)");
+      g.spacing[a] = glm::length(v);
+      if (!(g.spacing[a] > 0)) throw Error(path, "a space direction is zero");
+      g.direction[a] = v / g.spacing[a];
+      ++a;
+    }
+  } else if (!field("spacings").empty()) {
+    std::istringstream in(field("spacings"));
+    std::vector<std::string> all;
+    for (std::string x; in >> x && all.size() < 5;) all.push_back(x);
+    if (skip >= 0 && int(all.size()) == 4) all.erase(all.begin() + skip);
+    std::string spatial;
+    for (const std::string& x : all) spatial += x + " ";
+    std::vector<double> s = headerNumbers(path, "spacings", spatial, 3);
+    g.spacing = glm::dvec3(s[0], s[1], s[2]);
+    if (!(g.spacing.x > 0 && g.spacing.y > 0 && g.spacing.z > 0))
+      throw Error(path, "\"spacings\" must be positive");
+  }
+  std::string so = field("space origin");
+  if (!so.empty()) {
+    char open = 0, c1 = 0, c2 = 0, close = 0;
+    std::istringstream s(so);
+    if (!(s >> open >> g.origin.x >> c1 >> g.origin.y >> c2 >> g.origin.z >> close) ||
+        open != '(' || close != ')' || !std::isfinite(g.origin.x + g.origin.y + g.origin.z))
+      throw Error(path, "\"space origin\" needs one vector (x,y,z) of finite numbers");
+  }
+  std::string space = field("space");
+  if (space == "right-anterior-superior" || space == "RAS") {
+    g.direction = kRasLpsFlip * g.direction;
+    g.origin = kRasLpsFlip * g.origin;
+  }
+  return g;
+}
+
+// A 4D file's voxels, streamed: the list axis first is components (interleaved), last is
+// time points.
+Volume readNrrd4d(const std::string& path, const NrrdHeader& h, const std::int64_t sizes[4],
+                  int axis, ScalarType type, const std::string& dataFile,
+                  const VolumeLoadOptions& options) {
+  auto field = [&](const char* key) -> std::string {
+    auto it = h.fields.find(key);
+    return it == h.fields.end() ? "" : it->second;
+  };
+  if (!field("line skip").empty() && field("line skip") != "0")
+    throw Error(path, "\"line skip\" is not supported in a 4D NRRD");
+  double skip = field("byte skip").empty()
+                    ? 0
+                    : headerNumbers(path, "byte skip", field("byte skip"), 1, true)[0];
+  if (skip < 0) throw Error(path, "\"byte skip\" must be zero or positive in a 4D NRRD");
+  VoxelLayout layout;
+  const int first = axis == 0 ? 1 : 0;
+  layout.dims = glm::ivec3(int(sizes[first]), int(sizes[first + 1]), int(sizes[first + 2]));
+  layout.interleaved = axis == 0;
+  (axis == 0 ? layout.components : layout.frames) = sizes[axis];
+  layout.type = type;
+  std::string endian = field("endian");
+  if (bytesPerValue(type) > 1 && endian != "little" && endian != "big")
+    throw Error(path, "\"endian\" must be little or big for " + std::string(toString(type)));
+  layout.swap =
+      bytesPerValue(type) > 1 && (endian == "big") != (std::endian::native == std::endian::big);
+  layout.gzip = field("encoding") != "raw";
+  layout.pair = !dataFile.empty();
+  layout.file = layout.pair ? (fs::path(path).parent_path() / dataFile).string() : path;
+  layout.start = layout.pair ? 0 : h.headerBytes;
+  layout.offset = std::uint64_t(skip);
+  layout.need = layout.offset +
+                std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * sizes[3] * bytesPerValue(type);
+  const std::int64_t frame = options.frame.value_or(0);
+  if (frame >= layout.frames)
+    throw Error(path, "has " + std::to_string(layout.frames) + " time point(s); frame " +
+                          std::to_string(frame) + " does not exist");
+  if (!layout.gzip) {
+    std::uint64_t have = dataBytes(path, h.headerBytes, dataFile);
+    if (have < layout.need) throwTruncatedVoxels(path, layout, have);
+  }
+  Volume v;
+  readVoxels(path, layout, frame, options.component, 1, 0, v);
+  if (layout.frames > 1 && !options.frame)
+    v.warnings.push_back(std::to_string(layout.frames) +
+                         " time points: rendering the first (--frame T picks another)");
+  return v;
+}
+
 }  // namespace
 
 // vtkNrrdReader ignores the sign of "space directions" and takes a small first axis for
@@ -73,11 +213,19 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
     return it == h.fields.end() ? "" : it->second;
   };
   double dimension = headerNumbers(path, "dimension", field("dimension"), 1, true)[0];
-  if (dimension != 3)
-    throw Error(path, "dimension " + field("dimension") + "; only 3D volumes are supported");
-  std::vector<double> size = headerNumbers(path, "sizes", field("sizes"), 3, true);
-  std::int64_t sizes[3] = {std::int64_t(size[0]), std::int64_t(size[1]), std::int64_t(size[2])};
-  checkVoxelCount(path, sizes[0], sizes[1], sizes[2]);
+  if (dimension != 3 && dimension != 4)
+    throw Error(path, "dimension " + field("dimension") + "; only 3D and 4D volumes are supported");
+  const int axis = listAxis(path, h, int(dimension));
+  std::vector<double> size =
+      headerNumbers(path, "sizes", field("sizes"), std::size_t(dimension), true);
+  std::int64_t sizes[4] = {std::int64_t(size[0]), std::int64_t(size[1]), std::int64_t(size[2]),
+                           dimension == 4 ? std::int64_t(size[3]) : 1};
+  const int first = axis == 0 ? 1 : 0;
+  checkVoxelCount(path, sizes[first], sizes[first + 1], sizes[first + 2],
+                  dimension == 4 ? kNiftiLoadBytesPerVoxel : kWorstLoadBytesPerVoxel);
+  if (dimension == 4 && !(sizes[axis] >= 1 && sizes[axis] <= (std::int64_t(1) << 16)))
+    throw Error(path, "the non-spatial axis has " + std::to_string(sizes[axis]) +
+                          " entries (at most 65536)");
   using T = ScalarType;
   static const std::map<std::string, ScalarType> types = {
       {"uchar", T::u8},         {"unsigned char", T::u8}, {"uint8", T::u8},
@@ -96,53 +244,24 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
   std::string dataFile = field("data file").empty() ? field("datafile") : field("data file");
   if (dataFile.empty() && !h.terminated)
     throw Error(path, "the NRRD header has no blank line before its data, and no data file");
-  std::uint64_t have = dataBytes(path, h.headerBytes, dataFile);
-  std::uint64_t need = std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * bytesPerValue(type->second);
-  if (encoding == "raw" && have < need) {
-    throwTruncated(path, need, have);
+  NrrdGeometry g = nrrdGeometry(path, h, axis);
+  Volume v;
+  if (dimension == 4) {
+    v = readNrrd4d(path, h, sizes, axis, type->second, dataFile, options);
+  } else {
+    std::uint64_t have = dataBytes(path, h.headerBytes, dataFile);
+    std::uint64_t need =
+        std::uint64_t(sizes[0]) * sizes[1] * sizes[2] * bytesPerValue(type->second);
+    if (encoding == "raw" && have < need) throwTruncated(path, need, have);
+    vtkNew<vtkNrrdReader> reader;
+    Conversion conv;
+    conv.component = options.component;
+    conv.headerDims = glm::ivec3(int(sizes[0]), int(sizes[1]), int(sizes[2]));
+    v = readWith(path, reader.Get(), conv);
   }
-  // Geometry: space directions (with their signs) give spacing and direction.
-  glm::dvec3 spacing(1.0), origin(0.0);
-  glm::dmat3 direction(1.0);
-  std::string dirs = field("space directions");
-  if (!dirs.empty()) {
-    std::istringstream d(dirs);
-    for (int a = 0; a < 3; ++a) {
-      char open = 0, c1 = 0, c2 = 0, close = 0;
-      glm::dvec3 v;
-      if (!(d >> open >> v.x >> c1 >> v.y >> c2 >> v.z >> close) || open != '(' || close != ')')
-        throw Error(path, "\"space directions\" needs three vectors (x,y,z)");
-      spacing[a] = glm::length(v);
-      if (!(spacing[a] > 0)) throw Error(path, "a space direction is zero");
-      direction[a] = v / spacing[a];
-    }
-  } else if (!field("spacings").empty()) {
-    std::vector<double> s = headerNumbers(path, "spacings", field("spacings"), 3);
-    spacing = glm::dvec3(s[0], s[1], s[2]);
-    if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0))
-      throw Error(path, "\"spacings\" must be positive");
-  }
-  std::string so = field("space origin");
-  if (!so.empty()) {
-    char open = 0, c1 = 0, c2 = 0, close = 0;
-    std::istringstream s(so);
-    if (!(s >> open >> origin.x >> c1 >> origin.y >> c2 >> origin.z >> close) || open != '(' ||
-        close != ')' || !std::isfinite(origin.x + origin.y + origin.z))
-      throw Error(path, "\"space origin\" needs one vector (x,y,z) of finite numbers");
-  }
-  std::string space = field("space");
-  if (space == "right-anterior-superior" || space == "RAS") {
-    direction = kRasLpsFlip * direction;
-    origin = kRasLpsFlip * origin;
-  }
-  vtkNew<vtkNrrdReader> reader;
-  Conversion conv;
-  conv.component = options.component;
-  conv.headerDims = glm::ivec3(int(sizes[0]), int(sizes[1]), int(sizes[2]));
-  Volume v = readWith(path, reader.Get(), conv);
-  v.spacing = spacing;
-  v.direction = direction;
-  v.origin = origin;
+  v.spacing = g.spacing;
+  v.direction = g.direction;
+  v.origin = g.origin;
   return v;
 }
 

@@ -1,5 +1,7 @@
-#include "io/volume/nifti_voxels.hpp"
+#include "io/volume/voxel_stream.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -20,9 +22,14 @@ namespace {
 // A file read through zlib, which reads a plain file as it is and a gzip stream inflated.
 class Stream {
  public:
-  Stream(const std::string& path, const NiftiVoxels& layout)
-      : path_(path), layout_(layout), f_(gzopen(layout.file.c_str(), "rb")) {
-    if (!f_) throw Error(path, "cannot open " + layout.file + " for reading");
+  // zlib reads from where the descriptor stands: `start` (after an attached NRRD header).
+  Stream(const std::string& path, const VoxelLayout& layout) : path_(path), layout_(layout) {
+    int fd = ::open(layout.file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::lseek(fd, off_t(layout.start), SEEK_SET) != off_t(layout.start) ||
+        !(f_ = gzdopen(fd, "rb"))) {
+      if (fd >= 0) ::close(fd);
+      throw Error(path, "cannot open " + layout.file + " for reading");
+    }
     gzbuffer(f_, 1 << 20);
   }
   ~Stream() { gzclose(f_); }
@@ -74,11 +81,11 @@ class Stream {
     const char* text = gzerror(f_, &err);
     throw Error(path_, "corrupt gzip stream: " + gzipErrorText(text, layout_.file));
   }
-  [[noreturn]] void truncated(std::uint64_t have) { throwTruncatedNifti(path_, layout_, have); }
+  [[noreturn]] void truncated(std::uint64_t have) { throwTruncatedVoxels(path_, layout_, have); }
 
   const std::string& path_;
-  const NiftiVoxels& layout_;
-  gzFile f_;
+  const VoxelLayout& layout_;
+  gzFile f_ = nullptr;
   std::uint64_t position_ = 0;
 };
 
@@ -94,17 +101,25 @@ T element(const char* p, bool swap) {
 }
 
 template <class T>
-void readAs(Stream& in, const NiftiVoxels& layout, std::int64_t frame,
+void readAs(Stream& in, const VoxelLayout& layout, std::int64_t frame,
             const ComponentChoice& choice, double slope, double intercept, Volume& v) {
   const std::size_t slice = std::size_t(layout.dims.x) * layout.dims.y, n = v.voxelCount();
-  const std::uint64_t block = std::uint64_t(n) * sizeof(T);  // one component of one time point
-  // NIfTI's order is x, y, z, t, then the vector component: block c * frames + t.
+  // Interleaved: a block is one time point of every component, read a slice of voxels (each
+  // its `components` values) at a time. Else NIfTI's order: x, y, z, t, then the vector
+  // component, block c * frames + t, one component of one time point.
+  const std::size_t perVoxel = layout.interleaved ? std::size_t(layout.components) : 1;
+  const std::uint64_t block = std::uint64_t(n) * perVoxel * sizeof(T);
   std::vector<std::int64_t> blocks;
-  if (choice.magnitude)
+  if (layout.interleaved)
+    blocks.push_back(frame);
+  else if (choice.magnitude)
     for (std::int64_t c = 0; c < layout.components; ++c)
       blocks.push_back(c * layout.frames + frame);
   else
     blocks.push_back(std::int64_t(choice.index) * layout.frames + frame);
+  // The values taken of a voxel's `perVoxel` in a block: one (the chosen), or all (magnitude).
+  const std::size_t first = layout.interleaved && !choice.magnitude ? choice.index : 0,
+                    taken = layout.interleaved && choice.magnitude ? perVoxel : 1;
   // Integers of up to 16 bits with a unit slope go straight to codes: code = stored - the
   // type's least value. Anything else to floats (finalize holds integer ones as codes).
   constexpr bool small = std::is_integral_v<T> && sizeof(T) <= 2;
@@ -116,20 +131,22 @@ void readAs(Stream& in, const NiftiVoxels& layout, std::int64_t frame,
   } else {
     v.values.assign(n, 0.0f);
   }
-  std::vector<char> bytes(slice * sizeof(T));
+  std::vector<char> bytes(slice * perVoxel * sizeof(T));
   for (std::int64_t b : blocks) {
     in.skipTo(layout.offset + std::uint64_t(b) * block);
     for (int k = 0; k < layout.dims.z; ++k) {
       in.read(bytes.data(), bytes.size());
       std::size_t to = std::size_t(layout.reverseSlices ? layout.dims.z - 1 - k : k) * slice;
       for (std::size_t i = 0; i < slice; ++i) {
-        T x = element<T>(&bytes[i * sizeof(T)], layout.swap);
-        if (toCodes) {
-          v.codes[to + i] = std::uint16_t(std::int32_t(x) - std::numeric_limits<T>::lowest());
-        } else {
-          double value = double(x) * slope + intercept;
-          v.values[to + i] =
-              choice.magnitude ? float(v.values[to + i] + value * value) : float(value);
+        for (std::size_t c = first; c < first + taken; ++c) {
+          T x = element<T>(&bytes[(i * perVoxel + c) * sizeof(T)], layout.swap);
+          if (toCodes) {
+            v.codes[to + i] = std::uint16_t(std::int32_t(x) - std::numeric_limits<T>::lowest());
+          } else {
+            double value = double(x) * slope + intercept;
+            v.values[to + i] =
+                choice.magnitude ? float(v.values[to + i] + value * value) : float(value);
+          }
         }
       }
     }
@@ -140,7 +157,7 @@ void readAs(Stream& in, const NiftiVoxels& layout, std::int64_t frame,
 
 }  // namespace
 
-void throwTruncatedNifti(const std::string& path, const NiftiVoxels& layout, std::uint64_t have) {
+void throwTruncatedVoxels(const std::string& path, const VoxelLayout& layout, std::uint64_t have) {
   std::ostringstream s;
   s << "truncated: the header promises " << layout.need << " bytes, the "
     << (layout.pair ? "image file" : "file") << " has " << have;
@@ -153,8 +170,8 @@ std::string gzipErrorText(const char* text, const std::string& file) {
   return t;
 }
 
-void readNiftiVoxels(const std::string& path, const NiftiVoxels& layout, std::int64_t frame,
-                     const ComponentChoice& choice, double slope, double intercept, Volume& v) {
+void readVoxels(const std::string& path, const VoxelLayout& layout, std::int64_t frame,
+                const ComponentChoice& choice, double slope, double intercept, Volume& v) {
   v.dims = layout.dims;
   chooseComponent(path, int(layout.components), choice, v);
   v.frames = int(layout.frames);
