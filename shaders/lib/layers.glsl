@@ -75,17 +75,15 @@ struct LayerMedium {
   float extinction;  // per mm
 };
 
-// The gradient of the trilinear indicator of `label` over the cell's 8 voxels, in index
-// space (the derivative of the trilinear interpolant). Tints need no gradient: for them it
-// is folded away.
-vec3 indicatorGradient(float labels[8], float label, vec3 f) {
-  vec3 gradient = vec3(0.0);
-  for (int c = 0; c < 8; ++c) {
-    vec3 o = vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-    vec3 w = mix(1.0 - f, f, o), dw = 2.0 * o - 1.0;
-    gradient += labels[c] == label ? vec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z) : vec3(0.0);
-  }
-  return gradient;
+// The trilinear interpolant of a cell's 8 corner values at f, and its gradient (index
+// space): lo holds the corners at dx = 0, hi at dx = 1, each ordered (dy, dz) = 00, 10, 01,
+// 11. As the texture unit filters: along x, then y, then z (7 lerps).
+vec4 trilinearWithGradient(vec4 lo, vec4 hi, vec3 f) {
+  vec4 alongX = mix(lo, hi, f.x), dx = hi - lo;
+  vec2 alongY = mix(alongX.xz, alongX.yw, f.y), dxY = mix(dx.xz, dx.yw, f.y);
+  vec2 dy = alongX.yw - alongX.xz;
+  return vec4(mix(dxY.x, dxY.y, f.z), mix(dy.x, dy.y, f.z), alongY.y - alongY.x,
+              mix(alongY.x, alongY.y, f.z));
 }
 
 bool insideVoxelBox(vec3 x, vec3 dims) {
@@ -95,50 +93,53 @@ bool insideVoxelBox(vec3 x, vec3 dims) {
 // The label map's reconstruction (CONTRACT §12): the entry whose trilinear weights over the
 // 8 voxels around x sum highest (ties: the smaller entry, as entries are sorted by value),
 // or the nearest voxel's; xyz: the gradient of its trilinear indicator in index space. The
-// 8 entries come in one fetch: the texel of the cell's low corner packs them, 16 bits each.
+// 8 entries come in one fetch: the texel of the cell's low corner packs them, 16 bits each
+// (voxel (dx, dy, dz) in component dy + 2 dz, the high half where dx = 1).
 vec4 labelVote(const int i, vec3 x, bool nearest) {
   LayerUniforms u = layerUniforms(i);
   vec3 b = floor(x), f = x - b;
   uvec4 stencil = texelFetch(uLayerLabels[i], clamp(ivec3(b), ivec3(0), ivec3(u.dims) - 1), 0);
+  uvec4 lo = stencil & 0xFFFFu, hi = stencil >> 16;
+  uint a = lo.x;
   // Inside a region (most samples): one label, its indicator 1, no gradient.
-  if (stencil.x == stencil.y && stencil.x == stencil.z && stencil.x == stencil.w &&
-      (stencil.x & 0xFFFFu) == (stencil.x >> 16))
-    return vec4(vec3(0.0), float(stencil.x & 0xFFFFu));
-  float labels[8];
-  for (int c = 0; c < 8; ++c) labels[c] = float((stencil[c >> 1] >> (16 * (c & 1))) & 0xFFFFu);
-  float label;
+  if (all(equal(lo, uvec4(a))) && all(equal(hi, uvec4(a)))) return vec4(vec3(0.0), float(a));
   if (nearest) {
     ivec3 o = ivec3(greaterThanEqual(f, vec3(0.5)));
-    label = labels[o.x + 2 * o.y + 4 * o.z];
-  } else {
-    float weights[8];
-    for (int c = 0; c < 8; ++c) {
-      vec3 w = mix(1.0 - f, f, vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1));
-      weights[c] = w.x * w.y * w.z;
-    }
-    // Most boundary cells hold two labels: a = the first voxel's, b = the first other one;
-    // the weights of the two then sum to 1 and the larger wins. Junctions of three or more
-    // labels take the full count over the 8 voxels.
-    float a = labels[0], b = a, sumA = 0.0, sumB = 0.0;
-    for (int c = 0; c < 8; ++c) b = (b == a && labels[c] != a) ? labels[c] : b;
-    for (int c = 0; c < 8; ++c) {
-      sumA += labels[c] == a ? weights[c] : 0.0;
-      sumB += labels[c] == b ? weights[c] : 0.0;
-    }
-    label = (sumB > sumA || (sumB == sumA && b < a)) ? b : a;
-    if (sumA + sumB < 1.0 - 1e-5) {
-      float best = -1.0;
-      for (int c = 0; c < 8; ++c) {
-        float sum = 0.0;
-        for (int d = 0; d < 8; ++d) sum += labels[d] == labels[c] ? weights[d] : 0.0;
-        if (sum > best || (sum == best && labels[c] < label)) {
-          best = sum;
-          label = labels[c];
-        }
-      }
+    uint label = o.x == 1 ? hi[o.y + 2 * o.z] : lo[o.y + 2 * o.z];
+    vec4 ind = trilinearWithGradient(vec4(equal(lo, uvec4(label))), vec4(equal(hi, uvec4(label))), f);
+    return vec4(ind.xyz, float(label));
+  }
+  // Most boundary cells hold two labels, a (the low corner's) and b (the largest other, or
+  // the smallest where a is the largest): their indicators sum to 1, so the one at or above
+  // 1/2 wins (a tie: the smaller), and b's gradient is a's negated.
+  uvec4 most = max(lo, hi), least = min(lo, hi);
+  uint largest = max(max(most.x, most.y), max(most.z, most.w));
+  uint smallest = min(min(least.x, least.y), min(least.z, least.w));
+  uint other = largest != a ? largest : smallest;
+  bvec4 isA = equal(lo, uvec4(a)), isAHi = equal(hi, uvec4(a));
+  bool two = all(bvec4(uvec4(isA) | uvec4(equal(lo, uvec4(other))))) &&
+             all(bvec4(uvec4(isAHi) | uvec4(equal(hi, uvec4(other)))));
+  if (two) {
+    vec4 ind = trilinearWithGradient(vec4(isA), vec4(isAHi), f);
+    bool takeOther = ind.w < 0.5 || (ind.w == 0.5 && other < a);
+    return takeOther ? vec4(-ind.xyz, float(other)) : vec4(ind.xyz, float(a));
+  }
+  // Junctions of three or more labels: each corner's label's indicator, the largest wins
+  // (ties: the smaller label). Vector compares and lerps, no arrays: software GL keeps an
+  // array indexed in a loop in memory, and a SIMD group pays this path when one of its
+  // lanes is at a junction.
+  vec4 best = vec4(0.0, 0.0, 0.0, -1.0);
+  uint label = a;
+  for (int c = 0; c < 8; ++c) {
+    uint candidate = c < 4 ? lo[c] : hi[c - 4];
+    vec4 ind = trilinearWithGradient(vec4(equal(lo, uvec4(candidate))),
+                                     vec4(equal(hi, uvec4(candidate))), f);
+    if (ind.w > best.w || (ind.w == best.w && candidate < label)) {
+      best = ind;
+      label = candidate;
     }
   }
-  return vec4(indicatorGradient(labels, label, f), label);
+  return vec4(best.xyz, float(label));
 }
 
 vec4 labelEntry(const int i, float label) {
