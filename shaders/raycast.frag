@@ -178,14 +178,19 @@ void main() {
         segment = classifySegment(ray, w.ta, w.tb, true);
         visible = segment != vec4(0.0);
 #if LAYERS > 0 && LAYER_MEDIA
-        // Or another volume's medium is there (CONTRACT §12, lib/layers.glsl).
-        if (!visible) visible = layerMediaAt(pointAt(ray, 0.5 * (w.ta + w.tb)));
+        // Where the first volume is empty another volume's medium may be there (CONTRACT
+        // §12): it is blended here, as it needs none of the first volume's costly part, so
+        // that the group leaves this loop only where some lane's first volume is visible.
+        if (!visible && blendLayersAlone(state, ray, w.ta, w.tb)) {
+          terminated = true;
+          break;
+        }
 #endif
         if (visible) break;
       }
       ++w.k;
     }
-    if (next == WALK_ENDED || next == WALK_LAST) break;
+    if (terminated || next == WALK_ENDED || next == WALK_LAST) break;
     if (visible) {
       if (blendClassified(state, ray, segment, w.ta, w.tb)) {
         terminated = true;

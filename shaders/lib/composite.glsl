@@ -61,6 +61,22 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
 #endif
 }
 
+#if LAYERS > 0 && LAYER_MEDIA
+// The other volumes' media over [ta, tb] where the first volume's segment is zero: what
+// blendWithGradient makes of that segment (its gradient is never needed); true when the
+// ray may stop.
+bool blendLayersAlone(inout BlendState s, Ray ray, float ta, float tb) {
+  vec4 segment = withLayers(vec4(0.0), pointAt(ray, 0.5 * (ta + tb)), -ray.direction, tb - ta);
+  s.radiance += s.transmittance * segment.rgb;
+  s.transmittance *= 1.0 - segment.a;
+#if EARLY_TERMINATION
+  return s.transmittance < gBlend.termination;
+#else
+  return false;
+#endif
+}
+#endif
+
 // The classified segment of [ta, tb] blended; true when the ray may stop. A zero segment
 // blends to nothing (C += T 0, T *= 1), so a walk that defers the costly part (the normal,
 // shading, the scattered source; raycast.frag, DEFERRED_BLEND) may pass it.

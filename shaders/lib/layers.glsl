@@ -177,23 +177,6 @@ LayerMedium layerMedium(const int i, const int kind, const bool nearest, vec3 wo
   return LayerMedium(entry.rgb, entry.a);
 }
 
-// Layer i's extinction at a world point, nothing else.
-float layerExtinction(const int i, const int kind, const bool nearest, vec3 world) {
-  LayerUniforms u = layerUniforms(i);
-  vec3 x = (u.indexFromWorld * vec4(world, 1.0)).xyz;
-  if (!insideVoxelBox(x, u.dims)) return 0.0;
-  if (kind == LAYER_LABELS) return labelEntry(i, labelVote(i, x, nearest).w).a;
-  vec4 field = texture(uLayerVolume[i], (x + 0.5) / u.dims);
-#if SHADING != SHADING_NONE
-  float v = field.w;
-#else
-  float v = field.r;
-#endif
-  float coordinate = clamp((v - u.tableLo) / (u.tableHi - u.tableLo), 0.0, 1.0) *
-                         (u.tableSize - 1.0) / u.tableSize + 0.5 / u.tableSize;
-  return texture(uLayerTable[i], vec2(coordinate, 0.5)).a;
-}
-
 // The first volume's colour at a world point with the tint layers' labels applied.
 vec3 layerTint(const int i, const bool nearest, vec3 world, vec3 color) {
   LayerUniforms u = layerUniforms(i);
@@ -214,22 +197,6 @@ vec3 tinted(vec3 color, vec3 world) {
   color = layerTint(2, LAYER2_NEAREST == 1, world, color);
 #endif
   return color;
-}
-
-// Whether some layer's medium has extinction at a world point (unshaded: the deferred walk
-// asks it of the segments the first volume leaves empty, raycast.frag).
-bool layerMediaAt(vec3 world) {
-  bool any = false;
-#if LAYERS > 0 && LAYER0_KIND != LAYER_TINT
-  any = any || layerExtinction(0, LAYER0_KIND, LAYER0_NEAREST == 1, world) > 0.0;
-#endif
-#if LAYERS > 1 && LAYER1_KIND != LAYER_TINT
-  any = any || layerExtinction(1, LAYER1_KIND, LAYER1_NEAREST == 1, world) > 0.0;
-#endif
-#if LAYERS > 2 && LAYER2_KIND != LAYER_TINT
-  any = any || layerExtinction(2, LAYER2_KIND, LAYER2_NEAREST == 1, world) > 0.0;
-#endif
-  return any;
 }
 
 // The optical depth of a segment of opacity alpha, and back; series where float loses
