@@ -10,6 +10,7 @@
 // it colours the first volume's samples (layerTint). core/layers.hpp is the same in double.
 // LAYERS: how many; LAYERn_KIND: LAYER_INTENSITY, LAYER_LABELS or LAYER_TINT;
 // LAYERn_NEAREST: 1 where a label map takes the nearest voxel's label instead of the vote;
+// LAYERn_MASKED: 1 where an intensity volume has NaN or infinite voxels (CONTRACT §11);
 // LAYER_MEDIA, LAYER_TINTS: 1 where some layer is a medium, a tint (render/shader_variant.cpp).
 #include "lib/latch.glsl"
 #include "lib/constants.glsl"
@@ -20,7 +21,8 @@
 #define LAYER_LABELS 2
 #define LAYER_TINT 3
 
-// An intensity volume: the value (R32F), or with shading (world grad f, f) per voxel.
+// An intensity volume: the value (R32F), or with shading (world grad f, f) per voxel; with
+// non-finite voxels (f, 1 where finite) (RG32F), filtered alike (render/layer_upload.cpp).
 layout(binding = TEXTURE_UNIT_LAYER_VOLUMES) uniform sampler3D uLayerVolume[MAX_LAYERS];
 // A label map: per voxel, the entries (indices into the table) of the 8 voxels of the cell
 // whose low corner it is, 16 bits each, voxel (dx, dy, dz) at bit 16 (dx + 2 dy + 4 dz)
@@ -147,8 +149,30 @@ vec4 labelEntry(const int i, float label) {
   return texelFetch(uLayerTable[i], ivec2(k & 255, k >> 8), 0);
 }
 
-// Layer i's medium at a world point, shaded (kind and nearest are constants).
-LayerMedium layerMedium(const int i, const int kind, const bool nearest, vec3 world, vec3 towardEye) {
+// A masked intensity layer's value at index point x; false where the sample is invalid:
+// it weighs the non-finite voxels by 1/512 or more (CONTRACT §11, as lib/sample.glsl).
+bool maskedLayerValue(const int i, vec3 x, out float value) {
+  vec2 field = texture(uLayerVolume[i], (x + 0.5) / layerUniforms(i).dims).rg;
+  value = field.r;
+  return field.g > 1.0 - 1.0 / 512.0;
+}
+
+// Its world gradient: central differences of the trilinear field one voxel apart, none
+// (zero) where one of the six samples is invalid (CONTRACT §11).
+vec3 maskedLayerGradient(const int i, vec3 x) {
+  vec3 d;
+  for (int a = 0; a < 3; ++a) {
+    vec3 e = vec3(a == 0, a == 1, a == 2);
+    float ahead, behind;
+    if (!maskedLayerValue(i, x + e, ahead) || !maskedLayerValue(i, x - e, behind)) return vec3(0.0);
+    d[a] = 0.5 * (ahead - behind);
+  }
+  return layerUniforms(i).worldFromIndexGradient * d;
+}
+
+// Layer i's medium at a world point, shaded (kind, nearest and masked are constants).
+LayerMedium layerMedium(const int i, const int kind, const bool nearest, const bool masked,
+                        vec3 world, vec3 towardEye) {
   LayerUniforms u = layerUniforms(i);
   vec3 x = (u.indexFromWorld * vec4(world, 1.0)).xyz;
   if (!insideVoxelBox(x, u.dims)) return LayerMedium(vec3(0.0), 0.0);
@@ -159,17 +183,25 @@ LayerMedium layerMedium(const int i, const int kind, const bool nearest, vec3 wo
     entry = labelEntry(i, vote.w);
     gradient = u.worldFromIndexGradient * vote.xyz;
   } else {
-    // (world grad f, f) with shading, f alone without (one fetch either way).
-    vec4 field = texture(uLayerVolume[i], (x + 0.5) / u.dims);
+    float v;
+    if (masked) {
+      if (!maskedLayerValue(i, x, v)) return LayerMedium(vec3(0.0), 0.0);  // invalid: no medium
+    } else {
+      // (world grad f, f) with shading, f alone without (one fetch either way).
+      vec4 field = texture(uLayerVolume[i], (x + 0.5) / u.dims);
 #if SHADING != SHADING_NONE
-    float v = field.w;
-    gradient = field.xyz;
+      v = field.w;
+      gradient = field.xyz;
 #else
-    float v = field.r;
+      v = field.r;
 #endif
+    }
     float coordinate = clamp((v - u.tableLo) / (u.tableHi - u.tableLo), 0.0, 1.0) *
                            (u.tableSize - 1.0) / u.tableSize + 0.5 / u.tableSize;
     entry = texture(uLayerTable[i], vec2(coordinate, 0.5));
+#if SHADING != SHADING_NONE
+    if (masked && entry.a > 0.0) gradient = maskedLayerGradient(i, x);
+#endif
   }
 #if SHADING != SHADING_NONE
   if (entry.a > 0.0) entry.rgb = shadeWithThreshold(entry.rgb, gradient, towardEye, u.gradientThreshold);
@@ -216,13 +248,16 @@ void addLayer(inout vec4 media, LayerMedium m, float segmentLength) {
 vec4 withLayers(vec4 segment, vec3 mid, vec3 towardEye, float segmentLength) {
   vec4 media = vec4(0.0);  // (sum tau_i c_i, sum tau_i) of the layers
 #if LAYERS > 0 && LAYER0_KIND != LAYER_TINT
-  addLayer(media, layerMedium(0, LAYER0_KIND, LAYER0_NEAREST == 1, mid, towardEye), segmentLength);
+  addLayer(media, layerMedium(0, LAYER0_KIND, LAYER0_NEAREST == 1, LAYER0_MASKED == 1, mid,
+                                   towardEye), segmentLength);
 #endif
 #if LAYERS > 1 && LAYER1_KIND != LAYER_TINT
-  addLayer(media, layerMedium(1, LAYER1_KIND, LAYER1_NEAREST == 1, mid, towardEye), segmentLength);
+  addLayer(media, layerMedium(1, LAYER1_KIND, LAYER1_NEAREST == 1, LAYER1_MASKED == 1, mid,
+                                   towardEye), segmentLength);
 #endif
 #if LAYERS > 2 && LAYER2_KIND != LAYER_TINT
-  addLayer(media, layerMedium(2, LAYER2_KIND, LAYER2_NEAREST == 1, mid, towardEye), segmentLength);
+  addLayer(media, layerMedium(2, LAYER2_KIND, LAYER2_NEAREST == 1, LAYER2_MASKED == 1, mid,
+                                   towardEye), segmentLength);
 #endif
   if (!(media.a > 0.0)) return segment;  // the first volume's alone
   float tau0 = depthOf(segment.a);

@@ -24,9 +24,11 @@ bool insideVoxelBox(const Volume& v, const glm::dvec3& x) {
 LabelSample labelAt(const Volume& v, const glm::dvec3& x, LabelInterpolation interpolation) {
   LabelSample s;
   if (!insideVoxelBox(v, x)) return s;
+  // A non-finite voxel holds no label: a category of its own after every label, never drawn.
   auto at = [&](int i, int j, int k) {
-    return int(v.at(std::clamp(i, 0, v.dims.x - 1), std::clamp(j, 0, v.dims.y - 1),
-                    std::clamp(k, 0, v.dims.z - 1)));
+    i = std::clamp(i, 0, v.dims.x - 1), j = std::clamp(j, 0, v.dims.y - 1),
+    k = std::clamp(k, 0, v.dims.z - 1);
+    return v.finiteAt(i, j, k) ? int(v.at(i, j, k)) : kNoLabel;
   };
   glm::dvec3 b = glm::floor(x), f = x - b;
   int i = int(b.x), j = int(b.y), k = int(b.z);
@@ -172,10 +174,6 @@ std::vector<FrameLayer> resolveLayers(const Scene& scene,
     const SceneLayer& l = scene.layers[k];
     if (!l.visible || l.opacity == 0) continue;  // computes only what is seen
     const Volume& v = *volumes[k];
-    if (v.masked())
-      throw Error(l.volume,
-                  "has NaN or infinite voxels; a volume after the first must be finite "
-                  "(only the first volume's non-finite voxels are masked so far)");
     std::string where = "/volumes/" + std::to_string(k + 1);
     FrameLayer f;
     if (l.labels) {

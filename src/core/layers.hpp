@@ -46,6 +46,9 @@ struct FrameLayer {
 // the nearest voxel's; `indicator` is that label's trilinear indicator (its summed weight)
 // and `gradient` the indicator's gradient in index space (the trilinear interpolant's
 // derivative), which shades it. Outside the box of voxel centres: label 0.
+// The label of a label map's non-finite voxels (CONTRACT §12): none of the table's, larger
+// than every label (so it loses the vote's ties), never drawn.
+inline constexpr int kNoLabel = kMaxLabelValue + 1;
 struct LabelSample {
   int label = 0;
   double indicator = 0;

@@ -68,6 +68,7 @@ Medium ReferenceLayers::mixed(const Medium& first, const glm::dvec3& world,
       m = {e->color, layer.extinction(*e)};
       g = v.direction * (s.gradient / v.spacing);
     } else {
+      if (!l.field.valid(x)) continue;  // CONTRACT §11: an invalid sample is no medium
       double value = l.field.value(x);
       m = {layer.tf.colorAt(value), layer.tf.extinctionAt(value)};
       if (shaded_ && m.extinction > 0) g = l.field.gradient(x);

@@ -48,17 +48,24 @@ gl::Texture labelStencilTexture(const FrameLayer& layer) {
   // Per voxel, the entries of its cell's 8 voxels (the cell whose low corner it is),
   // 16 bits each (entry k holds the k-th smallest label value the volume has,
   // core/layers.cpp): the vote reads one texel (shaders/lib/layers.glsl).
-  std::vector<std::uint16_t> index(std::size_t(kMaxLabelValue) + 1, 0);
+  // A non-finite voxel holds no label (CONTRACT §12): the entry after the last, hidden
+  // (labelTable), which the vote counts as a category of its own, as the reference does.
+  std::vector<std::uint16_t> index(std::size_t(kMaxLabelValue) + 2, 0);
   for (std::size_t k = 0; k < layer.labels.entries.size(); ++k)
     index[std::size_t(layer.labels.entries[k].value)] = std::uint16_t(k);
+  index[std::size_t(kMaxLabelValue) + 1] = std::uint16_t(layer.labels.entries.size());
+  auto labelOf = [&](int i, int j, int k) {
+    glm::ivec3 c = glm::clamp(glm::ivec3(i, j, k), glm::ivec3(0), v.dims - 1);
+    return v.finiteAt(c.x, c.y, c.z) ? std::clamp(int(at(c.x, c.y, c.z)), 0, kMaxLabelValue)
+                                     : kMaxLabelValue + 1;
+  };
   std::vector<glm::uvec4> texels(n);
   std::size_t q = 0;
   for (int k = 0; k < v.dims.z; ++k)
     for (int j = 0; j < v.dims.y; ++j)
       for (int i = 0; i < v.dims.x; ++i, ++q)
         for (int c = 0; c < 8; ++c) {
-          int label = std::clamp(int(at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))), 0,
-                                 kMaxLabelValue);
+          int label = labelOf(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
           texels[q][c >> 1] |= std::uint32_t(index[std::size_t(label)]) << (16 * (c & 1));
         }
   gl::Texture texture = gl::create3dTexture(GL_RGBA32UI, v.dims);
@@ -93,6 +100,18 @@ gl::Texture fieldWithGradientTexture(const Volume& v) {
   return texture;
 }
 
+// A masked intensity volume's (f, 1 where finite): filtered, g is the finite voxels' weight
+// (CONTRACT §11); the shader takes central differences of f where all six are valid.
+gl::Texture maskedValueTexture(const Volume& v) {
+  const std::size_t n = v.voxelCount();
+  std::vector<glm::vec2> texels(n);
+  for (std::size_t q = 0; q < n; ++q) texels[q] = glm::vec2(v.value(q), v.finite[q] ? 1.0f : 0.0f);
+  gl::Texture texture = gl::create3dTexture(GL_RG32F, v.dims);
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RG, GL_FLOAT,
+                      texels.data());
+  return texture;
+}
+
 gl::Texture valueTexture(const Volume& v) {
   const std::size_t n = v.voxelCount();
   std::vector<float> texels(n);
@@ -122,6 +141,7 @@ std::vector<glm::vec4> labelTable(const FrameLayer& layer) {
                                             : float(cappedExtinction(layer.extinction(e)));
     texels.emplace_back(glm::vec3(e.color), a);
   }
+  texels.emplace_back(0.0f);  // a non-finite voxel's entry: no medium, no tint
   return texels;
 }
 
@@ -129,7 +149,7 @@ std::vector<glm::vec4> labelTable(const FrameLayer& layer) {
 
 void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
   const Volume& v = *layer.volume;
-  bool gradients = shaded && !layer.isLabels;
+  bool gradients = shaded && !layer.isLabels && !v.masked();
   if (volume != layer.volume || labelIndices != layer.isLabels || withGradient != gradients) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
@@ -140,6 +160,7 @@ void LayerGpu::update(const FrameLayer& layer, int size, bool shaded) {
                       std::to_string(maxSize) + " (a volume after the first is not resampled)");
     texture = {};  // the old texture's memory goes before the new one is made
     texture = layer.isLabels ? labelStencilTexture(layer)
+              : v.masked()   ? maskedValueTexture(v)
               : gradients    ? fieldWithGradientTexture(v)
                              : valueTexture(v);
     volume = layer.volume;

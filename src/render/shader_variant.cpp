@@ -41,6 +41,7 @@ ShaderVariant shaderVariant(const Frame& frame, const GpuPlan& plan) {
     v.defines.push_back({n + "_KIND", !l.isLabels ? "1" : tint ? "3" : "2"});
     v.defines.push_back(
         {n + "_NEAREST", l.isLabels && l.interpolation == LabelInterpolation::nearest ? "1" : "0"});
+    v.defines.push_back({n + "_MASKED", !l.isLabels && l.volume->masked() ? "1" : "0"});
   }
   v.defines.push_back({"LAYER_MEDIA", media ? "1" : "0"});
   v.defines.push_back({"LAYER_TINTS", tints ? "1" : "0"});

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/layers.hpp"
 #include "support/gl_fixture.hpp"
@@ -285,6 +286,68 @@ TEST(MultiVolume, AJunctionOfThreeLabelsMatchesTheReference) {
     // Measured 6.3e-3 (vote) and 1.6e-3 (nearest): the midpoint sampling of a step medium.
     EXPECT_LT(test::maxDifference(g, referenceOf(*labels, frame), 4), 3e-2) << int(interpolation);
     EXPECT_GT(test::maxDifference(g, Image(32, 32)), 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace volray
+
+namespace volray {
+namespace {
+
+// Each volume keeps its own non-finite mask (CONTRACT §11, §12): a NaN slab through the
+// second volume empties the samples that weigh it (shaded: no normal where a central
+// difference reaches it), as the reference says; and a label map's NaN voxels hold no
+// label. Each mask shows: the image differs from the unmasked layer's.
+TEST(MultiVolume, ALayersNonFiniteVoxelsAreEmpty) {
+  auto blob = shared(test::blobPhantom());
+  auto ball = [](const glm::dvec3& p) {
+    double d = glm::length(p - glm::dvec3(-2, 3, 1)) / 10;
+    return d < 1 ? 50 * (1 - d * d) : 0.0;
+  };
+  auto slab = [](const glm::dvec3& p) { return std::abs(p.x + 1) < 2; };
+  const glm::ivec3 dims(20, 24, 18);
+  const glm::dvec3 spacing(1.5), origin(-14, -17, -12);
+  auto whole = shared(test::makeVolume(dims, spacing, origin, ball));
+  auto holed = shared(test::makeVolume(dims, spacing, origin, [&](const glm::dvec3& p) {
+    return slab(p) ? std::numeric_limits<double>::quiet_NaN() : ball(p);
+  }));
+  ASSERT_TRUE(holed->masked());
+  TransferFunction green;
+  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
+  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  Camera camera = test::obliqueView(*blob);
+  for (bool shaded : {false, true}) {
+    RenderSettings s = small(shaded);
+    Frame frame = test::frameOf(*blob, test::blueToOrange(*blob, 0.3), camera, s, 0.125);
+    frame.setLayers({intensityLayer(holed, green)});
+    Image g = gpu(*blob, frame), r = referenceOf(*blob, frame);
+    // Measured at 0.25 / 0.125 mm steps: unshaded 1.0e-3 / 9.7e-4 (the table's floor),
+    // shaded 4.4e-3 / 1.6e-3 (the normal's on/off at an offset sample's validity boundary
+    // converges at first order in the step, as the first volume's, masked_volume_test).
+    EXPECT_LT(test::maxDifference(g, r, 4), shaded ? 3e-3 : 1.5e-3) << shaded;
+    Frame unmasked = frame;
+    unmasked.setLayers({intensityLayer(whole, green)});
+    EXPECT_GT(test::maxDifference(g, gpu(*blob, unmasked)), 0.05) << shaded;
+  }
+  // Labels 1 (a ball) and 0, NaN in the slab: no medium there, and the vote counts the NaN
+  // voxels as a category of their own.
+  auto labelValue = [&](const glm::dvec3& p) { return ball(p) > 0 ? 1.0 : 0.0; };
+  auto labels = shared(test::makeVolume(dims, spacing, origin, [&](const glm::dvec3& p) {
+    return slab(p) ? std::numeric_limits<double>::quiet_NaN() : labelValue(p);
+  }));
+  auto solid = shared(test::makeVolume(dims, spacing, origin, labelValue));
+  for (bool shaded : {false, true}) {
+    RenderSettings s = small(shaded);
+    Frame frame = test::frameOf(*blob, invisible(), camera, s, 0.125);
+    frame.setLayers({labelLayer(labels, {{1, {0.9, 0.5, 0.2}}}, 0.3)});
+    Image g = gpu(*blob, frame), r = referenceOf(*blob, frame);
+    // Measured 0.030 / 0.023 at 0.25 / 0.125 mm: the midpoint sampling of a step medium
+    // (opacity 0.3 at 1 mm), as AOneLabelMapIsItsIndicatorThroughAStepTf's.
+    EXPECT_LT(test::maxDifference(g, r, 4), 3e-2) << shaded;
+    Frame unmasked = frame;
+    unmasked.setLayers({labelLayer(solid, {{1, {0.9, 0.5, 0.2}}}, 0.3)});
+    EXPECT_GT(test::maxDifference(g, gpu(*blob, unmasked)), 0.05) << shaded;
   }
 }
 
