@@ -54,12 +54,18 @@ class Volume:
     def from_array(array: Any, *, spacing: Sequence[float] = (1, 1, 1),
                    origin: Sequence[float] = (0, 0, 0),
                    direction: Optional[Any] = None,
-                   affine: Optional[Any] = None) -> "Volume":
+                   affine: Optional[Any] = None, _keep: Any = None) -> "Volume":
         """A 3D array indexed [i, j, k], with its grid in LPS (spacing mm, origin mm,
         direction: a 3x3 matrix whose column c is index axis c, as ITK's), or an
-        ``affine``: a 4x4 matrix from index to RAS mm, as nibabel's. The values are copied
-        once into the engine's storage: 16-bit codes for integer data within 65536 steps
-        (two bytes a voxel), else float32."""
+        ``affine``: a 4x4 matrix from index to RAS mm, as nibabel's.
+
+        A float32 array in Fortran order (i fastest; nibabel's are) whose voxels are
+        finite and not all whole numbers is shared, not copied (``shares_memory`` says
+        so): change it afterwards and the volume's value range no longer describes it, so
+        make a new Volume after editing the array. Other arrays are copied once into the
+        engine's storage: 16-bit codes for integer data within 65536 steps (two bytes a
+        voxel), float32 otherwise, and a float32 copy where NaN or infinite voxels are
+        masked (CONTRACT §11)."""
         data = np.asarray(array)
         if data.ndim != 3:
             raise Error(f"volume: expected a 3D array, got shape {data.shape}")
@@ -67,17 +73,18 @@ class Volume:
             raise Error(f"volume: an array of {data.dtype} is not a scalar field (give "
                         "booleans, integers or floats)")
         # Fortran order (i fastest) without a copy where it is so already (nibabel's
-        # arrays); 64-bit integers become floats; the engine copies once into its storage
-        # (16-bit codes for integer data spanning at most 65536 steps).
+        # arrays); 64-bit integers become floats; the engine shares float32 arrays and
+        # copies the others once into its storage (see above).
         if data.dtype.kind in "iu" and data.dtype.itemsize > 4:
             data = data.astype(np.float64)
         data = np.asfortranarray(data)
         if affine is not None:
             return Volume(_volray.Volume.from_affine(data, np.asarray(affine, float).tolist(),
-                                                     "array"))
+                                                     "array", _keep))
         d = np.eye(3) if direction is None else np.asarray(direction, float).reshape(3, 3)
         return Volume(_volray.Volume.from_grid(data, list(map(float, spacing)),
-                                               list(map(float, origin)), d.tolist(), "array"))
+                                               list(map(float, origin)), d.tolist(), "array",
+                                               _keep))
 
     dims = property(lambda self: tuple(self._engine.dims))
     spacing = property(lambda self: tuple(self._engine.spacing))
@@ -85,6 +92,8 @@ class Volume:
     direction = property(lambda self: np.array(self._engine.direction))
     value_range = property(lambda self: tuple(self._engine.value_range))
     units = property(lambda self: self._engine.units)
+    # True where the voxels are the caller's array itself, not a copy (from_array).
+    shares_memory = property(lambda self: self._engine.shares_memory)
 
     def __repr__(self) -> str:
         return (f"volray.Volume(dims={self.dims}, spacing={self.spacing}, "
@@ -106,8 +115,10 @@ def as_volume(volume: Any, **grid: Any) -> Volume:
         if volume.GetDimension() != 3 or volume.GetNumberOfComponentsPerPixel() != 1:
             raise Error("volume: a SimpleITK image of one component in 3D is expected")
         array = sitk.GetArrayViewFromImage(volume).transpose(2, 1, 0)  # [k, j, i] -> [i, j, k]
+        # The view does not keep the image alive: the volume does, while it shares it.
         return Volume.from_array(array, spacing=volume.GetSpacing(), origin=volume.GetOrigin(),
-                                 direction=np.array(volume.GetDirection()).reshape(3, 3))
+                                 direction=np.array(volume.GetDirection()).reshape(3, 3),
+                                 _keep=volume)
     if isinstance(volume, np.ndarray):
         return Volume.from_array(volume, **grid)
     raise Error(f"volume: cannot render a {type(volume).__name__} (give a path, an array, "

@@ -100,7 +100,7 @@ BrickGrid buildBrickGrid(const Volume& v, int edge) {
     if (v.compact())
       builder.addSlice(&v.codes[slice * k], v.codeOrigin);
     else
-      builder.addSlice(&v.values[slice * k]);
+      builder.addSlice(v.values.data() + slice * k);
   }
   return std::move(builder).finish();
 }

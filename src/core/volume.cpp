@@ -65,11 +65,12 @@ bool Volume::integerValued() const {
 
 std::vector<float>& Volume::editValues() {
   if (compact()) {
-    values.resize(codes.size());
-    for (std::size_t n = 0; n < codes.size(); ++n) values[n] = value(n);
+    std::vector<float> floats(codes.size());
+    for (std::size_t n = 0; n < codes.size(); ++n) floats[n] = value(n);
     codes = {};  // frees them
+    values = std::move(floats);
   }
-  return values;
+  return values.held();
 }
 
 void Volume::checkGrid(const std::string& source) const {
@@ -156,9 +157,9 @@ void Volume::finalizeValues(const std::string& source, const std::vector<std::ui
                             std::to_string(negativeInfCount) + " -inf)");
   if (nonFinite > 0) {
     finite.assign(values.size(), 1);
-    for (std::size_t n = 0; n < values.size(); ++n)
-      if (!std::isfinite(values[n]) || (!before.empty() && !before[n]))
-        finite[n] = 0, values[n] = lo;
+    std::vector<float>& held = values.held();  // shared floats are copied to be masked
+    for (std::size_t n = 0; n < held.size(); ++n)
+      if (!std::isfinite(held[n]) || (!before.empty() && !before[n])) finite[n] = 0, held[n] = lo;
     std::ostringstream s;
     s << nonFinite << " of " << values.size() << " voxels are not finite (" << nanCount << " NaN, "
       << positiveInfCount << " +inf, " << negativeInfCount

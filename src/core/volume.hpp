@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,43 @@ struct Histogram {
   double percentile(double p) const;  // p in [0, 1], linear within a bin
 };
 
+// A volume's float voxels: held (a vector of their own) or shared with the memory of whoever
+// made them (the Python module's numpy arrays: no copy), read alike. Changing them goes
+// through held(), which copies shared ones first, so nothing writes into memory it shares.
+class FloatVoxels {
+ public:
+  FloatVoxels() = default;
+  FloatVoxels(std::vector<float> held) : held_(std::move(held)) {}  // NOLINT: floats are voxels
+  // `data` stays valid as long as `owner` lives.
+  static FloatVoxels sharing(std::span<const float> data, std::shared_ptr<const void> owner) {
+    FloatVoxels f;
+    f.shared_ = data;
+    f.owner_ = std::move(owner);
+    return f;
+  }
+  bool isShared() const { return owner_ != nullptr; }
+  std::size_t size() const { return owner_ ? shared_.size() : held_.size(); }
+  bool empty() const { return size() == 0; }
+  const float* data() const { return owner_ ? shared_.data() : held_.data(); }
+  float operator[](std::size_t n) const { return data()[n]; }
+  const float* begin() const { return data(); }
+  const float* end() const { return data() + size(); }
+  // The floats to change (shared ones copied into a vector of their own first).
+  std::vector<float>& held() {
+    if (owner_) {
+      held_.assign(shared_.begin(), shared_.end());
+      shared_ = {};
+      owner_.reset();
+    }
+    return held_;
+  }
+
+ private:
+  std::vector<float> held_;
+  std::span<const float> shared_;
+  std::shared_ptr<const void> owner_;
+};
+
 struct Volume {
   glm::ivec3 dims{0};
   glm::dvec3 spacing{1.0};
@@ -51,10 +90,10 @@ struct Volume {
   //   voxel, half the floats', and what an R16 texture holds as it is, so a large volume is held
   //   once and uploaded without a staging copy (the memory bound at scale: about twice the voxel
   //   bytes).
-  // - `values`, floats, otherwise.
+  // - `values`, floats, otherwise: held, or shared with the caller's memory (FloatVoxels).
   // A reader fills either; finalize() moves integer-valued floats into codes. Read them
   // through value() / at(); edit them through editValues() and finalize() again.
-  std::vector<float> values;
+  FloatVoxels values;
   std::vector<std::uint16_t> codes;
   double codeOrigin = 0;
   float minValue = 0, maxValue = 0;  // set by finalize()

@@ -52,13 +52,29 @@ void fill(Volume& v, const T* src, std::size_t n, ScalarType type) {
       return;
     }
   }
-  v.values.resize(n);
-  for (std::size_t k = 0; k < n; ++k) v.values[k] = float(src[k]);
+  std::vector<float>& floats = v.values.held();
+  floats.resize(n);
+  for (std::size_t k = 0; k < n; ++k) floats[k] = float(src[k]);
 }
 
-// A volume from a 3D array indexed [i, j, k], copied once into the volume's own storage
-// (it masks non-finite voxels and holds integer data as codes, so it cannot share numpy's).
-std::shared_ptr<Volume> volumeFromArray(const py::array& data, const std::string& source) {
+// What keeps a shared array alive: the array and whatever owns its memory (`keep`: a
+// SimpleITK image, whose array view does not keep it), released holding the GIL (a volume
+// may go on a thread that does not hold it).
+std::shared_ptr<const void> keeper(const py::array& data, const py::object& keep) {
+  auto* held = new py::tuple(py::make_tuple(data, keep));
+  return std::shared_ptr<const void>(static_cast<const void*>(held), [](const void* p) {
+    py::gil_scoped_acquire gil;
+    delete static_cast<const py::tuple*>(p);
+  });
+}
+
+// A volume from a 3D array indexed [i, j, k] in Fortran order. A float32 array is shared,
+// not copied (zero-copy), unless finalize() must change it: it copies arrays with NaN or
+// infinite voxels (to mask them) and holds integer-valued ones as 16-bit codes. Other
+// types are converted once: integer data spanning at most 65536 steps into codes, the rest
+// into floats.
+std::shared_ptr<Volume> volumeFromArray(const py::array& data, const std::string& source,
+                                        const py::object& keep) {
   if (data.ndim() != 3)
     throw Error(source, "expected a 3D array, got " + std::to_string(data.ndim()) + "D");
   if (!(data.flags() & py::array::f_style) && data.size() > 1)
@@ -79,7 +95,11 @@ std::shared_ptr<Volume> volumeFromArray(const py::array& data, const std::string
     fill(*v, static_cast<const std::uint32_t*>(data.data()), n, ScalarType::u32);
   else if (is(std::int32_t{}))
     fill(*v, static_cast<const std::int32_t*>(data.data()), n, ScalarType::i32);
-  else if (is(float{}))
+  else if (is(float{}) && n > 0) {
+    v->storedType = ScalarType::f32;
+    v->values =
+        FloatVoxels::sharing({static_cast<const float*>(data.data()), n}, keeper(data, keep));
+  } else if (is(float{}))
     fill(*v, static_cast<const float*>(data.data()), n, ScalarType::f32);
   else if (is(double{}))
     fill(*v, static_cast<const double*>(data.data()), n, ScalarType::f64);
@@ -93,8 +113,8 @@ std::shared_ptr<Volume> volumeFromArray(const py::array& data, const std::string
 std::shared_ptr<Volume> fromGrid(const py::array& data, std::array<double, 3> spacing,
                                  std::array<double, 3> origin,
                                  std::array<std::array<double, 3>, 3> direction,
-                                 const std::string& source) {
-  auto v = volumeFromArray(data, source);
+                                 const std::string& source, const py::object& keep) {
+  auto v = volumeFromArray(data, source, keep);
   v->spacing = {spacing[0], spacing[1], spacing[2]};
   v->origin = {origin[0], origin[1], origin[2]};
   for (int c = 0; c < 3; ++c)  // rows of the matrix as given; column c is axis c (ITK's)
@@ -105,8 +125,8 @@ std::shared_ptr<Volume> fromGrid(const py::array& data, std::array<double, 3> sp
 
 std::shared_ptr<Volume> fromAffine(const py::array& data,
                                    std::array<std::array<double, 4>, 4> affine,
-                                   const std::string& source) {
-  auto v = volumeFromArray(data, source);
+                                   const std::string& source, const py::object& keep) {
+  auto v = volumeFromArray(data, source, keep);
   glm::dmat4 m(1.0);
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m[c][r] = affine[r][c];
@@ -246,8 +266,7 @@ py::tuple slice(const std::shared_ptr<Volume>& volume, const std::string& json,
                 int count, std::pair<int, int> size, bool annotate) {
   Scene scene = sceneOf(json, source, baseDir, settings);
   auto plane = enumFromName<SlicePlane>(planeName);
-  if (!plane)
-    throw Error("plane", "\"" + planeName + "\" is not " + enumChoices<SlicePlane>(", "));
+  if (!plane) throw Error("plane", "\"" + planeName + "\" is not " + enumChoices<SlicePlane>(", "));
   if (count < 1 || count > 400) throw Error("count", "must be in [1, 400]");
   for (int n : {size.first, size.second})
     if (n != 0 && (n < 2 || n > 8192))
@@ -303,8 +322,11 @@ PYBIND11_MODULE(_volray, m) {
           "read",
           [](const std::string& path) { return std::make_shared<Volume>(readVolume(path)); },
           py::call_guard<py::gil_scoped_release>())
-      .def_static("from_grid", &fromGrid)
-      .def_static("from_affine", &fromAffine)
+      .def_static("from_grid", &fromGrid, py::arg("data"), py::arg("spacing"), py::arg("origin"),
+                  py::arg("direction"), py::arg("source"), py::arg("keep") = py::none())
+      .def_static("from_affine", &fromAffine, py::arg("data"), py::arg("affine"), py::arg("source"),
+                  py::arg("keep") = py::none())
+      .def_property_readonly("shares_memory", [](const Volume& v) { return v.values.isShared(); })
       .def_property_readonly("dims",
                              [](const Volume& v) {
                                return std::array<int, 3>{v.dims.x, v.dims.y, v.dims.z};

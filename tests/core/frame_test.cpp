@@ -13,7 +13,7 @@ Volume grid() {
   Volume v;
   v.dims = {4, 4, 4};
   v.spacing = {0.8, 0.5, 2.0};
-  v.values.assign(64, 0.0f);
+  v.values.held().assign(64, 0.0f);
   v.finalize("grid");
   return v;
 }
@@ -56,8 +56,8 @@ TEST(Frame, BlendModesTurnOffWhatTheyDoNotUse) {
 
   Volume masked;  // a NaN voxel: a MIP must ask each sample whether it is valid
   masked.dims = {4, 4, 4};
-  masked.values.assign(64, 0.5f);
-  masked.values[5] = std::nanf("");
+  masked.values.held().assign(64, 0.5f);
+  masked.values.held()[5] = std::nanf("");
   masked.finalize("masked grid");
   ASSERT_TRUE(masked.masked());
   s.blend = Blend::mip;

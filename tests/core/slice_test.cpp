@@ -23,7 +23,7 @@ Volume linearVolume(glm::dvec3 spacing = {1, 1, 1}, glm::dmat3 direction = glm::
   v.direction = direction;
   for (int k = 0; k < 6; ++k)
     for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 4; ++i) v.values.push_back(float(i + 10 * j + 100 * k));
+      for (int i = 0; i < 4; ++i) v.values.held().push_back(float(i + 10 * j + 100 * k));
   v.finalize("test");
   return v;
 }

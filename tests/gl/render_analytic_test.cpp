@@ -213,7 +213,7 @@ TEST(RenderAnalytic, AutomaticTextureFormatFollowsTheVolume) {
   Volume small = large, floats = large;
   small.dims = {256, 256, 108};
   floats.codes = {};
-  floats.values = {0.5f};
+  floats.values = std::vector<float>{0.5f};
   EXPECT_EQ(automaticFormat(large, true), TextureFormat::r16);
   EXPECT_EQ(automaticFormat(small, true), TextureFormat::r16);
   EXPECT_EQ(automaticFormat(floats, true), TextureFormat::r32f);

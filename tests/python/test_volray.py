@@ -182,6 +182,47 @@ def test_a_hundred_renders_do_not_grow_memory():
     assert grown < 25, f"memory grew {grown:.1f} MB over 100 renders"
 
 
+def test_a_float32_array_is_shared_not_copied():
+    """A float32 array in Fortran order is the volume's voxels, not a copy of them: making
+    a Volume of a 64 MB array adds almost nothing to the process (a float64 one, which is
+    converted, adds its float32 copy, so the measure sees copies), the shared volume renders
+    as a copy does, and it keeps the array alive. NaN voxels (masked) and whole numbers
+    (16-bit codes) are copies; SimpleITK's array view is shared with the image kept alive."""
+    import gc
+    rng = np.random.default_rng(7)
+    big = np.asfortranarray(rng.random((256, 256, 256), dtype=np.float32) * 100)
+    before = rss_mb()
+    shared = volray.Volume.from_array(big)
+    grown = rss_mb() - before
+    assert shared.shares_memory and grown < 8, f"sharing a 64 MB array grew {grown:.1f} MB"
+    wide = big.astype(np.float64)
+    before = rss_mb()
+    copied = volray.Volume.from_array(wide)
+    grown = rss_mb() - before
+    assert not copied.shares_memory and grown > 48, f"a converted copy grew only {grown:.1f} MB"
+    del shared, copied, wide, big
+    data = np.asfortranarray(blob() + np.float32(0.25))
+    a = volray.Volume.from_array(data)
+    assert a.shares_memory
+    expected = volray.render(data.astype(np.float64), **VIEW)
+    assert largest(volray.render(a, **VIEW), expected) == 0
+    del data
+    gc.collect()
+    assert largest(volray.render(a, **VIEW), expected) == 0  # the array lives on in a
+    holed = np.asfortranarray(blob() + np.float32(0.25))
+    holed[0, 0, 0] = np.nan
+    assert not volray.Volume.from_array(holed).shares_memory
+    assert not volray.Volume.from_array(np.asfortranarray(np.round(blob()))).shares_memory
+    sitk = pytest.importorskip("SimpleITK")
+    image = sitk.GetImageFromArray((blob() + np.float32(0.25)).transpose(2, 1, 0))
+    v = volray.as_volume(image)
+    assert v.shares_memory
+    before = volray.render(v, **VIEW)
+    del image
+    gc.collect()
+    assert largest(volray.render(v, **VIEW), before) == 0  # the image lives on in v
+
+
 def test_a_renderer_uploads_its_volume_once_across_36_views(tmp_path):
     volume = CT if os.path.exists(CT) else PHANTOM
     renderer = volray.Renderer()

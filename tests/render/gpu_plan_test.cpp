@@ -47,8 +47,8 @@ TEST(GpuPlan, BlendModesBuildOnlyWhatTheyUse) {
 
   Volume masked;  // a NaN voxel: a MIP must ask each sample whether it is valid
   masked.dims = {4, 4, 4};
-  masked.values.assign(64, 0.5f);
-  masked.values[5] = std::nanf("");
+  masked.values.held().assign(64, 0.5f);
+  masked.values.held()[5] = std::nanf("");
   masked.finalize("masked grid");
   ASSERT_TRUE(masked.masked());
   s.blend = Blend::mip;

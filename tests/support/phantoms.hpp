@@ -20,11 +20,12 @@ inline Volume makeVolume(glm::ivec3 dims, glm::dvec3 spacing, glm::dvec3 origin,
   v.spacing = spacing;
   v.origin = origin;
   v.storedType = type;
-  v.values.resize(v.voxelCount());
+  v.values.held().resize(v.voxelCount());
   std::size_t n = 0;
   for (int k = 0; k < dims.z; ++k)
     for (int j = 0; j < dims.y; ++j)
-      for (int i = 0; i < dims.x; ++i) v.values[n++] = float(value(v.worldFromIndex({i, j, k})));
+      for (int i = 0; i < dims.x; ++i)
+        v.values.held()[n++] = float(value(v.worldFromIndex({i, j, k})));
   v.finalize("phantom");
   return v;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/view/panels.hpp"
+#include "core/labels.hpp"
 
 namespace volray::view {
 
@@ -44,7 +45,12 @@ int VolumesPanel::drawVolumes(ViewerModel& model, int r) {
       return changed;
     });
     ImGui::SameLine();
-    ImGui::Text("%s", std::filesystem::path(l.layer.source).filename().string().c_str());
+    // A segmentation's layers (one file, a label map each) are told apart by their layer.
+    std::string name = std::filesystem::path(l.layer.source).filename().string();
+    if (const Volume* v = l.layer.volume.get(); v && v->components > 1)
+      name += (isSegmentation(l.layer.source) ? " layer " : " component ") +
+              std::to_string(v->componentShown);
+    ImGui::Text("%s", name.c_str());
     if (l.layer.isLabels) {
       ImGui::SameLine();
       if (ImGui::RadioButton("labels", selected_ == int(k))) selected_ = int(k);

@@ -102,7 +102,8 @@ Volume stackFrames(const std::string& path, vtkImageData* image, vtkDICOMMetaDat
   v.dims.z = frames;
   v.components = 1, v.componentShown = 0;
   v.warnings.clear();
-  v.values.assign(v.voxelCount(), 0.0f);
+  std::vector<float>& dose = v.values.held();
+  dose.assign(v.voxelCount(), 0.0f);
   v.codes.clear();
   std::size_t plane = std::size_t(v.dims.x) * v.dims.y;
   // DoseGridScaling (PS3.3 C.8.8.3): stored value x scaling = dose.
@@ -116,7 +117,7 @@ Volume stackFrames(const std::string& path, vtkImageData* image, vtkDICOMMetaDat
     conv.component = ComponentChoice(k);
     Volume frame = fromImageData(path, image, conv);
     for (std::size_t n = 0; n < plane; ++n)
-      v.values[std::size_t(k) * plane + n] = float(frame.value(n) * scaling);
+      dose[std::size_t(k) * plane + n] = float(frame.value(n) * scaling);
   }
   // The frames stack along the slice normal at offsets from the first (PS3.3 C.8.8.3.2:
   // relative to ImagePositionPatient when the first is 0, else absolute; either way the

@@ -125,11 +125,12 @@ void readAs(Stream& in, const VoxelLayout& layout, std::int64_t frame,
   constexpr bool small = std::is_integral_v<T> && sizeof(T) <= 2;
   const bool toCodes = small && !choice.magnitude && slope == 1 &&
                        intercept == std::floor(intercept) && std::abs(intercept) < 1 << 23;
+  std::vector<float>& floats = v.values.held();
   if (toCodes) {
     v.codes.resize(n);
     v.codeOrigin = double(std::numeric_limits<T>::lowest()) + intercept;
   } else {
-    v.values.assign(n, 0.0f);
+    floats.assign(n, 0.0f);
   }
   std::vector<char> bytes(slice * perVoxel * sizeof(T));
   for (std::int64_t b : blocks) {
@@ -144,15 +145,15 @@ void readAs(Stream& in, const VoxelLayout& layout, std::int64_t frame,
             v.codes[to + i] = std::uint16_t(std::int32_t(x) - std::numeric_limits<T>::lowest());
           } else {
             double value = double(x) * slope + intercept;
-            v.values[to + i] =
-                choice.magnitude ? float(v.values[to + i] + value * value) : float(value);
+            floats[to + i] =
+                choice.magnitude ? float(floats[to + i] + value * value) : float(value);
           }
         }
       }
     }
   }
   if (choice.magnitude)
-    for (float& x : v.values) x = std::sqrt(x);
+    for (float& x : floats) x = std::sqrt(x);
 }
 
 }  // namespace

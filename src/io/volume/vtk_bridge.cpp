@@ -76,8 +76,9 @@ void copyValues(const T* src, std::size_t n, int stride, int offset, double slop
       }
     }
   }
-  dst.values.resize(n);
-  for (std::size_t k = 0; k < n; ++k) dst.values[k] = float(at(k));
+  std::vector<float>& floats = dst.values.held();
+  floats.resize(n);
+  for (std::size_t k = 0; k < n; ++k) floats[k] = float(at(k));
 }
 
 // The Euclidean length of `count` rescaled components from `offset` of every tuple.
@@ -184,7 +185,7 @@ Volume fromImageData(const std::string& path, vtkImageData* image, const Convers
   case ScalarType::STYPE:                                                                         \
     if (count > 1)                                                                                \
       copyMagnitudes(static_cast<const CTYPE*>(p), n, stride, offset, count, conv.slope,          \
-                     conv.intercept, v.values);                                                   \
+                     conv.intercept, v.values.held());                                            \
     else                                                                                          \
       copyValues(static_cast<const CTYPE*>(p), n, stride, offset, conv.slope, conv.intercept, v); \
     break;

@@ -10,8 +10,8 @@ Volume boxVolume() {
   Volume v;
   v.dims = {11, 21, 6};
   v.spacing = {0.5, 0.5, 2};
-  v.values.assign(v.voxelCount(), 1.0f);
-  v.values[0] = 0;
+  v.values.held().assign(v.voxelCount(), 1.0f);
+  v.values.held()[0] = 0;
   v.finalize("test");
   return v;
 }
