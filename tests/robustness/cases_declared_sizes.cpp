@@ -444,6 +444,51 @@ std::vector<Case> declaredSizeCases() {
        info + "c.nrrd",
        {"c.nrrd"},
        [](auto& k) { k.write("c.nrrd", nrrdHeader("12 10 8 2", "") + voxels(960)); }},
+      // 4D NRRD (volray streams these voxels: a Slicer segmentation's layers, vectors)
+      {"Nrrd4dCut",
+       D,
+       info + "c.nrrd",
+       {"c.nrrd", "truncated"},
+       [](auto& k) {
+         k.write("c.nrrd",
+                 "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 12 10 8\nencoding: raw\n"
+                 "endian: little\nkinds: list domain domain domain\n\n" +
+                     voxels(1900));
+       }},
+      {"Nrrd4dGzipCut",
+       D,
+       info + "g.nrrd --component 1",
+       {"g.nrrd", "gzip"},
+       [](auto& k) {
+         k.write("v.raw", voxels(1920));
+         sh(k, "gzip -c v.raw > v.gz && rm v.raw");
+         std::string gz = k.read("v.gz");
+         k.write("g.nrrd",
+                 "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 12 10 8\nencoding: gzip\n"
+                 "endian: little\nkinds: list domain domain domain\n\n" +
+                     gz.substr(0, gz.size() - 8));
+         sh(k, "rm v.gz");
+       }},
+      {"Nrrd4dComponentPastTheList",
+       D,
+       info + "c.nrrd --component 2",
+       {"c.nrrd", "component 2"},
+       [](auto& k) {
+         k.write("c.nrrd",
+                 "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 12 10 8\nencoding: raw\n"
+                 "endian: little\nkinds: list domain domain domain\n\n" +
+                     voxels(1920));
+       }},
+      {"Nrrd4dHugeList",
+       D,
+       info + "c.nrrd",
+       {"c.nrrd", "65536"},
+       [](auto& k) {
+         k.write("c.nrrd",
+                 "NRRD0004\ntype: short\ndimension: 4\nsizes: 99999999 12 10 8\n"
+                 "encoding: raw\nendian: little\nkinds: list domain domain domain\n\n" +
+                     voxels(1920));
+       }},
       // Raw files given a layout
       {"RawShorterThanItsDims",
        D,

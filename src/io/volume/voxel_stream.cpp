@@ -168,6 +168,9 @@ void throwTruncatedVoxels(const std::string& path, const VoxelLayout& layout, st
 std::string gzipErrorText(const char* text, const std::string& file) {
   std::string t = text && *text ? text : "?";
   if (t.rfind(file + ": ", 0) == 0) t.erase(0, file.size() + 2);
+  // A stream opened on a descriptor (gzdopen) names itself "<fd:N>".
+  if (std::size_t colon = t.find(">: "); t.rfind("<fd:", 0) == 0 && colon != std::string::npos)
+    t.erase(0, colon + 3);
   return t;
 }
 
