@@ -11,6 +11,7 @@
 // LAYERS: how many; LAYERn_KIND: LAYER_INTENSITY, LAYER_LABELS or LAYER_TINT;
 // LAYERn_NEAREST: 1 where a label map takes the nearest voxel's label instead of the vote;
 // LAYERn_MASKED: 1 where an intensity volume has NaN or infinite voxels (CONTRACT §11);
+// LAYERn_BYTE_LABELS: 1 where a label map's entry indices fit a byte (its stencil is RG32UI);
 // LAYER_MEDIA, LAYER_TINTS: 1 where some layer is a medium, a tint (render/shader_variant.cpp).
 #include "lib/latch.glsl"
 #include "lib/constants.glsl"
@@ -25,8 +26,9 @@
 // non-finite voxels (f, 1 where finite) (RG32F), filtered alike (render/layer_upload.cpp).
 layout(binding = TEXTURE_UNIT_LAYER_VOLUMES) uniform sampler3D uLayerVolume[MAX_LAYERS];
 // A label map: per voxel, the entries (indices into the table) of the 8 voxels of the cell
-// whose low corner it is, 16 bits each, voxel (dx, dy, dz) at bit 16 (dx + 2 dy + 4 dz)
-// (render/layer_upload.cpp).
+// whose low corner it is, voxel (dx, dy, dz) at bit w (dx + 2 dy + 4 dz), w = 16 bits each
+// (RGBA32UI), or 8 where every index fits a byte (RG32UI: half the memory and the bandwidth
+// of a fetch) (render/layer_upload.cpp).
 layout(binding = TEXTURE_UNIT_LAYER_LABELS) uniform usampler3D uLayerLabels[MAX_LAYERS];
 // Intensity: one row of (c, kappa per mm) over [tableLo, tableHi], filtered; a label map:
 // (c, kappa) per entry (tint: (c, 1 where visible)), texel k at (k % 256, k / 256).
@@ -72,6 +74,21 @@ LayerUniforms layerUniforms(const int i) {
 #endif
 }
 
+// Whether layer i's stencil packs its entries in bytes (i a constant: the choice folds away).
+bool byteLabels(const int i) {
+#if LAYERS > 2
+  if (i == 2) return LAYER2_BYTE_LABELS == 1;
+#endif
+#if LAYERS > 1
+  if (i == 1) return LAYER1_BYTE_LABELS == 1;
+#endif
+#if LAYERS > 0
+  return LAYER0_BYTE_LABELS == 1;
+#else
+  return false;
+#endif
+}
+
 struct LayerMedium {
   vec3 color;
   float extinction;  // per mm
@@ -95,13 +112,23 @@ bool insideVoxelBox(vec3 x, vec3 dims) {
 // The label map's reconstruction (CONTRACT §12): the entry whose trilinear weights over the
 // 8 voxels around x sum highest (ties: the smaller entry, as entries are sorted by value),
 // or the nearest voxel's; xyz: the gradient of its trilinear indicator in index space. The
-// 8 entries come in one fetch: the texel of the cell's low corner packs them, 16 bits each
-// (voxel (dx, dy, dz) in component dy + 2 dz, the high half where dx = 1).
+// 8 entries come in one fetch: the texel of the cell's low corner packs them (16 bits:
+// voxel (dx, dy, dz) in component dy + 2 dz, its high half where dx = 1; bytes: in component
+// dz, byte dx + 2 dy). lo holds the entries at dx = 0, hi at dx = 1, by (dy, dz) = 00, 10,
+// 01, 11.
 vec4 labelVote(const int i, vec3 x, bool nearest) {
   LayerUniforms u = layerUniforms(i);
   vec3 b = floor(x), f = x - b;
   uvec4 stencil = texelFetch(uLayerLabels[i], clamp(ivec3(b), ivec3(0), ivec3(u.dims) - 1), 0);
-  uvec4 lo = stencil & 0xFFFFu, hi = stencil >> 16;
+  uvec4 lo, hi;
+  if (byteLabels(i)) {
+    uvec4 halves = stencil.xxyy >> uvec4(0u, 16u, 0u, 16u);
+    lo = halves & 0xFFu;
+    hi = (halves >> 8) & 0xFFu;
+  } else {
+    lo = stencil & 0xFFFFu;
+    hi = stencil >> 16;
+  }
   uint a = lo.x;
   // Inside a region (most samples): one label, its indicator 1, no gradient.
   if (all(equal(lo, uvec4(a))) && all(equal(hi, uvec4(a)))) return vec4(vec3(0.0), float(a));

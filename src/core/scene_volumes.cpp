@@ -155,6 +155,14 @@ void addLayer(Scene& scene, SceneLayer layer, const std::string& where) {
   if (layers.size() <= 1) {
     scene.layers.push_back(std::move(layer));
   } else {
+    if (const auto& visible = layer.labels->visible)
+      for (int v : *visible)
+        if (std::none_of(layers.begin(), layers.end(), [&](const std::vector<int>& values) {
+              return std::binary_search(values.begin(), values.end(), v);
+            }))
+          throw Error(where + "/labels/visible", "label " + std::to_string(v) +
+                                                     " is in no layer of " + layer.volume +
+                                                     " (volray info --labels lists them)");
     for (std::size_t k = 0; k < layers.size(); ++k) {
       SceneLayer one = layer;
       one.component = std::to_string(k);

@@ -41,6 +41,15 @@ float clampedAt(const Volume& v, int i, int j, int k) {
               std::clamp(k, 0, v.dims.z - 1));
 }
 
+}  // namespace
+
+// The entries and the non-finite voxels' category fit a byte.
+bool byteLabelStencil(const FrameLayer& layer) {
+  return layer.labels.entries.size() + 1 <= 256;
+}
+
+namespace {
+
 gl::Texture labelStencilTexture(const FrameLayer& layer) {
   const Volume& v = *layer.volume;
   const std::size_t n = v.voxelCount();
@@ -59,20 +68,25 @@ gl::Texture labelStencilTexture(const FrameLayer& layer) {
     return v.finiteAt(c.x, c.y, c.z) ? std::clamp(int(at(c.x, c.y, c.z)), 0, kMaxLabelValue)
                                      : kMaxLabelValue + 1;
   };
-  std::vector<glm::uvec4> texels(n);
+  // Voxel (dx, dy, dz) of the cell at bit w (dx + 2 dy + 4 dz) of the texel's 8 w bits.
+  const bool bytes = byteLabelStencil(layer);
+  const int width = bytes ? 8 : 16, words = bytes ? 2 : 4;
+  std::vector<std::uint32_t> texels(n * std::size_t(words), 0);
   std::size_t q = 0;
   for (int k = 0; k < v.dims.z; ++k)
     for (int j = 0; j < v.dims.y; ++j)
       for (int i = 0; i < v.dims.x; ++i, ++q)
         for (int c = 0; c < 8; ++c) {
           int label = labelOf(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          texels[q][c >> 1] |= std::uint32_t(index[std::size_t(label)]) << (16 * (c & 1));
+          int bit = width * c;
+          texels[q * std::size_t(words) + std::size_t(bit / 32)] |=
+              std::uint32_t(index[std::size_t(label)]) << (bit % 32);
         }
-  gl::Texture texture = gl::create3dTexture(GL_RGBA32UI, v.dims);
+  gl::Texture texture = gl::create3dTexture(bytes ? GL_RG32UI : GL_RGBA32UI, v.dims);
   for (GLenum filter : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER})
     glTextureParameteri(texture.id(), filter, GL_NEAREST);  // integer textures are not filtered
-  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z, GL_RGBA_INTEGER,
-                      GL_UNSIGNED_INT, texels.data());
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, v.dims.x, v.dims.y, v.dims.z,
+                      bytes ? GL_RG_INTEGER : GL_RGBA_INTEGER, GL_UNSIGNED_INT, texels.data());
   return texture;
 }
 

@@ -130,10 +130,15 @@ struct VolumeGpu {
 };
 
 // A volume after the first (CONTRACT §12, render/layer_upload.cpp): its texture (an
-// intensity volume's values, R32F, or with a shaded frame (world grad f, f), RGBA32F; a
-// label map's entry indices with its cells' where uniform, RG32F, exact), and its table
-// (an intensity volume's (c, kappa) over its value range, or (c, kappa) per label entry),
-// each kept while what it was made from stays.
+// intensity volume's values, R32F, or with a shaded frame (world grad f, f), RGBA32F, or
+// with non-finite voxels (f, finite), RG32F; a label map's stencil: per voxel the entry
+// indices of its cell's 8 voxels, in bytes (RG32UI) where they fit, else 16 bits
+// (RGBA32UI)), and its table (an intensity volume's (c, kappa) over its value range, or
+// (c, kappa) per label entry), each kept while what it was made from stays.
+// Whether a label map's stencil packs its entry indices in bytes (their count, with the
+// non-finite voxels' category, at most 256): shaders/lib/layers.glsl's LAYERn_BYTE_LABELS.
+bool byteLabelStencil(const FrameLayer& layer);
+
 struct LayerGpu {
   gl::Texture texture;
   std::shared_ptr<const Volume> volume;  // what the texture holds

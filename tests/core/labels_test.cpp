@@ -263,6 +263,16 @@ TEST(SceneVolumes, ASegmentationOfSeveralLayersIsALabelMapPerLayer) {
   Scene again = Scene::parse(s.toJson(), "again", "");
   ASSERT_EQ(again.layers.size(), 2u);
   EXPECT_EQ(again.layers[1].labels, s.layers[1].labels);
+  // A visible label no layer holds is named.
+  Json stray = Json::parse(R"({"volumes": [{"volume": "ct.vti"},
+      {"volume": "case.seg.nrrd", "labels": {"visible": [9]}}]})");
+  try {
+    Scene::parse(stray, "scene.json", dir.file(""));
+    FAIL() << "label 9 was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/volumes/1/labels/visible"), std::string::npos)
+        << e.what();
+  }
   // Layers count against the scene's limit, and the error says where they came from.
   Json many = Json::parse(R"({"volumes": [{"volume": "ct.vti"}, {"volume": "a.nii"},
       {"volume": "b.nii"}, {"volume": "case.seg.nrrd", "labels": {}}]})");

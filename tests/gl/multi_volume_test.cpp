@@ -289,6 +289,27 @@ TEST(MultiVolume, AJunctionOfThreeLabelsMatchesTheReference) {
   }
 }
 
+// A label map of more labels than a byte indexes (its stencil packs 16 bits an entry,
+// RGBA32UI, where fewer pack bytes, RG32UI): blocks of 400 labels, shaded, against the
+// reference, and the same blocks under 256 labels agree with theirs too.
+TEST(MultiVolume, LabelMapsOfManyLabelsMatchTheReference) {
+  for (int count : {400, 200}) {
+    auto labels = test::shared(
+        test::makeVolume({20, 20, 20}, glm::dvec3(1), glm::dvec3(-9.5), [&](const glm::dvec3& p) {
+          glm::ivec3 b = glm::ivec3(glm::floor((p + 9.5) / 2.0));
+          return double(1 + (b.x + 10 * b.y + 100 * b.z) % count);
+        }));
+    FrameLayer layer = labelLayer(labels, {}, 0.3);
+    ASSERT_EQ(int(layer.labels.entries.size()), count);
+    Frame frame = test::frameOf(*labels, invisible(), test::obliqueView(*labels), small(true), 0.1);
+    frame.setLayers({layer});
+    Image g = gpu(*labels, frame);
+    // Measured 0.0163 (400 labels) and 0.0158 (200): the midpoint sampling of a step medium.
+    EXPECT_LT(test::maxDifference(g, referenceOf(*labels, frame), 4), 3e-2) << count;
+    EXPECT_GT(test::maxDifference(g, Image(32, 32)), 0.1) << count;
+  }
+}
+
 }  // namespace
 }  // namespace volray
 
