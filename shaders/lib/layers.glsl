@@ -12,6 +12,7 @@
 // LAYERn_NEAREST: 1 where a label map takes the nearest voxel's label instead of the vote;
 // LAYERn_MASKED: 1 where an intensity volume has NaN or infinite voxels (CONTRACT §11);
 // LAYERn_BYTE_LABELS: 1 where a label map's entry indices fit a byte (its stencil is RG32UI);
+// LAYERn_ON_FIRST_GRID: 1 where its grid is the first volume's texture's (render/gpu_plan.hpp);
 // LAYER_MEDIA, LAYER_TINTS: 1 where some layer is a medium, a tint (render/shader_variant.cpp).
 #include "lib/latch.glsl"
 #include "lib/constants.glsl"
@@ -59,16 +60,29 @@ LayerUniforms gLayer1 = latched(uLayers[1]);
 LayerUniforms gLayer2 = latched(uLayers[2]);
 #endif
 
+// A layer on the first volume's grid (a segmentation on its CT's, the common case) takes
+// that grid's latched uniforms, which the walk holds anyway: software GL keeps every uniform
+// a loop reads in registers for the whole loop, and a layer's own transform and dims cost a
+// fifth of a frame by their presence alone (docs/performance.md, several volumes).
+LayerUniforms onFirstGridIf(LayerUniforms u, const bool onFirstGrid) {
+  if (onFirstGrid) {
+    u.indexFromWorld = gVolume.indexFromWorld;
+    u.worldFromIndexGradient = gVolume.worldFromIndexGradient;
+    u.dims = gVolume.dims;
+  }
+  return u;
+}
+
 // The latched copy of layer i (i a constant at every call: the choice folds away).
 LayerUniforms layerUniforms(const int i) {
 #if LAYERS > 2
-  if (i == 2) return gLayer2;
+  if (i == 2) return onFirstGridIf(gLayer2, LAYER2_ON_FIRST_GRID == 1);
 #endif
 #if LAYERS > 1
-  if (i == 1) return gLayer1;
+  if (i == 1) return onFirstGridIf(gLayer1, LAYER1_ON_FIRST_GRID == 1);
 #endif
 #if LAYERS > 0
-  return gLayer0;
+  return onFirstGridIf(gLayer0, LAYER0_ON_FIRST_GRID == 1);
 #else
   return latched(uLayers[0]);  // compiled alone (tests): no layer reads it
 #endif

@@ -1,5 +1,8 @@
 #include "render/gpu_plan.hpp"
 
+#include <cmath>
+#include <glm/gtx/matrix_operation.hpp>
+
 namespace volray {
 
 namespace {
@@ -52,6 +55,23 @@ GpuPlan plan(const Frame& frame, std::size_t voxelCount) {
       p.emptySpaceSkipping && !isExtremum(r.blend) && r.blend != Blend::isosurface;
   p.lightVolume = r.model == OpticalModel::singleScattering &&
                   r.scattering.shadows == ShadowMethod::lightVolume;
+  return p;
+}
+
+GpuPlan planOnGrid(const Frame& frame, std::size_t voxelCount, glm::ivec3 dims,
+                   const glm::dmat4& indexFromWorld) {
+  GpuPlan p = plan(frame, voxelCount);
+  for (std::size_t k = 0; k < frame.layers().size() && k < p.layerOnFirstGrid.size(); ++k) {
+    const Volume& v = *frame.layers()[k].volume;
+    glm::dmat4 worldFromIndex(v.direction * glm::dmat3(glm::diagonal3x3(v.spacing)));
+    worldFromIndex[3] = glm::dvec4(v.origin, 1.0);
+    glm::dmat4 own = glm::inverse(worldFromIndex);
+    bool same = v.dims == dims;
+    for (int c = 0; c < 4 && same; ++c)
+      for (int r = 0; r < 4 && same; ++r)
+        same = std::abs(own[c][r] - indexFromWorld[c][r]) <= 1e-9 * (1 + std::abs(own[c][r]));
+    p.layerOnFirstGrid[k] = same;
+  }
   return p;
 }
 

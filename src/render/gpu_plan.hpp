@@ -6,7 +6,9 @@
 // textures (render/volume_gpu.cpp) and the draw read them from here.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <glm/glm.hpp>
 
 #include "core/frame.hpp"
 
@@ -49,6 +51,9 @@ struct GpuPlan {
   bool validityMask = false;
   // The light volume of single scattering's shadows (CONTRACT §10).
   bool lightVolume = false;
+  // The layers (CONTRACT §12) whose grid is the first volume's texture's: the shader takes
+  // the first volume's transform and dims for them (shaders/lib/layers.glsl).
+  std::array<bool, kMaxLayers> layerOnFirstGrid{};
 };
 
 // The most voxels for which a shaded frame holds f with its gradient (16 bytes a voxel: at
@@ -62,5 +67,9 @@ GpuPlan plan(const Frame& frame, std::size_t voxelCount);
 inline GpuPlan plan(const Frame& frame, const Volume& volume) {
   return plan(frame, volume.voxelCount());
 }
+// The plan with each layer's layerOnFirstGrid: its dims are `dims` and its index-from-world
+// transform is `indexFromWorld` (to 1e-9 of each entry), the first volume's texture's.
+GpuPlan planOnGrid(const Frame& frame, std::size_t voxelCount, glm::ivec3 dims,
+                   const glm::dmat4& indexFromWorld);
 
 }  // namespace volray

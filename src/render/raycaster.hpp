@@ -49,7 +49,10 @@ class Raycaster {
   // (software GL runs at most 65535 loop iterations a pixel; 0 on a GPU).
   double minimumStep(const Frame& frame) const;
   // The plan of `frame` over the uploaded volume (render/gpu_plan.hpp).
-  GpuPlan planOf(const Frame& frame) const { return plan(frame, volume_.geometry.sourceVoxels); }
+  GpuPlan planOf(const Frame& frame) const {
+    return planOnGrid(frame, volume_.geometry.sourceVoxels, volume_.geometry.dims,
+                      volume_.geometry.indexFromWorld);
+  }
   // The last frame: draw until glFinish returns (tables and readback not included).
   double lastFrameMs() const { return frameMs_; }
   // The last light-volume build (compute pass until glFinish), 0 when none was built.

@@ -44,6 +44,7 @@ ShaderVariant shaderVariant(const Frame& frame, const GpuPlan& plan) {
         {n + "_NEAREST", l.isLabels && l.interpolation == LabelInterpolation::nearest ? "1" : "0"});
     v.defines.push_back({n + "_MASKED", !l.isLabels && l.volume->masked() ? "1" : "0"});
     v.defines.push_back({n + "_BYTE_LABELS", l.isLabels && byteLabelStencil(l) ? "1" : "0"});
+    v.defines.push_back({n + "_ON_FIRST_GRID", plan.layerOnFirstGrid[k] ? "1" : "0"});
   }
   v.defines.push_back({"LAYER_MEDIA", media ? "1" : "0"});
   v.defines.push_back({"LAYER_TINTS", tints ? "1" : "0"});
