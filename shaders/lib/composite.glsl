@@ -28,6 +28,17 @@ BlendState beginBlend(Ray ray, float t0) {
   return BlendState(vec3(0.0), 1.0);
 }
 
+// C += T C_i, T *= 1 - alpha_i for a premultiplied segment; true when the ray may stop.
+bool composite(inout BlendState s, vec4 segment) {
+  s.radiance += s.transmittance * segment.rgb;
+  s.transmittance *= 1.0 - segment.a;
+#if EARLY_TERMINATION
+  return s.transmittance < gBlend.termination;
+#else
+  return false;
+#endif
+}
+
 // The classified segment (premultiplied C, alpha) of length l with the gradient at its
 // midpoint blended; true when the ray may stop.
 bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient, float tMid,
@@ -52,13 +63,7 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
   // CONTRACT §12: the other volumes' media at the midpoint (lib/layers.glsl).
   segment = withLayers(segment, pointAt(ray, tMid), -ray.direction, segmentLength);
 #endif
-  s.radiance += s.transmittance * segment.rgb;
-  s.transmittance *= 1.0 - segment.a;
-#if EARLY_TERMINATION
-  return s.transmittance < gBlend.termination;
-#else
-  return false;
-#endif
+  return composite(s, segment);
 }
 
 #if LAYERS > 0 && LAYER_MEDIA
@@ -66,14 +71,7 @@ bool blendWithGradient(inout BlendState s, Ray ray, vec4 segment, vec3 gradient,
 // blendWithGradient makes of that segment (its gradient is never needed); true when the
 // ray may stop.
 bool blendLayersAlone(inout BlendState s, Ray ray, float ta, float tb) {
-  vec4 segment = withLayers(vec4(0.0), pointAt(ray, 0.5 * (ta + tb)), -ray.direction, tb - ta);
-  s.radiance += s.transmittance * segment.rgb;
-  s.transmittance *= 1.0 - segment.a;
-#if EARLY_TERMINATION
-  return s.transmittance < gBlend.termination;
-#else
-  return false;
-#endif
+  return composite(s, withLayers(vec4(0.0), pointAt(ray, 0.5 * (ta + tb)), -ray.direction, tb - ta));
 }
 #endif
 
