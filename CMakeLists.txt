@@ -59,7 +59,7 @@ add_library(volray_core STATIC
   src/core/scene.cpp src/core/json_fields.cpp src/core/preintegration.cpp
   src/core/tf_formats.cpp src/core/reference.cpp src/core/file_write.cpp src/core/frame.cpp
   src/core/scene_patch.cpp src/core/batch.cpp src/core/bricks.cpp src/core/cropping.cpp
-  src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp src/core/labels.cpp src/core/reference_layers.cpp
+  src/core/accuracy.cpp src/core/lighting.cpp src/core/sweep.cpp src/core/labels.cpp src/core/segmentation.cpp src/core/reference_layers.cpp
   src/core/scene_volumes.cpp
   src/core/layers.cpp src/core/annotations.cpp src/core/figure.cpp src/core/slice.cpp src/core/color_spaces.cpp)
 target_include_directories(volray_core PUBLIC src)

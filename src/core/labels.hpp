@@ -54,8 +54,11 @@ LabelTable readLabelTable(const std::string& path, int segmentationLayer = 0);
 // A 3D Slicer segmentation (.seg.nrrd): a label map that carries its own table.
 bool isSegmentation(const std::string& path);
 // A segmentation's layers (the components of its 4D NRRD; segments of different layers may
-// overlap), each with its segments' label values, sorted, from its header.
+// overlap), each with its segments' label values, sorted, from its header
+// (core/segmentation.cpp, as the next).
 std::vector<std::vector<int>> segmentationLayers(const std::string& path);
+// The table of one layer's segments (readLabelTable's reading of a .seg.nrrd).
+LabelTable readSegmentationTable(const std::string& path, int layer);
 // The Caret XML label table (<Label Key="1" Red=".." Green=".." Blue=".." Alpha="..">
 // <![CDATA[name]]></Label>) a NIfTI extension holds; `source` names the file in errors.
 LabelTable parseCaretLabelTable(const std::string& xml, const std::string& source);
