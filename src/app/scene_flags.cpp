@@ -72,7 +72,8 @@ void addSettingFlags(CLI::App* sub, SettingValues& values) {
                        : key.kind == Kind::triple  ? "R,G,B"
                        : key.kind == Kind::size    ? "WxH"
                        : key.kind == Kind::step    ? "MM|Nv"
-                       : key.kind == Kind::numbers ? "X0,X1,Y0,Y1,Z0,Z1"
+                       : key.kind == Kind::numbers ? "V,V,..."
+                       : key.kind == Kind::box     ? "X0,X1,Y0,Y1,Z0,Z1"
                        : key.kind == Kind::plane   ? "OX,OY,OZ,NX,NY,NZ"
                                                    : "NAME";
     sub->add_option(names, values[key.name], key.help)->type_name(type);

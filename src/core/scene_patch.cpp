@@ -136,7 +136,7 @@ static std::vector<SettingKey> renderKeys() {
       {"max-error", nullptr, "/render/max_error", Kind::number,
        "Choose the step and classification for this RMSE against the exact image (RGB in "
        "[0, 1]; 1/255 = 0.0039)"},
-      {"crop", nullptr, "/render/crop", Kind::numbers,
+      {"crop", nullptr, "/render/crop", Kind::box,
        "Crop box xmin,xmax,ymin,ymax,zmin,zmax (world mm): only the inside is rendered (write "
        "--crop=-50,... when the first is negative)"},
       {"clip-plane", nullptr, "/render/clip_plane", Kind::plane,
@@ -246,10 +246,11 @@ void ScenePatch::set(const SettingKey& key, std::string_view text, const std::st
       return put(key.pointer, a);
     }
     case Kind::numbers:
+    case Kind::box:
     case Kind::plane: {
       Json a = Json::array();
       for (auto p : split(text, ',')) a.push_back(toNumber(p, origin));
-      if (key.kind == Kind::numbers) return put(key.pointer, a);
+      if (key.kind != Kind::plane) return put(key.pointer, a);
       if (a.size() != 6)
         throw Error(origin, "\"" + std::string(text) + "\" is not six numbers ox,oy,oz,nx,ny,nz");
       return put(key.pointer, Json{{"origin", {a[0], a[1], a[2]}}, {"normal", {a[3], a[4], a[5]}}});

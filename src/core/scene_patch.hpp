@@ -21,6 +21,7 @@ struct SettingKey {
     text,     // a name: the scene's parser checks it against the enum's table
     triple,   // "R,G,B"
     numbers,  // "a,b,c,...": an array; the scene's parser checks the count
+    box,      // "x0,x1,y0,y1,z0,z1": an array of six (the crop box)
     plane,    // "ox,oy,oz,nx,ny,nz": an object {origin, normal}
     size,     // "WxH", or "N" for N x N: sets /render/width and /render/height
     step,     // "0.5" (mm) or "0.5v" (voxels of the smallest spacing)

@@ -140,6 +140,15 @@ TEST(Cli, JsonSummariesCarryTheResolvedFrame) {
 
 // A flag the frame does not use, a crop box or clip plane that leaves nothing, an iso value
 // outside the data: one warning line each, the image still written; a flag in use: none.
+// Each flag's placeholder says what it takes: a list of labels is not a crop box.
+TEST(Cli, HelpNamesWhatEachListFlagTakes) {
+  Result r = run("render --help");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("--label-visible V,V,..."), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--crop X0,X1,Y0,Y1,Z0,Z1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--clip-plane OX,OY,OZ,NX,NY,NZ"), std::string::npos) << r.output;
+}
+
 TEST(Cli, SettingsThatCannotMatterAreNamed) {
   test::TempDir dir;
   writeVolume(dir.file("p.vti"), test::blobPhantom());
