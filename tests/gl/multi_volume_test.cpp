@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/accuracy.hpp"
 #include "core/layers.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_checks.hpp"
@@ -18,25 +19,8 @@ namespace volray {
 namespace {
 
 using test::intensityLayer;
+using test::labelLayer;
 using test::shared;
-
-// Every label the volume holds, coloured from `colors` (value -> colour), opacity a.
-FrameLayer labelLayer(std::shared_ptr<const Volume> v, const std::map<int, glm::dvec3>& colors,
-                      double opacity, LabelMode mode = LabelMode::medium) {
-  FrameLayer l;
-  l.isLabels = true;
-  l.mode = mode;
-  std::vector<int> present;
-  for (const auto& [value, count] : labelCounts(*v, "labels")) present.push_back(value);
-  l.labels = LabelTable{}.covering(present);
-  for (LabelEntry& e : l.labels.entries) {
-    if (auto it = colors.find(e.value); it != colors.end()) e.color = it->second;
-    e.opacity = opacity;
-  }
-  l.volume = std::move(v);
-  l.source = "label layer";
-  return l;
-}
 
 TransferFunction invisible() {
   TransferFunction tf;
@@ -370,6 +354,72 @@ TEST(MultiVolume, ALayersNonFiniteVoxelsAreEmpty) {
     unmasked.setLayers({labelLayer(solid, {{1, {0.9, 0.5, 0.2}}}, 0.3)});
     EXPECT_GT(test::maxDifference(g, gpu(*blob, unmasked)), 0.05) << shaded;
   }
+}
+
+}  // namespace
+}  // namespace volray
+
+namespace volray {
+namespace {
+
+// The crop box, the clip plane and jitter cut every volume of the scene, not only the
+// first (CONTRACT §1 and §12): a fused scene (a second intensity volume on a rotated grid
+// and a label map) cut by both, shaded, against the reference, which cuts the ray itself;
+// and with jitter, whose per-pixel offsets the reference's exact integral averages over.
+TEST(MultiVolume, CroppingClippingAndJitterCutEveryVolume) {
+  auto blob = shared(test::blobPhantom());
+  Volume second =
+      test::makeVolume({20, 24, 18}, {2.0, 1.5, 2.0}, {-18, -16, -15}, [](const glm::dvec3& p) {
+        double d = glm::length(p - glm::dvec3(-6, 5, 4)) / 12;
+        return d < 1 ? 50 * (1 - d * d) : 0.0;
+      });
+  double c = std::cos(0.4), sn = std::sin(0.4);
+  second.direction = glm::dmat3(glm::dvec3(c, 0, sn), glm::dvec3(0, 1, 0), glm::dvec3(-sn, 0, c));
+  TransferFunction green;
+  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
+  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  auto half = shared(test::makeVolume(blob->dims, blob->spacing, blob->origin,
+                                      [](const glm::dvec3& p) { return p.x > 0 ? 2.0 : 0.0; }));
+  Box box = blob->bounds();
+  glm::dvec3 size = box.size();
+  Camera camera = test::obliqueView(*blob);
+  // The scene with the first volume through `tf` (invisible(): the layers alone).
+  auto fused = [&](RenderSettings s, const TransferFunction& tf) {
+    Frame frame = test::frameOf(*blob, tf, camera, s, 0.1);
+    frame.setLayers(
+        {intensityLayer(shared(second), green), labelLayer(half, {{2, {1, 0, 1}}}, 0.15)});
+    return frame;
+  };
+  const TransferFunction first = test::blueToOrange(*blob, 0.3);
+  RenderSettings whole = small(true), cut = whole;
+  cut.crop = CropBox{box.lo + 0.15 * size, box.hi - glm::dvec3(0.3, 0.0, 0.2) * size};
+  cut.clipPlane = ClipPlane{box.centre(), glm::normalize(glm::dvec3(1, -1, 0.5))};
+  // The intensity volumes alone: both cut as the reference cuts them (measured 3.5e-4).
+  Frame intensities = test::frameOf(*blob, first, camera, cut, 0.1);
+  intensities.setLayers({intensityLayer(shared(second), green)});
+  EXPECT_LT(test::maxDifference(gpu(*blob, intensities), referenceOf(*blob, intensities), 4),
+            1.5e-3);
+  // With the label map: measured 4.1e-3, the midpoint sampling of its step medium (8.5e-3
+  // at a 0.25 mm step, uncut 1.6e-2 there).
+  Frame cutFrame = fused(cut, first);
+  Image g = gpu(*blob, cutFrame), r = referenceOf(*blob, cutFrame);
+  EXPECT_LT(test::maxDifference(g, r, 4), 1.5e-2);
+  EXPECT_GT(test::maxDifference(g, gpu(*blob, fused(whole, first))), 0.05) << "the cut shows";
+  // It shows in the layers: with the first volume invisible, the cut image of the layers
+  // alone matches the reference too (measured 4.6e-3) and differs from the whole.
+  Frame layersCut = fused(cut, invisible());
+  Image layers = gpu(*blob, layersCut);
+  EXPECT_LT(test::maxDifference(layers, referenceOf(*blob, layersCut), 4), 1.5e-2);
+  EXPECT_GT(test::maxDifference(layers, gpu(*blob, fused(whole, invisible()))), 0.05);
+  EXPECT_GT(test::maxDifference(layers, Image(32, 32)), 0.05) << "the layers show";
+  // Jitter moves each pixel's samples (measured: up to 6.5e-3 from the image without) and
+  // the image stays at the exact one (RMSE 1.4e-4, as 1.3e-4 without; largest 3.2e-3).
+  RenderSettings jittered = cut;
+  jittered.jitter = true;
+  Image j = gpu(*blob, fused(jittered, first));
+  EXPECT_GT(test::maxDifference(j, g, 4), 1e-3) << "jitter is on";
+  EXPECT_LT(rmseRgb(j, r), 1e-3);
+  EXPECT_LT(test::maxDifference(j, r, 4), 1.5e-2);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "io/volume_reader.hpp"
 #include "render/accuracy_search.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/layers.hpp"
 #include "support/phantoms.hpp"
 
 namespace volray {
@@ -26,9 +27,10 @@ struct Outcome {
 };
 
 Outcome run(const Volume& v, const TransferFunction& tf, const Camera& camera, RenderSettings s,
-            double target, double truthTolerance = 1e-5) {
+            double target, double truthTolerance = 1e-5, std::vector<FrameLayer> layers = {}) {
   s.maxError = target;
   Frame frame = resolveFrame(s, tf, camera, v);
+  frame.setLayers(std::move(layers));
   Raycaster raycaster(test::sharedContext());
   raycaster.upload(v, TextureFormat::r32f);
   Outcome out;
@@ -64,6 +66,40 @@ TEST(MaxError, TheEstimateBoundsTheTrueErrorOnThePhantom) {
       expectBound(o, target,
                   std::string(toString(shading)) + " E=" + std::to_string(target * 255) + "/255");
     }
+  }
+}
+
+// A scene of several volumes (CONTRACT §12): the phantom with a second intensity volume
+// on a coarser, shifted grid and a label map, shaded; the truth is the reference of the
+// mixture, so the search's probes and its check see every volume. Measured: E = 2/255
+// met at a 2 mm step, estimate 7.8e-3, truth 7.6e-3; E = 8/255 at 4 mm, 1.9e-2 and 1.0e-2.
+TEST(MaxError, TheEstimateBoundsTheTrueErrorOfSeveralVolumes) {
+  Volume v = test::blobPhantom();
+  TransferFunction tf;
+  tf.color = {{0, {0.2, 0.4, 0.8}}, {300, {1, 0.8, 0.6}}};
+  tf.opacity = {{0, 0}, {60, 0}, {120, 0.3}, {300, 0.9}};
+  auto second = test::shared(
+      test::makeVolume({12, 14, 10}, {2.0, 1.5, 2.0}, {-10, -9, -8}, [](const glm::dvec3& p) {
+        double d = glm::length(p - glm::dvec3(-3, 3, 2)) / 8;
+        return d < 1 ? 50 * (1 - d * d) : 0.0;
+      }));
+  TransferFunction green;
+  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
+  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  auto half = test::shared(test::makeVolume(v.dims, v.spacing, v.origin, [](const glm::dvec3& p) {
+    return p.x > 0 && p.y > 0 ? 2.0 : 0.0;
+  }));
+  CameraSpec spec;
+  spec.azimuth = 20;
+  Camera camera = spec.resolve(v.bounds());
+  RenderSettings s;
+  s.width = s.height = 96;
+  s.shading.model = ShadingModel::blinnPhong;
+  for (double target : {2.0 / 255, 8.0 / 255}) {
+    Outcome o =
+        run(v, tf, camera, s, target, 1e-5,
+            {test::intensityLayer(second, green), test::labelLayer(half, {{2, {1, 0, 1}}}, 0.1)});
+    expectBound(o, target, "E=" + std::to_string(target * 255) + "/255");
   }
 }
 
