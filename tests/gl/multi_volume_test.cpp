@@ -47,6 +47,26 @@ RenderSettings small(bool shaded) {
   return s;
 }
 
+// A second volume on a grid of its own: a ball on a rotated, coarser, shifted grid.
+Volume rotatedBall() {
+  Volume v =
+      test::makeVolume({20, 24, 18}, {2.0, 1.5, 2.0}, {-18, -16, -15}, [](const glm::dvec3& p) {
+        double d = glm::length(p - glm::dvec3(-6, 5, 4)) / 12;
+        return d < 1 ? 50 * (1 - d * d) : 0.0;
+      });
+  double c = std::cos(0.4), sn = std::sin(0.4);
+  v.direction = glm::dmat3(glm::dvec3(c, 0, sn), glm::dvec3(0, 1, 0), glm::dvec3(-sn, 0, c));
+  return v;
+}
+
+// Its TF: green, transparent below 10.
+TransferFunction greenTf() {
+  TransferFunction green;
+  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
+  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  return green;
+}
+
 TEST(MultiVolume, TheSameVolumeTwiceAtHalfExtinctionIsItOnce) {
   auto blob = shared(test::blobPhantom());
   TransferFunction tf = test::blueToOrange(*blob, 0.5), half = tf;
@@ -68,17 +88,9 @@ TEST(MultiVolume, TheSameVolumeTwiceAtHalfExtinctionIsItOnce) {
 // reference.
 TEST(MultiVolume, FusedIntensityVolumesMatchTheReference) {
   auto blob = shared(test::blobPhantom());
-  Volume second =
-      test::makeVolume({20, 24, 18}, {2.0, 1.5, 2.0}, {-18, -16, -15}, [](const glm::dvec3& p) {
-        double d = glm::length(p - glm::dvec3(-6, 5, 4)) / 12;
-        return d < 1 ? 50 * (1 - d * d) : 0.0;
-      });
-  double c = std::cos(0.4), sn = std::sin(0.4);
-  second.direction = glm::dmat3(glm::dvec3(c, 0, sn), glm::dvec3(0, 1, 0), glm::dvec3(-sn, 0, c));
+  Volume second = rotatedBall();
   auto layer = shared(second);
-  TransferFunction green;
-  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
-  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  TransferFunction green = greenTf();
   Camera camera = test::obliqueView(*blob);
   for (int variant = 0; variant < 4; ++variant) {
     RenderSettings s = small(variant >= 1);
@@ -318,9 +330,7 @@ TEST(MultiVolume, ALayersNonFiniteVoxelsAreEmpty) {
     return slab(p) ? std::numeric_limits<double>::quiet_NaN() : ball(p);
   }));
   ASSERT_TRUE(holed->masked());
-  TransferFunction green;
-  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
-  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  TransferFunction green = greenTf();
   Camera camera = test::obliqueView(*blob);
   for (bool shaded : {false, true}) {
     RenderSettings s = small(shaded);
@@ -368,16 +378,8 @@ namespace {
 // and with jitter, whose per-pixel offsets the reference's exact integral averages over.
 TEST(MultiVolume, CroppingClippingAndJitterCutEveryVolume) {
   auto blob = shared(test::blobPhantom());
-  Volume second =
-      test::makeVolume({20, 24, 18}, {2.0, 1.5, 2.0}, {-18, -16, -15}, [](const glm::dvec3& p) {
-        double d = glm::length(p - glm::dvec3(-6, 5, 4)) / 12;
-        return d < 1 ? 50 * (1 - d * d) : 0.0;
-      });
-  double c = std::cos(0.4), sn = std::sin(0.4);
-  second.direction = glm::dmat3(glm::dvec3(c, 0, sn), glm::dvec3(0, 1, 0), glm::dvec3(-sn, 0, c));
-  TransferFunction green;
-  green.color = {{0, {0.1, 0.9, 0.2}}, {50, {0.6, 1.0, 0.3}}};
-  green.opacity = {{0, 0.0}, {10, 0.0}, {50, 0.4}};
+  Volume second = rotatedBall();
+  TransferFunction green = greenTf();
   auto half = shared(test::makeVolume(blob->dims, blob->spacing, blob->origin,
                                       [](const glm::dvec3& p) { return p.x > 0 ? 2.0 : 0.0; }));
   Box box = blob->bounds();
