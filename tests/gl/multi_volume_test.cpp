@@ -396,7 +396,7 @@ TEST(MultiVolume, CroppingClippingAndJitterCutEveryVolume) {
   RenderSettings whole = small(true), cut = whole;
   cut.crop = CropBox{box.lo + 0.15 * size, box.hi - glm::dvec3(0.3, 0.0, 0.2) * size};
   cut.clipPlane = ClipPlane{box.centre(), glm::normalize(glm::dvec3(1, -1, 0.5))};
-  // The intensity volumes alone: both cut as the reference cuts them (measured 3.5e-4).
+  // The intensity volumes alone: both cut as the reference cuts them (measured 4.2e-5).
   Frame intensities = test::frameOf(*blob, first, camera, cut, 0.1);
   intensities.setLayers({intensityLayer(shared(second), green)});
   EXPECT_LT(test::maxDifference(gpu(*blob, intensities), referenceOf(*blob, intensities), 4),
