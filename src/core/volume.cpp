@@ -48,6 +48,13 @@ std::size_t bytesPerValue(ScalarType t) {
   return 4;
 }
 
+glm::dmat4 Volume::worldFromIndexMatrix() const {
+  glm::dmat4 m(direction * glm::dmat3(glm::dvec3(spacing.x, 0, 0), glm::dvec3(0, spacing.y, 0),
+                                      glm::dvec3(0, 0, spacing.z)));
+  m[3] = glm::dvec4(origin, 1.0);
+  return m;
+}
+
 Box Volume::bounds() const {
   Box box{glm::dvec3(INFINITY), glm::dvec3(-INFINITY)};
   for (const glm::dvec3& ijk : boxCorners(glm::dvec3(0.0), glm::dvec3(dims - 1))) {

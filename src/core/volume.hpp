@@ -137,6 +137,8 @@ struct Volume {
   glm::dvec3 indexFromWorld(const glm::dvec3& p) const {
     return (glm::transpose(direction) * (p - origin)) / spacing;
   }
+  // worldFromIndex as one affine matrix (origin + R diag(spacing) ijk): the GPU's transform.
+  glm::dmat4 worldFromIndexMatrix() const;
   // World bounds of the box of voxel centres (of its eight corners, for a rotated grid).
   Box bounds() const;
   // True when every value is an integer (as CT in HU is): a 16-bit texture then holds

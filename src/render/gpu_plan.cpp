@@ -1,7 +1,6 @@
 #include "render/gpu_plan.hpp"
 
 #include <cmath>
-#include <glm/gtx/matrix_operation.hpp>
 
 namespace volray {
 
@@ -63,9 +62,7 @@ GpuPlan planOnGrid(const Frame& frame, std::size_t voxelCount, glm::ivec3 dims,
   GpuPlan p = plan(frame, voxelCount);
   for (std::size_t k = 0; k < frame.layers().size() && k < p.layerOnFirstGrid.size(); ++k) {
     const Volume& v = *frame.layers()[k].volume;
-    glm::dmat4 worldFromIndex(v.direction * glm::dmat3(glm::diagonal3x3(v.spacing)));
-    worldFromIndex[3] = glm::dvec4(v.origin, 1.0);
-    glm::dmat4 own = glm::inverse(worldFromIndex);
+    glm::dmat4 own = glm::inverse(v.worldFromIndexMatrix());
     bool same = v.dims == dims;
     for (int c = 0; c < 4 && same; ++c)
       for (int r = 0; r < 4 && same; ++r)

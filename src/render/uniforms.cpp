@@ -161,9 +161,7 @@ LayersUniforms layersUniforms(const Frame& frame, const std::array<LayerGpu, kMa
   for (std::size_t k = 0; k < frame.layers().size(); ++k) {
     const Volume& v = *frame.layers()[k].volume;
     LayerUniforms& l = u.layers[k];
-    glm::dmat4 worldFromIndex(glm::dmat3(v.direction) * glm::dmat3(glm::diagonal3x3(v.spacing)));
-    worldFromIndex[3] = glm::dvec4(v.origin, 1.0);
-    l.indexFromWorld = glm::mat4(glm::inverse(worldFromIndex));
+    l.indexFromWorld = glm::mat4(glm::inverse(v.worldFromIndexMatrix()));
     glm::mat3 m(v.direction * glm::dmat3(glm::diagonal3x3(1.0 / v.spacing)));
     l.worldFromIndexGradient =
         glm::mat3x4(glm::vec4(m[0], 0), glm::vec4(m[1], 0), glm::vec4(m[2], 0));

@@ -101,14 +101,8 @@ void VolumeGpu::uploadGrid(const Volume& volume, TextureFormat requested, bool s
   largest *= 0.5 * (double(volume.maxValue) - volume.minValue);
   g.gradientVolumeScale =
       largest > 0 && std::isfinite(largest) ? std::exp2(std::ceil(std::log2(largest))) : 1.0;
-  // world -> index: inverse of origin + R * diag(spacing) * ijk.
-  glm::dmat4 worldFromIndex(glm::dmat3(volume.direction) *
-                            glm::dmat3(glm::dvec3(volume.spacing.x, 0, 0),
-                                       glm::dvec3(0, volume.spacing.y, 0),
-                                       glm::dvec3(0, 0, volume.spacing.z)));
-  worldFromIndex[3] = glm::dvec4(volume.origin, 1.0);
-  g.indexFromWorld = glm::inverse(worldFromIndex);
-  g.worldFromIndex = worldFromIndex;
+  g.worldFromIndex = volume.worldFromIndexMatrix();
+  g.indexFromWorld = glm::inverse(g.worldFromIndex);
   uploadTexels(volume);
 }
 

@@ -45,6 +45,12 @@ std::string printable(std::string s) {
   return s;
 }
 
+void warnOfFirstTimePoint(Volume& v, std::int64_t frames, const VolumeLoadOptions& options) {
+  if (frames > 1 && !options.frame)
+    v.warnings.push_back(std::to_string(frames) +
+                         " time points: rendering the first (--frame T picks another)");
+}
+
 std::vector<double> headerNumbers(const std::string& path, const std::string& field,
                                   const std::string& text, std::size_t count, bool whole) {
   std::istringstream in(text);

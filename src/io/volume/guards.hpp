@@ -42,6 +42,9 @@ std::uint64_t dataBytes(const std::string& path, std::size_t headerBytes,
 void chooseComponent(const std::string& path, int perVoxel, const ComponentChoice& choice,
                      Volume& v);
 
+// The warning of a file of `frames` time points read without --frame: the first is shown.
+void warnOfFirstTimePoint(Volume& v, std::int64_t frames, const VolumeLoadOptions& options);
+
 // A header field's text read as exactly `count` finite numbers, whole ones if `whole`,
 // with nothing after them; else throws naming the file and the field.
 std::vector<double> headerNumbers(const std::string& path, const std::string& field,

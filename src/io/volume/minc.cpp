@@ -185,9 +185,7 @@ Volume readMinc(const std::string& path, const VolumeLoadOptions& options) {
     v.direction[a] = kRasLpsFlip * d[a] * (s[a] < 0 ? -1.0 : 1.0);
   }
   v.frames = frames, v.frameShown = frame;
-  if (frames > 1 && !options.frame)
-    v.warnings.push_back(std::to_string(frames) +
-                         " time points: rendering the first (--frame T picks another)");
+  warnOfFirstTimePoint(v, frames, options);
   return v;
 }
 

@@ -280,9 +280,7 @@ Volume readNifti(const std::string& path, const VolumeLoadOptions& options) {
   v.labelTableText = niftiLabelTableText(path, files, layout);
   const double* spacing = reader->GetDataSpacing();
   v.spacing = {spacing[0], spacing[1], spacing[2]};
-  if (frames > 1 && !options.frame)
-    v.warnings.push_back(std::to_string(frames) +
-                         " time points: rendering the first (--frame T picks another)");
+  warnOfFirstTimePoint(v, frames, options);
 
   auto orthonormalColumns = [](vtkMatrix4x4* m, glm::dmat3& dir) {
     for (int r = 0; r < 3; ++r)

@@ -31,7 +31,20 @@ struct NrrdHeader {
   std::map<std::string, std::string> fields;
   std::size_t headerBytes = 0;
   bool terminated = false;  // by a blank line
+  // A field's value, "" where the header has none.
+  std::string field(const char* key) const {
+    auto it = fields.find(key);
+    return it == fields.end() ? "" : it->second;
+  }
 };
+
+// The first `most` whitespace-separated words of a field's value (one per axis).
+std::vector<std::string> words(const std::string& text, std::size_t most) {
+  std::vector<std::string> w;
+  std::istringstream in(text);
+  for (std::string x; w.size() < most && in >> x;) w.push_back(x);
+  return w;
+}
 
 NrrdHeader readNrrdHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -70,19 +83,13 @@ NrrdHeader readNrrdHeader(const std::string& path) {
 // its "space directions" entry is "none". -1 in a 3D file.
 int listAxis(const std::string& path, const NrrdHeader& h, int dimension) {
   if (dimension == 3) return -1;
-  auto words = [](const std::string& text) {
-    std::vector<std::string> w;
-    std::istringstream in(text);
-    for (std::string x; in >> x && w.size() < 8;) w.push_back(x);
-    return w;
-  };
-  auto kinds = h.fields.count("kinds") ? words(h.fields.at("kinds")) : std::vector<std::string>{};
+  std::vector<std::string> kinds = words(h.field("kinds"), 8);
   int axis = -1;
   if (kinds.size() == 4) {
     for (int a = 0; a < 4; ++a)
       if (kinds[a] != "domain" && kinds[a] != "space" && axis < 0) axis = a;
-  } else if (h.fields.count("space directions")) {
-    auto dirs = words(h.fields.at("space directions"));
+  } else if (!h.field("space directions").empty()) {
+    std::vector<std::string> dirs = words(h.field("space directions"), 8);
     for (int a = 0; a < int(dirs.size()); ++a)
       if (dirs[a] == "none" && axis < 0) axis = a;
   }
@@ -101,12 +108,8 @@ struct NrrdGeometry {
 // "space directions" (with their signs; `skip`: the entry "none" of the non-spatial axis),
 // else "spacings"; "space origin"; RAS converted to LPS.
 NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip) {
-  auto field = [&](const char* key) -> std::string {
-    auto it = h.fields.find(key);
-    return it == h.fields.end() ? "" : it->second;
-  };
   NrrdGeometry g;
-  std::string dirs = field("space directions");
+  std::string dirs = h.field("space directions");
   if (!dirs.empty()) {
     std::istringstream d(dirs);
     for (int a = 0, axis = 0; a < 3; ++axis) {
@@ -125,10 +128,8 @@ NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip
       g.direction[a] = v / g.spacing[a];
       ++a;
     }
-  } else if (!field("spacings").empty()) {
-    std::istringstream in(field("spacings"));
-    std::vector<std::string> all;
-    for (std::string x; in >> x && all.size() < 5;) all.push_back(x);
+  } else if (!h.field("spacings").empty()) {
+    std::vector<std::string> all = words(h.field("spacings"), 5);
     if (skip >= 0 && int(all.size()) == 4) all.erase(all.begin() + skip);
     std::string spatial;
     for (const std::string& x : all) spatial += x + " ";
@@ -137,7 +138,7 @@ NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip
     if (!(g.spacing.x > 0 && g.spacing.y > 0 && g.spacing.z > 0))
       throw Error(path, "\"spacings\" must be positive");
   }
-  std::string so = field("space origin");
+  std::string so = h.field("space origin");
   if (!so.empty()) {
     char open = 0, c1 = 0, c2 = 0, close = 0;
     std::istringstream s(so);
@@ -145,7 +146,7 @@ NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip
         open != '(' || close != ')' || !std::isfinite(g.origin.x + g.origin.y + g.origin.z))
       throw Error(path, "\"space origin\" needs one vector (x,y,z) of finite numbers");
   }
-  std::string space = field("space");
+  std::string space = h.field("space");
   if (space == "right-anterior-superior" || space == "RAS") {
     g.direction = kRasLpsFlip * g.direction;
     g.origin = kRasLpsFlip * g.origin;
@@ -158,15 +159,11 @@ NrrdGeometry nrrdGeometry(const std::string& path, const NrrdHeader& h, int skip
 Volume readNrrd4d(const std::string& path, const NrrdHeader& h, const std::int64_t sizes[4],
                   int axis, ScalarType type, const std::string& dataFile,
                   const VolumeLoadOptions& options) {
-  auto field = [&](const char* key) -> std::string {
-    auto it = h.fields.find(key);
-    return it == h.fields.end() ? "" : it->second;
-  };
-  if (!field("line skip").empty() && field("line skip") != "0")
+  if (!h.field("line skip").empty() && h.field("line skip") != "0")
     throw Error(path, "\"line skip\" is not supported in a 4D NRRD");
-  double skip = field("byte skip").empty()
+  double skip = h.field("byte skip").empty()
                     ? 0
-                    : headerNumbers(path, "byte skip", field("byte skip"), 1, true)[0];
+                    : headerNumbers(path, "byte skip", h.field("byte skip"), 1, true)[0];
   if (skip < 0) throw Error(path, "\"byte skip\" must be zero or positive in a 4D NRRD");
   VoxelLayout layout;
   const int first = axis == 0 ? 1 : 0;
@@ -174,12 +171,12 @@ Volume readNrrd4d(const std::string& path, const NrrdHeader& h, const std::int64
   layout.interleaved = axis == 0;
   (axis == 0 ? layout.components : layout.frames) = sizes[axis];
   layout.type = type;
-  std::string endian = field("endian");
+  std::string endian = h.field("endian");
   if (bytesPerValue(type) > 1 && endian != "little" && endian != "big")
     throw Error(path, "\"endian\" must be little or big for " + std::string(toString(type)));
   layout.swap =
       bytesPerValue(type) > 1 && (endian == "big") != (std::endian::native == std::endian::big);
-  layout.gzip = field("encoding") != "raw";
+  layout.gzip = h.field("encoding") != "raw";
   layout.pair = !dataFile.empty();
   layout.file = layout.pair ? (fs::path(path).parent_path() / dataFile).string() : path;
   layout.start = layout.pair ? 0 : h.headerBytes;
@@ -196,9 +193,7 @@ Volume readNrrd4d(const std::string& path, const NrrdHeader& h, const std::int64
   }
   Volume v;
   readVoxels(path, layout, frame, options.component, 1, 0, v);
-  if (layout.frames > 1 && !options.frame)
-    v.warnings.push_back(std::to_string(layout.frames) +
-                         " time points: rendering the first (--frame T picks another)");
+  warnOfFirstTimePoint(v, layout.frames, options);
   return v;
 }
 
@@ -208,16 +203,13 @@ Volume readNrrd4d(const std::string& path, const NrrdHeader& h, const std::int64
 // vector components: the grid's geometry comes from this header instead.
 Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
   NrrdHeader h = readNrrdHeader(path);
-  auto field = [&](const char* key) -> std::string {
-    auto it = h.fields.find(key);
-    return it == h.fields.end() ? "" : it->second;
-  };
-  double dimension = headerNumbers(path, "dimension", field("dimension"), 1, true)[0];
+  double dimension = headerNumbers(path, "dimension", h.field("dimension"), 1, true)[0];
   if (dimension != 3 && dimension != 4)
-    throw Error(path, "dimension " + field("dimension") + "; only 3D and 4D volumes are supported");
+    throw Error(path,
+                "dimension " + h.field("dimension") + "; only 3D and 4D volumes are supported");
   const int axis = listAxis(path, h, int(dimension));
   std::vector<double> size =
-      headerNumbers(path, "sizes", field("sizes"), std::size_t(dimension), true);
+      headerNumbers(path, "sizes", h.field("sizes"), std::size_t(dimension), true);
   std::int64_t sizes[4] = {std::int64_t(size[0]), std::int64_t(size[1]), std::int64_t(size[2]),
                            dimension == 4 ? std::int64_t(size[3]) : 1};
   const int first = axis == 0 ? 1 : 0;
@@ -236,12 +228,12 @@ Volume readNrrd(const std::string& path, const VolumeLoadOptions& options) {
       {"int32", T::i32},        {"int32_t", T::i32},      {"uint", T::u32},
       {"unsigned int", T::u32}, {"uint32", T::u32},       {"uint32_t", T::u32},
       {"float", T::f32},        {"double", T::f64}};
-  auto type = types.find(field("type"));
-  if (type == types.end()) throw Error(path, "unsupported type \"" + field("type") + "\"");
-  std::string encoding = field("encoding");
+  auto type = types.find(h.field("type"));
+  if (type == types.end()) throw Error(path, "unsupported type \"" + h.field("type") + "\"");
+  std::string encoding = h.field("encoding");
   if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
     throw Error(path, "encoding \"" + encoding + "\" is not supported (raw or gzip)");
-  std::string dataFile = field("data file").empty() ? field("datafile") : field("data file");
+  std::string dataFile = h.field("data file").empty() ? h.field("datafile") : h.field("data file");
   if (dataFile.empty() && !h.terminated)
     throw Error(path, "the NRRD header has no blank line before its data, and no data file");
   NrrdGeometry g = nrrdGeometry(path, h, axis);
