@@ -270,18 +270,12 @@ std::vector<Case> declaredSizeCases() {
        D,
        info + "c.nii.gz",
        {"c.nii.gz"},
-       [](auto& k) {
-         k.truncate("p.nii", 2000);
-         sh(k, "gzip -c p.nii > c.nii.gz");
-       }},
+       [](auto& k) { k.write("c.nii.gz", k.gzipped(k.read("p.nii").substr(0, 2000))); }},
       {"NiftiGzipStreamCut",
        D,
        info + "c.nii.gz",
        {"c.nii.gz"},
-       [](auto& k) {
-         sh(k, "gzip -c p.nii > c.nii.gz");
-         k.truncate("c.nii.gz", 300);
-       }},
+       [](auto& k) { k.write("c.nii.gz", k.gzipped(k.read("p.nii")).substr(0, 300)); }},
       {"AnalyzeImageShorterThanItsHeader",
        D,
        info + "a.hdr",
@@ -430,14 +424,11 @@ std::vector<Case> declaredSizeCases() {
        info + "g.nrrd",
        {"g.nrrd"},
        [](auto& k) {
-         k.write("v.raw", voxels(960));
-         sh(k, "gzip -c v.raw > v.gz && rm v.raw");
-         std::string gz = k.read("v.gz");
+         std::string gz = k.gzipped(voxels(960));
          k.write("g.nrrd",
                  "NRRD0004\ntype: short\ndimension: 3\nsizes: 12 10 8\nencoding: gzip\n"
                  "endian: little\n\n" +
                      gz.substr(0, gz.size() / 2));
-         sh(k, "rm v.gz");
        }},
       {"NrrdFourSizesForThreeDimensions",
        D,
@@ -460,14 +451,11 @@ std::vector<Case> declaredSizeCases() {
        info + "g.nrrd --component 1",
        {"g.nrrd", "gzip"},
        [](auto& k) {
-         k.write("v.raw", voxels(1920));
-         sh(k, "gzip -c v.raw > v.gz && rm v.raw");
-         std::string gz = k.read("v.gz");
+         std::string gz = k.gzipped(voxels(1920));
          k.write("g.nrrd",
                  "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 12 10 8\nencoding: gzip\n"
                  "endian: little\nkinds: list domain domain domain\n\n" +
                      gz.substr(0, gz.size() - 8));
-         sh(k, "rm v.gz");
        }},
       {"Nrrd4dComponentPastTheList",
        D,

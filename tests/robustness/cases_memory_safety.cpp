@@ -55,9 +55,7 @@ std::vector<Case> memorySafetyCases() {
        info + "c.nii.gz",
        {"c.nii.gz", "gzip"},
        [](const Kit& k) {
-         sh(k, "gzip -c p.nii > c.nii.gz");
-         std::string gz = k.read("c.nii.gz");
-         k.write("c.nii.gz", overwrite(gz, 40, 60, '\x55'));
+         k.write("c.nii.gz", overwrite(k.gzipped(k.read("p.nii")), 40, 60, '\x55'));
        }},
       {"NiftiGzipThatIsText",
        M,
@@ -68,10 +66,7 @@ std::vector<Case> memorySafetyCases() {
        M,
        info + "t.nii.gz",
        {"t.nii.gz"},
-       [](const Kit& k) {
-         k.write("t.txt", std::string(1000, 'x'));
-         sh(k, "gzip -c t.txt > t.nii.gz && rm t.txt");
-       }},
+       [](const Kit& k) { k.write("t.nii.gz", k.gzipped(std::string(1000, 'x'))); }},
       {"VtiBase64Garbage",
        M,
        info + "p.vti",
@@ -117,14 +112,11 @@ std::vector<Case> memorySafetyCases() {
        info + "g.nrrd",
        {"g.nrrd"},
        [](const Kit& k) {
-         k.write("v.raw", std::string(1920, '\x02'));
-         sh(k, "gzip -c v.raw > v.gz && rm v.raw");
-         std::string gz = overwrite(k.read("v.gz"), 20, 10, '\x66');
+         std::string gz = overwrite(k.gzipped(std::string(1920, '\x02')), 20, 10, '\x66');
          k.write("g.nrrd",
                  "NRRD0004\ntype: short\ndimension: 3\nsizes: 12 10 8\nencoding: gzip\n"
                  "endian: little\n\n" +
                      gz);
-         sh(k, "rm v.gz");
        }},
       {"DicomMagicThenGarbage",
        M,

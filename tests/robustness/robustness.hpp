@@ -39,6 +39,8 @@ class Kit {
   void replace(const std::string& name, const std::string& from, const std::string& to) const;
   void truncate(const std::string& name, std::size_t size) const;
   void patch(const std::string& name, std::size_t offset, const std::string& bytes) const;
+  // `bytes` as a gzip stream (gzip -n: no name or time in its header), nothing left behind.
+  std::string gzipped(const std::string& bytes) const;
 
  private:
   std::string dir_;

@@ -59,6 +59,15 @@ void Kit::patch(const std::string& name, std::size_t offset, const std::string& 
   write(name, all.replace(offset, bytes.size(), bytes));
 }
 
+std::string Kit::gzipped(const std::string& bytes) const {
+  write("gzipped.tmp", bytes);
+  if (std::system(("cd " + dir_ + " && gzip -n gzipped.tmp").c_str()) != 0)
+    ADD_FAILURE() << "gzip failed in " << dir_;
+  std::string gz = read("gzipped.tmp.gz");
+  std::filesystem::remove(file("gzipped.tmp.gz"));
+  return gz;
+}
+
 // int16 values over the CT range, different in every voxel (as a scanner writes them).
 Volume kitVolume() {
   return test::makeVolume(
