@@ -21,15 +21,17 @@ bool insideVoxelBox(const Volume& v, const glm::dvec3& x) {
   return true;
 }
 
+// A non-finite voxel holds no label: a category of its own after every label, never drawn.
+int voxelLabel(const Volume& v, int i, int j, int k) {
+  i = std::clamp(i, 0, v.dims.x - 1), j = std::clamp(j, 0, v.dims.y - 1),
+  k = std::clamp(k, 0, v.dims.z - 1);
+  return v.finiteAt(i, j, k) ? int(v.at(i, j, k)) : kNoLabel;
+}
+
 LabelSample labelAt(const Volume& v, const glm::dvec3& x, LabelInterpolation interpolation) {
   LabelSample s;
   if (!insideVoxelBox(v, x)) return s;
-  // A non-finite voxel holds no label: a category of its own after every label, never drawn.
-  auto at = [&](int i, int j, int k) {
-    i = std::clamp(i, 0, v.dims.x - 1), j = std::clamp(j, 0, v.dims.y - 1),
-    k = std::clamp(k, 0, v.dims.z - 1);
-    return v.finiteAt(i, j, k) ? int(v.at(i, j, k)) : kNoLabel;
-  };
+  auto at = [&](int i, int j, int k) { return voxelLabel(v, i, j, k); };
   glm::dvec3 b = glm::floor(x), f = x - b;
   int i = int(b.x), j = int(b.y), k = int(b.z);
   int labels[8];

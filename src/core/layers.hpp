@@ -49,6 +49,9 @@ struct FrameLayer {
 // The label of a label map's non-finite voxels (CONTRACT §12): none of the table's, larger
 // than every label (so it loses the vote's ties), never drawn.
 inline constexpr int kNoLabel = kMaxLabelValue + 1;
+// The label of voxel (i, j, k), clamped to the grid (edges repeat, as clamp-to-edge), and
+// kNoLabel where the voxel is not finite: the reference's vote and the GPU's stencil alike.
+int voxelLabel(const Volume& labels, int i, int j, int k);
 struct LabelSample {
   int label = 0;
   double indicator = 0;

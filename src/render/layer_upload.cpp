@@ -53,7 +53,6 @@ namespace {
 gl::Texture labelStencilTexture(const FrameLayer& layer) {
   const Volume& v = *layer.volume;
   const std::size_t n = v.voxelCount();
-  auto at = [&](int i, int j, int k) { return clampedAt(v, i, j, k); };
   // Per voxel, the entries of its cell's 8 voxels (the cell whose low corner it is),
   // 16 bits each (entry k holds the k-th smallest label value the volume has,
   // core/layers.cpp): the vote reads one texel (shaders/lib/layers.glsl).
@@ -64,9 +63,8 @@ gl::Texture labelStencilTexture(const FrameLayer& layer) {
     index[std::size_t(layer.labels.entries[k].value)] = std::uint16_t(k);
   index[std::size_t(kMaxLabelValue) + 1] = std::uint16_t(layer.labels.entries.size());
   auto labelOf = [&](int i, int j, int k) {
-    glm::ivec3 c = glm::clamp(glm::ivec3(i, j, k), glm::ivec3(0), v.dims - 1);
-    return v.finiteAt(c.x, c.y, c.z) ? std::clamp(int(at(c.x, c.y, c.z)), 0, kMaxLabelValue)
-                                     : kMaxLabelValue + 1;
+    int label = voxelLabel(v, i, j, k);
+    return label == kNoLabel ? label : std::clamp(label, 0, kMaxLabelValue);
   };
   // Voxel (dx, dy, dz) of the cell at bit w (dx + 2 dy + 4 dz) of the texel's 8 w bits.
   const bool bytes = byteLabelStencil(layer);
